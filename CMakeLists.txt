@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(protean VERSION 0.1.0 DESCRIPTION "Protean patrol robot simulator" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(PROTEAN_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
+option(PROTEAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+# Same scenario and seed on the same build must give bit-identical output: no FMA
+# contraction, no fast-math.
+add_compile_options(-ffp-contract=off)
+
+include(cmake/ProteanDependencies.cmake)
+
+# Where the shipped scenarios and robots live; the default robot is found here.
+set(PROTEAN_WORLDS_DIR "${PROJECT_SOURCE_DIR}/worlds")
+
+function(protean_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
+  if(PROTEAN_WARNINGS_AS_ERRORS)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+add_subdirectory(controllers)
+add_subdirectory(sim)
+add_subdirectory(tools)
+
+if(PROTEAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

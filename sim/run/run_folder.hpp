@@ -1,0 +1,36 @@
+#pragma once
+// One folder per run, holding the files of DESIGN.md. This writes the ones every run
+// has: the resolved scenario and the summary.
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "sim/run/run_result.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace protean::sim {
+
+/// Progress of a running simulation, for progress bars.
+struct RunProgress {
+  double sim_time_s = 0.0;
+  double fraction = 0.0;  ///< of the expected run, in [0, 1]
+  std::int64_t laps_completed = 0;
+};
+
+struct RunOptions {
+  std::filesystem::path out_dir;
+  std::function<void(const RunProgress&)> on_progress;  ///< called now and then; may be empty
+};
+
+/// Creates `dir` (and parents) and checks it is writable; throws std::runtime_error if not.
+void prepare_run_folder(const std::filesystem::path& dir);
+
+/// Writes scenario.yaml: the resolved scenario.
+void write_resolved_scenario(const std::filesystem::path& dir, const Scenario& scenario);
+
+/// Writes summary.json: status, times, seed, versions and the metrics in `result`.
+void write_summary(const std::filesystem::path& dir, const Scenario& scenario,
+                   const RunResult& result);
+
+}  // namespace protean::sim

@@ -1,0 +1,17 @@
+#include "sim/run/run_result.hpp"
+
+namespace protean::sim {
+
+std::string_view to_string(RunStatus status) {
+  switch (status) {
+    case RunStatus::completed: return "completed";
+    case RunStatus::duration_reached: return "duration_reached";
+    case RunStatus::physics_error: return "physics_error";
+    case RunStatus::stuck: return "stuck";
+    case RunStatus::interrupted: return "interrupted";
+    case RunStatus::not_simulated: return "not_simulated";
+  }
+  return "unknown";
+}
+
+}  // namespace protean::sim

@@ -1,0 +1,38 @@
+#pragma once
+// How a run ended and what it cost.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace protean::sim {
+
+enum class RunStatus {
+  completed,         ///< every mission lap done
+  duration_reached,  ///< duration_s ran out first
+  physics_error,     ///< non-finite or runaway state: the run stopped there
+  stuck,             ///< no progress toward the waypoint for mission.stuck_timeout_s
+  interrupted,       ///< SIGINT/SIGTERM
+  not_simulated,     ///< nothing was simulated (no physical world in this build)
+};
+
+std::string_view to_string(RunStatus status);
+
+/// True for the ways a run may end that are not failures.
+inline bool is_success(RunStatus status) {
+  return status == RunStatus::completed || status == RunStatus::duration_reached;
+}
+
+struct RunResult {
+  RunStatus status = RunStatus::not_simulated;
+  std::string message;          ///< what happened, for people (empty when all went well)
+  double sim_time_s = 0.0;      ///< simulated time reached (s)
+  double wall_time_s = 0.0;     ///< wall-clock time of the simulation loop (s)
+  std::int64_t physics_steps = 0;
+  std::int64_t laps_completed = 0;
+  std::int64_t collisions = 0;  ///< contacts of a robot body with a real obstacle
+
+  double real_time_factor() const { return wall_time_s > 0.0 ? sim_time_s / wall_time_s : 0.0; }
+};
+
+}  // namespace protean::sim

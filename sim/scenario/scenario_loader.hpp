@@ -1,0 +1,37 @@
+#pragma once
+// Loading, overriding, writing and documenting scenarios. The only place that reads YAML.
+
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "sim/scenario/scenario.hpp"
+#include "sim/scenario/scenario_error.hpp"
+
+namespace protean::sim::scenario {
+
+/// Loads and validates a scenario file, after applying `overrides` ("key.path=value",
+/// the value in YAML syntax, list items by index: "obstacles.0.size_m=[1, 1, 1]").
+/// Relative file paths resolve against the scenario's folder. Throws ScenarioError.
+Scenario load_scenario_file(const std::filesystem::path& file,
+                            std::span<const std::string> overrides = {});
+
+/// Same, from text; `origin` names it in errors, `base_dir` resolves relative paths.
+Scenario load_scenario_text(std::string_view yaml, const std::string& origin,
+                            const std::filesystem::path& base_dir,
+                            std::span<const std::string> overrides = {});
+
+/// The resolved scenario as YAML (every key, defaults filled in, documented).
+std::string scenario_to_yaml(const Scenario& scenario);
+
+/// The reference table of every key (Markdown), generated from the schema.
+std::string scenario_reference_markdown();
+
+/// A scenario with every default (the paper's case study, case 1, FTOs on).
+Scenario default_scenario();
+
+/// The folder the shipped worlds live in (the source tree's worlds/).
+std::filesystem::path worlds_dir();
+
+}  // namespace protean::sim::scenario

@@ -1,0 +1,319 @@
+#include "sim/scenario/scenario_schema.hpp"
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "sim/scenario/number_format.hpp"
+
+namespace protean::sim::scenario {
+
+namespace {
+
+using controllers::BugConfig;
+using controllers::ControllerConfig;
+using controllers::FtoConfig;
+using controllers::FtoPlacement;
+using controllers::FtoSourceKind;
+using controllers::MissionConfig;
+using controllers::ScriptedFtoConfig;
+using controllers::TangentBugConfig;
+
+constexpr std::int64_t kMaxRateHz = 100000;
+constexpr std::int64_t kMaxInt = std::numeric_limits<std::int64_t>::max();
+
+std::string pair_text(const Eigen::Vector2d& p) {
+  return "[" + format_number(p.x()) + ", " + format_number(p.y()) + "]";
+}
+
+void check_range_pair(FieldVisitor& v, std::string_view key, const Eigen::Vector2d& range) {
+  if (range.x() > range.y()) v.fail(key, "[min, max] with min <= max", pair_text(range));
+}
+
+bool inside(const WorkspaceConfig& w, const Eigen::Vector2d& p) {
+  return p.x() >= w.min_m.x() && p.x() <= w.max_m.x() && p.y() >= w.min_m.y() &&
+         p.y() <= w.max_m.y();
+}
+
+std::string workspace_text(const WorkspaceConfig& w) {
+  return "a point inside the workspace " + pair_text(w.min_m) + " to " + pair_text(w.max_m);
+}
+
+void describe_workspace(FieldVisitor& v, WorkspaceConfig& w) {
+  v.vec2("min_m", w.min_m, any_number(), "lower-left corner [x, y] (m)");
+  v.vec2("max_m", w.max_m, any_number(), "upper-right corner [x, y] (m)");
+  if (w.min_m.x() >= w.max_m.x() || w.min_m.y() >= w.max_m.y()) {
+    v.fail("max_m", "a corner above and right of min_m " + pair_text(w.min_m), pair_text(w.max_m));
+  }
+}
+
+void describe_patch(FieldVisitor& v, FrictionPatchConfig& p) {
+  v.text("name", p.name, "label for plots and logs");
+  v.require_next();
+  v.vec2("min_m", p.min_m, any_number(), "lower-left corner [x, y] (m)");
+  v.require_next();
+  v.vec2("max_m", p.max_m, any_number(), "upper-right corner [x, y] (m)");
+  v.require_next();
+  v.number("friction", p.friction, between(0.0, 10.0), "Coulomb coefficient of the ground here");
+  if (p.min_m.x() >= p.max_m.x() || p.min_m.y() >= p.max_m.y()) {
+    v.fail("max_m", "a corner above and right of min_m " + pair_text(p.min_m), pair_text(p.max_m));
+  }
+}
+
+void describe_ground(FieldVisitor& v, GroundConfig& g) {
+  v.number("friction", g.friction, between(0.0, 10.0), "Coulomb coefficient of the ground");
+  v.number("rolling_friction", g.rolling_friction, between(0.0, 1.0),
+           "Bullet rolling-friction coefficient of the ground");
+  v.list_of("patches", "rectangles of the ground with their own friction; later ones win",
+            g.patches, describe_patch, 0, 1000);
+}
+
+constexpr std::array<std::pair<ObstacleType, std::string_view>, 3> kObstacleTypes{{
+    {ObstacleType::box, "box"}, {ObstacleType::prism, "prism"}, {ObstacleType::mesh, "mesh"}}};
+
+void describe_obstacle(FieldVisitor& v, ObstacleConfig& o) {
+  v.require_next();
+  v.enumeration("type", o.type, kObstacleTypes, "box, prism (extruded polygon) or mesh (OBJ file)");
+  v.text("name", o.name, "label for plots and logs");
+  v.vec2("position_m", o.position_m, any_number(),
+         "box and prism: centre of the footprint frame [x, y]; mesh: where the OBJ origin goes (m)");
+  v.number("yaw_deg", o.yaw_deg, between(-3600.0, 3600.0), "rotation about z (deg)");
+  const bool all = v.wants_all_variants();
+  if (all || o.type == ObstacleType::box) {
+    if (!all) v.require_next();
+    v.vec3("size_m", o.size_m, positive(), "box: full extents [x, y, z] (m)");
+  }
+  if (all || o.type == ObstacleType::prism) {
+    if (!all) v.require_next();
+    v.points("polygon_m", o.polygon_m, 3, 10000,
+             "prism: outline in its own frame, convex or not, no self-crossing (m)");
+    v.number("height_m", o.height_m, positive(), "prism: extrusion height (m)");
+  }
+  if (all || o.type == ObstacleType::mesh) {
+    if (!all) v.require_next();
+    v.file("file", o.mesh_file, "mesh: Wavefront OBJ file, z up, in metres before scaling");
+    v.number("scale", o.mesh_scale, positive(), "mesh: uniform scale");
+  }
+}
+
+void describe_physics(FieldVisitor& v, PhysicsConfig& p) {
+  v.integer("physics_hz", p.physics_hz, 60, kMaxRateHz,
+            "fixed physics step rate (Hz); 240 or more for the small wheels");
+  v.integer("solver_iterations", p.solver_iterations, 1, 1000, "Bullet constraint-solver iterations");
+  v.number("gravity_mps2", p.gravity_mps2, positive(), "gravity, pointing down (m/s^2)");
+  v.number("max_speed_mps", p.max_speed_mps, positive(),
+           "a robot body faster than this is a physics blow-up (m/s)");
+}
+
+void describe_motor(FieldVisitor& v, MotorConfig& m) {
+  v.optional_number("torque_limit_nm", m.torque_limit_nm, positive(),
+                    "wheel torque saturation (N m); null: the URDF joint effort");
+  v.optional_number("max_wheel_speed_radps", m.max_wheel_speed_radps, positive(),
+                    "wheel speed target clamp (rad/s); null: the URDF joint velocity");
+  v.number("kp_nm_per_radps", m.kp_nm_per_radps, non_negative(), "PI proportional gain (N m per rad/s)");
+  v.number("ki_nm_per_rad", m.ki_nm_per_rad, non_negative(), "PI integral gain (N m per rad)");
+}
+
+void describe_contact(FieldVisitor& v, RobotContactConfig& c) {
+  v.number("wheel_longitudinal_friction", c.wheel_longitudinal_friction, between(0.0, 10.0),
+           "wheel coefficient along the rolling direction (times the ground's)");
+  v.number("wheel_lateral_friction", c.wheel_lateral_friction, between(0.0, 10.0),
+           "wheel coefficient along the axle (times the ground's): how a turn slides");
+  v.number("wheel_rolling_friction", c.wheel_rolling_friction, between(0.0, 1.0),
+           "wheel rolling-friction coefficient");
+  v.number("caster_friction", c.caster_friction, between(0.0, 10.0),
+           "caster coefficient (times the ground's); near zero for a passive caster");
+}
+
+void describe_robot(FieldVisitor& v, RobotConfig& r) {
+  v.file("urdf", r.urdf_file, "robot description (URDF)");
+  v.section("start", "start pose", [&](FieldVisitor& s) {
+    s.vec2("position_m", r.start_position_m, any_number(), "chassis centre [x, y] (m)");
+    s.number("yaw_deg", r.start_yaw_deg, between(-3600.0, 3600.0), "heading, 0 along +x (deg)");
+  });
+  v.section("motor", "wheel motors: PI speed loop with torque saturation",
+            [&](FieldVisitor& s) { describe_motor(s, r.motor); });
+  v.section("contact", "friction of the robot's parts", [&](FieldVisitor& s) { describe_contact(s, r.contact); });
+  v.optional_number("chassis_mass_kg", r.chassis_mass_kg, positive(), "chassis mass (kg); null: the URDF's");
+  v.vec3("chassis_com_offset_m", r.chassis_com_offset_m, between(-1.0, 1.0),
+         "shift of the chassis centre of mass from the URDF's, chassis frame (m)");
+  v.optional_number("wheel_radius_m", r.wheel_radius_m, between(0.005, 1.0),
+                    "driven-wheel radius (m); null: the URDF's");
+}
+
+void describe_sensor(FieldVisitor& v, RangeSensorConfig& s) {
+  v.integer("ray_count", s.ray_count, 1, kMaxRayCount, "rays spread evenly over the field of view");
+  v.number("fov_deg", s.fov_deg, {0.0, 360.0, true, false}, "field of view, centred ahead (deg)");
+  v.number("min_range_m", s.min_range_m, non_negative(), "closer hits read as this (m)");
+  v.number("max_range_m", s.max_range_m, {0.0, 100.0, true, false}, "no hit reads as this (m)");
+  v.integer("rate_hz", s.rate_hz, 1, kMaxRateHz, "scan rate; divides physics.physics_hz (Hz)");
+  v.vec3("mount_position_m", s.mount_position_m, between(-2.0, 2.0), "in the chassis frame (m)");
+  v.number("mount_yaw_deg", s.mount_yaw_deg, between(-360.0, 360.0), "in the chassis frame (deg)");
+  v.number("noise_stddev_m", s.noise_stddev_m, non_negative(), "seeded Gaussian range noise (m)");
+  if (s.min_range_m >= s.max_range_m) {
+    v.fail("min_range_m", "less than max_range_m (" + format_number(s.max_range_m) + ")",
+           format_number(s.min_range_m));
+  }
+}
+
+void describe_tangent_bug(FieldVisitor& v, TangentBugConfig& t) {
+  v.number("clearance_m", t.clearance_m, positive(), "distance kept from obstacles: robot radius + margin (m)");
+  v.number("follow_gain", t.follow_gain, positive(), "yaw-rate gain on the following-distance error (1/s)");
+  v.number("leave_margin_m", t.leave_margin_m, non_negative(),
+           "leave boundary following when d_reach < d_followed - margin (m)");
+}
+
+void describe_bug(FieldVisitor& v, BugConfig& b) {
+  v.number("clearance_m", b.clearance_m, positive(), "distance kept while following (m)");
+  v.number("follow_gain", b.follow_gain, positive(), "yaw-rate gain on the following-distance error (1/s)");
+}
+
+void describe_controller(FieldVisitor& v, ControllerConfig& c) {
+  v.text("avoider", c.avoider, "registered avoider: tangent_bug, bug0, bug2, go_to_goal, or a plugin's");
+  v.integer("rate_hz", c.rate_hz, 1, kMaxRateHz, "control rate; divides physics.physics_hz (Hz)");
+  v.number("cruise_speed_mps", c.cruise_speed_mps, {0.0, 5.0, true, false}, "forward speed (m/s)");
+  v.number("max_yaw_rate_degps", c.max_yaw_rate_degps, {0.0, 3600.0, true, false}, "yaw-rate limit (deg/s)");
+  v.number("max_accel_mps2", c.max_accel_mps2, positive(), "forward acceleration limit (m/s^2)");
+  v.number("max_yaw_accel_degps2", c.max_yaw_accel_degps2, positive(), "yaw acceleration limit (deg/s^2)");
+  v.number("heading_gain", c.heading_gain, positive(), "yaw rate per radian of heading error (1/s)");
+  v.section("tangent_bug", "TangentBug settings", [&](FieldVisitor& s) { describe_tangent_bug(s, c.tangent_bug); });
+  v.section("bug", "Bug0 and Bug2 settings", [&](FieldVisitor& s) { describe_bug(s, c.bug); });
+  v.texts("extra_filters", c.extra_filters, "sensor filters run after the FTO injector, by name");
+  v.number_map("params", c.params, "free numeric parameters handed to plugin avoiders and filters");
+}
+
+void describe_scripted_fto(FieldVisitor& v, ScriptedFtoConfig& f) {
+  v.require_next();
+  v.points("polygon_m", f.polygon_m, 3, 10000, "outline in the world frame (m)");
+  v.number("start_s", f.start_s, non_negative(), "absolute activation time (s)");
+  v.number("active_s", f.active_s, positive(), "how long it stays active (s)");
+}
+
+constexpr std::array<std::pair<FtoSourceKind, std::string_view>, 4> kFtoSources{{
+    {FtoSourceKind::cat_map, "cat_map"},
+    {FtoSourceKind::cat_map_lattice, "cat_map_lattice"},
+    {FtoSourceKind::mt19937, "mt19937"},
+    {FtoSourceKind::scripted, "scripted"}}};
+
+constexpr std::array<std::pair<FtoPlacement, std::string_view>, 2> kFtoPlacements{{
+    {FtoPlacement::offset, "offset"}, {FtoPlacement::centred, "centred"}}};
+
+void describe_fto(FieldVisitor& v, FtoConfig& f) {
+  v.boolean("enabled", f.enabled, "inject fictive-temporary obstacles");
+  v.enumeration("source", f.source, kFtoSources,
+                "cat_map (paper, IEEE doubles), cat_map_lattice (exact integer map), mt19937 "
+                "(non-chaotic baseline, uses seed), scripted (fixed FTOs below)");
+  v.vec2("seed_xy", f.seed_xy, open_unit_interval(), "cat-map initial state [x0, y0] in (0, 1)");
+  v.vec2("t_s_range_s", f.t_s_range_s, non_negative(), "[t_s,min, t_s,max]: wait before each FTO (s)");
+  v.vec2("t_a_range_s", f.t_a_range_s, positive(), "[t_a,min, t_a,max]: how long each stays (s)");
+  v.number("appear_distance_m", f.appear_distance_m, positive(),
+           "segment centre ahead of the robot; less than sensor.max_range_m (m)");
+  v.number("thickness_m", f.thickness_m, positive(), "thickness of the thin rectangle (m)");
+  v.enumeration("placement", f.placement, kFtoPlacements,
+                "offset: shifted sideways so the dodge side comes from the source; centred: the paper's");
+  v.number("side_offset_m", f.side_offset_m, non_negative(), "sideways shift in offset placement (m)");
+  v.optional_number("length_speed_mps", f.length_speed_mps, positive(),
+                    "v in the length l = 2 v t_a (m/s); null: controller.cruise_speed_mps");
+  v.list_of("scripted", "fixed FTOs, used when source is scripted", f.scripted,
+            describe_scripted_fto, 0, 10000);
+  check_range_pair(v, "t_s_range_s", f.t_s_range_s);
+  check_range_pair(v, "t_a_range_s", f.t_a_range_s);
+  if (f.source == FtoSourceKind::scripted && f.scripted.empty() && f.enabled) {
+    v.fail("scripted", "at least one scripted FTO when source is scripted", "none");
+  }
+}
+
+void describe_mission(FieldVisitor& v, MissionConfig& m) {
+  v.points("waypoints_m", m.waypoints_m, 1, 100000, "the patrol contour, in order (m)");
+  v.boolean("loop", m.loop, "after the last waypoint, head back to the first");
+  v.integer("laps", m.laps, 0, 1000000, "laps to complete; 0: run for duration_s");
+  v.number("reach_tolerance_m", m.reach_tolerance_m, positive(), "a waypoint is reached inside this radius (m)");
+  v.number("stuck_timeout_s", m.stuck_timeout_s, positive(),
+           "no progress toward the waypoint this long ends the run as stuck (s)");
+}
+
+constexpr std::array<std::pair<CrossSectionAxis, std::string_view>, 2> kAxes{{
+    {CrossSectionAxis::x, "x"}, {CrossSectionAxis::y, "y"}}};
+
+void describe_metrics(FieldVisitor& v, MetricsConfig& m) {
+  v.vec2("cross_section_point_m", m.cross_section_point_m, any_number(),
+         "P on the FTO-free path where the lap spread is measured (m)");
+  v.enumeration("cross_section_axis", m.cross_section_axis, kAxes,
+                "x: the cross-section is the line x = P.x; y: the line y = P.y");
+  v.number("slip_threshold", m.slip_threshold, positive(), "|slip ratio| above this counts as slipping");
+  v.numbers("lead_times_s", m.lead_times_s, 1, 32, positive(), "adversary prediction horizons (s)");
+  v.number("aim_s", m.aim_s, positive(), "sniper's aim time (s)");
+  v.number("hit_radius_m", m.hit_radius_m, positive(), "sniper's hit radius (m)");
+  v.number("heading_change_threshold_deg", m.heading_change_threshold_deg, {0.0, 180.0, true, false},
+           "a heading change above this ends a straight segment (deg)");
+}
+
+void describe_output(FieldVisitor& v, OutputConfig& o) {
+  v.integer("trajectory_rate_hz", o.trajectory_rate_hz, 1, kMaxRateHz,
+            "trajectory.csv rows per simulated second; divides physics.physics_hz");
+  v.boolean("render", o.render, "write trajectory.png");
+  v.integers("image_size_px", o.image_size_px, 2, 2, 64, 8192, "trajectory.png [width, height] (px)");
+  v.integers("laps_shown", o.laps_shown, 0, 10000, 1, 1000000, "laps drawn (1-based); empty: all");
+  v.boolean("fto_labels", o.fto_labels, "print each FTO's index beside it");
+  v.boolean("slip_overlay", o.slip_overlay, "colour the path by wheel slip ratio");
+  v.boolean("frames", o.frames, "write 3D frames/*.png");
+  v.integer("frame_rate_hz", o.frame_rate_hz, 1, 1000, "frames per simulated second; divides physics.physics_hz");
+  v.integers("frame_size_px", o.frame_size_px, 2, 2, 16, 8192, "frame [width, height] (px)");
+  v.boolean("video", o.video, "assemble video.mp4 from the frames with ffmpeg");
+}
+
+void check_rate_divides(FieldVisitor& v, std::string_view key, std::int64_t rate_hz,
+                        std::int64_t physics_hz) {
+  if (physics_hz % rate_hz != 0) {
+    v.fail(key, "a rate that divides physics.physics_hz (" + std::to_string(physics_hz) + " Hz)",
+           std::to_string(rate_hz));
+  }
+}
+
+}  // namespace
+
+void describe(FieldVisitor& v, Scenario& s) {
+  v.integer("version", s.version, 1, 1, "scenario format version");
+  v.text("name", s.name, "short name: run folders and plots use it");
+  v.text("description", s.description, "free text");
+  v.integer("seed", s.seed, 0, kMaxInt, "master seed: sensor noise and non-chaotic FTO sources");
+  v.number("duration_s", s.duration_s, between(0.0, kMaxDurationS),
+           "simulated-time cap (s); 0: until the mission's laps are done");
+  v.section("workspace", "the rectangle the mission happens in", [&](FieldVisitor& w) { describe_workspace(w, s.workspace); });
+  v.section("ground", "ground plane friction", [&](FieldVisitor& w) { describe_ground(w, s.ground); });
+  v.list_of("obstacles", "static obstacles", s.obstacles, describe_obstacle, 0, 10000);
+  v.section("physics", "the fixed-step physics", [&](FieldVisitor& w) { describe_physics(w, s.physics); });
+  v.section("robot", "the robot and how it is driven", [&](FieldVisitor& w) { describe_robot(w, s.robot); });
+  v.section("sensor", "the ray-cast range sensor", [&](FieldVisitor& w) { describe_sensor(w, s.sensor); });
+  v.section("controller", "the avoider and its limits", [&](FieldVisitor& w) { describe_controller(w, s.controller); });
+  v.section("fto", "fictive-temporary obstacles", [&](FieldVisitor& w) { describe_fto(w, s.fto); });
+  v.section("mission", "the patrol", [&](FieldVisitor& w) { describe_mission(w, s.mission); });
+  v.section("metrics", "what is measured", [&](FieldVisitor& w) { describe_metrics(w, s.metrics); });
+  v.section("output", "what a run writes", [&](FieldVisitor& w) { describe_output(w, s.output); });
+
+  // Rules across sections.
+  const std::int64_t physics_hz = s.physics.physics_hz;
+  check_rate_divides(v, "sensor.rate_hz", s.sensor.rate_hz, physics_hz);
+  check_rate_divides(v, "controller.rate_hz", s.controller.rate_hz, physics_hz);
+  check_rate_divides(v, "output.trajectory_rate_hz", s.output.trajectory_rate_hz, physics_hz);
+  check_rate_divides(v, "output.frame_rate_hz", s.output.frame_rate_hz, physics_hz);
+  if (s.fto.appear_distance_m >= s.sensor.max_range_m) {
+    v.fail("fto.appear_distance_m",
+           "less than sensor.max_range_m (" + format_number(s.sensor.max_range_m) + " m), or the robot never sees the FTO",
+           format_number(s.fto.appear_distance_m));
+  }
+  if (!inside(s.workspace, s.robot.start_position_m)) {
+    v.fail("robot.start.position_m", workspace_text(s.workspace), pair_text(s.robot.start_position_m));
+  }
+  for (std::size_t i = 0; i < s.mission.waypoints_m.size(); ++i) {
+    if (!inside(s.workspace, s.mission.waypoints_m[i])) {
+      v.fail("mission.waypoints_m", workspace_text(s.workspace) + " for every waypoint",
+             "waypoint " + std::to_string(i) + " at " + pair_text(s.mission.waypoints_m[i]));
+    }
+  }
+  if (s.mission.laps == 0 && s.duration_s == 0.0) {
+    v.fail("mission.laps", "a run that ends: mission.laps > 0 or duration_s > 0", "laps 0 and duration_s 0");
+  }
+}
+
+}  // namespace protean::sim::scenario

@@ -1,0 +1,32 @@
+include(Catch)
+
+add_library(protean_test_main OBJECT support/test_main.cpp)
+target_link_libraries(protean_test_main PUBLIC Catch2::Catch2)
+
+# One test binary per library, tests mirroring the source tree.
+function(protean_add_test_binary name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE protean_test_main Catch2::Catch2)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    PROTEAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PROTEAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  protean_target_defaults(${name})
+endfunction()
+
+protean_add_test_binary(protean_scenario_tests
+  scenario/number_format_test.cpp
+  scenario/scenario_loader_test.cpp
+  scenario/malformed_corpus_test.cpp
+)
+target_link_libraries(protean_scenario_tests PRIVATE protean_scenario)
+catch_discover_tests(protean_scenario_tests TEST_PREFIX "scenario: " PROPERTIES LABELS "unit")
+
+protean_add_test_binary(protean_cli_tests
+  tools/cli_test.cpp
+  support/run_process.cpp
+)
+target_link_libraries(protean_cli_tests PRIVATE protean_scenario nlohmann_json::nlohmann_json)
+target_compile_definitions(protean_cli_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:protean>")
+add_dependencies(protean_cli_tests protean)
+catch_discover_tests(protean_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS "cli")

@@ -1,0 +1,3 @@
+# expect: choice_typo.yaml:3:11: | fto.source | did you mean 'cat_map'
+fto:
+  source: catmap

@@ -1,0 +1,2 @@
+# expect: duration_of_years.yaml:2:13: | duration_s | 2592000
+duration_s: 1e9

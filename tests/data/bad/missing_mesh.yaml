@@ -1,0 +1,4 @@
+# expect: missing_mesh.yaml:4:11: | obstacles[0].file | an existing file
+obstacles:
+  - type: mesh
+    file: meshes/nope.obj

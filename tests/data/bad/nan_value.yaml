@@ -1,0 +1,3 @@
+# expect: nan_value.yaml:3:13: | ground.friction | finite
+ground:
+  friction: .nan

@@ -1,0 +1,3 @@
+# expect: unknown_key_nested.yaml:3:3: | sensor.raycount | did you mean 'ray_count'
+sensor:
+  raycount: 10

@@ -1,0 +1,102 @@
+// The protean program as a user meets it: exit statuses, messages and run folders.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "sim/scenario/scenario_loader.hpp"
+#include "tests/support/run_process.hpp"
+
+using protean::test::run_protean;
+using protean::test::TempDir;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kWorlds = std::string(PROTEAN_SOURCE_DIR) + "/worlds";
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+TEST_CASE("check accepts a shipped world and refuses malformed ones with status 2", "[cli]") {
+  const auto ok = run_protean("check '" + kWorlds + "/paper_empty.yaml'");
+  CHECK(ok.exit_status == 0);
+  CHECK_THAT(ok.output, Catch::Contains("ok"));
+
+  const fs::path bad_dir = fs::path(PROTEAN_TEST_DATA_DIR) / "bad";
+  int refused = 0;
+  for (const auto& entry : fs::directory_iterator(bad_dir)) {
+    const auto result = run_protean("check '" + entry.path().string() + "'");
+    INFO(entry.path().filename().string() << ": " << result.output);
+    CHECK(result.exit_status == 2);
+    CHECK_THAT(result.output, Catch::Contains(entry.path().filename().string() + ":"));
+    CHECK_THAT(result.output, Catch::Contains("expected"));
+    ++refused;
+  }
+  CHECK(refused >= 30);
+}
+
+TEST_CASE("bad command lines exit with status 2", "[cli]") {
+  CHECK(run_protean("").exit_status == 2);
+  CHECK(run_protean("frobnicate").exit_status == 2);
+  CHECK(run_protean("run").exit_status == 2);
+  CHECK(run_protean("run '" + kWorlds + "/paper_empty.yaml' --bogus").exit_status == 2);
+  CHECK(run_protean("run '" + kWorlds + "/paper_empty.yaml' --duration -3").exit_status == 2);
+  const auto missing = run_protean("check /nonexistent/scenario.yaml");
+  CHECK(missing.exit_status == 2);
+  CHECK_THAT(missing.output, Catch::Contains("no such file"));
+  CHECK(run_protean("--help").exit_status == 0);
+}
+
+TEST_CASE("a bad --set leaves no run folder behind", "[cli]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "run";
+  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --out '" +
+                                  out.string() + "' --set sensor.ray_count=0");
+  CHECK(result.exit_status == 2);
+  CHECK_THAT(result.output, Catch::Contains("--set sensor.ray_count=0: sensor.ray_count"));
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("run writes the run folder, and its scenario.yaml reads back identically", "[cli]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "run";
+  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --no-render --duration 5 --out '" +
+                                  out.string() + "'");
+  INFO(result.output);
+  REQUIRE(fs::exists(out / "summary.json"));
+  REQUIRE(fs::exists(out / "trajectory.csv"));
+  REQUIRE(fs::exists(out / "scenario.yaml"));
+  for (const auto& entry : fs::directory_iterator(out)) CHECK(entry.path().extension() != ".part");
+
+  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  for (const char* key : {"status", "sim_time_s", "wall_time_s", "real_time_factor", "versions", "seed"}) {
+    INFO(key);
+    CHECK(summary.contains(key));
+  }
+  const std::string header = read_file(out / "trajectory.csv").substr(0, 60);
+  CHECK_THAT(header, Catch::StartsWith("t_s,x_m,y_m,yaw_rad"));
+
+  // The resolved scenario is complete: loading it gives the same resolved scenario, and
+  // the command-line overrides are in it.
+  using namespace protean::sim::scenario;
+  const std::string resolved = read_file(out / "scenario.yaml");
+  const auto again = load_scenario_file(out / "scenario.yaml");
+  CHECK(scenario_to_yaml(again) == resolved);
+  CHECK(again.duration_s == 5.0);
+  CHECK_FALSE(again.output.render);
+}
+
+TEST_CASE("schema prints the key reference", "[cli]") {
+  const auto result = run_protean("schema");
+  CHECK(result.exit_status == 0);
+  CHECK_THAT(result.output, Catch::Contains("`sensor.ray_count`"));
+  CHECK_THAT(result.output, Catch::Contains("`obstacles[].polygon_m`"));
+}

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs every build and test dependency of protean from Debian 12 packages.
+# Safe to run twice: apt-get only installs what is missing; the package index is
+# refreshed only when something is missing (or PROTEAN_APT_UPDATE=1).
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libbullet-dev libeigen3-dev libosmesa6-dev
+  catch2 libyaml-cpp-dev liburdfdom-dev
+  libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ] && [ "${PROTEAN_APT_UPDATE:-0}" != 1 ]; then
+  echo "install_deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+echo "install_deps: installing ${missing[*]:-(refresh only)}"
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${packages[@]}"

@@ -1,0 +1,44 @@
+// protean check FILE: validate a scenario, optionally print it resolved.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "sim/scenario/scenario_loader.hpp"
+#include "tools/protean/commands.hpp"
+
+namespace protean::tools {
+
+namespace {
+struct CheckOptions {
+  std::string file;
+  std::vector<std::string> overrides;
+  bool print = false;
+};
+}  // namespace
+
+Command add_check_command(CLI::App& app) {
+  auto options = std::make_shared<CheckOptions>();
+  CLI::App* sub = app.add_subcommand("check", "Validate a scenario file (exit 0 if valid, 2 if not)");
+  sub->add_option("scenario", options->file, "scenario YAML file")->required();
+  sub->add_option("--set", options->overrides, "override a key: key.path=value (repeatable)");
+  sub->add_flag("--print", options->print, "print the resolved scenario (all defaults filled in)");
+  return {sub, [options]() {
+            try {
+              const auto scenario = sim::scenario::load_scenario_file(options->file, options->overrides);
+              if (options->print) {
+                std::fputs(sim::scenario::scenario_to_yaml(scenario).c_str(), stdout);
+              } else {
+                std::printf("%s: ok (scenario '%s': %zu obstacles, %zu waypoints, %s)\n",
+                            options->file.c_str(), scenario.name.c_str(), scenario.obstacles.size(),
+                            scenario.mission.waypoints_m.size(),
+                            scenario.fto.enabled ? "FTOs on" : "FTOs off");
+              }
+              return static_cast<int>(kExitOk);
+            } catch (const sim::scenario::ScenarioError& e) {
+              std::fprintf(stderr, "protean: %s\n", e.what());
+              return static_cast<int>(kExitBadInput);
+            }
+          }};
+}
+
+}  // namespace protean::tools

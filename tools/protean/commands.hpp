@@ -1,0 +1,29 @@
+#pragma once
+// The subcommands of the protean program. Each adds itself to the CLI11 app and returns
+// the action to run after parsing; actions return the process exit status.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace protean::tools {
+
+/// Exit statuses shared by every subcommand.
+enum ExitStatus : int {
+  kExitOk = 0,
+  kExitInternalError = 1,
+  kExitBadInput = 2,     ///< the scenario, a file it names or an argument is invalid
+  kExitRunFailed = 3,    ///< the run ended early: physics_error, stuck or interrupted
+};
+
+/// A subcommand and what to do when it was chosen on the command line.
+struct Command {
+  CLI::App* app;
+  std::function<int()> action;
+};
+
+Command add_check_command(CLI::App& app);
+Command add_run_command(CLI::App& app);
+Command add_schema_command(CLI::App& app);
+
+}  // namespace protean::tools

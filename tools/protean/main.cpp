@@ -1,0 +1,33 @@
+// protean: headless patrol-robot simulations with fictive-temporary obstacles.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <vector>
+
+#include "tools/protean/commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace protean::tools;
+  CLI::App app{"protean: a patrol robot made unpredictable by fictive-temporary obstacles"};
+  app.require_subcommand(1, 1);
+  const std::vector<Command> commands{add_run_command(app), add_check_command(app),
+                                      add_schema_command(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "protean: %s\nRun 'protean --help' for usage.\n", e.what());
+    return kExitBadInput;
+  }
+  try {
+    for (const Command& command : commands) {
+      if (command.app->parsed()) return command.action();
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "protean: internal error: %s\n", e.what());
+    return kExitInternalError;
+  }
+  return kExitInternalError;
+}

@@ -1,0 +1,99 @@
+// protean run SCENARIO: simulate headless and write a run folder.
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <string>
+#include <vector>
+
+#include "sim/run/run_scenario.hpp"
+#include "sim/scenario/number_format.hpp"
+#include "sim/scenario/scenario_loader.hpp"
+#include "tools/protean/commands.hpp"
+#include "tools/protean/progress_bar.hpp"
+
+namespace protean::tools {
+
+namespace {
+
+struct RunCommandOptions {
+  std::string file;
+  std::string out_dir;
+  std::vector<std::string> overrides;
+  double duration_s = -1.0;
+  std::int64_t laps = -1;
+  bool quiet = false;
+  bool no_render = false;
+};
+
+std::string default_out_dir(const std::string& name) {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  return "runs/" + name + "-" + stamp;
+}
+
+int run(const RunCommandOptions& options) {
+  // --duration and --laps are overrides like any --set, so they are validated the same way.
+  std::vector<std::string> overrides = options.overrides;
+  if (options.duration_s >= 0.0) overrides.push_back("duration_s=" + sim::scenario::format_number(options.duration_s));
+  if (options.laps >= 0) overrides.push_back("mission.laps=" + std::to_string(options.laps));
+  if (options.no_render) overrides.push_back("output.render=false");
+
+  sim::Scenario scenario;
+  try {
+    scenario = sim::scenario::load_scenario_file(options.file, overrides);
+  } catch (const sim::scenario::ScenarioError& e) {
+    std::fprintf(stderr, "protean: %s\n", e.what());
+    return kExitBadInput;
+  }
+
+  sim::RunOptions run_options;
+  run_options.out_dir = options.out_dir.empty() ? default_out_dir(scenario.name) : options.out_dir;
+  try {
+    sim::prepare_run_folder(run_options.out_dir);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "protean: %s\n", e.what());
+    return kExitBadInput;
+  }
+
+  ProgressBar bar("run " + scenario.name, !options.quiet);
+  run_options.on_progress = [&bar](const sim::RunProgress& p) {
+    bar.update(p.fraction, "t=" + std::to_string(static_cast<long>(p.sim_time_s)) + " s, laps " +
+                               std::to_string(p.laps_completed));
+  };
+  const sim::RunResult result = sim::run_scenario(scenario, run_options);
+  bar.finish();
+
+  if (!options.quiet) {
+    std::printf("%s: %s, %.1f s simulated in %.2f s (%.0fx real time), %lld laps -> %s\n",
+                scenario.name.c_str(), std::string(sim::to_string(result.status)).c_str(),
+                result.sim_time_s, result.wall_time_s, result.real_time_factor(),
+                static_cast<long long>(result.laps_completed), run_options.out_dir.string().c_str());
+    if (!result.message.empty()) std::printf("  %s\n", result.message.c_str());
+  }
+  const bool failed = result.status == sim::RunStatus::physics_error ||
+                      result.status == sim::RunStatus::stuck ||
+                      result.status == sim::RunStatus::interrupted;
+  return failed ? kExitRunFailed : kExitOk;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& app) {
+  auto options = std::make_shared<RunCommandOptions>();
+  CLI::App* sub = app.add_subcommand("run", "Simulate a scenario headless and write a run folder");
+  sub->add_option("scenario", options->file, "scenario YAML file")->required();
+  sub->add_option("--out", options->out_dir, "run folder (default: runs/NAME-DATE-TIME)");
+  sub->add_option("--duration", options->duration_s, "simulated-time cap (s); sets duration_s")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--laps", options->laps, "laps to complete; sets mission.laps")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--set", options->overrides, "override a key: key.path=value (repeatable)");
+  sub->add_flag("--quiet,-q", options->quiet, "no progress bar, no summary line");
+  sub->add_flag("--no-render", options->no_render, "do not render images (sets output.render=false)");
+  return {sub, [options]() { return run(*options); }};
+}
+
+}  // namespace protean::tools
