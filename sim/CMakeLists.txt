@@ -14,15 +14,29 @@ target_link_libraries(protean_scenario PUBLIC protean_controllers Eigen3::Eigen 
 target_compile_definitions(protean_scenario PRIVATE PROTEAN_WORLDS_DIR="${PROTEAN_WORLDS_DIR}")
 protean_target_defaults(protean_scenario)
 
-# protean_sim: the physical world and the run loop.
+# protean_sim: the physical world (Bullet, double precision) and the run loop.
 add_library(protean_sim
+  robot/diff_drive_robot.cpp
+  robot/robot_description.cpp
+  robot/wheel_motor.cpp
   run/atomic_file.cpp
+  run/robot_world.cpp
   run/run_folder.cpp
   run/run_result.cpp
   run/run_scenario.cpp
+  run/simulation.cpp
+  run/trajectory_recorder.cpp
   run/versions.cpp
+  sensor/range_sensor.cpp
+  world/contact_friction_solver.cpp
+  world/friction_map.cpp
+  world/mesh_loader.cpp
+  world/obstacle_shapes.cpp
+  world/physics_world.cpp
 )
 target_include_directories(protean_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(protean_sim PUBLIC protean_scenario protean_controllers nlohmann_json::nlohmann_json)
-protean_target_defaults(protean_sim)
+target_link_libraries(protean_sim
+  PUBLIC protean_scenario protean_controllers PkgConfig::BULLET
+  PRIVATE PkgConfig::URDFDOM tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
 target_compile_definitions(protean_sim PRIVATE PROTEAN_VERSION="${PROJECT_VERSION}")
+protean_target_defaults(protean_sim)

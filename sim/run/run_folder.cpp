@@ -38,6 +38,8 @@ void write_summary(const std::filesystem::path& dir, const Scenario& scenario,
   summary["physics_steps"] = result.physics_steps;
   summary["laps_completed"] = result.laps_completed;
   summary["collisions"] = result.collisions;
+  if (result.status == RunStatus::physics_error) summary["error_time_s"] = result.error_time_s;
+  summary["max_joint_offset_error_m"] = result.max_joint_offset_error_m;
   nlohmann::ordered_json versions;
   for (const auto& [name, version] : dependency_versions()) versions[name] = version;
   summary["versions"] = versions;

@@ -31,6 +31,8 @@ struct RunResult {
   std::int64_t physics_steps = 0;
   std::int64_t laps_completed = 0;
   std::int64_t collisions = 0;  ///< contacts of a robot body with a real obstacle
+  double error_time_s = 0.0;    ///< when a physics_error happened (s)
+  double max_joint_offset_error_m = 0.0;  ///< worst joint pivot mismatch seen (m)
 
   double real_time_factor() const { return wall_time_s > 0.0 ? sim_time_s / wall_time_s : 0.0; }
 };

@@ -3,12 +3,14 @@
 
 #include "sim/run/run_folder.hpp"
 #include "sim/run/run_result.hpp"
+#include "sim/run/simulation.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace protean::sim {
 
-/// Simulates `scenario` and writes scenario.yaml, trajectory.csv and summary.json into
-/// options.out_dir (which must exist). Never throws for a failed run: the status says.
-RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
+/// Writes scenario.yaml, runs `simulation` (built from `scenario`) and writes
+/// trajectory.csv, laps.csv and summary.json into options.out_dir (which must exist).
+/// Never throws for a failed run: the status says how it ended.
+RunResult run_scenario(const Scenario& scenario, Simulation& simulation, const RunOptions& options);
 
 }  // namespace protean::sim

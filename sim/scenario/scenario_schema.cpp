@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "controllers/geometry/polygon.hpp"
 #include "sim/scenario/number_format.hpp"
 
 namespace protean::sim::scenario {
@@ -88,6 +89,10 @@ void describe_obstacle(FieldVisitor& v, ObstacleConfig& o) {
     v.points("polygon_m", o.polygon_m, 3, 10000,
              "prism: outline in its own frame, convex or not, no self-crossing (m)");
     v.number("height_m", o.height_m, positive(), "prism: extrusion height (m)");
+    if (!all && !controllers::geometry::is_simple(o.polygon_m)) {
+      v.fail("polygon_m", "a simple outline (no repeated vertex, no crossing edges)",
+             std::to_string(o.polygon_m.size()) + " vertices that cross or repeat");
+    }
   }
   if (all || o.type == ObstacleType::mesh) {
     if (!all) v.require_next();

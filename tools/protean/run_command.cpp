@@ -1,5 +1,6 @@
 // protean run SCENARIO: simulate headless and write a run folder.
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <string>
@@ -25,6 +26,13 @@ struct RunCommandOptions {
   bool no_render = false;
 };
 
+/// The simulation a SIGINT/SIGTERM should stop (one run per process at a time).
+std::atomic<sim::Simulation*> g_running{nullptr};
+
+extern "C" void stop_running_simulation(int) {
+  if (sim::Simulation* simulation = g_running.load()) simulation->request_stop();
+}
+
 std::string default_out_dir(const std::string& name) {
   const std::time_t now = std::time(nullptr);
   std::tm local{};
@@ -49,6 +57,15 @@ int run(const RunCommandOptions& options) {
     return kExitBadInput;
   }
 
+  // Build the world first: a bad URDF or mesh is bad input, and leaves no run folder.
+  std::unique_ptr<sim::Simulation> simulation;
+  try {
+    simulation = std::make_unique<sim::Simulation>(scenario);
+  } catch (const sim::scenario::ScenarioError& e) {
+    std::fprintf(stderr, "protean: %s\n", e.what());
+    return kExitBadInput;
+  }
+
   sim::RunOptions run_options;
   run_options.out_dir = options.out_dir.empty() ? default_out_dir(scenario.name) : options.out_dir;
   try {
@@ -63,7 +80,13 @@ int run(const RunCommandOptions& options) {
     bar.update(p.fraction, "t=" + std::to_string(static_cast<long>(p.sim_time_s)) + " s, laps " +
                                std::to_string(p.laps_completed));
   };
-  const sim::RunResult result = sim::run_scenario(scenario, run_options);
+  g_running.store(simulation.get());
+  std::signal(SIGINT, stop_running_simulation);
+  std::signal(SIGTERM, stop_running_simulation);
+  const sim::RunResult result = sim::run_scenario(scenario, *simulation, run_options);
+  g_running.store(nullptr);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   bar.finish();
 
   if (!options.quiet) {

@@ -1,0 +1,31 @@
+#pragma once
+// Straight at the goal, no avoidance: turn toward it, drive when roughly facing it.
+
+#include "controllers/core/avoider.hpp"
+
+namespace protean::controllers {
+
+struct GoToGoalConfig {
+  double cruise_speed_mps = 0.25;
+  double heading_gain = 2.0;              ///< yaw rate per rad of heading error (1/s)
+  double max_yaw_rate_radps = 1.57;
+  double turn_in_place_rad = 0.8;         ///< above this heading error, stop and turn
+  double slow_down_distance_m = 0.3;      ///< approach speed ramps down inside this
+};
+
+class GoToGoal final : public Avoider {
+ public:
+  explicit GoToGoal(GoToGoalConfig config) : config_(config) {}
+  DriveCommand step(const Pose2& pose, const RangeScan& scan, const Eigen::Vector2d& goal_m,
+                    double t_s) override;
+  std::string_view mode() const override { return "to_goal"; }
+
+ private:
+  GoToGoalConfig config_;
+};
+
+/// The motion-to-goal law shared by the avoiders: heading control toward `target_m`.
+DriveCommand steer_toward(const Pose2& pose, const Eigen::Vector2d& target_m, const GoToGoalConfig& config,
+                          double speed_scale = 1.0);
+
+}  // namespace protean::controllers

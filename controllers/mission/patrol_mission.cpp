@@ -1,0 +1,51 @@
+#include "controllers/mission/patrol_mission.hpp"
+
+namespace protean::controllers {
+
+PatrolMission::PatrolMission(MissionConfig config, const Eigen::Vector2d& start_m)
+    : config_(std::move(config)) {
+  if ((start_m - config_.waypoints_m.front()).norm() <= config_.reach_tolerance_m &&
+      config_.waypoints_m.size() > 1) {
+    lap_start_s_ = 0.0;
+    target_ = 1;
+  }
+  start_goal(0.0, start_m);
+}
+
+void PatrolMission::start_goal(double t_s, const Eigen::Vector2d& position_m) {
+  best_distance_m_ = (goal_m() - position_m).norm();
+  last_progress_s_ = t_s;
+}
+
+bool PatrolMission::update(const Eigen::Vector2d& position_m, double t_s) {
+  if (finished_) return false;
+  const double distance_m = (goal_m() - position_m).norm();
+  if (distance_m < best_distance_m_ - progress_step_m) {
+    best_distance_m_ = distance_m;
+    last_progress_s_ = t_s;
+  }
+  if (distance_m > config_.reach_tolerance_m) return false;
+
+  const std::size_t count = config_.waypoints_m.size();
+  const bool at_first = target_ == 0;
+  const bool at_last = target_ + 1 == count;
+  if (at_first) {
+    if (lap_start_s_) {
+      laps_.push_back({laps_completed() + 1, *lap_start_s_, t_s});
+      if (config_.laps > 0 && laps_completed() >= config_.laps) finished_ = true;
+    }
+    lap_start_s_ = t_s;
+  }
+  if (!config_.loop && at_last) {
+    // An open route: one pass over the waypoints is one lap.
+    laps_.push_back({laps_completed() + 1, lap_start_s_.value_or(0.0), t_s});
+    finished_ = true;
+    return true;
+  }
+  target_ = (target_ + 1) % count;
+  if (count == 1) finished_ = true;
+  start_goal(t_s, position_m);
+  return true;
+}
+
+}  // namespace protean::controllers

@@ -1,0 +1,51 @@
+#pragma once
+// The patrol: which waypoint is the goal, when it counts as reached, laps, and whether
+// the robot is still making progress.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "controllers/mission/mission_config.hpp"
+
+namespace protean::controllers {
+
+struct LapRecord {
+  std::int64_t index = 0;  ///< 1-based
+  double start_s = 0.0;
+  double end_s = 0.0;
+};
+
+class PatrolMission {
+ public:
+  /// A robot starting on the first waypoint (within the tolerance) starts lap 1 at once.
+  PatrolMission(MissionConfig config, const Eigen::Vector2d& start_m);
+
+  /// Advances the mission with the robot at `position_m` at `t_s`. Returns true when the
+  /// goal changed (a waypoint was reached).
+  bool update(const Eigen::Vector2d& position_m, double t_s);
+
+  const Eigen::Vector2d& goal_m() const { return config_.waypoints_m[target_]; }
+  std::size_t goal_index() const { return target_; }
+  bool finished() const { return finished_; }
+  std::int64_t laps_completed() const { return static_cast<std::int64_t>(laps_.size()); }
+  const std::vector<LapRecord>& laps() const { return laps_; }
+  /// Simulated time since the distance to the goal last improved by progress_step_m.
+  double time_without_progress_s(double t_s) const { return t_s - last_progress_s_; }
+
+  static constexpr double progress_step_m = 0.05;
+
+ private:
+  void start_goal(double t_s, const Eigen::Vector2d& position_m);
+
+  MissionConfig config_;
+  std::size_t target_ = 0;
+  std::optional<double> lap_start_s_;
+  std::vector<LapRecord> laps_;
+  bool finished_ = false;
+  double best_distance_m_ = 0.0;
+  double last_progress_s_ = 0.0;
+};
+
+}  // namespace protean::controllers

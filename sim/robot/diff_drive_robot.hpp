@@ -1,0 +1,97 @@
+#pragma once
+// The robot in the Bullet world: a btMultiBody built from its RobotDescription (reduced
+// coordinates, so joints cannot drift apart), moved only by the wheel motors' torques
+// (applied to the wheel joints, reaction on the chassis) and by contact forces.
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "controllers/core/diff_drive_kinematics.hpp"
+#include "controllers/core/types.hpp"
+#include "sim/robot/robot_config.hpp"
+#include "sim/robot/robot_description.hpp"
+#include "sim/robot/wheel_motor.hpp"
+#include "sim/world/physics_world.hpp"
+
+namespace protean::sim {
+
+enum class WheelSide { left = 0, right = 1 };
+
+/// A driven wheel's state after a physics step.
+struct WheelState {
+  double speed_radps = 0.0;       ///< forward-positive spin relative to the chassis
+  double target_radps = 0.0;      ///< the motor's speed target
+  double torque_nm = 0.0;         ///< torque applied this step (forward-positive)
+  double slip_ratio = 0.0;        ///< (omega r - v) / max(|omega r|, |v|, eps)
+  double lateral_slip_mps = 0.0;  ///< wheel-centre velocity along the axle
+  double contact_speed_mps = 0.0; ///< wheel-centre velocity along the rolling direction
+  bool in_contact = false;
+};
+
+/// Chassis velocity in its heading frame (x forward, y left), and the yaw rate.
+struct BodyVelocity {
+  double forward_mps = 0.0;
+  double lateral_mps = 0.0;
+  double yaw_rate_radps = 0.0;
+};
+
+class DiffDriveRobot {
+ public:
+  DiffDriveRobot(PhysicsWorld& world, RobotDescription description, const RobotConfig& config);
+  ~DiffDriveRobot();
+  DiffDriveRobot(const DiffDriveRobot&) = delete;
+  DiffDriveRobot& operator=(const DiffDriveRobot&) = delete;
+
+  /// Motor speed targets (forward-positive rad/s), clamped to the motor limit.
+  void set_wheel_targets(const controllers::WheelSpeeds& targets);
+  /// Runs both motors' PI loops and applies their torques; call once before each step.
+  void apply_motor_torques(double dt_s);
+  /// Bypasses the PI loops: a constant torque on each wheel (forward-positive), clamped
+  /// to the torque limit. Used by tests and the bare-physics benchmark.
+  void apply_wheel_torques(double left_nm, double right_nm);
+  /// Updates the wheel states from the new physics state; call once after each step.
+  void update_after_step();
+
+  controllers::Pose2 pose() const;             ///< chassis link frame, projected to the plane
+  Eigen::Isometry3d chassis_transform() const; ///< X_W_chassis (URDF base_link frame)
+  Eigen::Isometry3d link_transform(int link_index) const;  ///< X_W_link, description order
+  BodyVelocity body_velocity() const;
+  const WheelState& wheel(WheelSide side) const { return wheels_[static_cast<int>(side)]; }
+  /// Largest distance between a joint's pivot as placed by the chassis and by the child
+  /// link: zero up to rounding for a consistent multibody (m).
+  double joint_offset_error_m() const;
+  /// Non-finite state, a body faster than `max_speed_mps`, or the chassis far from the ground.
+  bool state_is_invalid(double max_speed_mps, std::string* what) const;
+
+  const RobotDescription& description() const { return description_; }
+  controllers::DiffDriveGeometry drive_geometry() const;
+  bool owns(const btCollisionObject* object) const;
+  double max_wheel_speed_radps() const { return description_.max_wheel_speed_radps; }
+
+ private:
+  struct LinkFrames {
+    Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();  ///< Bullet (COM, principal) frame in link frame
+    Eigen::Vector3d pivot_in_parent_B{0, 0, 0};
+    Eigen::Vector3d pivot_to_com_B{0, 0, 0};
+  };
+
+  double joint_speed(int link_index) const;
+  Eigen::Vector3d point_velocity_W(const Eigen::Vector3d& p_W) const;
+
+  PhysicsWorld& world_;
+  RobotDescription description_;
+  std::vector<LinkFrames> frames_;
+  std::unique_ptr<btMultiBody> body_;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes_;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
+  std::array<WheelMotor, 2> motors_;
+  std::array<WheelState, 2> wheels_{};
+  std::array<double, 2> spin_sign_{1.0, 1.0};  ///< joint velocity sign that rolls forward
+};
+
+}  // namespace protean::sim

@@ -1,0 +1,143 @@
+#include "sim/run/simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "sim/run/atomic_file.hpp"
+#include "sim/run/trajectory_recorder.hpp"
+#include "sim/scenario/number_format.hpp"
+
+namespace protean::sim {
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+controllers::CommandLimits limits_of(const controllers::ControllerConfig& c) {
+  return {c.cruise_speed_mps, c.max_yaw_rate_degps * kDegToRad, c.max_accel_mps2,
+          c.max_yaw_accel_degps2 * kDegToRad};
+}
+
+controllers::GoToGoalConfig go_to_goal_of(const controllers::ControllerConfig& c) {
+  controllers::GoToGoalConfig config;
+  config.cruise_speed_mps = c.cruise_speed_mps;
+  config.heading_gain = c.heading_gain;
+  config.max_yaw_rate_radps = c.max_yaw_rate_degps * kDegToRad;
+  return config;
+}
+
+void write_laps(const std::filesystem::path& dir, const std::vector<controllers::LapRecord>& laps) {
+  std::string text = "lap,start_s,end_s,duration_s\n";
+  for (const auto& lap : laps) {
+    text += std::to_string(lap.index) + "," + scenario::format_number(lap.start_s) + "," +
+            scenario::format_number(lap.end_s) + "," + scenario::format_number(lap.end_s - lap.start_s) + "\n";
+  }
+  write_file_atomic(dir / "laps.csv", text);
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scenario& scenario)
+    : scenario_(scenario),
+      world_(scenario_),
+      mission_(scenario_.mission, scenario_.robot.start_position_m),
+      limiter_(limits_of(scenario_.controller)) {
+  // The avoiders of the controller layer are not built yet: every avoider name drives
+  // straight at the waypoint for now, and the summary says so.
+  avoider_ = std::make_unique<controllers::GoToGoal>(go_to_goal_of(scenario_.controller));
+  if (scenario_.controller.avoider != "go_to_goal") {
+    avoider_note_ = "avoider '" + scenario_.controller.avoider +
+                    "' is not built yet: the robot drove with go_to_goal (no avoidance)";
+  }
+}
+
+Simulation::~Simulation() = default;
+
+RunResult Simulation::run(const RunOptions& options) {
+  const std::int64_t physics_hz = scenario_.physics.physics_hz;
+  const std::int64_t sensor_every = physics_hz / scenario_.sensor.rate_hz;
+  const std::int64_t control_every = physics_hz / scenario_.controller.rate_hz;
+  const std::int64_t record_every = physics_hz / scenario_.output.trajectory_rate_hz;
+  const double control_dt_s = 1.0 / static_cast<double>(scenario_.controller.rate_hz);
+  const double duration_s = scenario_.duration_s;
+  const std::int64_t laps_wanted = scenario_.mission.laps;
+
+  TrajectoryRecorder recorder(options.out_dir / "trajectory.csv");
+  controllers::RangeScan scan;
+  controllers::DriveCommand command;
+  DiffDriveRobot& robot = world_.robot();
+  const controllers::DiffDriveGeometry geometry = robot.drive_geometry();
+  RunResult result;
+  result.status = RunStatus::completed;
+  bool touching_obstacle = false;
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  for (std::int64_t k = 0;; ++k) {
+    const double t_s = static_cast<double>(k) / static_cast<double>(physics_hz);
+    if (mission_.finished()) break;
+    if (duration_s > 0.0 && t_s >= duration_s) {
+      result.status = RunStatus::duration_reached;
+      break;
+    }
+    if (stop_requested_.load()) {
+      result.status = RunStatus::interrupted;
+      result.message = "stopped on request";
+      break;
+    }
+    const controllers::Pose2 pose = robot.pose();
+    if (k % sensor_every == 0) world_.sense(scan);
+    if (k % control_every == 0) {
+      if (mission_.update(pose.position_m(), t_s)) avoider_->reset_goal();
+      if (mission_.finished()) break;
+      if (mission_.time_without_progress_s(t_s) > scenario_.mission.stuck_timeout_s) {
+        result.status = RunStatus::stuck;
+        result.message = "no progress toward waypoint " + std::to_string(mission_.goal_index()) + " for " +
+                         scenario::format_number(scenario_.mission.stuck_timeout_s) + " s";
+        break;
+      }
+      const controllers::DriveCommand request = avoider_->step(pose, scan, mission_.goal_m(), t_s);
+      command = limiter_.limit(request, control_dt_s);
+      robot.set_wheel_targets(controllers::wheel_speeds_for(command, geometry));
+    }
+    world_.step();
+    ++result.physics_steps;
+    result.sim_time_s = static_cast<double>(k + 1) / static_cast<double>(physics_hz);
+
+    std::string what;
+    if (robot.state_is_invalid(scenario_.physics.max_speed_mps, &what)) {
+      result.status = RunStatus::physics_error;
+      result.message = "physics blow-up at t = " + scenario::format_number(result.sim_time_s) + " s: " + what;
+      result.error_time_s = result.sim_time_s;
+      break;
+    }
+    const bool touching = world_.physics().contacts().robot_touches_obstacle();
+    if (touching && !touching_obstacle) ++result.collisions;
+    touching_obstacle = touching;
+    result.max_joint_offset_error_m = std::max(result.max_joint_offset_error_m, robot.joint_offset_error_m());
+
+    if ((k + 1) % record_every == 0) {
+      recorder.record({result.sim_time_s, robot.pose(), robot.body_velocity(), robot.wheel(WheelSide::left),
+                       robot.wheel(WheelSide::right), command, mission_.goal_index(), avoider_->mode()});
+    }
+    if (options.on_progress && k % 2400 == 0) {
+      RunProgress progress;
+      progress.sim_time_s = result.sim_time_s;
+      progress.laps_completed = mission_.laps_completed();
+      double fraction = duration_s > 0.0 ? result.sim_time_s / duration_s : 0.0;
+      if (laps_wanted > 0) {
+        fraction = std::max(fraction, static_cast<double>(mission_.laps_completed()) / static_cast<double>(laps_wanted));
+      }
+      progress.fraction = fraction;
+      options.on_progress(progress);
+    }
+  }
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.laps_completed = mission_.laps_completed();
+  recorder.finish();
+  write_laps(options.out_dir, mission_.laps());
+  if (!avoider_note_.empty()) result.message += (result.message.empty() ? "" : "; ") + avoider_note_;
+  return result;
+}
+
+}  // namespace protean::sim

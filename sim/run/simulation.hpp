@@ -1,0 +1,53 @@
+#pragma once
+// One run: the fixed-step loop that ties the physical world to the controllers, in the
+// one documented tick order:
+//
+//   every physics step k (t = k / physics_hz):
+//     1. sense    (k % sensor_every == 0)   ray-cast scan of the real world
+//     2. decide   (k % control_every == 0)  mission -> avoider -> limited (v, omega)
+//                                           -> wheel speed targets
+//     3. actuate                            wheel PI loops -> saturated torques
+//     4. step                               Bullet advances 1 / physics_hz
+//     5. observe                            wheel slip, contacts, blow-up check
+//     6. record   (k % record_every == 0)   a trajectory.csv row
+//
+// Nothing moves the robot but the wheel torques and contact forces.
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "controllers/avoiders/go_to_goal.hpp"
+#include "controllers/core/diff_drive_kinematics.hpp"
+#include "controllers/mission/patrol_mission.hpp"
+#include "sim/run/robot_world.hpp"
+#include "sim/run/run_folder.hpp"
+#include "sim/run/run_result.hpp"
+
+namespace protean::sim {
+
+class Simulation {
+ public:
+  /// Builds the world and the controllers; throws ScenarioError for bad robot or mesh files.
+  explicit Simulation(const Scenario& scenario);
+  ~Simulation();
+
+  /// Runs to the end and writes trajectory.csv and laps.csv into options.out_dir.
+  RunResult run(const RunOptions& options);
+
+  /// Asks a running simulation to stop at the next step (thread- and signal-safe).
+  void request_stop() { stop_requested_.store(true); }
+
+  RobotWorld& world() { return world_; }
+
+ private:
+  Scenario scenario_;
+  RobotWorld world_;
+  std::unique_ptr<controllers::Avoider> avoider_;
+  controllers::PatrolMission mission_;
+  controllers::CommandLimiter limiter_;
+  std::string avoider_note_;
+  std::atomic<bool> stop_requested_{false};
+};
+
+}  // namespace protean::sim

@@ -1,0 +1,41 @@
+#pragma once
+// trajectory.csv: one row per recording tick with the robot's pose, velocities, each
+// wheel's speed, torque and slip, and what the controller asked for.
+
+#include <filesystem>
+#include <string>
+
+#include "controllers/core/types.hpp"
+#include "sim/robot/diff_drive_robot.hpp"
+#include "sim/run/atomic_file.hpp"
+
+namespace protean::sim {
+
+struct TrajectorySample {
+  double t_s = 0.0;
+  controllers::Pose2 pose;
+  BodyVelocity velocity;
+  WheelState left;
+  WheelState right;
+  controllers::DriveCommand command;  ///< the limited command in force
+  std::size_t goal_index = 0;
+  std::string_view mode;
+};
+
+class TrajectoryRecorder {
+ public:
+  explicit TrajectoryRecorder(const std::filesystem::path& file);
+  void record(const TrajectorySample& sample);
+  /// Renames the file into place; rows written so far stay valid whatever ended the run.
+  void finish();
+  std::int64_t rows() const { return rows_; }
+
+  static const char* header();
+
+ private:
+  AtomicOutputFile file_;
+  std::string line_;
+  std::int64_t rows_ = 0;
+};
+
+}  // namespace protean::sim

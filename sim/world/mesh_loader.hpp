@@ -1,0 +1,24 @@
+#pragma once
+// Triangle meshes from Wavefront OBJ files, checked: bad files are ScenarioErrors
+// naming the file (and line where the parser gives one).
+
+#include <Eigen/Core>
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace protean::sim {
+
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices_m;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+/// Largest mesh accepted (triangles): a static obstacle needs no more.
+inline constexpr std::size_t kMaxMeshTriangles = 1'000'000;
+
+/// Loads `file`, scaled by `scale`. `key_path` names the scenario key in errors.
+TriangleMesh load_obj_mesh(const std::filesystem::path& file, double scale, const std::string& key_path);
+
+}  // namespace protean::sim

@@ -1,0 +1,55 @@
+#pragma once
+// The Bullet world (double precision): gravity, the ground plane, the static obstacles,
+// and the fixed step. Bodies are added by their owners (the robot).
+
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletCollisionCommon.h>
+
+#include <memory>
+#include <vector>
+
+#include "sim/world/contact_friction_solver.hpp"
+#include "sim/world/obstacle_shapes.hpp"
+#include "sim/world/world_config.hpp"
+
+static_assert(sizeof(btScalar) == sizeof(double), "protean needs Bullet built with BT_USE_DOUBLE_PRECISION");
+
+namespace protean::sim {
+
+class PhysicsWorld {
+ public:
+  PhysicsWorld(const PhysicsConfig& physics, const GroundConfig& ground,
+               const std::vector<ObstacleConfig>& obstacles);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  /// Advances one fixed step of 1 / physics_hz.
+  void step();
+  double dt_s() const { return dt_s_; }
+  std::int64_t steps() const { return steps_; }
+  double time_s() const { return static_cast<double>(steps_) * dt_s_; }
+
+  btMultiBodyDynamicsWorld& bullet() { return *world_; }
+  const btMultiBodyDynamicsWorld& bullet() const { return *world_; }
+  ContactFrictionSolver& contacts() { return *solver_; }
+  const ContactFrictionSolver& contacts() const { return *solver_; }
+  const btCollisionObject* ground() const { return ground_.get(); }
+  /// Static obstacles in scenario order (for drawing and tests).
+  const std::vector<std::unique_ptr<btCollisionObject>>& obstacles() const { return obstacle_objects_; }
+
+ private:
+  double dt_s_;
+  std::int64_t steps_ = 0;
+  std::unique_ptr<btDefaultCollisionConfiguration> collision_config_;
+  std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<btDbvtBroadphase> broadphase_;
+  std::unique_ptr<ContactFrictionSolver> solver_;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world_;
+  std::unique_ptr<btStaticPlaneShape> ground_shape_;
+  std::unique_ptr<btCollisionObject> ground_;
+  std::vector<ObstacleShape> obstacle_shapes_;
+  std::vector<std::unique_ptr<btCollisionObject>> obstacle_objects_;
+};
+
+}  // namespace protean::sim
