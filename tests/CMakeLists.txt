@@ -22,6 +22,29 @@ protean_add_test_binary(protean_scenario_tests
 target_link_libraries(protean_scenario_tests PRIVATE protean_scenario)
 catch_discover_tests(protean_scenario_tests TEST_PREFIX "scenario: " PROPERTIES LABELS "unit")
 
+protean_add_test_binary(protean_controllers_tests
+  controllers/diff_drive_kinematics_test.cpp
+  controllers/patrol_mission_test.cpp
+  controllers/polygon_test.cpp
+)
+target_link_libraries(protean_controllers_tests PRIVATE protean_controllers)
+catch_discover_tests(protean_controllers_tests TEST_PREFIX "controllers: " PROPERTIES LABELS "unit")
+
+protean_add_test_binary(protean_sim_tests
+  sim/diff_drive_robot_test.cpp
+  sim/mesh_loader_test.cpp
+  sim/range_sensor_test.cpp
+  sim/robot_description_test.cpp
+  sim/wheel_motor_test.cpp
+  support/run_process.cpp
+)
+target_link_libraries(protean_sim_tests PRIVATE protean_sim)
+target_compile_definitions(protean_sim_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:protean>")
+catch_discover_tests(protean_sim_tests TEST_PREFIX "sim: " PROPERTIES LABELS "physics")
+# Hidden ([.slow]) Catch2 cases are not discovered: register them as one labelled test.
+add_test(NAME "sim: slow physics" COMMAND protean_sim_tests "[slow]")
+set_tests_properties("sim: slow physics" PROPERTIES LABELS "slow")
+
 protean_add_test_binary(protean_cli_tests
   tools/cli_test.cpp
   support/run_process.cpp

@@ -15,6 +15,7 @@ namespace {
 
 constexpr double kSlipEpsilonMps = 0.01;  ///< slip ratio denominator floor (m/s)
 constexpr double kChassisFriction = 0.5;  ///< chassis against anything
+constexpr double kMaxBodyRateRadps = 30.0;  ///< a chassis turning faster is a blow-up
 
 btVector3 to_bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Vector3d from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
@@ -332,12 +333,19 @@ bool DiffDriveRobot::state_is_invalid(double max_speed_mps, std::string* what) c
     return true;
   };
   if (!p.allFinite() || !v.allFinite() || !w.allFinite()) return report("non-finite chassis state");
+  // Bullet clamps joint speeds at the multibody's max coordinate velocity: a joint held
+  // there is running away, whatever the motor asked.
+  const double clamp_radps = 0.99 * body_->getMaxCoordinateVelocity();
   for (int j = 0; j < body_->getNumLinks(); ++j) {
-    if (!std::isfinite(body_->getJointVel(j))) return report("non-finite joint speed");
-    if (std::abs(body_->getJointVel(j)) > 10.0 * description_.max_wheel_speed_radps + 100.0) {
-      return report("a joint spinning at " + std::to_string(body_->getJointVel(j)) + " rad/s");
+    if (!description_.links[j + 1].revolute) continue;  // fixed joints have no speed
+    const double speed = body_->getJointVel(j);
+    if (!std::isfinite(speed)) return report("non-finite joint speed");
+    if (std::abs(speed) >= clamp_radps) {
+      return report("joint '" + description_.links[j + 1].joint_name + "' running away at " +
+                    std::to_string(speed) + " rad/s");
     }
   }
+  if (w.norm() > kMaxBodyRateRadps) return report("chassis spinning at " + std::to_string(w.norm()) + " rad/s");
   if (v.norm() > max_speed_mps) return report("chassis speed " + std::to_string(v.norm()) + " m/s above physics.max_speed_mps");
   if (p.z() < -0.1) return report("chassis below the ground (z = " + std::to_string(p.z()) + " m)");
   if (p.z() > 2.0) return report("chassis thrown into the air (z = " + std::to_string(p.z()) + " m)");

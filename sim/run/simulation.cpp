@@ -106,6 +106,9 @@ RunResult Simulation::run(const RunOptions& options) {
 
     std::string what;
     if (robot.state_is_invalid(scenario_.physics.max_speed_mps, &what)) {
+      // The state that blew up is the last row: it is what a person debugging needs.
+      recorder.record({result.sim_time_s, robot.pose(), robot.body_velocity(), robot.wheel(WheelSide::left),
+                       robot.wheel(WheelSide::right), command, mission_.goal_index(), avoider_->mode()});
       result.status = RunStatus::physics_error;
       result.message = "physics blow-up at t = " + scenario::format_number(result.sim_time_s) + " s: " + what;
       result.error_time_s = result.sim_time_s;

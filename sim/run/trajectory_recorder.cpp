@@ -1,11 +1,18 @@
 #include "sim/run/trajectory_recorder.hpp"
 
+#include <cmath>
+
 #include "sim/scenario/number_format.hpp"
 
 namespace protean::sim {
 
 namespace {
 void append(std::string& line, double value) {
+  // CSV readers (pandas, numpy) spell non-finite values nan and inf.
+  if (!std::isfinite(value)) {
+    line += value != value ? "nan," : (value > 0 ? "inf," : "-inf,");
+    return;
+  }
   line += scenario::format_number(value);
   line += ',';
 }

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <algorithm>
 #include <sstream>
 
 #include "sim/scenario/scenario_loader.hpp"
@@ -99,4 +100,74 @@ TEST_CASE("schema prints the key reference", "[cli]") {
   CHECK(result.exit_status == 0);
   CHECK_THAT(result.output, Catch::Contains("`sensor.ray_count`"));
   CHECK_THAT(result.output, Catch::Contains("`obstacles[].polygon_m`"));
+}
+
+TEST_CASE("the same scenario twice gives byte-identical trajectories", "[cli][determinism]") {
+  TempDir dir;
+  std::string files[2];
+  for (int i = 0; i < 2; ++i) {
+    const fs::path out = fs::path(dir.path()) / ("run" + std::to_string(i));
+    const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --duration 40 --out '" +
+                                    out.string() + "' --set sensor.noise_stddev_m=0.005");
+    REQUIRE(result.exit_status == 0);
+    files[i] = read_file(out / "trajectory.csv");
+  }
+  CHECK(files[0].size() > 10000);
+  CHECK(files[0] == files[1]);
+}
+
+TEST_CASE("a lap of the paper's contour completes and is logged", "[cli]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "run";
+  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --laps 1 --out '" + out.string() + "'");
+  INFO(result.output);
+  REQUIRE(result.exit_status == 0);
+  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  CHECK(summary["status"] == "completed");
+  CHECK(summary["laps_completed"] == 1);
+  CHECK(summary["collisions"] == 0);
+  CHECK(summary["max_joint_offset_error_m"].get<double>() < 1e-6);
+  const std::string laps = read_file(out / "laps.csv");
+  CHECK_THAT(laps, Catch::StartsWith("lap,start_s,end_s,duration_s\n1,0,"));
+}
+
+TEST_CASE("a physics blow-up ends the run as physics_error with valid files", "[cli]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "run";
+  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --out '" + out.string() +
+                                  "' --set robot.motor.torque_limit_nm=1e6 --set robot.motor.kp_nm_per_radps=1e4");
+  CHECK(result.exit_status == 3);
+  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  CHECK(summary["status"] == "physics_error");
+  CHECK(summary.contains("error_time_s"));
+  CHECK_THAT(summary["message"].get<std::string>(), Catch::Contains("blow-up"));
+  std::istringstream rows(read_file(out / "trajectory.csv"));
+  std::string header;
+  std::string last;
+  std::getline(rows, header);
+  for (std::string line; std::getline(rows, line);) last = line;
+  CHECK_FALSE(last.empty());
+  const auto columns = [](const std::string& line) { return std::count(line.begin(), line.end(), ','); };
+  CHECK(columns(last) == columns(header));
+}
+
+TEST_CASE("a malformed robot or mesh file is bad input: status 2, no run folder", "[cli]") {
+  TempDir dir;
+  const std::string bad_urdf = dir.path() + "/bad.urdf";
+  std::ofstream(bad_urdf) << "<robot name='x'><link name='a'>";
+  const std::string bad_obj = dir.path() + "/bad.obj";
+  std::ofstream(bad_obj) << "v 0 0 0\nf 1 2 3\n";
+  const std::string scenario_a = dir.path() + "/a.yaml";
+  std::ofstream(scenario_a) << "robot: {urdf: bad.urdf}\n";
+  const std::string scenario_b = dir.path() + "/b.yaml";
+  std::ofstream(scenario_b) << "obstacles: [{type: mesh, file: bad.obj}]\n";
+  for (const auto& [scenario, fragment] : {std::pair{scenario_a, std::string("bad.urdf: robot.urdf: expected a valid URDF")},
+                                           std::pair{scenario_b, std::string("bad.obj: obstacles[0].file: expected")}}) {
+    const fs::path out = fs::path(dir.path()) / "out";
+    const auto result = run_protean("run '" + scenario + "' --quiet --out '" + out.string() + "'");
+    INFO(result.output);
+    CHECK(result.exit_status == 2);
+    CHECK_THAT(result.output, Catch::Contains(fragment));
+    CHECK_FALSE(fs::exists(out));
+  }
 }

@@ -1,0 +1,49 @@
+#include "controllers/mission/patrol_mission.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace protean::controllers;
+
+TEST_CASE("a looped patrol counts a lap on each return to the first waypoint", "[controllers][mission]") {
+  MissionConfig config;
+  config.waypoints_m = {{0, 0}, {1, 0}, {1, 1}};
+  config.laps = 2;
+  config.reach_tolerance_m = 0.1;
+  PatrolMission mission(config, {0, 0});
+  CHECK(mission.goal_index() == 1);  // started on the first waypoint: lap 1 is under way
+  double t = 0.0;
+  for (int lap = 0; lap < 2; ++lap) {
+    for (const Eigen::Vector2d& p : {Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1), Eigen::Vector2d(0, 0)}) {
+      t += 10.0;
+      CHECK_FALSE(mission.update({0.5, 0.5}, t - 5.0));
+      CHECK(mission.update(p, t));
+    }
+  }
+  CHECK(mission.finished());
+  REQUIRE(mission.laps().size() == 2);
+  CHECK(mission.laps()[0].start_s == 0.0);
+  CHECK(mission.laps()[0].end_s == 30.0);
+  CHECK(mission.laps()[1].start_s == 30.0);
+}
+
+TEST_CASE("progress toward the waypoint is tracked for stuck detection", "[controllers][mission]") {
+  MissionConfig config;
+  config.waypoints_m = {{0, 0}, {10, 0}};
+  PatrolMission mission(config, {0, 0});
+  mission.update({1, 0}, 5.0);
+  CHECK(mission.time_without_progress_s(5.0) == 0.0);
+  mission.update({1.01, 0}, 20.0);  // less than progress_step_m closer
+  CHECK(mission.time_without_progress_s(20.0) == 15.0);
+}
+
+TEST_CASE("an open route ends after one pass", "[controllers][mission]") {
+  MissionConfig config;
+  config.waypoints_m = {{0, 0}, {1, 0}};
+  config.loop = false;
+  PatrolMission mission(config, {5, 5});
+  CHECK(mission.goal_index() == 0);
+  CHECK(mission.update({0, 0}, 1.0));
+  CHECK(mission.update({1, 0}, 2.0));
+  CHECK(mission.finished());
+  CHECK(mission.laps_completed() == 1);
+}

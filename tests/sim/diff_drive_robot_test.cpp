@@ -1,0 +1,157 @@
+// The robot on real physics: it moves only through wheel torques and friction, so these
+// tests drive it through the motors (or raw torques) and measure what Bullet does.
+#include "sim/robot/diff_drive_robot.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "tests/support/tiny_world.hpp"
+
+using namespace protean;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+/// Drives with the pipeline's own command limiter (as a run does) toward `command`.
+void drive_limited(sim::RobotWorld& world, const controllers::DriveCommand& command, double duration_s) {
+  controllers::CommandLimiter limiter({1.0, 3.0, 0.5, 6.0});
+  const double control_dt_s = 0.05;
+  for (double t = 0.0; t < duration_s - 1e-9; t += control_dt_s) {
+    test::drive(world, limiter.limit(command, control_dt_s), control_dt_s);
+  }
+}
+
+double mean_yaw_rate(sim::RobotWorld& world, const controllers::DriveCommand& command, double duration_s) {
+  double sum = 0.0;
+  int n = 0;
+  test::drive(world, command, duration_s, [&] {
+    sum += world.robot().body_velocity().yaw_rate_radps;
+    ++n;
+  });
+  return sum / n;
+}
+
+}  // namespace
+
+TEST_CASE("driving straight at 0.25 m/s on friction 0.8 holds speed and line", "[sim][robot]") {
+  sim::RobotWorld world(test::scenario_from("robot: {start: {position_m: [0.5, 1], yaw_deg: 0}}"));
+  drive_limited(world, {0.25, 0.0}, 2.0);
+  CHECK_THAT(world.robot().body_velocity().forward_mps, WithinRel(0.25, 0.02));
+  const controllers::Pose2 start = world.robot().pose();
+  test::drive(world, {0.25, 0.0}, 40.0);  // 10 m
+  const controllers::Pose2 end = world.robot().pose();
+  CHECK_THAT(end.x_m - start.x_m, WithinAbs(10.0, 0.05));
+  CHECK(std::abs(end.y_m - start.y_m) < 0.01);
+}
+
+TEST_CASE("turning in place and on an arc follows the commanded yaw rate", "[sim][robot]") {
+  for (const double omega : {0.5, 1.0, 2.0}) {
+    INFO("in place, omega = " << omega);
+    sim::RobotWorld world(test::scenario_from("robot: {start: {position_m: [6, 6], yaw_deg: 0}}"));
+    test::drive(world, {0.0, omega}, 3.0);
+    CHECK_THAT(mean_yaw_rate(world, {0.0, omega}, 1.0), WithinRel(omega, 0.05));
+    CHECK(world.robot().pose().position_m().isApprox(Eigen::Vector2d(6.0, 6.0), 0.05));
+  }
+  for (const auto& [v, omega] : {std::pair{0.2, 0.5}, std::pair{0.25, -1.0}}) {
+    INFO("arc, v = " << v << ", omega = " << omega);
+    sim::RobotWorld world(test::scenario_from("robot: {start: {position_m: [6, 6], yaw_deg: 0}}"));
+    test::drive(world, {v, omega}, 4.0);
+    CHECK_THAT(mean_yaw_rate(world, {v, omega}, 1.0), WithinRel(omega, 0.05));
+    CHECK_THAT(world.robot().body_velocity().forward_mps, WithinRel(v, 0.05));
+  }
+}
+
+TEST_CASE("wheel slip is real: the same torque step slips on ice, not on friction 0.8", "[sim][robot][slip]") {
+  auto max_slip_after_step = [](double friction) {
+    sim::RobotWorld world(test::scenario_from("ground: {friction: " + std::to_string(friction) +
+                                              "}\nrobot: {start: {position_m: [1, 6], yaw_deg: 0}}"));
+    test::push(world, 0.0, 0.0, 0.5);  // settle on the ground first
+    double worst = 0.0;
+    test::push(world, 0.2, 0.2, 0.5, [&] {
+      worst = std::max({worst, std::abs(world.robot().wheel(sim::WheelSide::left).slip_ratio),
+                        std::abs(world.robot().wheel(sim::WheelSide::right).slip_ratio)});
+    });
+    return worst;
+  };
+  CHECK(max_slip_after_step(0.8) < 0.05);
+  CHECK(max_slip_after_step(0.05) > 0.2);
+}
+
+TEST_CASE("a friction patch changes slip when the robot crosses it", "[sim][robot][slip]") {
+  sim::RobotWorld world(test::scenario_from(
+      "ground: {friction: 0.8, patches: [{name: ice, min_m: [2, 0], max_m: [4, 12], friction: 0.03}]}\n"
+      "robot: {start: {position_m: [1, 6], yaw_deg: 0}}"));
+  test::push(world, 0.0, 0.0, 0.5);
+  double before = 0.0;
+  double on_patch = 0.0;
+  test::push(world, 0.06, 0.06, 4.0, [&] {
+    const double slip = std::abs(world.robot().wheel(sim::WheelSide::left).slip_ratio);
+    const double wheel_x = world.robot().pose().x_m + 0.06;
+    if (wheel_x < 1.9) before = std::max(before, slip);
+    if (wheel_x > 2.1 && wheel_x < 4.0) on_patch = std::max(on_patch, slip);
+  });
+  INFO("robot reached x = " << world.robot().pose().x_m);
+  REQUIRE(world.robot().pose().x_m > 2.2);
+  CHECK(before < 0.05);
+  CHECK(on_patch > 0.2);
+}
+
+TEST_CASE("lateral wheel friction decides how a fast turn slides", "[sim][robot][slip]") {
+  auto mean_lateral_slip = [](double lateral) {
+    sim::RobotWorld world(test::scenario_from("robot: {start: {position_m: [6, 6], yaw_deg: 0}, contact: "
+                                              "{wheel_lateral_friction: " + std::to_string(lateral) + "}}"));
+    test::drive(world, {0.5, 2.0}, 3.0);
+    double sum = 0.0;
+    int n = 0;
+    test::drive(world, {0.5, 2.0}, 2.0, [&] {
+      sum += std::abs(world.robot().wheel(sim::WheelSide::left).lateral_slip_mps);
+      ++n;
+    });
+    return sum / n;
+  };
+  const double grippy = mean_lateral_slip(1.0);
+  const double slippery = mean_lateral_slip(0.05);
+  CHECK(grippy < 0.02);
+  CHECK(slippery > 10.0 * grippy);
+}
+
+TEST_CASE("the motors saturate at the torque limit", "[sim][robot]") {
+  sim::RobotWorld world(test::scenario_from("robot: {motor: {torque_limit_nm: 0.1}}"));
+  world.robot().set_wheel_targets({15.0, 15.0});
+  world.step();
+  CHECK(world.robot().wheel(sim::WheelSide::left).torque_nm == 0.1);
+  world.robot().apply_wheel_torques(5.0, -5.0);
+  CHECK(world.robot().wheel(sim::WheelSide::right).torque_nm == -0.1);
+}
+
+TEST_CASE("wheel joints stay together while driving", "[sim][robot]") {
+  sim::RobotWorld world(test::scenario_from("robot: {start: {position_m: [2, 2], yaw_deg: 0}}"));
+  double worst = 0.0;
+  test::drive(world, {0.25, 0.6}, 60.0, [&] { worst = std::max(worst, world.robot().joint_offset_error_m()); });
+  CHECK(worst < 1e-6);
+}
+
+TEST_CASE("joints do not drift apart in a two-hour run", "[sim][robot][slow][.slow]") {
+  sim::RobotWorld world(test::scenario_from("robot: {start: {position_m: [6, 6], yaw_deg: 0}}"));
+  double worst = 0.0;
+  for (int segment = 0; segment < 720; ++segment) {  // 2 h in 10 s arcs, alternating turns
+    test::drive(world, {0.25, segment % 2 == 0 ? 0.5 : -0.5}, 10.0);
+    worst = std::max(worst, world.robot().joint_offset_error_m());
+  }
+  CHECK(world.time_s() >= 7200.0);
+  CHECK(worst < 1e-3);
+}
+
+TEST_CASE("an absurd motor gain is caught as a physics blow-up", "[sim][robot]") {
+  sim::RobotWorld world(test::scenario_from("robot: {motor: {torque_limit_nm: 1e6, kp_nm_per_radps: 1e4}}"));
+  world.robot().set_wheel_targets({5.0, 5.0});
+  std::string what;
+  bool blew_up = false;
+  for (int k = 0; k < 240 && !blew_up; ++k) {
+    world.step();
+    blew_up = world.robot().state_is_invalid(5.0, &what);
+  }
+  CHECK(blew_up);
+  CHECK_FALSE(what.empty());
+}

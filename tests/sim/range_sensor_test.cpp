@@ -1,0 +1,103 @@
+#include "sim/sensor/range_sensor.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "tests/support/tiny_world.hpp"
+
+using namespace protean;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+
+/// The scan ray closest to `angle_rad` (robot frame).
+std::size_t ray_near(const controllers::RangeScan& scan, double angle_rad) {
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < scan.angle_rad.size(); ++i) {
+    if (std::abs(controllers::wrap_angle(scan.angle_rad[i] - angle_rad)) <
+        std::abs(controllers::wrap_angle(scan.angle_rad[best] - angle_rad))) {
+      best = i;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("ray angles spread evenly over the field of view", "[sim][sensor]") {
+  const auto full = sim::ray_angles_rad(72, 360.0);
+  REQUIRE(full.size() == 72);
+  CHECK_THAT(full[0], WithinAbs(-std::numbers::pi, 1e-12));
+  CHECK_THAT(full[36], WithinAbs(0.0, 1e-12));
+  CHECK_THAT(full[1] - full[0], WithinAbs(2 * std::numbers::pi / 72, 1e-12));
+  const auto fan = sim::ray_angles_rad(5, 90.0);
+  CHECK_THAT(fan.front(), WithinAbs(-std::numbers::pi / 4, 1e-12));
+  CHECK_THAT(fan.back(), WithinAbs(std::numbers::pi / 4, 1e-12));
+  CHECK(sim::ray_angles_rad(1, 90.0) == std::vector<double>{0.0});
+}
+
+TEST_CASE("a ray against a box at a known distance reads it within 1 mm", "[sim][sensor]") {
+  // Robot at (1, 1) facing +x; the box's near face is at x = 1.3, its left face at y = 1.25.
+  sim::RobotWorld world(test::scenario_from(
+      "robot: {start: {position_m: [1, 1], yaw_deg: 0}}\n"
+      "obstacles: [{type: box, position_m: [1.4, 1], size_m: [0.2, 0.2, 0.5]},\n"
+      "            {type: box, position_m: [1, 1.35], yaw_deg: 90, size_m: [0.1, 2, 0.5]}]"));
+  test::push(world, 0, 0, 0.2);
+  controllers::RangeScan scan;
+  world.sense(scan);
+  const Eigen::Vector3d origin = world.robot().chassis_transform() * world.sensor().config().mount_position_m;
+  const double yaw = world.robot().pose().yaw_rad;
+  const std::size_t ahead = ray_near(scan, 0.0);
+  CHECK_THAT(scan.range_m[ahead], WithinAbs((1.3 - origin.x()) / std::cos(yaw + scan.angle_rad[ahead]), 1e-3));
+  const std::size_t left = ray_near(scan, std::numbers::pi / 2);
+  CHECK_THAT(scan.range_m[left], WithinAbs((1.3 - origin.y()) / std::sin(yaw + scan.angle_rad[left]), 1e-3));
+  const std::size_t behind = ray_near(scan, std::numbers::pi);
+  CHECK(scan.range_m[behind] == scan.max_range_m);
+  CHECK_FALSE(scan.hit(behind));
+}
+
+TEST_CASE("rays never hit the robot's own bodies or the ground", "[sim][sensor]") {
+  // Mount the sensor inside the chassis, level with the wheels and the caster.
+  for (const double z : {0.0, -0.03, -0.05}) {
+    INFO("mount z = " << z);
+    sim::RobotWorld world(test::scenario_from("sensor: {mount_position_m: [0, 0, " + std::to_string(z) + "]}"));
+    test::push(world, 0, 0, 0.2);
+    controllers::RangeScan scan;
+    world.sense(scan);
+    for (std::size_t i = 0; i < scan.range_m.size(); ++i) CHECK(scan.range_m[i] == scan.max_range_m);
+  }
+}
+
+TEST_CASE("prisms (convex and concave) and meshes are seen by the rays", "[sim][sensor]") {
+  // A U-shaped prism opening toward the robot: the ray ahead enters the notch and meets
+  // its back wall at x = 1.45, while rays at +-30 deg meet the arms.
+  sim::RobotWorld world(test::scenario_from(
+      "robot: {start: {position_m: [1, 6], yaw_deg: 0}}\n"
+      "obstacles:\n"
+      "  - {type: prism, position_m: [1.25, 6], polygon_m: [[0, -0.3], [0.3, -0.3], [0.3, 0.3], [0, 0.3],"
+      " [0, 0.1], [0.2, 0.1], [0.2, -0.1], [0, -0.1]], height_m: 0.4}\n"
+      "  - {type: mesh, file: meshes/unit_cube.obj, position_m: [0.5, 5.9], scale: 0.2}\n"));
+  test::push(world, 0, 0, 0.2);
+  controllers::RangeScan scan;
+  world.sense(scan);
+  const Eigen::Vector3d origin = world.robot().chassis_transform() * world.sensor().config().mount_position_m;
+  CHECK_THAT(scan.range_m[ray_near(scan, 0.0)], WithinAbs(1.45 - origin.x(), 2e-3));
+  CHECK(scan.range_m[ray_near(scan, std::numbers::pi / 6)] < 0.45 / std::cos(std::numbers::pi / 6));
+  // The cube mesh spans x in [0.5, 0.7] behind the robot: the ray behind reads its face.
+  CHECK_THAT(scan.range_m[ray_near(scan, std::numbers::pi)], WithinAbs(origin.x() - 0.7, 2e-3));
+}
+
+TEST_CASE("sensor noise is seeded: same seed same scan, another seed another", "[sim][sensor]") {
+  auto scan_with_seed = [](int seed) {
+    sim::RobotWorld world(test::scenario_from(
+        "seed: " + std::to_string(seed) +
+        "\nsensor: {noise_stddev_m: 0.01}\nrobot: {start: {position_m: [1, 1], yaw_deg: 0}}\n"
+        "obstacles: [{type: box, position_m: [1.4, 1], size_m: [0.2, 2, 0.5]}]"));
+    controllers::RangeScan scan;
+    world.sense(scan);
+    return scan.range_m;
+  };
+  CHECK(scan_with_seed(3) == scan_with_seed(3));
+  CHECK(scan_with_seed(3) != scan_with_seed(4));
+}
