@@ -155,3 +155,15 @@ TEST_CASE("an absurd motor gain is caught as a physics blow-up", "[sim][robot]")
   CHECK(blew_up);
   CHECK_FALSE(what.empty());
 }
+
+TEST_CASE("obstacles are solid: the robot is stopped by a box and the contact is seen", "[sim][robot]") {
+  sim::RobotWorld world(test::scenario_from(
+      "robot: {start: {position_m: [1, 6], yaw_deg: 0}}\n"
+      "obstacles: [{type: box, position_m: [2, 6], size_m: [0.4, 2, 0.5]}]"));
+  bool touched = false;
+  test::drive(world, {0.25, 0.0}, 8.0, [&] { touched = touched || world.physics().contacts().robot_touches_obstacle(); });
+  CHECK(touched);
+  // The chassis front (0.15 m ahead of its centre) stops at the box face x = 1.8.
+  CHECK(world.robot().pose().x_m < 1.8 - 0.15 + 0.01);
+  CHECK(world.robot().pose().x_m > 1.5);
+}
