@@ -1,11 +1,20 @@
 # protean_controllers: everything that decides. Pure code on Eigen: no Bullet here.
 add_library(protean_controllers
+  avoiders/boundary_follower.cpp
+  avoiders/bug.cpp
   avoiders/go_to_goal.cpp
+  avoiders/scan_geometry.cpp
+  avoiders/tangent_bug.cpp
   core/diff_drive_kinematics.cpp
+  core/plugin_registry.cpp
   core/types.cpp
+  fto/fto_injector.cpp
+  fto/fto_schedule.cpp
+  fto/fto_source.cpp
   geometry/polygon.cpp
+  geometry/ray_cast.cpp
   mission/patrol_mission.cpp
 )
 target_include_directories(protean_controllers PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(protean_controllers PUBLIC Eigen3::Eigen)
+target_link_libraries(protean_controllers PUBLIC Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS})
 protean_target_defaults(protean_controllers)

@@ -16,6 +16,7 @@ protean_target_defaults(protean_scenario)
 
 # protean_sim: the physical world (Bullet, double precision) and the run loop.
 add_library(protean_sim
+  metrics/cross_section.cpp
   robot/diff_drive_robot.cpp
   robot/robot_description.cpp
   robot/wheel_motor.cpp

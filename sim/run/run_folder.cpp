@@ -38,6 +38,7 @@ void write_summary(const std::filesystem::path& dir, const Scenario& scenario,
   summary["physics_steps"] = result.physics_steps;
   summary["laps_completed"] = result.laps_completed;
   summary["collisions"] = result.collisions;
+  summary["ftos"] = result.ftos;
   if (result.status == RunStatus::physics_error) summary["error_time_s"] = result.error_time_s;
   summary["max_joint_offset_error_m"] = result.max_joint_offset_error_m;
   nlohmann::ordered_json versions;

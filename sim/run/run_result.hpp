@@ -31,6 +31,7 @@ struct RunResult {
   std::int64_t physics_steps = 0;
   std::int64_t laps_completed = 0;
   std::int64_t collisions = 0;  ///< contacts of a robot body with a real obstacle
+  std::int64_t ftos = 0;        ///< FTOs that appeared
   double error_time_s = 0.0;    ///< when a physics_error happened (s)
   double max_joint_offset_error_m = 0.0;  ///< worst joint pivot mismatch seen (m)
 

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "controllers/core/plugin_registry.hpp"
 #include "sim/run/atomic_file.hpp"
 #include "sim/run/trajectory_recorder.hpp"
 #include "sim/scenario/number_format.hpp"
+#include "sim/scenario/scenario_error.hpp"
 
 namespace protean::sim {
 
@@ -27,13 +29,33 @@ controllers::GoToGoalConfig go_to_goal_of(const controllers::ControllerConfig& c
   return config;
 }
 
-void write_laps(const std::filesystem::path& dir, const std::vector<controllers::LapRecord>& laps) {
-  std::string text = "lap,start_s,end_s,duration_s\n";
-  for (const auto& lap : laps) {
+void write_laps(const std::filesystem::path& dir, const std::vector<controllers::LapRecord>& laps,
+                const std::vector<std::optional<double>>& crossings) {
+  std::string text = "lap,start_s,end_s,duration_s,crossing_m\n";
+  for (std::size_t i = 0; i < laps.size(); ++i) {
+    const auto& lap = laps[i];
     text += std::to_string(lap.index) + "," + scenario::format_number(lap.start_s) + "," +
-            scenario::format_number(lap.end_s) + "," + scenario::format_number(lap.end_s - lap.start_s) + "\n";
+            scenario::format_number(lap.end_s) + "," + scenario::format_number(lap.end_s - lap.start_s) + "," +
+            (i < crossings.size() && crossings[i] ? scenario::format_number(*crossings[i]) : "") + "\n";
   }
   write_file_atomic(dir / "laps.csv", text);
+}
+
+void write_ftos(const std::filesystem::path& dir, const std::vector<controllers::FtoRecord>& records) {
+  std::string text = "index,t_s,t_a,tau_s,placed_s,side,x1_m,y1_m,x2_m,y2_m,avoided\n";
+  for (const auto& r : records) {
+    text += std::to_string(r.index) + "," + scenario::format_number(r.t_s) + "," + scenario::format_number(r.t_a) +
+            "," + scenario::format_number(r.tau_s) + "," + scenario::format_number(r.placed_s) + "," +
+            std::to_string(r.side) + "," + scenario::format_number(r.a_m.x()) + "," +
+            scenario::format_number(r.a_m.y()) + "," + scenario::format_number(r.b_m.x()) + "," +
+            scenario::format_number(r.b_m.y()) + "," + (r.avoided ? "1" : "0") + "\n";
+  }
+  write_file_atomic(dir / "ftos.csv", text);
+}
+
+[[noreturn]] void unknown_plugin(const std::string& key, const std::string& name, const std::string& choices) {
+  throw scenario::ScenarioError({"scenario", 0, 0}, key, choices + " (or a plugin's, loaded with --plugin)",
+                                "'" + name + "'");
 }
 
 }  // namespace
@@ -42,14 +64,27 @@ Simulation::Simulation(const Scenario& scenario)
     : scenario_(scenario),
       world_(scenario_),
       mission_(scenario_.mission, scenario_.robot.start_position_m),
-      limiter_(limits_of(scenario_.controller)) {
-  // The avoiders of the controller layer are not built yet: every avoider name drives
-  // straight at the waypoint for now, and the summary says so.
-  avoider_ = std::make_unique<controllers::GoToGoal>(go_to_goal_of(scenario_.controller));
-  if (scenario_.controller.avoider != "go_to_goal") {
-    avoider_note_ = "avoider '" + scenario_.controller.avoider +
-                    "' is not built yet: the robot drove with go_to_goal (no avoidance)";
+      limiter_(limits_of(scenario_.controller)),
+      cross_section_(scenario_.metrics) {
+  const auto& controller = scenario_.controller;
+  const auto seed = static_cast<std::uint64_t>(scenario_.seed);
+  const controllers::PluginContext context{controller, scenario_.fto, go_to_goal_of(controller), seed};
+  auto& registry = controllers::plugin_registry();
+  try {
+    avoider_ = registry.make_avoider(controller.avoider, context);
+  } catch (const std::out_of_range& e) {
+    unknown_plugin("controller.avoider", controller.avoider, e.what());
   }
+  for (std::size_t i = 0; i < controller.extra_filters.size(); ++i) {
+    try {
+      filters_.push_back(registry.make_filter(controller.extra_filters[i], context));
+    } catch (const std::out_of_range& e) {
+      unknown_plugin("controller.extra_filters[" + std::to_string(i) + "]", controller.extra_filters[i], e.what());
+    }
+  }
+  const double fto_speed = scenario_.fto.length_speed_mps.value_or(controller.cruise_speed_mps);
+  injector_ = std::make_unique<controllers::FtoInjector>(scenario_.fto, fto_speed,
+                                                         0.8 * controller.tangent_bug.clearance_m, seed);
 }
 
 Simulation::~Simulation() = default;
@@ -65,6 +100,8 @@ RunResult Simulation::run(const RunOptions& options) {
 
   TrajectoryRecorder recorder(options.out_dir / "trajectory.csv");
   controllers::RangeScan scan;
+  controllers::RangeScan sensed;
+  std::vector<std::optional<double>> crossings;
   controllers::DriveCommand command;
   DiffDriveRobot& robot = world_.robot();
   const controllers::DiffDriveGeometry geometry = robot.drive_geometry();
@@ -88,7 +125,10 @@ RunResult Simulation::run(const RunOptions& options) {
     const controllers::Pose2 pose = robot.pose();
     if (k % sensor_every == 0) world_.sense(scan);
     if (k % control_every == 0) {
+      cross_section_.observe(pose.position_m());
+      const std::int64_t laps_before = mission_.laps_completed();
       if (mission_.update(pose.position_m(), t_s)) avoider_->reset_goal();
+      if (mission_.laps_completed() > laps_before) crossings.push_back(cross_section_.take_lap_crossing());
       if (mission_.finished()) break;
       if (mission_.time_without_progress_s(t_s) > scenario_.mission.stuck_timeout_s) {
         result.status = RunStatus::stuck;
@@ -96,7 +136,12 @@ RunResult Simulation::run(const RunOptions& options) {
                          scenario::format_number(scenario_.mission.stuck_timeout_s) + " s";
         break;
       }
-      const controllers::DriveCommand request = avoider_->step(pose, scan, mission_.goal_m(), t_s);
+      // The interface block: the avoider sees min(real, fictive) and nothing else.
+      sensed = scan;
+      const controllers::FilterContext context{t_s, pose, mission_.goal_m()};
+      injector_->apply(context, sensed);
+      for (auto& filter : filters_) filter->apply(context, sensed);
+      const controllers::DriveCommand request = avoider_->step(pose, sensed, mission_.goal_m(), t_s);
       command = limiter_.limit(request, control_dt_s);
       robot.set_wheel_targets(controllers::wheel_speeds_for(command, geometry));
     }
@@ -108,7 +153,8 @@ RunResult Simulation::run(const RunOptions& options) {
     if (robot.state_is_invalid(scenario_.physics.max_speed_mps, &what)) {
       // The state that blew up is the last row: it is what a person debugging needs.
       recorder.record({result.sim_time_s, robot.pose(), robot.body_velocity(), robot.wheel(WheelSide::left),
-                       robot.wheel(WheelSide::right), command, mission_.goal_index(), avoider_->mode()});
+                       robot.wheel(WheelSide::right), command, mission_.goal_index(), avoider_->mode(),
+                       injector_->active_index().value_or(0)});
       result.status = RunStatus::physics_error;
       result.message = "physics blow-up at t = " + scenario::format_number(result.sim_time_s) + " s: " + what;
       result.error_time_s = result.sim_time_s;
@@ -121,7 +167,8 @@ RunResult Simulation::run(const RunOptions& options) {
 
     if ((k + 1) % record_every == 0) {
       recorder.record({result.sim_time_s, robot.pose(), robot.body_velocity(), robot.wheel(WheelSide::left),
-                       robot.wheel(WheelSide::right), command, mission_.goal_index(), avoider_->mode()});
+                       robot.wheel(WheelSide::right), command, mission_.goal_index(), avoider_->mode(),
+                       injector_->active_index().value_or(0)});
     }
     if (options.on_progress && k % 2400 == 0) {
       RunProgress progress;
@@ -138,8 +185,9 @@ RunResult Simulation::run(const RunOptions& options) {
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.laps_completed = mission_.laps_completed();
   recorder.finish();
-  write_laps(options.out_dir, mission_.laps());
-  if (!avoider_note_.empty()) result.message += (result.message.empty() ? "" : "; ") + avoider_note_;
+  write_laps(options.out_dir, mission_.laps(), crossings);
+  write_ftos(options.out_dir, injector_->records());
+  result.ftos = static_cast<std::int64_t>(injector_->records().size());
   return result;
 }
 

@@ -4,8 +4,9 @@
 //
 //   every physics step k (t = k / physics_hz):
 //     1. sense    (k % sensor_every == 0)   ray-cast scan of the real world
-//     2. decide   (k % control_every == 0)  mission -> avoider -> limited (v, omega)
-//                                           -> wheel speed targets
+//     2. decide   (k % control_every == 0)  mission -> FTO injector and other filters
+//                                           (sensed = min(real, fictive)) -> avoider
+//                                           -> limited (v, omega) -> wheel speed targets
 //     3. actuate                            wheel PI loops -> saturated torques
 //     4. step                               Bullet advances 1 / physics_hz
 //     5. observe                            wheel slip, contacts, blow-up check
@@ -17,9 +18,12 @@
 #include <memory>
 #include <string>
 
-#include "controllers/avoiders/go_to_goal.hpp"
+#include "controllers/core/avoider.hpp"
 #include "controllers/core/diff_drive_kinematics.hpp"
+#include "controllers/core/sensor_filter.hpp"
+#include "controllers/fto/fto_injector.hpp"
 #include "controllers/mission/patrol_mission.hpp"
+#include "sim/metrics/cross_section.hpp"
 #include "sim/run/robot_world.hpp"
 #include "sim/run/run_folder.hpp"
 #include "sim/run/run_result.hpp"
@@ -28,25 +32,29 @@ namespace protean::sim {
 
 class Simulation {
  public:
-  /// Builds the world and the controllers; throws ScenarioError for bad robot or mesh files.
+  /// Builds the world and the controllers; throws ScenarioError for bad robot or mesh
+  /// files and for an avoider or filter name nobody registered.
   explicit Simulation(const Scenario& scenario);
   ~Simulation();
 
-  /// Runs to the end and writes trajectory.csv and laps.csv into options.out_dir.
+  /// Runs to the end and writes trajectory.csv, laps.csv and ftos.csv into options.out_dir.
   RunResult run(const RunOptions& options);
 
   /// Asks a running simulation to stop at the next step (thread- and signal-safe).
   void request_stop() { stop_requested_.store(true); }
 
   RobotWorld& world() { return world_; }
+  const controllers::FtoInjector& injector() const { return *injector_; }
 
  private:
   Scenario scenario_;
   RobotWorld world_;
   std::unique_ptr<controllers::Avoider> avoider_;
+  std::unique_ptr<controllers::FtoInjector> injector_;
+  std::vector<std::unique_ptr<controllers::SensorFilter>> filters_;
   controllers::PatrolMission mission_;
   controllers::CommandLimiter limiter_;
-  std::string avoider_note_;
+  CrossSectionTracker cross_section_;
   std::atomic<bool> stop_requested_{false};
 };
 

@@ -31,7 +31,7 @@ const char* TrajectoryRecorder::header() {
   return "t_s,x_m,y_m,yaw_rad,v_forward_mps,v_lateral_mps,omega_radps,"
          "left_speed_radps,left_target_radps,left_torque_nm,left_slip,left_lateral_slip_mps,left_contact,"
          "right_speed_radps,right_target_radps,right_torque_nm,right_slip,right_lateral_slip_mps,right_contact,"
-         "cmd_v_mps,cmd_omega_radps,goal_index,mode\n";
+         "cmd_v_mps,cmd_omega_radps,goal_index,mode,fto\n";
 }
 
 TrajectoryRecorder::TrajectoryRecorder(const std::filesystem::path& file) : file_(file) {
@@ -55,6 +55,8 @@ void TrajectoryRecorder::record(const TrajectorySample& s) {
   line_ += std::to_string(s.goal_index);
   line_ += ',';
   line_ += s.mode;
+  line_ += ',';
+  line_ += std::to_string(s.fto_index);
   line_ += '\n';
   file_.stream() << line_;
   ++rows_;

@@ -20,6 +20,7 @@ struct TrajectorySample {
   controllers::DriveCommand command;  ///< the limited command in force
   std::size_t goal_index = 0;
   std::string_view mode;
+  std::int64_t fto_index = 0;  ///< the active FTO (1-based), 0 when none
 };
 
 class TrajectoryRecorder {

@@ -1,0 +1,48 @@
+#pragma once
+// A range scan as points in the world, and the questions avoiders ask of it: is the
+// corridor to a point free, where are the ends of the visible obstacles.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "controllers/core/types.hpp"
+
+namespace protean::controllers {
+
+struct ScanPoints {
+  Eigen::Vector2d origin_W{0, 0};         ///< sensor origin
+  std::vector<Eigen::Vector2d> point_W;   ///< ray end: the hit, or the max-range point
+  std::vector<Eigen::Vector2d> dir_W;     ///< unit ray directions
+  std::vector<double> range_m;
+  std::vector<bool> hit;
+  double max_range_m = 0.5;
+  bool full_circle = true;                ///< the last ray neighbours the first
+};
+
+/// Fills `points` from `scan` seen at `pose` (vectors are reused).
+void to_world(const Pose2& pose, const RangeScan& scan, ScanPoints& points);
+
+/// True if no sensed hit lies within `half_width_m` of the segment from `from_m` to
+/// `to_m` (ahead of `from_m`, up to `extra_m` beyond `to_m`).
+bool corridor_clear(const ScanPoints& points, const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m,
+                    double half_width_m, double extra_m = 0.0);
+
+/// A visible obstacle end and the free point beside it that an avoider can aim at.
+struct ObstacleEnd {
+  Eigen::Vector2d edge_m;    ///< the last hit point of the obstacle
+  Eigen::Vector2d target_m;  ///< `clearance` beside the edge, on the free side
+  int obstacle_side = 0;     ///< +1: passing the target leaves the obstacle on the robot's left
+};
+
+/// The ends of the visible obstacles: range discontinuities (hit to no hit, or a jump
+/// of more than `jump_m` between neighbouring rays).
+void obstacle_ends(const ScanPoints& points, double clearance_m, double jump_m, std::vector<ObstacleEnd>& ends);
+
+/// The distance to `goal_m` of the closest point the robot could reach in the sensed free
+/// space, keeping `clearance_m` from hits (TangentBug's d_reach).
+double reach_distance(const ScanPoints& points, const Eigen::Vector2d& goal_m, double clearance_m);
+
+/// The closest distance to `goal_m` among the hit points (the followed boundary).
+double closest_hit_distance(const ScanPoints& points, const Eigen::Vector2d& goal_m);
+
+}  // namespace protean::controllers

@@ -1,0 +1,87 @@
+#include "controllers/core/plugin_registry.hpp"
+
+#include <dlfcn.h>
+
+#include <stdexcept>
+
+#include "controllers/avoiders/bug.hpp"
+#include "controllers/avoiders/tangent_bug.hpp"
+
+namespace protean::controllers {
+
+namespace {
+
+void register_builtins(PluginRegistry& registry) {
+  registry.add_avoider("go_to_goal", "straight at the waypoint, no avoidance", [](const PluginContext& c) {
+    return std::make_unique<GoToGoal>(c.steering);
+  });
+  registry.add_avoider("tangent_bug", "TangentBug (Kamon, Rimon, Rivlin 1998), the paper's avoider",
+                       [](const PluginContext& c) { return std::make_unique<TangentBug>(c.controller.tangent_bug, c.steering); });
+  registry.add_avoider("bug0", "Bug0: to the goal, follow the boundary while blocked", [](const PluginContext& c) {
+    return std::make_unique<BugAvoider>(BugAvoider::Variant::bug0, c.controller.bug, c.steering);
+  });
+  registry.add_avoider("bug2", "Bug2: leave the boundary on the m-line, closer to the goal", [](const PluginContext& c) {
+    return std::make_unique<BugAvoider>(BugAvoider::Variant::bug2, c.controller.bug, c.steering);
+  });
+}
+
+template <class Map>
+std::vector<std::pair<std::string, std::string>> listing(const Map& map) {
+  std::vector<std::pair<std::string, std::string>> result;
+  for (const auto& [name, entry] : map) result.emplace_back(name, entry.description);
+  return result;
+}
+
+}  // namespace
+
+void PluginRegistry::add_avoider(const std::string& name, const std::string& description, AvoiderFactory factory) {
+  avoiders_[name] = {description, std::move(factory)};
+}
+
+void PluginRegistry::add_filter(const std::string& name, const std::string& description, FilterFactory factory) {
+  filters_[name] = {description, std::move(factory)};
+}
+
+std::unique_ptr<Avoider> PluginRegistry::make_avoider(const std::string& name, const PluginContext& context) const {
+  const auto it = avoiders_.find(name);
+  if (it == avoiders_.end()) throw std::out_of_range("one of: " + avoider_names());
+  return it->second.factory(context);
+}
+
+std::unique_ptr<SensorFilter> PluginRegistry::make_filter(const std::string& name, const PluginContext& context) const {
+  const auto it = filters_.find(name);
+  if (it == filters_.end()) {
+    std::string names;
+    for (const auto& [n, e] : filters_) names += (names.empty() ? "" : ", ") + n;
+    throw std::out_of_range("one of: " + (names.empty() ? std::string("(no filters registered)") : names));
+  }
+  return it->second.factory(context);
+}
+
+std::vector<std::pair<std::string, std::string>> PluginRegistry::avoiders() const { return listing(avoiders_); }
+std::vector<std::pair<std::string, std::string>> PluginRegistry::filters() const { return listing(filters_); }
+
+std::string PluginRegistry::avoider_names() const {
+  std::string names;
+  for (const auto& [name, entry] : avoiders_) names += (names.empty() ? "" : ", ") + name;
+  return names;
+}
+
+PluginRegistry& plugin_registry() {
+  static PluginRegistry* registry = [] {
+    auto* r = new PluginRegistry();  // never destroyed: plugins may register from static objects
+    register_builtins(*r);
+    return r;
+  }();
+  return *registry;
+}
+
+void load_plugin_library(const std::string& path) {
+  plugin_registry();  // built-ins first, so a plugin may replace one deliberately
+  if (dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL) == nullptr) {
+    const char* error = dlerror();
+    throw std::runtime_error(error ? error : ("cannot load " + path));
+  }
+}
+
+}  // namespace protean::controllers

@@ -1,0 +1,122 @@
+#include "controllers/fto/fto_injector.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "controllers/geometry/ray_cast.hpp"
+
+namespace protean::controllers {
+
+FtoInjector::FtoInjector(const FtoConfig& config, double speed_mps, double corridor_half_width_m, std::uint64_t seed)
+    : config_(config), speed_mps_(speed_mps), corridor_half_width_m_(corridor_half_width_m) {
+  if (!config_.enabled) return;
+  if (config_.source == FtoSourceKind::scripted) {
+    std::stable_sort(config_.scripted.begin(), config_.scripted.end(),
+                     [](const ScriptedFtoConfig& a, const ScriptedFtoConfig& b) { return a.start_s < b.start_s; });
+    double previous_end = 0.0;
+    for (std::size_t i = 0; i < config_.scripted.size(); ++i) {
+      const auto& s = config_.scripted[i];
+      FtoRecord record;
+      record.index = static_cast<std::int64_t>(i + 1);
+      record.t_s = s.start_s - previous_end;
+      record.t_a = s.active_s;
+      record.tau_s = s.start_s;
+      record.polygon_m = s.polygon_m;
+      Eigen::Vector2d lo = s.polygon_m.front();
+      Eigen::Vector2d hi = lo;
+      for (const auto& p : s.polygon_m) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      record.a_m = lo;
+      record.b_m = hi;
+      previous_end = s.start_s + s.active_s;
+      records_.push_back(std::move(record));
+    }
+    return;
+  }
+  schedule_.emplace(make_fto_source(config_, seed));
+}
+
+void FtoInjector::place(const ScheduledFto& fto, const FilterContext& context) {
+  const Eigen::Vector2d heading = context.pose.heading();
+  const Eigen::Vector2d left(-heading.y(), heading.x());
+  const int side = static_cast<int>(fto.times.side);
+  Eigen::Vector2d centre = context.pose.position_m() + config_.appear_distance_m * heading;
+  if (config_.placement == FtoPlacement::offset) centre -= side * config_.side_offset_m * left;
+  const double half_length = speed_mps_ * fto.times.t_a;  // l / 2 = v t_a
+  FtoRecord record;
+  record.index = fto.index;
+  record.t_s = fto.times.t_s;
+  record.t_a = fto.times.t_a;
+  record.tau_s = fto.tau_s;
+  record.placed_s = context.t_s;
+  record.side = side;
+  record.a_m = centre - half_length * left;
+  record.b_m = centre + half_length * left;
+  record.polygon_m = geometry::thin_rectangle(record.a_m, record.b_m, config_.thickness_m);
+  records_.push_back(std::move(record));
+  active_record_ = records_.size() - 1;
+}
+
+void FtoInjector::inject(FtoRecord& record, const FilterContext& context, RangeScan& scan) {
+  const double c = std::cos(context.pose.yaw_rad);
+  const double s = std::sin(context.pose.yaw_rad);
+  const Eigen::Vector2d origin = context.pose.position_m() +
+                                 Eigen::Vector2d(c * scan.origin_R.x() - s * scan.origin_R.y(),
+                                                 s * scan.origin_R.x() + c * scan.origin_R.y());
+  const Eigen::Vector2d to_goal = context.goal_m - context.pose.position_m();
+  const double goal_distance = to_goal.norm();
+  const Eigen::Vector2d goal_dir = goal_distance > 0 ? Eigen::Vector2d(to_goal / goal_distance) : Eigen::Vector2d(1, 0);
+  bool in_the_way = false;
+  for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
+    const double angle = context.pose.yaw_rad + scan.angle_rad[i];
+    const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
+    const double fictive = geometry::ray_polygon_distance(origin, direction, record.polygon_m, scan.max_range_m);
+    if (fictive < scan.range_m[i]) {
+      scan.range_m[i] = std::max(scan.min_range_m, fictive);
+      if (fictive < scan.max_range_m) {
+        const Eigen::Vector2d p = origin + fictive * direction - context.pose.position_m();
+        const double along = p.dot(goal_dir);
+        const double lateral = std::abs(p.x() * goal_dir.y() - p.y() * goal_dir.x());
+        in_the_way = in_the_way || (along > 0.0 && along < goal_distance && lateral < corridor_half_width_m_);
+      }
+    }
+  }
+  record.avoided = record.avoided || in_the_way;
+}
+
+void FtoInjector::apply(const FilterContext& context, RangeScan& scan) {
+  if (!config_.enabled) return;
+  if (schedule_) {
+    const FtoSchedule::Change change = schedule_->update(context.t_s);
+    if (change.vanished) active_record_.reset();
+    if (change.appeared) place(*change.appeared, context);
+    if (active_record_) inject(records_[*active_record_], context, scan);
+    return;
+  }
+  scripted_active_.clear();
+  for (std::size_t i = 0; i < records_.size(); ++i) {
+    const FtoRecord& r = records_[i];
+    if (context.t_s >= r.tau_s && context.t_s < r.tau_s + r.t_a) scripted_active_.push_back(i);
+  }
+  for (const std::size_t i : scripted_active_) {
+    if (records_[i].placed_s == 0.0) records_[i].placed_s = context.t_s;
+    inject(records_[i], context, scan);
+  }
+}
+
+std::optional<std::int64_t> FtoInjector::active_index() const {
+  if (active_record_) return records_[*active_record_].index;
+  if (!scripted_active_.empty()) return records_[scripted_active_.back()].index;
+  return std::nullopt;
+}
+
+std::vector<const FtoRecord*> FtoInjector::active() const {
+  std::vector<const FtoRecord*> result;
+  if (active_record_) result.push_back(&records_[*active_record_]);
+  for (const std::size_t i : scripted_active_) result.push_back(&records_[i]);
+  return result;
+}
+
+}  // namespace protean::controllers
