@@ -4,6 +4,7 @@ add_library(protean_controllers
   avoiders/bug.cpp
   avoiders/go_to_goal.cpp
   avoiders/scan_geometry.cpp
+  avoiders/speed_guard.cpp
   avoiders/tangent_bug.cpp
   core/diff_drive_kinematics.cpp
   core/plugin_registry.cpp

@@ -28,7 +28,18 @@ std::optional<DriveCommand> BoundaryFollower::step(const Pose2& pose, const Scan
   const double toward = std::atan2(r.y(), r.x());
   const double correction =
       std::clamp(config_.follow_gain * (nearest_distance - config_.clearance_m), -std::numbers::pi / 3, std::numbers::pi / 3);
-  const double heading = toward - obstacle_side * std::numbers::pi / 2 + obstacle_side * correction;
+  const double tangent = toward - obstacle_side * std::numbers::pi / 2 + obstacle_side * correction;
+  constexpr double kLookaheadM = 0.3;
+  constexpr double kStepRad = std::numbers::pi / 36;
+  double heading = tangent;
+  for (int k = 0; k < 72; ++k) {
+    const double candidate = tangent - obstacle_side * k * kStepRad;
+    const Eigen::Vector2d ahead = x + kLookaheadM * Eigen::Vector2d(std::cos(candidate), std::sin(candidate));
+    if (corridor_clear(points, x, ahead, config_.body_radius_m())) {
+      heading = candidate;
+      break;
+    }
+  }
   const Eigen::Vector2d aim = x + Eigen::Vector2d(std::cos(heading), std::sin(heading));
   return steer_toward(pose, aim, config_.steering);
 }

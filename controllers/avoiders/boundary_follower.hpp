@@ -13,6 +13,9 @@ struct BoundaryFollowerConfig {
   double clearance_m = 0.3;   ///< distance kept from the boundary (from the robot's centre)
   double follow_gain = 2.0;   ///< heading correction per metre of distance error (rad/m)
   GoToGoalConfig steering;    ///< speed and yaw-rate law
+  double body_radius_m() const { return kBodyShare * clearance_m; }
+  /// Share of the clearance the robot's body takes (the rest is margin).
+  static constexpr double kBodyShare = 0.7;
 };
 
 class BoundaryFollower {
@@ -21,7 +24,9 @@ class BoundaryFollower {
 
   /// A command that keeps the nearest sensed boundary on `obstacle_side` (+1 left,
   /// -1 right) at the clearance; empty when nothing is sensed on that side (the
-  /// obstacle is gone, e.g. an FTO that vanished).
+  /// obstacle is gone, e.g. an FTO that vanished). The heading is the boundary's
+  /// tangent (corrected toward the clearance), turned away from the obstacle until a
+  /// body-wide corridor ahead is free: in a concave corner it turns out of the corner.
   std::optional<DriveCommand> step(const Pose2& pose, const ScanPoints& points, int obstacle_side) const;
 
  private:

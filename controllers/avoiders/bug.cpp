@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "controllers/avoiders/speed_guard.hpp"
+
 namespace protean::controllers {
 
 namespace {
@@ -27,6 +29,11 @@ void BugAvoider::reset_goal() {
 
 DriveCommand BugAvoider::step(const Pose2& pose, const RangeScan& scan, const Eigen::Vector2d& goal_m, double) {
   to_world(pose, scan, points_);
+  const double body = BoundaryFollowerConfig::kBodyShare * config_.clearance_m;
+  return guard_speed(decide(pose, goal_m), pose, points_, {body, config_.clearance_m - 0.02, config_.clearance_m + 0.1});
+}
+
+DriveCommand BugAvoider::decide(const Pose2& pose, const Eigen::Vector2d& goal_m) {
   const Eigen::Vector2d x = pose.position_m();
   if (!m_line_start_) m_line_start_ = x;
   const bool clear = corridor_clear(points_, x, goal_m, kCorridorShare * config_.clearance_m);

@@ -24,6 +24,7 @@ class BugAvoider final : public Avoider {
   std::string_view mode() const override { return following_ ? "follow" : "to_goal"; }
 
  private:
+  DriveCommand decide(const Pose2& pose, const Eigen::Vector2d& goal_m);
   Variant variant_;
   BugConfig config_;
   GoToGoalConfig steering_;

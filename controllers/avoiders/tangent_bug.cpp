@@ -11,10 +11,15 @@ constexpr double kCorridorShare = 0.8;      ///< corridor half-width as a share 
 }  // namespace
 
 TangentBug::TangentBug(const TangentBugConfig& config, const GoToGoalConfig& steering)
-    : config_(config), steering_(steering), follower_({config.clearance_m, config.follow_gain, steering}) {}
+    : config_(config),
+      steering_(steering),
+      follower_({config.clearance_m, config.follow_gain, steering}),
+      guard_{BoundaryFollowerConfig::kBodyShare * config.clearance_m, config.clearance_m - 0.02,
+             config.clearance_m + 0.1} {}
 
 void TangentBug::reset_goal() {
   mode_ = Mode::to_goal;
+  committed_side_ = 0;
   best_heuristic_m_ = std::numeric_limits<double>::infinity();
   d_followed_m_ = std::numeric_limits<double>::infinity();
 }
@@ -36,6 +41,10 @@ void TangentBug::start_following(int side, const Eigen::Vector2d& goal_m) {
 
 DriveCommand TangentBug::step(const Pose2& pose, const RangeScan& scan, const Eigen::Vector2d& goal_m, double) {
   to_world(pose, scan, points_);
+  return guard_speed(decide(pose, goal_m), pose, points_, guard_);
+}
+
+DriveCommand TangentBug::decide(const Pose2& pose, const Eigen::Vector2d& goal_m) {
   const Eigen::Vector2d x = pose.position_m();
   const double half_width = kCorridorShare * config_.clearance_m;
   const bool goal_clear = corridor_clear(points_, x, goal_m, half_width);
@@ -47,11 +56,13 @@ DriveCommand TangentBug::step(const Pose2& pose, const RangeScan& scan, const Ei
     const bool leave = goal_clear || d_reach < d_followed_m_ - config_.leave_margin_m || !command;
     if (!leave) return *command;
     mode_ = Mode::to_goal;
+    committed_side_ = command ? side_ : 0;
     best_heuristic_m_ = std::numeric_limits<double>::infinity();
   }
 
   if (goal_clear) {
     mode_ = Mode::to_goal;
+    committed_side_ = 0;
     best_heuristic_m_ = std::numeric_limits<double>::infinity();
     return steer_toward(pose, goal_m, steering_);
   }
@@ -59,8 +70,14 @@ DriveCommand TangentBug::step(const Pose2& pose, const RangeScan& scan, const Ei
   obstacle_ends(points_, config_.clearance_m, kJumpM, ends_);
   const ObstacleEnd* best = nullptr;
   double best_h = std::numeric_limits<double>::infinity();
+  const double body_radius = BoundaryFollowerConfig::kBodyShare * config_.clearance_m;
+  bool committed_available = false;
   for (const auto& end : ends_) {
-    if (!corridor_clear(points_, x, end.target_m, half_width)) continue;
+    committed_available = committed_available || end.obstacle_side == committed_side_;
+  }
+  for (const auto& end : ends_) {
+    if (committed_available && end.obstacle_side != committed_side_) continue;
+    if (!corridor_clear(points_, x, end.target_m, body_radius)) continue;
     const double h = (end.target_m - x).norm() + (goal_m - end.target_m).norm();
     if (h < best_h) {
       best_h = h;
@@ -80,6 +97,7 @@ DriveCommand TangentBug::step(const Pose2& pose, const RangeScan& scan, const Ei
   best_heuristic_m_ = std::min(best_heuristic_m_, best_h);
   mode_ = Mode::to_end;
   side_ = best->obstacle_side;
+  target_m_ = best->target_m;
   return steer_toward(pose, best->target_m, steering_);
 }
 

@@ -39,6 +39,9 @@ void write_summary(const std::filesystem::path& dir, const Scenario& scenario,
   summary["laps_completed"] = result.laps_completed;
   summary["collisions"] = result.collisions;
   summary["ftos"] = result.ftos;
+  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  for (const auto& e : result.collision_events) events.push_back({{"t_s", e.t_s}, {"x_m", e.x_m}, {"y_m", e.y_m}});
+  summary["collision_events"] = events;
   if (result.status == RunStatus::physics_error) summary["error_time_s"] = result.error_time_s;
   summary["max_joint_offset_error_m"] = result.max_joint_offset_error_m;
   nlohmann::ordered_json versions;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace protean::sim {
 
@@ -23,6 +24,13 @@ inline bool is_success(RunStatus status) {
   return status == RunStatus::completed || status == RunStatus::duration_reached;
 }
 
+/// Where and when a robot body started touching a real obstacle.
+struct CollisionEvent {
+  double t_s = 0.0;
+  double x_m = 0.0;
+  double y_m = 0.0;
+};
+
 struct RunResult {
   RunStatus status = RunStatus::not_simulated;
   std::string message;          ///< what happened, for people (empty when all went well)
@@ -32,6 +40,8 @@ struct RunResult {
   std::int64_t laps_completed = 0;
   std::int64_t collisions = 0;  ///< contacts of a robot body with a real obstacle
   std::int64_t ftos = 0;        ///< FTOs that appeared
+  std::vector<CollisionEvent> collision_events;  ///< the first kMaxCollisionEvents
+  static constexpr std::size_t kMaxCollisionEvents = 100;
   double error_time_s = 0.0;    ///< when a physics_error happened (s)
   double max_joint_offset_error_m = 0.0;  ///< worst joint pivot mismatch seen (m)
 

@@ -161,7 +161,13 @@ RunResult Simulation::run(const RunOptions& options) {
       break;
     }
     const bool touching = world_.physics().contacts().robot_touches_obstacle();
-    if (touching && !touching_obstacle) ++result.collisions;
+    if (touching && !touching_obstacle) {
+      ++result.collisions;
+      if (result.collision_events.size() < RunResult::kMaxCollisionEvents) {
+        const controllers::Pose2 now = robot.pose();
+        result.collision_events.push_back({result.sim_time_s, now.x_m, now.y_m});
+      }
+    }
     touching_obstacle = touching;
     result.max_joint_offset_error_m = std::max(result.max_joint_offset_error_m, robot.joint_offset_error_m());
 
