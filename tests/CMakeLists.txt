@@ -24,6 +24,9 @@ catch_discover_tests(protean_scenario_tests TEST_PREFIX "scenario: " PROPERTIES 
 
 protean_add_test_binary(protean_controllers_tests
   controllers/diff_drive_kinematics_test.cpp
+  controllers/fto_injector_test.cpp
+  controllers/fto_schedule_test.cpp
+  controllers/fto_source_test.cpp
   controllers/patrol_mission_test.cpp
   controllers/polygon_test.cpp
 )
@@ -45,11 +48,25 @@ catch_discover_tests(protean_sim_tests TEST_PREFIX "sim: " PROPERTIES LABELS "ph
 add_test(NAME "sim: slow physics" COMMAND protean_sim_tests "[slow]")
 set_tests_properties("sim: slow physics" PROPERTIES LABELS "slow")
 
+protean_add_test_binary(protean_scenario_run_tests
+  scenarios/avoidance_test.cpp
+  support/run_process.cpp
+)
+target_link_libraries(protean_scenario_run_tests PRIVATE protean_sim)
+target_compile_definitions(protean_scenario_run_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:protean>")
+catch_discover_tests(protean_scenario_run_tests TEST_PREFIX "scenarios: " PROPERTIES LABELS "scenario")
+
+# A plugin built the way a user builds one: headers only, symbols from the executable.
+add_library(protean_test_circle_plugin MODULE plugins/circle_avoider.cpp)
+target_include_directories(protean_test_circle_plugin PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(protean_test_circle_plugin PRIVATE Eigen3::Eigen)
+
 protean_add_test_binary(protean_cli_tests
   tools/cli_test.cpp
   support/run_process.cpp
 )
 target_link_libraries(protean_cli_tests PRIVATE protean_scenario nlohmann_json::nlohmann_json)
-target_compile_definitions(protean_cli_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:protean>")
-add_dependencies(protean_cli_tests protean)
+target_compile_definitions(protean_cli_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:protean>"
+  PROTEAN_TEST_PLUGIN="$<TARGET_FILE:protean_test_circle_plugin>")
+add_dependencies(protean_cli_tests protean protean_test_circle_plugin)
 catch_discover_tests(protean_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS "cli")

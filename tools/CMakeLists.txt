@@ -8,3 +8,5 @@ add_executable(protean
 target_include_directories(protean PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(protean PRIVATE protean_sim CLI11::CLI11)
 protean_target_defaults(protean)
+# Plugins loaded with --plugin resolve the registry's symbols against the executable.
+set_target_properties(protean PROPERTIES ENABLE_EXPORTS ON)

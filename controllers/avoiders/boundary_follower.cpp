@@ -29,12 +29,13 @@ std::optional<DriveCommand> BoundaryFollower::step(const Pose2& pose, const Scan
   const double correction =
       std::clamp(config_.follow_gain * (nearest_distance - config_.clearance_m), -std::numbers::pi / 3, std::numbers::pi / 3);
   const double tangent = toward - obstacle_side * std::numbers::pi / 2 + obstacle_side * correction;
-  constexpr double kLookaheadM = 0.3;
+  // As far as the speed guard looks: a heading it would stop on is not free.
+  const double lookahead_m = config_.clearance_m + 0.1;
   constexpr double kStepRad = std::numbers::pi / 36;
   double heading = tangent;
   for (int k = 0; k < 72; ++k) {
     const double candidate = tangent - obstacle_side * k * kStepRad;
-    const Eigen::Vector2d ahead = x + kLookaheadM * Eigen::Vector2d(std::cos(candidate), std::sin(candidate));
+    const Eigen::Vector2d ahead = x + lookahead_m * Eigen::Vector2d(std::cos(candidate), std::sin(candidate));
     if (corridor_clear(points, x, ahead, config_.body_radius_m())) {
       heading = candidate;
       break;

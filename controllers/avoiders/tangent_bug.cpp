@@ -70,14 +70,13 @@ DriveCommand TangentBug::decide(const Pose2& pose, const Eigen::Vector2d& goal_m
   obstacle_ends(points_, config_.clearance_m, kJumpM, ends_);
   const ObstacleEnd* best = nullptr;
   double best_h = std::numeric_limits<double>::infinity();
-  const double body_radius = BoundaryFollowerConfig::kBodyShare * config_.clearance_m;
   bool committed_available = false;
   for (const auto& end : ends_) {
     committed_available = committed_available || end.obstacle_side == committed_side_;
   }
   for (const auto& end : ends_) {
     if (committed_available && end.obstacle_side != committed_side_) continue;
-    if (!corridor_clear(points_, x, end.target_m, body_radius)) continue;
+    if (!corridor_clear(points_, x, end.target_m, half_width)) continue;
     const double h = (end.target_m - x).norm() + (goal_m - end.target_m).norm();
     if (h < best_h) {
       best_h = h;
@@ -91,7 +90,8 @@ DriveCommand TangentBug::decide(const Pose2& pose, const Eigen::Vector2d& goal_m
     return steer_toward(pose, goal_m, steering_);
   }
   if (best_h > best_heuristic_m_ + kHeuristicMarginM) {
-    start_following(best->obstacle_side, goal_m);
+    // Keep going round the way the robot already was: the new end may be on the far side.
+    start_following(mode_ == Mode::to_end ? side_ : best->obstacle_side, goal_m);
     if (const auto command = follower_.step(pose, points_, side_)) return *command;
   }
   best_heuristic_m_ = std::min(best_heuristic_m_, best_h);

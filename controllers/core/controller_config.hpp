@@ -10,13 +10,13 @@ namespace protean::controllers {
 
 struct TangentBugConfig {
   double clearance_m = 0.30;        ///< keep this far from sensed obstacles (m): robot radius 0.21 + margin
-  double follow_gain = 2.0;         ///< yaw-rate gain on the boundary-following distance error (1/s)
+  double follow_gain = 2.0;         ///< heading correction per metre of following-distance error (rad/m)
   double leave_margin_m = 0.02;     ///< leave following when d_reach < d_followed - margin (m)
 };
 
 struct BugConfig {
   double clearance_m = 0.30;        ///< distance kept while following a boundary (m)
-  double follow_gain = 2.0;         ///< yaw-rate gain on the following distance error (1/s)
+  double follow_gain = 2.0;         ///< heading correction per metre of following-distance error (rad/m)
 };
 
 struct ControllerConfig {

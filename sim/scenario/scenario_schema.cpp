@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "controllers/fto/fto_source.hpp"
 #include "controllers/geometry/polygon.hpp"
 #include "sim/scenario/number_format.hpp"
 
@@ -163,14 +164,14 @@ void describe_sensor(FieldVisitor& v, RangeSensorConfig& s) {
 
 void describe_tangent_bug(FieldVisitor& v, TangentBugConfig& t) {
   v.number("clearance_m", t.clearance_m, positive(), "distance kept from obstacles: robot radius + margin (m)");
-  v.number("follow_gain", t.follow_gain, positive(), "yaw-rate gain on the following-distance error (1/s)");
+  v.number("follow_gain", t.follow_gain, positive(), "heading correction per metre of following-distance error (rad/m)");
   v.number("leave_margin_m", t.leave_margin_m, non_negative(),
            "leave boundary following when d_reach < d_followed - margin (m)");
 }
 
 void describe_bug(FieldVisitor& v, BugConfig& b) {
   v.number("clearance_m", b.clearance_m, positive(), "distance kept while following (m)");
-  v.number("follow_gain", b.follow_gain, positive(), "yaw-rate gain on the following-distance error (1/s)");
+  v.number("follow_gain", b.follow_gain, positive(), "heading correction per metre of following-distance error (rad/m)");
 }
 
 void describe_controller(FieldVisitor& v, ControllerConfig& c) {
@@ -223,6 +224,15 @@ void describe_fto(FieldVisitor& v, FtoConfig& f) {
             describe_scripted_fto, 0, 10000);
   check_range_pair(v, "t_s_range_s", f.t_s_range_s);
   check_range_pair(v, "t_a_range_s", f.t_a_range_s);
+  const bool cat_map = f.source == FtoSourceKind::cat_map || f.source == FtoSourceKind::cat_map_lattice;
+  if (cat_map && f.enabled && !v.wants_all_variants()) {
+    // Seeds with small denominators sit on short exact orbits: the "chaotic" times repeat.
+    const auto period = controllers::cat_map_cycle_length(f.seed_xy, f.source == FtoSourceKind::cat_map_lattice);
+    if (period) {
+      v.fail("seed_xy", "a seed off the cat map's short periodic orbits (e.g. [0.18, 0.35])",
+             pair_text(f.seed_xy) + ", on an orbit of period " + std::to_string(*period));
+    }
+  }
   if (f.source == FtoSourceKind::scripted && f.scripted.empty() && f.enabled) {
     v.fail("scripted", "at least one scripted FTO when source is scripted", "none");
   }

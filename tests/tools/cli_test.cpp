@@ -128,7 +128,7 @@ TEST_CASE("a lap of the paper's contour completes and is logged", "[cli]") {
   CHECK(summary["collisions"] == 0);
   CHECK(summary["max_joint_offset_error_m"].get<double>() < 1e-6);
   const std::string laps = read_file(out / "laps.csv");
-  CHECK_THAT(laps, Catch::StartsWith("lap,start_s,end_s,duration_s\n1,0,"));
+  CHECK_THAT(laps, Catch::StartsWith("lap,start_s,end_s,duration_s,crossing_m\n1,0,"));
 }
 
 TEST_CASE("a physics blow-up ends the run as physics_error with valid files", "[cli]") {
@@ -170,4 +170,26 @@ TEST_CASE("a malformed robot or mesh file is bad input: status 2, no run folder"
     CHECK_THAT(result.output, Catch::Contains(fragment));
     CHECK_FALSE(fs::exists(out));
   }
+}
+
+TEST_CASE("an avoider from a plugin library drives the robot", "[cli][plugin]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "run";
+  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --duration 10 --plugin '" +
+                                  std::string(PROTEAN_TEST_PLUGIN) + "' --set controller.avoider=test_circle" +
+                                  " --set controller.params.speed_mps=0.2 --out '" + out.string() + "'");
+  INFO(result.output);
+  REQUIRE(result.exit_status == 0);
+  const std::string trajectory = read_file(out / "trajectory.csv");
+  CHECK_THAT(trajectory, Catch::Contains(",circle,"));
+  CHECK_THAT(trajectory, !Catch::Contains(",to_goal,"));
+
+  const auto unknown = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --set controller.avoider=test_circle --out '" +
+                                   (fs::path(dir.path()) / "x").string() + "'");
+  CHECK(unknown.exit_status == 2);
+  CHECK_THAT(unknown.output, Catch::Contains("controller.avoider"));
+  CHECK_THAT(unknown.output, Catch::Contains("tangent_bug"));
+  const auto missing = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --plugin /nonexistent.so");
+  CHECK(missing.exit_status == 2);
+  CHECK_THAT(missing.output, Catch::Contains("--plugin /nonexistent.so"));
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers/core/plugin_registry.hpp"
 #include "sim/run/run_scenario.hpp"
 #include "sim/scenario/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
@@ -20,6 +21,7 @@ struct RunCommandOptions {
   std::string file;
   std::string out_dir;
   std::vector<std::string> overrides;
+  std::vector<std::string> plugins;
   double duration_s = -1.0;
   std::int64_t laps = -1;
   bool quiet = false;
@@ -49,6 +51,15 @@ int run(const RunCommandOptions& options) {
   if (options.laps >= 0) overrides.push_back("mission.laps=" + std::to_string(options.laps));
   if (options.no_render) overrides.push_back("output.render=false");
 
+  for (const auto& plugin : options.plugins) {
+    try {
+      controllers::load_plugin_library(plugin);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "protean: --plugin %s: expected a loadable plugin library, found an error (%s)\n",
+                   plugin.c_str(), e.what());
+      return kExitBadInput;
+    }
+  }
   sim::Scenario scenario;
   try {
     scenario = sim::scenario::load_scenario_file(options.file, overrides);
@@ -114,6 +125,7 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("--laps", options->laps, "laps to complete; sets mission.laps")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--set", options->overrides, "override a key: key.path=value (repeatable)");
+  sub->add_option("--plugin", options->plugins, "load avoiders or sensor filters from a shared library (repeatable)");
   sub->add_flag("--quiet,-q", options->quiet, "no progress bar, no summary line");
   sub->add_flag("--no-render", options->no_render, "do not render images (sets output.render=false)");
   return {sub, [options]() { return run(*options); }};
