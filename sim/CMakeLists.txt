@@ -16,7 +16,11 @@ protean_target_defaults(protean_scenario)
 
 # protean_sim: the physical world (Bullet, double precision) and the run loop.
 add_library(protean_sim
+  metrics/adversary.cpp
   metrics/cross_section.cpp
+  metrics/fto_intervals.cpp
+  metrics/run_metrics.cpp
+  metrics/statistics.cpp
   robot/diff_drive_robot.cpp
   robot/robot_description.cpp
   robot/wheel_motor.cpp

@@ -83,7 +83,7 @@ void FtoInjector::inject(FtoRecord& record, const FilterContext& context, RangeS
       }
     }
   }
-  record.avoided = record.avoided || in_the_way;
+  record.in_way = record.in_way || in_the_way;
 }
 
 void FtoInjector::apply(const FilterContext& context, RangeScan& scan) {
@@ -110,6 +110,11 @@ std::optional<std::int64_t> FtoInjector::active_index() const {
   if (active_record_) return records_[*active_record_].index;
   if (!scripted_active_.empty()) return records_[scripted_active_.back()].index;
   return std::nullopt;
+}
+
+void FtoInjector::mark_active_avoided() {
+  if (active_record_) records_[*active_record_].avoided = true;
+  for (const std::size_t i : scripted_active_) records_[i].avoided = true;
 }
 
 std::vector<const FtoRecord*> FtoInjector::active() const {

@@ -31,7 +31,8 @@ struct FtoRecord {
   Eigen::Vector2d a_m{0, 0};  ///< segment end (scripted: bounding-box min corner)
   Eigen::Vector2d b_m{0, 0};  ///< other end (scripted: bounding-box max corner)
   std::vector<Eigen::Vector2d> polygon_m;  ///< the obstacle itself, world frame
-  bool avoided = false;     ///< it blocked the straight way to the goal at some tick
+  bool in_way = false;      ///< it blocked the straight way to the goal at some tick
+  bool avoided = false;     ///< the avoider left motion-to-goal while it was active (set by the run)
 };
 
 class FtoInjector final : public SensorFilter {
@@ -47,6 +48,8 @@ class FtoInjector final : public SensorFilter {
   const std::vector<FtoRecord>& records() const { return records_; }
   /// Polygons of the FTOs active now (for drawing).
   std::vector<const FtoRecord*> active() const;
+  /// Marks the active FTOs as avoided (the run calls it when the avoider is avoiding).
+  void mark_active_avoided();
 
  private:
   void place(const ScheduledFto& fto, const FilterContext& context);

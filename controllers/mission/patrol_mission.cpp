@@ -25,6 +25,7 @@ bool PatrolMission::update(const Eigen::Vector2d& position_m, double t_s) {
     last_progress_s_ = t_s;
   }
   if (distance_m > config_.reach_tolerance_m) return false;
+  reach_errors_m_.push_back(distance_m);
 
   const std::size_t count = config_.waypoints_m.size();
   const bool at_first = target_ == 0;

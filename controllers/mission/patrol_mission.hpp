@@ -31,6 +31,8 @@ class PatrolMission {
   bool finished() const { return finished_; }
   std::int64_t laps_completed() const { return static_cast<std::int64_t>(laps_.size()); }
   const std::vector<LapRecord>& laps() const { return laps_; }
+  /// Distance to each waypoint at the moment it counted as reached (m).
+  const std::vector<double>& reach_errors_m() const { return reach_errors_m_; }
   /// Simulated time since the distance to the goal last improved by progress_step_m.
   double time_without_progress_s(double t_s) const { return t_s - last_progress_s_; }
 
@@ -43,6 +45,7 @@ class PatrolMission {
   std::size_t target_ = 0;
   std::optional<double> lap_start_s_;
   std::vector<LapRecord> laps_;
+  std::vector<double> reach_errors_m_;
   bool finished_ = false;
   double best_distance_m_ = 0.0;
   double last_progress_s_ = 0.0;

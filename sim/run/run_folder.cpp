@@ -25,8 +25,8 @@ void write_resolved_scenario(const std::filesystem::path& dir, const Scenario& s
   write_file_atomic(dir / "scenario.yaml", scenario::scenario_to_yaml(scenario));
 }
 
-void write_summary(const std::filesystem::path& dir, const Scenario& scenario,
-                   const RunResult& result) {
+void write_summary(const std::filesystem::path& dir, const Scenario& scenario, const RunResult& result,
+                   const nlohmann::ordered_json& metrics) {
   nlohmann::ordered_json summary;
   summary["status"] = std::string(to_string(result.status));
   summary["message"] = result.message;
@@ -44,6 +44,7 @@ void write_summary(const std::filesystem::path& dir, const Scenario& scenario,
   summary["collision_events"] = events;
   if (result.status == RunStatus::physics_error) summary["error_time_s"] = result.error_time_s;
   summary["max_joint_offset_error_m"] = result.max_joint_offset_error_m;
+  if (!metrics.is_null()) summary["metrics"] = metrics;
   nlohmann::ordered_json versions;
   for (const auto& [name, version] : dependency_versions()) versions[name] = version;
   summary["versions"] = versions;

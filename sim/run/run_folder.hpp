@@ -6,6 +6,8 @@
 #include <functional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "sim/run/run_result.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -29,8 +31,9 @@ void prepare_run_folder(const std::filesystem::path& dir);
 /// Writes scenario.yaml: the resolved scenario.
 void write_resolved_scenario(const std::filesystem::path& dir, const Scenario& scenario);
 
-/// Writes summary.json: status, times, seed, versions and the metrics in `result`.
-void write_summary(const std::filesystem::path& dir, const Scenario& scenario,
-                   const RunResult& result);
+/// Writes summary.json: status, times, seed, versions, the result's counts and, when
+/// given, the run's metrics (a JSON object).
+void write_summary(const std::filesystem::path& dir, const Scenario& scenario, const RunResult& result,
+                   const nlohmann::ordered_json& metrics = nullptr);
 
 }  // namespace protean::sim

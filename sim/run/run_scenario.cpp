@@ -5,7 +5,22 @@ namespace protean::sim {
 RunResult run_scenario(const Scenario& scenario, Simulation& simulation, const RunOptions& options) {
   write_resolved_scenario(options.out_dir, scenario);
   const RunResult result = simulation.run(options);
-  write_summary(options.out_dir, scenario, result);
+  std::optional<metrics::Baseline> baseline;
+  if (scenario.fto.enabled && scenario.metrics.compare_with_fto_free && result.status != RunStatus::interrupted) {
+    // The same scenario without FTOs, for the mission's overheads: a run folder of its own.
+    Scenario without = scenario;
+    without.fto.enabled = false;
+    without.metrics.compare_with_fto_free = false;
+    without.name = scenario.name + "-fto_free";
+    RunOptions baseline_options;
+    baseline_options.out_dir = options.out_dir / "baseline";
+    prepare_run_folder(baseline_options.out_dir);
+    Simulation fto_free(without);
+    run_scenario(without, fto_free, baseline_options);
+    baseline = metrics::baseline_of(fto_free.record());
+  }
+  write_summary(options.out_dir, scenario, result,
+                metrics::to_json(metrics::compute_run_metrics(scenario, simulation.record(), baseline)));
   return result;
 }
 

@@ -42,13 +42,13 @@ void write_laps(const std::filesystem::path& dir, const std::vector<controllers:
 }
 
 void write_ftos(const std::filesystem::path& dir, const std::vector<controllers::FtoRecord>& records) {
-  std::string text = "index,t_s,t_a,tau_s,placed_s,side,x1_m,y1_m,x2_m,y2_m,avoided\n";
+  std::string text = "index,t_s,t_a,tau_s,placed_s,side,x1_m,y1_m,x2_m,y2_m,in_way,avoided\n";
   for (const auto& r : records) {
     text += std::to_string(r.index) + "," + scenario::format_number(r.t_s) + "," + scenario::format_number(r.t_a) +
             "," + scenario::format_number(r.tau_s) + "," + scenario::format_number(r.placed_s) + "," +
             std::to_string(r.side) + "," + scenario::format_number(r.a_m.x()) + "," +
             scenario::format_number(r.a_m.y()) + "," + scenario::format_number(r.b_m.x()) + "," +
-            scenario::format_number(r.b_m.y()) + "," + (r.avoided ? "1" : "0") + "\n";
+            scenario::format_number(r.b_m.y()) + "," + (r.in_way ? "1," : "0,") + (r.avoided ? "1" : "0") + "\n";
   }
   write_file_atomic(dir / "ftos.csv", text);
 }
@@ -101,7 +101,8 @@ RunResult Simulation::run(const RunOptions& options) {
   TrajectoryRecorder recorder(options.out_dir / "trajectory.csv");
   controllers::RangeScan scan;
   controllers::RangeScan sensed;
-  std::vector<std::optional<double>> crossings;
+  std::vector<std::optional<double>>& crossings = record_.crossings;
+  record_.track.dt_s = 1.0 / static_cast<double>(scenario_.sensor.rate_hz);
   controllers::DriveCommand command;
   DiffDriveRobot& robot = world_.robot();
   const controllers::DiffDriveGeometry geometry = robot.drive_geometry();
@@ -123,7 +124,14 @@ RunResult Simulation::run(const RunOptions& options) {
       break;
     }
     const controllers::Pose2 pose = robot.pose();
-    if (k % sensor_every == 0) world_.sense(scan);
+    if (k % sensor_every == 0) {
+      world_.sense(scan);
+      record_.track.position_m.push_back(pose.position_m());
+      record_.track_t_s.push_back(t_s);
+      for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
+        if (scan.hit(i)) record_.min_clearance_m = std::min(record_.min_clearance_m.value_or(scan.range_m[i]), scan.range_m[i]);
+      }
+    }
     if (k % control_every == 0) {
       cross_section_.observe(pose.position_m());
       const std::int64_t laps_before = mission_.laps_completed();
@@ -142,6 +150,7 @@ RunResult Simulation::run(const RunOptions& options) {
       injector_->apply(context, sensed);
       for (auto& filter : filters_) filter->apply(context, sensed);
       const controllers::DriveCommand request = avoider_->step(pose, sensed, mission_.goal_m(), t_s);
+      if (avoider_->mode() != "to_goal") injector_->mark_active_avoided();
       command = limiter_.limit(request, control_dt_s);
       robot.set_wheel_targets(controllers::wheel_speeds_for(command, geometry));
     }
@@ -193,6 +202,9 @@ RunResult Simulation::run(const RunOptions& options) {
   recorder.finish();
   write_laps(options.out_dir, mission_.laps(), crossings);
   write_ftos(options.out_dir, injector_->records());
+  record_.laps = mission_.laps();
+  record_.ftos = injector_->records();
+  record_.reach_errors_m = mission_.reach_errors_m();
   result.ftos = static_cast<std::int64_t>(injector_->records().size());
   return result;
 }

@@ -24,6 +24,7 @@
 #include "controllers/fto/fto_injector.hpp"
 #include "controllers/mission/patrol_mission.hpp"
 #include "sim/metrics/cross_section.hpp"
+#include "sim/metrics/run_metrics.hpp"
 #include "sim/run/robot_world.hpp"
 #include "sim/run/run_folder.hpp"
 #include "sim/run/run_result.hpp"
@@ -45,6 +46,8 @@ class Simulation {
 
   RobotWorld& world() { return world_; }
   const controllers::FtoInjector& injector() const { return *injector_; }
+  /// What the run recorded for its metrics (complete after run()).
+  const metrics::RunRecord& record() const { return record_; }
 
  private:
   Scenario scenario_;
@@ -55,6 +58,7 @@ class Simulation {
   controllers::PatrolMission mission_;
   controllers::CommandLimiter limiter_;
   CrossSectionTracker cross_section_;
+  metrics::RunRecord record_;
   std::atomic<bool> stop_requested_{false};
 };
 

@@ -17,6 +17,7 @@ struct MetricsConfig {
   double aim_s = 2.0;                          ///< sniper's aim time (s)
   double hit_radius_m = 0.3;                   ///< sniper's hit radius (m)
   double heading_change_threshold_deg = 10.0;  ///< a turn above this ends a straight segment
+  bool compare_with_fto_free = true;           ///< also run without FTOs (baseline/) for overheads
 };
 
 }  // namespace protean::sim

@@ -261,6 +261,8 @@ void describe_metrics(FieldVisitor& v, MetricsConfig& m) {
   v.number("hit_radius_m", m.hit_radius_m, positive(), "sniper's hit radius (m)");
   v.number("heading_change_threshold_deg", m.heading_change_threshold_deg, {0.0, 180.0, true, false},
            "a heading change above this ends a straight segment (deg)");
+  v.boolean("compare_with_fto_free", m.compare_with_fto_free,
+            "with FTOs on, also run the scenario without them (into baseline/) for the mission overheads");
 }
 
 void describe_output(FieldVisitor& v, OutputConfig& o) {

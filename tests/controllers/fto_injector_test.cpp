@@ -48,7 +48,8 @@ TEST_CASE("an active FTO is a thin perpendicular segment of length 2 v t_a ahead
   CHECK_THAT(0.5 * (fto.a_m.y() + fto.b_m.y()), WithinAbs(1.0, 1e-12));  // centred
   CHECK_THAT(scan.range_m[ahead(scan)], WithinAbs(0.35 - 0.5 * config.thickness_m, 1e-9));
   CHECK(scan.range_m[0] == 0.5);  // behind: untouched
-  CHECK(fto.avoided);              // it blocks the straight way to the goal
+  CHECK(fto.in_way);               // it blocks the straight way to the goal
+  CHECK_FALSE(fto.avoided);        // only the run knows whether the avoider reacted
   // Each ray reads min(real, fictive): a real obstacle nearer than the FTO stays.
   RangeScan compound = empty_scan();
   compound.range_m[ahead(compound)] = 0.2;

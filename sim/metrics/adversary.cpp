@@ -1,0 +1,89 @@
+#include "sim/metrics/adversary.hpp"
+
+#include <cmath>
+
+#include "controllers/core/types.hpp"
+
+namespace protean::sim::metrics {
+
+std::string_view to_string(Predictor predictor) {
+  return predictor == Predictor::constant_velocity ? "constant_velocity" : "constant_turn_rate";
+}
+
+std::optional<Eigen::Vector2d> predict(const Track& track, std::size_t k, int lead_steps, Predictor predictor) {
+  const std::size_t w = kEstimationWindow;
+  const auto& p = track.position_m;
+  if (k < 2 * w || k >= p.size()) return std::nullopt;
+  const double window_s = static_cast<double>(w) * track.dt_s;
+  const Eigen::Vector2d v = (p[k] - p[k - w]) / window_s;
+  const double lead_s = lead_steps * track.dt_s;
+  if (predictor == Predictor::constant_velocity) return p[k] + v * lead_s;
+  const Eigen::Vector2d v_before = (p[k - w] - p[k - 2 * w]) / window_s;
+  const double speed = v.norm();
+  if (speed < 1e-6 || v_before.norm() < 1e-6) return p[k] + v * lead_s;
+  const double heading = std::atan2(v.y(), v.x());
+  const double rate = controllers::wrap_angle(heading - std::atan2(v_before.y(), v_before.x())) / window_s;
+  if (std::abs(rate) < 1e-9) return p[k] + v * lead_s;
+  // The window's velocity is its chord's: start the arc half a window back in heading.
+  const double h0 = heading + 0.5 * rate * window_s;
+  const double h1 = h0 + rate * lead_s;
+  return p[k] + (speed / rate) * Eigen::Vector2d(std::sin(h1) - std::sin(h0), std::cos(h0) - std::cos(h1));
+}
+
+std::vector<double> prediction_errors(const Track& track, int lead_steps, Predictor predictor) {
+  std::vector<double> errors;
+  const auto& p = track.position_m;
+  for (std::size_t k = 0; k + static_cast<std::size_t>(lead_steps) < p.size(); ++k) {
+    if (const auto guess = predict(track, k, lead_steps, predictor)) {
+      errors.push_back((*guess - p[k + static_cast<std::size_t>(lead_steps)]).norm());
+    }
+  }
+  return errors;
+}
+
+std::optional<double> firing_solution_fraction(const Track& track, int aim_steps, double hit_radius_m,
+                                               Predictor predictor) {
+  std::size_t tries = 0;
+  std::size_t solutions = 0;
+  const auto& p = track.position_m;
+  for (std::size_t k = 0; k + static_cast<std::size_t>(aim_steps) < p.size(); ++k) {
+    if (!predict(track, k, 1, predictor)) continue;
+    ++tries;
+    bool hit = true;
+    for (int j = 1; j <= aim_steps && hit; ++j) {
+      hit = (*predict(track, k, j, predictor) - p[k + static_cast<std::size_t>(j)]).norm() < hit_radius_m;
+    }
+    solutions += hit;
+  }
+  if (tries == 0) return std::nullopt;
+  return static_cast<double>(solutions) / static_cast<double>(tries);
+}
+
+std::vector<double> straight_segment_durations(const Track& track, double threshold_rad, double min_speed_mps) {
+  std::vector<double> durations;
+  const std::size_t w = kEstimationWindow;
+  const auto& p = track.position_m;
+  std::optional<double> start_heading;
+  std::size_t start = 0;
+  for (std::size_t k = w; k < p.size(); ++k) {
+    const Eigen::Vector2d d = p[k] - p[k - w];
+    const bool moving = d.norm() / (static_cast<double>(w) * track.dt_s) >= min_speed_mps;
+    if (!moving) {
+      if (start_heading && k > start) durations.push_back(static_cast<double>(k - start) * track.dt_s);
+      start_heading.reset();
+      continue;
+    }
+    const double heading = std::atan2(d.y(), d.x());
+    if (!start_heading) {
+      start_heading = heading;
+      start = k;
+    } else if (std::abs(controllers::wrap_angle(heading - *start_heading)) > threshold_rad) {
+      durations.push_back(static_cast<double>(k - start) * track.dt_s);
+      start_heading = heading;
+      start = k;
+    }
+  }
+  return durations;
+}
+
+}  // namespace protean::sim::metrics

@@ -1,0 +1,44 @@
+#pragma once
+// What a sniper faces: an observer that sees the robot's position at a fixed rate and
+// predicts where it will be `lead_s` ahead; how wrong that is, and how often the
+// prediction stays within a hit radius over a whole aim window.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace protean::sim::metrics {
+
+/// Positions observed every `dt_s` seconds.
+struct Track {
+  double dt_s = 0.05;
+  std::vector<Eigen::Vector2d> position_m;
+};
+
+enum class Predictor {
+  constant_velocity,   ///< straight on at the velocity of the last window
+  constant_turn_rate,  ///< on an arc at the speed and turn rate of the last windows
+};
+std::string_view to_string(Predictor predictor);
+
+/// Samples the observer uses to estimate velocity (a 0.25 s window at 20 Hz).
+inline constexpr int kEstimationWindow = 5;
+
+/// Where `predictor`, seeing samples up to `k`, expects the robot `lead_steps` later.
+std::optional<Eigen::Vector2d> predict(const Track& track, std::size_t k, int lead_steps, Predictor predictor);
+
+/// Prediction errors (m) over the whole track for a lead of `lead_steps` samples.
+std::vector<double> prediction_errors(const Track& track, int lead_steps, Predictor predictor);
+
+/// Fraction of observation times at which the predictions for every sample of the next
+/// `aim_steps` stay within `hit_radius_m` of where the robot really is.
+std::optional<double> firing_solution_fraction(const Track& track, int aim_steps, double hit_radius_m,
+                                               Predictor predictor);
+
+/// Durations (s) of straight segments: a segment ends when the heading of motion has
+/// turned more than `threshold_rad` from its start. Samples slower than `min_speed_mps`
+/// (stops, turns in place) end a segment and start none.
+std::vector<double> straight_segment_durations(const Track& track, double threshold_rad, double min_speed_mps = 0.05);
+
+}  // namespace protean::sim::metrics

@@ -1,0 +1,144 @@
+#include "sim/metrics/run_metrics.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/metrics/fto_intervals.hpp"
+#include "sim/metrics/statistics.hpp"
+
+namespace protean::sim::metrics {
+
+namespace {
+
+/// Path length of the track between times a and b.
+double path_length_m(const RunRecord& record, double a_s, double b_s) {
+  double length = 0.0;
+  const auto& p = record.track.position_m;
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    if (record.track_t_s[k] > a_s && record.track_t_s[k] <= b_s) length += (p[k] - p[k - 1]).norm();
+  }
+  return length;
+}
+
+nlohmann::ordered_json value(const std::optional<double>& v) { return v ? nlohmann::ordered_json(*v) : nullptr; }
+
+}  // namespace
+
+std::optional<Baseline> baseline_of(const RunRecord& record) {
+  if (record.laps.empty()) return std::nullopt;
+  Baseline baseline;
+  for (const auto& lap : record.laps) {
+    baseline.mean_lap_s += lap.end_s - lap.start_s;
+    baseline.mean_lap_path_m += path_length_m(record, lap.start_s, lap.end_s);
+  }
+  baseline.mean_lap_s /= static_cast<double>(record.laps.size());
+  baseline.mean_lap_path_m /= static_cast<double>(record.laps.size());
+  return baseline;
+}
+
+RunMetrics compute_run_metrics(const Scenario& scenario, const RunRecord& record,
+                               const std::optional<Baseline>& baseline) {
+  RunMetrics m;
+  const auto& fto = scenario.fto;
+  m.mtbfto_eq6_s = mtbfto_eq6_s(fto.t_s_range_s, fto.t_a_range_s);
+  m.mtbfto_expected_s = mtbfto_expected_s(fto.t_s_range_s, fto.t_a_range_s);
+  std::vector<double> appeared;
+  std::vector<double> avoided;
+  for (const auto& f : record.ftos) {
+    appeared.push_back(f.tau_s);
+    if (f.avoided) avoided.push_back(f.tau_s);
+  }
+  m.ftos = static_cast<std::int64_t>(appeared.size());
+  m.ftos_avoided = static_cast<std::int64_t>(avoided.size());
+  m.mtbfto_measured_s = mean_interval_s(appeared);
+  m.mtbfto_avoided_s = mean_interval_s(avoided);
+
+  std::vector<double> crossings;
+  for (const auto& c : record.crossings) {
+    if (c) crossings.push_back(*c);
+  }
+  const int other = scenario.metrics.cross_section_axis == CrossSectionAxis::x ? 1 : 0;
+  m.rmsd_m = rms_deviation(crossings, scenario.metrics.cross_section_point_m[other]);
+  m.crossings = static_cast<std::int64_t>(crossings.size());
+
+  if (const auto own = baseline_of(record)) {
+    m.mean_lap_s = own->mean_lap_s;
+    m.mean_lap_path_m = own->mean_lap_path_m;
+    if (baseline && baseline->mean_lap_s > 0.0) {
+      m.lap_time_overhead_pct = 100.0 * (own->mean_lap_s / baseline->mean_lap_s - 1.0);
+      m.path_length_overhead_pct = 100.0 * (own->mean_lap_path_m / baseline->mean_lap_path_m - 1.0);
+    }
+  }
+  if (!record.reach_errors_m.empty()) {
+    m.max_reach_error_m = *std::max_element(record.reach_errors_m.begin(), record.reach_errors_m.end());
+  }
+  m.min_clearance_m = record.min_clearance_m;
+
+  const double dt = record.track.dt_s;
+  for (const double lead_s : scenario.metrics.lead_times_s) {
+    const int steps = std::max(1, static_cast<int>(std::lround(lead_s / dt)));
+    const auto cv = prediction_errors(record.track, steps, Predictor::constant_velocity);
+    const auto ctr = prediction_errors(record.track, steps, Predictor::constant_turn_rate);
+    m.lead_errors.push_back({lead_s, quantile(cv, 0.5), quantile(cv, 0.9), quantile(ctr, 0.5), quantile(ctr, 0.9)});
+  }
+  const int aim_steps = std::max(1, static_cast<int>(std::lround(scenario.metrics.aim_s / dt)));
+  m.firing_fraction_cv = firing_solution_fraction(record.track, aim_steps, scenario.metrics.hit_radius_m,
+                                                  Predictor::constant_velocity);
+  m.firing_fraction_ctr = firing_solution_fraction(record.track, aim_steps, scenario.metrics.hit_radius_m,
+                                                   Predictor::constant_turn_rate);
+  // Moving means at least 40 % of the cruise speed: an in-place turn moves the chassis
+  // centre on a small circle round the axle, and that is no straight run to aim at.
+  const auto all_segments = straight_segment_durations(
+      record.track, scenario.metrics.heading_change_threshold_deg * std::numbers::pi / 180.0,
+      0.4 * scenario.controller.cruise_speed_mps);
+  std::vector<double> segments;
+  double aimable_s = 0.0;
+  for (const double d : all_segments) {
+    if (d >= RunMetrics::kMinStraightS) segments.push_back(d);
+    if (d >= scenario.metrics.aim_s) aimable_s += d;
+  }
+  const double run_s = static_cast<double>(record.track.position_m.size()) * record.track.dt_s;
+  if (run_s > 0.0) m.straight_time_fraction = aimable_s / run_s;
+  m.straight_segments = static_cast<std::int64_t>(segments.size());
+  m.straight_median_s = quantile(segments, 0.5);
+  m.straight_p90_s = quantile(segments, 0.9);
+  m.straight_mean_s = mean(segments);
+  return m;
+}
+
+nlohmann::ordered_json to_json(const RunMetrics& m) {
+  nlohmann::ordered_json j;
+  j["mtbfto_eq6_s"] = m.mtbfto_eq6_s;
+  j["mtbfto_expected_s"] = m.mtbfto_expected_s;
+  j["mtbfto_measured_s"] = value(m.mtbfto_measured_s);
+  j["mtbfto_avoided_s"] = value(m.mtbfto_avoided_s);
+  j["ftos"] = m.ftos;
+  j["ftos_avoided"] = m.ftos_avoided;
+  j["rmsd_m"] = value(m.rmsd_m);
+  j["crossings"] = m.crossings;
+  j["mean_lap_s"] = value(m.mean_lap_s);
+  j["mean_lap_path_m"] = value(m.mean_lap_path_m);
+  j["lap_time_overhead_pct"] = value(m.lap_time_overhead_pct);
+  j["path_length_overhead_pct"] = value(m.path_length_overhead_pct);
+  j["max_reach_error_m"] = value(m.max_reach_error_m);
+  j["min_clearance_m"] = value(m.min_clearance_m);
+  nlohmann::ordered_json leads = nlohmann::ordered_json::array();
+  for (const auto& l : m.lead_errors) {
+    leads.push_back({{"lead_s", l.lead_s},
+                     {"cv_median_m", value(l.cv_median_m)},
+                     {"cv_p90_m", value(l.cv_p90_m)},
+                     {"ctr_median_m", value(l.ctr_median_m)},
+                     {"ctr_p90_m", value(l.ctr_p90_m)}});
+  }
+  j["prediction_errors"] = leads;
+  j["firing_fraction_cv"] = value(m.firing_fraction_cv);
+  j["firing_fraction_ctr"] = value(m.firing_fraction_ctr);
+  j["straight_segments"] = m.straight_segments;
+  j["straight_time_fraction"] = value(m.straight_time_fraction);
+  j["straight_median_s"] = value(m.straight_median_s);
+  j["straight_p90_s"] = value(m.straight_p90_s);
+  j["straight_mean_s"] = value(m.straight_mean_s);
+  return j;
+}
+
+}  // namespace protean::sim::metrics

@@ -1,0 +1,70 @@
+#pragma once
+// Every metric of one run, from what the run recorded: the paper's two numbers (MTBFTO,
+// RMSD at the cross-section), the mission's cost, and the adversary's view.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "controllers/fto/fto_injector.hpp"
+#include "controllers/mission/patrol_mission.hpp"
+#include "sim/metrics/adversary.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace protean::sim::metrics {
+
+/// What a run records for its metrics.
+struct RunRecord {
+  Track track;                                 ///< chassis position at the sensing rate
+  std::vector<double> track_t_s;               ///< time of each track sample
+  std::vector<controllers::LapRecord> laps;
+  std::vector<std::optional<double>> crossings;  ///< per lap, at the cross-section
+  std::vector<controllers::FtoRecord> ftos;
+  std::vector<double> reach_errors_m;          ///< distance to each waypoint when reached
+  std::optional<double> min_clearance_m;       ///< least real range seen by the sensor
+};
+
+/// The FTO-free run of the same scenario, for the mission's overheads.
+struct Baseline {
+  double mean_lap_s = 0.0;
+  double mean_lap_path_m = 0.0;
+};
+
+struct LeadErrors {
+  double lead_s = 0.0;
+  std::optional<double> cv_median_m, cv_p90_m, ctr_median_m, ctr_p90_m;
+};
+
+struct RunMetrics {
+  double mtbfto_eq6_s = 0.0;
+  double mtbfto_expected_s = 0.0;
+  std::optional<double> mtbfto_measured_s;
+  std::optional<double> mtbfto_avoided_s;  ///< between FTOs that were in the robot's way
+  std::int64_t ftos = 0;
+  std::int64_t ftos_avoided = 0;
+  std::optional<double> rmsd_m;
+  std::int64_t crossings = 0;
+  std::optional<double> mean_lap_s;
+  std::optional<double> mean_lap_path_m;
+  std::optional<double> lap_time_overhead_pct;
+  std::optional<double> path_length_overhead_pct;
+  std::optional<double> max_reach_error_m;
+  std::optional<double> min_clearance_m;
+  std::vector<LeadErrors> lead_errors;
+  std::optional<double> firing_fraction_cv;
+  std::optional<double> firing_fraction_ctr;
+  std::int64_t straight_segments = 0;      ///< straight runs of at least kMinStraightS
+  std::optional<double> straight_time_fraction;  ///< share of the run in straight runs >= aim_s
+  static constexpr double kMinStraightS = 0.5;    ///< shorter "segments" are pieces of a curve
+  std::optional<double> straight_median_s, straight_p90_s, straight_mean_s;
+};
+
+RunMetrics compute_run_metrics(const Scenario& scenario, const RunRecord& record,
+                               const std::optional<Baseline>& baseline);
+
+/// Mean lap time and path length of a run (empty without a complete lap).
+std::optional<Baseline> baseline_of(const RunRecord& record);
+
+nlohmann::ordered_json to_json(const RunMetrics& metrics);
+
+}  // namespace protean::sim::metrics
