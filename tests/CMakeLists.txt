@@ -35,6 +35,7 @@ catch_discover_tests(protean_controllers_tests TEST_PREFIX "controllers: " PROPE
 
 protean_add_test_binary(protean_sim_tests
   sim/diff_drive_robot_test.cpp
+  sim/metrics_test.cpp
   sim/mesh_loader_test.cpp
   sim/range_sensor_test.cpp
   sim/robot_description_test.cpp

@@ -1,9 +1,11 @@
 add_executable(protean
   protean/check_command.cpp
+  protean/job_pool.cpp
   protean/main.cpp
   protean/progress_bar.cpp
   protean/run_command.cpp
   protean/schema_command.cpp
+  protean/table1_command.cpp
 )
 target_include_directories(protean PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(protean PRIVATE protean_sim CLI11::CLI11)

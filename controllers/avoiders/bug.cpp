@@ -30,7 +30,8 @@ void BugAvoider::reset_goal() {
 DriveCommand BugAvoider::step(const Pose2& pose, const RangeScan& scan, const Eigen::Vector2d& goal_m, double) {
   to_world(pose, scan, points_);
   const double body = BoundaryFollowerConfig::kBodyShare * config_.clearance_m;
-  return guard_speed(decide(pose, goal_m), pose, points_, {body, config_.clearance_m - 0.02, config_.clearance_m + 0.1});
+  return guard_speed(decide(pose, goal_m), pose, points_,
+                     {body, config_.clearance_m - 0.02, config_.clearance_m + 0.1, body + 0.02});
 }
 
 DriveCommand BugAvoider::decide(const Pose2& pose, const Eigen::Vector2d& goal_m) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace protean::controllers {
 
@@ -21,6 +22,16 @@ double free_distance_ahead(const Pose2& pose, const ScanPoints& points, double h
 
 DriveCommand guard_speed(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
                          const SpeedGuardConfig& config) {
+  const Eigen::Vector2d x = pose.position_m();
+  std::optional<Eigen::Vector2d> nearest;
+  for (std::size_t i = 0; i < points.point_W.size(); ++i) {
+    if (points.hit[i] && (!nearest || (points.point_W[i] - x).norm() < (*nearest - x).norm())) nearest = points.point_W[i];
+  }
+  if (nearest && (*nearest - x).norm() < config.too_close_m) {
+    const bool ahead = (*nearest - x).dot(pose.heading()) > 0.0;
+    return {ahead ? -config.creep_mps : config.creep_mps,
+            std::clamp(command.omega_radps, -config.creep_yaw_rate_radps, config.creep_yaw_rate_radps)};
+  }
   if (command.v_mps <= 0.0) return command;
   const double free = free_distance_ahead(pose, points, config.half_width_m);
   const double scale = std::clamp((free - config.stop_m) / (config.slow_m - config.stop_m), 0.0, 1.0);

@@ -15,7 +15,7 @@ TangentBug::TangentBug(const TangentBugConfig& config, const GoToGoalConfig& ste
       steering_(steering),
       follower_({config.clearance_m, config.follow_gain, steering}),
       guard_{BoundaryFollowerConfig::kBodyShare * config.clearance_m, config.clearance_m - 0.02,
-             config.clearance_m + 0.1} {}
+             config.clearance_m + 0.1, BoundaryFollowerConfig::kBodyShare * config.clearance_m + 0.02} {}
 
 void TangentBug::reset_goal() {
   mode_ = Mode::to_goal;
@@ -47,7 +47,11 @@ DriveCommand TangentBug::step(const Pose2& pose, const RangeScan& scan, const Ei
 DriveCommand TangentBug::decide(const Pose2& pose, const Eigen::Vector2d& goal_m) {
   const Eigen::Vector2d x = pose.position_m();
   const double half_width = kCorridorShare * config_.clearance_m;
-  const bool goal_clear = corridor_clear(points_, x, goal_m, half_width);
+  // Hysteresis: once avoiding, the way to the goal must be clear by the whole clearance
+  // to count as clear, or an obstacle corner on the corridor's edge makes the mode
+  // flicker tick by tick and the robot stand turning back and forth.
+  const double goal_half_width = mode_ == Mode::to_goal ? half_width : config_.clearance_m;
+  const bool goal_clear = corridor_clear(points_, x, goal_m, goal_half_width);
 
   if (mode_ == Mode::follow) {
     d_followed_m_ = std::min(d_followed_m_, closest_hit_distance(points_, goal_m));

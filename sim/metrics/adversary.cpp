@@ -59,8 +59,12 @@ std::optional<double> firing_solution_fraction(const Track& track, int aim_steps
   return static_cast<double>(solutions) / static_cast<double>(tries);
 }
 
-std::vector<double> straight_segment_durations(const Track& track, double threshold_rad, double min_speed_mps) {
+std::vector<double> straight_segment_durations(const Track& track, double threshold_rad, double min_speed_mps,
+                                               double min_duration_s) {
   std::vector<double> durations;
+  auto keep = [&](double d) {
+    if (d >= min_duration_s) durations.push_back(d);
+  };
   const std::size_t w = kEstimationWindow;
   const auto& p = track.position_m;
   std::optional<double> start_heading;
@@ -69,7 +73,7 @@ std::vector<double> straight_segment_durations(const Track& track, double thresh
     const Eigen::Vector2d d = p[k] - p[k - w];
     const bool moving = d.norm() / (static_cast<double>(w) * track.dt_s) >= min_speed_mps;
     if (!moving) {
-      if (start_heading && k > start) durations.push_back(static_cast<double>(k - start) * track.dt_s);
+      if (start_heading && k > start) keep(static_cast<double>(k - start) * track.dt_s);
       start_heading.reset();
       continue;
     }
@@ -78,7 +82,7 @@ std::vector<double> straight_segment_durations(const Track& track, double thresh
       start_heading = heading;
       start = k;
     } else if (std::abs(controllers::wrap_angle(heading - *start_heading)) > threshold_rad) {
-      durations.push_back(static_cast<double>(k - start) * track.dt_s);
+      keep(static_cast<double>(k - start) * track.dt_s);
       start_heading = heading;
       start = k;
     }

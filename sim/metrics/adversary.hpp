@@ -36,9 +36,11 @@ std::vector<double> prediction_errors(const Track& track, int lead_steps, Predic
 std::optional<double> firing_solution_fraction(const Track& track, int aim_steps, double hit_radius_m,
                                                Predictor predictor);
 
-/// Durations (s) of straight segments: a segment ends when the heading of motion has
-/// turned more than `threshold_rad` from its start. Samples slower than `min_speed_mps`
-/// (stops, turns in place) end a segment and start none.
-std::vector<double> straight_segment_durations(const Track& track, double threshold_rad, double min_speed_mps = 0.05);
+/// Durations (s) of straight runs: a run ends when the heading of motion has turned more
+/// than `threshold_rad` from its start. Samples slower than `min_speed_mps` (stops, turns
+/// in place) end a run and start none. Runs shorter than `min_duration_s` are pieces of
+/// a curve (the heading window straddling a turn) and are left out.
+std::vector<double> straight_segment_durations(const Track& track, double threshold_rad, double min_speed_mps = 0.05,
+                                               double min_duration_s = 0.5);
 
 }  // namespace protean::sim::metrics

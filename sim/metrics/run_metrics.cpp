@@ -88,13 +88,11 @@ RunMetrics compute_run_metrics(const Scenario& scenario, const RunRecord& record
                                                    Predictor::constant_turn_rate);
   // Moving means at least 40 % of the cruise speed: an in-place turn moves the chassis
   // centre on a small circle round the axle, and that is no straight run to aim at.
-  const auto all_segments = straight_segment_durations(
+  const auto segments = straight_segment_durations(
       record.track, scenario.metrics.heading_change_threshold_deg * std::numbers::pi / 180.0,
       0.4 * scenario.controller.cruise_speed_mps);
-  std::vector<double> segments;
   double aimable_s = 0.0;
-  for (const double d : all_segments) {
-    if (d >= RunMetrics::kMinStraightS) segments.push_back(d);
+  for (const double d : segments) {
     if (d >= scenario.metrics.aim_s) aimable_s += d;
   }
   const double run_s = static_cast<double>(record.track.position_m.size()) * record.track.dt_s;

@@ -53,9 +53,8 @@ struct RunMetrics {
   std::vector<LeadErrors> lead_errors;
   std::optional<double> firing_fraction_cv;
   std::optional<double> firing_fraction_ctr;
-  std::int64_t straight_segments = 0;      ///< straight runs of at least kMinStraightS
+  std::int64_t straight_segments = 0;      ///< straight runs of 0.5 s or more
   std::optional<double> straight_time_fraction;  ///< share of the run in straight runs >= aim_s
-  static constexpr double kMinStraightS = 0.5;    ///< shorter "segments" are pieces of a curve
   std::optional<double> straight_median_s, straight_p90_s, straight_mean_s;
 };
 

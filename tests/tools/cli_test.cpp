@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "sim/scenario/scenario_loader.hpp"
@@ -192,4 +193,36 @@ TEST_CASE("an avoider from a plugin library drives the robot", "[cli][plugin]") 
   const auto missing = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --plugin /nonexistent.so");
   CHECK(missing.exit_status == 2);
   CHECK_THAT(missing.output, Catch::Contains("--plugin /nonexistent.so"));
+}
+
+TEST_CASE("table1 runs end to end and every number it writes is finite", "[cli][table1]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "t1";
+  const auto result = run_protean("table1 --laps 2 --cases 1,5 --quiet --jobs 2 --out '" + out.string() + "'");
+  INFO(result.output);
+  REQUIRE(result.exit_status == 0);
+  REQUIRE(fs::exists(out / "table1.md"));
+  const std::string md = read_file(out / "table1.md");
+  CHECK_THAT(md, Catch::Contains("| FTO-free |"));
+  CHECK_THAT(md, Catch::Contains("| 5 | 2-20 | 0.3-5.0 | 11.35 | 13.65 |"));
+  std::istringstream csv(read_file(out / "table1.csv"));
+  std::string line;
+  std::getline(csv, line);
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    std::stringstream cells(line);
+    std::string cell;
+    std::getline(cells, cell, ',');  // the case label
+    int filled = 0;
+    for (int column = 1; std::getline(cells, cell, ','); ++column) {
+      if (cell.empty()) continue;
+      INFO("row " << rows << " column " << column << ": '" << cell << "'");
+      const double value = std::stod(cell);
+      CHECK(std::isfinite(value));
+      ++filled;
+    }
+    CHECK(filled > 10);
+  }
+  CHECK(rows == 3);  // the FTO-free baseline and cases 1 and 5
 }

@@ -25,5 +25,6 @@ struct Command {
 Command add_check_command(CLI::App& app);
 Command add_run_command(CLI::App& app);
 Command add_schema_command(CLI::App& app);
+Command add_table1_command(CLI::App& app);
 
 }  // namespace protean::tools

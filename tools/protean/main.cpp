@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   using namespace protean::tools;
   CLI::App app{"protean: a patrol robot made unpredictable by fictive-temporary obstacles"};
   app.require_subcommand(1, 1);
-  const std::vector<Command> commands{add_run_command(app), add_check_command(app),
+  const std::vector<Command> commands{add_run_command(app), add_check_command(app), add_table1_command(app),
                                       add_schema_command(app)};
   try {
     app.parse(argc, argv);

@@ -26,6 +26,7 @@ struct RunCommandOptions {
   std::int64_t laps = -1;
   bool quiet = false;
   bool no_render = false;
+  std::string progress_file;
 };
 
 /// The simulation a SIGINT/SIGTERM should stop (one run per process at a time).
@@ -87,9 +88,16 @@ int run(const RunCommandOptions& options) {
   }
 
   ProgressBar bar("run " + scenario.name, !options.quiet);
-  run_options.on_progress = [&bar](const sim::RunProgress& p) {
+  run_options.on_progress = [&bar, &options](const sim::RunProgress& p) {
     bar.update(p.fraction, "t=" + std::to_string(static_cast<long>(p.sim_time_s)) + " s, laps " +
                                std::to_string(p.laps_completed));
+    if (!options.progress_file.empty()) {
+      std::FILE* file = std::fopen(options.progress_file.c_str(), "w");  // a parent polls it
+      if (file) {
+        std::fprintf(file, "%.4f\n", p.fraction);
+        std::fclose(file);
+      }
+    }
   };
   g_running.store(simulation.get());
   std::signal(SIGINT, stop_running_simulation);
@@ -128,6 +136,8 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("--plugin", options->plugins, "load avoiders or sensor filters from a shared library (repeatable)");
   sub->add_flag("--quiet,-q", options->quiet, "no progress bar, no summary line");
   sub->add_flag("--no-render", options->no_render, "do not render images (sets output.render=false)");
+  sub->add_option("--progress-file", options->progress_file, "write the fraction done to this file now and then")
+      ->group("");  // for parents such as table1 and sweep
   return {sub, [options]() { return run(*options); }};
 }
 

@@ -1,0 +1,114 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "sim/metrics/adversary.hpp"
+#include "sim/metrics/cross_section.hpp"
+#include "sim/metrics/fto_intervals.hpp"
+#include "sim/metrics/paper_table1.hpp"
+#include "sim/metrics/statistics.hpp"
+
+using namespace protean::sim;
+using namespace protean::sim::metrics;
+using Catch::Matchers::WithinAbs;
+
+TEST_CASE("eq. 6 and the expected interval for the paper's eight cases", "[metrics]") {
+  // Expected interval by hand: (t_s,min + t_s,max) / 2 + (t_a,min + t_a,max) / 2.
+  const double expected[] = {12.4, 8.9, 6.4, 4.9, 13.65, 10.15, 7.65, 6.15};
+  for (const auto& c : kPaperTable1) {
+    INFO("case " << c.number);
+    const Eigen::Vector2d ts(c.t_s_min_s, c.t_s_max_s);
+    const Eigen::Vector2d ta(c.t_a_min_s, c.t_a_max_s);
+    CHECK_THAT(mtbfto_eq6_s(ts, ta), WithinAbs(c.paper_mtbfto_s, 1e-12));
+    CHECK_THAT(mtbfto_expected_s(ts, ta), WithinAbs(expected[c.number - 1], 1e-12));
+  }
+  CHECK(mean_interval_s({1.0, 4.0, 10.0}) == 4.5);
+  CHECK_FALSE(mean_interval_s({1.0}));
+}
+
+TEST_CASE("RMSD of known crossings (eq. 8)", "[metrics]") {
+  CHECK_THAT(*rms_deviation({1.1, 0.9, 1.2}, 1.0), WithinAbs(std::sqrt((0.01 + 0.01 + 0.04) / 3.0), 1e-12));
+  CHECK(*rms_deviation({1.0, 1.0}, 1.0) == 0.0);
+  CHECK_FALSE(rms_deviation({}, 1.0));
+}
+
+TEST_CASE("cross-section crossings are interpolated, also at a sample boundary", "[metrics]") {
+  MetricsConfig config;  // the line x = 4, P = (4, 1)
+  CrossSectionTracker between(config);
+  between.observe({3.9, 1.0});
+  between.observe({4.1, 1.2});
+  CHECK_THAT(*between.take_lap_crossing(), WithinAbs(1.1, 1e-12));
+  CHECK_FALSE(between.take_lap_crossing());  // taken once per lap
+
+  CrossSectionTracker on_line(config);  // a sample exactly on the line counts once
+  on_line.observe({3.8, 0.8});
+  on_line.observe({4.0, 0.9});
+  on_line.observe({4.2, 1.0});
+  CHECK_THAT(*on_line.take_lap_crossing(), WithinAbs(0.9, 1e-12));
+
+  CrossSectionTracker twice(config);  // the far side of the contour crosses too: nearest to P wins
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(3, 1.3), Eigen::Vector2d(5, 1.3), Eigen::Vector2d(5, 11), Eigen::Vector2d(3, 11)}) {
+    twice.observe(p);
+  }
+  CHECK_THAT(*twice.take_lap_crossing(), WithinAbs(1.3, 1e-12));
+}
+
+namespace {
+
+Track make_track(const std::function<Eigen::Vector2d(double)>& path, double duration_s) {
+  Track track;
+  track.dt_s = 0.05;
+  for (double t = 0.0; t <= duration_s + 1e-9; t += track.dt_s) track.position_m.push_back(path(t));
+  return track;
+}
+
+/// A zig-zag at 0.25 m/s, turning 90 degrees every `leg_s`.
+Eigen::Vector2d zigzag(double t, double leg_s) {
+  const double v = 0.25;
+  const int leg = static_cast<int>(t / leg_s);
+  const double in_leg = t - leg * leg_s;
+  const double d = v * leg_s / std::sqrt(2.0);
+  Eigen::Vector2d p(leg * d, 0.0);
+  const double s = in_leg * v / std::sqrt(2.0);
+  p.x() += s;
+  p.y() = (leg % 2 == 0) ? s : d - s;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("the adversary predicts a straight line and fails on a zig-zag", "[metrics][adversary]") {
+  const Track straight = make_track([](double t) { return Eigen::Vector2d(0.25 * t, 1.0); }, 60.0);
+  const Track zig = make_track([](double t) { return zigzag(t, 2.0); }, 60.0);
+  for (const auto predictor : {Predictor::constant_velocity, Predictor::constant_turn_rate}) {
+    INFO(to_string(predictor));
+    CHECK(*quantile(prediction_errors(straight, 40, predictor), 0.9) < 1e-9);
+    CHECK(*quantile(prediction_errors(zig, 40, predictor), 0.5) > 0.1);
+    CHECK(*firing_solution_fraction(straight, 40, 0.05, predictor) == 1.0);
+    double previous = -1.0;
+    for (const double radius : {0.02, 0.1, 0.3, 1.0}) {
+      const double fraction = *firing_solution_fraction(zig, 40, radius, predictor);
+      CHECK(fraction >= previous);  // a bigger target is never harder to hit
+      previous = fraction;
+    }
+    CHECK(*firing_solution_fraction(zig, 40, 0.02, predictor) < 0.5);
+  }
+}
+
+TEST_CASE("the constant-turn-rate predictor follows an arc that defeats constant velocity", "[metrics][adversary]") {
+  const Track arc = make_track([](double t) { return Eigen::Vector2d(2.0 * std::cos(0.125 * t), 2.0 * std::sin(0.125 * t)); }, 40.0);
+  const double cv = *quantile(prediction_errors(arc, 40, Predictor::constant_velocity), 0.5);
+  const double ctr = *quantile(prediction_errors(arc, 40, Predictor::constant_turn_rate), 0.5);
+  CHECK(ctr < 0.01);
+  CHECK(cv > 10 * ctr);
+}
+
+TEST_CASE("straight runs: one long run on a line, leg-long runs on a zig-zag", "[metrics][adversary]") {
+  const Track straight = make_track([](double t) { return Eigen::Vector2d(0.25 * t, 1.0); }, 30.0);
+  const auto one = straight_segment_durations(straight, 10.0 * std::numbers::pi / 180.0);
+  CHECK(one.size() <= 1);  // the last run has no end: it is not counted
+  const Track zig = make_track([](double t) { return zigzag(t, 2.0); }, 30.0);
+  const auto legs = straight_segment_durations(zig, 10.0 * std::numbers::pi / 180.0);
+  REQUIRE(legs.size() >= 10);
+  CHECK_THAT(*quantile(legs, 0.5), WithinAbs(2.0, 0.3));  // a leg less the heading window
+}

@@ -1,0 +1,301 @@
+// protean table1: the paper's Table 1 reproduced on our physics, with the adversary's
+// view and the mission's cost, in parallel runs.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <chrono>
+#include <map>
+#include <sstream>
+#include <thread>
+#include <string>
+#include <vector>
+
+#include "sim/metrics/fto_intervals.hpp"
+#include "sim/metrics/paper_table1.hpp"
+#include "sim/metrics/statistics.hpp"
+#include "sim/run/atomic_file.hpp"
+#include "sim/scenario/number_format.hpp"
+#include "sim/scenario/scenario_loader.hpp"
+#include "tools/protean/commands.hpp"
+#include "tools/protean/job_pool.hpp"
+
+namespace protean::tools {
+
+namespace {
+
+namespace fs = std::filesystem;
+using sim::metrics::kPaperTable1;
+using sim::metrics::PaperCase;
+
+struct Table1Options {
+  std::string world = (sim::scenario::worlds_dir() / "paper_empty.yaml").string();
+  std::string out_dir;
+  std::int64_t laps = 40;
+  std::vector<int> cases{1, 2, 3, 4, 5, 6, 7, 8};
+  std::string source = "cat_map";
+  std::string avoider = "tangent_bug";
+  int repeat = 1;
+  int jobs = 0;
+  bool quiet = false;
+  std::vector<std::string> overrides;
+};
+
+/// Seed r of a repeat: the paper's seed first, then others off the short orbits.
+std::string seed_override(const std::string& source, int r) {
+  if (source == "mt19937") return "seed=" + std::to_string(r + 1);
+  const double x = std::fmod(0.18 + 0.1234567891 * r, 1.0);
+  const double y = std::fmod(0.35 + 0.0987654321 * r, 1.0);
+  return "fto.seed_xy=[" + sim::scenario::format_number(x) + ", " + sim::scenario::format_number(y) + "]";
+}
+
+struct Row {
+  std::string label;
+  const PaperCase* paper = nullptr;
+  std::vector<nlohmann::json> summaries;  // one per repeat
+};
+
+std::optional<double> metric(const nlohmann::json& summary, const std::string& key) {
+  if (!summary.contains("metrics")) return std::nullopt;
+  const auto& m = summary["metrics"];
+  if (!m.contains(key) || !m[key].is_number()) return std::nullopt;
+  return m[key].get<double>();
+}
+
+std::optional<double> lead_metric(const nlohmann::json& summary, double lead_s, const std::string& key) {
+  if (!summary.contains("metrics")) return std::nullopt;
+  for (const auto& l : summary["metrics"]["prediction_errors"]) {
+    if (std::abs(l["lead_s"].get<double>() - lead_s) < 1e-9 && l[key].is_number()) return l[key].get<double>();
+  }
+  return std::nullopt;
+}
+
+/// Mean over the repeats, and the sample standard deviation when there are several.
+std::pair<std::optional<double>, std::optional<double>> spread(const std::vector<std::optional<double>>& values) {
+  std::vector<double> present;
+  for (const auto& v : values) {
+    if (v) present.push_back(*v);
+  }
+  const auto mean = sim::metrics::mean(present);
+  if (!mean || present.size() < 2) return {mean, std::nullopt};
+  double sum = 0.0;
+  for (const double v : present) sum += (v - *mean) * (v - *mean);
+  return {mean, std::sqrt(sum / static_cast<double>(present.size() - 1))};
+}
+
+std::string fixed(const std::optional<double>& v, int digits) {
+  if (!v) return "";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, *v);
+  return buffer;
+}
+
+struct Column {
+  std::string name;
+  std::string key;     // summary metric, or "" for derived ones below
+  double lead_s = 0.0; // for prediction-error columns
+  int digits = 3;
+};
+
+int table1(const Table1Options& options) {
+  for (const int c : options.cases) {
+    if (c < 1 || c > 8) {
+      std::fprintf(stderr, "protean: --cases: expected case numbers 1 to 8, found %d\n", c);
+      return kExitBadInput;
+    }
+  }
+  const std::string world_name = fs::path(options.world).stem().string();
+  const fs::path out = options.out_dir.empty() ? fs::path("runs") / ("table1-" + world_name) : fs::path(options.out_dir);
+  // Validate the world and every case's settings before starting anything.
+  std::vector<std::string> common = options.overrides;
+  common.insert(common.end(), {"mission.laps=" + std::to_string(options.laps), "fto.source=" + options.source,
+                               "controller.avoider=" + options.avoider, "metrics.compare_with_fto_free=false",
+                               "output.render=false"});
+  sim::Scenario world;
+  try {
+    world = sim::scenario::load_scenario_file(options.world, common);
+  } catch (const sim::scenario::ScenarioError& e) {
+    std::fprintf(stderr, "protean: %s\n", e.what());
+    return kExitBadInput;
+  }
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) {
+    std::fprintf(stderr, "protean: cannot create %s: %s\n", out.string().c_str(), ec.message().c_str());
+    return kExitBadInput;
+  }
+
+  std::vector<Row> rows;
+  std::vector<Job> jobs;
+  std::vector<std::pair<std::size_t, std::string>> job_dirs;  // row, run folder
+  auto add_job = [&](std::size_t row, const std::string& name, const std::vector<std::string>& sets) {
+    const fs::path dir = out / name;
+    Job job;
+    job.arguments = {"run", options.world, "--quiet", "--out", dir.string(), "--progress-file", (out / (name + ".progress")).string()};
+    for (const auto& s : common) job.arguments.insert(job.arguments.end(), {"--set", s});
+    for (const auto& s : sets) job.arguments.insert(job.arguments.end(), {"--set", s});
+    job.progress_file = (out / (name + ".progress")).string();
+    job.log_file = (out / (name + ".log")).string();
+    jobs.push_back(job);
+    job_dirs.emplace_back(row, dir.string());
+  };
+  rows.push_back({"FTO-free", nullptr, {}});
+  add_job(0, "baseline", {"fto.enabled=false"});
+  for (const int c : options.cases) {
+    const PaperCase& paper = kPaperTable1[static_cast<std::size_t>(c - 1)];
+    rows.push_back({std::to_string(c), &paper, {}});
+    for (int r = 0; r < options.repeat; ++r) {
+      add_job(rows.size() - 1, "case" + std::to_string(c) + (options.repeat > 1 ? "-r" + std::to_string(r + 1) : ""),
+              {"fto.t_s_range_s=[" + sim::scenario::format_number(paper.t_s_min_s) + ", " +
+                   sim::scenario::format_number(paper.t_s_max_s) + "]",
+               "fto.t_a_range_s=[" + sim::scenario::format_number(paper.t_a_min_s) + ", " +
+                   sim::scenario::format_number(paper.t_a_max_s) + "]",
+               seed_override(options.source, r)});
+    }
+  }
+
+  const int parallel = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const auto start = std::chrono::steady_clock::now();
+  run_jobs(jobs, parallel, "table1 " + world_name, !options.quiet);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  int failures = 0;
+  for (const auto& job : jobs) fs::remove(job.progress_file, ec);
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    std::ifstream in(fs::path(job_dirs[i].second) / "summary.json");
+    if (jobs[i].exit_status != 0 || !in) {
+      ++failures;
+      std::fprintf(stderr, "protean: run %s ended with status %d (see %s)\n", job_dirs[i].second.c_str(),
+                   jobs[i].exit_status, jobs[i].log_file.c_str());
+      if (!in) continue;
+    }
+    rows[job_dirs[i].first].summaries.push_back(nlohmann::json::parse(in));
+  }
+
+  const double baseline_lap = rows[0].summaries.empty() ? 0.0 : metric(rows[0].summaries[0], "mean_lap_s").value_or(0.0);
+  const double baseline_path = rows[0].summaries.empty() ? 0.0 : metric(rows[0].summaries[0], "mean_lap_path_m").value_or(0.0);
+  const std::vector<Column> columns{
+      {"rmsd_m", "rmsd_m", 0, 3},
+      {"mtbfto_measured_s", "mtbfto_measured_s", 0, 2},
+      {"mtbfto_avoided_s", "mtbfto_avoided_s", 0, 2},
+      {"lap_time_overhead_pct", "", 0, 1},
+      {"path_length_overhead_pct", "", 0, 1},
+      {"cv_median_1s_m", "cv_median_m", 1.0, 3},
+      {"cv_p90_1s_m", "cv_p90_m", 1.0, 3},
+      {"cv_median_2s_m", "cv_median_m", 2.0, 3},
+      {"cv_p90_2s_m", "cv_p90_m", 2.0, 3},
+      {"cv_median_4s_m", "cv_median_m", 4.0, 3},
+      {"cv_p90_4s_m", "cv_p90_m", 4.0, 3},
+      {"ctr_median_2s_m", "ctr_median_m", 2.0, 3},
+      {"firing_fraction_cv", "firing_fraction_cv", 0, 3},
+      {"firing_fraction_ctr", "firing_fraction_ctr", 0, 3},
+      {"straight_median_s", "straight_median_s", 0, 2},
+      {"straight_time_fraction", "straight_time_fraction", 0, 3},
+  };
+  auto values_of = [&](const Row& row, const Column& column) {
+    std::vector<std::optional<double>> values;
+    for (const auto& s : row.summaries) {
+      if (column.name == "lap_time_overhead_pct") {
+        const auto lap = metric(s, "mean_lap_s");
+        values.push_back(lap && baseline_lap > 0 ? std::optional(100.0 * (*lap / baseline_lap - 1.0)) : std::nullopt);
+      } else if (column.name == "path_length_overhead_pct") {
+        const auto path = metric(s, "mean_lap_path_m");
+        values.push_back(path && baseline_path > 0 ? std::optional(100.0 * (*path / baseline_path - 1.0)) : std::nullopt);
+      } else if (column.lead_s > 0) {
+        values.push_back(lead_metric(s, column.lead_s, column.key));
+      } else {
+        values.push_back(metric(s, column.key));
+      }
+    }
+    return values;
+  };
+
+  std::ostringstream csv;
+  std::ostringstream md;
+  csv << "case,t_s_min_s,t_s_max_s,t_a_min_s,t_a_max_s,mtbfto_eq6_s,paper_mtbfto_s,mtbfto_expected_s,runs,laps,collisions";
+  md << "| case | t_s (s) | t_a (s) | MTBFTO eq. 6 (s) | MTBFTO expected (s) | RMSD at P (m)";
+  for (const auto& c : columns) {
+    csv << "," << c.name << (options.repeat > 1 ? "," + c.name + "_std" : "");
+  }
+  md << " | MTBFTO measured (s) | lap time +% | path +% | CV error 1 s med/p90 (m) | CV error 2 s med/p90 (m) | "
+        "CV error 4 s med/p90 (m) | firing solution CV / CTR | straight run median (s) | time in aimable runs |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  csv << "\n";
+  for (const auto& row : rows) {
+    std::int64_t laps = 0;
+    std::int64_t collisions = 0;
+    for (const auto& s : row.summaries) {
+      laps += s.value("laps_completed", 0);
+      collisions += s.value("collisions", 0);
+    }
+    const bool has_fto = row.paper != nullptr;
+    const Eigen::Vector2d ts = has_fto ? Eigen::Vector2d(row.paper->t_s_min_s, row.paper->t_s_max_s) : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d ta = has_fto ? Eigen::Vector2d(row.paper->t_a_min_s, row.paper->t_a_max_s) : Eigen::Vector2d::Zero();
+    const std::optional<double> eq6 = has_fto ? std::optional(sim::metrics::mtbfto_eq6_s(ts, ta)) : std::nullopt;
+    const std::optional<double> expected = has_fto ? std::optional(sim::metrics::mtbfto_expected_s(ts, ta)) : std::nullopt;
+    csv << row.label << "," << (has_fto ? fixed(ts.x(), 1) + "," + fixed(ts.y(), 1) + "," + fixed(ta.x(), 1) + "," + fixed(ta.y(), 1) : ",,,")
+        << "," << fixed(eq6, 2) << "," << (has_fto ? fixed(row.paper->paper_mtbfto_s, 2) : "") << "," << fixed(expected, 2)
+        << "," << row.summaries.size() << "," << laps << "," << collisions;
+    std::map<std::string, std::pair<std::optional<double>, std::optional<double>>> agg;
+    for (const auto& c : columns) {
+      agg[c.name] = spread(values_of(row, c));
+      csv << "," << fixed(agg[c.name].first, c.digits + 2);
+      if (options.repeat > 1) csv << "," << fixed(agg[c.name].second, c.digits + 2);
+    }
+    csv << "\n";
+    auto cell = [&](const std::string& name, int digits) {
+      const auto& [m, s] = agg[name];
+      return fixed(m, digits) + (s ? " ± " + fixed(s, digits) : "");
+    };
+    md << "| " << row.label << " | " << (has_fto ? fixed(ts.x(), 0) + "-" + fixed(ts.y(), 0) : "") << " | "
+       << (has_fto ? fixed(ta.x(), 1) + "-" + fixed(ta.y(), 1) : "") << " | " << fixed(eq6, 2) << " | " << fixed(expected, 2)
+       << " | " << cell("rmsd_m", 3) << " | " << cell("mtbfto_measured_s", 2) << " | " << cell("lap_time_overhead_pct", 1)
+       << " | " << cell("path_length_overhead_pct", 1) << " | " << cell("cv_median_1s_m", 3) << " / "
+       << cell("cv_p90_1s_m", 3) << " | " << cell("cv_median_2s_m", 3) << " / " << cell("cv_p90_2s_m", 3) << " | "
+       << cell("cv_median_4s_m", 3) << " / " << cell("cv_p90_4s_m", 3) << " | " << cell("firing_fraction_cv", 3)
+       << " / " << cell("firing_fraction_ctr", 3) << " | " << cell("straight_median_s", 1) << " | "
+       << cell("straight_time_fraction", 3) << " |\n";
+  }
+  std::ostringstream header;
+  header << "# Table 1 on " << world_name << "\n\n"
+         << options.laps << " laps per run, source " << options.source << ", avoider " << options.avoider << ", "
+         << options.repeat << " seed(s) per case" << (options.repeat > 1 ? " (mean ± standard deviation)" : "")
+         << "; " << jobs.size() << " runs in " << fixed(wall_s, 1) << " s wall on " << parallel << " parallel jobs.\n"
+         << "RMSD at P(" << sim::scenario::format_number(world.metrics.cross_section_point_m.x()) << ", "
+         << sim::scenario::format_number(world.metrics.cross_section_point_m.y()) << ") over the laps' crossings of the "
+         << "cross-section; prediction errors of an observer seeing the robot at " << world.sensor.rate_hz
+         << " Hz; firing solution: prediction within " << sim::scenario::format_number(world.metrics.hit_radius_m)
+         << " m over a whole " << sim::scenario::format_number(world.metrics.aim_s)
+         << " s aim window (constant-velocity / constant-turn-rate predictor); straight runs: no heading change over "
+         << sim::scenario::format_number(world.metrics.heading_change_threshold_deg) << " deg, 0.5 s or longer; aimable: "
+         << "at least the aim time.\n\n";
+  sim::write_file_atomic(out / "table1.csv", csv.str());
+  sim::write_file_atomic(out / "table1.md", header.str() + md.str());
+  if (!options.quiet) {
+    std::fputs((header.str() + md.str()).c_str(), stdout);
+    std::printf("\nwrote %s and %s\n", (out / "table1.md").string().c_str(), (out / "table1.csv").string().c_str());
+  }
+  return failures == 0 ? kExitOk : kExitRunFailed;
+}
+
+}  // namespace
+
+Command add_table1_command(CLI::App& app) {
+  auto options = std::make_shared<Table1Options>();
+  CLI::App* sub = app.add_subcommand("table1", "Reproduce the paper's Table 1 (8 cases) with adversary metrics");
+  sub->add_option("--world", options->world, "scenario to run the cases on")->capture_default_str();
+  sub->add_option("--out", options->out_dir, "output folder (default runs/table1-WORLD)");
+  sub->add_option("--laps", options->laps, "laps per run")->check(CLI::PositiveNumber)->capture_default_str();
+  sub->add_option("--cases", options->cases, "cases to run, e.g. 1,5")->delimiter(',');
+  sub->add_option("--source", options->source, "FTO source")
+      ->check(CLI::IsMember({"cat_map", "cat_map_lattice", "mt19937"}))->capture_default_str();
+  sub->add_option("--avoider", options->avoider, "avoider")->capture_default_str();
+  sub->add_option("--repeat", options->repeat, "seeds per case (mean and spread)")->check(CLI::Range(1, 1000));
+  sub->add_option("--jobs", options->jobs, "parallel runs (default: all cores)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--set", options->overrides, "override a key in every run: key.path=value");
+  sub->add_flag("--quiet,-q", options->quiet, "no progress bar, no table on stdout");
+  return {sub, [options]() { return table1(*options); }};
+}
+
+}  // namespace protean::tools
