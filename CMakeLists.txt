@@ -32,6 +32,7 @@ endfunction()
 
 add_subdirectory(controllers)
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(tools)
 
 if(PROTEAN_BUILD_TESTS)

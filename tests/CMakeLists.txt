@@ -62,6 +62,12 @@ add_library(protean_test_circle_plugin MODULE plugins/circle_avoider.cpp)
 target_include_directories(protean_test_circle_plugin PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(protean_test_circle_plugin PRIVATE Eigen3::Eigen)
 
+protean_add_test_binary(protean_render_tests
+  render/trajectory_plot_test.cpp
+)
+target_link_libraries(protean_render_tests PRIVATE protean_render)
+catch_discover_tests(protean_render_tests TEST_PREFIX "render: " PROPERTIES LABELS "render")
+
 protean_add_test_binary(protean_cli_tests
   tools/cli_test.cpp
   support/run_process.cpp

@@ -3,12 +3,13 @@ add_executable(protean
   protean/job_pool.cpp
   protean/main.cpp
   protean/progress_bar.cpp
+  protean/render_command.cpp
   protean/run_command.cpp
   protean/schema_command.cpp
   protean/table1_command.cpp
 )
 target_include_directories(protean PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(protean PRIVATE protean_sim CLI11::CLI11)
+target_link_libraries(protean PRIVATE protean_sim protean_render CLI11::CLI11)
 protean_target_defaults(protean)
 # Plugins loaded with --plugin resolve the registry's symbols against the executable.
 set_target_properties(protean PROPERTIES ENABLE_EXPORTS ON)

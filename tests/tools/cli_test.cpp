@@ -226,3 +226,36 @@ TEST_CASE("table1 runs end to end and every number it writes is finite", "[cli][
   }
   CHECK(rows == 3);  // the FTO-free baseline and cases 1 and 5
 }
+
+TEST_CASE("run draws trajectory.png and render redraws it from the files", "[cli][render]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "run";
+  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --duration 30 --out '" + out.string() +
+                                  "' --set output.image_size_px=[400,300]");
+  INFO(result.output);
+  REQUIRE(result.exit_status == 0);
+  REQUIRE(fs::exists(out / "trajectory.png"));
+  const std::string png = read_file(out / "trajectory.png");
+  REQUIRE(png.size() > 24);
+  CHECK(png.substr(1, 3) == "PNG");
+  auto big_endian = [&](std::size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  CHECK(big_endian(16) == 400u);  // IHDR width and height
+  CHECK(big_endian(20) == 300u);
+
+  const auto redraw = run_protean("render '" + out.string() + "' --size 640x480 --slip --out '" + (out / "slip.png").string() + "'");
+  INFO(redraw.output);
+  CHECK(redraw.exit_status == 0);
+  CHECK(fs::exists(out / "slip.png"));
+  CHECK(run_protean("render /nonexistent").exit_status == 2);
+  const auto bad = run_protean("render '" + dir.path() + "'");  // a folder that is no run
+  CHECK(bad.exit_status == 2);
+  CHECK_THAT(bad.output, Catch::Contains("scenario.yaml"));
+
+  const auto none = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --duration 5 --no-render --out '" +
+                                (fs::path(dir.path()) / "quiet").string() + "'");
+  CHECK(none.exit_status == 0);
+  CHECK_FALSE(fs::exists(fs::path(dir.path()) / "quiet" / "trajectory.png"));
+}

@@ -26,5 +26,6 @@ Command add_check_command(CLI::App& app);
 Command add_run_command(CLI::App& app);
 Command add_schema_command(CLI::App& app);
 Command add_table1_command(CLI::App& app);
+Command add_render_command(CLI::App& app);
 
 }  // namespace protean::tools

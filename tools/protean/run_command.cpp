@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "controllers/core/plugin_registry.hpp"
+#include "render/run_folder_plot.hpp"
 #include "sim/run/run_scenario.hpp"
 #include "sim/scenario/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
@@ -22,6 +23,7 @@ struct RunCommandOptions {
   std::string out_dir;
   std::vector<std::string> overrides;
   std::vector<std::string> plugins;
+  std::vector<std::int64_t> laps_shown;
   double duration_s = -1.0;
   std::int64_t laps = -1;
   bool quiet = false;
@@ -51,6 +53,11 @@ int run(const RunCommandOptions& options) {
   if (options.duration_s >= 0.0) overrides.push_back("duration_s=" + sim::scenario::format_number(options.duration_s));
   if (options.laps >= 0) overrides.push_back("mission.laps=" + std::to_string(options.laps));
   if (options.no_render) overrides.push_back("output.render=false");
+  if (!options.laps_shown.empty()) {
+    std::string list;
+    for (const auto lap : options.laps_shown) list += (list.empty() ? "" : ", ") + std::to_string(lap);
+    overrides.push_back("output.laps_shown=[" + list + "]");
+  }
 
   for (const auto& plugin : options.plugins) {
     try {
@@ -108,6 +115,20 @@ int run(const RunCommandOptions& options) {
   std::signal(SIGTERM, SIG_DFL);
   bar.finish();
 
+  if (scenario.output.render) {
+    // The image is drawn from the files just written, as `protean render` would.
+    try {
+      render::render_run_folder(run_options.out_dir, run_options.out_dir / "trajectory.png", scenario.output);
+      if (scenario.fto.enabled && scenario.metrics.compare_with_fto_free &&
+          std::filesystem::exists(run_options.out_dir / "baseline" / "summary.json")) {
+        render::render_run_folder(run_options.out_dir / "baseline", run_options.out_dir / "baseline" / "trajectory.png",
+                                  scenario.output);
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "protean: the run's files are written, but its image is not: %s (use --no-render "
+                           "to skip images)\n", e.what());
+    }
+  }
   if (!options.quiet) {
     std::printf("%s: %s, %.1f s simulated in %.2f s (%.0fx real time), %lld laps -> %s\n",
                 scenario.name.c_str(), std::string(sim::to_string(result.status)).c_str(),
@@ -136,6 +157,8 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("--plugin", options->plugins, "load avoiders or sensor filters from a shared library (repeatable)");
   sub->add_flag("--quiet,-q", options->quiet, "no progress bar, no summary line");
   sub->add_flag("--no-render", options->no_render, "do not render images (sets output.render=false)");
+  sub->add_option("--laps-shown", options->laps_shown, "laps drawn in trajectory.png, e.g. 1,2,3 (sets output.laps_shown)")
+      ->delimiter(',');
   sub->add_option("--progress-file", options->progress_file, "write the fraction done to this file now and then")
       ->group("");  // for parents such as table1 and sweep
   return {sub, [options]() { return run(*options); }};

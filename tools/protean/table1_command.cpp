@@ -7,11 +7,14 @@
 #include <nlohmann/json.hpp>
 #include <chrono>
 #include <map>
+#include <numeric>
 #include <sstream>
 #include <thread>
 #include <string>
 #include <vector>
 
+#include "render/run_folder_plot.hpp"
+#include "render/xy_chart.hpp"
 #include "sim/metrics/fto_intervals.hpp"
 #include "sim/metrics/paper_table1.hpp"
 #include "sim/metrics/statistics.hpp"
@@ -110,8 +113,7 @@ int table1(const Table1Options& options) {
   // Validate the world and every case's settings before starting anything.
   std::vector<std::string> common = options.overrides;
   common.insert(common.end(), {"mission.laps=" + std::to_string(options.laps), "fto.source=" + options.source,
-                               "controller.avoider=" + options.avoider, "metrics.compare_with_fto_free=false",
-                               "output.render=false"});
+                               "controller.avoider=" + options.avoider, "metrics.compare_with_fto_free=false"});
   sim::Scenario world;
   try {
     world = sim::scenario::load_scenario_file(options.world, common);
@@ -132,7 +134,9 @@ int table1(const Table1Options& options) {
   auto add_job = [&](std::size_t row, const std::string& name, const std::vector<std::string>& sets) {
     const fs::path dir = out / name;
     Job job;
-    job.arguments = {"run", options.world, "--quiet", "--out", dir.string(), "--progress-file", (out / (name + ".progress")).string()};
+    // Runs draw nothing: the table draws each case's first laps itself at the end.
+    job.arguments = {"run", options.world, "--quiet", "--no-render", "--out", dir.string(), "--progress-file",
+                     (out / (name + ".progress")).string()};
     for (const auto& s : common) job.arguments.insert(job.arguments.end(), {"--set", s});
     for (const auto& s : sets) job.arguments.insert(job.arguments.end(), {"--set", s});
     job.progress_file = (out / (name + ".progress")).string();
@@ -270,6 +274,47 @@ int table1(const Table1Options& options) {
          << " s aim window (constant-velocity / constant-turn-rate predictor); straight runs: no heading change over "
          << sim::scenario::format_number(world.metrics.heading_change_threshold_deg) << " deg, 0.5 s or longer; aimable: "
          << "at least the aim time.\n\n";
+  // Pictures: each case's first three laps (the paper's figures 7, 8, 10), and RMSD
+  // against MTBFTO for the cases run.
+  if (world.output.render) {
+    try {
+      sim::OutputConfig image = world.output;
+      image.laps_shown = {1, 2, 3};
+      for (std::size_t i = 0; i < jobs.size(); ++i) {
+        if (jobs[i].exit_status != 0) continue;
+        const fs::path dir(job_dirs[i].second);
+        render::render_run_folder(dir, out / (dir.filename().string() + ".png"), image);
+      }
+      render::ChartSpec chart;
+      chart.title = "RMSD at P against MTBFTO (eq. 6), " + world_name;
+      chart.x_label = "MTBFTO by eq. 6 (s)";
+      chart.y_label = "RMSD (m)";
+      render::ChartSeries short_active{"t_a <= 2.5 s", {}, {}};
+      render::ChartSeries long_active{"t_a <= 5 s", {}, {}};
+      for (const auto& row : rows) {
+        if (!row.paper) continue;
+        const auto rmsd = spread(values_of(row, columns[0])).first;
+        if (!rmsd) continue;
+        auto& series = row.paper->t_a_max_s > 2.5 ? long_active : short_active;
+        series.points.emplace_back(row.paper->paper_mtbfto_s, *rmsd);
+        series.labels.push_back("case " + row.label);
+      }
+      for (auto* series : {&short_active, &long_active}) {
+        std::vector<std::size_t> order(series->points.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::sort(order.begin(), order.end(), [&](auto a, auto b) { return series->points[a].x() < series->points[b].x(); });
+        render::ChartSeries sorted{series->name, {}, {}};
+        for (const auto k : order) {
+          sorted.points.push_back(series->points[k]);
+          sorted.labels.push_back(series->labels[k]);
+        }
+        if (!sorted.points.empty()) chart.series.push_back(sorted);
+      }
+      render::write_png(out / "rmsd_vs_mtbfto.png", render::plot_chart(chart));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "protean: the table is written, but its images are not: %s\n", e.what());
+    }
+  }
   sim::write_file_atomic(out / "table1.csv", csv.str());
   sim::write_file_atomic(out / "table1.md", header.str() + md.str());
   if (!options.quiet) {

@@ -1,0 +1,31 @@
+#pragma once
+// An RGBA image in memory, and PNG output.
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace protean::render {
+
+struct Rgba {
+  std::uint8_t r = 0, g = 0, b = 0, a = 255;
+  bool operator==(const Rgba&) const = default;
+};
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;  ///< top row first
+
+  Rgba at(int x, int y) const;  ///< (0, 0) is the top-left pixel
+};
+
+/// From an OpenGL buffer (bottom row first), averaging factor x factor blocks: the
+/// supersampling that antialiases lines and edges.
+Image downsample_gl_buffer(const std::vector<std::uint8_t>& gl_rgba, int width, int height, int factor);
+
+/// Writes a PNG (through a temporary name); `compression` 0 (fast) to 9 (small).
+/// Throws std::runtime_error when the file cannot be written.
+void write_png(const std::filesystem::path& path, const Image& image, int compression = 1);
+
+}  // namespace protean::render

@@ -1,0 +1,32 @@
+#pragma once
+// An OpenGL context with no display: Mesa's OSMesa (software rasteriser, llvmpipe)
+// drawing into our own buffer. Kept behind this small class so an EGL backend can
+// replace it (OSMesa is gone from Mesa 25.1 on).
+
+#include <cstdint>
+#include <vector>
+
+namespace protean::render {
+
+class OffscreenContext {
+ public:
+  /// Creates a context with a depth buffer and makes it current on this thread, drawing
+  /// into a width x height RGBA buffer. Throws std::runtime_error when OSMesa fails.
+  OffscreenContext(int width_px, int height_px);
+  ~OffscreenContext();
+  OffscreenContext(const OffscreenContext&) = delete;
+  OffscreenContext& operator=(const OffscreenContext&) = delete;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  /// RGBA pixels, bottom row first (OpenGL's order); valid after glFinish().
+  const std::vector<std::uint8_t>& pixels() const { return pixels_; }
+
+ private:
+  int width_;
+  int height_;
+  std::vector<std::uint8_t> pixels_;
+  void* context_ = nullptr;
+};
+
+}  // namespace protean::render

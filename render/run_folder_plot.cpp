@@ -1,0 +1,212 @@
+#include "render/run_folder_plot.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <iterator>
+#include <string_view>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "controllers/geometry/ray_cast.hpp"
+#include "sim/scenario/scenario_loader.hpp"
+#include "sim/world/mesh_loader.hpp"
+
+namespace protean::render {
+
+namespace {
+
+std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& path, std::vector<std::string>& header) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  std::getline(in, line);
+  header.clear();
+  std::stringstream head(line);
+  for (std::string cell; std::getline(head, cell, ',');) header.push_back(cell);
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream stream(line);
+    for (std::string cell; std::getline(stream, cell, ',');) cells.push_back(cell);
+    rows.push_back(std::move(cells));
+  }
+  return rows;
+}
+
+std::size_t column(const std::vector<std::string>& header, const std::string& name, const std::filesystem::path& file) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) throw std::runtime_error(file.string() + ": no column '" + name + "'");
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> points) {
+  std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  std::vector<Eigen::Vector2d> hull(2 * points.size());
+  std::size_t k = 0;
+  for (const auto& p : points) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0) --k;
+    hull[k++] = p;
+  }
+  for (std::size_t i = points.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+  return hull;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> obstacle_footprint(const sim::ObstacleConfig& o, std::size_t index) {
+  std::vector<Eigen::Vector2d> local;
+  switch (o.type) {
+    case sim::ObstacleType::box: {
+      const double hx = 0.5 * o.size_m.x();
+      const double hy = 0.5 * o.size_m.y();
+      local = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
+      break;
+    }
+    case sim::ObstacleType::prism:
+      local = o.polygon_m;
+      break;
+    case sim::ObstacleType::mesh: {
+      const auto mesh = sim::load_obj_mesh(o.mesh_file, o.mesh_scale, "obstacles[" + std::to_string(index) + "].file");
+      for (const auto& v : mesh.vertices_m) local.emplace_back(v.x(), v.y());
+      local = convex_hull(local);
+      break;
+    }
+  }
+  const double yaw = o.yaw_deg * std::numbers::pi / 180.0;
+  const double c = std::cos(yaw);
+  const double s = std::sin(yaw);
+  std::vector<Eigen::Vector2d> world;
+  for (const auto& p : local) world.push_back(o.position_m + Eigen::Vector2d(c * p.x() - s * p.y(), s * p.x() + c * p.y()));
+  return world;
+}
+
+TrajectoryPlotData load_run_plot(const std::filesystem::path& dir, const std::vector<std::int64_t>& laps_shown) {
+  const sim::Scenario scenario = sim::scenario::load_scenario_file(dir / "scenario.yaml");
+  TrajectoryPlotData data;
+  data.title = scenario.name + (scenario.fto.enabled ? "" : " (no FTOs)");
+  data.workspace_min_m = scenario.workspace.min_m;
+  data.workspace_max_m = scenario.workspace.max_m;
+  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) data.obstacles_m.push_back(obstacle_footprint(scenario.obstacles[i], i));
+  for (const auto& patch : scenario.ground.patches) {
+    data.patches_m.push_back({patch.min_m, {patch.max_m.x(), patch.min_m.y()}, patch.max_m, {patch.min_m.x(), patch.max_m.y()}});
+    data.patch_friction.push_back(patch.friction);
+  }
+  data.waypoints_m = scenario.mission.waypoints_m;
+  data.loop = scenario.mission.loop;
+  data.cross_point_m = scenario.metrics.cross_section_point_m;
+  data.cross_axis = scenario.metrics.cross_section_axis == sim::CrossSectionAxis::x ? 0 : 1;
+
+  std::vector<std::string> header;
+  const auto laps = read_csv(dir / "laps.csv", header);
+  std::vector<std::pair<double, double>> lap_times;
+  for (const auto& row : laps) lap_times.emplace_back(std::stod(row.at(1)), std::stod(row.at(2)));
+  auto shown = [&](int lap) {
+    return laps_shown.empty() || std::find(laps_shown.begin(), laps_shown.end(), lap) != laps_shown.end();
+  };
+
+  // trajectory.csv can hold hundreds of thousands of rows: stream it, parsing only the
+  // columns drawn, in place.
+  const auto trajectory_file = dir / "trajectory.csv";
+  std::ifstream in(trajectory_file, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + trajectory_file.string());
+  std::string buffer;
+  header.clear();
+  {
+    std::getline(in, buffer);
+    std::stringstream head{buffer};
+    for (std::string cell; std::getline(head, cell, ',');) header.push_back(cell);
+  }
+  const std::size_t t_col = column(header, "t_s", trajectory_file);
+  const std::size_t x_col = column(header, "x_m", trajectory_file);
+  const std::size_t y_col = column(header, "y_m", trajectory_file);
+  const std::size_t left_slip = column(header, "left_slip", trajectory_file);
+  const std::size_t right_slip = column(header, "right_slip", trajectory_file);
+  const std::size_t last_col = std::max({t_col, x_col, y_col, left_slip, right_slip});
+  std::vector<double> cells(last_col + 1);
+  int current = -1;
+  std::size_t lap_cursor = 0;  // rows are in time order: laps advance monotonically
+  while (std::getline(in, buffer)) {
+    std::string_view line(buffer);
+    if (line.empty()) continue;
+    std::size_t column_index = 0;
+    while (column_index <= last_col) {
+      const auto comma = line.find(',');
+      const std::string_view cell = line.substr(0, comma);
+      double value = std::nan("");
+      std::from_chars(cell.data(), cell.data() + cell.size(), value);
+      cells[column_index++] = value;
+      if (comma == std::string_view::npos) break;
+      line.remove_prefix(comma + 1);
+    }
+    if (column_index <= last_col) continue;  // a short row
+    const double t = cells[t_col];
+    while (lap_cursor < lap_times.size() && t > lap_times[lap_cursor].second) ++lap_cursor;
+    const int lap = lap_cursor < lap_times.size() && t > lap_times[lap_cursor].first ? static_cast<int>(lap_cursor + 1) : 0;
+    if (!shown(lap) || (lap == 0 && !laps_shown.empty())) {
+      current = -1;
+      continue;
+    }
+    const Eigen::Vector2d p(cells[x_col], cells[y_col]);
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
+    if (lap != current) {
+      data.laps.push_back({lap, {}, {}});
+      // Join the polylines: a lap starts where the previous part ended.
+      if (data.laps.size() > 1 && !data.laps[data.laps.size() - 2].points_m.empty() && current != -1) {
+        data.laps.back().points_m.push_back(data.laps[data.laps.size() - 2].points_m.back());
+        data.laps.back().slip.push_back(data.laps[data.laps.size() - 2].slip.back());
+      }
+      current = lap;
+    }
+    data.laps.back().points_m.push_back(p);
+    data.laps.back().slip.push_back(std::max(std::abs(cells[left_slip]), std::abs(cells[right_slip])));
+  }
+
+  const auto ftos_file = dir / "ftos.csv";
+  const auto ftos = read_csv(ftos_file, header);
+  auto scripted = scenario.fto.scripted;
+  std::stable_sort(scripted.begin(), scripted.end(), [](const auto& a, const auto& b) { return a.start_s < b.start_s; });
+  const double first_lap_start = lap_times.empty() ? 0.0 : lap_times.front().first;
+  for (const auto& row : ftos) {
+    const int index = std::stoi(row.at(0));
+    const double tau = std::stod(row.at(3));
+    // Only the FTOs of the laps shown.
+    int lap = 0;
+    for (std::size_t i = 0; i < lap_times.size(); ++i) {
+      if (tau > lap_times[i].first && tau <= lap_times[i].second) lap = static_cast<int>(i + 1);
+    }
+    if (!laps_shown.empty() && !shown(lap)) continue;
+    (void)first_lap_start;
+    PlotFto fto;
+    fto.index = index;
+    if (std::stoi(row.at(5)) == 0 && index >= 1 && static_cast<std::size_t>(index) <= scripted.size()) {
+      fto.polygon_m = scripted[static_cast<std::size_t>(index - 1)].polygon_m;
+    } else {
+      fto.polygon_m = controllers::geometry::thin_rectangle({std::stod(row.at(6)), std::stod(row.at(7))},
+                                                            {std::stod(row.at(8)), std::stod(row.at(9))},
+                                                            scenario.fto.thickness_m);
+    }
+    data.ftos.push_back(std::move(fto));
+  }
+  return data;
+}
+
+void render_run_folder(const std::filesystem::path& run_dir, const std::filesystem::path& png, const sim::OutputConfig& output) {
+  TrajectoryPlotOptions options;
+  options.width_px = static_cast<int>(output.image_size_px.at(0));
+  options.height_px = static_cast<int>(output.image_size_px.at(1));
+  options.fto_labels = output.fto_labels;
+  options.slip_overlay = output.slip_overlay;
+  write_png(png, plot_trajectory(load_run_plot(run_dir, output.laps_shown), options));
+}
+
+}  // namespace protean::render

@@ -1,0 +1,24 @@
+#pragma once
+// Redraws a run from its recorded files (scenario.yaml, trajectory.csv, laps.csv,
+// ftos.csv), so `protean render` and `protean run` make the same image.
+
+#include <filesystem>
+#include <vector>
+
+#include "render/trajectory_plot.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace protean::render {
+
+/// Reads the run folder into plot data; only `laps_shown` (1-based) when not empty.
+/// Throws ScenarioError / std::runtime_error when a file is missing or malformed.
+TrajectoryPlotData load_run_plot(const std::filesystem::path& run_dir, const std::vector<std::int64_t>& laps_shown);
+
+/// The footprint of an obstacle on the ground (a mesh: the convex hull of its vertices).
+std::vector<Eigen::Vector2d> obstacle_footprint(const sim::ObstacleConfig& obstacle, std::size_t index);
+
+/// Renders `run_dir` into `png` with the scenario's output settings and `laps_shown`.
+void render_run_folder(const std::filesystem::path& run_dir, const std::filesystem::path& png,
+                       const sim::OutputConfig& output);
+
+}  // namespace protean::render

@@ -1,0 +1,58 @@
+// protean render RUN_DIR: redraw a run's trajectory image from its recorded files.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "render/run_folder_plot.hpp"
+#include "sim/scenario/scenario_loader.hpp"
+#include "tools/protean/commands.hpp"
+
+namespace protean::tools {
+
+namespace {
+struct RenderOptions {
+  std::string run_dir;
+  std::string out;
+  std::vector<std::int64_t> laps_shown;
+  std::vector<int> size_px;
+  bool labels = false;
+  bool slip = false;
+};
+
+int render_command(const RenderOptions& options) {
+  const std::filesystem::path dir(options.run_dir);
+  try {
+    sim::OutputConfig output = sim::scenario::load_scenario_file(dir / "scenario.yaml").output;
+    if (!options.laps_shown.empty()) output.laps_shown = options.laps_shown;
+    if (options.size_px.size() == 2) output.image_size_px = {options.size_px[0], options.size_px[1]};
+    output.fto_labels = output.fto_labels || options.labels;
+    output.slip_overlay = output.slip_overlay || options.slip;
+    const std::filesystem::path png = options.out.empty() ? dir / (output.slip_overlay ? "slip.png" : "trajectory.png")
+                                                          : std::filesystem::path(options.out);
+    render::render_run_folder(dir, png, output);
+    std::printf("wrote %s\n", png.string().c_str());
+    return kExitOk;
+  } catch (const sim::scenario::ScenarioError& e) {
+    std::fprintf(stderr, "protean: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "protean: %s\n", e.what());
+    return kExitBadInput;
+  }
+}
+}  // namespace
+
+Command add_render_command(CLI::App& app) {
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* sub = app.add_subcommand("render", "Redraw a run folder's trajectory image from its files");
+  sub->add_option("run_dir", options->run_dir, "run folder (from protean run)")->required()->check(CLI::ExistingDirectory);
+  sub->add_option("--out", options->out, "PNG to write (default RUN_DIR/trajectory.png, or slip.png with --slip)");
+  sub->add_option("--laps-shown", options->laps_shown, "laps to draw, e.g. 1,2,3")->delimiter(',');
+  sub->add_option("--size", options->size_px, "image size WxH in pixels")->delimiter('x')->expected(2)
+      ->check(CLI::Range(64, 8192));
+  sub->add_flag("--labels", options->labels, "print each FTO's index");
+  sub->add_flag("--slip", options->slip, "colour the path by wheel slip ratio, with a colour bar");
+  return {sub, [options]() { return render_command(*options); }};
+}
+
+}  // namespace protean::tools
