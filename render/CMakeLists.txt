@@ -4,6 +4,8 @@ add_library(protean_render
   image.cpp
   offscreen_context.cpp
   run_folder_plot.cpp
+  frame_writer.cpp
+  scene_renderer.cpp
   xy_chart.cpp
   trajectory_plot.cpp
 )

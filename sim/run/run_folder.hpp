@@ -20,9 +20,14 @@ struct RunProgress {
   std::int64_t laps_completed = 0;
 };
 
+class Simulation;
+
 struct RunOptions {
   std::filesystem::path out_dir;
   std::function<void(const RunProgress&)> on_progress;  ///< called now and then; may be empty
+  /// Called every 1 / output.frame_rate_hz of simulated time, after the physics step, with
+  /// read-only access (drawing frames must not change the run); may be empty.
+  std::function<void(const Simulation&, double t_s)> on_frame;
 };
 
 /// Creates `dir` (and parents) and checks it is writable; throws std::runtime_error if not.

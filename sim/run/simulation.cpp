@@ -99,8 +99,9 @@ RunResult Simulation::run(const RunOptions& options) {
   const std::int64_t laps_wanted = scenario_.mission.laps;
 
   TrajectoryRecorder recorder(options.out_dir / "trajectory.csv");
-  controllers::RangeScan scan;
-  controllers::RangeScan sensed;
+  controllers::RangeScan& scan = scan_;
+  controllers::RangeScan& sensed = sensed_;
+  const std::int64_t frame_every = physics_hz / scenario_.output.frame_rate_hz;
   std::vector<std::optional<double>>& crossings = record_.crossings;
   record_.track.dt_s = 1.0 / static_cast<double>(scenario_.sensor.rate_hz);
   controllers::DriveCommand command;
@@ -180,6 +181,7 @@ RunResult Simulation::run(const RunOptions& options) {
     touching_obstacle = touching;
     result.max_joint_offset_error_m = std::max(result.max_joint_offset_error_m, robot.joint_offset_error_m());
 
+    if (options.on_frame && (k + 1) % frame_every == 0) options.on_frame(*this, result.sim_time_s);
     if ((k + 1) % record_every == 0) {
       recorder.record({result.sim_time_s, robot.pose(), robot.body_velocity(), robot.wheel(WheelSide::left),
                        robot.wheel(WheelSide::right), command, mission_.goal_index(), avoider_->mode(),

@@ -45,6 +45,10 @@ class Simulation {
   void request_stop() { stop_requested_.store(true); }
 
   RobotWorld& world() { return world_; }
+  const RobotWorld& world() const { return world_; }
+  const controllers::RangeScan& real_scan() const { return scan_; }
+  const controllers::RangeScan& sensed_scan() const { return sensed_; }
+  const Scenario& scenario() const { return scenario_; }
   const controllers::FtoInjector& injector() const { return *injector_; }
   /// What the run recorded for its metrics (complete after run()).
   const metrics::RunRecord& record() const { return record_; }
@@ -59,6 +63,8 @@ class Simulation {
   controllers::CommandLimiter limiter_;
   CrossSectionTracker cross_section_;
   metrics::RunRecord record_;
+  controllers::RangeScan scan_;    ///< the last real scan
+  controllers::RangeScan sensed_;  ///< the last scan the avoider saw
   std::atomic<bool> stop_requested_{false};
 };
 

@@ -274,6 +274,8 @@ void describe_output(FieldVisitor& v, OutputConfig& o) {
   v.boolean("fto_labels", o.fto_labels, "print each FTO's index beside it");
   v.boolean("slip_overlay", o.slip_overlay, "colour the path by wheel slip ratio");
   v.boolean("frames", o.frames, "write 3D frames/*.png");
+  static constexpr std::array<std::string_view, 2> kCameras{"chase", "overview"};
+  v.choice("frame_camera", o.frame_camera, kCameras, "chase: behind the robot; overview: the whole workspace");
   v.integer("frame_rate_hz", o.frame_rate_hz, 1, 1000, "frames per simulated second; divides physics.physics_hz");
   v.integers("frame_size_px", o.frame_size_px, 2, 2, 16, 8192, "frame [width, height] (px)");
   v.boolean("video", o.video, "assemble video.mp4 from the frames with ffmpeg");

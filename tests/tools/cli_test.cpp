@@ -259,3 +259,39 @@ TEST_CASE("run draws trajectory.png and render redraws it from the files", "[cli
   CHECK(none.exit_status == 0);
   CHECK_FALSE(fs::exists(fs::path(dir.path()) / "quiet" / "trajectory.png"));
 }
+
+TEST_CASE("drawing frames does not change the run", "[cli][render][3d]") {
+  TempDir dir;
+  std::string trajectories[2];
+  for (int i = 0; i < 2; ++i) {
+    const fs::path out = fs::path(dir.path()) / ("run" + std::to_string(i));
+    const auto result = run_protean("run '" + kWorlds + "/paper_obstacles.yaml' --quiet --no-render --duration 20 --out '" +
+                                    out.string() + "'" + (i == 1 ? " --frames --fps 2 --size 160x120" : ""));
+    INFO(result.output);
+    REQUIRE(result.exit_status == 0);
+    trajectories[i] = read_file(out / "trajectory.csv");
+    if (i == 1) {
+      CHECK(fs::exists(out / "frames" / "000000.png"));
+      CHECK(fs::exists(out / "frames" / "000039.png"));
+      CHECK_FALSE(fs::exists(out / "frames" / "000040.png"));
+    }
+  }
+  CHECK(trajectories[0] == trajectories[1]);
+}
+
+TEST_CASE("video through ffmpeg: video.mp4, or a clear message when ffmpeg is missing", "[cli][render][3d]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "run";
+  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --no-render --duration 5 --video --fps 4 "
+                                  "--size 160x120 --quiet --out '" + out.string() + "'");
+  INFO(result.output);
+  CHECK(result.exit_status == 0);
+  const bool have_ffmpeg = protean::test::run_process("command -v ffmpeg").exit_status == 0;
+  if (have_ffmpeg) {
+    CHECK(fs::exists(out / "video.mp4"));
+    CHECK(fs::file_size(out / "video.mp4") > 0);
+  } else {
+    CHECK_FALSE(fs::exists(out / "video.mp4"));
+    CHECK_THAT(result.output, Catch::Contains("ffmpeg is not installed"));
+  }
+}

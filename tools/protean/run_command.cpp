@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "controllers/core/plugin_registry.hpp"
+#include "render/frame_writer.hpp"
 #include "render/run_folder_plot.hpp"
 #include "sim/run/run_scenario.hpp"
 #include "sim/scenario/number_format.hpp"
@@ -24,6 +25,11 @@ struct RunCommandOptions {
   std::vector<std::string> overrides;
   std::vector<std::string> plugins;
   std::vector<std::int64_t> laps_shown;
+  bool frames = false;
+  bool video = false;
+  std::int64_t fps = 0;
+  std::vector<int> frame_size_px;
+  std::string camera;
   double duration_s = -1.0;
   std::int64_t laps = -1;
   bool quiet = false;
@@ -53,6 +59,14 @@ int run(const RunCommandOptions& options) {
   if (options.duration_s >= 0.0) overrides.push_back("duration_s=" + sim::scenario::format_number(options.duration_s));
   if (options.laps >= 0) overrides.push_back("mission.laps=" + std::to_string(options.laps));
   if (options.no_render) overrides.push_back("output.render=false");
+  if (options.frames) overrides.push_back("output.frames=true");
+  if (options.video) overrides.push_back("output.video=true");
+  if (options.fps > 0) overrides.push_back("output.frame_rate_hz=" + std::to_string(options.fps));
+  if (options.frame_size_px.size() == 2) {
+    overrides.push_back("output.frame_size_px=[" + std::to_string(options.frame_size_px[0]) + ", " +
+                        std::to_string(options.frame_size_px[1]) + "]");
+  }
+  if (!options.camera.empty()) overrides.push_back("output.frame_camera=" + options.camera);
   if (!options.laps_shown.empty()) {
     std::string list;
     for (const auto lap : options.laps_shown) list += (list.empty() ? "" : ", ") + std::to_string(lap);
@@ -106,6 +120,19 @@ int run(const RunCommandOptions& options) {
       }
     }
   };
+  std::unique_ptr<render::FrameWriter> frames;
+  if (scenario.output.frames || scenario.output.video) {
+    try {
+      frames = std::make_unique<render::FrameWriter>(
+          scenario, run_options.out_dir,
+          scenario.output.frame_camera == "overview" ? render::CameraMode::overview : render::CameraMode::chase,
+          scenario.output.frames, scenario.output.video);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "protean: cannot draw frames: %s (run without --frames)\n", e.what());
+      return kExitBadInput;
+    }
+    run_options.on_frame = [&frames](const sim::Simulation& s, double) { frames->capture(s); };
+  }
   g_running.store(simulation.get());
   std::signal(SIGINT, stop_running_simulation);
   std::signal(SIGTERM, stop_running_simulation);
@@ -114,6 +141,10 @@ int run(const RunCommandOptions& options) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   bar.finish();
+  if (frames) {
+    const std::string note = frames->finish();
+    if (!note.empty()) std::fprintf(stderr, "protean: %s\n", note.c_str());
+  }
 
   if (scenario.output.render) {
     // The image is drawn from the files just written, as `protean render` would.
@@ -157,6 +188,12 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("--plugin", options->plugins, "load avoiders or sensor filters from a shared library (repeatable)");
   sub->add_flag("--quiet,-q", options->quiet, "no progress bar, no summary line");
   sub->add_flag("--no-render", options->no_render, "do not render images (sets output.render=false)");
+  sub->add_flag("--frames", options->frames, "write 3D frames/000000.png ... (sets output.frames)");
+  sub->add_flag("--video", options->video, "assemble video.mp4 with ffmpeg (sets output.video)");
+  sub->add_option("--fps", options->fps, "frames per simulated second (sets output.frame_rate_hz)")->check(CLI::Range(1, 1000));
+  sub->add_option("--size", options->frame_size_px, "frame size WxH in pixels (sets output.frame_size_px)")
+      ->delimiter('x')->expected(2)->check(CLI::Range(16, 8192));
+  sub->add_option("--camera", options->camera, "chase or overview (sets output.frame_camera)");
   sub->add_option("--laps-shown", options->laps_shown, "laps drawn in trajectory.png, e.g. 1,2,3 (sets output.laps_shown)")
       ->delimiter(',');
   sub->add_option("--progress-file", options->progress_file, "write the fraction done to this file now and then")

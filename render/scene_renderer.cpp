@@ -1,0 +1,273 @@
+#include "render/scene_renderer.hpp"
+
+#include <GL/gl.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "controllers/geometry/polygon.hpp"
+#include "render/run_folder_plot.hpp"
+#include "sim/world/mesh_loader.hpp"
+
+namespace protean::render {
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+void set_colour(Rgba c, float alpha_scale = 1.0f) {
+  const GLfloat rgba[] = {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, alpha_scale * c.a / 255.0f};
+  glColor4fv(rgba);
+}
+
+void triangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+  glNormal3d(n.x(), n.y(), n.z());
+  glVertex3d(a.x(), a.y(), a.z());
+  glVertex3d(b.x(), b.y(), b.z());
+  glVertex3d(c.x(), c.y(), c.z());
+}
+
+/// A vertical prism from a footprint, as triangles.
+void extruded(const std::vector<Eigen::Vector2d>& footprint, double z0, double z1) {
+  glBegin(GL_TRIANGLES);
+  for (std::size_t i = 0; i < footprint.size(); ++i) {
+    const auto& a = footprint[i];
+    const auto& b = footprint[(i + 1) % footprint.size()];
+    const Eigen::Vector3d a0(a.x(), a.y(), z0), b0(b.x(), b.y(), z0), a1(a.x(), a.y(), z1), b1(b.x(), b.y(), z1);
+    const bool ccw = controllers::geometry::signed_area2(footprint) > 0;
+    if (ccw) {
+      triangle(a0, b0, b1);
+      triangle(a0, b1, a1);
+    } else {
+      triangle(a0, b1, b0);
+      triangle(a0, a1, b1);
+    }
+  }
+  for (const auto& t : controllers::geometry::triangulate(footprint)) {
+    triangle({footprint[t[0]].x(), footprint[t[0]].y(), z1}, {footprint[t[1]].x(), footprint[t[1]].y(), z1},
+             {footprint[t[2]].x(), footprint[t[2]].y(), z1});
+  }
+  glEnd();
+}
+
+void box(const Eigen::Isometry3d& X, const Eigen::Vector3d& size) {
+  const Eigen::Vector3d h = 0.5 * size;
+  Eigen::Vector3d c[8];
+  for (int i = 0; i < 8; ++i) c[i] = X * Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  glBegin(GL_TRIANGLES);
+  for (const auto& f : faces) {
+    triangle(c[f[0]], c[f[1]], c[f[2]]);
+    triangle(c[f[0]], c[f[2]], c[f[3]]);
+  }
+  glEnd();
+}
+
+void cylinder(const Eigen::Isometry3d& X, double radius, double length, Rgba colour) {
+  constexpr int kSides = 24;
+  glBegin(GL_TRIANGLES);
+  for (int i = 0; i < kSides; ++i) {
+    const double a0 = 2 * std::numbers::pi * i / kSides;
+    const double a1 = 2 * std::numbers::pi * (i + 1) / kSides;
+    // One dark stripe makes the wheel's rotation visible.
+    set_colour(i == 0 ? Rgba{240, 240, 240, 255} : colour);
+    const Eigen::Vector3d p0 = X * Eigen::Vector3d(radius * std::cos(a0), radius * std::sin(a0), -0.5 * length);
+    const Eigen::Vector3d p1 = X * Eigen::Vector3d(radius * std::cos(a1), radius * std::sin(a1), -0.5 * length);
+    const Eigen::Vector3d q0 = X * Eigen::Vector3d(radius * std::cos(a0), radius * std::sin(a0), 0.5 * length);
+    const Eigen::Vector3d q1 = X * Eigen::Vector3d(radius * std::cos(a1), radius * std::sin(a1), 0.5 * length);
+    const Eigen::Vector3d c0 = X * Eigen::Vector3d(0, 0, -0.5 * length);
+    const Eigen::Vector3d c1 = X * Eigen::Vector3d(0, 0, 0.5 * length);
+    triangle(p0, p1, q1);
+    triangle(p0, q1, q0);
+    triangle(c1, q0, q1);
+    triangle(c0, p1, p0);
+  }
+  glEnd();
+}
+
+void load(const Eigen::Matrix4d& m) { glLoadMatrixd(m.data()); }
+
+}  // namespace
+
+Eigen::Matrix4d Camera::view() const {
+  const Eigen::Vector3d f = (target_m - eye_m).normalized();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  if (std::abs(f.dot(up)) > 0.999) up = Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d s = f.cross(up).normalized();
+  const Eigen::Vector3d u = s.cross(f);
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<1, 3>(0, 0) = s.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -s.dot(eye_m);
+  m(1, 3) = -u.dot(eye_m);
+  m(2, 3) = f.dot(eye_m);
+  return m;
+}
+
+Eigen::Matrix4d Camera::projection(double aspect) const {
+  const double n = 0.05;
+  const double f = 200.0;
+  const double t = 1.0 / std::tan(0.5 * fov_y_deg * kDegToRad);
+  Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+  m(0, 0) = t / aspect;
+  m(1, 1) = t;
+  m(2, 2) = (f + n) / (n - f);
+  m(2, 3) = 2 * f * n / (n - f);
+  m(3, 2) = -1.0;
+  return m;
+}
+
+std::optional<Eigen::Vector2d> Camera::project(const Eigen::Vector3d& p, int width, int height) const {
+  const Eigen::Vector4d clip = projection(static_cast<double>(width) / height) * view() * p.homogeneous();
+  if (clip.w() <= 0.0) return std::nullopt;
+  const Eigen::Vector3d ndc = clip.head<3>() / clip.w();
+  return Eigen::Vector2d((ndc.x() + 1.0) * 0.5 * width, (1.0 - ndc.y()) * 0.5 * height);
+}
+
+SceneRenderer::SceneRenderer(const sim::Scenario& scenario, int width_px, int height_px, CameraMode mode)
+    : width_(width_px), height_(height_px), mode_(mode), scenario_(scenario), context_(width_px, height_px) {
+  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
+    const auto& o = scenario.obstacles[i];
+    StaticMesh mesh;
+    if (o.type == sim::ObstacleType::mesh) {
+      const auto loaded = sim::load_obj_mesh(o.mesh_file, o.mesh_scale, "obstacles[" + std::to_string(i) + "].file");
+      const Eigen::Isometry3d X = Eigen::Translation3d(o.position_m.x(), o.position_m.y(), 0.0) *
+                                  Eigen::AngleAxisd(o.yaw_deg * kDegToRad, Eigen::Vector3d::UnitZ());
+      for (const auto& v : loaded.vertices_m) mesh.vertices_m.push_back(X * v);
+      mesh.triangles = loaded.triangles;
+    }
+    obstacles_.push_back(std::move(mesh));
+  }
+}
+
+SceneRenderer::~SceneRenderer() = default;
+
+Camera SceneRenderer::camera_for(const sim::Simulation& simulation) const {
+  const auto pose = simulation.world().robot().pose();
+  const Eigen::Vector3d robot(pose.x_m, pose.y_m, 0.1);
+  const Eigen::Vector3d heading(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad), 0.0);
+  if (mode_ == CameraMode::chase) return {robot - 1.3 * heading + Eigen::Vector3d(0, 0, 0.9), robot + 0.5 * heading, 50.0};
+  const Eigen::Vector2d lo = scenario_.workspace.min_m;
+  const Eigen::Vector2d hi = scenario_.workspace.max_m;
+  const Eigen::Vector3d centre(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.0);
+  const double span = (hi - lo).maxCoeff();
+  return {centre + Eigen::Vector3d(0.0, -0.85 * span, 0.95 * span), centre, 45.0};
+}
+
+Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<Eigen::Vector2d>& trail_m) {
+  const Camera camera = camera_for(simulation);
+  glViewport(0, 0, width_, height_);
+  glClearColor(0.85f, 0.9f, 0.97f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glMatrixMode(GL_PROJECTION);
+  load(camera.projection(static_cast<double>(width_) / height_));
+  glMatrixMode(GL_MODELVIEW);
+  load(camera.view());
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_COLOR_MATERIAL);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  glEnable(GL_NORMALIZE);
+  const GLfloat light_direction[] = {0.3f, -0.5f, 1.0f, 0.0f};  // w = 0: a directional light
+  const GLfloat ambient[] = {0.35f, 0.35f, 0.35f, 1.0f};
+  glLightfv(GL_LIGHT0, GL_POSITION, light_direction);
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+
+  // Ground and friction patches.
+  const Eigen::Vector2d lo = scenario_.workspace.min_m - Eigen::Vector2d(1, 1);
+  const Eigen::Vector2d hi = scenario_.workspace.max_m + Eigen::Vector2d(1, 1);
+  set_colour({200, 200, 195, 255});
+  glBegin(GL_QUADS);
+  glNormal3d(0, 0, 1);
+  glVertex3d(lo.x(), lo.y(), 0);
+  glVertex3d(hi.x(), lo.y(), 0);
+  glVertex3d(hi.x(), hi.y(), 0);
+  glVertex3d(lo.x(), hi.y(), 0);
+  for (const auto& patch : scenario_.ground.patches) {
+    set_colour({120, 170, 240, 255});
+    glVertex3d(patch.min_m.x(), patch.min_m.y(), 0.002);
+    glVertex3d(patch.max_m.x(), patch.min_m.y(), 0.002);
+    glVertex3d(patch.max_m.x(), patch.max_m.y(), 0.002);
+    glVertex3d(patch.min_m.x(), patch.max_m.y(), 0.002);
+  }
+  glEnd();
+
+  // Obstacles.
+  set_colour({110, 110, 120, 255});
+  for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
+    const auto& o = scenario_.obstacles[i];
+    if (o.type == sim::ObstacleType::mesh) {
+      glBegin(GL_TRIANGLES);
+      for (const auto& t : obstacles_[i].triangles) {
+        triangle(obstacles_[i].vertices_m[t[0]], obstacles_[i].vertices_m[t[1]], obstacles_[i].vertices_m[t[2]]);
+      }
+      glEnd();
+    } else {
+      extruded(obstacle_footprint(o, i), 0.0, o.type == sim::ObstacleType::box ? o.size_m.z() : o.height_m);
+    }
+  }
+
+  // The robot's links at their simulated poses.
+  const auto& robot = simulation.world().robot();
+  const auto& links = robot.description().links;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const Eigen::Isometry3d X_WL = robot.link_transform(static_cast<int>(i));
+    for (const auto& shape : links[i].shapes) {
+      const Eigen::Isometry3d X = X_WL * shape.X_LS;
+      switch (shape.kind) {
+        case sim::ShapeDescription::Kind::box:
+          set_colour(kChassis);
+          box(X, shape.box_size_m);
+          break;
+        case sim::ShapeDescription::Kind::cylinder:
+          cylinder(X, shape.radius_m, shape.length_m, {40, 40, 45, 255});
+          break;
+        case sim::ShapeDescription::Kind::sphere:
+          set_colour({60, 60, 60, 255});
+          box(X, Eigen::Vector3d::Constant(1.6 * shape.radius_m));
+          break;
+      }
+    }
+  }
+
+  glDisable(GL_LIGHTING);
+  // The sensed ray fan: red where a ray hits (real or fictive), green where it is free.
+  const auto& scan = simulation.sensed_scan();
+  if (!scan.range_m.empty()) {
+    const Eigen::Isometry3d X = robot.chassis_transform();
+    const Eigen::Vector3d origin = X * simulation.scenario().sensor.mount_position_m;
+    const double yaw = robot.pose().yaw_rad;
+    glLineWidth(1.0f);
+    glBegin(GL_LINES);
+    for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
+      const double a = yaw + scan.angle_rad[i];
+      const Eigen::Vector3d end = origin + scan.range_m[i] * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+      set_colour(scan.hit(i) ? Rgba{230, 30, 30, 255} : Rgba{40, 180, 60, 255});
+      glVertex3d(origin.x(), origin.y(), origin.z());
+      glVertex3d(end.x(), end.y(), end.z());
+    }
+    glEnd();
+  }
+  // The trail so far.
+  set_colour({31, 119, 180, 255});
+  glLineWidth(2.0f);
+  glBegin(GL_LINE_STRIP);
+  for (const auto& p : trail_m) glVertex3d(p.x(), p.y(), 0.005);
+  glEnd();
+  // The active FTO as a translucent ghost wall.
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  set_colour({230, 40, 40, 255}, 0.35f);
+  for (const auto* fto : simulation.injector().active()) extruded(fto->polygon_m, 0.0, 0.35);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glFinish();
+  return downsample_gl_buffer(context_.pixels(), width_, height_, 1);
+}
+
+}  // namespace protean::render

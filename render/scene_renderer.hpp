@@ -1,0 +1,55 @@
+#pragma once
+// 3D frames of a running simulation: a perspective view (chase camera behind the robot,
+// or a fixed overview) with simple lighting of the ground and its friction patches, the
+// obstacles, the robot's chassis, wheels (a stripe shows them turn) and caster at their
+// simulated poses, the sensor's ray fan (hits in red), the active FTO as a translucent
+// ghost wall, and the trail so far.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+#include "render/image.hpp"
+#include "render/offscreen_context.hpp"
+#include "sim/run/simulation.hpp"
+
+namespace protean::render {
+
+enum class CameraMode { chase, overview };
+
+struct Camera {
+  Eigen::Vector3d eye_m;
+  Eigen::Vector3d target_m;
+  double fov_y_deg = 50.0;
+  /// Pixel (x right, y down) of a world point on a width x height image; empty if behind.
+  std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& p_W, int width, int height) const;
+  Eigen::Matrix4d view() const;
+  Eigen::Matrix4d projection(double aspect) const;
+};
+
+class SceneRenderer {
+ public:
+  SceneRenderer(const sim::Scenario& scenario, int width_px, int height_px, CameraMode mode);
+  ~SceneRenderer();
+
+  /// The camera for the robot's current pose.
+  Camera camera_for(const sim::Simulation& simulation) const;
+  /// Draws the simulation's current state; `trail_m` is the path so far.
+  Image draw(const sim::Simulation& simulation, const std::vector<Eigen::Vector2d>& trail_m);
+
+  static constexpr Rgba kChassis{235, 120, 30, 255};
+
+ private:
+  struct StaticMesh {
+    std::vector<Eigen::Vector3d> vertices_m;
+    std::vector<std::array<int, 3>> triangles;
+  };
+  int width_;
+  int height_;
+  CameraMode mode_;
+  sim::Scenario scenario_;
+  std::vector<StaticMesh> obstacles_;  ///< world-frame triangles
+  OffscreenContext context_;
+};
+
+}  // namespace protean::render
