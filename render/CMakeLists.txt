@@ -10,7 +10,7 @@ add_library(protean_render
   trajectory_plot.cpp
 )
 target_include_directories(protean_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(protean_render PUBLIC protean_sim PRIVATE PkgConfig::OSMESA protean_stb)
+target_link_libraries(protean_render PUBLIC protean_sim PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG protean_stb)
 protean_target_defaults(protean_render)
 # stb's headers are not ours to warn about.
-set_source_files_properties(image.cpp canvas_2d.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-missing-field-initializers;-Wno-unused-function")
+set_source_files_properties(canvas_2d.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-missing-field-initializers;-Wno-unused-function")

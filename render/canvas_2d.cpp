@@ -20,7 +20,7 @@ Canvas2D::Canvas2D(int width_px, int height_px, int supersample)
     : width_(width_px),
       height_(height_px),
       supersample_(supersample),
-      context_(width_px * supersample, height_px * supersample) {
+      context_(width_px * supersample, height_px * supersample, false) {
   glViewport(0, 0, width_px * supersample, height_px * supersample);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();

@@ -1,10 +1,10 @@
 #include "render/image.hpp"
 
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#define STB_IMAGE_WRITE_STATIC
-#include <stb_image_write.h>
+#include <png.h>
 
+#include <cstring>
 #include <stdexcept>
+#include <string>
 
 #include "sim/run/atomic_file.hpp"
 
@@ -15,11 +15,20 @@ Rgba Image::at(int x, int y) const {
   return {rgba[i], rgba[i + 1], rgba[i + 2], rgba[i + 3]};
 }
 
-Image downsample_gl_buffer(const std::vector<std::uint8_t>& gl_rgba, int width, int height, int factor) {
+Image downsample_gl_buffer(const std::uint8_t* gl_rgba, int width, int height, int factor) {
   Image image;
   image.width = width / factor;
   image.height = height / factor;
   image.rgba.resize(static_cast<std::size_t>(image.width) * image.height * 4);
+  if (factor == 1) {
+    // No averaging: only the flip from OpenGL's bottom-up rows.
+    const std::size_t row = static_cast<std::size_t>(width) * 4;
+    for (int y = 0; y < height; ++y) {
+      std::memcpy(image.rgba.data() + static_cast<std::size_t>(y) * row,
+                  gl_rgba + static_cast<std::size_t>(height - 1 - y) * row, row);
+    }
+    return image;
+  }
   const int samples = factor * factor;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
@@ -40,20 +49,38 @@ Image downsample_gl_buffer(const std::vector<std::uint8_t>& gl_rgba, int width, 
 }
 
 namespace {
-void append_bytes(void* context, void* data, int size) {
-  static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+void append_bytes(png_structp png, png_bytep data, png_size_t size) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), size);
 }
+void flush_nothing(png_structp) {}
 }  // namespace
 
 void write_png(const std::filesystem::path& path, const Image& image, int compression) {
-  stbi_write_png_compression_level = compression;
-  // stb tries all five row filters per row unless told one; "up" suits plots (long runs
-  // of equal rows) and costs a fifth.
-  stbi_write_force_png_filter = 2;
   std::string bytes;
-  if (!stbi_write_png_to_func(append_bytes, &bytes, image.width, image.height, 4, image.rgba.data(), image.width * 4)) {
-    throw std::runtime_error("cannot encode " + path.string() + " as PNG");
+  bytes.reserve(image.rgba.size() / 4);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (png == nullptr || info == nullptr) {
+    png_destroy_write_struct(&png, &info);
+    throw std::runtime_error("cannot encode " + path.string() + " as PNG (libpng)");
   }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw std::runtime_error("cannot encode " + path.string() + " as PNG (libpng)");
+  }
+  png_set_write_fn(png, &bytes, append_bytes, flush_nothing);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+               PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  // One cheap row filter ("up": plots and frames repeat rows) and fast zlib: encoding is
+  // what limits frame rates, not drawing.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  png_set_compression_level(png, compression);
+  png_write_info(png, info);
+  for (int y = 0; y < image.height; ++y) {
+    png_write_row(png, const_cast<png_bytep>(image.rgba.data() + static_cast<std::size_t>(y) * image.width * 4));
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
   sim::write_file_atomic(path, bytes);
 }
 

@@ -22,7 +22,7 @@ struct Image {
 
 /// From an OpenGL buffer (bottom row first), averaging factor x factor blocks: the
 /// supersampling that antialiases lines and edges.
-Image downsample_gl_buffer(const std::vector<std::uint8_t>& gl_rgba, int width, int height, int factor);
+Image downsample_gl_buffer(const std::uint8_t* gl_rgba, int width, int height, int factor);
 
 /// Writes a PNG (through a temporary name); `compression` 0 (fast) to 9 (small).
 /// Throws std::runtime_error when the file cannot be written.

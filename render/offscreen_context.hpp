@@ -4,15 +4,17 @@
 // replace it (OSMesa is gone from Mesa 25.1 on).
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace protean::render {
 
 class OffscreenContext {
  public:
-  /// Creates a context with a depth buffer and makes it current on this thread, drawing
-  /// into a width x height RGBA buffer. Throws std::runtime_error when OSMesa fails.
-  OffscreenContext(int width_px, int height_px);
+  /// Creates a context (with a depth buffer when `depth`) and makes it current on this
+  /// thread, drawing into a width x height RGBA buffer. Throws std::runtime_error when
+  /// OSMesa fails.
+  OffscreenContext(int width_px, int height_px, bool depth = true);
   ~OffscreenContext();
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;
@@ -20,12 +22,13 @@ class OffscreenContext {
   int width() const { return width_; }
   int height() const { return height_; }
   /// RGBA pixels, bottom row first (OpenGL's order); valid after glFinish().
-  const std::vector<std::uint8_t>& pixels() const { return pixels_; }
+  const std::uint8_t* pixels() const { return pixels_.get(); }
+  std::size_t size_bytes() const { return static_cast<std::size_t>(width_) * height_ * 4; }
 
  private:
   int width_;
   int height_;
-  std::vector<std::uint8_t> pixels_;
+  std::unique_ptr<std::uint8_t[]> pixels_;  ///< not zero-filled: every frame clears it
   void* context_ = nullptr;
 };
 

@@ -34,7 +34,8 @@ TEST_CASE("offscreen contexts are created and destroyed repeatedly without leaki
   const long before = resident_kib();
   for (int i = 0; i < 50; ++i) {
     OffscreenContext context(320, 240);
-    CHECK(context.pixels().size() == 320u * 240u * 4u);
+    CHECK(context.size_bytes() == 320u * 240u * 4u);
+    CHECK(context.pixels() != nullptr);
   }
   const long grown_kib = resident_kib() - before;
   INFO("resident memory grew by " << grown_kib << " KiB over 50 contexts");
