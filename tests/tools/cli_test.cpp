@@ -295,3 +295,18 @@ TEST_CASE("video through ffmpeg: video.mp4, or a clear message when ffmpeg is mi
     CHECK_THAT(result.output, Catch::Contains("ffmpeg is not installed"));
   }
 }
+
+TEST_CASE("SIGINT ends a run as interrupted with every file valid", "[cli][signal]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "run";
+  const auto result = protean::test::run_process("timeout --preserve-status -s INT 1.5 '" + std::string(PROTEAN_EXE) +
+                                                 "' run '" + kWorlds + "/paper_empty.yaml' --quiet --no-render --laps 50 --out '" +
+                                                 out.string() + "'");
+  INFO(result.output);
+  CHECK(result.exit_status == 3);
+  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  CHECK(summary["status"] == "interrupted");
+  CHECK(summary["sim_time_s"].get<double>() > 0.0);
+  for (const char* file : {"trajectory.csv", "laps.csv", "ftos.csv", "scenario.yaml"}) CHECK(fs::exists(out / file));
+  for (const auto& entry : fs::directory_iterator(out)) CHECK(entry.path().extension() != ".part");
+}
