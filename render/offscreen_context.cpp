@@ -2,6 +2,8 @@
 
 #include <GL/osmesa.h>
 
+#include <sys/mman.h>
+
 #include <stdexcept>
 #include <string>
 
@@ -13,7 +15,13 @@ OffscreenContext::OffscreenContext(int width_px, int height_px, bool depth)
     throw std::runtime_error("OSMesa: image size " + std::to_string(width_px) + " x " + std::to_string(height_px) +
                              " outside 1 to 16384 pixels");
   }
-  pixels_.reset(new std::uint8_t[static_cast<std::size_t>(width_px) * height_px * 4]);
+  // Big image buffers on huge pages where the kernel offers them: first touching tens of
+  // megabytes page by page is a large share of drawing one image.
+  const std::size_t bytes = static_cast<std::size_t>(width_px) * height_px * 4;
+  void* memory = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (memory == MAP_FAILED) throw std::runtime_error("OSMesa: cannot allocate a " + std::to_string(bytes) + "-byte image");
+  madvise(memory, bytes, MADV_HUGEPAGE);
+  pixels_ = std::unique_ptr<std::uint8_t[], Release>(static_cast<std::uint8_t*>(memory), Release{bytes});
   const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, depth ? 24 : 0, OSMESA_STENCIL_BITS, 0,
                             OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
   OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
@@ -24,6 +32,8 @@ OffscreenContext::OffscreenContext(int width_px, int height_px, bool depth)
     throw std::runtime_error("OSMesa: cannot make the context current");
   }
 }
+
+void OffscreenContext::Release::operator()(std::uint8_t* p) const { munmap(p, bytes); }
 
 OffscreenContext::~OffscreenContext() {
   if (context_ != nullptr) OSMesaDestroyContext(static_cast<OSMesaContext>(context_));

@@ -28,7 +28,11 @@ class OffscreenContext {
  private:
   int width_;
   int height_;
-  std::unique_ptr<std::uint8_t[]> pixels_;  ///< not zero-filled: every frame clears it
+  struct Release {
+    std::size_t bytes;
+    void operator()(std::uint8_t* p) const;
+  };
+  std::unique_ptr<std::uint8_t[], Release> pixels_{nullptr, Release{0}};  ///< not zero-filled: every frame clears it
   void* context_ = nullptr;
 };
 
