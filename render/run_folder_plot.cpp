@@ -175,7 +175,6 @@ TrajectoryPlotData load_run_plot(const std::filesystem::path& dir, const std::ve
   const auto ftos = read_csv(ftos_file, header);
   auto scripted = scenario.fto.scripted;
   std::stable_sort(scripted.begin(), scripted.end(), [](const auto& a, const auto& b) { return a.start_s < b.start_s; });
-  const double first_lap_start = lap_times.empty() ? 0.0 : lap_times.front().first;
   for (const auto& row : ftos) {
     const int index = std::stoi(row.at(0));
     const double tau = std::stod(row.at(3));
@@ -185,7 +184,6 @@ TrajectoryPlotData load_run_plot(const std::filesystem::path& dir, const std::ve
       if (tau > lap_times[i].first && tau <= lap_times[i].second) lap = static_cast<int>(i + 1);
     }
     if (!laps_shown.empty() && !shown(lap)) continue;
-    (void)first_lap_start;
     PlotFto fto;
     fto.index = index;
     if (std::stoi(row.at(5)) == 0 && index >= 1 && static_cast<std::size_t>(index) <= scripted.size()) {

@@ -15,7 +15,7 @@ namespace protean::sim {
 class CrossSectionTracker {
  public:
   explicit CrossSectionTracker(const MetricsConfig& config);
-  /// Feeds the robot's position at `t_s`.
+  /// Feeds the robot's next position (at the control rate).
   void observe(const Eigen::Vector2d& position_m);
   /// The crossing coordinate (y for axis x, x for axis y) nearest to P since the last
   /// call, then forgets it (call once at each lap's end).

@@ -9,7 +9,6 @@ std::string_view to_string(RunStatus status) {
     case RunStatus::physics_error: return "physics_error";
     case RunStatus::stuck: return "stuck";
     case RunStatus::interrupted: return "interrupted";
-    case RunStatus::not_simulated: return "not_simulated";
   }
   return "unknown";
 }

@@ -14,7 +14,6 @@ enum class RunStatus {
   physics_error,     ///< non-finite or runaway state: the run stopped there
   stuck,             ///< no progress toward the waypoint for mission.stuck_timeout_s
   interrupted,       ///< SIGINT/SIGTERM
-  not_simulated,     ///< nothing was simulated (no physical world in this build)
 };
 
 std::string_view to_string(RunStatus status);
@@ -32,7 +31,7 @@ struct CollisionEvent {
 };
 
 struct RunResult {
-  RunStatus status = RunStatus::not_simulated;
+  RunStatus status = RunStatus::completed;
   std::string message;          ///< what happened, for people (empty when all went well)
   double sim_time_s = 0.0;      ///< simulated time reached (s)
   double wall_time_s = 0.0;     ///< wall-clock time of the simulation loop (s)

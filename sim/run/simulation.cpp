@@ -111,6 +111,12 @@ RunResult Simulation::run(const RunOptions& options) {
   result.status = RunStatus::completed;
   bool touching_obstacle = false;
 
+  // One trajectory row: the state after the step just taken.
+  auto sample = [&]() -> TrajectorySample {
+    return {result.sim_time_s, robot.pose(), robot.body_velocity(), robot.wheel(WheelSide::left),
+            robot.wheel(WheelSide::right), command, mission_.goal_index(), avoider_->mode(),
+            injector_->active_index().value_or(0)};
+  };
   const auto wall_start = std::chrono::steady_clock::now();
   for (std::int64_t k = 0;; ++k) {
     const double t_s = static_cast<double>(k) / static_cast<double>(physics_hz);
@@ -162,9 +168,7 @@ RunResult Simulation::run(const RunOptions& options) {
     std::string what;
     if (robot.state_is_invalid(scenario_.physics.max_speed_mps, &what)) {
       // The state that blew up is the last row: it is what a person debugging needs.
-      recorder.record({result.sim_time_s, robot.pose(), robot.body_velocity(), robot.wheel(WheelSide::left),
-                       robot.wheel(WheelSide::right), command, mission_.goal_index(), avoider_->mode(),
-                       injector_->active_index().value_or(0)});
+      recorder.record(sample());
       result.status = RunStatus::physics_error;
       result.message = "physics blow-up at t = " + scenario::format_number(result.sim_time_s) + " s: " + what;
       result.error_time_s = result.sim_time_s;
@@ -183,9 +187,7 @@ RunResult Simulation::run(const RunOptions& options) {
 
     if (options.on_frame && (k + 1) % frame_every == 0) options.on_frame(*this, result.sim_time_s);
     if ((k + 1) % record_every == 0) {
-      recorder.record({result.sim_time_s, robot.pose(), robot.body_velocity(), robot.wheel(WheelSide::left),
-                       robot.wheel(WheelSide::right), command, mission_.goal_index(), avoider_->mode(),
-                       injector_->active_index().value_or(0)});
+      recorder.record(sample());
     }
     if (options.on_progress && k % 2400 == 0) {
       RunProgress progress;

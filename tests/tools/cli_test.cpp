@@ -310,3 +310,21 @@ TEST_CASE("SIGINT ends a run as interrupted with every file valid", "[cli][signa
   for (const char* file : {"trajectory.csv", "laps.csv", "ftos.csv", "scenario.yaml"}) CHECK(fs::exists(out / file));
   for (const auto& entry : fs::directory_iterator(out)) CHECK(entry.path().extension() != ".part");
 }
+
+TEST_CASE("table1 repeats cases over seeds and takes another source and avoider", "[cli][table1]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "t1";
+  const auto result = run_protean("table1 --laps 1 --cases 1 --repeat 2 --source mt19937 --avoider bug0 --quiet "
+                                  "--out '" + out.string() + "'");
+  INFO(result.output);
+  REQUIRE(result.exit_status == 0);
+  CHECK(fs::exists(out / "case1-r1" / "summary.json"));
+  CHECK(fs::exists(out / "case1-r2" / "summary.json"));
+  const std::string md = read_file(out / "table1.md");
+  CHECK_THAT(md, Catch::Contains("source mt19937, avoider bug0, 2 seed(s) per case"));
+  CHECK_THAT(md, Catch::Contains(" ± "));  // mean and spread over the two seeds
+  CHECK_THAT(read_file(out / "case1-r1" / "scenario.yaml"), Catch::Contains("avoider: \"bug0\""));
+  CHECK(read_file(out / "case1-r1" / "ftos.csv") != read_file(out / "case1-r2" / "ftos.csv"));  // different seeds
+  CHECK_THAT(read_file(out / "table1.csv"), Catch::Contains("rmsd_m_std"));
+  CHECK(run_protean("table1 --cases 9 --quiet --out '" + (fs::path(dir.path()) / "bad").string() + "'").exit_status == 2);
+}
