@@ -4,8 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "controllers/geometry/polygon.hpp"
+#include "render/offscreen_context.hpp"
 
 // stb_easy_font's functions are static; its own includes are already done above.
 #include <math.h>
@@ -17,50 +22,90 @@ namespace {
 namespace protean::render {
 
 Canvas2D::Canvas2D(int width_px, int height_px, int supersample)
-    : width_(width_px),
-      height_(height_px),
-      supersample_(supersample),
-      context_(width_px * supersample, height_px * supersample, false) {
-  glViewport(0, 0, width_px * supersample, height_px * supersample);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0.0, width_px, height_px, 0.0, -1.0, 1.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glDisable(GL_DEPTH_TEST);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    : width_(width_px), height_(height_px), supersample_(supersample) {
+  if (width_px <= 0 || height_px <= 0 || supersample < 1 || supersample > 4) {
+    throw std::runtime_error("canvas: size " + std::to_string(width_px) + " x " + std::to_string(height_px) +
+                             " with supersampling " + std::to_string(supersample) + " is not drawable");
+  }
 }
 
-void Canvas2D::colour(Rgba c) const { glColor4ub(c.r, c.g, c.b, c.a); }
+void Canvas2D::triangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, Rgba colour) {
+  for (const Eigen::Vector2d* p : {&a, &b, &c}) {
+    vertices_.push_back({static_cast<float>(p->x()), static_cast<float>(p->y()), colour});
+  }
+}
+
+void Canvas2D::quad(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                    const Eigen::Vector2d& d, Rgba colour) {
+  triangle(a, b, c, colour);
+  triangle(a, c, d, colour);
+}
 
 void Canvas2D::clear(Rgba c) {
-  glClearColor(c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, c.a / 255.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  background_ = c;
+  vertices_.clear();
 }
 
-void Canvas2D::polyline(const std::vector<Eigen::Vector2d>& points, Rgba c, double width_px, bool closed) {
-  if (points.size() < 2) return;
-  // Thick lines as quads per segment plus round-ish joints: uniform on every driver.
-  colour(c);
+namespace {
+
+/// Drops the points of an open path that lie within `tolerance` of the straight segment
+/// joining the points kept around them (greedy, looking at most `max_run` points ahead):
+/// a recorded path has about a point per pixel, and most of them add nothing visible.
+std::vector<Eigen::Vector2d> simplify(const std::vector<Eigen::Vector2d>& points, double tolerance) {
+  constexpr std::size_t kMaxRun = 64;
+  if (points.size() < 3) return points;
+  std::vector<Eigen::Vector2d> kept{points.front()};
+  std::size_t anchor = 0;
+  auto within = [&](std::size_t from, std::size_t to) {
+    const Eigen::Vector2d a = points[from];
+    const Eigen::Vector2d d = points[to] - a;
+    const double length2 = d.squaredNorm();
+    for (std::size_t k = from + 1; k < to; ++k) {
+      const Eigen::Vector2d r = points[k] - a;
+      const double t = length2 > 0.0 ? std::clamp(r.dot(d) / length2, 0.0, 1.0) : 0.0;
+      if ((r - t * d).squaredNorm() > tolerance * tolerance) return false;
+    }
+    return true;
+  };
+  for (std::size_t i = 2; i < points.size(); ++i) {
+    if (i - anchor > kMaxRun || !within(anchor, i)) {
+      anchor = i - 1;
+      kept.push_back(points[anchor]);
+    }
+  }
+  kept.push_back(points.back());
+  return kept;
+}
+
+}  // namespace
+
+void Canvas2D::polyline(const std::vector<Eigen::Vector2d>& points_px, Rgba c, double width_px, bool closed) {
+  if (points_px.size() < 2) return;
+  // Thick lines as a quad per segment: uniform on every driver. Short paths get round
+  // joints; long ones (recorded paths, about a point per pixel) are simplified first to a
+  // tenth of the line's width (at most a quarter of a pixel): invisible, and several times
+  // fewer triangles, with each joint's outer wedge filled.
+  const bool long_path = points_px.size() >= 200;
+  const std::vector<Eigen::Vector2d> points =
+      long_path && !closed ? simplify(points_px, std::min(0.25, 0.1 * width_px)) : points_px;
   const double half = 0.5 * width_px;
-  glBegin(GL_QUADS);
   const std::size_t n = closed ? points.size() : points.size() - 1;
+  std::optional<Eigen::Vector2d> previous_normal;
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d& a = points[i];
     const Eigen::Vector2d& b = points[(i + 1) % points.size()];
-    Eigen::Vector2d d = b - a;
+    const Eigen::Vector2d d = b - a;
     const double length = d.norm();
     if (length < 1e-9) continue;
     const Eigen::Vector2d normal = Eigen::Vector2d(-d.y(), d.x()) / length * half;
-    glVertex2d(a.x() + normal.x(), a.y() + normal.y());
-    glVertex2d(b.x() + normal.x(), b.y() + normal.y());
-    glVertex2d(b.x() - normal.x(), b.y() - normal.y());
-    glVertex2d(a.x() - normal.x(), a.y() - normal.y());
+    if (long_path && previous_normal) {
+      triangle(a, a + *previous_normal, a + normal, c);
+      triangle(a, a - *previous_normal, a - normal, c);
+    }
+    quad(a + normal, b + normal, b - normal, a - normal, c);
+    previous_normal = normal;
   }
-  glEnd();
-  // Round joints where they show: wide lines with few, far-apart vertices.
-  if (width_px > 1.5 && points.size() < 200) {
+  if (width_px > 1.5 && !long_path) {
     for (std::size_t i = 1; i + (closed ? 0 : 1) < points.size(); ++i) disc(points[i], half, c);
   }
 }
@@ -91,51 +136,35 @@ void Canvas2D::dashed(const std::vector<Eigen::Vector2d>& points, Rgba c, double
 
 void Canvas2D::polygon(const std::vector<Eigen::Vector2d>& points, Rgba c) {
   if (points.size() < 3) return;
-  colour(c);
-  glBegin(GL_TRIANGLES);
-  for (const auto& t : controllers::geometry::triangulate(points)) {
-    for (const int i : t) glVertex2d(points[i].x(), points[i].y());
-  }
-  glEnd();
+  for (const auto& t : controllers::geometry::triangulate(points)) triangle(points[t[0]], points[t[1]], points[t[2]], c);
 }
 
 void Canvas2D::rectangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Rgba c) {
-  colour(c);
-  glBegin(GL_QUADS);
-  glVertex2d(a.x(), a.y());
-  glVertex2d(b.x(), a.y());
-  glVertex2d(b.x(), b.y());
-  glVertex2d(a.x(), b.y());
-  glEnd();
+  quad(a, {b.x(), a.y()}, b, {a.x(), b.y()}, c);
 }
 
 void Canvas2D::disc(const Eigen::Vector2d& centre, double radius, Rgba c) {
-  colour(c);
-  glBegin(GL_TRIANGLE_FAN);
-  glVertex2d(centre.x(), centre.y());
   constexpr int kSegments = 20;
-  for (int i = 0; i <= kSegments; ++i) {
+  Eigen::Vector2d previous = centre + Eigen::Vector2d(radius, 0.0);
+  for (int i = 1; i <= kSegments; ++i) {
     const double angle = 2.0 * M_PI * i / kSegments;
-    glVertex2d(centre.x() + radius * std::cos(angle), centre.y() + radius * std::sin(angle));
+    const Eigen::Vector2d next = centre + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    triangle(centre, previous, next, c);
+    previous = next;
   }
-  glEnd();
 }
 
 void Canvas2D::text(const Eigen::Vector2d& at, const std::string& text, Rgba c, double scale) {
   static thread_local std::vector<char> buffer(1 << 16);
   const int quads = stb_easy_font_print(0, 0, const_cast<char*>(text.c_str()), nullptr, buffer.data(),
                                         static_cast<int>(buffer.size()));
-  colour(c);
-  glPushMatrix();
-  glTranslated(at.x(), at.y(), 0.0);
-  glScaled(scale, scale, 1.0);
-  glBegin(GL_QUADS);
-  for (int i = 0; i < quads * 4; ++i) {
-    const float* v = reinterpret_cast<const float*>(buffer.data() + i * 16);
-    glVertex2f(v[0], v[1]);
-  }
-  glEnd();
-  glPopMatrix();
+  // stb_easy_font writes quads of 16-byte vertices (x, y, z as floats, then a colour).
+  auto corner = [&](int quad_index, int k) {
+    float v[2];
+    std::memcpy(v, buffer.data() + (quad_index * 4 + k) * 16, sizeof v);
+    return Eigen::Vector2d(at.x() + scale * v[0], at.y() + scale * v[1]);
+  };
+  for (int q = 0; q < quads; ++q) quad(corner(q, 0), corner(q, 1), corner(q, 2), corner(q, 3), c);
 }
 
 double Canvas2D::text_width(const std::string& text, double scale) const {
@@ -143,8 +172,72 @@ double Canvas2D::text_width(const std::string& text, double scale) const {
 }
 
 Image Canvas2D::finish() {
-  glFinish();
-  return downsample_gl_buffer(context_.pixels(), width_ * supersample_, height_ * supersample_, supersample_);
+  // Strips of the supersampled image at most kStripPixels large, each rasterising only the
+  // triangles that reach into it, in drawing order (blending is order-dependent).
+  constexpr long long kStripPixels = 1LL << 20;
+  const int ss = supersample_;
+  const int wide = width_ * ss;
+  const int strip_rows = static_cast<int>(std::clamp<long long>(kStripPixels / wide / ss, 1, height_));
+  OffscreenContext context(wide, strip_rows * ss, false);
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glClearColor(background_.r / 255.0f, background_.g / 255.0f, background_.b / 255.0f, background_.a / 255.0f);
+
+  Image image;
+  image.width = width_;
+  image.height = height_;
+  image.rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);
+  // Triangles bucketed by the strips they reach into (in drawing order within each, as
+  // blending needs), so that each strip draws one contiguous range: OpenGL uploads a
+  // client array by the range drawn.
+  const int strips = (height_ + strip_rows - 1) / strip_rows;
+  auto strip_span = [&](const Vertex* v) {
+    const float low = std::min({v[0].y, v[1].y, v[2].y}) - 1.0f;
+    const float high = std::max({v[0].y, v[1].y, v[2].y}) + 1.0f;
+    const int first = std::clamp(static_cast<int>(std::floor(low / static_cast<float>(strip_rows))), 0, strips);
+    const int last = std::clamp(static_cast<int>(std::floor(high / static_cast<float>(strip_rows))), -1, strips - 1);
+    return std::pair{first, last};
+  };
+  std::vector<std::size_t> strip_start(static_cast<std::size_t>(strips) + 1, 0);
+  for (std::size_t i = 0; i + 2 < vertices_.size(); i += 3) {
+    const auto [first, last] = strip_span(&vertices_[i]);
+    for (int k = first; k <= last; ++k) strip_start[static_cast<std::size_t>(k) + 1] += 3;
+  }
+  for (int k = 0; k < strips; ++k) strip_start[k + 1] += strip_start[k];
+  std::vector<Vertex> bucketed(strip_start.back());
+  std::vector<std::size_t> fill(strip_start.begin(), strip_start.end() - 1);
+  for (std::size_t i = 0; i + 2 < vertices_.size(); i += 3) {
+    const auto [first, last] = strip_span(&vertices_[i]);
+    for (int k = first; k <= last; ++k) {
+      std::copy_n(&vertices_[i], 3, &bucketed[fill[k]]);
+      fill[k] += 3;
+    }
+  }
+  if (!bucketed.empty()) {
+    glVertexPointer(2, GL_FLOAT, sizeof(Vertex), &bucketed.data()->x);
+    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &bucketed.data()->colour);
+  }
+  for (int k = 0; k < strips; ++k) {
+    const int top = k * strip_rows;
+    const int rows = std::min(strip_rows, height_ - top);
+    glViewport(0, 0, wide, rows * ss);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, width_, top + rows, top, -1.0, 1.0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    const std::size_t count = strip_start[k + 1] - strip_start[k];
+    if (count > 0) glDrawArrays(GL_TRIANGLES, static_cast<GLint>(strip_start[k]), static_cast<GLsizei>(count));
+    glFinish();
+    downsample_gl_rows(context.pixels(), wide, rows * ss, ss, image, top);
+  }
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  return image;
 }
 
 WorldView::WorldView(const Eigen::Vector2d& world_min, const Eigen::Vector2d& world_max, const Eigen::Vector2d& px_min,

@@ -1,14 +1,18 @@
 #pragma once
-// 2D drawing on an offscreen OpenGL context, in the final image's pixel coordinates
-// (x right, y down), supersampled for antialiasing; and the world-to-pixel mapping of
-// a plot area with the world's aspect ratio kept.
+// 2D drawing in the final image's pixel coordinates (x right, y down), supersampled for
+// antialiasing; and the world-to-pixel mapping of a plot area with the world's aspect
+// ratio kept.
+//
+// Drawing calls only record coloured triangles; finish() rasterises them with OpenGL
+// (OSMesa) in horizontal strips of the supersampled image, so a large image never needs
+// a full-size supersampled buffer: first touching tens of megabytes of fresh memory is
+// what a big image used to spend most of its time on.
 
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
 #include "render/image.hpp"
-#include "render/offscreen_context.hpp"
 
 namespace protean::render {
 
@@ -30,15 +34,24 @@ class Canvas2D {
   void text(const Eigen::Vector2d& at_px, const std::string& text, Rgba colour, double scale = 2.0);
   double text_width(const std::string& text, double scale = 2.0) const;
 
-  /// Finishes drawing and returns the antialiased image.
+  /// Rasterises what was drawn and returns the antialiased image.
   Image finish();
 
+  std::size_t triangle_count() const { return vertices_.size() / 3; }
+
  private:
-  void colour(Rgba c) const;
+  struct Vertex {
+    float x, y;
+    Rgba colour;
+  };
+  void triangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, Rgba colour);
+  void quad(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d,
+            Rgba colour);
   int width_;
   int height_;
   int supersample_;
-  OffscreenContext context_;
+  Rgba background_{255, 255, 255, 255};
+  std::vector<Vertex> vertices_;  ///< triangles in drawing order
 };
 
 /// Maps a world rectangle into a pixel rectangle, same scale on both axes, centred.

@@ -15,36 +15,43 @@ Rgba Image::at(int x, int y) const {
   return {rgba[i], rgba[i + 1], rgba[i + 2], rgba[i + 3]};
 }
 
-Image downsample_gl_buffer(const std::uint8_t* gl_rgba, int width, int height, int factor) {
-  Image image;
-  image.width = width / factor;
-  image.height = height / factor;
-  image.rgba.resize(static_cast<std::size_t>(image.width) * image.height * 4);
+void downsample_gl_rows(const std::uint8_t* gl_rgba, int width, int rows, int factor, Image& image, int first_row) {
+  const int out_width = width / factor;
+  const int out_rows = rows / factor;
+  if (out_width != image.width || first_row < 0 || first_row + out_rows > image.height) {
+    throw std::logic_error("downsample: strip does not fit the image");
+  }
+  std::uint8_t* out = image.rgba.data() + static_cast<std::size_t>(first_row) * out_width * 4;
   if (factor == 1) {
     // No averaging: only the flip from OpenGL's bottom-up rows.
     const std::size_t row = static_cast<std::size_t>(width) * 4;
-    for (int y = 0; y < height; ++y) {
-      std::memcpy(image.rgba.data() + static_cast<std::size_t>(y) * row,
-                  gl_rgba + static_cast<std::size_t>(height - 1 - y) * row, row);
-    }
-    return image;
+    for (int y = 0; y < rows; ++y) std::memcpy(out + y * row, gl_rgba + static_cast<std::size_t>(rows - 1 - y) * row, row);
+    return;
   }
   const int samples = factor * factor;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
+  for (int y = 0; y < out_rows; ++y) {
+    for (int x = 0; x < out_width; ++x) {
       int sum[4] = {0, 0, 0, 0};
       for (int dy = 0; dy < factor; ++dy) {
         // OpenGL rows run bottom-up; images top-down.
-        const int source_y = height - 1 - (y * factor + dy);
+        const int source_y = rows - 1 - (y * factor + dy);
         for (int dx = 0; dx < factor; ++dx) {
           const std::size_t i = (static_cast<std::size_t>(source_y) * width + x * factor + dx) * 4;
           for (int c = 0; c < 4; ++c) sum[c] += gl_rgba[i + c];
         }
       }
-      const std::size_t o = (static_cast<std::size_t>(y) * image.width + x) * 4;
-      for (int c = 0; c < 4; ++c) image.rgba[o + c] = static_cast<std::uint8_t>((sum[c] + samples / 2) / samples);
+      const std::size_t o = (static_cast<std::size_t>(y) * out_width + x) * 4;
+      for (int c = 0; c < 4; ++c) out[o + c] = static_cast<std::uint8_t>((sum[c] + samples / 2) / samples);
     }
   }
+}
+
+Image downsample_gl_buffer(const std::uint8_t* gl_rgba, int width, int height, int factor) {
+  Image image;
+  image.width = width / factor;
+  image.height = height / factor;
+  image.rgba.resize(static_cast<std::size_t>(image.width) * image.height * 4);
+  downsample_gl_rows(gl_rgba, width, image.height * factor, factor, image, 0);
   return image;
 }
 

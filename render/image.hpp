@@ -24,6 +24,10 @@ struct Image {
 /// supersampling that antialiases lines and edges.
 Image downsample_gl_buffer(const std::uint8_t* gl_rgba, int width, int height, int factor);
 
+/// The same for a horizontal strip of an image: the `rows` bottom rows of the OpenGL
+/// buffer (`width` wide) become image rows from `first_row` down.
+void downsample_gl_rows(const std::uint8_t* gl_rgba, int width, int rows, int factor, Image& image, int first_row);
+
 /// Writes a PNG (through a temporary name); `compression` 0 (fast) to 9 (small).
 /// Throws std::runtime_error when the file cannot be written.
 void write_png(const std::filesystem::path& path, const Image& image, int compression = 1);

@@ -133,6 +133,8 @@ TrajectoryPlotData load_run_plot(const std::filesystem::path& dir, const std::ve
   const std::size_t right_slip = column(header, "right_slip", trajectory_file);
   const std::size_t last_col = std::max({t_col, x_col, y_col, left_slip, right_slip});
   std::vector<double> cells(last_col + 1);
+  std::vector<bool> wanted(last_col + 1, false);
+  for (const std::size_t c : {t_col, x_col, y_col, left_slip, right_slip}) wanted[c] = true;
   int current = -1;
   std::size_t lap_cursor = 0;  // rows are in time order: laps advance monotonically
   while (std::getline(in, buffer)) {
@@ -141,10 +143,13 @@ TrajectoryPlotData load_run_plot(const std::filesystem::path& dir, const std::ve
     std::size_t column_index = 0;
     while (column_index <= last_col) {
       const auto comma = line.find(',');
-      const std::string_view cell = line.substr(0, comma);
-      double value = std::nan("");
-      std::from_chars(cell.data(), cell.data() + cell.size(), value);
-      cells[column_index++] = value;
+      if (wanted[column_index]) {
+        const std::string_view cell = line.substr(0, comma);
+        double value = std::nan("");
+        std::from_chars(cell.data(), cell.data() + cell.size(), value);
+        cells[column_index] = value;
+      }
+      ++column_index;
       if (comma == std::string_view::npos) break;
       line.remove_prefix(comma + 1);
     }

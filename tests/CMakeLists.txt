@@ -63,6 +63,7 @@ target_include_directories(protean_test_circle_plugin PRIVATE ${PROJECT_SOURCE_D
 target_link_libraries(protean_test_circle_plugin PRIVATE Eigen3::Eigen)
 
 protean_add_test_binary(protean_render_tests
+  render/canvas_2d_test.cpp
   render/scene_renderer_test.cpp
   render/trajectory_plot_test.cpp
 )

@@ -18,7 +18,14 @@ CatMapSource::CatMapSource(const Eigen::Vector2d& seed_xy, const Eigen::Vector2d
     : xy_(seed_xy), t_s_range_s_(t_s_range_s), t_a_range_s_(t_a_range_s) {}
 
 Eigen::Vector2d CatMapSource::step(const Eigen::Vector2d& xy) {
-  return {std::fmod(xy.x() + xy.y(), 1.0), std::fmod(xy.x() + 2.0 * xy.y(), 1.0)};
+  // For the sums of a state in [0, 1)^2 (0 <= s < 3) subtracting the integer part is
+  // exact, so it equals fmod(s, 1) bit for bit at a fraction of fmod's cost (the seed
+  // check at load time runs a million steps); anything else goes through fmod.
+  auto fraction = [](double s) {
+    if (s >= 0.0 && s < 3.0) return s - static_cast<double>(static_cast<int>(s));  // truncation: no branch
+    return std::fmod(s, 1.0);
+  };
+  return {fraction(xy.x() + xy.y()), fraction(xy.x() + 2.0 * xy.y())};
 }
 
 FtoTimes CatMapSource::next() {
