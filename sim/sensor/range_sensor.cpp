@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
+
 #include "sim/world/collision_groups.hpp"
 
 namespace protean::sim {
@@ -35,9 +37,60 @@ double RangeSensor::cast(const btCollisionWorld& world, const Eigen::Vector3d& f
   btCollisionWorld::ClosestRayResultCallback callback(from, to);
   callback.m_collisionFilterGroup = kGroupSensorRay;
   callback.m_collisionFilterMask = kMaskSensorRay;
+  // Bullet's default ray-versus-convex test (subsimplex) can report hits on the plane of
+  // a box's face beyond the box (bullet3 #4464, drake #1712; a test here shows one); the
+  // GJK cast does not.
+  callback.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
   world.rayTest(from, to, callback);
   if (!callback.hasHit()) return config_.max_range_m;
   return std::max(config_.min_range_m, callback.m_closestHitFraction * config_.max_range_m);
+}
+
+bool RangeSensor::collect_sectors(const btCollisionWorld& world, const Eigen::Vector3d& origin_W) {
+  sectors_.clear();
+  const btCollisionObjectArray& objects = world.getCollisionObjectArray();
+  for (int i = 0; i < objects.size(); ++i) {
+    const btBroadphaseProxy* proxy = objects[i]->getBroadphaseHandle();
+    if (proxy == nullptr) continue;
+    // Bullet's own filter test for a ray (group kGroupSensorRay, mask kMaskSensorRay).
+    if ((proxy->m_collisionFilterGroup & kMaskSensorRay) == 0 || (kGroupSensorRay & proxy->m_collisionFilterMask) == 0) {
+      continue;
+    }
+    // The broadphase box (already padded by Bullet's margin), a hair larger still.
+    constexpr double kPad = 1e-6;
+    const double x0 = proxy->m_aabbMin.x() - kPad, x1 = proxy->m_aabbMax.x() + kPad;
+    const double y0 = proxy->m_aabbMin.y() - kPad, y1 = proxy->m_aabbMax.y() + kPad;
+    // Horizontal rays at the origin's height miss boxes above or below it.
+    if (origin_W.z() < proxy->m_aabbMin.z() - kPad || origin_W.z() > proxy->m_aabbMax.z() + kPad) continue;
+    const double ox = origin_W.x(), oy = origin_W.y();
+    const double dx = std::max({x0 - ox, 0.0, ox - x1});
+    const double dy = std::max({y0 - oy, 0.0, oy - y1});
+    if (dx == 0.0 && dy == 0.0) return false;  // inside the box: anything goes
+    if (dx * dx + dy * dy > config_.max_range_m * config_.max_range_m) continue;
+    // Seen from outside, a box subtends less than half a turn around the direction to
+    // its centre; its corners bound the sector.
+    const double centre = std::atan2(0.5 * (y0 + y1) - oy, 0.5 * (x0 + x1) - ox);
+    double low = 0.0, high = 0.0;
+    for (const double cx : {x0, x1}) {
+      for (const double cy : {y0, y1}) {
+        const double relative = std::remainder(std::atan2(cy - oy, cx - ox) - centre, 2.0 * std::numbers::pi);
+        low = std::min(low, relative);
+        high = std::max(high, relative);
+      }
+    }
+    constexpr double kAngleMarginRad = 1e-9;
+    sectors_.push_back({centre + 0.5 * (low + high), 0.5 * (high - low) + kAngleMarginRad});
+  }
+  return true;
+}
+
+bool RangeSensor::may_hit(double angle_W_rad) const {
+  for (const Sector& sector : sectors_) {
+    double d = angle_W_rad - sector.centre_rad;
+    d -= 2.0 * std::numbers::pi * std::nearbyint(d / (2.0 * std::numbers::pi));
+    if (std::abs(d) <= sector.half_width_rad) return true;
+  }
+  return false;
 }
 
 void RangeSensor::scan(const btCollisionWorld& world, const Eigen::Isometry3d& X_W_chassis, double t_s,
@@ -52,12 +105,17 @@ void RangeSensor::scan(const btCollisionWorld& world, const Eigen::Isometry3d& X
   scan.mount_yaw_rad = mount_yaw_rad;
   scan.angle_rad.resize(angles_rad_.size());
   scan.range_m.resize(angles_rad_.size());
+  const bool cull = culling_ && collect_sectors(world, origin_W);
   for (std::size_t i = 0; i < angles_rad_.size(); ++i) {
     // The fan stays horizontal whatever the chassis pitch: rays in the world's plane.
     const double angle_R = mount_yaw_rad + angles_rad_[i];
     const double angle_W = chassis_yaw + angle_R;
-    const Eigen::Vector3d direction_W(std::cos(angle_W), std::sin(angle_W), 0.0);
-    double range = cast(world, origin_W, direction_W);
+    double range = config_.max_range_m;
+    if (!cull || may_hit(angle_W)) {
+      const Eigen::Vector3d direction_W(std::cos(angle_W), std::sin(angle_W), 0.0);
+      range = cast(world, origin_W, direction_W);
+      ++rays_cast_;
+    }
     if (config_.noise_stddev_m > 0.0 && range < config_.max_range_m) {
       range = std::clamp(range + config_.noise_stddev_m * noise_(noise_rng_), config_.min_range_m, config_.max_range_m);
     }

@@ -3,6 +3,12 @@
 // Rays see real obstacles only (collision filter groups keep out the robot's own
 // bodies and the ground); no hit reads max range; hits closer than min range read min
 // range; optional seeded Gaussian noise on hits.
+//
+// Rays that cannot hit are not cast: before a scan the sensor collects the angular
+// sectors that the bounding boxes of the objects a ray may see subtend from its origin
+// within range, and only rays inside a sector go to Bullet. A bounding box contains
+// its object, so the skipped rays are exactly the ones that would read max range; a
+// test checks the scan against casting every ray.
 
 #include <btBulletDynamicsCommon.h>
 
@@ -20,10 +26,16 @@ class RangeSensor {
  public:
   RangeSensor(const RangeSensorConfig& config, std::uint64_t noise_seed);
 
-  /// Casts every ray from the chassis pose `X_W_chassis` into `world` and fills `scan`
+  /// Casts the rays from the chassis pose `X_W_chassis` into `world` and fills `scan`
   /// (its vectors are reused: no allocation after the first scan).
   void scan(const btCollisionWorld& world, const Eigen::Isometry3d& X_W_chassis, double t_s,
             controllers::RangeScan& scan);
+
+  /// Whether rays that cannot hit are skipped (the default); off casts every ray, the
+  /// reference the optimisation is tested against.
+  void set_culling(bool on) { culling_ = on; }
+  /// Rays handed to Bullet so far, over all scans.
+  std::int64_t rays_cast() const { return rays_cast_; }
 
   /// The ray directions in the robot frame.
   const std::vector<double>& angles_rad() const { return angles_rad_; }
@@ -33,8 +45,21 @@ class RangeSensor {
   double cast(const btCollisionWorld& world, const Eigen::Vector3d& from_W, const Eigen::Vector3d& direction_W) const;
 
  private:
+  /// Directions (world yaw) in which a ray may hit something: centre +- half width.
+  struct Sector {
+    double centre_rad;
+    double half_width_rad;
+  };
+  /// The sectors seen from `origin_W`; false when every ray must be cast (the origin is
+  /// inside a bounding box).
+  bool collect_sectors(const btCollisionWorld& world, const Eigen::Vector3d& origin_W);
+  bool may_hit(double angle_W_rad) const;
+
   RangeSensorConfig config_;
   std::vector<double> angles_rad_;
+  bool culling_ = true;
+  std::vector<Sector> sectors_;
+  std::int64_t rays_cast_ = 0;
   std::mt19937_64 noise_rng_;
   std::normal_distribution<double> noise_{0.0, 1.0};
 };
