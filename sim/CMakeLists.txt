@@ -24,6 +24,7 @@ add_library(protean_sim
   robot/diff_drive_robot.cpp
   robot/robot_description.cpp
   robot/wheel_motor.cpp
+  bench/bare_loop.cpp
   run/atomic_file.cpp
   run/robot_world.cpp
   run/run_folder.cpp

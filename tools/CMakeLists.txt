@@ -1,4 +1,5 @@
 add_executable(protean
+  protean/bench_command.cpp
   protean/check_command.cpp
   protean/job_pool.cpp
   protean/main.cpp

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/run/run_result.hpp"
+#include "sim/run/step_profile.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace protean::sim {
@@ -28,6 +29,8 @@ struct RunOptions {
   /// Called every 1 / output.frame_rate_hz of simulated time, after the physics step, with
   /// read-only access (drawing frames must not change the run); may be empty.
   std::function<void(const Simulation&, double t_s)> on_frame;
+  /// When set, filled with the wall time of each phase of the tick order (for benchmarks).
+  StepProfile* profile = nullptr;
 };
 
 /// Creates `dir` (and parents) and checks it is writable; throws std::runtime_error if not.

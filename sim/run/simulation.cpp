@@ -117,6 +117,15 @@ RunResult Simulation::run(const RunOptions& options) {
             robot.wheel(WheelSide::right), command, mission_.goal_index(), avoider_->mode(),
             injector_->active_index().value_or(0)};
   };
+  // Phase timing for benchmarks only: `lap(slot)` charges the time since the last lap.
+  StepProfile* const profile = options.profile;
+  auto phase_start = std::chrono::steady_clock::now();
+  auto lap = [&](double StepProfile::*slot) {
+    if (profile == nullptr) return;
+    const auto now = std::chrono::steady_clock::now();
+    profile->*slot += std::chrono::duration<double>(now - phase_start).count();
+    phase_start = now;
+  };
   const auto wall_start = std::chrono::steady_clock::now();
   for (std::int64_t k = 0;; ++k) {
     const double t_s = static_cast<double>(k) / static_cast<double>(physics_hz);
@@ -131,13 +140,16 @@ RunResult Simulation::run(const RunOptions& options) {
       break;
     }
     const controllers::Pose2 pose = robot.pose();
+    lap(&StepProfile::observe_s);
     if (k % sensor_every == 0) {
       world_.sense(scan);
+      lap(&StepProfile::sense_s);
       record_.track.position_m.push_back(pose.position_m());
       record_.track_t_s.push_back(t_s);
       for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
         if (scan.hit(i)) record_.min_clearance_m = std::min(record_.min_clearance_m.value_or(scan.range_m[i]), scan.range_m[i]);
       }
+      lap(&StepProfile::record_s);
     }
     if (k % control_every == 0) {
       cross_section_.observe(pose.position_m());
@@ -160,8 +172,10 @@ RunResult Simulation::run(const RunOptions& options) {
       if (avoider_->mode() != "to_goal") injector_->mark_active_avoided();
       command = limiter_.limit(request, control_dt_s);
       robot.set_wheel_targets(controllers::wheel_speeds_for(command, geometry));
+      lap(&StepProfile::decide_s);
     }
     world_.step();
+    lap(&StepProfile::physics_s);
     ++result.physics_steps;
     result.sim_time_s = static_cast<double>(k + 1) / static_cast<double>(physics_hz);
 
@@ -185,9 +199,11 @@ RunResult Simulation::run(const RunOptions& options) {
     touching_obstacle = touching;
     result.max_joint_offset_error_m = std::max(result.max_joint_offset_error_m, robot.joint_offset_error_m());
 
+    lap(&StepProfile::observe_s);
     if (options.on_frame && (k + 1) % frame_every == 0) options.on_frame(*this, result.sim_time_s);
     if ((k + 1) % record_every == 0) {
       recorder.record(sample());
+      lap(&StepProfile::record_s);
     }
     if (options.on_progress && k % 2400 == 0) {
       RunProgress progress;
@@ -201,6 +217,7 @@ RunResult Simulation::run(const RunOptions& options) {
       options.on_progress(progress);
     }
   }
+  if (profile) profile->steps += result.physics_steps;
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.laps_completed = mission_.laps_completed();
   recorder.finish();

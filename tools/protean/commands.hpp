@@ -27,5 +27,6 @@ Command add_run_command(CLI::App& app);
 Command add_schema_command(CLI::App& app);
 Command add_table1_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
+Command add_bench_command(CLI::App& app);
 
 }  // namespace protean::tools

@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
   CLI::App app{"protean: a patrol robot made unpredictable by fictive-temporary obstacles"};
   app.require_subcommand(1, 1);
   const std::vector<Command> commands{add_run_command(app), add_check_command(app), add_table1_command(app),
-                                      add_render_command(app), add_schema_command(app)};
+                                      add_render_command(app), add_schema_command(app),
+                                      add_bench_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
