@@ -1,6 +1,7 @@
 # protean_render: pixels. OSMesa offscreen OpenGL, PNG output, trajectory images.
 add_library(protean_render
   canvas_2d.cpp
+  gl_api.cpp
   image.cpp
   offscreen_context.cpp
   run_folder_plot.cpp
@@ -10,7 +11,9 @@ add_library(protean_render
   trajectory_plot.cpp
 )
 target_include_directories(protean_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(protean_render PUBLIC protean_sim PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG protean_stb)
+# OSMesa's headers only: the library is loaded at run time by gl_api.cpp, on first use.
+target_include_directories(protean_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(protean_render PUBLIC protean_sim PRIVATE PkgConfig::LIBPNG protean_stb ${CMAKE_DL_LIBS})
 protean_target_defaults(protean_render)
 # stb's headers are not ours to warn about.
 set_source_files_properties(canvas_2d.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-missing-field-initializers;-Wno-unused-function")

@@ -1,6 +1,7 @@
 #include "render/canvas_2d.hpp"
 
-#include <GL/gl.h>
+#include "render/gl_api.hpp"
+
 
 #include <algorithm>
 #include <cmath>
@@ -172,21 +173,22 @@ double Canvas2D::text_width(const std::string& text, double scale) const {
 }
 
 Image Canvas2D::finish() {
-  // Strips of the supersampled image at most kStripPixels large, each rasterising only the
-  // triangles that reach into it, in drawing order (blending is order-dependent).
-  constexpr long long kStripPixels = 1LL << 20;
+  // Strips of the supersampled image at most kStripPixels large (2 MB: as fast as larger
+  // ones, measured, and less memory), each rasterising only the triangles that reach
+  // into it, in drawing order (blending is order-dependent).
+  constexpr long long kStripPixels = 1LL << 19;
   const int ss = supersample_;
   const int wide = width_ * ss;
   const int strip_rows = static_cast<int>(std::clamp<long long>(kStripPixels / wide / ss, 1, height_));
   OffscreenContext context(wide, strip_rows * ss, false);
-  glDisable(GL_DEPTH_TEST);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glClearColor(background_.r / 255.0f, background_.g / 255.0f, background_.b / 255.0f, background_.a / 255.0f);
+  gl::api().Disable(GL_DEPTH_TEST);
+  gl::api().Enable(GL_BLEND);
+  gl::api().BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl::api().MatrixMode(GL_MODELVIEW);
+  gl::api().LoadIdentity();
+  gl::api().EnableClientState(GL_VERTEX_ARRAY);
+  gl::api().EnableClientState(GL_COLOR_ARRAY);
+  gl::api().ClearColor(background_.r / 255.0f, background_.g / 255.0f, background_.b / 255.0f, background_.a / 255.0f);
 
   Image image;
   image.width = width_;
@@ -219,24 +221,24 @@ Image Canvas2D::finish() {
     }
   }
   if (!bucketed.empty()) {
-    glVertexPointer(2, GL_FLOAT, sizeof(Vertex), &bucketed.data()->x);
-    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &bucketed.data()->colour);
+    gl::api().VertexPointer(2, GL_FLOAT, sizeof(Vertex), &bucketed.data()->x);
+    gl::api().ColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &bucketed.data()->colour);
   }
   for (int k = 0; k < strips; ++k) {
     const int top = k * strip_rows;
     const int rows = std::min(strip_rows, height_ - top);
-    glViewport(0, 0, wide, rows * ss);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0.0, width_, top + rows, top, -1.0, 1.0);
-    glClear(GL_COLOR_BUFFER_BIT);
+    gl::api().Viewport(0, 0, wide, rows * ss);
+    gl::api().MatrixMode(GL_PROJECTION);
+    gl::api().LoadIdentity();
+    gl::api().Ortho(0.0, width_, top + rows, top, -1.0, 1.0);
+    gl::api().Clear(GL_COLOR_BUFFER_BIT);
     const std::size_t count = strip_start[k + 1] - strip_start[k];
-    if (count > 0) glDrawArrays(GL_TRIANGLES, static_cast<GLint>(strip_start[k]), static_cast<GLsizei>(count));
-    glFinish();
+    if (count > 0) gl::api().DrawArrays(GL_TRIANGLES, static_cast<GLint>(strip_start[k]), static_cast<GLsizei>(count));
+    gl::api().Finish();
     downsample_gl_rows(context.pixels(), wide, rows * ss, ss, image, top);
   }
-  glDisableClientState(GL_COLOR_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
+  gl::api().DisableClientState(GL_COLOR_ARRAY);
+  gl::api().DisableClientState(GL_VERTEX_ARRAY);
   return image;
 }
 

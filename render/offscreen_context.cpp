@@ -1,6 +1,7 @@
 #include "render/offscreen_context.hpp"
 
-#include <GL/osmesa.h>
+#include "render/gl_api.hpp"
+
 
 #include <sys/mman.h>
 
@@ -24,11 +25,11 @@ OffscreenContext::OffscreenContext(int width_px, int height_px, bool depth)
   pixels_ = std::unique_ptr<std::uint8_t[], Release>(static_cast<std::uint8_t*>(memory), Release{bytes});
   const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, depth ? 24 : 0, OSMESA_STENCIL_BITS, 0,
                             OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
-  OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
+  OSMesaContext context = gl::api().CreateContextAttribs(attributes, nullptr);
   if (context == nullptr) throw std::runtime_error("OSMesa: cannot create a rendering context");
   context_ = context;
-  if (!OSMesaMakeCurrent(context, pixels_.get(), GL_UNSIGNED_BYTE, width_px, height_px)) {
-    OSMesaDestroyContext(context);
+  if (!gl::api().MakeCurrent(context, pixels_.get(), GL_UNSIGNED_BYTE, width_px, height_px)) {
+    gl::api().DestroyContext(context);
     throw std::runtime_error("OSMesa: cannot make the context current");
   }
 }
@@ -36,7 +37,7 @@ OffscreenContext::OffscreenContext(int width_px, int height_px, bool depth)
 void OffscreenContext::Release::operator()(std::uint8_t* p) const { munmap(p, bytes); }
 
 OffscreenContext::~OffscreenContext() {
-  if (context_ != nullptr) OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+  if (context_ != nullptr) gl::api().DestroyContext(static_cast<OSMesaContext>(context_));
 }
 
 }  // namespace protean::render

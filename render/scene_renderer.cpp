@@ -1,6 +1,7 @@
 #include "render/scene_renderer.hpp"
 
-#include <GL/gl.h>
+#include "render/gl_api.hpp"
+
 
 #include <cmath>
 #include <numbers>
@@ -17,20 +18,20 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 void set_colour(Rgba c, float alpha_scale = 1.0f) {
   const GLfloat rgba[] = {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, alpha_scale * c.a / 255.0f};
-  glColor4fv(rgba);
+  gl::api().Color4fv(rgba);
 }
 
 void triangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
-  glNormal3d(n.x(), n.y(), n.z());
-  glVertex3d(a.x(), a.y(), a.z());
-  glVertex3d(b.x(), b.y(), b.z());
-  glVertex3d(c.x(), c.y(), c.z());
+  gl::api().Normal3d(n.x(), n.y(), n.z());
+  gl::api().Vertex3d(a.x(), a.y(), a.z());
+  gl::api().Vertex3d(b.x(), b.y(), b.z());
+  gl::api().Vertex3d(c.x(), c.y(), c.z());
 }
 
 /// A vertical prism from a footprint, as triangles.
 void extruded(const std::vector<Eigen::Vector2d>& footprint, double z0, double z1) {
-  glBegin(GL_TRIANGLES);
+  gl::api().Begin(GL_TRIANGLES);
   for (std::size_t i = 0; i < footprint.size(); ++i) {
     const auto& a = footprint[i];
     const auto& b = footprint[(i + 1) % footprint.size()];
@@ -48,7 +49,7 @@ void extruded(const std::vector<Eigen::Vector2d>& footprint, double z0, double z
     triangle({footprint[t[0]].x(), footprint[t[0]].y(), z1}, {footprint[t[1]].x(), footprint[t[1]].y(), z1},
              {footprint[t[2]].x(), footprint[t[2]].y(), z1});
   }
-  glEnd();
+  gl::api().End();
 }
 
 void box(const Eigen::Isometry3d& X, const Eigen::Vector3d& size) {
@@ -56,17 +57,17 @@ void box(const Eigen::Isometry3d& X, const Eigen::Vector3d& size) {
   Eigen::Vector3d c[8];
   for (int i = 0; i < 8; ++i) c[i] = X * Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
   const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  glBegin(GL_TRIANGLES);
+  gl::api().Begin(GL_TRIANGLES);
   for (const auto& f : faces) {
     triangle(c[f[0]], c[f[1]], c[f[2]]);
     triangle(c[f[0]], c[f[2]], c[f[3]]);
   }
-  glEnd();
+  gl::api().End();
 }
 
 void cylinder(const Eigen::Isometry3d& X, double radius, double length, Rgba colour) {
   constexpr int kSides = 24;
-  glBegin(GL_TRIANGLES);
+  gl::api().Begin(GL_TRIANGLES);
   for (int i = 0; i < kSides; ++i) {
     const double a0 = 2 * std::numbers::pi * i / kSides;
     const double a1 = 2 * std::numbers::pi * (i + 1) / kSides;
@@ -83,10 +84,10 @@ void cylinder(const Eigen::Isometry3d& X, double radius, double length, Rgba col
     triangle(c1, q0, q1);
     triangle(c0, p1, p0);
   }
-  glEnd();
+  gl::api().End();
 }
 
-void load(const Eigen::Matrix4d& m) { glLoadMatrixd(m.data()); }
+void load(const Eigen::Matrix4d& m) { gl::api().LoadMatrixd(m.data()); }
 
 }  // namespace
 
@@ -158,54 +159,54 @@ Camera SceneRenderer::camera_for(const sim::Simulation& simulation) const {
 
 Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<Eigen::Vector2d>& trail_m) {
   const Camera camera = camera_for(simulation);
-  glViewport(0, 0, width_, height_);
-  glClearColor(0.85f, 0.9f, 0.97f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glMatrixMode(GL_PROJECTION);
+  gl::api().Viewport(0, 0, width_, height_);
+  gl::api().ClearColor(0.85f, 0.9f, 0.97f, 1.0f);
+  gl::api().Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl::api().Enable(GL_DEPTH_TEST);
+  gl::api().MatrixMode(GL_PROJECTION);
   load(camera.projection(static_cast<double>(width_) / height_));
-  glMatrixMode(GL_MODELVIEW);
+  gl::api().MatrixMode(GL_MODELVIEW);
   load(camera.view());
-  glEnable(GL_LIGHTING);
-  glEnable(GL_LIGHT0);
-  glEnable(GL_COLOR_MATERIAL);
-  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-  glEnable(GL_NORMALIZE);
+  gl::api().Enable(GL_LIGHTING);
+  gl::api().Enable(GL_LIGHT0);
+  gl::api().Enable(GL_COLOR_MATERIAL);
+  gl::api().ColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  gl::api().Enable(GL_NORMALIZE);
   const GLfloat light_direction[] = {0.3f, -0.5f, 1.0f, 0.0f};  // w = 0: a directional light
   const GLfloat ambient[] = {0.35f, 0.35f, 0.35f, 1.0f};
-  glLightfv(GL_LIGHT0, GL_POSITION, light_direction);
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  gl::api().Lightfv(GL_LIGHT0, GL_POSITION, light_direction);
+  gl::api().LightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  gl::api().LightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
 
   // Ground and friction patches.
   const Eigen::Vector2d lo = scenario_.workspace.min_m - Eigen::Vector2d(1, 1);
   const Eigen::Vector2d hi = scenario_.workspace.max_m + Eigen::Vector2d(1, 1);
   set_colour({200, 200, 195, 255});
-  glBegin(GL_QUADS);
-  glNormal3d(0, 0, 1);
-  glVertex3d(lo.x(), lo.y(), 0);
-  glVertex3d(hi.x(), lo.y(), 0);
-  glVertex3d(hi.x(), hi.y(), 0);
-  glVertex3d(lo.x(), hi.y(), 0);
+  gl::api().Begin(GL_QUADS);
+  gl::api().Normal3d(0, 0, 1);
+  gl::api().Vertex3d(lo.x(), lo.y(), 0);
+  gl::api().Vertex3d(hi.x(), lo.y(), 0);
+  gl::api().Vertex3d(hi.x(), hi.y(), 0);
+  gl::api().Vertex3d(lo.x(), hi.y(), 0);
   for (const auto& patch : scenario_.ground.patches) {
     set_colour({120, 170, 240, 255});
-    glVertex3d(patch.min_m.x(), patch.min_m.y(), 0.002);
-    glVertex3d(patch.max_m.x(), patch.min_m.y(), 0.002);
-    glVertex3d(patch.max_m.x(), patch.max_m.y(), 0.002);
-    glVertex3d(patch.min_m.x(), patch.max_m.y(), 0.002);
+    gl::api().Vertex3d(patch.min_m.x(), patch.min_m.y(), 0.002);
+    gl::api().Vertex3d(patch.max_m.x(), patch.min_m.y(), 0.002);
+    gl::api().Vertex3d(patch.max_m.x(), patch.max_m.y(), 0.002);
+    gl::api().Vertex3d(patch.min_m.x(), patch.max_m.y(), 0.002);
   }
-  glEnd();
+  gl::api().End();
 
   // Obstacles.
   set_colour({110, 110, 120, 255});
   for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
     const auto& o = scenario_.obstacles[i];
     if (o.type == sim::ObstacleType::mesh) {
-      glBegin(GL_TRIANGLES);
+      gl::api().Begin(GL_TRIANGLES);
       for (const auto& t : obstacles_[i].triangles) {
         triangle(obstacles_[i].vertices_m[t[0]], obstacles_[i].vertices_m[t[1]], obstacles_[i].vertices_m[t[2]]);
       }
-      glEnd();
+      gl::api().End();
     } else {
       extruded(obstacle_footprint(o, i), 0.0, o.type == sim::ObstacleType::box ? o.size_m.z() : o.height_m);
     }
@@ -234,39 +235,39 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
     }
   }
 
-  glDisable(GL_LIGHTING);
+  gl::api().Disable(GL_LIGHTING);
   // The sensed ray fan: red where a ray hits (real or fictive), green where it is free.
   const auto& scan = simulation.sensed_scan();
   if (!scan.range_m.empty()) {
     const Eigen::Isometry3d X = robot.chassis_transform();
     const Eigen::Vector3d origin = X * simulation.scenario().sensor.mount_position_m;
     const double yaw = robot.pose().yaw_rad;
-    glLineWidth(1.0f);
-    glBegin(GL_LINES);
+    gl::api().LineWidth(1.0f);
+    gl::api().Begin(GL_LINES);
     for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
       const double a = yaw + scan.angle_rad[i];
       const Eigen::Vector3d end = origin + scan.range_m[i] * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
       set_colour(scan.hit(i) ? Rgba{230, 30, 30, 255} : Rgba{40, 180, 60, 255});
-      glVertex3d(origin.x(), origin.y(), origin.z());
-      glVertex3d(end.x(), end.y(), end.z());
+      gl::api().Vertex3d(origin.x(), origin.y(), origin.z());
+      gl::api().Vertex3d(end.x(), end.y(), end.z());
     }
-    glEnd();
+    gl::api().End();
   }
   // The trail so far.
   set_colour({31, 119, 180, 255});
-  glLineWidth(2.0f);
-  glBegin(GL_LINE_STRIP);
-  for (const auto& p : trail_m) glVertex3d(p.x(), p.y(), 0.005);
-  glEnd();
+  gl::api().LineWidth(2.0f);
+  gl::api().Begin(GL_LINE_STRIP);
+  for (const auto& p : trail_m) gl::api().Vertex3d(p.x(), p.y(), 0.005);
+  gl::api().End();
   // The active FTO as a translucent ghost wall.
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glDepthMask(GL_FALSE);
+  gl::api().Enable(GL_BLEND);
+  gl::api().BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl::api().DepthMask(GL_FALSE);
   set_colour({230, 40, 40, 255}, 0.35f);
   for (const auto* fto : simulation.injector().active()) extruded(fto->polygon_m, 0.0, 0.35);
-  glDepthMask(GL_TRUE);
-  glDisable(GL_BLEND);
-  glFinish();
+  gl::api().DepthMask(GL_TRUE);
+  gl::api().Disable(GL_BLEND);
+  gl::api().Finish();
   return downsample_gl_buffer(context_.pixels(), width_, height_, 1);
 }
 

@@ -144,7 +144,10 @@ int run(const RunCommandOptions& options) {
   if (frames) {
     const std::string note = frames->finish();
     if (!note.empty()) std::fprintf(stderr, "protean: %s\n", note.c_str());
+    frames.reset();
   }
+  // Everything the images need is in the files: the world and its record go first.
+  simulation.reset();
 
   if (scenario.output.render) {
     // The image is drawn from the files just written, as `protean render` would.

@@ -131,7 +131,9 @@ int table1(const Table1Options& options) {
   std::vector<Row> rows;
   std::vector<Job> jobs;
   std::vector<std::pair<std::size_t, std::string>> job_dirs;  // row, run folder
-  auto add_job = [&](std::size_t row, const std::string& name, const std::vector<std::string>& sets) {
+  std::vector<double> expected_load;  // per job, for the order the jobs start in
+  auto add_job = [&](std::size_t row, const std::string& name, const std::vector<std::string>& sets, double load) {
+    expected_load.push_back(load);
     const fs::path dir = out / name;
     Job job;
     // Runs draw nothing: the table draws each case's first laps itself at the end.
@@ -145,7 +147,7 @@ int table1(const Table1Options& options) {
     job_dirs.emplace_back(row, dir.string());
   };
   rows.push_back({"FTO-free", nullptr, {}});
-  add_job(0, "baseline", {"fto.enabled=false"});
+  add_job(0, "baseline", {"fto.enabled=false"}, 0.0);
   for (const int c : options.cases) {
     const PaperCase& paper = kPaperTable1[static_cast<std::size_t>(c - 1)];
     rows.push_back({std::to_string(c), &paper, {}});
@@ -155,8 +157,26 @@ int table1(const Table1Options& options) {
                    sim::scenario::format_number(paper.t_s_max_s) + "]",
                "fto.t_a_range_s=[" + sim::scenario::format_number(paper.t_a_min_s) + ", " +
                    sim::scenario::format_number(paper.t_a_max_s) + "]",
-               seed_override(options.source, r)});
+               seed_override(options.source, r)},
+              0.5 * (paper.t_a_min_s + paper.t_a_max_s) / paper.paper_mtbfto_s);
     }
+  }
+  // Longest first, so that no long run starts last and leaves the other cores idle: a
+  // case's laps grow with the share of time spent dodging, mean t_a / MTBFTO (measured:
+  // case 8 takes 2.5x the FTO-free run, case 1 1.3x).
+  std::vector<std::size_t> start_order(jobs.size());
+  std::iota(start_order.begin(), start_order.end(), std::size_t{0});
+  std::stable_sort(start_order.begin(), start_order.end(),
+                   [&](std::size_t a, std::size_t b) { return expected_load[a] > expected_load[b]; });
+  {
+    std::vector<Job> sorted_jobs;
+    std::vector<std::pair<std::size_t, std::string>> sorted_dirs;
+    for (const std::size_t i : start_order) {
+      sorted_jobs.push_back(jobs[i]);
+      sorted_dirs.push_back(job_dirs[i]);
+    }
+    jobs = std::move(sorted_jobs);
+    job_dirs = std::move(sorted_dirs);
   }
 
   const int parallel = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
