@@ -10,11 +10,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "sim/bench/bare_loop.hpp"
 #include "sim/metrics/statistics.hpp"
 #include "sim/run/simulation.hpp"
+#include "sim/sensor/range_sensor.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/protean/commands.hpp"
 
@@ -25,6 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct BenchOptions {
+  std::vector<std::string> what{"pipeline", "sensor"};
   std::vector<std::string> worlds{(sim::scenario::worlds_dir() / "paper_empty.yaml").string(),
                                   (sim::scenario::worlds_dir() / "paper_obstacles.yaml").string()};
   double duration_s = 120.0;
@@ -87,7 +90,11 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
               options.duration_s, static_cast<long long>(f.profiles.front().steps), options.repeat);
   std::printf("  (a) bare Bullet loop     %8.0f x real time\n", median(f.bare_rtf));
   std::printf("  (b) full pipeline        %8.0f x real time\n", median(f.pipeline_rtf));
-  std::printf("  ratio b/a                %8.3f\n", median(f.ratio));
+  // On a shared machine speed drifts within a measurement; the best of each is the
+  // least disturbed, so the ratio of the best times is printed beside the median ratio.
+  const double best_ratio = *std::max_element(f.bare_rtf.begin(), f.bare_rtf.end()) /
+                            *std::max_element(f.pipeline_rtf.begin(), f.pipeline_rtf.end());
+  std::printf("  ratio b/a                %8.3f median of pairs, %.3f of the best times\n", median(f.ratio), best_ratio);
   std::printf("  (a) retraced (b)'s path exactly: %s\n", retraced ? "yes" : "NO (the comparison is off)");
   std::printf("  where (b) goes, microseconds per physics step:\n");
   std::printf("    physics (PI + Bullet)  %8.2f\n", per_step_us(&sim::StepProfile::physics_s));
@@ -97,12 +104,169 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
   std::printf("    record (rows, samples) %8.2f\n", per_step_us(&sim::StepProfile::record_s));
 }
 
+/// A child protean process (this very binary): its wall time and peak resident memory.
+struct ChildRun {
+  int status = -1;
+  double wall_s = 0.0;
+  long peak_kib = 0;
+};
+
+ChildRun run_child(const std::vector<std::string>& arguments, const fs::path& log) {
+  std::fflush(stdout);  // or the child would print our buffered lines again
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::FILE* out = std::freopen(log.c_str(), "w", stdout);
+    if (out != nullptr) dup2(fileno(stdout), fileno(stderr));
+    std::vector<char*> argv{const_cast<char*>("protean")};
+    for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv("/proc/self/exe", argv.data());
+    _exit(127);
+  }
+  ChildRun run;
+  int status = 0;
+  struct rusage usage {};
+  if (pid > 0 && wait4(pid, &status, 0, &usage) == pid) {
+    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    run.peak_kib = usage.ru_maxrss;
+  }
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+/// Rays per second: every ray cast (Bullet's per-ray rayTest) against the culling scan,
+/// at poses recorded from a run of the world.
+void bench_sensor(const BenchOptions& options, const std::string& world, const fs::path& out_dir) {
+  std::vector<std::string> overrides = options.overrides;
+  overrides.insert(overrides.end(), {"mission.laps=0", "duration_s=" + std::to_string(options.duration_s)});
+  const sim::Scenario scenario = sim::scenario::load_scenario_file(world, overrides);
+  std::vector<Eigen::Isometry3d> poses;
+  {
+    sim::Simulation simulation(scenario);
+    sim::RunOptions run;
+    run.out_dir = out_dir;
+    run.on_frame = [&poses](const sim::Simulation& s, double) { poses.push_back(s.world().robot().chassis_transform()); };
+    simulation.run(run);
+  }
+  sim::RobotWorld bodies(scenario);
+  auto rate = [&](bool culling, std::int64_t& cast) {
+    std::vector<double> rays_per_s;
+    sim::RangeSensor sensor(scenario.sensor, 1);
+    sensor.set_culling(culling);
+    controllers::RangeScan scan;
+    for (int r = 0; r < options.repeat; ++r) {
+      const auto start = std::chrono::steady_clock::now();
+      for (const auto& X : poses) sensor.scan(bodies.physics().bullet(), X, 0.0, scan);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      rays_per_s.push_back(static_cast<double>(poses.size() * scan.range_m.size()) / wall);
+    }
+    cast = sensor.rays_cast() / options.repeat;
+    return median(rays_per_s);
+  };
+  std::int64_t cast_naive = 0, cast_culled = 0;
+  const double naive = rate(false, cast_naive);
+  const double culled = rate(true, cast_culled);
+  const double total = static_cast<double>(poses.size() * static_cast<std::size_t>(scenario.sensor.ray_count));
+  std::printf("%s sensor, %zu recorded poses x %lld rays (median of %d)\n", fs::path(world).filename().c_str(),
+              poses.size(), static_cast<long long>(scenario.sensor.ray_count), options.repeat);
+  std::printf("  every ray cast (Bullet rayTest)  %12.0f rays/s  (%.2f us a ray)\n", naive, 1e6 / naive);
+  std::printf("  culling scan                     %12.0f rays/s  (%.1f %% of the rays cast)\n", culled,
+              100.0 * static_cast<double>(cast_culled) / total);
+}
+
+/// A 40-lap run without images (peak memory), its 1600 x 1600 image, 3D frames, and
+/// protean table1, each in a child process.
+void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
+  const std::string world = options.worlds.front();
+  const std::string name = fs::path(world).filename().string();
+  auto wants = [&](const std::string& item) {
+    return std::find(options.what.begin(), options.what.end(), item) != options.what.end();
+  };
+  std::vector<std::string> sets;
+  for (const auto& o : options.overrides) sets.insert(sets.end(), {"--set", o});
+  auto with_sets = [&](std::vector<std::string> arguments) {
+    arguments.insert(arguments.end(), sets.begin(), sets.end());
+    return arguments;
+  };
+  const fs::path laps40 = out_dir / "laps40";
+  if (wants("memory") || wants("render")) {
+    const ChildRun one = run_child(with_sets({"run", world, "--laps", "1", "--no-render", "--quiet", "--out",
+                                              (out_dir / "laps1").string(), "--set", "metrics.compare_with_fto_free=false"}),
+                                   out_dir / "laps1.log");
+    const ChildRun forty = run_child(with_sets({"run", world, "--laps", "40", "--no-render", "--quiet", "--out",
+                                                laps40.string(), "--set", "metrics.compare_with_fto_free=false"}),
+                                     out_dir / "laps40.log");
+    std::printf("%s memory: peak resident %.1f MB for 1 lap, %.1f MB for 40 laps (%.1f s wall), no images\n",
+                name.c_str(), static_cast<double>(one.peak_kib) / 1024.0, static_cast<double>(forty.peak_kib) / 1024.0, forty.wall_s);
+  }
+  if (wants("render")) {
+    std::vector<double> walls;
+    long peak = 0;
+    for (int r = 0; r < options.repeat; ++r) {
+      const ChildRun drawn = run_child({"render", laps40.string(), "--size", "1600x1600", "--out",
+                                        (out_dir / "laps40.png").string()},
+                                       out_dir / "render.log");
+      walls.push_back(drawn.wall_s);
+      peak = std::max(peak, drawn.peak_kib);
+    }
+    std::printf("%s image: 1600 x 1600 of the 40-lap run in %.3f s (whole process, median of %d), peak %.1f MB\n",
+                name.c_str(), median(walls), options.repeat, static_cast<double>(peak) / 1024.0);
+    const std::vector<std::string> frames_run{"run", world, "--duration", "20", "--no-render", "--quiet",
+                                              "--set", "metrics.compare_with_fto_free=false", "--set",
+                                              "output.frame_rate_hz=20"};
+    auto with_frames = frames_run;
+    with_frames.insert(with_frames.end(), {"--frames", "--out", (out_dir / "frames").string()});
+    auto without = frames_run;
+    without.insert(without.end(), {"--out", (out_dir / "noframes").string()});
+    std::vector<double> per_frame;
+    for (int r = 0; r < options.repeat; ++r) {
+      const ChildRun a = run_child(with_sets(with_frames), out_dir / "frames.log");
+      const ChildRun b = run_child(with_sets(without), out_dir / "noframes.log");
+      per_frame.push_back((a.wall_s - b.wall_s) / 400.0);
+    }
+    std::printf("%s 3D frames: 640 x 480 drawn and written as PNG at %.0f frames/s (400 frames, median of %d)\n",
+                name.c_str(), 1.0 / median(per_frame), options.repeat);
+  }
+  if (wants("table1")) {
+    const ChildRun table = run_child(with_sets({"table1", "--world", world, "--quiet", "--out", (out_dir / "table1").string()}),
+                                     out_dir / "table1.log");
+    std::printf("%s table1: 8 cases + FTO-free x 40 laps in %.1f s wall on all cores (status %d)\n", name.c_str(),
+                table.wall_s, table.status);
+  }
+  if (wants("scaling")) {
+    // The same nine short runs on one and on two parallel jobs.
+    std::vector<double> ratios;
+    for (int r = 0; r < std::min(options.repeat, 3); ++r) {
+      const ChildRun one = run_child(with_sets({"table1", "--world", world, "--laps", "3", "--jobs", "1", "--quiet", "--out",
+                                                (out_dir / "jobs1").string()}),
+                                     out_dir / "jobs1.log");
+      const ChildRun two = run_child(with_sets({"table1", "--world", world, "--laps", "3", "--jobs", "2", "--quiet", "--out",
+                                                (out_dir / "jobs2").string()}),
+                                     out_dir / "jobs2.log");
+      ratios.push_back(one.wall_s / two.wall_s);
+    }
+    std::printf("%s scaling: --jobs 2 gives %.2fx the throughput of --jobs 1 (9 runs of 3 laps, median of %zu)\n",
+                name.c_str(), median(ratios), ratios.size());
+  }
+}
+
 int bench_command(const BenchOptions& options) {
   try {
     const fs::path out_dir = options.out_dir.empty() ? fs::temp_directory_path() / ("protean-bench-" + std::to_string(getpid()))
                                                      : fs::path(options.out_dir);
     fs::create_directories(out_dir);
-    for (const auto& world : options.worlds) bench_world(options, world, out_dir);
+    auto wants = [&](const std::string& item) {
+      return std::find(options.what.begin(), options.what.end(), item) != options.what.end();
+    };
+    std::printf("protean bench on %u cores\n", std::thread::hardware_concurrency());
+    if (wants("pipeline")) {
+      for (const auto& world : options.worlds) bench_world(options, world, out_dir);
+    }
+    if (wants("sensor")) {
+      for (const auto& world : options.worlds) bench_sensor(options, world, out_dir);
+    }
+    bench_processes(options, out_dir);
     if (options.out_dir.empty()) fs::remove_all(out_dir);
     return kExitOk;
   } catch (const sim::scenario::ScenarioError& e) {
@@ -116,6 +280,10 @@ int bench_command(const BenchOptions& options) {
 Command add_bench_command(CLI::App& app) {
   auto options = std::make_shared<BenchOptions>();
   CLI::App* sub = app.add_subcommand("bench", "Measure the pipeline against bare Bullet, and where its time goes");
+  sub->add_option("--what", options->what,
+                  "figures to measure: pipeline, sensor, memory, render, table1, scaling (table1 takes minutes)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"pipeline", "sensor", "memory", "render", "table1", "scaling"}));
   sub->add_option("--world", options->worlds, "scenarios to measure (default paper_empty and paper_obstacles)");
   sub->add_option("--duration", options->duration_s, "simulated seconds per measurement")->check(CLI::Range(1.0, 36000.0));
   sub->add_option("--repeat", options->repeat, "measurements per figure (the median is printed)")->check(CLI::Range(1, 1000));
