@@ -6,6 +6,7 @@ add_library(protean_scenario
   scenario/scenario_error.cpp
   scenario/scenario_loader.cpp
   scenario/scenario_schema.cpp
+  scenario/sweep_spec.cpp
   scenario/yaml_reader.cpp
   scenario/yaml_writer.cpp
 )

@@ -18,6 +18,7 @@ protean_add_test_binary(protean_scenario_tests
   scenario/number_format_test.cpp
   scenario/scenario_loader_test.cpp
   scenario/malformed_corpus_test.cpp
+  scenario/sweep_spec_test.cpp
 )
 target_link_libraries(protean_scenario_tests PRIVATE protean_scenario)
 catch_discover_tests(protean_scenario_tests TEST_PREFIX "scenario: " PROPERTIES LABELS "unit")

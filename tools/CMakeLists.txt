@@ -3,10 +3,13 @@ add_executable(protean
   protean/check_command.cpp
   protean/job_pool.cpp
   protean/main.cpp
+  protean/merge_command.cpp
   protean/progress_bar.cpp
   protean/render_command.cpp
   protean/run_command.cpp
   protean/schema_command.cpp
+  protean/sweep_command.cpp
+  protean/sweep_table.cpp
   protean/table1_command.cpp
 )
 target_include_directories(protean PRIVATE ${PROJECT_SOURCE_DIR})

@@ -328,3 +328,60 @@ TEST_CASE("table1 repeats cases over seeds and takes another source and avoider"
   CHECK_THAT(read_file(out / "table1.csv"), Catch::Contains("rmsd_m_std"));
   CHECK(run_protean("table1 --cases 9 --quiet --out '" + (fs::path(dir.path()) / "bad").string() + "'").exit_status == 2);
 }
+
+TEST_CASE("a sweep, its shards merged, and a resumed sweep give the same sweep.csv", "[cli][sweep]") {
+  TempDir dir;
+  const std::string sweep = dir.path() + "/tiny.yaml";
+  std::ofstream(sweep) << "version: 1\nscenario: " << kWorlds << "/paper_empty.yaml\nseeds: 2\n"
+                       << "set: {duration_s: 6, mission.laps: 0, metrics.compare_with_fto_free: false}\n"
+                       << "parameters:\n  ground.friction: [0.8, 0.1]\n  fto.t_s_range_s: [[0, 2], [2, 20]]\n";
+  const auto whole = run_protean("sweep " + sweep + " --out " + dir.path() + "/whole --jobs 2");
+  INFO(whole.output);
+  REQUIRE(whole.exit_status == 0);
+  const std::string table = read_file(dir.path() + "/whole/sweep.csv");
+  // Header and 8 rows, every run completed its 6 s.
+  CHECK(std::count(table.begin(), table.end(), '\n') == 9);
+  CHECK(table.rfind("run,seed_index,ground.friction,fto.t_s_range_s,status,", 0) == 0);
+  CHECK(table.find("duration_reached") != std::string::npos);
+  CHECK(table.find("\"[0, 2]\"") != std::string::npos);  // list values quoted
+
+  std::string shards;
+  for (int k = 1; k <= 3; ++k) {
+    const std::string out = dir.path() + "/shard" + std::to_string(k);
+    const auto shard = run_protean("sweep " + sweep + " --quiet --shard " + std::to_string(k) + "/3 --out " + out);
+    CHECK(shard.exit_status == 0);
+    shards += " " + out;
+  }
+  const auto merged = run_protean("merge" + shards + " --out " + dir.path() + "/merged");
+  INFO(merged.output);
+  REQUIRE(merged.exit_status == 0);
+  CHECK(read_file(dir.path() + "/merged/sweep.csv") == table);
+  // Two shards of three: the merge says what is missing, with status 3.
+  const auto partial = run_protean("merge " + dir.path() + "/shard1 " + dir.path() + "/shard2 --out " + dir.path() + "/partial");
+  CHECK(partial.exit_status == 3);
+  CHECK_THAT(partial.output, Catch::Contains("missing"));
+
+  // Resume: finished runs are skipped; a run without a summary (interrupted) runs again.
+  fs::remove(dir.path() + "/whole/runs/run-000005/summary.json");
+  const auto resumed = run_protean("sweep " + sweep + " --out " + dir.path() + "/whole");
+  INFO(resumed.output);
+  CHECK(resumed.exit_status == 0);
+  CHECK_THAT(resumed.output, Catch::Contains("(7 finished before)"));
+  CHECK(read_file(dir.path() + "/whole/sweep.csv") == table);
+  // Another sweep into the same folder is refused.
+  std::ofstream(sweep, std::ios::app) << "  seed: [3]\n";
+  const auto other = run_protean("sweep " + sweep + " --out " + dir.path() + "/whole");
+  CHECK(other.exit_status == 2);
+  CHECK_THAT(other.output, Catch::Contains("another sweep"));
+}
+
+TEST_CASE("a bad sweep value is refused before any run starts", "[cli][sweep]") {
+  TempDir dir;
+  const std::string sweep = dir.path() + "/bad.yaml";
+  std::ofstream(sweep) << "version: 1\nscenario: " << kWorlds << "/paper_empty.yaml\n"
+                       << "parameters:\n  ground.friction: [0.8, -0.5]\n";
+  const auto result = run_protean("sweep " + sweep + " --out " + dir.path() + "/out");
+  CHECK(result.exit_status == 2);
+  CHECK_THAT(result.output, Catch::Contains("bad.yaml:4:") && Catch::Contains("ground.friction"));
+  CHECK_FALSE(fs::exists(dir.path() + "/out"));
+}

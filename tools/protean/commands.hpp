@@ -28,5 +28,7 @@ Command add_schema_command(CLI::App& app);
 Command add_table1_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
+Command add_sweep_command(CLI::App& app);
+Command add_merge_command(CLI::App& app);
 
 }  // namespace protean::tools

@@ -60,7 +60,10 @@ std::string self_executable() {
   return std::string(buffer, static_cast<std::size_t>(n));
 }
 
-void run_jobs(std::vector<Job>& jobs, int max_parallel, const std::string& label, bool show_progress) {
+bool jobs_were_interrupted() { return g_stop.load(); }
+
+void run_jobs(std::vector<Job>& jobs, int max_parallel, const std::string& label, bool show_progress,
+              const std::function<void(const Job&, std::size_t done)>& on_done) {
   g_stop.store(false);
   auto previous_int = std::signal(SIGINT, request_stop);
   auto previous_term = std::signal(SIGTERM, request_stop);
@@ -80,8 +83,10 @@ void run_jobs(std::vector<Job>& jobs, int max_parallel, const std::string& label
     const pid_t pid = waitpid(-1, &status, WNOHANG);
     if (pid > 0 && running.count(pid)) {
       jobs[running[pid]].exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      const std::size_t index = running[pid];
       running.erase(pid);
       ++done;
+      if (on_done) on_done(jobs[index], done);
       continue;
     }
     if (g_stop.load() && running.empty()) break;

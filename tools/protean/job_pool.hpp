@@ -17,8 +17,13 @@ struct Job {
 };
 
 /// Runs every job; returns when all have ended (or after SIGINT/SIGTERM, when the
-/// children are stopped too and the unstarted jobs keep exit_status -1).
-void run_jobs(std::vector<Job>& jobs, int max_parallel, const std::string& label, bool show_progress);
+/// children are stopped too and the unstarted jobs keep exit_status -1). `on_done`, if
+/// given, hears of each job as it ends, with the number ended so far.
+void run_jobs(std::vector<Job>& jobs, int max_parallel, const std::string& label, bool show_progress,
+              const std::function<void(const Job&, std::size_t done)>& on_done = {});
+
+/// Whether an interrupt (SIGINT or SIGTERM) stopped the last run_jobs.
+bool jobs_were_interrupted();
 
 /// The path of the running executable.
 std::string self_executable();

@@ -21,6 +21,7 @@
 #include "sim/run/atomic_file.hpp"
 #include "sim/scenario/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
+#include "sim/scenario/sweep_spec.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/job_pool.hpp"
 
@@ -48,9 +49,8 @@ struct Table1Options {
 /// Seed r of a repeat: the paper's seed first, then others off the short orbits.
 std::string seed_override(const std::string& source, int r) {
   if (source == "mt19937") return "seed=" + std::to_string(r + 1);
-  const double x = std::fmod(0.18 + 0.1234567891 * r, 1.0);
-  const double y = std::fmod(0.35 + 0.0987654321 * r, 1.0);
-  return "fto.seed_xy=[" + sim::scenario::format_number(x) + ", " + sim::scenario::format_number(y) + "]";
+  const Eigen::Vector2d xy = sim::scenario::shifted_seed_xy({0.18, 0.35}, r);
+  return "fto.seed_xy=[" + sim::scenario::format_number(xy.x()) + ", " + sim::scenario::format_number(xy.y()) + "]";
 }
 
 struct Row {

@@ -1,0 +1,126 @@
+#include "tools/protean/sweep_table.hpp"
+
+#include <algorithm>
+#include <fstream>
+
+#include "sim/scenario/number_format.hpp"
+
+namespace protean::tools {
+
+namespace fs = std::filesystem;
+using sim::scenario::SweepParameter;
+using sim::scenario::SweepSpec;
+
+nlohmann::ordered_json sweep_record(const SweepSpec& spec, std::int64_t shard_k, std::int64_t shard_n) {
+  nlohmann::ordered_json record;
+  record["fingerprint"] = spec.fingerprint;
+  record["sweep_file"] = spec.file.string();
+  record["scenario_file"] = spec.scenario_file.string();
+  record["seeds"] = spec.seeds;
+  record["shard"] = std::to_string(shard_k) + "/" + std::to_string(shard_n);
+  record["fixed"] = nlohmann::ordered_json::array();
+  for (const auto& f : spec.fixed) record["fixed"].push_back(f.yaml);
+  record["parameters"] = nlohmann::ordered_json::array();
+  for (const auto& p : spec.parameters) {
+    nlohmann::ordered_json values = nlohmann::ordered_json::array();
+    for (const auto& v : p.values) values.push_back(v.yaml);
+    record["parameters"].push_back({{"key", p.key}, {"values", values}});
+  }
+  return record;
+}
+
+SweepSpec spec_from_record(const nlohmann::ordered_json& record) {
+  SweepSpec spec;
+  spec.fingerprint = record.at("fingerprint").get<std::string>();
+  spec.file = record.at("sweep_file").get<std::string>();
+  spec.scenario_file = record.at("scenario_file").get<std::string>();
+  spec.seeds = record.at("seeds").get<std::int64_t>();
+  for (const auto& f : record.at("fixed")) spec.fixed.push_back({f.get<std::string>(), {}});
+  for (const auto& p : record.at("parameters")) {
+    SweepParameter parameter;
+    parameter.key = p.at("key").get<std::string>();
+    for (const auto& v : p.at("values")) parameter.values.push_back({v.get<std::string>(), {}});
+    spec.parameters.push_back(std::move(parameter));
+  }
+  return spec;
+}
+
+std::optional<nlohmann::ordered_json> finished_summary(const fs::path& run_dir) {
+  std::ifstream in(run_dir / "summary.json");
+  if (!in) return std::nullopt;
+  try {
+    nlohmann::ordered_json summary = nlohmann::ordered_json::parse(in);
+    if (summary.value("status", "") == "interrupted") return std::nullopt;
+    return summary;
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;  // not a finished run's summary (files are renamed into place whole)
+  }
+}
+
+namespace {
+
+std::string csv_cell(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+std::string cell_of(const nlohmann::ordered_json& value) {
+  if (value.is_null()) return "";
+  if (value.is_boolean()) return value.get<bool>() ? "true" : "false";
+  if (value.is_number_integer()) return std::to_string(value.get<long long>());
+  if (value.is_number()) return sim::scenario::format_number(value.get<double>());
+  if (value.is_string()) return value.get<std::string>();
+  return value.dump();
+}
+
+/// Scalars under `prefix`, objects and lists of objects flattened with dots.
+void flatten(const nlohmann::ordered_json& value, const std::string& prefix,
+             std::vector<std::pair<std::string, std::string>>& out) {
+  if (value.is_object()) {
+    for (const auto& [key, item] : value.items()) flatten(item, prefix.empty() ? key : prefix + "." + key, out);
+  } else if (value.is_array() && !value.empty() && value.front().is_object()) {
+    for (std::size_t i = 0; i < value.size(); ++i) flatten(value[i], prefix + "." + std::to_string(i), out);
+  } else if (!value.is_array()) {
+    out.emplace_back(prefix, cell_of(value));
+  }
+}
+
+}  // namespace
+
+std::string sweep_csv(const std::vector<SweepParameter>& parameters, std::vector<SweepRow> rows) {
+  std::sort(rows.begin(), rows.end(), [](const SweepRow& a, const SweepRow& b) { return a.run.index < b.run.index; });
+  static const std::vector<std::string> kNotResults{"wall_time_s", "real_time_factor", "versions", "collision_events",
+                                                    "scenario"};
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::pair<std::string, std::string>>> cells(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    for (const auto& [key, value] : rows[i].summary.items()) {
+      if (std::find(kNotResults.begin(), kNotResults.end(), key) != kNotResults.end()) continue;
+      flatten(value, key, cells[i]);
+    }
+    for (const auto& [column, cell] : cells[i]) {
+      if (std::find(columns.begin(), columns.end(), column) == columns.end()) columns.push_back(column);
+    }
+  }
+  std::string text = "run,seed_index";
+  for (const auto& p : parameters) text += "," + csv_cell(p.key);
+  for (const auto& c : columns) text += "," + csv_cell(c);
+  text += "\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    text += rows[i].run.name() + "," + std::to_string(rows[i].run.seed_index);
+    for (const auto& v : rows[i].run.values) text += "," + csv_cell(v);
+    for (const auto& c : columns) {
+      const auto it = std::find_if(cells[i].begin(), cells[i].end(), [&](const auto& kv) { return kv.first == c; });
+      text += "," + (it == cells[i].end() ? std::string() : csv_cell(it->second));
+    }
+    text += "\n";
+  }
+  return text;
+}
+
+}  // namespace protean::tools

@@ -1,0 +1,35 @@
+#pragma once
+// sweep.csv: one row per run of a sweep (its parameters, its summary's results and
+// metrics, its status), built from the runs' summary.json files. The sweep and merge
+// commands both build it here, so a merged table equals the unsharded one.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/scenario/sweep_spec.hpp"
+
+namespace protean::tools {
+
+/// What a sweep folder's sweep.json records: enough to expand the sweep again.
+nlohmann::ordered_json sweep_record(const sim::scenario::SweepSpec& spec, std::int64_t shard_k, std::int64_t shard_n);
+/// The spec's parameters, seeds and fingerprint back from sweep.json (no files read).
+sim::scenario::SweepSpec spec_from_record(const nlohmann::ordered_json& record);
+
+/// The summary of a finished run in `runs_dir`, if there is one (interrupted runs are not
+/// finished: a resumed sweep runs them again).
+std::optional<nlohmann::ordered_json> finished_summary(const std::filesystem::path& run_dir);
+
+struct SweepRow {
+  sim::scenario::SweepRun run;
+  nlohmann::ordered_json summary;
+};
+
+/// The CSV text: columns run, seed_index, each parameter, then the summary's results
+/// and flattened metrics (wall times and versions left out: they are not results).
+std::string sweep_csv(const std::vector<sim::scenario::SweepParameter>& parameters, std::vector<SweepRow> rows);
+
+}  // namespace protean::tools
