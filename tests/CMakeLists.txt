@@ -80,3 +80,9 @@ target_compile_definitions(protean_cli_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:
   PROTEAN_TEST_PLUGIN="$<TARGET_FILE:protean_test_circle_plugin>")
 add_dependencies(protean_cli_tests protean protean_test_circle_plugin)
 catch_discover_tests(protean_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS "cli")
+
+# The cluster path: a single-node Slurm on this machine runs a sweep as a job array.
+add_test(NAME "slurm: a sweep as a job array equals the local sweep"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/sweep_on_slurm_test.sh $<TARGET_FILE:protean> ${PROJECT_SOURCE_DIR})
+set_tests_properties("slurm: a sweep as a job array equals the local sweep" PROPERTIES
+  LABELS "slurm" TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "PROTEAN_CI=$ENV{PROTEAN_CI}")

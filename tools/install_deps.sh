@@ -9,6 +9,7 @@ packages=(
   libbullet-dev libeigen3-dev libosmesa6-dev
   catch2 libyaml-cpp-dev liburdfdom-dev
   libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev libpng-dev
+  slurm-wlm munge
 )
 
 missing=()
