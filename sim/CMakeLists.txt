@@ -18,9 +18,11 @@ protean_target_defaults(protean_scenario)
 # protean_sim: the physical world (Bullet, double precision) and the run loop.
 add_library(protean_sim
   metrics/adversary.cpp
+  metrics/command_tracker.cpp
   metrics/cross_section.cpp
   metrics/fto_intervals.cpp
   metrics/run_metrics.cpp
+  metrics/slip_statistics.cpp
   metrics/statistics.cpp
   robot/diff_drive_robot.cpp
   robot/robot_description.cpp

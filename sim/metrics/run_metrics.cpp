@@ -101,6 +101,11 @@ RunMetrics compute_run_metrics(const Scenario& scenario, const RunRecord& record
   m.straight_median_s = quantile(segments, 0.5);
   m.straight_p90_s = quantile(segments, 0.9);
   m.straight_mean_s = mean(segments);
+  m.slip_mean = record.slip.mean();
+  m.slip_p95 = record.slip.quantile(0.95);
+  m.slip_above_threshold_fraction = record.slip.fraction_above();
+  m.tracking_error_mean_m = mean(record.tracking_errors_m);
+  m.tracking_error_p95_m = quantile(record.tracking_errors_m, 0.95);
   return m;
 }
 
@@ -136,6 +141,11 @@ nlohmann::ordered_json to_json(const RunMetrics& m) {
   j["straight_median_s"] = value(m.straight_median_s);
   j["straight_p90_s"] = value(m.straight_p90_s);
   j["straight_mean_s"] = value(m.straight_mean_s);
+  j["slip_mean"] = value(m.slip_mean);
+  j["slip_p95"] = value(m.slip_p95);
+  j["slip_above_threshold_fraction"] = value(m.slip_above_threshold_fraction);
+  j["tracking_error_mean_m"] = value(m.tracking_error_mean_m);
+  j["tracking_error_p95_m"] = value(m.tracking_error_p95_m);
   return j;
 }
 

@@ -9,6 +9,7 @@
 #include "controllers/fto/fto_injector.hpp"
 #include "controllers/mission/patrol_mission.hpp"
 #include "sim/metrics/adversary.hpp"
+#include "sim/metrics/slip_statistics.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace protean::sim::metrics {
@@ -22,6 +23,8 @@ struct RunRecord {
   std::vector<controllers::FtoRecord> ftos;
   std::vector<double> reach_errors_m;          ///< distance to each waypoint when reached
   std::optional<double> min_clearance_m;       ///< least real range seen by the sensor
+  SlipStatistics slip;                         ///< |slip ratio| of wheels on the ground, every step
+  std::vector<double> tracking_errors_m;       ///< commanded vs real path, per window
 };
 
 /// The FTO-free run of the same scenario, for the mission's overheads.
@@ -56,6 +59,8 @@ struct RunMetrics {
   std::int64_t straight_segments = 0;      ///< straight runs of 0.5 s or more
   std::optional<double> straight_time_fraction;  ///< share of the run in straight runs >= aim_s
   std::optional<double> straight_median_s, straight_p90_s, straight_mean_s;
+  std::optional<double> slip_mean, slip_p95, slip_above_threshold_fraction;
+  std::optional<double> tracking_error_mean_m, tracking_error_p95_m;
 };
 
 RunMetrics compute_run_metrics(const Scenario& scenario, const RunRecord& record,

@@ -1,5 +1,7 @@
 #include "sim/robot/diff_drive_robot.hpp"
 
+#include "sim/robot/wheel_slip.hpp"
+
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
 
@@ -13,7 +15,6 @@ namespace protean::sim {
 
 namespace {
 
-constexpr double kSlipEpsilonMps = 0.01;  ///< slip ratio denominator floor (m/s)
 constexpr double kChassisFriction = 0.5;  ///< chassis against anything
 constexpr double kMaxBodyRateRadps = 30.0;  ///< a chassis turning faster is a blow-up
 
@@ -306,8 +307,7 @@ void DiffDriveRobot::update_after_step() {
     wheel.contact_speed_mps = centre_v.dot(forward_W);
     wheel.lateral_slip_mps = centre_v.dot(lateral_W);
     const double rim_mps = wheel.speed_radps * description_.wheel_radius_m;
-    const double scale = std::max({std::abs(rim_mps), std::abs(wheel.contact_speed_mps), kSlipEpsilonMps});
-    wheel.slip_ratio = (rim_mps - wheel.contact_speed_mps) / scale;
+    wheel.slip_ratio = longitudinal_slip_ratio(rim_mps, wheel.contact_speed_mps);
     wheel.in_contact = world_.contacts().contact_of(colliders_[index[side]].get()).touches_ground;
   }
 }

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "controllers/core/plugin_registry.hpp"
+#include "sim/metrics/command_tracker.hpp"
 #include "sim/run/atomic_file.hpp"
 #include "sim/run/trajectory_recorder.hpp"
 #include "sim/scenario/number_format.hpp"
@@ -112,10 +113,12 @@ RunResult Simulation::run(const RunOptions& options) {
   bool touching_obstacle = false;
 
   // One trajectory row: the state after the step just taken.
+  metrics::CommandTracker tracker(scenario_.metrics.tracking_window_s);
+  const double slip_threshold = scenario_.metrics.slip_threshold;
   auto sample = [&]() -> TrajectorySample {
     return {result.sim_time_s, robot.pose(), robot.body_velocity(), robot.wheel(WheelSide::left),
             robot.wheel(WheelSide::right), command, mission_.goal_index(), avoider_->mode(),
-            injector_->active_index().value_or(0)};
+            injector_->active_index().value_or(0), tracker.kinematic_pose(), tracker.current_error_m()};
   };
   // Phase timing for benchmarks only: `lap(slot)` charges the time since the last lap.
   StepProfile* const profile = options.profile;
@@ -152,6 +155,7 @@ RunResult Simulation::run(const RunOptions& options) {
       lap(&StepProfile::record_s);
     }
     if (k % control_every == 0) {
+      tracker.advance(pose, command, k == 0 ? 0.0 : control_dt_s);  // the command in force since the last tick
       cross_section_.observe(pose.position_m());
       const std::int64_t laps_before = mission_.laps_completed();
       if (mission_.update(pose.position_m(), t_s)) avoider_->reset_goal();
@@ -187,6 +191,10 @@ RunResult Simulation::run(const RunOptions& options) {
       result.message = "physics blow-up at t = " + scenario::format_number(result.sim_time_s) + " s: " + what;
       result.error_time_s = result.sim_time_s;
       break;
+    }
+    for (const WheelSide side : {WheelSide::left, WheelSide::right}) {
+      const WheelState& wheel = robot.wheel(side);
+      if (wheel.in_contact) record_.slip.add(std::abs(wheel.slip_ratio), slip_threshold);
     }
     const bool touching = world_.physics().contacts().robot_touches_obstacle();
     if (touching && !touching_obstacle) {
@@ -226,6 +234,7 @@ RunResult Simulation::run(const RunOptions& options) {
   record_.laps = mission_.laps();
   record_.ftos = injector_->records();
   record_.reach_errors_m = mission_.reach_errors_m();
+  record_.tracking_errors_m = tracker.window_errors_m();
   result.ftos = static_cast<std::int64_t>(injector_->records().size());
   return result;
 }

@@ -31,7 +31,7 @@ const char* TrajectoryRecorder::header() {
   return "t_s,x_m,y_m,yaw_rad,v_forward_mps,v_lateral_mps,omega_radps,"
          "left_speed_radps,left_target_radps,left_torque_nm,left_slip,left_lateral_slip_mps,left_contact,"
          "right_speed_radps,right_target_radps,right_torque_nm,right_slip,right_lateral_slip_mps,right_contact,"
-         "cmd_v_mps,cmd_omega_radps,goal_index,mode,fto\n";
+         "cmd_v_mps,cmd_omega_radps,goal_index,mode,fto,kin_x_m,kin_y_m,tracking_error_m\n";
 }
 
 TrajectoryRecorder::TrajectoryRecorder(const std::filesystem::path& file) : file_(file) {
@@ -57,7 +57,11 @@ void TrajectoryRecorder::record(const TrajectorySample& s) {
   line_ += s.mode;
   line_ += ',';
   line_ += std::to_string(s.fto_index);
-  line_ += '\n';
+  line_ += ',';
+  append(line_, s.kinematic.x_m);
+  append(line_, s.kinematic.y_m);
+  append(line_, s.tracking_error_m);
+  line_.back() = '\n';
   file_.stream() << line_;
   ++rows_;
 }

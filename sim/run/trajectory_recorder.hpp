@@ -21,6 +21,8 @@ struct TrajectorySample {
   std::size_t goal_index = 0;
   std::string_view mode;
   std::int64_t fto_index = 0;  ///< the active FTO (1-based), 0 when none
+  controllers::Pose2 kinematic;  ///< where the commands alone would have taken the robot
+  double tracking_error_m = 0.0;  ///< its distance to the real pose
 };
 
 class TrajectoryRecorder {

@@ -13,6 +13,7 @@ struct MetricsConfig {
   Eigen::Vector2d cross_section_point_m{4.0, 1.0};  ///< P on the normal path (paper: P(4,1))
   CrossSectionAxis cross_section_axis = CrossSectionAxis::x;  ///< x: the line x = x_P
   double slip_threshold = 0.2;                 ///< |slip ratio| above this counts as slipping
+  double tracking_window_s = 1.0;              ///< commanded-vs-real path compared over windows this long (s)
   std::vector<double> lead_times_s{1.0, 2.0, 4.0};  ///< adversary prediction horizons (s)
   double aim_s = 2.0;                          ///< sniper's aim time (s)
   double hit_radius_m = 0.3;                   ///< sniper's hit radius (m)

@@ -256,6 +256,9 @@ void describe_metrics(FieldVisitor& v, MetricsConfig& m) {
   v.enumeration("cross_section_axis", m.cross_section_axis, kAxes,
                 "x: the cross-section is the line x = P.x; y: the line y = P.y");
   v.number("slip_threshold", m.slip_threshold, positive(), "|slip ratio| above this counts as slipping");
+  v.number("tracking_window_s", m.tracking_window_s, {0.05, 3600.0, false, false},
+           "the commanded (v, omega) is integrated from the real pose over windows this long; the distance "
+           "at each window's end is the tracking error (s)");
   v.numbers("lead_times_s", m.lead_times_s, 1, 32, positive(), "adversary prediction horizons (s)");
   v.number("aim_s", m.aim_s, positive(), "sniper's aim time (s)");
   v.number("hit_radius_m", m.hit_radius_m, positive(), "sniper's hit radius (m)");
