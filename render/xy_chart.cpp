@@ -48,7 +48,10 @@ Image plot_chart(const ChartSpec& spec) {
   lo -= pad;
   hi += pad;
   const double left = 0.12 * w;
-  const double right = w - 0.2 * w;
+  // The legend gets the room its longest name needs (up to nearly half the width).
+  double widest = 0.0;
+  for (const auto& series : spec.series) widest = std::max(widest, canvas.text_width(series.name, s));
+  const double right = w - std::min(0.45 * w, std::max(0.2 * w, widest + 0.1 * w));
   const double top = 0.1 * h;
   const double bottom = h - 0.12 * h;
   auto px = [&](const Eigen::Vector2d& p) {
@@ -82,8 +85,8 @@ Image plot_chart(const ChartSpec& spec) {
       canvas.disc(line[i], 3.5 * s, colour);
       if (i < series.labels.size()) canvas.text(line[i] + Eigen::Vector2d(5 * s, -10 * s), series.labels[i], text, s);
     }
-    canvas.polyline({{right + 0.03 * w, ly + 4 * s}, {right + 0.07 * w, ly + 4 * s}}, colour, 2 * s);
-    canvas.text({right + 0.08 * w, ly}, series.name, text, s);
+    canvas.polyline({{right + 0.02 * w, ly + 4 * s}, {right + 0.06 * w, ly + 4 * s}}, colour, 2 * s);
+    canvas.text({right + 0.07 * w, ly}, series.name, text, s);
     ly += 14 * s;
   }
   return canvas.finish();

@@ -9,6 +9,7 @@ add_executable(protean
   protean/run_command.cpp
   protean/schema_command.cpp
   protean/sweep_command.cpp
+  protean/sweep_plot.cpp
   protean/sweep_table.cpp
   protean/table1_command.cpp
 )

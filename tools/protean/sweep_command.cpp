@@ -14,6 +14,7 @@
 #include "sim/scenario/sweep_spec.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/job_pool.hpp"
+#include "tools/protean/sweep_plot.hpp"
 #include "tools/protean/sweep_table.hpp"
 
 namespace protean::tools {
@@ -30,6 +31,7 @@ struct SweepOptions {
   int jobs = 0;
   bool keep_runs = false;
   bool quiet = false;
+  std::vector<std::string> plots;  ///< sweep.csv columns to plot against each parameter
 };
 
 bool parse_shard(const std::string& text, std::int64_t& k, std::int64_t& n) {
@@ -148,10 +150,19 @@ int sweep_command(const SweepOptions& options) {
   }
   const std::size_t finished = rows.size();
   try {
-    sim::write_file_atomic(out / "sweep.csv", sweep_csv(spec.parameters, std::move(rows)));
+    sim::write_file_atomic(out / "sweep.csv", sweep_csv(spec.parameters, rows));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "protean: cannot write %s: %s\n", (out / "sweep.csv").string().c_str(), e.what());
     return kExitInternalError;
+  }
+  if (!options.plots.empty()) {
+    try {
+      for (const auto& file : plot_sweep(spec.parameters, rows, options.plots, out)) {
+        if (!options.quiet) std::printf("wrote %s\n", file.string().c_str());
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "protean: sweep.csv is written, but the plots are not: %s\n", e.what());
+    }
   }
   if (!options.quiet) {
     std::printf("%zu of %zu runs in sweep.csv (%zu ended early: physics_error or stuck)\n", finished, runs.size(), failed);
@@ -175,6 +186,9 @@ Command add_sweep_command(CLI::App& app) {
   sub->add_option("--jobs", options->jobs, "parallel runs (default: all cores)")->check(CLI::NonNegativeNumber);
   sub->add_flag("--keep-runs", options->keep_runs, "keep every run's files (default: summary.json and scenario.yaml)");
   sub->add_flag("--quiet", options->quiet, "no progress and no report");
+  sub->add_option("--plot", options->plots,
+                  "sweep.csv columns to plot against each numeric parameter, e.g. metrics.rmsd_m,metrics.slip_mean")
+      ->delimiter(',');
   return {sub, [options]() { return sweep_command(*options); }};
 }
 

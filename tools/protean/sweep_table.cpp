@@ -92,6 +92,28 @@ void flatten(const nlohmann::ordered_json& value, const std::string& prefix,
 
 }  // namespace
 
+std::optional<double> summary_number(const nlohmann::ordered_json& summary, const std::string& column) {
+  const nlohmann::ordered_json* node = &summary;
+  std::size_t start = 0;
+  while (start <= column.size()) {
+    const std::size_t dot = column.find('.', start);
+    const std::string part = column.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (node->is_object() && node->contains(part)) {
+      node = &(*node)[part];
+    } else if (node->is_array() && !part.empty() && part.find_first_not_of("0123456789") == std::string::npos &&
+               std::stoul(part) < node->size()) {
+      node = &(*node)[std::stoul(part)];
+    } else {
+      return std::nullopt;
+    }
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (node->is_number()) return node->get<double>();
+  if (node->is_boolean()) return node->get<bool>() ? 1.0 : 0.0;
+  return std::nullopt;
+}
+
 std::string sweep_csv(const std::vector<SweepParameter>& parameters, std::vector<SweepRow> rows) {
   std::sort(rows.begin(), rows.end(), [](const SweepRow& a, const SweepRow& b) { return a.run.index < b.run.index; });
   static const std::vector<std::string> kNotResults{"wall_time_s", "real_time_factor", "versions", "collision_events",

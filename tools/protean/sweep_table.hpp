@@ -28,6 +28,10 @@ struct SweepRow {
   nlohmann::ordered_json summary;
 };
 
+/// A number in a summary by its sweep.csv column name ("metrics.rmsd_m",
+/// "metrics.prediction_errors.1.cv_median_m"); empty when absent or not a number.
+std::optional<double> summary_number(const nlohmann::ordered_json& summary, const std::string& column);
+
 /// The CSV text: columns run, seed_index, each parameter, then the summary's results
 /// and flattened metrics (wall times and versions left out: they are not results).
 std::string sweep_csv(const std::vector<sim::scenario::SweepParameter>& parameters, std::vector<SweepRow> rows);
