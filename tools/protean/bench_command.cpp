@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -235,18 +236,29 @@ void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
                 table.wall_s, table.status);
   }
   if (wants("scaling")) {
-    // The same nine short runs on one and on two parallel jobs.
+    // The same sweep (12 one-lap runs) on one and on two parallel jobs.
+    const fs::path sweep = out_dir / "scaling.yaml";
+    {
+      std::ofstream file(sweep);
+      file << "version: 1\nscenario: " << fs::absolute(world).string() << "\nseeds: 3\n"
+           << "set: {mission.laps: 1, metrics.compare_with_fto_free: false}\n"
+           << "parameters:\n  ground.friction: [0.8, 0.5, 0.3, 0.1]\n";
+      for (const auto& o : options.overrides) {
+        const auto eq = o.find('=');
+        if (eq != std::string::npos) file << "  " << o.substr(0, eq) << ": [" << o.substr(eq + 1) << "]\n";
+      }
+    }
     std::vector<double> ratios;
     for (int r = 0; r < std::min(options.repeat, 3); ++r) {
-      const ChildRun one = run_child(with_sets({"table1", "--world", world, "--laps", "3", "--jobs", "1", "--quiet", "--out",
-                                                (out_dir / "jobs1").string()}),
+      fs::remove_all(out_dir / "jobs1");
+      fs::remove_all(out_dir / "jobs2");
+      const ChildRun one = run_child({"sweep", sweep.string(), "--jobs", "1", "--quiet", "--out", (out_dir / "jobs1").string()},
                                      out_dir / "jobs1.log");
-      const ChildRun two = run_child(with_sets({"table1", "--world", world, "--laps", "3", "--jobs", "2", "--quiet", "--out",
-                                                (out_dir / "jobs2").string()}),
+      const ChildRun two = run_child({"sweep", sweep.string(), "--jobs", "2", "--quiet", "--out", (out_dir / "jobs2").string()},
                                      out_dir / "jobs2.log");
       ratios.push_back(one.wall_s / two.wall_s);
     }
-    std::printf("%s scaling: --jobs 2 gives %.2fx the throughput of --jobs 1 (9 runs of 3 laps, median of %zu)\n",
+    std::printf("%s scaling: a sweep on --jobs 2 has %.2fx the throughput of --jobs 1 (12 one-lap runs, median of %zu)\n",
                 name.c_str(), median(ratios), ratios.size());
   }
 }
