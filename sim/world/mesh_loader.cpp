@@ -1,5 +1,15 @@
 #include "sim/world/mesh_loader.hpp"
 
+#include <Eigen/Geometry>
+
+#include <sstream>
+
+#include <fstream>
+
+#include <charconv>
+
+#include <algorithm>
+
 #include <tiny_obj_loader.h>
 
 #include <cmath>
@@ -26,6 +36,25 @@ TriangleMesh load_obj_mesh(const std::filesystem::path& file, double scale, cons
   if (ec) fail(file, key_path, "a readable OBJ file", "no such file");
   if (bytes > 512u * 1024u * 1024u) fail(file, key_path, "an OBJ file of at most 512 MiB", std::to_string(bytes) + " bytes");
 
+  // tinyobjloader reads a coordinate it cannot parse ("nan", "1e999", "x") as 0 without a
+  // word: check the vertex lines ourselves, with their line numbers.
+  {
+    std::ifstream in(file);
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+      if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
+      std::istringstream fields(line.substr(2));
+      std::string token;
+      for (int k = 0; k < 3 && fields >> token; ++k) {
+        double value = 0.0;
+        const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+        if (error != std::errc() || end != token.data() + token.size() || !std::isfinite(value)) {
+          throw scenario::ScenarioError({file.string(), number, 0}, key_path, "finite vertex coordinates",
+                                        "'" + token + "'");
+        }
+      }
+    }
+  }
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
@@ -63,6 +92,13 @@ TriangleMesh load_obj_mesh(const std::filesystem::path& file, double scale, cons
     }
   }
   if (mesh.triangles.empty()) fail(file, key_path, "an OBJ file with faces ('f a b c' lines)", "none");
+  // A mesh of zero-area triangles has no surface: nothing would collide with it or see it.
+  const bool has_area = std::any_of(mesh.triangles.begin(), mesh.triangles.end(), [&](const std::array<int, 3>& t) {
+    const Eigen::Vector3d& a = mesh.vertices_m[static_cast<std::size_t>(t[0])];
+    return (mesh.vertices_m[static_cast<std::size_t>(t[1])] - a).cross(mesh.vertices_m[static_cast<std::size_t>(t[2])] - a)
+               .squaredNorm() > 1e-24;
+  });
+  if (!has_area) fail(file, key_path, "at least one triangle of non-zero area", "only degenerate triangles");
   return mesh;
 }
 

@@ -385,3 +385,74 @@ TEST_CASE("a bad sweep value is refused before any run starts", "[cli][sweep]") 
   CHECK_THAT(result.output, Catch::Contains("bad.yaml:4:") && Catch::Contains("ground.friction"));
   CHECK_FALSE(fs::exists(dir.path() + "/out"));
 }
+
+namespace {
+
+/// The fragments after "# expect: " in `line`, separated by " | ".
+std::vector<std::string> fragments_after_expect(const std::string& line) {
+  const std::string tag = "# expect: ";
+  const auto at = line.find(tag);
+  REQUIRE(at != std::string::npos);
+  std::vector<std::string> fragments;
+  std::string rest = line.substr(at + tag.size());
+  for (std::size_t bar; (bar = rest.find(" | ")) != std::string::npos; rest = rest.substr(bar + 3)) {
+    fragments.push_back(rest.substr(0, bar));
+  }
+  fragments.push_back(rest);
+  return fragments;
+}
+
+std::vector<fs::path> yaml_files(const fs::path& dir) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+void check_refusal(const protean::test::ProcessResult& result, const std::string& expect_line) {
+  INFO(result.output);
+  CHECK(result.exit_status == 2);
+  CHECK_THAT(result.output, Catch::Contains("expected"));
+  for (const auto& fragment : fragments_after_expect(expect_line)) CHECK_THAT(result.output, Catch::Contains(fragment));
+}
+
+}  // namespace
+
+TEST_CASE("bad robots, meshes, sweep files and --set values are refused with status 2 and a clear message",
+          "[cli][corpus]") {
+  const fs::path data = fs::path(PROTEAN_SOURCE_DIR) / "tests" / "data";
+  std::size_t cases = 0;
+  // URDF and OBJ files: `check` builds the world, so it reads them.
+  for (const auto& file : yaml_files(data / "bad_world")) {
+    INFO(file.filename().string());
+    std::ifstream in(file);
+    std::string first;
+    std::getline(in, first);
+    check_refusal(run_protean("check '" + file.string() + "'"), first);
+    ++cases;
+  }
+  // Sweep files: refused before anything is written.
+  for (const auto& file : yaml_files(data / "bad_sweeps")) {
+    INFO(file.filename().string());
+    std::ifstream in(file);
+    std::string first;
+    std::getline(in, first);
+    TempDir dir;
+    const fs::path out = fs::path(dir.path()) / "out";
+    check_refusal(run_protean("sweep '" + file.string() + "' --out '" + out.string() + "'"), first);
+    CHECK_FALSE(fs::exists(out));
+    ++cases;
+  }
+  // --set values.
+  std::ifstream sets(data / "bad_sets.txt");
+  for (std::string line; std::getline(sets, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::string value = line.substr(0, line.find(" # expect: "));
+    INFO("--set " << value);
+    check_refusal(run_protean("check " + kWorlds + "/paper_empty.yaml --set '" + value + "'"), line);
+    ++cases;
+  }
+  CHECK(cases >= 30);
+}

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "controllers/core/plugin_registry.hpp"
+#include "sim/run/simulation.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/protean/commands.hpp"
 
@@ -12,6 +14,7 @@ namespace {
 struct CheckOptions {
   std::string file;
   std::vector<std::string> overrides;
+  std::vector<std::string> plugins;
   bool print = false;
 };
 }  // namespace
@@ -21,10 +24,23 @@ Command add_check_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("check", "Validate a scenario file (exit 0 if valid, 2 if not)");
   sub->add_option("scenario", options->file, "scenario YAML file")->required();
   sub->add_option("--set", options->overrides, "override a key: key.path=value (repeatable)");
+  sub->add_option("--plugin", options->plugins, "load avoiders or filters from a shared library first (repeatable)");
   sub->add_flag("--print", options->print, "print the resolved scenario (all defaults filled in)");
   return {sub, [options]() {
+            for (const auto& plugin : options->plugins) {
+              try {
+                controllers::load_plugin_library(plugin);
+              } catch (const std::exception& e) {
+                std::fprintf(stderr, "protean: --plugin %s: expected a loadable plugin library, found an error (%s)\n",
+                             plugin.c_str(), e.what());
+                return static_cast<int>(kExitBadInput);
+              }
+            }
             try {
               const auto scenario = sim::scenario::load_scenario_file(options->file, options->overrides);
+              // The robot's URDF, the obstacle meshes and the controllers' names too:
+              // building the simulation reads and resolves them (it runs nothing).
+              const sim::Simulation simulation(scenario);
               if (options->print) {
                 std::fputs(sim::scenario::scenario_to_yaml(scenario).c_str(), stdout);
               } else {

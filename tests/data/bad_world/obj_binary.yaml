@@ -1,0 +1,2 @@
+# expect: binary.obj | obstacles[0].file | vertices
+obstacles: [{type: mesh, file: assets/binary.obj}]

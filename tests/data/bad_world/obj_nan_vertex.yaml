@@ -1,0 +1,2 @@
+# expect: nan_vertex.obj:1 | finite vertex coordinates | 'nan'
+obstacles: [{type: mesh, file: assets/nan_vertex.obj}]

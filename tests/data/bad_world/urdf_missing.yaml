@@ -1,0 +1,2 @@
+# expect: robot.urdf | no_such_robot.urdf
+robot: {urdf: assets/no_such_robot.urdf}

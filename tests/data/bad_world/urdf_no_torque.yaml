@@ -1,0 +1,2 @@
+# expect: no_torque.urdf | robot.motor.torque_limit_nm
+robot: {urdf: assets/no_torque.urdf}

@@ -1,0 +1,2 @@
+# expect: truncated.urdf | robot.urdf | a valid URDF robot
+robot: {urdf: assets/truncated.urdf}
