@@ -1,5 +1,7 @@
 #include "sim/run/run_folder.hpp"
 
+#include <algorithm>
+
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
@@ -19,6 +21,34 @@ void prepare_run_folder(const std::filesystem::path& dir) {
   // Probe writability now rather than after hours of simulation.
   write_file_atomic(dir / ".protean-write-test", "ok\n");
   std::filesystem::remove(dir / ".protean-write-test", ec);
+}
+
+std::uint64_t estimated_output_bytes(const Scenario& scenario) {
+  double seconds = scenario.duration_s;
+  if (scenario.mission.laps > 0) {
+    double contour_m = 0.0;
+    const auto& w = scenario.mission.waypoints_m;
+    for (std::size_t i = 0; i + 1 < w.size(); ++i) contour_m += (w[i + 1] - w[i]).norm();
+    if (scenario.mission.loop && w.size() > 1) contour_m += (w.front() - w.back()).norm();
+    const double lap_s = 2.0 * contour_m / std::max(0.01, scenario.controller.cruise_speed_mps);
+    const double laps_s = static_cast<double>(scenario.mission.laps) * lap_s;
+    seconds = seconds > 0.0 ? std::min(seconds, laps_s) : laps_s;
+  }
+  constexpr double kBytesPerRow = 420.0;  // measured: 388 on paper_empty
+  double bytes = seconds * static_cast<double>(scenario.output.trajectory_rate_hz) * kBytesPerRow + 1e5;
+  if (scenario.fto.enabled && scenario.metrics.compare_with_fto_free) bytes *= 2.0;
+  return static_cast<std::uint64_t>(bytes);
+}
+
+void check_free_space(const std::filesystem::path& dir, std::uint64_t bytes) {
+  std::error_code ec;
+  const auto space = std::filesystem::space(dir, ec);
+  if (ec) return;  // unknown: the write checks will tell
+  if (space.available < bytes) {
+    auto mb = [](std::uint64_t b) { return std::to_string((b + 999999) / 1000000) + " MB"; };
+    throw std::runtime_error("the run needs about " + mb(bytes) + " in " + dir.string() + ", and its disk has " +
+                             mb(space.available) + " free");
+  }
 }
 
 void write_resolved_scenario(const std::filesystem::path& dir, const Scenario& scenario) {

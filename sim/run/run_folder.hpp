@@ -36,6 +36,15 @@ struct RunOptions {
 /// Creates `dir` (and parents) and checks it is writable; throws std::runtime_error if not.
 void prepare_run_folder(const std::filesystem::path& dir);
 
+/// About how many bytes a run of `scenario` writes (trajectory.csv dominates; laps runs
+/// are guessed at twice the contour's length at cruise speed; the FTO-free baseline
+/// counts too).
+std::uint64_t estimated_output_bytes(const Scenario& scenario);
+
+/// Throws std::runtime_error, saying how much is needed and free, when the disk holding
+/// `dir` has less than `bytes` available: a clear error before the run, not after it.
+void check_free_space(const std::filesystem::path& dir, std::uint64_t bytes);
+
 /// Writes scenario.yaml: the resolved scenario.
 void write_resolved_scenario(const std::filesystem::path& dir, const Scenario& scenario);
 

@@ -14,6 +14,7 @@ enum class RunStatus {
   physics_error,     ///< non-finite or runaway state: the run stopped there
   stuck,             ///< no progress toward the waypoint for mission.stuck_timeout_s
   interrupted,       ///< SIGINT/SIGTERM
+  output_error,      ///< a file could not be written (disk full, folder gone): nothing is complete
 };
 
 std::string_view to_string(RunStatus status);

@@ -6,7 +6,8 @@ RunResult run_scenario(const Scenario& scenario, Simulation& simulation, const R
   write_resolved_scenario(options.out_dir, scenario);
   const RunResult result = simulation.run(options);
   std::optional<metrics::Baseline> baseline;
-  if (scenario.fto.enabled && scenario.metrics.compare_with_fto_free && result.status != RunStatus::interrupted) {
+  if (scenario.fto.enabled && scenario.metrics.compare_with_fto_free && result.status != RunStatus::interrupted &&
+      result.status != RunStatus::output_error) {
     // The same scenario without FTOs, for the mission's overheads: a run folder of its own.
     Scenario without = scenario;
     without.fto.enabled = false;

@@ -212,6 +212,12 @@ RunResult Simulation::run(const RunOptions& options) {
     if ((k + 1) % record_every == 0) {
       recorder.record(sample());
       lap(&StepProfile::record_s);
+      if (!recorder.ok()) {
+        result.status = RunStatus::output_error;
+        result.message = "writing trajectory.csv failed at t = " + scenario::format_number(result.sim_time_s) +
+                         " s (disk full, a file size limit, or the folder gone)";
+        break;
+      }
     }
     if (options.on_progress && k % 2400 == 0) {
       RunProgress progress;
@@ -228,9 +234,15 @@ RunResult Simulation::run(const RunOptions& options) {
   if (profile) profile->steps += result.physics_steps;
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.laps_completed = mission_.laps_completed();
-  recorder.finish();
-  write_laps(options.out_dir, mission_.laps(), crossings);
-  write_ftos(options.out_dir, injector_->records());
+  try {
+    // A failed write leaves trajectory.csv.part: no reader takes it for a result.
+    if (result.status != RunStatus::output_error) recorder.finish();
+    write_laps(options.out_dir, mission_.laps(), crossings);
+    write_ftos(options.out_dir, injector_->records());
+  } catch (const std::exception& e) {
+    result.status = RunStatus::output_error;
+    result.message = e.what();
+  }
   record_.laps = mission_.laps();
   record_.ftos = injector_->records();
   record_.reach_errors_m = mission_.reach_errors_m();

@@ -32,6 +32,8 @@ class TrajectoryRecorder {
   /// Renames the file into place; rows written so far stay valid whatever ended the run.
   void finish();
   std::int64_t rows() const { return rows_; }
+  /// False once a write failed (disk full, file size limit, folder gone).
+  bool ok() { return static_cast<bool>(file_.stream()); }
 
   static const char* header();
 

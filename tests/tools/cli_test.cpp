@@ -456,3 +456,29 @@ TEST_CASE("bad robots, meshes, sweep files and --set values are refused with sta
   }
   CHECK(cases >= 30);
 }
+
+TEST_CASE("a full disk or an unwritable folder: a clear error, never a silent partial result", "[cli][faults]") {
+  TempDir dir;
+  // Not enough room for what the run would write: refused before it starts, nothing left.
+  const fs::path big = fs::path(dir.path()) / "big";
+  const auto refused = run_protean("run " + kWorlds + "/paper_empty.yaml --laps 1000000 --quiet --out '" + big.string() + "'");
+  CHECK(refused.exit_status == 2);
+  CHECK_THAT(refused.output, Catch::Contains("needs about") && Catch::Contains("MB free"));
+  CHECK_FALSE(fs::exists(big));
+  // A folder that cannot be made.
+  const auto unwritable = run_protean("run " + kWorlds + "/paper_empty.yaml --quiet --out /proc/protean-test");
+  CHECK(unwritable.exit_status == 2);
+  CHECK_THAT(unwritable.output, Catch::Contains("/proc/protean-test"));
+  // The disk fills during the run (a file size limit stands in for it): the run stops,
+  // says so, and trajectory.csv never appears complete.
+  const fs::path full = fs::path(dir.path()) / "full";
+  const auto filled = protean::test::run_process("ulimit -f 1000; '" + std::string(PROTEAN_EXE) + "' run " + kWorlds +
+                                                 "/paper_empty.yaml --no-render --quiet --out '" + full.string() + "'");
+  INFO(filled.output);
+  CHECK(filled.exit_status == 3);
+  CHECK_THAT(filled.output, Catch::Contains("writing trajectory.csv failed") && Catch::Contains("nothing in"));
+  CHECK_FALSE(fs::exists(full / "trajectory.csv"));
+  CHECK(fs::exists(full / "trajectory.csv.part"));
+  const auto summary = nlohmann::json::parse(read_file(full / "summary.json"));
+  CHECK(summary["status"] == "output_error");
+}

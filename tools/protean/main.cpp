@@ -1,6 +1,7 @@
 // protean: headless patrol-robot simulations with fictive-temporary obstacles.
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <vector>
@@ -9,6 +10,8 @@
 
 int main(int argc, char** argv) {
   using namespace protean::tools;
+  // Past a file size limit a write fails (and the run says so) instead of killing us.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"protean: a patrol robot made unpredictable by fictive-temporary obstacles"};
   app.require_subcommand(1, 1);
   const std::vector<Command> commands{add_run_command(app), add_check_command(app), add_table1_command(app),

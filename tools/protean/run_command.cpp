@@ -101,10 +101,14 @@ int run(const RunCommandOptions& options) {
 
   sim::RunOptions run_options;
   run_options.out_dir = options.out_dir.empty() ? default_out_dir(scenario.name) : options.out_dir;
+  const bool existed = std::filesystem::exists(run_options.out_dir);
   try {
     sim::prepare_run_folder(run_options.out_dir);
+    sim::check_free_space(run_options.out_dir, sim::estimated_output_bytes(scenario));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "protean: %s\n", e.what());
+    std::error_code ec;
+    if (!existed) std::filesystem::remove(run_options.out_dir, ec);  // only if still empty
     return kExitBadInput;
   }
 
@@ -136,7 +140,15 @@ int run(const RunCommandOptions& options) {
   g_running.store(simulation.get());
   std::signal(SIGINT, stop_running_simulation);
   std::signal(SIGTERM, stop_running_simulation);
-  const sim::RunResult result = sim::run_scenario(scenario, *simulation, run_options);
+  sim::RunResult result;
+  try {
+    result = sim::run_scenario(scenario, *simulation, run_options);
+  } catch (const std::exception& e) {
+    // summary.json (or the baseline's files) could not be written.
+    std::fprintf(stderr, "protean: the run's results could not be written: %s; nothing in %s is complete\n", e.what(),
+                 run_options.out_dir.string().c_str());
+    return kExitRunFailed;
+  }
   g_running.store(nullptr);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
@@ -170,9 +182,14 @@ int run(const RunCommandOptions& options) {
                 static_cast<long long>(result.laps_completed), run_options.out_dir.string().c_str());
     if (!result.message.empty()) std::printf("  %s\n", result.message.c_str());
   }
+  if (result.status == sim::RunStatus::output_error) {
+    std::fprintf(stderr, "protean: %s; the run stopped and nothing in %s is complete\n", result.message.c_str(),
+                 run_options.out_dir.string().c_str());
+  }
   const bool failed = result.status == sim::RunStatus::physics_error ||
                       result.status == sim::RunStatus::stuck ||
-                      result.status == sim::RunStatus::interrupted;
+                      result.status == sim::RunStatus::interrupted ||
+                      result.status == sim::RunStatus::output_error;
   return failed ? kExitRunFailed : kExitOk;
 }
 

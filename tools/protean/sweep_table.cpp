@@ -50,7 +50,8 @@ std::optional<nlohmann::ordered_json> finished_summary(const fs::path& run_dir) 
   if (!in) return std::nullopt;
   try {
     nlohmann::ordered_json summary = nlohmann::ordered_json::parse(in);
-    if (summary.value("status", "") == "interrupted") return std::nullopt;
+    const std::string status = summary.value("status", "");
+    if (status == "interrupted" || status == "output_error") return std::nullopt;
     return summary;
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;  // not a finished run's summary (files are renamed into place whole)
