@@ -13,10 +13,22 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(PROTEAN_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
 option(PROTEAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(PROTEAN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PROTEAN_SANITIZER_TEST "Register the test that builds and runs the fast tests under the sanitizers" ON)
+option(PROTEAN_FUZZ "Build the libFuzzer targets (clang): instruments everything for fuzzing" OFF)
 
 # Same scenario and seed on the same build must give bit-identical output: no FMA
 # contraction, no fast-math.
 add_compile_options(-ffp-contract=off)
+
+if(PROTEAN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PROTEAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(cmake/ProteanDependencies.cmake)
 
@@ -38,4 +50,10 @@ add_subdirectory(tools)
 if(PROTEAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(PROTEAN_FUZZ)
+  add_executable(protean_scenario_fuzzer tests/fuzz/scenario_fuzzer.cpp)
+  target_link_libraries(protean_scenario_fuzzer PRIVATE protean_scenario)
+  target_link_options(protean_scenario_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()

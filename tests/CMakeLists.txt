@@ -87,3 +87,14 @@ add_test(NAME "slurm: a sweep as a job array equals the local sweep"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/sweep_on_slurm_test.sh $<TARGET_FILE:protean> ${PROJECT_SOURCE_DIR})
 set_tests_properties("slurm: a sweep as a job array equals the local sweep" PROPERTIES
   LABELS "slurm" TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "PROTEAN_CI=$ENV{PROTEAN_CI}")
+
+# Sanitizers and fuzzing: each builds its own tree (inside this build folder) and runs it.
+if(PROTEAN_SANITIZER_TEST)
+  add_test(NAME "sanitize: fast tests under AddressSanitizer and UBSan"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized_tests.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/sanitize)
+  set_tests_properties("sanitize: fast tests under AddressSanitizer and UBSan" PROPERTIES LABELS "sanitize" TIMEOUT 1500)
+  add_test(NAME "fuzz: the scenario loader and --set parser for 60 s"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz 60)
+  set_tests_properties("fuzz: the scenario loader and --set parser for 60 s" PROPERTIES
+    LABELS "fuzz" TIMEOUT 900 SKIP_RETURN_CODE 77 ENVIRONMENT "PROTEAN_CI=$ENV{PROTEAN_CI}")
+endif()

@@ -10,6 +10,7 @@ packages=(
   catch2 libyaml-cpp-dev liburdfdom-dev
   libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev libpng-dev
   slurm-wlm munge
+  clang libclang-rt-14-dev
 )
 
 missing=()

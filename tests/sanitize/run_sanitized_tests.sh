@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Builds the fast test binaries with AddressSanitizer (leak checks on) and
+# UndefinedBehaviorSanitizer in their own build folder and runs them: any report fails.
+# (The render and CLI tests are left out: OSMesa's LLVM is not ours to sanitize, and the
+# CLI tests run the release binary.)
+#   run_sanitized_tests.sh SOURCE_DIR BUILD_DIR
+set -euo pipefail
+source_dir=$(realpath "$1")
+build_dir=$(realpath -m "$2")
+if [[ ! -f $build_dir/CMakeCache.txt ]]; then
+  cmake -S "$source_dir" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPROTEAN_SANITIZE=ON \
+    -DPROTEAN_SANITIZER_TEST=OFF >"$build_dir.configure.log" 2>&1 || { cat "$build_dir.configure.log"; exit 1; }
+fi
+binaries=(protean_scenario_tests protean_controllers_tests protean_sim_tests protean_scenario_run_tests)
+cmake --build "$build_dir" -j2 --target "${binaries[@]}" >"$build_dir.build.log" 2>&1 ||
+  { tail -30 "$build_dir.build.log"; exit 1; }
+export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+failed=0
+for binary in "${binaries[@]}"; do
+  start=$SECONDS
+  if "$build_dir/bin/$binary" >"$build_dir/$binary.log" 2>&1; then
+    printf '%-30s clean (%d s)\n' "$binary" $((SECONDS - start))
+  else
+    echo "$binary: FAILED under the sanitizers:"
+    tail -40 "$build_dir/$binary.log"
+    failed=1
+  fi
+done
+exit $failed
