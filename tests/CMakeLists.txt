@@ -81,6 +81,8 @@ target_compile_definitions(protean_cli_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:
   PROTEAN_TEST_PLUGIN="$<TARGET_FILE:protean_test_circle_plugin>")
 add_dependencies(protean_cli_tests protean protean_test_circle_plugin)
 catch_discover_tests(protean_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS "cli")
+add_test(NAME "cli: soak, 200 laps twice" COMMAND protean_cli_tests "[soak]")
+set_tests_properties("cli: soak, 200 laps twice" PROPERTIES LABELS "soak" TIMEOUT 1200)
 
 # The cluster path: a single-node Slurm on this machine runs a sweep as a job array.
 add_test(NAME "slurm: a sweep as a job array equals the local sweep"

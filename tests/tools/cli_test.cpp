@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <sys/resource.h>
 
 #include "sim/scenario/scenario_loader.hpp"
 #include "tests/support/run_process.hpp"
@@ -481,4 +482,36 @@ TEST_CASE("a full disk or an unwritable folder: a clear error, never a silent pa
   CHECK(fs::exists(full / "trajectory.csv.part"));
   const auto summary = nlohmann::json::parse(read_file(full / "summary.json"));
   CHECK(summary["status"] == "output_error");
+}
+
+TEST_CASE("soak: 200 laps with FTOs complete without a collision, twice identically", "[.soak]") {
+  TempDir dir;
+  const std::string run = std::string("'") + PROTEAN_EXE + "' run " + kWorlds +
+                          "/paper_empty.yaml --no-render --quiet --set metrics.compare_with_fto_free=false";
+  // One lap first: the peak memory every longer run is measured against.
+  REQUIRE(protean::test::run_process(run + " --laps 1 --out '" + dir.path() + "/one'").exit_status == 0);
+  struct rusage usage {};
+  getrusage(RUSAGE_CHILDREN, &usage);
+  const long one_lap_kib = usage.ru_maxrss;
+  // The two long runs side by side (two cores).
+  const auto both = protean::test::run_process("(" + run + " --laps 200 --out '" + dir.path() + "/a') & (" + run +
+                                               " --laps 200 --out '" + dir.path() + "/b') & wait");
+  getrusage(RUSAGE_CHILDREN, &usage);
+  const long long_kib = usage.ru_maxrss;
+  for (const char* name : {"a", "b"}) {
+    const auto summary = nlohmann::json::parse(read_file(fs::path(dir.path()) / name / "summary.json"));
+    INFO(name << ": " << summary.dump());
+    CHECK(summary["status"] == "completed");
+    CHECK(summary["laps_completed"] == 200);
+    CHECK(summary["collisions"] == 0);
+    CHECK(summary["ftos"].get<int>() > 2500);
+  }
+  CHECK(read_file(fs::path(dir.path()) / "a" / "trajectory.csv") == read_file(fs::path(dir.path()) / "b" / "trajectory.csv"));
+  CHECK(read_file(fs::path(dir.path()) / "a" / "ftos.csv") == read_file(fs::path(dir.path()) / "b" / "ftos.csv"));
+  // Memory: what grows is the in-memory record of positions the end-of-run metrics use
+  // (about 0.3 MB a lap at its peak); anything more is a leak.
+  const double per_lap_kib = static_cast<double>(long_kib - one_lap_kib) / 199.0;
+  std::printf("soak: peak resident %.1f MB for 1 lap, %.1f MB for 200 laps (%.0f KB a lap)\n",
+              static_cast<double>(one_lap_kib) / 1024.0, static_cast<double>(long_kib) / 1024.0, per_lap_kib);
+  CHECK(per_lap_kib < 400.0);
 }
