@@ -515,3 +515,33 @@ TEST_CASE("soak: 200 laps with FTOs complete without a collision, twice identica
               static_cast<double>(one_lap_kib) / 1024.0, static_cast<double>(long_kib) / 1024.0, per_lap_kib);
   CHECK(per_lap_kib < 400.0);
 }
+
+TEST_CASE("SIGINT stops a sweep with its finished runs kept, and the sweep resumes to the same table", "[cli][signal][sweep]") {
+  TempDir dir;
+  const std::string sweep = dir.path() + "/long.yaml";
+  std::ofstream(sweep) << "version: 1\nscenario: " << kWorlds << "/paper_empty.yaml\nseeds: 2\n"
+                       << "set: {duration_s: 300, mission.laps: 0, metrics.compare_with_fto_free: false}\n"
+                       << "parameters:\n  ground.friction: [0.8, 0.5, 0.3, 0.1]\n";
+  const std::string out = dir.path() + "/out";
+  const auto stopped = protean::test::run_process("timeout --preserve-status -s INT 1.2 '" + std::string(PROTEAN_EXE) +
+                                                  "' sweep '" + sweep + "' --jobs 2 --out '" + out + "'");
+  INFO(stopped.output);
+  CHECK(stopped.exit_status == 3);
+  CHECK_THAT(stopped.output, Catch::Contains("interrupted") && Catch::Contains("run the same command again"));
+  // What stopped says so; nothing half-written.
+  std::size_t interrupted = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    CHECK(entry.path().extension() != ".part");
+    if (entry.path().filename() == "summary.json" &&
+        nlohmann::json::parse(read_file(entry.path()))["status"] == "interrupted") {
+      ++interrupted;
+    }
+  }
+  CHECK(interrupted >= 1);
+  const auto resumed = run_protean("sweep '" + sweep + "' --jobs 2 --out '" + out + "'");
+  INFO(resumed.output);
+  CHECK(resumed.exit_status == 0);
+  const auto fresh = run_protean("sweep '" + sweep + "' --jobs 2 --quiet --out '" + dir.path() + "/fresh'");
+  CHECK(fresh.exit_status == 0);
+  CHECK(read_file(out + "/sweep.csv") == read_file(dir.path() + "/fresh/sweep.csv"));
+}
