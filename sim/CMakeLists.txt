@@ -18,6 +18,7 @@ protean_target_defaults(protean_scenario)
 # protean_sim: the physical world (Bullet, double precision) and the run loop.
 add_library(protean_sim
   metrics/adversary.cpp
+  metrics/adversary_observer.cpp
   metrics/command_tracker.cpp
   metrics/cross_section.cpp
   metrics/fto_intervals.cpp

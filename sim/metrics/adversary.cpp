@@ -14,20 +14,25 @@ std::optional<Eigen::Vector2d> predict(const Track& track, std::size_t k, int le
   const std::size_t w = kEstimationWindow;
   const auto& p = track.position_m;
   if (k < 2 * w || k >= p.size()) return std::nullopt;
-  const double window_s = static_cast<double>(w) * track.dt_s;
-  const Eigen::Vector2d v = (p[k] - p[k - w]) / window_s;
-  const double lead_s = lead_steps * track.dt_s;
-  if (predictor == Predictor::constant_velocity) return p[k] + v * lead_s;
-  const Eigen::Vector2d v_before = (p[k - w] - p[k - 2 * w]) / window_s;
+  return predict_from(p[k], p[k - w], p[k - 2 * w], track.dt_s, lead_steps, predictor);
+}
+
+Eigen::Vector2d predict_from(const Eigen::Vector2d& p_k, const Eigen::Vector2d& p_k_w, const Eigen::Vector2d& p_k_2w,
+                             double dt_s, int lead_steps, Predictor predictor) {
+  const double window_s = static_cast<double>(kEstimationWindow) * dt_s;
+  const Eigen::Vector2d v = (p_k - p_k_w) / window_s;
+  const double lead_s = lead_steps * dt_s;
+  if (predictor == Predictor::constant_velocity) return p_k + v * lead_s;
+  const Eigen::Vector2d v_before = (p_k_w - p_k_2w) / window_s;
   const double speed = v.norm();
-  if (speed < 1e-6 || v_before.norm() < 1e-6) return p[k] + v * lead_s;
+  if (speed < 1e-6 || v_before.norm() < 1e-6) return p_k + v * lead_s;
   const double heading = std::atan2(v.y(), v.x());
   const double rate = controllers::wrap_angle(heading - std::atan2(v_before.y(), v_before.x())) / window_s;
-  if (std::abs(rate) < 1e-9) return p[k] + v * lead_s;
+  if (std::abs(rate) < 1e-9) return p_k + v * lead_s;
   // The window's velocity is its chord's: start the arc half a window back in heading.
   const double h0 = heading + 0.5 * rate * window_s;
   const double h1 = h0 + rate * lead_s;
-  return p[k] + (speed / rate) * Eigen::Vector2d(std::sin(h1) - std::sin(h0), std::cos(h0) - std::cos(h1));
+  return p_k + (speed / rate) * Eigen::Vector2d(std::sin(h1) - std::sin(h0), std::cos(h0) - std::cos(h1));
 }
 
 std::vector<double> prediction_errors(const Track& track, int lead_steps, Predictor predictor) {

@@ -28,6 +28,10 @@ inline constexpr int kEstimationWindow = 5;
 /// Where `predictor`, seeing samples up to `k`, expects the robot `lead_steps` later.
 std::optional<Eigen::Vector2d> predict(const Track& track, std::size_t k, int lead_steps, Predictor predictor);
 
+/// The same from the three samples it uses: at k, k - w and k - 2w (w = kEstimationWindow).
+Eigen::Vector2d predict_from(const Eigen::Vector2d& p_k, const Eigen::Vector2d& p_k_w, const Eigen::Vector2d& p_k_2w,
+                             double dt_s, int lead_steps, Predictor predictor);
+
 /// Prediction errors (m) over the whole track for a lead of `lead_steps` samples.
 std::vector<double> prediction_errors(const Track& track, int lead_steps, Predictor predictor);
 

@@ -10,19 +10,40 @@ namespace protean::sim::metrics {
 
 namespace {
 
-/// Path length of the track between times a and b.
-double path_length_m(const RunRecord& record, double a_s, double b_s) {
-  double length = 0.0;
-  const auto& p = record.track.position_m;
-  for (std::size_t k = 1; k < p.size(); ++k) {
-    if (record.track_t_s[k] > a_s && record.track_t_s[k] <= b_s) length += (p[k] - p[k - 1]).norm();
+/// Distance driven up to time t, from the last mark at or before it.
+double driven_by_m(const RunRecord& record, double t_s) {
+  double driven = 0.0;
+  for (const auto& [mark_s, mark_m] : record.path_marks) {
+    if (mark_s <= t_s) driven = mark_m;
   }
-  return length;
+  return driven;
+}
+
+/// Path length between times a and b (both waypoint-reaching times, so both marked).
+double path_length_m(const RunRecord& record, double a_s, double b_s) {
+  return driven_by_m(record, b_s) - driven_by_m(record, a_s);
 }
 
 nlohmann::ordered_json value(const std::optional<double>& v) { return v ? nlohmann::ordered_json(*v) : nullptr; }
 
 }  // namespace
+
+AdversaryObserver::Settings adversary_settings(const Scenario& scenario) {
+  AdversaryObserver::Settings s;
+  s.dt_s = 1.0 / static_cast<double>(scenario.sensor.rate_hz);
+  s.lead_steps.clear();
+  for (const double lead_s : scenario.metrics.lead_times_s) {
+    s.lead_steps.push_back(std::max(1, static_cast<int>(std::lround(lead_s / s.dt_s))));
+  }
+  s.aim_steps = std::max(1, static_cast<int>(std::lround(scenario.metrics.aim_s / s.dt_s)));
+  s.aim_s = scenario.metrics.aim_s;
+  s.hit_radius_m = scenario.metrics.hit_radius_m;
+  s.heading_threshold_rad = scenario.metrics.heading_change_threshold_deg * std::numbers::pi / 180.0;
+  // Moving means at least 40 % of the cruise speed: an in-place turn moves the chassis
+  // centre on a small circle round the axle, and that is no straight run to aim at.
+  s.min_speed_mps = 0.4 * scenario.controller.cruise_speed_mps;
+  return s;
+}
 
 std::optional<Baseline> baseline_of(const RunRecord& record) {
   if (record.laps.empty()) return std::nullopt;
@@ -74,33 +95,23 @@ RunMetrics compute_run_metrics(const Scenario& scenario, const RunRecord& record
   }
   m.min_clearance_m = record.min_clearance_m;
 
-  const double dt = record.track.dt_s;
-  for (const double lead_s : scenario.metrics.lead_times_s) {
-    const int steps = std::max(1, static_cast<int>(std::lround(lead_s / dt)));
-    const auto cv = prediction_errors(record.track, steps, Predictor::constant_velocity);
-    const auto ctr = prediction_errors(record.track, steps, Predictor::constant_turn_rate);
-    m.lead_errors.push_back({lead_s, quantile(cv, 0.5), quantile(cv, 0.9), quantile(ctr, 0.5), quantile(ctr, 0.9)});
+  if (record.adversary) {
+    const AdversaryObserver& a = *record.adversary;
+    for (std::size_t l = 0; l < scenario.metrics.lead_times_s.size(); ++l) {
+      m.lead_errors.push_back({scenario.metrics.lead_times_s[l], a.error_quantile(l, Predictor::constant_velocity, 0.5),
+                               a.error_quantile(l, Predictor::constant_velocity, 0.9),
+                               a.error_quantile(l, Predictor::constant_turn_rate, 0.5),
+                               a.error_quantile(l, Predictor::constant_turn_rate, 0.9)});
+    }
+    m.firing_fraction_cv = a.firing_fraction(Predictor::constant_velocity);
+    m.firing_fraction_ctr = a.firing_fraction(Predictor::constant_turn_rate);
+    const double run_s = static_cast<double>(a.samples()) * a.settings().dt_s;
+    if (run_s > 0.0) m.straight_time_fraction = a.aimable_time_s() / run_s;
+    m.straight_segments = a.straight_segments();
+    m.straight_median_s = a.straight_quantile_s(0.5);
+    m.straight_p90_s = a.straight_quantile_s(0.9);
+    m.straight_mean_s = a.straight_mean_s();
   }
-  const int aim_steps = std::max(1, static_cast<int>(std::lround(scenario.metrics.aim_s / dt)));
-  m.firing_fraction_cv = firing_solution_fraction(record.track, aim_steps, scenario.metrics.hit_radius_m,
-                                                  Predictor::constant_velocity);
-  m.firing_fraction_ctr = firing_solution_fraction(record.track, aim_steps, scenario.metrics.hit_radius_m,
-                                                   Predictor::constant_turn_rate);
-  // Moving means at least 40 % of the cruise speed: an in-place turn moves the chassis
-  // centre on a small circle round the axle, and that is no straight run to aim at.
-  const auto segments = straight_segment_durations(
-      record.track, scenario.metrics.heading_change_threshold_deg * std::numbers::pi / 180.0,
-      0.4 * scenario.controller.cruise_speed_mps);
-  double aimable_s = 0.0;
-  for (const double d : segments) {
-    if (d >= scenario.metrics.aim_s) aimable_s += d;
-  }
-  const double run_s = static_cast<double>(record.track.position_m.size()) * record.track.dt_s;
-  if (run_s > 0.0) m.straight_time_fraction = aimable_s / run_s;
-  m.straight_segments = static_cast<std::int64_t>(segments.size());
-  m.straight_median_s = quantile(segments, 0.5);
-  m.straight_p90_s = quantile(segments, 0.9);
-  m.straight_mean_s = mean(segments);
   m.slip_mean = record.slip.mean();
   m.slip_p95 = record.slip.quantile(0.95);
   m.slip_above_threshold_fraction = record.slip.fraction_above();

@@ -8,7 +8,7 @@
 
 #include "controllers/fto/fto_injector.hpp"
 #include "controllers/mission/patrol_mission.hpp"
-#include "sim/metrics/adversary.hpp"
+#include "sim/metrics/adversary_observer.hpp"
 #include "sim/metrics/slip_statistics.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -16,8 +16,11 @@ namespace protean::sim::metrics {
 
 /// What a run records for its metrics.
 struct RunRecord {
-  Track track;                                 ///< chassis position at the sensing rate
-  std::vector<double> track_t_s;               ///< time of each track sample
+  /// The adversary watching the chassis at the sensing rate (constant memory).
+  std::optional<AdversaryObserver> adversary;
+  /// Distance driven so far (at the sensing rate), marked whenever a waypoint is reached:
+  /// (time, distance) pairs, from which each lap's path length follows.
+  std::vector<std::pair<double, double>> path_marks{{0.0, 0.0}};
   std::vector<controllers::LapRecord> laps;
   std::vector<std::optional<double>> crossings;  ///< per lap, at the cross-section
   std::vector<controllers::FtoRecord> ftos;
@@ -62,6 +65,9 @@ struct RunMetrics {
   std::optional<double> slip_mean, slip_p95, slip_above_threshold_fraction;
   std::optional<double> tracking_error_mean_m, tracking_error_p95_m;
 };
+
+/// The observer settings the scenario's metrics ask for (sensing-rate samples).
+AdversaryObserver::Settings adversary_settings(const Scenario& scenario);
 
 RunMetrics compute_run_metrics(const Scenario& scenario, const RunRecord& record,
                                const std::optional<Baseline>& baseline);

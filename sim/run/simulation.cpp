@@ -104,7 +104,9 @@ RunResult Simulation::run(const RunOptions& options) {
   controllers::RangeScan& sensed = sensed_;
   const std::int64_t frame_every = physics_hz / scenario_.output.frame_rate_hz;
   std::vector<std::optional<double>>& crossings = record_.crossings;
-  record_.track.dt_s = 1.0 / static_cast<double>(scenario_.sensor.rate_hz);
+  record_.adversary.emplace(metrics::adversary_settings(scenario_));
+  std::optional<Eigen::Vector2d> last_sensed_m;
+  double driven_m = 0.0;
   controllers::DriveCommand command;
   DiffDriveRobot& robot = world_.robot();
   const controllers::DiffDriveGeometry geometry = robot.drive_geometry();
@@ -147,8 +149,9 @@ RunResult Simulation::run(const RunOptions& options) {
     if (k % sensor_every == 0) {
       world_.sense(scan);
       lap(&StepProfile::sense_s);
-      record_.track.position_m.push_back(pose.position_m());
-      record_.track_t_s.push_back(t_s);
+      record_.adversary->observe(pose.position_m());
+      if (last_sensed_m) driven_m += (pose.position_m() - *last_sensed_m).norm();
+      last_sensed_m = pose.position_m();
       for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
         if (scan.hit(i)) record_.min_clearance_m = std::min(record_.min_clearance_m.value_or(scan.range_m[i]), scan.range_m[i]);
       }
@@ -158,7 +161,10 @@ RunResult Simulation::run(const RunOptions& options) {
       tracker.advance(pose, command, k == 0 ? 0.0 : control_dt_s);  // the command in force since the last tick
       cross_section_.observe(pose.position_m());
       const std::int64_t laps_before = mission_.laps_completed();
-      if (mission_.update(pose.position_m(), t_s)) avoider_->reset_goal();
+      if (mission_.update(pose.position_m(), t_s)) {
+        avoider_->reset_goal();
+        record_.path_marks.emplace_back(t_s, driven_m);
+      }
       if (mission_.laps_completed() > laps_before) crossings.push_back(cross_section_.take_lap_crossing());
       if (mission_.finished()) break;
       if (mission_.time_without_progress_s(t_s) > scenario_.mission.stuck_timeout_s) {

@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "sim/metrics/adversary.hpp"
+#include "sim/metrics/adversary_observer.hpp"
 #include "sim/metrics/cross_section.hpp"
 #include "sim/metrics/fto_intervals.hpp"
 #include "sim/metrics/paper_table1.hpp"
@@ -111,4 +112,39 @@ TEST_CASE("straight runs: one long run on a line, leg-long runs on a zig-zag", "
   const auto legs = straight_segment_durations(zig, 10.0 * std::numbers::pi / 180.0);
   REQUIRE(legs.size() >= 10);
   CHECK_THAT(*quantile(legs, 0.5), WithinAbs(2.0, 0.3));  // a leg less the heading window
+}
+
+TEST_CASE("the streaming adversary equals the whole-track one: exact fractions and runs, errors to a bin",
+          "[metrics][adversary]") {
+  // A zig-zag with pauses and a turn on the spot: every branch of both.
+  const Track track = make_track([](double t) -> Eigen::Vector2d {
+    if (t > 40.0 && t < 45.0) return zigzag(40.0, 2.0);  // stopped
+    return zigzag(t < 45.0 ? t : t - 5.0, t < 45.0 ? 2.0 : 1.3) + Eigen::Vector2d(0.0, t > 60.0 ? 0.002 * t * t : 0.0);
+  }, 120.0);
+  AdversaryObserver::Settings s;
+  s.dt_s = track.dt_s;
+  s.lead_steps = {20, 40, 80};
+  s.aim_steps = 40;
+  s.aim_s = 2.0;
+  s.hit_radius_m = 0.3;
+  s.heading_threshold_rad = 10.0 * M_PI / 180.0;
+  s.min_speed_mps = 0.1;
+  AdversaryObserver observer(s);
+  for (const auto& p : track.position_m) observer.observe(p);
+  for (const auto predictor : {Predictor::constant_velocity, Predictor::constant_turn_rate}) {
+    INFO(to_string(predictor));
+    CHECK(*observer.firing_fraction(predictor) == *firing_solution_fraction(track, 40, 0.3, predictor));
+    for (std::size_t l = 0; l < s.lead_steps.size(); ++l) {
+      const auto errors = prediction_errors(track, s.lead_steps[l], predictor);
+      for (const double q : {0.5, 0.9}) {
+        CHECK_THAT(*observer.error_quantile(l, predictor, q), Catch::Matchers::WithinAbs(*quantile(errors, q), 1e-4));
+      }
+    }
+  }
+  const auto runs = straight_segment_durations(track, s.heading_threshold_rad, s.min_speed_mps);
+  REQUIRE(observer.straight_segments() == static_cast<std::int64_t>(runs.size()));
+  REQUIRE(runs.size() > 5);
+  CHECK(*observer.straight_quantile_s(0.5) == *quantile(runs, 0.5));
+  CHECK(*observer.straight_quantile_s(0.9) == *quantile(runs, 0.9));
+  CHECK(*observer.straight_mean_s() == *mean(runs));
 }

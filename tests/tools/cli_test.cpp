@@ -508,12 +508,12 @@ TEST_CASE("soak: 200 laps with FTOs complete without a collision, twice identica
   }
   CHECK(read_file(fs::path(dir.path()) / "a" / "trajectory.csv") == read_file(fs::path(dir.path()) / "b" / "trajectory.csv"));
   CHECK(read_file(fs::path(dir.path()) / "a" / "ftos.csv") == read_file(fs::path(dir.path()) / "b" / "ftos.csv"));
-  // Memory: what grows is the in-memory record of positions the end-of-run metrics use
-  // (about 0.3 MB a lap at its peak); anything more is a leak.
+  // Memory is flat after the first lap: the metrics are streamed (the adversary in
+  // constant memory); what grows is a few records per lap and FTO.
   const double per_lap_kib = static_cast<double>(long_kib - one_lap_kib) / 199.0;
   std::printf("soak: peak resident %.1f MB for 1 lap, %.1f MB for 200 laps (%.0f KB a lap)\n",
               static_cast<double>(one_lap_kib) / 1024.0, static_cast<double>(long_kib) / 1024.0, per_lap_kib);
-  CHECK(per_lap_kib < 400.0);
+  CHECK(per_lap_kib < 50.0);
 }
 
 TEST_CASE("SIGINT stops a sweep with its finished runs kept, and the sweep resumes to the same table", "[cli][signal][sweep]") {
