@@ -12,6 +12,18 @@ constexpr std::size_t kFine = 10000;   // 0.1 mm bins below 1 m
 constexpr std::size_t kMedium = 9000;  // 1 mm bins from 1 to 10 m
 constexpr std::size_t kCoarse = 9000;  // 1 cm bins from 10 to 100 m
 constexpr std::size_t kBins = kFine + kMedium + kCoarse + 1;  // and one for beyond
+
+/// statistics.hpp's quantile (interpolating between order statistics) over `count`
+/// values known by rank.
+template <typename ValueAtRank>
+double interpolated_quantile(std::int64_t count, double q, const ValueAtRank& value_at_rank) {
+  const double position = q * static_cast<double>(count - 1);
+  const auto below = static_cast<std::int64_t>(std::floor(position));
+  const std::int64_t above = std::min(below + 1, count - 1);
+  const double fraction = position - static_cast<double>(below);
+  const double a = value_at_rank(below);
+  return a + fraction * (value_at_rank(above) - a);
+}
 }  // namespace
 
 ErrorHistogram::ErrorHistogram() : bins_(kBins, 0) {}
@@ -47,12 +59,7 @@ double ErrorHistogram::value_at_rank(std::int64_t rank) const {
 
 std::optional<double> ErrorHistogram::quantile(double q) const {
   if (count_ == 0) return std::nullopt;
-  const double position = q * static_cast<double>(count_ - 1);
-  const auto below = static_cast<std::int64_t>(std::floor(position));
-  const std::int64_t above = std::min(below + 1, count_ - 1);
-  const double fraction = position - static_cast<double>(below);
-  const double a = value_at_rank(below);
-  return a + fraction * (value_at_rank(above) - a);
+  return interpolated_quantile(count_, q, [this](std::int64_t rank) { return value_at_rank(rank); });
 }
 
 AdversaryObserver::AdversaryObserver(Settings settings) : settings_(std::move(settings)) {
@@ -140,12 +147,7 @@ std::optional<double> AdversaryObserver::straight_quantile_s(double q) const {
     }
     return static_cast<double>(segment_lengths_.rbegin()->first) * settings_.dt_s;
   };
-  const double position = q * static_cast<double>(segments_ - 1);
-  const auto below = static_cast<std::int64_t>(std::floor(position));
-  const std::int64_t above = std::min(below + 1, segments_ - 1);
-  const double fraction = position - static_cast<double>(below);
-  const double a = value_at(below);
-  return a + fraction * (value_at(above) - a);
+  return interpolated_quantile(segments_, q, value_at);
 }
 
 std::optional<double> AdversaryObserver::straight_mean_s() const {
