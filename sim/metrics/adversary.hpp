@@ -1,7 +1,9 @@
 #pragma once
 // What a sniper faces: an observer that sees the robot's position at a fixed rate and
 // predicts where it will be `lead_s` ahead; how wrong that is, and how often the
-// prediction stays within a hit radius over a whole aim window.
+// prediction stays within a hit radius over a whole aim window. These whole-track
+// functions are the definitions; runs measure with adversary_observer.hpp, which streams
+// the same computation in constant memory and is tested against them.
 
 #include <Eigen/Core>
 #include <optional>

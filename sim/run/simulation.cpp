@@ -144,9 +144,12 @@ RunResult Simulation::run(const RunOptions& options) {
       result.message = "stopped on request";
       break;
     }
-    const controllers::Pose2 pose = robot.pose();
+    // The pose is read where it is used: on sensing and control ticks only.
+    const bool sensing = k % sensor_every == 0;
+    const bool deciding = k % control_every == 0;
+    const controllers::Pose2 pose = sensing || deciding ? robot.pose() : controllers::Pose2{};
     lap(&StepProfile::observe_s);
-    if (k % sensor_every == 0) {
+    if (sensing) {
       world_.sense(scan);
       lap(&StepProfile::sense_s);
       record_.adversary->observe(pose.position_m());
@@ -157,7 +160,7 @@ RunResult Simulation::run(const RunOptions& options) {
       }
       lap(&StepProfile::record_s);
     }
-    if (k % control_every == 0) {
+    if (deciding) {
       tracker.advance(pose, command, k == 0 ? 0.0 : control_dt_s);  // the command in force since the last tick
       cross_section_.observe(pose.position_m());
       const std::int64_t laps_before = mission_.laps_completed();

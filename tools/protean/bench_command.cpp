@@ -35,6 +35,8 @@ struct BenchOptions {
   int repeat = 5;
   std::string out_dir;
   std::vector<std::string> overrides;
+
+  bool wants(const std::string& item) const { return std::find(what.begin(), what.end(), item) != what.end(); }
 };
 
 double median(std::vector<double> values) {
@@ -181,9 +183,6 @@ void bench_sensor(const BenchOptions& options, const std::string& world, const f
 void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
   const std::string world = options.worlds.front();
   const std::string name = fs::path(world).filename().string();
-  auto wants = [&](const std::string& item) {
-    return std::find(options.what.begin(), options.what.end(), item) != options.what.end();
-  };
   std::vector<std::string> sets;
   for (const auto& o : options.overrides) sets.insert(sets.end(), {"--set", o});
   auto with_sets = [&](std::vector<std::string> arguments) {
@@ -191,7 +190,7 @@ void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
     return arguments;
   };
   const fs::path laps40 = out_dir / "laps40";
-  if (wants("memory") || wants("render")) {
+  if (options.wants("memory") || options.wants("render")) {
     const ChildRun one = run_child(with_sets({"run", world, "--laps", "1", "--no-render", "--quiet", "--out",
                                               (out_dir / "laps1").string(), "--set", "metrics.compare_with_fto_free=false"}),
                                    out_dir / "laps1.log");
@@ -201,7 +200,7 @@ void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
     std::printf("%s memory: peak resident %.1f MB for 1 lap, %.1f MB for 40 laps (%.1f s wall), no images\n",
                 name.c_str(), static_cast<double>(one.peak_kib) / 1024.0, static_cast<double>(forty.peak_kib) / 1024.0, forty.wall_s);
   }
-  if (wants("render")) {
+  if (options.wants("render")) {
     std::vector<double> walls;
     long peak = 0;
     for (int r = 0; r < options.repeat; ++r) {
@@ -229,13 +228,13 @@ void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
     std::printf("%s 3D frames: 640 x 480 drawn and written as PNG at %.0f frames/s (400 frames, median of %d)\n",
                 name.c_str(), 1.0 / median(per_frame), options.repeat);
   }
-  if (wants("table1")) {
+  if (options.wants("table1")) {
     const ChildRun table = run_child(with_sets({"table1", "--world", world, "--quiet", "--out", (out_dir / "table1").string()}),
                                      out_dir / "table1.log");
     std::printf("%s table1: 8 cases + FTO-free x 40 laps in %.1f s wall on all cores (status %d)\n", name.c_str(),
                 table.wall_s, table.status);
   }
-  if (wants("scaling")) {
+  if (options.wants("scaling")) {
     // The same sweep (12 one-lap runs) on one and on two parallel jobs.
     const fs::path sweep = out_dir / "scaling.yaml";
     {
@@ -268,14 +267,11 @@ int bench_command(const BenchOptions& options) {
     const fs::path out_dir = options.out_dir.empty() ? fs::temp_directory_path() / ("protean-bench-" + std::to_string(getpid()))
                                                      : fs::path(options.out_dir);
     fs::create_directories(out_dir);
-    auto wants = [&](const std::string& item) {
-      return std::find(options.what.begin(), options.what.end(), item) != options.what.end();
-    };
     std::printf("protean bench on %u cores\n", std::thread::hardware_concurrency());
-    if (wants("pipeline")) {
+    if (options.wants("pipeline")) {
       for (const auto& world : options.worlds) bench_world(options, world, out_dir);
     }
-    if (wants("sensor")) {
+    if (options.wants("sensor")) {
       for (const auto& world : options.worlds) bench_sensor(options, world, out_dir);
     }
     bench_processes(options, out_dir);
