@@ -96,6 +96,7 @@ TrajectoryPlotData load_run_plot(const std::filesystem::path& dir, const std::ve
   data.title = scenario.name + (scenario.fto.enabled ? "" : " (no FTOs)");
   data.workspace_min_m = scenario.workspace.min_m;
   data.workspace_max_m = scenario.workspace.max_m;
+  data.workspace_walls = scenario.workspace.walls;
   for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) data.obstacles_m.push_back(obstacle_footprint(scenario.obstacles[i], i));
   for (const auto& patch : scenario.ground.patches) {
     data.patches_m.push_back({patch.min_m, {patch.max_m.x(), patch.min_m.y()}, patch.max_m, {patch.min_m.x(), patch.max_m.y()}});

@@ -9,6 +9,7 @@
 #include "controllers/geometry/polygon.hpp"
 #include "render/run_folder_plot.hpp"
 #include "sim/world/mesh_loader.hpp"
+#include "sim/world/workspace_walls.hpp"
 
 namespace protean::render {
 
@@ -128,9 +129,14 @@ std::optional<Eigen::Vector2d> Camera::project(const Eigen::Vector3d& p, int wid
 }
 
 SceneRenderer::SceneRenderer(const sim::Scenario& scenario, int width_px, int height_px, CameraMode mode)
-    : width_(width_px), height_(height_px), mode_(mode), scenario_(scenario), context_(width_px, height_px) {
-  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
-    const auto& o = scenario.obstacles[i];
+    : width_(width_px),
+      height_(height_px),
+      mode_(mode),
+      scenario_(scenario),
+      solids_(sim::solid_obstacles(scenario.workspace, scenario.obstacles)),
+      context_(width_px, height_px) {
+  for (std::size_t i = 0; i < solids_.size(); ++i) {
+    const auto& o = solids_[i];
     StaticMesh mesh;
     if (o.type == sim::ObstacleType::mesh) {
       const auto loaded = sim::load_obj_mesh(o.mesh_file, o.mesh_scale, "obstacles[" + std::to_string(i) + "].file");
@@ -199,8 +205,8 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
 
   // Obstacles.
   set_colour({110, 110, 120, 255});
-  for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
-    const auto& o = scenario_.obstacles[i];
+  for (std::size_t i = 0; i < solids_.size(); ++i) {
+    const auto& o = solids_[i];
     if (o.type == sim::ObstacleType::mesh) {
       gl::api().Begin(GL_TRIANGLES);
       for (const auto& t : obstacles_[i].triangles) {

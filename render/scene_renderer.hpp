@@ -48,7 +48,8 @@ class SceneRenderer {
   int height_;
   CameraMode mode_;
   sim::Scenario scenario_;
-  std::vector<StaticMesh> obstacles_;  ///< world-frame triangles
+  std::vector<sim::ObstacleConfig> solids_;  ///< the obstacles and the workspace's walls
+  std::vector<StaticMesh> obstacles_;  ///< world-frame triangles of mesh solids
   OffscreenContext context_;
 };
 

@@ -97,7 +97,8 @@ Image plot_trajectory(const TrajectoryPlotData& data, const TrajectoryPlotOption
   }
   const std::vector<Eigen::Vector2d> frame{data.workspace_min_m, {data.workspace_max_m.x(), data.workspace_min_m.y()},
                                            data.workspace_max_m, {data.workspace_min_m.x(), data.workspace_max_m.y()}};
-  canvas.polyline(view.path_px(frame), kFrame, line_px, true);
+  canvas.polyline(view.path_px(frame), data.workspace_walls ? palette::kObstacle : kFrame,
+                  data.workspace_walls ? 4 * line_px : line_px, true);
 
   for (std::size_t i = 0; i < data.patches_m.size(); ++i) {
     canvas.polygon(view.path_px(data.patches_m[i]), {120, 180, 255, 70});

@@ -29,6 +29,7 @@ struct TrajectoryPlotData {
   std::string title;
   Eigen::Vector2d workspace_min_m{0, 0};
   Eigen::Vector2d workspace_max_m{12, 12};
+  bool workspace_walls = false;                           ///< the border is a wall
   std::vector<std::vector<Eigen::Vector2d>> obstacles_m;  ///< footprints
   std::vector<std::vector<Eigen::Vector2d>> patches_m;
   std::vector<double> patch_friction;

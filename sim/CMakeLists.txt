@@ -43,6 +43,7 @@ add_library(protean_sim
   world/mesh_loader.cpp
   world/obstacle_shapes.cpp
   world/physics_world.cpp
+  world/workspace_walls.cpp
 )
 target_include_directories(protean_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(protean_sim

@@ -42,6 +42,7 @@ protean_add_test_binary(protean_sim_tests
   sim/slip_test.cpp
   sim/robot_description_test.cpp
   sim/wheel_motor_test.cpp
+  sim/workspace_walls_test.cpp
   support/run_process.cpp
 )
 target_link_libraries(protean_sim_tests PRIVATE protean_sim)

@@ -1,6 +1,7 @@
 #include "sim/run/robot_world.hpp"
 
 #include "sim/robot/robot_description.hpp"
+#include "sim/world/workspace_walls.hpp"
 
 namespace protean::sim {
 
@@ -10,7 +11,8 @@ constexpr std::uint64_t kSensorNoiseStream = 0x5e45'0000'0000'0001ull;
 }
 
 RobotWorld::RobotWorld(const Scenario& scenario)
-    : physics_(std::make_unique<PhysicsWorld>(scenario.physics, scenario.ground, scenario.obstacles)),
+    : physics_(std::make_unique<PhysicsWorld>(scenario.physics, scenario.ground,
+                                            solid_obstacles(scenario.workspace, scenario.obstacles))),
       robot_(std::make_unique<DiffDriveRobot>(*physics_, load_robot_description(scenario.robot), scenario.robot)),
       sensor_(std::make_unique<RangeSensor>(scenario.sensor,
                                             static_cast<std::uint64_t>(scenario.seed) ^ kSensorNoiseStream)) {}

@@ -44,6 +44,8 @@ std::string workspace_text(const WorkspaceConfig& w) {
 void describe_workspace(FieldVisitor& v, WorkspaceConfig& w) {
   v.vec2("min_m", w.min_m, any_number(), "lower-left corner [x, y] (m)");
   v.vec2("max_m", w.max_m, any_number(), "upper-right corner [x, y] (m)");
+  v.boolean("walls", w.walls,
+            "the border is a real wall just outside the rectangle (0.2 m thick, 0.5 m high): sensed, solid");
   if (w.min_m.x() >= w.max_m.x() || w.min_m.y() >= w.max_m.y()) {
     v.fail("max_m", "a corner above and right of min_m " + pair_text(w.min_m), pair_text(w.max_m));
   }

@@ -13,6 +13,7 @@ namespace protean::sim {
 struct WorkspaceConfig {
   Eigen::Vector2d min_m{0.0, 0.0};    ///< lower-left corner (m)
   Eigen::Vector2d max_m{12.0, 12.0};  ///< upper-right corner (m)
+  bool walls = false;                 ///< the border is a real wall (sensed, solid)
 };
 
 /// An axis-aligned region of the ground with its own friction coefficient.
