@@ -1,9 +1,11 @@
 add_executable(protean
   protean/bench_command.cpp
   protean/check_command.cpp
+  protean/compare_command.cpp
   protean/job_pool.cpp
   protean/main.cpp
   protean/merge_command.cpp
+  protean/plugin_options.cpp
   protean/progress_bar.cpp
   protean/render_command.cpp
   protean/run_command.cpp

@@ -3,11 +3,22 @@
 // It never learns whether an obstacle is real or fictive: it sees rays.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string_view>
 
 #include "controllers/core/types.hpp"
 
 namespace protean::controllers {
+
+/// An avoider's finding that the goal cannot be reached: following the boundary of the
+/// obstacle in the way it went all the way round, from `since_s` to `at_s`, without
+/// finding a way nearer the goal. (Whoever knows which obstacles were fictive during
+/// that time decides whether the finding stands: the run does.)
+struct UnreachableGoal {
+  double since_s = 0.0;  ///< following began (s)
+  double at_s = 0.0;     ///< the loop closed (s)
+  double loop_m = 0.0;   ///< path length of the loop (m)
+};
 
 class Avoider {
  public:
@@ -19,6 +30,9 @@ class Avoider {
   virtual void reset_goal() {}
   /// Short name of the current behaviour for logs ("to_goal", "follow", ...).
   virtual std::string_view mode() const = 0;
+  /// The latest finding that the current goal is unreachable, if the avoider can tell
+  /// (complete avoiders such as TangentBug do; the default cannot).
+  virtual std::optional<UnreachableGoal> unreachable() const { return std::nullopt; }
 };
 
 }  // namespace protean::controllers

@@ -67,6 +67,7 @@ void write_summary(const std::filesystem::path& dir, const Scenario& scenario, c
   summary["real_time_factor"] = result.real_time_factor();
   summary["physics_steps"] = result.physics_steps;
   summary["laps_completed"] = result.laps_completed;
+  summary["path_length_m"] = result.path_length_m;
   summary["collisions"] = result.collisions;
   summary["ftos"] = result.ftos;
   nlohmann::ordered_json events = nlohmann::ordered_json::array();

@@ -13,6 +13,7 @@ enum class RunStatus {
   duration_reached,  ///< duration_s ran out first
   physics_error,     ///< non-finite or runaway state: the run stopped there
   stuck,             ///< no progress toward the waypoint for mission.stuck_timeout_s
+  unreachable,       ///< the avoider went all the way round the obstacle in its way (no FTO involved)
   interrupted,       ///< SIGINT/SIGTERM
   output_error,      ///< a file could not be written (disk full, folder gone): nothing is complete
 };
@@ -38,6 +39,7 @@ struct RunResult {
   double wall_time_s = 0.0;     ///< wall-clock time of the simulation loop (s)
   std::int64_t physics_steps = 0;
   std::int64_t laps_completed = 0;
+  double path_length_m = 0.0;   ///< distance the chassis drove (sampled at the sensing rate) (m)
   std::int64_t collisions = 0;  ///< contacts of a robot body with a real obstacle
   std::int64_t ftos = 0;        ///< FTOs that appeared
   std::vector<CollisionEvent> collision_events;  ///< the first kMaxCollisionEvents

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "controllers/core/plugin_registry.hpp"
@@ -113,6 +114,9 @@ RunResult Simulation::run(const RunOptions& options) {
   RunResult result;
   result.status = RunStatus::completed;
   bool touching_obstacle = false;
+  // When an FTO was last active, and the avoider's last finding of an unreachable goal.
+  double fto_active_at_s = -std::numeric_limits<double>::infinity();
+  double verdict_at_s = -std::numeric_limits<double>::infinity();
 
   // One trajectory row: the state after the step just taken.
   metrics::CommandTracker tracker(scenario_.metrics.tracking_window_s);
@@ -181,8 +185,25 @@ RunResult Simulation::run(const RunOptions& options) {
       const controllers::FilterContext context{t_s, pose, mission_.goal_m()};
       injector_->apply(context, sensed);
       for (auto& filter : filters_) filter->apply(context, sensed);
+      if (injector_->active_index()) fto_active_at_s = t_s;
       const controllers::DriveCommand request = avoider_->step(pose, sensed, mission_.goal_m(), t_s);
       if (avoider_->mode() != "to_goal") injector_->mark_active_avoided();
+      if (const auto verdict = avoider_->unreachable(); verdict && verdict->at_s > verdict_at_s) {
+        verdict_at_s = verdict->at_s;
+        // A loop round an obstacle that was partly fictive proves nothing about the world.
+        if (fto_active_at_s < verdict->since_s) {
+          const Eigen::Vector2d& goal = mission_.goal_m();
+          result.status = RunStatus::unreachable;
+          result.message = "waypoint " + std::to_string(mission_.goal_index()) + " at (" +
+                           scenario::format_number(goal.x()) + ", " + scenario::format_number(goal.y()) +
+                           ") is unreachable: following the obstacle in the way, the robot went all the way round (" +
+                           scenario::format_number(std::round(verdict->loop_m * 10.0) / 10.0) + " m, from t = " +
+                           scenario::format_number(std::round(verdict->since_s * 10.0) / 10.0) + " s to " +
+                           scenario::format_number(std::round(t_s * 10.0) / 10.0) +
+                           " s) without finding a way nearer to it";
+          break;
+        }
+      }
       command = limiter_.limit(request, control_dt_s);
       robot.set_wheel_targets(controllers::wheel_speeds_for(command, geometry));
       lap(&StepProfile::decide_s);
@@ -243,6 +264,7 @@ RunResult Simulation::run(const RunOptions& options) {
   if (profile) profile->steps += result.physics_steps;
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.laps_completed = mission_.laps_completed();
+  result.path_length_m = driven_m;
   try {
     // A failed write leaves trajectory.csv.part: no reader takes it for a result.
     if (result.status != RunStatus::output_error) recorder.finish();

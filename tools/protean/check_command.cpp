@@ -3,10 +3,10 @@
 #include <string>
 #include <vector>
 
-#include "controllers/core/plugin_registry.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/protean/commands.hpp"
+#include "tools/protean/plugin_options.hpp"
 
 namespace protean::tools {
 
@@ -27,15 +27,7 @@ Command add_check_command(CLI::App& app) {
   sub->add_option("--plugin", options->plugins, "load avoiders or filters from a shared library first (repeatable)");
   sub->add_flag("--print", options->print, "print the resolved scenario (all defaults filled in)");
   return {sub, [options]() {
-            for (const auto& plugin : options->plugins) {
-              try {
-                controllers::load_plugin_library(plugin);
-              } catch (const std::exception& e) {
-                std::fprintf(stderr, "protean: --plugin %s: expected a loadable plugin library, found an error (%s)\n",
-                             plugin.c_str(), e.what());
-                return static_cast<int>(kExitBadInput);
-              }
-            }
+            if (!load_plugins(options->plugins)) return static_cast<int>(kExitBadInput);
             try {
               const auto scenario = sim::scenario::load_scenario_file(options->file, options->overrides);
               // The robot's URDF, the obstacle meshes and the controllers' names too:

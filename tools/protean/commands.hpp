@@ -13,7 +13,7 @@ enum ExitStatus : int {
   kExitOk = 0,
   kExitInternalError = 1,
   kExitBadInput = 2,     ///< the scenario, a file it names or an argument is invalid
-  kExitRunFailed = 3,    ///< the run ended early: physics_error, stuck or interrupted
+  kExitRunFailed = 3,    ///< the run ended early: physics_error, stuck, unreachable, interrupted, output_error
 };
 
 /// A subcommand and what to do when it was chosen on the command line.
@@ -30,5 +30,6 @@ Command add_render_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_sweep_command(CLI::App& app);
 Command add_merge_command(CLI::App& app);
+Command add_compare_command(CLI::App& app);
 
 }  // namespace protean::tools

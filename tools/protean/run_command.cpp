@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "controllers/core/plugin_registry.hpp"
 #include "render/frame_writer.hpp"
 #include "render/run_folder_plot.hpp"
 #include "sim/run/run_scenario.hpp"
 #include "sim/scenario/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/protean/commands.hpp"
+#include "tools/protean/plugin_options.hpp"
 #include "tools/protean/progress_bar.hpp"
 
 namespace protean::tools {
@@ -73,15 +73,7 @@ int run(const RunCommandOptions& options) {
     overrides.push_back("output.laps_shown=[" + list + "]");
   }
 
-  for (const auto& plugin : options.plugins) {
-    try {
-      controllers::load_plugin_library(plugin);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "protean: --plugin %s: expected a loadable plugin library, found an error (%s)\n",
-                   plugin.c_str(), e.what());
-      return kExitBadInput;
-    }
-  }
+  if (!load_plugins(options.plugins)) return kExitBadInput;
   sim::Scenario scenario;
   try {
     scenario = sim::scenario::load_scenario_file(options.file, overrides);
@@ -186,11 +178,7 @@ int run(const RunCommandOptions& options) {
     std::fprintf(stderr, "protean: %s; the run stopped and nothing in %s is complete\n", result.message.c_str(),
                  run_options.out_dir.string().c_str());
   }
-  const bool failed = result.status == sim::RunStatus::physics_error ||
-                      result.status == sim::RunStatus::stuck ||
-                      result.status == sim::RunStatus::interrupted ||
-                      result.status == sim::RunStatus::output_error;
-  return failed ? kExitRunFailed : kExitOk;
+  return sim::is_success(result.status) ? kExitOk : kExitRunFailed;
 }
 
 }  // namespace

@@ -143,7 +143,7 @@ int sweep_command(const SweepOptions& options) {
       ++unfinished;  // interrupted or never started: the next sweep into this folder runs it
       continue;
     }
-    if (jobs[i].exit_status != 0) ++failed;  // physics_error or stuck: a result, kept in the table
+    if (jobs[i].exit_status != 0) ++failed;  // physics_error, stuck, unreachable: a result, kept in the table
     if (!options.keep_runs) trim_run_folder(dir);
     fs::remove(jobs[i].log_file, ec);
     rows.push_back({*job_runs[i], *summary});
@@ -165,7 +165,7 @@ int sweep_command(const SweepOptions& options) {
     }
   }
   if (!options.quiet) {
-    std::printf("%zu of %zu runs in sweep.csv (%zu ended early: physics_error or stuck)\n", finished, runs.size(), failed);
+    std::printf("%zu of %zu runs in sweep.csv (%zu ended early: physics_error, stuck or unreachable)\n", finished, runs.size(), failed);
   }
   if (unfinished > 0) {
     std::fprintf(stderr, "protean: %zu runs did not finish%s; run the same command again to resume\n", unfinished,
