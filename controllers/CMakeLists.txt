@@ -3,6 +3,7 @@ add_library(protean_controllers
   avoiders/boundary_follower.cpp
   avoiders/bug.cpp
   avoiders/go_to_goal.cpp
+  avoiders/loop_detector.cpp
   avoiders/scan_geometry.cpp
   avoiders/speed_guard.cpp
   avoiders/tangent_bug.cpp
@@ -12,6 +13,7 @@ add_library(protean_controllers
   fto/fto_injector.cpp
   fto/fto_schedule.cpp
   fto/fto_source.cpp
+  geometry/arc.cpp
   geometry/polygon.cpp
   geometry/ray_cast.cpp
   mission/patrol_mission.cpp

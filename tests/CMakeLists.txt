@@ -24,12 +24,17 @@ target_link_libraries(protean_scenario_tests PRIVATE protean_scenario)
 catch_discover_tests(protean_scenario_tests TEST_PREFIX "scenario: " PROPERTIES LABELS "unit")
 
 protean_add_test_binary(protean_controllers_tests
+  controllers/arc_test.cpp
+  controllers/boundary_follower_test.cpp
   controllers/diff_drive_kinematics_test.cpp
   controllers/fto_injector_test.cpp
   controllers/fto_schedule_test.cpp
   controllers/fto_source_test.cpp
+  controllers/loop_detector_test.cpp
   controllers/patrol_mission_test.cpp
   controllers/polygon_test.cpp
+  controllers/scan_geometry_test.cpp
+  controllers/tangent_bug_test.cpp
 )
 target_link_libraries(protean_controllers_tests PRIVATE protean_controllers)
 catch_discover_tests(protean_controllers_tests TEST_PREFIX "controllers: " PROPERTIES LABELS "unit")
@@ -54,11 +59,17 @@ set_tests_properties("sim: slow physics" PROPERTIES LABELS "slow")
 
 protean_add_test_binary(protean_scenario_run_tests
   scenarios/avoidance_test.cpp
+  scenarios/trap_worlds_test.cpp
   support/run_process.cpp
 )
 target_link_libraries(protean_scenario_run_tests PRIVATE protean_sim)
 target_compile_definitions(protean_scenario_run_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:protean>")
 catch_discover_tests(protean_scenario_run_tests TEST_PREFIX "scenarios: " PROPERTIES LABELS "scenario")
+
+add_test(NAME "scenarios: random trap worlds reached or found unreachable"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/random_traps_test.sh $<TARGET_FILE:protean> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/random_traps)
+set_tests_properties("scenarios: random trap worlds reached or found unreachable" PROPERTIES LABELS "scenario" TIMEOUT 600)
 
 # A plugin built the way a user builds one: headers only, symbols from the executable.
 add_library(protean_test_circle_plugin MODULE plugins/circle_avoider.cpp)

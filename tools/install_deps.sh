@@ -11,6 +11,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev libpng-dev
   slurm-wlm munge
   clang libclang-rt-14-dev
+  python3 python3-yaml
 )
 
 missing=()

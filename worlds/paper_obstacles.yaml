@@ -2,8 +2,7 @@
 # with real obstacles on and near the contour (the paper gives no positions; these are
 # ours): a box on the left edge, a concave L on the top edge whose inside corner faces
 # the robot, a rotated box beside the right edge, and a mesh block on the bottom edge.
-# (A U whose pocket faces the robot and is narrower than the robot plus twice its
-# clearance traps this 0.5 m-range TangentBug: see the README's known limits.)
+# (Traps such as a U whose pocket faces the robot are in worlds/traps/.)
 version: 1
 name: paper_obstacles
 description: "Case study 5.2: square patrol contour with real obstacles, case-1 FTOs"

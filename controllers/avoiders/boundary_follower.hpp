@@ -1,7 +1,16 @@
 #pragma once
 // Following an obstacle's boundary at a set distance, obstacle on a chosen side: the
 // shared behaviour of TangentBug, Bug0 and Bug2.
+//
+// The follower remembers the boundary point it followed a tick ago, so that it can tell
+// two things apart without being told which obstacles are fictive (it sees rays):
+//   * the wall ended here (a convex corner, a thin wall's tip): the point stays in view,
+//     or is out of range, and the robot keeps going round it, obstacle on the same side;
+//   * the obstacle vanished (an FTO that ended): the rays now see through the place where
+//     the boundary was a tick ago. Following ends, unless part of a compound obstacle is
+//     left beside the robot (the real wall an FTO stood against): that is followed on.
 
+#include <cstddef>
 #include <optional>
 
 #include "controllers/avoiders/go_to_goal.hpp"
@@ -18,19 +27,69 @@ struct BoundaryFollowerConfig {
   static constexpr double kBodyShare = 0.7;
 };
 
+/// One tick of boundary following.
+struct FollowStep {
+  DriveCommand command;
+  Eigen::Vector2d boundary_m{0, 0};  ///< the followed boundary point (world frame)
+  std::optional<std::size_t> ray;    ///< the ray that sees it; empty when it is out of view (remembered)
+  bool corner = false;               ///< going round a convex corner or a wall's end
+  bool vanished = false;             ///< the boundary followed a tick ago vanished; this is what is left
+};
+
 class BoundaryFollower {
  public:
   explicit BoundaryFollower(BoundaryFollowerConfig config) : config_(config) {}
 
-  /// A command that keeps the nearest sensed boundary on `obstacle_side` (+1 left,
-  /// -1 right) at the clearance; empty when nothing is sensed on that side (the
-  /// obstacle is gone, e.g. an FTO that vanished). The heading is the boundary's
-  /// tangent (corrected toward the clearance), turned away from the obstacle until a
-  /// body-wide corridor ahead is free: in a concave corner it turns out of the corner.
-  std::optional<DriveCommand> step(const Pose2& pose, const ScanPoints& points, int obstacle_side) const;
+  /// Forgets the followed boundary: the next step follows whatever is nearest on the side.
+  void reset() {
+    boundary_m_.reset();
+    escaping_ = false;
+  }
+
+  /// A command that keeps the followed boundary on `obstacle_side` (+1 left, -1 right) at
+  /// the clearance. The boundary is the nearest sensed point on that side (or ahead);
+  /// when none is sensed, the remembered point (the robot turns round a wall's end).
+  /// The heading is the boundary's tangent, corrected toward the clearance, with a
+  /// feed-forward turn rate on convex boundaries. The arc that command drives must keep
+  /// 0.8 x the clearance from every hit for 0.15 m; in a concave corner (that arc blocked)
+  /// the heading turns away from the obstacle until the way is free for 0.4 m; and the
+  /// yaw rate nearest the wanted one whose arc is free is driven (round a wall's end beside
+  /// another obstacle the robot turns tighter).
+  /// Empty when the boundary followed a tick ago has vanished with nothing left beside the
+  /// robot, or nothing was ever sensed.
+  std::optional<FollowStep> step(const Pose2& pose, const ScanPoints& points, int obstacle_side);
+
+  /// The boundary point followed at the last step, if any.
+  const std::optional<Eigen::Vector2d>& boundary_m() const { return boundary_m_; }
 
  private:
+  /// The clearance the robot's path must keep from every hit: 0.8 x the clearance, or
+  /// less when the robot is already nearer than that (then a path that comes no nearer).
+  double required_clearance_m(const ScanPoints& points, const Eigen::Vector2d& x) const;
+  /// How far the arc `command` drives stays `required_m` clear of every hit (up to 0.4 m).
+  double free_length(const Pose2& pose, const ScanPoints& points, const DriveCommand& command, double required_m) const;
+  /// Whether `command` moves the robot: its arc is free for 0.15 m and the speed guard
+  /// would not stop it.
+  bool moves(const Pose2& pose, const ScanPoints& points, const DriveCommand& command, double required_m) const;
+  /// `wanted` if its arc is free for 0.15 m (room to stop or to turn at the next tick);
+  /// else the yaw rate nearest the wanted one whose arc is, at the same speed; else a turn
+  /// on the spot away from the obstacle.
+  DriveCommand safe_command(const Pose2& pose, const ScanPoints& points, const DriveCommand& wanted, int obstacle_side,
+                            double required_m) const;
+
   BoundaryFollowerConfig config_;
+  std::optional<Eigen::Vector2d> boundary_m_;
+  bool escaping_ = false;  ///< hemmed in: turning away on the spot until the way ahead is free
 };
+
+/// True when the rays see through `point_m`: it lies well inside the sensor's range, no
+/// hit is near it, and the rays passing near it read beyond it. (An obstacle that was
+/// there has vanished; an occluded or out-of-range point is not seen through.)
+bool seen_through(const ScanPoints& points, const Eigen::Vector2d& point_m);
+
+/// The closest distance to `goal_m` among the hits of the obstacle that ray `ray` sees:
+/// the run of neighbouring hit rays without a range jump above `jump_m`.
+double obstacle_closest_distance(const ScanPoints& points, std::size_t ray, double jump_m,
+                                 const Eigen::Vector2d& goal_m);
 
 }  // namespace protean::controllers

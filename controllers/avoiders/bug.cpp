@@ -25,13 +25,12 @@ BugAvoider::BugAvoider(Variant variant, const BugConfig& config, const GoToGoalC
 void BugAvoider::reset_goal() {
   following_ = false;
   m_line_start_.reset();
+  follower_.reset();
 }
 
 DriveCommand BugAvoider::step(const Pose2& pose, const RangeScan& scan, const Eigen::Vector2d& goal_m, double) {
   to_world(pose, scan, points_);
-  const double body = BoundaryFollowerConfig::kBodyShare * config_.clearance_m;
-  return guard_speed(decide(pose, goal_m), pose, points_,
-                     {body, config_.clearance_m - 0.02, config_.clearance_m + 0.1, body + 0.02});
+  return guard_speed(decide(pose, goal_m), pose, points_, speed_guard_for(config_.clearance_m));
 }
 
 DriveCommand BugAvoider::decide(const Pose2& pose, const Eigen::Vector2d& goal_m) {
@@ -44,15 +43,16 @@ DriveCommand BugAvoider::decide(const Pose2& pose, const Eigen::Vector2d& goal_m
     if (variant_ == Variant::bug2) {
       leave = clear && distance_to_line(x, *m_line_start_, goal_m) < kOnLineM && to_goal < hit_distance_m_ - kOnLineM;
     }
-    const auto command = follower_.step(pose, points_, kBugSide);
-    if (!command) leave = true;  // the obstacle is gone
-    if (!leave) return *command;
+    const auto step = follower_.step(pose, points_, kBugSide);
+    if (!step) leave = true;  // the obstacle is gone
+    if (!leave) return step->command;
     following_ = false;
   }
   if (clear) return steer_toward(pose, goal_m, steering_);
   following_ = true;
   hit_distance_m_ = to_goal;
-  if (const auto command = follower_.step(pose, points_, kBugSide)) return *command;
+  follower_.reset();
+  if (const auto step = follower_.step(pose, points_, kBugSide)) return step->command;
   return steer_toward(pose, goal_m, steering_);
 }
 

@@ -72,14 +72,51 @@ void obstacle_ends(const ScanPoints& points, double clearance_m, double jump_m, 
   }
 }
 
-double reach_distance(const ScanPoints& points, const Eigen::Vector2d& goal_m, double clearance_m) {
+double reach_distance(const ScanPoints& points, const Eigen::Vector2d& goal_m, double half_width_m) {
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < points.point_W.size(); ++i) {
-    const double reach = points.hit[i] ? std::max(0.0, points.range_m[i] - clearance_m) : points.max_range_m;
+  const std::size_t n = points.point_W.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    double free = points.max_range_m;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (!points.hit[j]) continue;
+      const Eigen::Vector2d p = points.point_W[j] - points.origin_W;
+      const double along = p.dot(points.dir_W[i]);
+      if (along <= 0.0 || along >= free + half_width_m) continue;
+      const double lateral = std::abs(p.x() * points.dir_W[i].y() - p.y() * points.dir_W[i].x());
+      if (lateral < half_width_m) free = std::min(free, along - half_width_m);
+    }
+    const double reach = std::max(0.0, free);
     // Closest point of the segment origin -> origin + reach * dir to the goal.
     const Eigen::Vector2d w = goal_m - points.origin_W;
     const double t = std::clamp(w.dot(points.dir_W[i]), 0.0, reach);
     best = std::min(best, (points.origin_W + t * points.dir_W[i] - goal_m).norm());
+  }
+  return best;
+}
+
+double free_arc_length(const ScanPoints& points, const geometry::Arc& arc, double clearance_m) {
+  constexpr double kStepM = 0.02;
+  // Only hits that could come within the clearance of the arc.
+  std::vector<Eigen::Vector2d> near;
+  near.reserve(points.point_W.size());
+  for (std::size_t i = 0; i < points.point_W.size(); ++i) {
+    if (points.hit[i] && (points.point_W[i] - arc.start_m).norm() < arc.length_m + clearance_m) near.push_back(points.point_W[i]);
+  }
+  const double clearance2 = clearance_m * clearance_m;
+  for (double s = 0.0; s < arc.length_m + 0.5 * kStepM; s += kStepM) {
+    const double at = std::min(s, arc.length_m);
+    const Eigen::Vector2d p = arc.point_at(at);
+    for (const auto& h : near) {
+      if ((h - p).squaredNorm() < clearance2) return std::max(0.0, at - kStepM);
+    }
+  }
+  return arc.length_m;
+}
+
+double nearest_hit_distance(const ScanPoints& points, const Eigen::Vector2d& point_m) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < points.point_W.size(); ++i) {
+    if (points.hit[i]) best = std::min(best, (points.point_W[i] - point_m).norm());
   }
   return best;
 }

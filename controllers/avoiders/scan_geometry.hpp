@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "controllers/core/types.hpp"
+#include "controllers/geometry/arc.hpp"
 
 namespace protean::controllers {
 
@@ -39,8 +40,17 @@ struct ObstacleEnd {
 void obstacle_ends(const ScanPoints& points, double clearance_m, double jump_m, std::vector<ObstacleEnd>& ends);
 
 /// The distance to `goal_m` of the closest point the robot could reach in the sensed free
-/// space, keeping `clearance_m` from hits (TangentBug's d_reach).
-double reach_distance(const ScanPoints& points, const Eigen::Vector2d& goal_m, double clearance_m);
+/// space driving straight from the sensor along some ray, in a corridor of half-width
+/// `half_width_m` free of hits, stopping `half_width_m` short of the first hit in it
+/// (TangentBug's d_reach: a gap narrower than the corridor does not count as a way).
+double reach_distance(const ScanPoints& points, const Eigen::Vector2d& goal_m, double half_width_m);
+
+/// How far along `arc` the path stays at least `clearance_m` from every hit (the whole
+/// arc's length when it does throughout; 0 when its start is already nearer).
+double free_arc_length(const ScanPoints& points, const geometry::Arc& arc, double clearance_m);
+
+/// The least distance from the sensed hits to `point_m` (infinity when nothing is hit).
+double nearest_hit_distance(const ScanPoints& points, const Eigen::Vector2d& point_m);
 
 /// The closest distance to `goal_m` among the hit points (the followed boundary).
 double closest_hit_distance(const ScanPoints& points, const Eigen::Vector2d& goal_m);

@@ -5,16 +5,27 @@
 // toward the end O_i of the visible obstacles (range discontinuities, offset by the
 // clearance) that minimises d(x, O_i) + d(O_i, goal). When that heuristic distance
 // stops decreasing (a local minimum), boundary following starts, obstacle on the side
-// of the last chosen end, with d_followed the least distance to the goal seen on the
-// followed boundary. It ends when d_reach (the closest point to the goal in the sensed
-// free space) < d_followed - margin, or when the followed obstacle is no longer sensed
-// (an FTO that vanished), and motion to goal resumes. Until the goal is in clear view
-// again, motion to goal keeps to ends on the side it was going round (no reversal).
+// of the last chosen end. While following:
+//   * d_followed is the least distance to the goal of the followed obstacle's boundary
+//     over everything followed so far for this goal (it is kept when following is left
+//     for a nearer point, so the next following must do better still: progress);
+//   * following goes round convex corners and wall ends, obstacle on the same side;
+//   * it ends when d_reach (the closest point to the goal the robot could drive to in
+//     the sensed free space) < d_followed - margin, or when the goal is in clear view
+//     (in range, the way free), or when the followed boundary vanished with nothing left
+//     beside the robot (an FTO that ended: the rays see through where it was);
+//   * when the robot comes back onto its own track heading the same way with no progress
+//     in d_followed since, it has been all the way round: the goal is unreachable
+//     (`unreachable()`), and it goes on following (the run decides).
+// Until the goal is in clear view again, motion to goal keeps to ends on the side it was
+// going round (no reversal).
 
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "controllers/avoiders/boundary_follower.hpp"
+#include "controllers/avoiders/loop_detector.hpp"
 #include "controllers/avoiders/speed_guard.hpp"
 #include "controllers/core/avoider.hpp"
 #include "controllers/core/controller_config.hpp"
@@ -27,20 +38,31 @@ class TangentBug final : public Avoider {
   DriveCommand step(const Pose2& pose, const RangeScan& scan, const Eigen::Vector2d& goal_m, double t_s) override;
   void reset_goal() override;
   std::string_view mode() const override;
+  std::optional<UnreachableGoal> unreachable() const override { return unreachable_; }
 
   /// What the last step saw and chose (for drawing and debugging).
   const std::vector<ObstacleEnd>& ends() const { return ends_; }
   const Eigen::Vector2d& target_m() const { return target_m_; }
   double d_followed_m() const { return d_followed_m_; }
+  double d_reach_m() const { return d_reach_m_; }
 
  private:
   enum class Mode { to_goal, to_end, follow };
-  DriveCommand decide(const Pose2& pose, const Eigen::Vector2d& goal_m);
-  void start_following(int side, const Eigen::Vector2d& goal_m);
+  DriveCommand decide(const Pose2& pose, const Eigen::Vector2d& goal_m, double t_s);
+  /// Begins following with the obstacle on `side` (or, if nothing is sensed there, the other).
+  std::optional<DriveCommand> start_following(int side, const Pose2& pose, const Eigen::Vector2d& goal_m, double t_s);
+  /// One tick of following; empty when following ends this tick.
+  std::optional<DriveCommand> keep_following(const Pose2& pose, const Eigen::Vector2d& goal_m, double t_s,
+                                             bool goal_clear);
+  /// Back to motion to goal; `committed_side` 0 frees the choice of ends.
+  void stop_following(int committed_side, bool forget_followed);
+  /// Forgets d_followed and stops watching for a loop (a new obstacle, or none).
+  void forget_boundary();
 
   TangentBugConfig config_;
   GoToGoalConfig steering_;
   BoundaryFollower follower_;
+  LoopDetector loop_;
   SpeedGuardConfig guard_;
   ScanPoints points_;
   std::vector<ObstacleEnd> ends_;
@@ -49,7 +71,10 @@ class TangentBug final : public Avoider {
   int committed_side_ = 0;  ///< 0: free to choose; else only ends with this obstacle side
   double best_heuristic_m_ = std::numeric_limits<double>::infinity();
   double d_followed_m_ = std::numeric_limits<double>::infinity();
+  double d_followed_at_anchor_m_ = std::numeric_limits<double>::infinity();  ///< when the loop was anchored
+  double d_reach_m_ = std::numeric_limits<double>::infinity();
   Eigen::Vector2d target_m_{0, 0};
+  std::optional<UnreachableGoal> unreachable_;
 };
 
 }  // namespace protean::controllers

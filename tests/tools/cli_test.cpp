@@ -330,6 +330,38 @@ TEST_CASE("table1 repeats cases over seeds and takes another source and avoider"
   CHECK(run_protean("table1 --cases 9 --quiet --out '" + (fs::path(dir.path()) / "bad").string() + "'").exit_status == 2);
 }
 
+TEST_CASE("compare runs every scenario with every avoider into one table", "[cli][compare]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "cmp";
+  const auto result = run_protean("compare '" + kWorlds + "/traps/u_facing.yaml' '" + kWorlds +
+                                  "/traps/closed_ring.yaml' --avoiders tangent_bug,bug0 --set mission.stuck_timeout_s=40 "
+                                  "--quiet --out '" + out.string() + "'");
+  INFO(result.output);
+  REQUIRE(result.exit_status == 0);  // runs that end early are results, not failures
+  const std::string csv = read_file(out / "compare.csv");
+  CHECK_THAT(csv, Catch::Contains("trap_u_facing,tangent_bug,completed,"));
+  CHECK_THAT(csv, Catch::Contains("trap_u_facing,bug0,stuck,"));
+  CHECK_THAT(csv, Catch::Contains("trap_closed_ring,tangent_bug,unreachable,"));
+  CHECK_THAT(read_file(out / "compare.md"), Catch::Contains("| trap_u_facing | completed · "));
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 5);  // header and 2 x 2 runs
+  CHECK(fs::exists(out / "u_facing" / "bug0" / "trajectory.png"));
+  const auto bad = run_protean("compare '" + kWorlds + "/traps/u_facing.yaml' --avoiders nosuch --quiet --out '" +
+                               (fs::path(dir.path()) / "bad").string() + "'");
+  CHECK(bad.exit_status == 2);
+  CHECK_THAT(bad.output, Catch::Contains("--avoiders: expected avoider names among"));
+}
+
+TEST_CASE("an unreachable goal ends the run with status 3 and a message naming the waypoint", "[cli]") {
+  TempDir dir;
+  const auto result = run_protean("run '" + kWorlds + "/traps/closed_ring.yaml' --no-render --out '" + dir.path() + "/r'");
+  CHECK(result.exit_status == 3);
+  CHECK_THAT(result.output, Catch::Contains("unreachable"));
+  const auto summary = nlohmann::json::parse(read_file(fs::path(dir.path()) / "r" / "summary.json"));
+  CHECK(summary["status"] == "unreachable");
+  CHECK_THAT(summary["message"].get<std::string>(), Catch::Contains("waypoint 0 at (6, 6)"));
+  CHECK(summary["path_length_m"].get<double>() > 8.0);
+}
+
 TEST_CASE("a sweep, its shards merged, and a resumed sweep give the same sweep.csv", "[cli][sweep]") {
   TempDir dir;
   const std::string sweep = dir.path() + "/tiny.yaml";

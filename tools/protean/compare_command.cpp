@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -80,15 +81,18 @@ int compare(const CompareOptions& options) {
   // Every run is checked before any starts.
   std::vector<Cell> cells;
   std::vector<std::string> names;
+  std::map<std::string, int> stems;  // a folder per scenario file, numbered only if two share a name
   for (const auto& file : options.scenarios) {
+    const std::string stem = fs::path(file).stem().string();
+    const int seen = stems[stem]++;
+    const std::string folder = seen == 0 ? stem : stem + "-" + std::to_string(seen + 1);
     for (const auto& avoider : options.avoiders) {
       std::vector<std::string> sets = options.overrides;
       sets.push_back("controller.avoider=" + avoider);
       try {
         const sim::Scenario scenario = sim::scenario::load_scenario_file(file, sets);
         if (avoider == options.avoiders.front()) names.push_back(scenario.name);
-        cells.push_back({scenario.name, avoider,
-                         fs::path(options.out_dir) / (std::to_string(names.size()) + "-" + fs::path(file).stem().string()) / avoider});
+        cells.push_back({scenario.name, avoider, fs::path(options.out_dir) / folder / avoider});
       } catch (const sim::scenario::ScenarioError& e) {
         std::fprintf(stderr, "protean: %s\n", e.what());
         return kExitBadInput;

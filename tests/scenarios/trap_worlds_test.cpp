@@ -1,0 +1,48 @@
+// The trap worlds on the real physics: TangentBug reaches every reachable goal without
+// touching anything, and says a goal inside a closed ring is unreachable in bounded time.
+#include <catch2/catch.hpp>
+
+#include "tests/support/run_simulation.hpp"
+
+using namespace protean;
+
+namespace {
+
+test::FinishedRun run_trap(const std::string& file, const std::string& avoider = "tangent_bug") {
+  return test::run_simulation(test::world_file("traps/" + file, {"controller.avoider=" + avoider}));
+}
+
+}  // namespace
+
+TEST_CASE("TangentBug reaches the goal of every reachable trap world with no collision", "[scenario][traps]") {
+  for (const std::string file : {"u_facing.yaml", "long_wall.yaml", "door_wall.yaml", "room_door_away.yaml",
+                                 "pillar_field.yaml", "u_on_contour.yaml", "spiral.yaml", "nested_u.yaml",
+                                 "zigzag.yaml"}) {
+    INFO(file);
+    const auto run = run_trap(file);
+    INFO(run.result.message);
+    CHECK(run.result.status == sim::RunStatus::completed);
+    CHECK(run.result.collisions == 0);
+  }
+}
+
+TEST_CASE("a goal inside a closed ring ends the run as unreachable after one loop, long before the stuck timeout",
+          "[scenario][traps]") {
+  const auto run = run_trap("closed_ring.yaml");
+  INFO(run.result.message);
+  REQUIRE(run.result.status == sim::RunStatus::unreachable);
+  CHECK_THAT(run.result.message, Catch::Contains("waypoint 0 at (6, 6) is unreachable"));
+  CHECK(run.result.collisions == 0);
+  CHECK(run.result.sim_time_s < 100.0);  // stuck_timeout_s is 200 s
+  // And the other way round: the robot shut in, the goal outside.
+  const auto inside = run_trap("robot_in_ring.yaml");
+  CHECK(inside.result.status == sim::RunStatus::unreachable);
+  CHECK(inside.result.sim_time_s < 100.0);
+}
+
+TEST_CASE("the U defeats Bug0 (it is allowed to), not Bug2", "[scenario][traps]") {
+  CHECK(run_trap("u_facing.yaml", "bug0").result.status == sim::RunStatus::stuck);
+  const auto bug2 = run_trap("u_facing.yaml", "bug2");
+  CHECK(bug2.result.status == sim::RunStatus::completed);
+  CHECK(bug2.result.collisions == 0);
+}
