@@ -110,5 +110,10 @@ if(PROTEAN_SANITIZER_TEST)
   add_test(NAME "fuzz: the scenario loader and --set parser for 60 s"
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz 60)
   set_tests_properties("fuzz: the scenario loader and --set parser for 60 s" PROPERTIES
-    LABELS "fuzz" TIMEOUT 900 SKIP_RETURN_CODE 77 ENVIRONMENT "PROTEAN_CI=$ENV{PROTEAN_CI}")
+    LABELS "fuzz" TIMEOUT 900 SKIP_RETURN_CODE 77 RESOURCE_LOCK fuzz_build ENVIRONMENT "PROTEAN_CI=$ENV{PROTEAN_CI}")
+  # No skip code here: a runner that turned this finding into a skip would fail.
+  add_test(NAME "fuzz: a finding fails its test and the reproducer is kept"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/finding_fails_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz)
+  set_tests_properties("fuzz: a finding fails its test and the reproducer is kept" PROPERTIES
+    LABELS "fuzz" TIMEOUT 900 RESOURCE_LOCK fuzz_build ENVIRONMENT "PROTEAN_CI=$ENV{PROTEAN_CI}")
 endif()
