@@ -91,4 +91,23 @@ void write_png(const std::filesystem::path& path, const Image& image, int compre
   sim::write_file_atomic(path, bytes);
 }
 
+Image read_png(const std::filesystem::path& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) {
+    throw std::runtime_error("cannot read " + path.string() + " as a PNG: " + png.message);
+  }
+  png.format = PNG_FORMAT_RGBA;
+  Image image;
+  image.width = static_cast<int>(png.width);
+  image.height = static_cast<int>(png.height);
+  image.rgba.resize(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, image.rgba.data(), 0, nullptr)) {
+    const std::string message = png.message;
+    png_image_free(&png);
+    throw std::runtime_error("cannot decode " + path.string() + ": " + message);
+  }
+  return image;
+}
+
 }  // namespace protean::render

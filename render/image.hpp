@@ -32,4 +32,8 @@ void downsample_gl_rows(const std::uint8_t* gl_rgba, int width, int rows, int fa
 /// Throws std::runtime_error when the file cannot be written.
 void write_png(const std::filesystem::path& path, const Image& image, int compression = 1);
 
+/// Reads a PNG as RGBA (for tests and tools that look at images). Throws
+/// std::runtime_error when the file is missing or not a PNG.
+Image read_png(const std::filesystem::path& path);
+
 }  // namespace protean::render

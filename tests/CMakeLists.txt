@@ -88,7 +88,7 @@ protean_add_test_binary(protean_cli_tests
   tools/cli_test.cpp
   support/run_process.cpp
 )
-target_link_libraries(protean_cli_tests PRIVATE protean_scenario nlohmann_json::nlohmann_json)
+target_link_libraries(protean_cli_tests PRIVATE protean_render nlohmann_json::nlohmann_json)
 target_compile_definitions(protean_cli_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:protean>"
   PROTEAN_TEST_PLUGIN="$<TARGET_FILE:protean_test_circle_plugin>")
 add_dependencies(protean_cli_tests protean protean_test_circle_plugin)

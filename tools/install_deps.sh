@@ -12,6 +12,7 @@ packages=(
   slurm-wlm munge
   clang libclang-rt-14-dev
   python3 python3-yaml
+  ffmpeg
 )
 
 missing=()

@@ -30,14 +30,17 @@ bool PatrolMission::update(const Eigen::Vector2d& position_m, double t_s) {
   const std::size_t count = config_.waypoints_m.size();
   const bool at_first = target_ == 0;
   const bool at_last = target_ + 1 == count;
-  if (at_first) {
+  const bool route_ends = !config_.loop && at_last;
+  // Reaching the first waypoint closes a lap and starts the next, unless it is also the
+  // end of an open route (a single waypoint): that lap runs from the start.
+  if (at_first && !route_ends) {
     if (lap_start_s_) {
       laps_.push_back({laps_completed() + 1, *lap_start_s_, t_s});
       if (config_.laps > 0 && laps_completed() >= config_.laps) finished_ = true;
     }
     lap_start_s_ = t_s;
   }
-  if (!config_.loop && at_last) {
+  if (route_ends) {
     // An open route: one pass over the waypoints is one lap.
     laps_.push_back({laps_completed() + 1, lap_start_s_.value_or(0.0), t_s});
     finished_ = true;

@@ -61,8 +61,11 @@ RunMetrics compute_run_metrics(const Scenario& scenario, const RunRecord& record
                                const std::optional<Baseline>& baseline) {
   RunMetrics m;
   const auto& fto = scenario.fto;
-  m.mtbfto_eq6_s = mtbfto_eq6_s(fto.t_s_range_s, fto.t_a_range_s);
-  m.mtbfto_expected_s = mtbfto_expected_s(fto.t_s_range_s, fto.t_a_range_s);
+  // The ranges mean something only to a source that draws from them.
+  if (fto.enabled && fto.source != controllers::FtoSourceKind::scripted) {
+    m.mtbfto_eq6_s = mtbfto_eq6_s(fto.t_s_range_s, fto.t_a_range_s);
+    m.mtbfto_expected_s = mtbfto_expected_s(fto.t_s_range_s, fto.t_a_range_s);
+  }
   std::vector<double> appeared;
   std::vector<double> avoided;
   for (const auto& f : record.ftos) {
@@ -122,8 +125,8 @@ RunMetrics compute_run_metrics(const Scenario& scenario, const RunRecord& record
 
 nlohmann::ordered_json to_json(const RunMetrics& m) {
   nlohmann::ordered_json j;
-  j["mtbfto_eq6_s"] = m.mtbfto_eq6_s;
-  j["mtbfto_expected_s"] = m.mtbfto_expected_s;
+  j["mtbfto_eq6_s"] = value(m.mtbfto_eq6_s);
+  j["mtbfto_expected_s"] = value(m.mtbfto_expected_s);
   j["mtbfto_measured_s"] = value(m.mtbfto_measured_s);
   j["mtbfto_avoided_s"] = value(m.mtbfto_avoided_s);
   j["ftos"] = m.ftos;

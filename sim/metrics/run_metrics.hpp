@@ -42,8 +42,8 @@ struct LeadErrors {
 };
 
 struct RunMetrics {
-  double mtbfto_eq6_s = 0.0;
-  double mtbfto_expected_s = 0.0;
+  std::optional<double> mtbfto_eq6_s;       ///< from the source's ranges: empty without FTOs or for scripted ones
+  std::optional<double> mtbfto_expected_s;
   std::optional<double> mtbfto_measured_s;
   std::optional<double> mtbfto_avoided_s;  ///< between FTOs that were in the robot's way
   std::int64_t ftos = 0;

@@ -45,5 +45,21 @@ TEST_CASE("an open route ends after one pass", "[controllers][mission]") {
   CHECK(mission.update({0, 0}, 1.0));
   CHECK(mission.update({1, 0}, 2.0));
   CHECK(mission.finished());
-  CHECK(mission.laps_completed() == 1);
+  REQUIRE(mission.laps_completed() == 1);
+  // The pass runs from the first waypoint to the last.
+  CHECK(mission.laps()[0].start_s == 1.0);
+  CHECK(mission.laps()[0].end_s == 2.0);
+}
+
+TEST_CASE("a single-waypoint route is one lap from the start to the arrival", "[controllers][mission]") {
+  MissionConfig config;
+  config.waypoints_m = {{4, 4}};
+  config.loop = false;
+  PatrolMission mission(config, {0, 4});
+  CHECK_FALSE(mission.update({2, 4}, 30.0));
+  CHECK(mission.update({4, 4}, 70.15));
+  CHECK(mission.finished());
+  REQUIRE(mission.laps_completed() == 1);
+  CHECK(mission.laps()[0].start_s == 0.0);
+  CHECK(mission.laps()[0].end_s == 70.15);
 }

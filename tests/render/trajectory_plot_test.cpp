@@ -30,16 +30,19 @@ long resident_kib() {
 }  // namespace
 
 TEST_CASE("offscreen contexts are created and destroyed repeatedly without leaking", "[render]") {
-  { OffscreenContext warm_up(320, 240); }
+  // Mesa and the allocator keep about 2 MB of caches over the first contexts (measured:
+  // +2.1 MB after 50, then flat to 400); after that, contexts must cost nothing. A leaked
+  // 300 KB pixel buffer per context would be 60 MB over the 200 measured.
+  for (int i = 0; i < 100; ++i) OffscreenContext warm_up(320, 240);
   const long before = resident_kib();
-  for (int i = 0; i < 50; ++i) {
+  for (int i = 0; i < 200; ++i) {
     OffscreenContext context(320, 240);
     CHECK(context.size_bytes() == 320u * 240u * 4u);
     CHECK(context.pixels() != nullptr);
   }
   const long grown_kib = resident_kib() - before;
-  INFO("resident memory grew by " << grown_kib << " KiB over 50 contexts");
-  CHECK(grown_kib < 8 * 1024);
+  INFO("resident memory grew by " << grown_kib << " KiB over 200 contexts after 100");
+  CHECK(grown_kib < 1024);
   CHECK_THROWS(OffscreenContext(0, 10));
 }
 

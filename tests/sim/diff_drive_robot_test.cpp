@@ -46,12 +46,22 @@ TEST_CASE("driving straight at 0.25 m/s on friction 0.8 holds speed and line", "
 }
 
 TEST_CASE("turning in place and on an arc follows the commanded yaw rate", "[sim][robot]") {
+  // A turn on the spot pivots about the middle of the axle, 0.06 m ahead of the chassis
+  // centre (patrol_bot's URDF): that point stays put, the centre circles round it.
+  constexpr double kAxleAheadM = 0.06;
   for (const double omega : {0.5, 1.0, 2.0}) {
     INFO("in place, omega = " << omega);
     sim::RobotWorld world(test::scenario_from("robot: {start: {position_m: [6, 6], yaw_deg: 0}}"));
-    test::drive(world, {0.0, omega}, 3.0);
+    auto axle = [&] {
+      const auto p = world.robot().pose();
+      return Eigen::Vector2d(p.x_m + kAxleAheadM * std::cos(p.yaw_rad), p.y_m + kAxleAheadM * std::sin(p.yaw_rad));
+    };
+    const Eigen::Vector2d axle_start = axle();
+    double axle_drift_m = 0.0;
+    test::drive(world, {0.0, omega}, 3.0, [&] { axle_drift_m = std::max(axle_drift_m, (axle() - axle_start).norm()); });
     CHECK_THAT(mean_yaw_rate(world, {0.0, omega}, 1.0), WithinRel(omega, 0.05));
-    CHECK(world.robot().pose().position_m().isApprox(Eigen::Vector2d(6.0, 6.0), 0.05));
+    CHECK(axle_drift_m < 0.025);  // measured: 9, 17 and 10 mm
+    CHECK((world.robot().pose().position_m() - Eigen::Vector2d(6.0, 6.0)).norm() < 2 * kAxleAheadM + 0.025);
   }
   for (const auto& [v, omega] : {std::pair{0.2, 0.5}, std::pair{0.25, -1.0}}) {
     INFO("arc, v = " << v << ", omega = " << omega);

@@ -104,12 +104,19 @@ TEST_CASE("the constant-turn-rate predictor follows an arc that defeats constant
   CHECK(cv > 10 * ctr);
 }
 
-TEST_CASE("straight runs: one long run on a line, leg-long runs on a zig-zag", "[metrics][adversary]") {
+TEST_CASE("straight runs: a run counts once it ends; leg-long runs on a zig-zag", "[metrics][adversary]") {
+  const double threshold = 10.0 * std::numbers::pi / 180.0;
+  // A line that never turns: its run has no end within the track, so none is counted.
   const Track straight = make_track([](double t) { return Eigen::Vector2d(0.25 * t, 1.0); }, 30.0);
-  const auto one = straight_segment_durations(straight, 10.0 * std::numbers::pi / 180.0);
-  CHECK(one.size() <= 1);  // the last run has no end: it is not counted
+  CHECK(straight_segment_durations(straight, threshold).empty());
+  // 20 s on a line, then a right-angle turn: one run of about 20 s.
+  const Track line_then_turn = make_track(
+      [](double t) { return t <= 20.0 ? Eigen::Vector2d(0.25 * t, 1.0) : Eigen::Vector2d(5.0, 1.0 + 0.25 * (t - 20.0)); }, 30.0);
+  const auto one = straight_segment_durations(line_then_turn, threshold);
+  REQUIRE(one.size() == 1);
+  CHECK_THAT(one[0], WithinAbs(20.0, 0.5));
   const Track zig = make_track([](double t) { return zigzag(t, 2.0); }, 30.0);
-  const auto legs = straight_segment_durations(zig, 10.0 * std::numbers::pi / 180.0);
+  const auto legs = straight_segment_durations(zig, threshold);
   REQUIRE(legs.size() >= 10);
   CHECK_THAT(*quantile(legs, 0.5), WithinAbs(2.0, 0.3));  // a leg less the heading window
 }

@@ -14,9 +14,19 @@ TEST_CASE("the PI motor saturates and does not wind up", "[sim][motor]") {
 }
 
 TEST_CASE("the PI motor removes a steady error with its integral", "[sim][motor]") {
-  WheelMotor motor({0.1, 1.0, 1.0, 20.0});
-  motor.set_target(5.0);
-  double torque = 0.0;
-  for (int i = 0; i < 100; ++i) torque = motor.torque(4.9, 0.01);
-  CHECK(torque == Approx(0.1 * 0.1 + 1.0 * 0.1 * 1.0));
+  // Closed loop on a wheel against a constant load: I dw/dt = torque - load, at 240 Hz.
+  auto final_error = [](double ki) {
+    constexpr double kInertia = 2.5e-4;  // kg m^2: a patrol_bot wheel
+    constexpr double kLoad = 0.05;       // N m: rolling resistance, a slope
+    constexpr double kDt = 1.0 / 240.0;
+    WheelMotor motor({0.08, ki, 0.5, 20.0});
+    motor.set_target(5.0);
+    double speed = 0.0;
+    for (int i = 0; i < 240 * 5; ++i) speed += (motor.torque(speed, kDt) - kLoad) / kInertia * kDt;
+    return 5.0 - speed;
+  };
+  // Proportional alone leaves the error that makes the torque for the load: 0.05 / 0.08.
+  CHECK(final_error(0.0) == Approx(0.05 / 0.08).epsilon(0.01));
+  // With the integral it goes.
+  CHECK(std::abs(final_error(1.0)) < 1e-3);
 }

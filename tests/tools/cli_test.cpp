@@ -5,9 +5,12 @@
 #include <nlohmann/json.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <sys/resource.h>
 
+#include "render/image.hpp"
+#include "render/trajectory_plot.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tests/support/run_process.hpp"
 
@@ -249,7 +252,27 @@ TEST_CASE("run draws trajectory.png and render redraws it from the files", "[cli
   const auto redraw = run_protean("render '" + out.string() + "' --size 640x480 --slip --out '" + (out / "slip.png").string() + "'");
   INFO(redraw.output);
   CHECK(redraw.exit_status == 0);
-  CHECK(fs::exists(out / "slip.png"));
+  // The slip image: a colour bar from the low-slip blue to red in the legend, and the
+  // path drawn in the slip colours (mostly low slip on dry ground), not the lap colours.
+  const auto image = protean::render::read_png(out / "slip.png");
+  REQUIRE(image.width == 640);
+  auto count = [&](protean::render::Rgba colour, int x0, int x1) {
+    int n = 0;
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = x0; x < x1; ++x) {
+        const auto c = image.at(x, y);
+        n += std::abs(c.r - colour.r) + std::abs(c.g - colour.g) + std::abs(c.b - colour.b) < 30;
+      }
+    }
+    return n;
+  };
+  const int legend_x = static_cast<int>(640 - 0.07 * 480 - 0.12 * 640);  // trajectory_plot's legend column
+  using protean::render::palette::slip;
+  CHECK(count(slip(0.0), legend_x, 640) > 20);   // the bar's bottom
+  CHECK(count(slip(0.5), legend_x, 640) > 20);   // its middle
+  CHECK(count(slip(1.0), legend_x, 640) > 20);   // its top
+  CHECK(count(slip(0.0), 0, legend_x) > 100);    // the path, at low slip
+  CHECK(count(protean::render::palette::lap(1), 0, legend_x) == 0);  // no lap colours
   CHECK(run_protean("render /nonexistent").exit_status == 2);
   const auto bad = run_protean("render '" + dir.path() + "'");  // a folder that is no run
   CHECK(bad.exit_status == 2);
@@ -288,9 +311,20 @@ TEST_CASE("video through ffmpeg: video.mp4, or a clear message when ffmpeg is mi
   INFO(result.output);
   CHECK(result.exit_status == 0);
   const bool have_ffmpeg = protean::test::run_process("command -v ffmpeg").exit_status == 0;
+  // CI installs ffmpeg (tools/install_deps.sh): there the video must be made for real.
+  if (const char* ci = std::getenv("PROTEAN_CI"); ci != nullptr && *ci != 0) REQUIRE(have_ffmpeg);
   if (have_ffmpeg) {
-    CHECK(fs::exists(out / "video.mp4"));
-    CHECK(fs::file_size(out / "video.mp4") > 0);
+    REQUIRE(fs::exists(out / "video.mp4"));
+    // 5 simulated seconds at 4 frames a second: 20 frames of 160 x 120, a 5 s video.
+    const auto probe = protean::test::run_process(
+        "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=width,height,nb_read_frames "
+        "-show_entries format=duration -of default=noprint_wrappers=1 '" + (out / "video.mp4").string() + "'");
+    INFO(probe.output);
+    REQUIRE(probe.exit_status == 0);
+    CHECK_THAT(probe.output, Catch::Contains("width=160"));
+    CHECK_THAT(probe.output, Catch::Contains("height=120"));
+    CHECK_THAT(probe.output, Catch::Contains("nb_read_frames=20"));
+    CHECK_THAT(probe.output, Catch::Contains("duration=5.0"));
   } else {
     CHECK_FALSE(fs::exists(out / "video.mp4"));
     CHECK_THAT(result.output, Catch::Contains("ffmpeg is not installed"));
