@@ -75,6 +75,9 @@ set_tests_properties("scenarios: random trap worlds reached or found unreachable
 add_library(protean_test_circle_plugin MODULE plugins/circle_avoider.cpp)
 target_include_directories(protean_test_circle_plugin PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(protean_test_circle_plugin PRIVATE Eigen3::Eigen)
+add_library(protean_test_blind_plugin MODULE plugins/blind_sector_filter.cpp)
+target_include_directories(protean_test_blind_plugin PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(protean_test_blind_plugin PRIVATE Eigen3::Eigen)
 
 protean_add_test_binary(protean_render_tests
   render/canvas_2d_test.cpp
@@ -90,8 +93,9 @@ protean_add_test_binary(protean_cli_tests
 )
 target_link_libraries(protean_cli_tests PRIVATE protean_render nlohmann_json::nlohmann_json)
 target_compile_definitions(protean_cli_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:protean>"
-  PROTEAN_TEST_PLUGIN="$<TARGET_FILE:protean_test_circle_plugin>")
-add_dependencies(protean_cli_tests protean protean_test_circle_plugin)
+  PROTEAN_TEST_PLUGIN="$<TARGET_FILE:protean_test_circle_plugin>"
+  PROTEAN_TEST_FILTER_PLUGIN="$<TARGET_FILE:protean_test_blind_plugin>")
+add_dependencies(protean_cli_tests protean protean_test_circle_plugin protean_test_blind_plugin)
 catch_discover_tests(protean_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS "cli")
 add_test(NAME "cli: soak, 200 laps twice" COMMAND protean_cli_tests "[soak]")
 set_tests_properties("cli: soak, 200 laps twice" PROPERTIES LABELS "soak" TIMEOUT 1200)

@@ -29,7 +29,9 @@ struct ControllerConfig {
   double heading_gain = 2.0;             ///< yaw rate per rad of heading error (1/s)
   TangentBugConfig tangent_bug;
   BugConfig bug;                         ///< shared by bug0 and bug2
-  std::vector<std::string> extra_filters;  ///< sensor filters (by name) run after the FTO injector
+  /// The sensor-filter chain, in order, by registered name; `fto_injector` is the paper's
+  /// method (leave it out and there are no FTOs; put a plugin's in its place to replace it).
+  std::vector<std::string> filters{"fto_injector"};
   std::map<std::string, double> params;  ///< free parameters handed to plugin avoiders/filters
 };
 

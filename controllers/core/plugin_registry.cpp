@@ -6,6 +6,7 @@
 
 #include "controllers/avoiders/bug.hpp"
 #include "controllers/avoiders/tangent_bug.hpp"
+#include "controllers/fto/fto_injector.hpp"
 
 namespace protean::controllers {
 
@@ -23,6 +24,13 @@ void register_builtins(PluginRegistry& registry) {
   registry.add_avoider("bug2", "Bug2: leave the boundary on the m-line, closer to the goal", [](const PluginContext& c) {
     return std::make_unique<BugAvoider>(BugAvoider::Variant::bug2, c.controller.bug, c.steering);
   });
+  registry.add_filter("fto_injector", "the paper's fictive-temporary obstacles, per ray min(real, fictive)",
+                      [](const PluginContext& c) {
+                        // v in l = 2 v t_a; "in the way" within the avoider's corridor.
+                        const double speed = c.fto.length_speed_mps.value_or(c.controller.cruise_speed_mps);
+                        return std::make_unique<FtoInjector>(c.fto, speed, 0.8 * c.controller.tangent_bug.clearance_m,
+                                                             c.seed);
+                      });
 }
 
 template <class Map>

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "controllers/fto/fto_injector.hpp"
+#include "controllers/fto/fto_filter.hpp"
 #include "controllers/mission/patrol_mission.hpp"
 #include "sim/metrics/adversary_observer.hpp"
 #include "sim/metrics/slip_statistics.hpp"

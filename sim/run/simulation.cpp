@@ -77,16 +77,15 @@ Simulation::Simulation(const Scenario& scenario)
   } catch (const std::out_of_range& e) {
     unknown_plugin("controller.avoider", controller.avoider, e.what());
   }
-  for (std::size_t i = 0; i < controller.extra_filters.size(); ++i) {
+  for (std::size_t i = 0; i < controller.filters.size(); ++i) {
     try {
-      filters_.push_back(registry.make_filter(controller.extra_filters[i], context));
+      filters_.push_back(registry.make_filter(controller.filters[i], context));
     } catch (const std::out_of_range& e) {
-      unknown_plugin("controller.extra_filters[" + std::to_string(i) + "]", controller.extra_filters[i], e.what());
+      unknown_plugin("controller.filters[" + std::to_string(i) + "]", controller.filters[i], e.what());
     }
+    if (injector_ == nullptr) injector_ = dynamic_cast<controllers::FtoFilter*>(filters_.back().get());
   }
-  const double fto_speed = scenario_.fto.length_speed_mps.value_or(controller.cruise_speed_mps);
-  injector_ = std::make_unique<controllers::FtoInjector>(scenario_.fto, fto_speed,
-                                                         0.8 * controller.tangent_bug.clearance_m, seed);
+  if (injector_ == nullptr) injector_ = &no_ftos_;
 }
 
 Simulation::~Simulation() = default;
@@ -183,7 +182,6 @@ RunResult Simulation::run(const RunOptions& options) {
       // The interface block: the avoider sees min(real, fictive) and nothing else.
       sensed = scan;
       const controllers::FilterContext context{t_s, pose, mission_.goal_m()};
-      injector_->apply(context, sensed);
       for (auto& filter : filters_) filter->apply(context, sensed);
       if (injector_->active_index()) fto_active_at_s = t_s;
       const controllers::DriveCommand request = avoider_->step(pose, sensed, mission_.goal_m(), t_s);

@@ -21,7 +21,7 @@
 #include "controllers/core/avoider.hpp"
 #include "controllers/core/diff_drive_kinematics.hpp"
 #include "controllers/core/sensor_filter.hpp"
-#include "controllers/fto/fto_injector.hpp"
+#include "controllers/fto/fto_filter.hpp"
 #include "controllers/mission/patrol_mission.hpp"
 #include "sim/metrics/cross_section.hpp"
 #include "sim/metrics/run_metrics.hpp"
@@ -49,7 +49,8 @@ class Simulation {
   const controllers::RangeScan& real_scan() const { return scan_; }
   const controllers::RangeScan& sensed_scan() const { return sensed_; }
   const Scenario& scenario() const { return scenario_; }
-  const controllers::FtoInjector& injector() const { return *injector_; }
+  /// The filter that injects FTOs (a stand-in with none if the chain has no FTO filter).
+  const controllers::FtoFilter& injector() const { return *injector_; }
   /// What the run recorded for its metrics (complete after run()).
   const metrics::RunRecord& record() const { return record_; }
 
@@ -57,8 +58,9 @@ class Simulation {
   Scenario scenario_;
   RobotWorld world_;
   std::unique_ptr<controllers::Avoider> avoider_;
-  std::unique_ptr<controllers::FtoInjector> injector_;
-  std::vector<std::unique_ptr<controllers::SensorFilter>> filters_;
+  std::vector<std::unique_ptr<controllers::SensorFilter>> filters_;  ///< the chain, in order
+  controllers::FtoFilter* injector_ = nullptr;  ///< the chain's first FTO filter, or no_ftos_
+  controllers::NoFtos no_ftos_;
   controllers::PatrolMission mission_;
   controllers::CommandLimiter limiter_;
   CrossSectionTracker cross_section_;

@@ -186,7 +186,9 @@ void describe_controller(FieldVisitor& v, ControllerConfig& c) {
   v.number("heading_gain", c.heading_gain, positive(), "yaw rate per radian of heading error (1/s)");
   v.section("tangent_bug", "TangentBug settings", [&](FieldVisitor& s) { describe_tangent_bug(s, c.tangent_bug); });
   v.section("bug", "Bug0 and Bug2 settings", [&](FieldVisitor& s) { describe_bug(s, c.bug); });
-  v.texts("extra_filters", c.extra_filters, "sensor filters run after the FTO injector, by name");
+  v.texts("filters", c.filters,
+          "the sensor-filter chain between the sensor and the avoider, in order, by name: fto_injector (the paper's "
+          "FTOs) and any filter a --plugin registers");
   v.number_map("params", c.params, "free numeric parameters handed to plugin avoiders and filters");
 }
 

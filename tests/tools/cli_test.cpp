@@ -199,6 +199,37 @@ TEST_CASE("an avoider from a plugin library drives the robot", "[cli][plugin]") 
   CHECK_THAT(missing.output, Catch::Contains("--plugin /nonexistent.so"));
 }
 
+TEST_CASE("the filter chain comes from the registry: a plugin filter changes what the avoider sees", "[cli][plugin]") {
+  // A box straight across the way to the waypoint, FTOs off.
+  TempDir dir;
+  const std::string common = "--quiet --no-render --set fto.enabled=false --set robot.start.position_m=[1,6] "
+                             "--set robot.start.yaw_deg=0 --set mission.waypoints_m=[[4,6]] --set mission.loop=false "
+                             "--set mission.stuck_timeout_s=20 --set duration_s=40 "
+                             "--set 'obstacles=[{type: box, position_m: [2.5, 6], size_m: [0.3, 1.0, 0.5]}]' ";
+  const auto seeing = run_protean("run '" + kWorlds + "/paper_empty.yaml' " + common + "--out '" + dir.path() + "/seeing'");
+  INFO(seeing.output);
+  REQUIRE(seeing.exit_status == 0);
+  CHECK(nlohmann::json::parse(read_file(fs::path(dir.path()) / "seeing" / "summary.json"))["collisions"] == 0);
+  // Blind ahead, the robot drives into the box it cannot see.
+  const auto blind = run_protean("run '" + kWorlds + "/paper_empty.yaml' " + common + "--plugin '" +
+                                 std::string(PROTEAN_TEST_FILTER_PLUGIN) +
+                                 "' --set 'controller.filters=[fto_injector, test_blind_sector]' --out '" + dir.path() + "/blind'");
+  INFO(blind.output);
+  CHECK(nlohmann::json::parse(read_file(fs::path(dir.path()) / "blind" / "summary.json"))["collisions"].get<int>() > 0);
+  // Without the FTO filter in the chain there are no FTOs, whatever fto.enabled says.
+  const auto none = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --no-render --duration 30 "
+                                "--set 'controller.filters=[]' --out '" + dir.path() + "/none'");
+  REQUIRE(none.exit_status == 0);
+  CHECK(nlohmann::json::parse(read_file(fs::path(dir.path()) / "none" / "summary.json"))["ftos"] == 0);
+  const auto with = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --no-render --duration 30 --out '" +
+                                dir.path() + "/with'");
+  CHECK(nlohmann::json::parse(read_file(fs::path(dir.path()) / "with" / "summary.json"))["ftos"].get<int>() > 0);
+  const auto unknown = run_protean("check '" + kWorlds + "/paper_empty.yaml' --set 'controller.filters=[nosuch]'");
+  CHECK(unknown.exit_status == 2);
+  CHECK_THAT(unknown.output, Catch::Contains("controller.filters[0]"));
+  CHECK_THAT(unknown.output, Catch::Contains("fto_injector"));
+}
+
 TEST_CASE("table1 runs end to end and every number it writes is finite", "[cli][table1]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "t1";

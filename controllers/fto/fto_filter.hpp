@@ -1,0 +1,55 @@
+#pragma once
+// A sensor filter that injects fictive-temporary obstacles (the paper's method). The run
+// asks it what it injected, for ftos.csv, the metrics and the pictures; the avoider never
+// learns of it (it sees rays). `fto_injector` is the built-in one; a plugin may replace
+// it by implementing this interface and naming itself in `controller.filters`.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "controllers/core/sensor_filter.hpp"
+
+namespace protean::controllers {
+
+struct FtoRecord {
+  std::int64_t index = 0;   ///< 1-based
+  double t_s = 0.0;         ///< wait since the previous FTO ended (s)
+  double t_a = 0.0;         ///< active time (s)
+  double tau_s = 0.0;       ///< absolute appearance time, eq. 2 (s)
+  double placed_s = 0.0;    ///< control tick at which it was placed (s)
+  int side = 0;             ///< +1 dodge left, -1 dodge right, 0 scripted
+  Eigen::Vector2d a_m{0, 0};  ///< segment end (scripted: bounding-box min corner)
+  Eigen::Vector2d b_m{0, 0};  ///< other end (scripted: bounding-box max corner)
+  std::vector<Eigen::Vector2d> polygon_m;  ///< the obstacle itself, world frame
+  bool in_way = false;      ///< it blocked the straight way to the goal at some tick
+  bool avoided = false;     ///< the avoider left motion-to-goal while it was active (set by the run)
+};
+
+class FtoFilter : public SensorFilter {
+ public:
+  /// Index of the active FTO (the latest one for scripted overlaps), if any.
+  virtual std::optional<std::int64_t> active_index() const = 0;
+  /// Every FTO that has appeared so far, in order.
+  virtual const std::vector<FtoRecord>& records() const = 0;
+  /// The FTOs active now (for drawing).
+  virtual std::vector<const FtoRecord*> active() const = 0;
+  /// Marks the active FTOs as avoided (the run calls it when the avoider is avoiding).
+  virtual void mark_active_avoided() = 0;
+};
+
+/// The stand-in when the filter chain holds no FTO filter: no FTOs.
+class NoFtos final : public FtoFilter {
+ public:
+  void apply(const FilterContext&, RangeScan&) override {}
+  std::optional<std::int64_t> active_index() const override { return std::nullopt; }
+  const std::vector<FtoRecord>& records() const override { return records_; }
+  std::vector<const FtoRecord*> active() const override { return {}; }
+  void mark_active_avoided() override {}
+
+ private:
+  std::vector<FtoRecord> records_;
+};
+
+}  // namespace protean::controllers
