@@ -37,12 +37,16 @@ double mean_yaw_rate(sim::RobotWorld& world, const controllers::DriveCommand& co
 TEST_CASE("driving straight at 0.25 m/s on friction 0.8 holds speed and line", "[sim][robot]") {
   sim::RobotWorld world(test::scenario_from("robot: {start: {position_m: [0.5, 1], yaw_deg: 0}}"));
   drive_limited(world, {0.25, 0.0}, 2.0);
-  CHECK_THAT(world.robot().body_velocity().forward_mps, WithinRel(0.25, 0.02));
+  const double speed_mps = world.robot().body_velocity().forward_mps;
+  CHECK_THAT(speed_mps, WithinRel(0.25, 0.02));
   const controllers::Pose2 start = world.robot().pose();
   test::drive(world, {0.25, 0.0}, 40.0);  // 10 m
   const controllers::Pose2 end = world.robot().pose();
   CHECK_THAT(end.x_m - start.x_m, WithinAbs(10.0, 0.05));
-  CHECK(std::abs(end.y_m - start.y_m) < 0.01);
+  CHECK(std::abs(end.y_m - start.y_m) < 0.01);  // under 1 mm per metre
+  // The measured figures (the README quotes them).
+  WARN("speed after 2 s " << speed_mps << " m/s (" << 100.0 * (speed_mps / 0.25 - 1.0) << " %); lateral drift over "
+                          << end.x_m - start.x_m << " m: " << 1000.0 * std::abs(end.y_m - start.y_m) << " mm");
 }
 
 TEST_CASE("turning in place and on an arc follows the commanded yaw rate", "[sim][robot]") {
@@ -151,6 +155,7 @@ TEST_CASE("joints do not drift apart in a two-hour run", "[sim][robot][slow][.sl
   }
   CHECK(world.time_s() >= 7200.0);
   CHECK(worst < 1e-3);
+  WARN("worst joint pivot mismatch over " << world.time_s() << " s: " << worst << " m");
 }
 
 TEST_CASE("an absurd motor gain is caught as a physics blow-up", "[sim][robot]") {

@@ -454,6 +454,17 @@ TEST_CASE("a sweep, its shards merged, and a resumed sweep give the same sweep.c
   INFO(merged.output);
   REQUIRE(merged.exit_status == 0);
   CHECK(read_file(dir.path() + "/merged/sweep.csv") == table);
+  // The means over the seeds: one row per setting (4), from the sweep and from the merge.
+  const std::string means = read_file(dir.path() + "/whole/sweep_means.csv");
+  CHECK(means.rfind("ground.friction,fto.t_s_range_s,runs,sim_time_s,sim_time_s_std,", 0) == 0);
+  CHECK(std::count(means.begin(), means.end(), '\n') == 5);
+  CHECK_THAT(means, Catch::Contains("\n0.8,\"[0, 2]\",2,6,0,"));  // 2 seeds, both ran 6 s: mean 6, spread 0
+  CHECK(read_file(dir.path() + "/merged/sweep_means.csv") == means);
+  const auto with_table = run_protean("sweep " + sweep + " --out " + dir.path() + "/whole --table metrics.ftos,collisions");
+  INFO(with_table.output);
+  CHECK(with_table.exit_status == 0);
+  CHECK_THAT(read_file(dir.path() + "/whole/sweep_means.md"), Catch::Contains("| ground.friction | fto.t_s_range_s | runs | metrics.ftos | collisions |"));
+  CHECK(run_protean("sweep " + sweep + " --out " + dir.path() + "/whole --table metrics.nosuch").exit_status == 2);
   // Two shards of three: the merge says what is missing, with status 3.
   const auto partial = run_protean("merge " + dir.path() + "/shard1 " + dir.path() + "/shard2 --out " + dir.path() + "/partial");
   CHECK(partial.exit_status == 3);

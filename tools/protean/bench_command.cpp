@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "render/image.hpp"
 #include "sim/bench/bare_loop.hpp"
 #include "sim/metrics/statistics.hpp"
 #include "sim/run/simulation.hpp"
@@ -220,13 +221,26 @@ void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
     auto without = frames_run;
     without.insert(without.end(), {"--out", (out_dir / "noframes").string()});
     std::vector<double> per_frame;
+    std::size_t frames = 0;
+    render::Image first;
     for (int r = 0; r < options.repeat; ++r) {
       const ChildRun a = run_child(with_sets(with_frames), out_dir / "frames.log");
       const ChildRun b = run_child(with_sets(without), out_dir / "noframes.log");
-      per_frame.push_back((a.wall_s - b.wall_s) / 400.0);
+      // What the run wrote: its frames, and their size.
+      frames = 0;
+      std::error_code ec;
+      for (const auto& entry : fs::directory_iterator(out_dir / "frames" / "frames", ec)) frames += entry.path().extension() == ".png";
+      if (frames == 0) {
+        std::printf("%s 3D frames: the run wrote no frames (see %s)\n", name.c_str(), (out_dir / "frames.log").string().c_str());
+        break;
+      }
+      first = render::read_png(out_dir / "frames" / "frames" / "000000.png");
+      per_frame.push_back((a.wall_s - b.wall_s) / static_cast<double>(frames));
     }
-    std::printf("%s 3D frames: 640 x 480 drawn and written as PNG at %.0f frames/s (400 frames, median of %d)\n",
-                name.c_str(), 1.0 / median(per_frame), options.repeat);
+    if (!per_frame.empty()) {
+      std::printf("%s 3D frames: %d x %d drawn and written as PNG at %.0f frames/s (%zu frames, median of %d)\n",
+                  name.c_str(), first.width, first.height, 1.0 / median(per_frame), frames, options.repeat);
+    }
   }
   if (options.wants("table1")) {
     const ChildRun table = run_child(with_sets({"table1", "--world", world, "--quiet", "--out", (out_dir / "table1").string()}),

@@ -62,6 +62,7 @@ int merge_command(const MergeOptions& options) {
   try {
     fs::create_directories(out);
     sim::write_file_atomic(out / "sweep.csv", sweep_csv(spec->parameters, table));
+    sim::write_file_atomic(out / "sweep_means.csv", sweep_means_csv(spec->parameters, table));
     nlohmann::ordered_json record = sweep_record(*spec, 1, 1);
     record["merged_from"] = options.dirs;
     sim::write_file_atomic(out / "sweep.json", record.dump(2) + "\n");

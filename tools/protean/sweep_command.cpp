@@ -32,6 +32,7 @@ struct SweepOptions {
   bool keep_runs = false;
   bool quiet = false;
   std::vector<std::string> plots;  ///< sweep.csv columns to plot against each parameter
+  std::vector<std::string> table;  ///< sweep.csv columns for sweep_means.md (mean over seeds)
 };
 
 bool parse_shard(const std::string& text, std::int64_t& k, std::int64_t& n) {
@@ -151,8 +152,17 @@ int sweep_command(const SweepOptions& options) {
   const std::size_t finished = rows.size();
   try {
     sim::write_file_atomic(out / "sweep.csv", sweep_csv(spec.parameters, rows));
+    sim::write_file_atomic(out / "sweep_means.csv", sweep_means_csv(spec.parameters, rows));
+    if (!options.table.empty()) {
+      const std::string md = sweep_means_markdown(spec.parameters, rows, options.table);
+      sim::write_file_atomic(out / "sweep_means.md", md);
+      if (!options.quiet) std::fputs(md.c_str(), stdout);
+    }
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "protean: %s\n", e.what());
+    return kExitBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "protean: cannot write %s: %s\n", (out / "sweep.csv").string().c_str(), e.what());
+    std::fprintf(stderr, "protean: cannot write the tables in %s: %s\n", out.string().c_str(), e.what());
     return kExitInternalError;
   }
   if (!options.plots.empty()) {
@@ -188,6 +198,9 @@ Command add_sweep_command(CLI::App& app) {
   sub->add_flag("--quiet", options->quiet, "no progress and no report");
   sub->add_option("--plot", options->plots,
                   "sweep.csv columns to plot against each numeric parameter, e.g. metrics.rmsd_m,metrics.slip_mean")
+      ->delimiter(',');
+  sub->add_option("--table", options->table,
+                  "sweep.csv columns for sweep_means.md: their mean (and spread) over the seeds of each setting")
       ->delimiter(',');
   return {sub, [options]() { return sweep_command(*options); }};
 }

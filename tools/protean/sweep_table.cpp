@@ -1,6 +1,9 @@
 #include "tools/protean/sweep_table.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
 #include <fstream>
 
 #include "sim/scenario/number_format.hpp"
@@ -140,6 +143,123 @@ std::string sweep_csv(const std::vector<SweepParameter>& parameters, std::vector
     for (const auto& c : columns) {
       const auto it = std::find_if(cells[i].begin(), cells[i].end(), [&](const auto& kv) { return kv.first == c; });
       text += "," + (it == cells[i].end() ? std::string() : csv_cell(it->second));
+    }
+    text += "\n";
+  }
+  return text;
+}
+
+namespace {
+
+struct Setting {
+  std::vector<std::string> values;
+  std::vector<const SweepRow*> runs;
+};
+
+/// The runs grouped by their parameter values, in sweep order.
+std::vector<Setting> settings_of(std::vector<SweepRow>& rows) {
+  std::sort(rows.begin(), rows.end(), [](const SweepRow& a, const SweepRow& b) { return a.run.index < b.run.index; });
+  std::vector<Setting> settings;
+  for (const auto& row : rows) {
+    auto it = std::find_if(settings.begin(), settings.end(), [&](const Setting& s) { return s.values == row.run.values; });
+    if (it == settings.end()) {
+      settings.push_back({row.run.values, {}});
+      it = settings.end() - 1;
+    }
+    it->runs.push_back(&row);
+  }
+  return settings;
+}
+
+/// Every numeric column of the runs' summaries, in first-seen order.
+std::vector<std::string> numeric_columns(const std::vector<SweepRow>& rows) {
+  static const std::vector<std::string> kNotResults{"wall_time_s", "real_time_factor", "versions", "collision_events",
+                                                    "scenario", "seed"};
+  std::vector<std::string> columns;
+  for (const auto& row : rows) {
+    std::vector<std::pair<std::string, std::string>> cells;
+    for (const auto& [key, value] : row.summary.items()) {
+      if (std::find(kNotResults.begin(), kNotResults.end(), key) == kNotResults.end()) flatten(value, key, cells);
+    }
+    for (const auto& [column, cell] : cells) {
+      if (summary_number(row.summary, column) && std::find(columns.begin(), columns.end(), column) == columns.end()) {
+        columns.push_back(column);
+      }
+    }
+  }
+  return columns;
+}
+
+/// Mean and sample standard deviation of a column over a setting's runs.
+std::pair<std::optional<double>, std::optional<double>> mean_and_std(const Setting& setting, const std::string& column) {
+  std::vector<double> values;
+  for (const auto* run : setting.runs) {
+    if (const auto v = summary_number(run->summary, column)) values.push_back(*v);
+  }
+  if (values.empty()) return {};
+  double mean = 0.0;
+  for (const double v : values) mean += v;
+  mean /= static_cast<double>(values.size());
+  if (values.size() < 2) return {mean, std::nullopt};
+  double sum = 0.0;
+  for (const double v : values) sum += (v - mean) * (v - mean);
+  return {mean, std::sqrt(sum / static_cast<double>(values.size() - 1))};
+}
+
+std::string number_cell(const std::optional<double>& v) { return v ? sim::scenario::format_number(*v) : ""; }
+
+/// A mean for people: 3 significant digits.
+std::string rounded(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  return buffer;
+}
+
+}  // namespace
+
+std::string sweep_means_csv(const std::vector<SweepParameter>& parameters, std::vector<SweepRow> rows) {
+  const auto columns = numeric_columns(rows);
+  const auto settings = settings_of(rows);
+  std::string text;
+  for (const auto& p : parameters) text += csv_cell(p.key) + ",";
+  text += "runs";
+  for (const auto& c : columns) text += "," + csv_cell(c) + "," + csv_cell(c + "_std");
+  text += "\n";
+  for (const auto& setting : settings) {
+    for (const auto& v : setting.values) text += csv_cell(v) + ",";
+    text += std::to_string(setting.runs.size());
+    for (const auto& c : columns) {
+      const auto [mean, std] = mean_and_std(setting, c);
+      text += "," + number_cell(mean) + "," + number_cell(std);
+    }
+    text += "\n";
+  }
+  return text;
+}
+
+std::string sweep_means_markdown(const std::vector<SweepParameter>& parameters, std::vector<SweepRow> rows,
+                                 const std::vector<std::string>& columns) {
+  const auto known = numeric_columns(rows);
+  for (const auto& c : columns) {
+    if (std::find(known.begin(), known.end(), c) == known.end()) {
+      throw std::invalid_argument("--table: no run has a numeric column '" + c + "' (see sweep.csv for the columns)");
+    }
+  }
+  const auto settings = settings_of(rows);
+  std::string text = "|";
+  for (const auto& p : parameters) text += " " + p.key + " |";
+  text += " runs |";
+  for (const auto& c : columns) text += " " + c + " |";
+  text += "\n|";
+  for (std::size_t i = 0; i < parameters.size() + 1 + columns.size(); ++i) text += "---|";
+  text += "\n";
+  for (const auto& setting : settings) {
+    text += "|";
+    for (const auto& v : setting.values) text += " " + v + " |";
+    text += " " + std::to_string(setting.runs.size()) + " |";
+    for (const auto& c : columns) {
+      const auto [mean, std] = mean_and_std(setting, c);
+      text += " " + (mean ? rounded(*mean) : std::string()) + (std ? " ± " + rounded(*std) : std::string()) + " |";
     }
     text += "\n";
   }

@@ -36,4 +36,14 @@ std::optional<double> summary_number(const nlohmann::ordered_json& summary, cons
 /// and flattened metrics (wall times and versions left out: they are not results).
 std::string sweep_csv(const std::vector<sim::scenario::SweepParameter>& parameters, std::vector<SweepRow> rows);
 
+/// sweep_means.csv: one row per setting of the parameters (its runs over the seeds), in
+/// sweep order: each parameter, `runs`, then every numeric column of sweep.csv as its mean
+/// and its sample standard deviation (`_std`, empty for one run).
+std::string sweep_means_csv(const std::vector<sim::scenario::SweepParameter>& parameters, std::vector<SweepRow> rows);
+
+/// The same as a Markdown table of the chosen columns (mean, "± std" over several seeds).
+/// Throws std::invalid_argument naming a column that no run has.
+std::string sweep_means_markdown(const std::vector<sim::scenario::SweepParameter>& parameters, std::vector<SweepRow> rows,
+                                 const std::vector<std::string>& columns);
+
 }  // namespace protean::tools

@@ -281,11 +281,20 @@ int table1(const Table1Options& options) {
        << " / " << cell("firing_fraction_ctr", 3) << " | " << cell("straight_median_s", 1) << " | "
        << cell("straight_time_fraction", 3) << " |\n";
   }
+  double simulated_s = 0.0;
+  std::int64_t steps = 0;
+  for (const auto& row : rows) {
+    for (const auto& s : row.summaries) {
+      simulated_s += s.value("sim_time_s", 0.0);
+      steps += s.value("physics_steps", std::int64_t{0});
+    }
+  }
   std::ostringstream header;
   header << "# Table 1 on " << world_name << "\n\n"
          << options.laps << " laps per run, source " << options.source << ", avoider " << options.avoider << ", "
          << options.repeat << " seed(s) per case" << (options.repeat > 1 ? " (mean ± standard deviation)" : "")
-         << "; " << jobs.size() << " runs in " << fixed(wall_s, 1) << " s wall on " << parallel << " parallel jobs.\n"
+         << "; " << jobs.size() << " runs (" << fixed(simulated_s, 0) << " simulated s, " << steps
+         << " physics steps) in " << fixed(wall_s, 1) << " s wall on " << parallel << " parallel jobs.\n"
          << "RMSD at P(" << sim::scenario::format_number(world.metrics.cross_section_point_m.x()) << ", "
          << sim::scenario::format_number(world.metrics.cross_section_point_m.y()) << ") over the laps' crossings of the "
          << "cross-section; prediction errors of an observer seeing the robot at " << world.sensor.rate_hz
