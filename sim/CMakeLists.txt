@@ -30,6 +30,7 @@ add_library(protean_sim
   robot/wheel_motor.cpp
   bench/bare_loop.cpp
   run/atomic_file.cpp
+  run/folder_lock.cpp
   run/robot_world.cpp
   run/run_folder.cpp
   run/run_result.cpp

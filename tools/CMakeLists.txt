@@ -5,6 +5,7 @@ add_executable(protean
   protean/job_pool.cpp
   protean/main.cpp
   protean/merge_command.cpp
+  protean/output_lock.cpp
   protean/plugin_options.cpp
   protean/progress_bar.cpp
   protean/render_command.cpp

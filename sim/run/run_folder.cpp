@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -21,6 +22,59 @@ void prepare_run_folder(const std::filesystem::path& dir) {
   // Probe writability now rather than after hours of simulation.
   write_file_atomic(dir / ".protean-write-test", "ok\n");
   std::filesystem::remove(dir / ".protean-write-test", ec);
+}
+
+FolderContents inspect_output_folder(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  static const char* kRunFiles[] = {"summary.json", "scenario.yaml", "trajectory.csv", "trajectory.csv.part", "laps.csv",
+                                    "ftos.csv"};
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return {};
+  FolderContents contents;
+  std::string other;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name == ".protean.lock") continue;
+    bool run_file = false;
+    for (const char* f : kRunFiles) run_file = run_file || name == f;
+    if (run_file) {
+      contents.kind = FolderContents::Kind::run;
+    } else if (other.empty()) {
+      other = name;
+    }
+  }
+  if (contents.kind == FolderContents::Kind::run) {
+    contents.description = "an unfinished run (no summary.json)";
+    std::ifstream in(dir / "summary.json");
+    if (in) {
+      try {
+        const auto summary = nlohmann::json::parse(in);
+        contents.description = "a run of '" + summary.value("scenario", std::string("?")) + "' (" +
+                               summary.value("status", std::string("?")) + ")";
+      } catch (const std::exception&) {
+        contents.description = "a run whose summary.json does not parse";
+      }
+    }
+  } else if (!other.empty()) {
+    contents.kind = FolderContents::Kind::other;
+    contents.description = "files such as " + other;
+  }
+  return contents;
+}
+
+void replace_folder(const std::filesystem::path& old_dir, const std::filesystem::path& fresh_dir) {
+  namespace fs = std::filesystem;
+  const fs::path aside = old_dir.string() + ".replaced-" + fresh_dir.filename().string();
+  std::error_code ec;
+  fs::rename(old_dir, aside, ec);
+  if (ec) throw std::runtime_error("cannot move the old run " + old_dir.string() + " aside: " + ec.message());
+  fs::rename(fresh_dir, old_dir, ec);
+  if (ec) {
+    std::error_code back;
+    fs::rename(aside, old_dir, back);  // the old run stays where it was
+    throw std::runtime_error("cannot put the new run in place of " + old_dir.string() + ": " + ec.message());
+  }
+  fs::remove_all(aside, ec);
 }
 
 std::uint64_t estimated_output_bytes(const Scenario& scenario) {

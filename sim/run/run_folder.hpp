@@ -36,6 +36,22 @@ struct RunOptions {
 /// Creates `dir` (and parents) and checks it is writable; throws std::runtime_error if not.
 void prepare_run_folder(const std::filesystem::path& dir);
 
+/// What an output folder holds before anything is written into it.
+struct FolderContents {
+  enum class Kind {
+    empty,  ///< missing, empty, or only a lock file a writer left
+    run,    ///< a run's files (finished or not)
+    other,  ///< files that are not a run's
+  };
+  Kind kind = Kind::empty;
+  std::string description;  ///< for people: "a run of 'fig2' (completed)", "files such as notes.txt"
+};
+FolderContents inspect_output_folder(const std::filesystem::path& dir);
+
+/// Puts `fresh` in the place of `old` (sibling folders): `old` is renamed aside, `fresh`
+/// takes its name, then the old one is removed. Throws std::runtime_error on failure.
+void replace_folder(const std::filesystem::path& old_dir, const std::filesystem::path& fresh_dir);
+
 /// About how many bytes a run of `scenario` writes (trajectory.csv dominates; laps runs
 /// are guessed at twice the contour's length at cruise speed; the FTO-free baseline
 /// counts too).

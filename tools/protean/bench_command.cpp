@@ -192,10 +192,10 @@ void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
   };
   const fs::path laps40 = out_dir / "laps40";
   if (options.wants("memory") || options.wants("render")) {
-    const ChildRun one = run_child(with_sets({"run", world, "--laps", "1", "--no-render", "--quiet", "--out",
+    const ChildRun one = run_child(with_sets({"run", world, "--laps", "1", "--no-render", "--quiet", "--overwrite", "--out",
                                               (out_dir / "laps1").string(), "--set", "metrics.compare_with_fto_free=false"}),
                                    out_dir / "laps1.log");
-    const ChildRun forty = run_child(with_sets({"run", world, "--laps", "40", "--no-render", "--quiet", "--out",
+    const ChildRun forty = run_child(with_sets({"run", world, "--laps", "40", "--no-render", "--quiet", "--overwrite", "--out",
                                                 laps40.string(), "--set", "metrics.compare_with_fto_free=false"}),
                                      out_dir / "laps40.log");
     std::printf("%s memory: peak resident %.1f MB for 1 lap, %.1f MB for 40 laps (%.1f s wall), no images\n",
@@ -213,7 +213,7 @@ void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
     }
     std::printf("%s image: 1600 x 1600 of the 40-lap run in %.3f s (whole process, median of %d), peak %.1f MB\n",
                 name.c_str(), median(walls), options.repeat, static_cast<double>(peak) / 1024.0);
-    const std::vector<std::string> frames_run{"run", world, "--duration", "20", "--no-render", "--quiet",
+    const std::vector<std::string> frames_run{"run", world, "--duration", "20", "--no-render", "--quiet", "--overwrite",
                                               "--set", "metrics.compare_with_fto_free=false", "--set",
                                               "output.frame_rate_hz=20"};
     auto with_frames = frames_run;

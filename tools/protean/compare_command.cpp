@@ -18,6 +18,7 @@
 #include "tools/protean/commands.hpp"
 #include "tools/protean/plugin_options.hpp"
 #include "tools/protean/job_pool.hpp"
+#include "tools/protean/output_lock.hpp"
 
 namespace protean::tools {
 
@@ -99,19 +100,17 @@ int compare(const CompareOptions& options) {
       }
     }
   }
+  const auto lock = lock_output_folder(options.out_dir);
+  if (!lock) return kExitBadInput;
   std::error_code ec;
-  fs::create_directories(options.out_dir, ec);
-  if (ec) {
-    std::fprintf(stderr, "protean: cannot create %s: %s\n", options.out_dir.c_str(), ec.message().c_str());
-    return kExitBadInput;
-  }
 
   std::vector<Job> jobs;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     Cell& cell = cells[i];
     const std::string& file = options.scenarios[i / options.avoiders.size()];
     Job job;
-    job.arguments = {"run", file, "--quiet", "--out", cell.dir.string(), "--progress-file", cell.dir.string() + ".progress",
+    // The command owns its folder (locked): a run of an earlier compare there is replaced.
+    job.arguments = {"run", file, "--quiet", "--overwrite", "--out", cell.dir.string(), "--progress-file", cell.dir.string() + ".progress",
                      "--set", "controller.avoider=" + cell.avoider};
     for (const auto& s : options.overrides) job.arguments.insert(job.arguments.end(), {"--set", s});
     for (const auto& p : options.plugins) job.arguments.insert(job.arguments.end(), {"--plugin", p});

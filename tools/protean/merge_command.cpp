@@ -7,6 +7,7 @@
 
 #include "sim/run/atomic_file.hpp"
 #include "tools/protean/commands.hpp"
+#include "tools/protean/output_lock.hpp"
 #include "tools/protean/sweep_table.hpp"
 
 namespace protean::tools {
@@ -26,6 +27,7 @@ int merge_command(const MergeOptions& options) {
   std::vector<sim::scenario::SweepRun> all_runs;
   for (const auto& dir_text : options.dirs) {
     const fs::path dir(dir_text);
+    if (!not_being_written(dir)) return kExitBadInput;  // a shard still running is no result yet
     std::ifstream in(dir / "sweep.json");
     if (!in) {
       std::fprintf(stderr, "protean: %s: no sweep.json (not a sweep folder)\n", dir_text.c_str());
@@ -59,8 +61,10 @@ int merge_command(const MergeOptions& options) {
   std::vector<SweepRow> table;
   for (auto& [index, row] : rows) table.push_back(std::move(row));
   const fs::path out(options.out_dir);
+  // Two shards' last tasks may merge at once (a Slurm array): the second waits its turn.
+  const auto lock = lock_output_folder(out, 120.0);
+  if (!lock) return kExitBadInput;
   try {
-    fs::create_directories(out);
     sim::write_file_atomic(out / "sweep.csv", sweep_csv(spec->parameters, table));
     sim::write_file_atomic(out / "sweep_means.csv", sweep_means_csv(spec->parameters, table));
     nlohmann::ordered_json record = sweep_record(*spec, 1, 1);

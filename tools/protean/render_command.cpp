@@ -6,6 +6,7 @@
 #include "render/run_folder_plot.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/protean/commands.hpp"
+#include "tools/protean/output_lock.hpp"
 
 namespace protean::tools {
 
@@ -21,8 +22,15 @@ struct RenderOptions {
 
 int render_command(const RenderOptions& options) {
   const std::filesystem::path dir(options.run_dir);
+  // Only a complete run is drawn: none while its writer is at work, none without its summary.
+  if (!not_being_written(dir)) return kExitBadInput;
   try {
     sim::OutputConfig output = sim::scenario::load_scenario_file(dir / "scenario.yaml").output;
+    if (!std::filesystem::exists(dir / "summary.json")) {
+      std::fprintf(stderr, "protean: %s holds no finished run (no summary.json); run it to the end first\n",
+                   dir.string().c_str());
+      return kExitBadInput;
+    }
     if (!options.laps_shown.empty()) output.laps_shown = options.laps_shown;
     if (options.size_px.size() == 2) output.image_size_px = {options.size_px[0], options.size_px[1]};
     output.fto_labels = output.fto_labels || options.labels;

@@ -3,15 +3,20 @@
 #include <csignal>
 #include <cstdio>
 #include <ctime>
+#include <optional>
+#include <unistd.h>
 #include <string>
 #include <vector>
 
 #include "render/frame_writer.hpp"
 #include "render/run_folder_plot.hpp"
+#include "sim/run/folder_lock.hpp"
+#include "sim/run/run_folder.hpp"
 #include "sim/run/run_scenario.hpp"
 #include "sim/scenario/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/protean/commands.hpp"
+#include "tools/protean/output_lock.hpp"
 #include "tools/protean/plugin_options.hpp"
 #include "tools/protean/progress_bar.hpp"
 
@@ -34,6 +39,7 @@ struct RunCommandOptions {
   std::int64_t laps = -1;
   bool quiet = false;
   bool no_render = false;
+  bool overwrite = false;
   std::string progress_file;
 };
 
@@ -44,13 +50,77 @@ extern "C" void stop_running_simulation(int) {
   if (sim::Simulation* simulation = g_running.load()) simulation->request_stop();
 }
 
+/// runs/NAME-DATE-TIME, numbered if that is taken (two runs in the same second).
 std::string default_out_dir(const std::string& name) {
   const std::time_t now = std::time(nullptr);
   std::tm local{};
   localtime_r(&now, &local);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
-  return "runs/" + name + "-" + stamp;
+  const std::string base = "runs/" + name + "-" + stamp;
+  std::string dir = base;
+  for (int n = 2; std::filesystem::exists(dir); ++n) dir = base + "-" + std::to_string(n);
+  return dir;
+}
+
+/// The folder a run writes: `out` itself, or (to replace a run there) a hidden sibling
+/// that is swapped in when the run has finished. Locked for the run's life.
+struct OutputFolder {
+  std::filesystem::path out;
+  std::filesystem::path write_dir;
+  bool created = false;  ///< `out` did not exist before
+  std::optional<sim::FolderLock> out_lock;
+  std::optional<sim::FolderLock> write_lock;
+  bool replacing() const { return write_dir != out; }
+};
+
+/// Takes `out` for a run, or says why not (exit 2, nothing written).
+std::optional<OutputFolder> take_output_folder(std::filesystem::path out, bool overwrite) {
+  namespace fs = std::filesystem;
+  if (out.filename().empty()) out = out.parent_path();  // "DIR/"
+  OutputFolder folder;
+  folder.out = out;
+  folder.write_dir = out;
+  folder.created = !fs::exists(out);
+  folder.out_lock = lock_output_folder(out);
+  if (!folder.out_lock) return std::nullopt;
+  std::error_code ec;
+  long holder = 0;
+  const auto contents = sim::inspect_output_folder(out);
+  if (contents.kind == sim::FolderContents::Kind::other) {
+    std::fprintf(stderr, "protean: %s is not empty and holds no run (%s); choose another --out\n", out.string().c_str(),
+                 contents.description.c_str());
+    return std::nullopt;
+  }
+  if (contents.kind == sim::FolderContents::Kind::run) {
+    if (!overwrite) {
+      std::fprintf(stderr, "protean: %s already holds %s; add --overwrite to replace it, or choose another --out\n",
+                   out.string().c_str(), contents.description.c_str());
+      return std::nullopt;
+    }
+    // Overwrites that were killed left their half-written runs beside the folder: gone now.
+    const std::string prefix = "." + out.filename().string() + ".overwrite-";
+    for (const auto& entry : fs::directory_iterator(out.parent_path().empty() ? "." : out.parent_path(), ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind(prefix, 0) == 0 && !sim::folder_writer(entry.path())) fs::remove_all(entry.path(), ec);
+    }
+    folder.write_dir = out.parent_path() / (prefix + std::to_string(::getpid()));
+    fs::remove_all(folder.write_dir, ec);
+    fs::create_directories(folder.write_dir, ec);
+    if (ec) {
+      std::fprintf(stderr, "protean: cannot create %s: %s\n", folder.write_dir.string().c_str(), ec.message().c_str());
+      return std::nullopt;
+    }
+    folder.write_lock = sim::FolderLock::try_lock(folder.write_dir, &holder);
+  }
+  return folder;
+}
+
+/// Undoes what taking the folder did, when the run does not happen.
+void give_back(OutputFolder& folder) {
+  std::error_code ec;
+  if (folder.replacing()) std::filesystem::remove_all(folder.write_dir, ec);
+  if (folder.created) std::filesystem::remove_all(folder.out, ec);
 }
 
 int run(const RunCommandOptions& options) {
@@ -91,16 +161,18 @@ int run(const RunCommandOptions& options) {
     return kExitBadInput;
   }
 
+  // The folder is taken (locked, checked) before anything is written into it.
+  auto folder = take_output_folder(options.out_dir.empty() ? default_out_dir(scenario.name) : options.out_dir,
+                                   options.overwrite);
+  if (!folder) return kExitBadInput;
   sim::RunOptions run_options;
-  run_options.out_dir = options.out_dir.empty() ? default_out_dir(scenario.name) : options.out_dir;
-  const bool existed = std::filesystem::exists(run_options.out_dir);
+  run_options.out_dir = folder->write_dir;
   try {
     sim::prepare_run_folder(run_options.out_dir);
     sim::check_free_space(run_options.out_dir, sim::estimated_output_bytes(scenario));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "protean: %s\n", e.what());
-    std::error_code ec;
-    if (!existed) std::filesystem::remove(run_options.out_dir, ec);  // only if still empty
+    give_back(*folder);
     return kExitBadInput;
   }
 
@@ -139,6 +211,11 @@ int run(const RunCommandOptions& options) {
     // summary.json (or the baseline's files) could not be written.
     std::fprintf(stderr, "protean: the run's results could not be written: %s; nothing in %s is complete\n", e.what(),
                  run_options.out_dir.string().c_str());
+    if (folder->replacing()) {
+      std::error_code ec;
+      std::filesystem::remove_all(folder->write_dir, ec);
+      std::fprintf(stderr, "protean: the old run in %s is kept\n", folder->out.string().c_str());
+    }
     return kExitRunFailed;
   }
   g_running.store(nullptr);
@@ -167,14 +244,31 @@ int run(const RunCommandOptions& options) {
                            "to skip images)\n", e.what());
     }
   }
+  if (folder->replacing()) {
+    // The new run replaces the old one whole, and only if it ran to an end.
+    std::error_code ec;
+    if (result.status == sim::RunStatus::interrupted || result.status == sim::RunStatus::output_error) {
+      std::filesystem::remove_all(folder->write_dir, ec);
+      std::fprintf(stderr, "protean: the run did not finish (%s); the old run in %s is kept\n",
+                   std::string(sim::to_string(result.status)).c_str(), folder->out.string().c_str());
+    } else {
+      folder->write_lock->release();
+      try {
+        sim::replace_folder(folder->out, folder->write_dir);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "protean: %s; the new run is in %s\n", e.what(), folder->write_dir.string().c_str());
+        return kExitInternalError;
+      }
+    }
+  }
   if (!options.quiet) {
     std::printf("%s: %s, %.1f s simulated in %.2f s (%.0fx real time), %lld laps -> %s\n",
                 scenario.name.c_str(), std::string(sim::to_string(result.status)).c_str(),
                 result.sim_time_s, result.wall_time_s, result.real_time_factor(),
-                static_cast<long long>(result.laps_completed), run_options.out_dir.string().c_str());
+                static_cast<long long>(result.laps_completed), folder->out.string().c_str());
     if (!result.message.empty()) std::printf("  %s\n", result.message.c_str());
   }
-  if (result.status == sim::RunStatus::output_error) {
+  if (result.status == sim::RunStatus::output_error && !folder->replacing()) {
     std::fprintf(stderr, "protean: %s; the run stopped and nothing in %s is complete\n", result.message.c_str(),
                  run_options.out_dir.string().c_str());
   }
@@ -196,6 +290,8 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("--plugin", options->plugins, "load avoiders or sensor filters from a shared library (repeatable)");
   sub->add_flag("--quiet,-q", options->quiet, "no progress bar, no summary line");
   sub->add_flag("--no-render", options->no_render, "do not render images (sets output.render=false)");
+  sub->add_flag("--overwrite", options->overwrite,
+                "replace a run already in --out: the new one is written beside it and takes its place when it ends");
   sub->add_flag("--frames", options->frames, "write 3D frames/000000.png ... (sets output.frames)");
   sub->add_flag("--video", options->video, "assemble video.mp4 with ffmpeg (sets output.video)");
   sub->add_option("--fps", options->fps, "frames per simulated second (sets output.frame_rate_hz)")->check(CLI::Range(1, 1000));

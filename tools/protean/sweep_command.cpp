@@ -14,6 +14,7 @@
 #include "sim/scenario/sweep_spec.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/job_pool.hpp"
+#include "tools/protean/output_lock.hpp"
 #include "tools/protean/sweep_plot.hpp"
 #include "tools/protean/sweep_table.hpp"
 
@@ -76,6 +77,9 @@ int sweep_command(const SweepOptions& options) {
   }
   const fs::path out = options.out_dir.empty() ? fs::path("runs") / fs::path(options.sweep_file).stem()
                                                : fs::path(options.out_dir);
+  // One sweep at a time in a folder (its runs are written by its own children).
+  const auto lock = lock_output_folder(out);
+  if (!lock) return kExitBadInput;
   const fs::path record_file = out / "sweep.json";
   if (std::ifstream existing{record_file}) {
     try {
@@ -109,7 +113,8 @@ int sweep_command(const SweepOptions& options) {
       continue;
     }
     Job job;
-    job.arguments = {"run", spec.scenario_file.string(), "--quiet", "--no-render", "--out", dir.string(),
+    // Only unfinished runs run again: an interrupted one is replaced whole.
+    job.arguments = {"run", spec.scenario_file.string(), "--quiet", "--no-render", "--overwrite", "--out", dir.string(),
                      "--progress-file", (out / "runs" / (run.name() + ".progress")).string()};
     for (const auto& o : run.overrides) job.arguments.insert(job.arguments.end(), {"--set", o});
     job.progress_file = (out / "runs" / (run.name() + ".progress")).string();

@@ -24,6 +24,7 @@
 #include "sim/scenario/sweep_spec.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/job_pool.hpp"
+#include "tools/protean/output_lock.hpp"
 
 namespace protean::tools {
 
@@ -121,12 +122,9 @@ int table1(const Table1Options& options) {
     std::fprintf(stderr, "protean: %s\n", e.what());
     return kExitBadInput;
   }
+  const auto lock = lock_output_folder(out);
+  if (!lock) return kExitBadInput;
   std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) {
-    std::fprintf(stderr, "protean: cannot create %s: %s\n", out.string().c_str(), ec.message().c_str());
-    return kExitBadInput;
-  }
 
   std::vector<Row> rows;
   std::vector<Job> jobs;
@@ -137,7 +135,7 @@ int table1(const Table1Options& options) {
     const fs::path dir = out / name;
     Job job;
     // Runs draw nothing: the table draws each case's first laps itself at the end.
-    job.arguments = {"run", options.world, "--quiet", "--no-render", "--out", dir.string(), "--progress-file",
+    job.arguments = {"run", options.world, "--quiet", "--no-render", "--overwrite", "--out", dir.string(), "--progress-file",
                      (out / (name + ".progress")).string()};
     for (const auto& s : common) job.arguments.insert(job.arguments.end(), {"--set", s});
     for (const auto& s : sets) job.arguments.insert(job.arguments.end(), {"--set", s});
