@@ -10,7 +10,15 @@
 namespace protean::controllers {
 
 enum class FtoSourceKind { cat_map, cat_map_lattice, mt19937, scripted };
+/// centred: the paper's (the segment's centre on the robot's heading); offset: the same
+/// with the tie rule `source` (the placement of earlier versions, kept for old files).
 enum class FtoPlacement { offset, centred };
+/// Which of a centred segment's two tied ends the avoider is led to: the side the source
+/// draws with the times, always left or right, or alternately.
+enum class FtoTieRule { source, left, right, alternate };
+/// Where the segment stays while active: fixed in the world where it appeared, or carried
+/// along with the robot (its position, not its turning: "in the robot's mind").
+enum class FtoFrame { world, robot };
 
 /// An FTO with a fixed shape and schedule (the paper's figures 1-3).
 struct ScriptedFtoConfig {
@@ -25,10 +33,13 @@ struct FtoConfig {
   Eigen::Vector2d seed_xy{0.18, 0.35};       ///< cat-map initial state in (0,1)^2 (paper's seeds)
   Eigen::Vector2d t_s_range_s{2.0, 20.0};    ///< [t_s,min, t_s,max] (s), paper case 1
   Eigen::Vector2d t_a_range_s{0.3, 2.5};     ///< [t_a,min, t_a,max] (s), paper case 1
-  double appear_distance_m = 0.35;           ///< segment centre ahead of the robot (m), < sensor range
+  std::optional<double> appear_distance_m;   ///< segment centre ahead of the robot (m); empty: the sensor's range
   double thickness_m = 0.01;                 ///< the "very thin rectangle" (m)
-  FtoPlacement placement = FtoPlacement::offset;  ///< offset: side from the source; centred: paper
-  double side_offset_m = 0.05;               ///< lateral shift that makes the dodge side (m)
+  FtoPlacement placement = FtoPlacement::centred;
+  FtoTieRule tie_rule = FtoTieRule::source;
+  double side_offset_m = 0.05;               ///< lateral nudge that breaks the tie between the ends (m)
+  double tie_tilt_deg = 10.0;                ///< turn of the segment that puts the chosen end farther ahead (deg)
+  FtoFrame frame = FtoFrame::world;
   std::optional<double> length_speed_mps;    ///< v in l = 2 v t_a; empty: the cruise speed
   std::vector<ScriptedFtoConfig> scripted;   ///< used when source is scripted
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "controllers/geometry/ray_cast.hpp"
 
@@ -38,12 +39,30 @@ FtoInjector::FtoInjector(const FtoConfig& config, double speed_mps, double corri
   schedule_.emplace(make_fto_source(config_, seed));
 }
 
-void FtoInjector::place(const ScheduledFto& fto, const FilterContext& context) {
+int FtoInjector::dodge_side(const ScheduledFto& fto) const {
+  if (config_.placement == FtoPlacement::offset) return static_cast<int>(fto.times.side);
+  switch (config_.tie_rule) {
+    case FtoTieRule::source: return static_cast<int>(fto.times.side);
+    case FtoTieRule::left: return 1;
+    case FtoTieRule::right: return -1;
+    case FtoTieRule::alternate: return fto.index % 2 == 1 ? 1 : -1;
+  }
+  return 1;
+}
+
+void FtoInjector::place(const ScheduledFto& fto, const FilterContext& context, double max_range_m) {
   const Eigen::Vector2d heading = context.pose.heading();
   const Eigen::Vector2d left(-heading.y(), heading.x());
-  const int side = static_cast<int>(fto.times.side);
-  Eigen::Vector2d centre = context.pose.position_m() + config_.appear_distance_m * heading;
-  if (config_.placement == FtoPlacement::offset) centre -= side * config_.side_offset_m * left;
+  const int side = dodge_side(fto);
+  // Centred on the heading, where an obstacle enters the field of view; nudged away from
+  // the chosen side, so that end is the nearer one when both are in view, and turned so
+  // that end is farther ahead: a segment longer than the sensor sees shows the avoider
+  // only where it leaves the range circle, and of those two ends the one farther ahead is
+  // the nearer to the goal (TangentBug's heuristic), whatever the nudge.
+  const Eigen::Vector2d centre = context.pose.position_m() + config_.appear_distance_m.value_or(max_range_m) * heading -
+                                 side * config_.side_offset_m * left;
+  const double tilt_rad = config_.tie_tilt_deg * std::numbers::pi / 180.0;
+  const Eigen::Vector2d along = std::cos(tilt_rad) * left + side * std::sin(tilt_rad) * heading;  // a -> b
   const double half_length = speed_mps_ * fto.times.t_a;  // l / 2 = v t_a
   FtoRecord record;
   record.index = fto.index;
@@ -52,11 +71,19 @@ void FtoInjector::place(const ScheduledFto& fto, const FilterContext& context) {
   record.tau_s = fto.tau_s;
   record.placed_s = context.t_s;
   record.side = side;
-  record.a_m = centre - half_length * left;
-  record.b_m = centre + half_length * left;
+  record.a_m = centre - half_length * along;
+  record.b_m = centre + half_length * along;
   record.polygon_m = geometry::thin_rectangle(record.a_m, record.b_m, config_.thickness_m);
   records_.push_back(std::move(record));
   active_record_ = records_.size() - 1;
+  placed_from_m_ = context.pose.position_m();
+}
+
+void FtoInjector::carry_along(FtoRecord& record, const FilterContext& context) {
+  // Translated with the robot since it appeared, its orientation kept: turning does not
+  // turn it (a segment that turned with the robot would stay ahead whatever it did).
+  const Eigen::Vector2d moved = context.pose.position_m() - placed_from_m_;
+  record.polygon_m = geometry::thin_rectangle(record.a_m + moved, record.b_m + moved, config_.thickness_m);
 }
 
 void FtoInjector::inject(FtoRecord& record, const FilterContext& context, RangeScan& scan) {
@@ -91,8 +118,11 @@ void FtoInjector::apply(const FilterContext& context, RangeScan& scan) {
   if (schedule_) {
     const FtoSchedule::Change change = schedule_->update(context.t_s);
     if (change.vanished) active_record_.reset();
-    if (change.appeared) place(*change.appeared, context);
-    if (active_record_) inject(records_[*active_record_], context, scan);
+    if (change.appeared) place(*change.appeared, context, scan.max_range_m);
+    if (active_record_) {
+      if (config_.frame == FtoFrame::robot) carry_along(records_[*active_record_], context);
+      inject(records_[*active_record_], context, scan);
+    }
     return;
   }
   scripted_active_.clear();

@@ -4,11 +4,13 @@
 // min(real range, fictive range). The avoider is never told about FTOs: it sees rays.
 //
 // Placement: when F_j appears with the robot at x heading h (unit), the segment is
-// perpendicular to h, centred at x + appear_distance_m h + shift, of length 2 v t_a.
-// The dodge side comes from the source and is realised only through the geometry: in
-// `offset` placement the segment is shifted by side_offset_m away from the side the
-// robot should take, so that side's end is the nearer one; `centred` is the paper's
-// (no shift: the avoider breaks the tie). Scripted FTOs are fixed polygons.
+// perpendicular to h, centred at x + appear_distance_m h (default: the sensor's range,
+// where obstacles enter the field of view), of length 2 v t_a. Its two ends tie; the
+// tie rule picks the side the robot is led to (from the source, fixed, or alternating),
+// realised only through the geometry: the segment is nudged by side_offset_m away from
+// that side, so that end is the nearer one, and turned by tie_tilt_deg so that end is
+// farther ahead (what decides when the ends are beyond the sensor's range). In the robot frame the segment moves with
+// the robot's position while active. Scripted FTOs are fixed polygons.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -34,7 +36,9 @@ class FtoInjector final : public FtoFilter {
   void mark_active_avoided() override;
 
  private:
-  void place(const ScheduledFto& fto, const FilterContext& context);
+  int dodge_side(const ScheduledFto& fto) const;
+  void place(const ScheduledFto& fto, const FilterContext& context, double max_range_m);
+  void carry_along(FtoRecord& record, const FilterContext& context);
   void inject(FtoRecord& record, const FilterContext& context, RangeScan& scan);
 
   FtoConfig config_;
@@ -44,6 +48,7 @@ class FtoInjector final : public FtoFilter {
   std::vector<FtoRecord> records_;
   std::optional<std::size_t> active_record_;
   std::vector<std::size_t> scripted_active_;
+  Eigen::Vector2d placed_from_m_{0, 0};  ///< where the robot was when the active FTO appeared
 };
 
 }  // namespace protean::controllers

@@ -207,6 +207,13 @@ constexpr std::array<std::pair<FtoSourceKind, std::string_view>, 4> kFtoSources{
 
 constexpr std::array<std::pair<FtoPlacement, std::string_view>, 2> kFtoPlacements{{
     {FtoPlacement::offset, "offset"}, {FtoPlacement::centred, "centred"}}};
+constexpr std::array<std::pair<controllers::FtoTieRule, std::string_view>, 4> kFtoTieRules{{
+    {controllers::FtoTieRule::source, "source"},
+    {controllers::FtoTieRule::left, "left"},
+    {controllers::FtoTieRule::right, "right"},
+    {controllers::FtoTieRule::alternate, "alternate"}}};
+constexpr std::array<std::pair<controllers::FtoFrame, std::string_view>, 2> kFtoFrames{{
+    {controllers::FtoFrame::world, "world"}, {controllers::FtoFrame::robot, "robot"}}};
 
 void describe_fto(FieldVisitor& v, FtoConfig& f) {
   v.boolean("enabled", f.enabled, "inject fictive-temporary obstacles");
@@ -216,12 +223,25 @@ void describe_fto(FieldVisitor& v, FtoConfig& f) {
   v.vec2("seed_xy", f.seed_xy, open_unit_interval(), "cat-map initial state [x0, y0] in (0, 1)");
   v.vec2("t_s_range_s", f.t_s_range_s, non_negative(), "[t_s,min, t_s,max]: wait before each FTO (s)");
   v.vec2("t_a_range_s", f.t_a_range_s, positive(), "[t_a,min, t_a,max]: how long each stays (s)");
-  v.number("appear_distance_m", f.appear_distance_m, positive(),
-           "segment centre ahead of the robot; less than sensor.max_range_m (m)");
+  v.optional_number("appear_distance_m", f.appear_distance_m, positive(),
+                    "segment centre ahead of the robot, at most sensor.max_range_m (m); null: the sensor's range, "
+                    "where an obstacle enters the field of view");
   v.number("thickness_m", f.thickness_m, positive(), "thickness of the thin rectangle (m)");
   v.enumeration("placement", f.placement, kFtoPlacements,
-                "offset: shifted sideways so the dodge side comes from the source; centred: the paper's");
-  v.number("side_offset_m", f.side_offset_m, non_negative(), "sideways shift in offset placement (m)");
+                "centred: the paper's, the segment's centre on the heading, the tie between its ends broken by "
+                "tie_rule; offset: the same with tie_rule source (earlier files)");
+  v.enumeration("tie_rule", f.tie_rule, kFtoTieRules,
+                "which end the avoider is led to: source (the side drawn with the times: chaotic), left, right, "
+                "alternate");
+  v.number("side_offset_m", f.side_offset_m, non_negative(),
+           "sideways nudge of the segment away from the chosen side that breaks the tie: about one ray spacing "
+           "at the range (m)");
+  v.number("tie_tilt_deg", f.tie_tilt_deg, between(0.0, 45.0),
+           "turn of the segment about its centre that puts the chosen end farther ahead: with a segment longer "
+           "than the sensor sees, the ends the avoider finds are where it leaves the range, and the one farther "
+           "ahead is nearer the goal (deg)");
+  v.enumeration("frame", f.frame, kFtoFrames,
+                "world: fixed where it appeared; robot: carried along with the robot's position while active");
   v.optional_number("length_speed_mps", f.length_speed_mps, positive(),
                     "v in the length l = 2 v t_a (m/s); null: controller.cruise_speed_mps");
   v.list_of("scripted", "fixed FTOs, used when source is scripted", f.scripted,
@@ -323,10 +343,10 @@ void describe(FieldVisitor& v, Scenario& s) {
   check_rate_divides(v, "controller.rate_hz", s.controller.rate_hz, physics_hz);
   check_rate_divides(v, "output.trajectory_rate_hz", s.output.trajectory_rate_hz, physics_hz);
   check_rate_divides(v, "output.frame_rate_hz", s.output.frame_rate_hz, physics_hz);
-  if (s.fto.appear_distance_m >= s.sensor.max_range_m) {
+  if (s.fto.appear_distance_m && *s.fto.appear_distance_m > s.sensor.max_range_m) {
     v.fail("fto.appear_distance_m",
-           "less than sensor.max_range_m (" + format_number(s.sensor.max_range_m) + " m), or the robot never sees the FTO",
-           format_number(s.fto.appear_distance_m));
+           "at most sensor.max_range_m (" + format_number(s.sensor.max_range_m) + " m), or the robot never sees the FTO",
+           format_number(*s.fto.appear_distance_m));
   }
   if (!inside(s.workspace, s.robot.start_position_m)) {
     v.fail("robot.start.position_m", workspace_text(s.workspace), pair_text(s.robot.start_position_m));

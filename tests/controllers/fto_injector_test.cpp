@@ -1,8 +1,10 @@
 #include "controllers/fto/fto_injector.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 using namespace protean::controllers;
 using Catch::Matchers::WithinAbs;
@@ -34,29 +36,118 @@ TEST_CASE("an inactive FTO changes nothing", "[controllers][fto]") {
   CHECK_FALSE(injector.active_index());
 }
 
-TEST_CASE("an active FTO is a thin perpendicular segment of length 2 v t_a ahead", "[controllers][fto]") {
-  FtoConfig config;
-  config.placement = FtoPlacement::centred;
+TEST_CASE("an active FTO is a thin perpendicular segment of length 2 v t_a at the sensor's range", "[controllers][fto]") {
+  FtoConfig config;  // centred, tie rule source: the first cat-map FTO dodges right
+  config.tie_tilt_deg = 0.0;  // perpendicular (the tilt has its own test)
   FtoInjector injector(config, 0.25, 0.24, 1);
   RangeScan scan = empty_scan();
   injector.apply({11.55, {1, 1, 0}, {11, 1}}, scan);
   REQUIRE(injector.active_index() == 1);
   const FtoRecord& fto = injector.records().at(0);
+  REQUIRE(fto.side == -1);
   CHECK_THAT((fto.b_m - fto.a_m).norm(), WithinAbs(2 * 0.25 * 2.236, 1e-9));
-  CHECK_THAT(fto.a_m.x(), WithinAbs(1.35, 1e-12));  // perpendicular to the heading (+x)
-  CHECK_THAT(fto.b_m.x(), WithinAbs(1.35, 1e-12));
-  CHECK_THAT(0.5 * (fto.a_m.y() + fto.b_m.y()), WithinAbs(1.0, 1e-12));  // centred
-  CHECK_THAT(scan.range_m[ahead(scan)], WithinAbs(0.35 - 0.5 * config.thickness_m, 1e-9));
+  CHECK_THAT(fto.a_m.x(), WithinAbs(1.5, 1e-12));  // perpendicular to the heading (+x), entering the view
+  CHECK_THAT(fto.b_m.x(), WithinAbs(1.5, 1e-12));
+  // Centred on the heading, nudged away from the chosen side (right: -y) by side_offset_m.
+  CHECK_THAT(0.5 * (fto.a_m.y() + fto.b_m.y()), WithinAbs(1.0 + config.side_offset_m, 1e-12));
+  CHECK_THAT(scan.range_m[ahead(scan)], WithinAbs(0.5 - 0.5 * config.thickness_m, 1e-9));
   CHECK(scan.range_m[0] == 0.5);  // behind: untouched
   CHECK(fto.in_way);               // it blocks the straight way to the goal
   CHECK_FALSE(fto.avoided);        // only the run knows whether the avoider reacted
   // Each ray reads min(real, fictive): a real obstacle nearer than the FTO stays.
   RangeScan compound = empty_scan();
   compound.range_m[ahead(compound)] = 0.2;
-  compound.range_m[ahead(compound) + 1] = 0.45;
+  compound.range_m[ahead(compound) + 1] = 0.499;
   injector.apply({11.60, {1, 1, 0}, {11, 1}}, compound);
   CHECK(compound.range_m[ahead(compound)] == 0.2);
-  CHECK(compound.range_m[ahead(compound) + 1] < 0.45);
+  CHECK(compound.range_m[ahead(compound) + 1] < 0.499);
+}
+
+TEST_CASE("appear_distance_m places the FTO nearer than the sensor's range", "[controllers][fto]") {
+  FtoConfig config;
+  config.appear_distance_m = 0.35;
+  config.tie_tilt_deg = 0.0;
+  FtoInjector injector(config, 0.25, 0.24, 1);
+  RangeScan scan = empty_scan();
+  injector.apply({11.55, {1, 1, 0}, {11, 1}}, scan);
+  REQUIRE(injector.active_index() == 1);
+  CHECK_THAT(injector.records().at(0).a_m.x(), WithinAbs(1.35, 1e-12));
+  CHECK_THAT(scan.range_m[ahead(scan)], WithinAbs(0.35 - 0.5 * config.thickness_m, 1e-9));
+}
+
+TEST_CASE("the tie tilt puts the chosen end farther ahead", "[controllers][fto]") {
+  for (const FtoTieRule rule : {FtoTieRule::left, FtoTieRule::right}) {
+    FtoConfig config;  // tie_tilt_deg 10
+    config.tie_rule = rule;
+    FtoInjector injector(config, 0.25, 0.24, 1);
+    RangeScan scan = empty_scan();
+    injector.apply({11.55, {1, 1, 0}, {11, 1}}, scan);  // heading +x: left is +y
+    REQUIRE(injector.active_index() == 1);
+    const FtoRecord& fto = injector.records().at(0);
+    const Eigen::Vector2d& chosen = fto.side == 1 ? (fto.a_m.y() > fto.b_m.y() ? fto.a_m : fto.b_m)
+                                                  : (fto.a_m.y() < fto.b_m.y() ? fto.a_m : fto.b_m);
+    const Eigen::Vector2d& other = &chosen == &fto.a_m ? fto.b_m : fto.a_m;
+    CHECK(fto.side == (rule == FtoTieRule::left ? 1 : -1));
+    const double half_length = 0.25 * 2.236;
+    CHECK_THAT(chosen.x() - other.x(), WithinAbs(2 * half_length * std::sin(10.0 * std::numbers::pi / 180), 1e-9));
+    CHECK_THAT((fto.b_m - fto.a_m).norm(), WithinAbs(2 * half_length, 1e-9));          // still 2 v t_a long
+    CHECK_THAT(0.5 * (fto.a_m.x() + fto.b_m.x()), WithinAbs(1.5, 1e-12));             // centred at the range
+  }
+}
+
+TEST_CASE("the tie rule chooses the side the centred segment leads to", "[controllers][fto]") {
+  // Side of the first four cat-map FTOs under each rule; the segment is nudged away from it.
+  auto sides = [](FtoTieRule rule) {
+    FtoConfig config;
+    config.tie_rule = rule;
+    config.t_s_range_s = {0.5, 0.5};  // at least twelve FTOs in the first 30 s
+    config.t_a_range_s = {1.0, 2.0};
+    FtoInjector injector(config, 0.25, 0.24, 1);
+    for (int k = 0; k < 20 * 30; ++k) {
+      RangeScan scan = empty_scan();
+      injector.apply({k / 20.0, {1, 1, 0}, {11, 1}}, scan);
+    }
+    std::vector<int> result;
+    for (const FtoRecord& r : injector.records()) {
+      CHECK_THAT(0.5 * (r.a_m.y() + r.b_m.y()), WithinAbs(1.0 - r.side * config.side_offset_m, 1e-12));
+      result.push_back(r.side);
+    }
+    REQUIRE(result.size() >= 12);
+    result.resize(12);
+    return result;
+  };
+  const std::vector<int> left = sides(FtoTieRule::left);
+  const std::vector<int> right = sides(FtoTieRule::right);
+  const std::vector<int> alternate = sides(FtoTieRule::alternate);
+  CHECK(std::count(left.begin(), left.end(), 1) == 12);
+  CHECK(std::count(right.begin(), right.end(), -1) == 12);
+  for (std::size_t i = 0; i < alternate.size(); ++i) CHECK(alternate[i] == (i % 2 == 0 ? 1 : -1));
+  // source: the side the generator draws with the times, both ways.
+  const std::vector<int> source = sides(FtoTieRule::source);
+  CHECK(source.front() == -1);
+  CHECK(std::count(source.begin(), source.end(), 1) > 0);
+  CHECK(std::count(source.begin(), source.end(), -1) > 0);
+}
+
+TEST_CASE("frame robot carries the segment along with the robot's position", "[controllers][fto]") {
+  for (const FtoFrame frame : {FtoFrame::world, FtoFrame::robot}) {
+    FtoConfig config;
+    config.frame = frame;
+    config.tie_tilt_deg = 0.0;
+    FtoInjector injector(config, 0.25, 0.24, 1);
+    RangeScan scan = empty_scan();
+    injector.apply({11.55, {1, 1, 0}, {11, 1}}, scan);
+    RangeScan later = empty_scan();
+    injector.apply({11.60, {1.2, 1, 0.1}, {11, 1}}, later);  // 0.2 m on, turned a little
+    const double reading = later.range_m[ahead(later)];
+    if (frame == FtoFrame::world) {
+      CHECK(reading < 0.33);  // the segment stayed at x = 1.5: nearer now
+    } else {
+      // Moved with the robot, not turned with it: at x = 1.7, seen 0.1 rad off its normal.
+      CHECK_THAT(reading, WithinAbs((0.5 - 0.5 * config.thickness_m) / std::cos(0.1), 1e-3));
+    }
+    CHECK_THAT(injector.records().at(0).a_m.x(), WithinAbs(1.5, 1e-12));  // ftos.csv: where it appeared
+  }
 }
 
 TEST_CASE("offset placement shifts the segment away from the dodge side", "[controllers][fto]") {
