@@ -22,6 +22,7 @@ add_library(protean_sim
   metrics/command_tracker.cpp
   metrics/cross_section.cpp
   metrics/fto_intervals.cpp
+  metrics/fto_response.cpp
   metrics/run_metrics.cpp
   metrics/slip_statistics.cpp
   metrics/statistics.cpp

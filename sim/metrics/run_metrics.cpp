@@ -118,6 +118,15 @@ RunMetrics compute_run_metrics(const Scenario& scenario, const RunRecord& record
   m.slip_mean = record.slip.mean();
   m.slip_p95 = record.slip.quantile(0.95);
   m.slip_above_threshold_fraction = record.slip.fraction_above();
+  std::vector<double> speeds, dodges, turns;
+  for (const auto& r : record.fto_responses) {
+    speeds.push_back(r.mean_forward_mps / scenario.controller.cruise_speed_mps);
+    dodges.push_back(std::abs(r.sideways_m));
+    turns.push_back(r.max_heading_change_rad * 180.0 / std::numbers::pi);
+  }
+  m.fto_speed_ratio_median = quantile(speeds, 0.5);
+  m.fto_dodge_median_m = quantile(dodges, 0.5);
+  m.fto_heading_change_median_deg = quantile(turns, 0.5);
   m.tracking_error_mean_m = mean(record.tracking_errors_m);
   m.tracking_error_p95_m = quantile(record.tracking_errors_m, 0.95);
   return m;
@@ -160,6 +169,9 @@ nlohmann::ordered_json to_json(const RunMetrics& m) {
   j["slip_above_threshold_fraction"] = value(m.slip_above_threshold_fraction);
   j["tracking_error_mean_m"] = value(m.tracking_error_mean_m);
   j["tracking_error_p95_m"] = value(m.tracking_error_p95_m);
+  j["fto_speed_ratio_median"] = value(m.fto_speed_ratio_median);
+  j["fto_dodge_median_m"] = value(m.fto_dodge_median_m);
+  j["fto_heading_change_median_deg"] = value(m.fto_heading_change_median_deg);
   return j;
 }
 

@@ -9,6 +9,7 @@
 #include "controllers/fto/fto_filter.hpp"
 #include "controllers/mission/patrol_mission.hpp"
 #include "sim/metrics/adversary_observer.hpp"
+#include "sim/metrics/fto_response.hpp"
 #include "sim/metrics/slip_statistics.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -28,6 +29,7 @@ struct RunRecord {
   std::optional<double> min_clearance_m;       ///< least real range seen by the sensor
   SlipStatistics slip;                         ///< |slip ratio| of wheels on the ground, every step
   std::vector<double> tracking_errors_m;       ///< commanded vs real path, per window
+  std::vector<FtoResponse> fto_responses;      ///< how the robot answered each FTO
 };
 
 /// The FTO-free run of the same scenario, for the mission's overheads.
@@ -64,6 +66,9 @@ struct RunMetrics {
   std::optional<double> straight_median_s, straight_p90_s, straight_mean_s;
   std::optional<double> slip_mean, slip_p95, slip_above_threshold_fraction;
   std::optional<double> tracking_error_mean_m, tracking_error_p95_m;
+  /// Medians over the FTOs: mean forward speed while active as a share of the cruise
+  /// speed, |sideways| dodge when it vanished, largest heading change.
+  std::optional<double> fto_speed_ratio_median, fto_dodge_median_m, fto_heading_change_median_deg;
 };
 
 /// The observer settings the scenario's metrics ask for (sensing-rate samples).

@@ -9,6 +9,7 @@ std::string_view to_string(RunStatus status) {
     case RunStatus::physics_error: return "physics_error";
     case RunStatus::stuck: return "stuck";
     case RunStatus::unreachable: return "unreachable";
+    case RunStatus::left_workspace: return "left_workspace";
     case RunStatus::interrupted: return "interrupted";
     case RunStatus::output_error: return "output_error";
   }

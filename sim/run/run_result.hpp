@@ -14,6 +14,7 @@ enum class RunStatus {
   physics_error,     ///< non-finite or runaway state: the run stopped there
   stuck,             ///< no progress toward the waypoint for mission.stuck_timeout_s
   unreachable,       ///< the avoider went all the way round the obstacle in its way (no FTO involved)
+  left_workspace,    ///< the robot drove out of the workspace rectangle (an open one: no walls)
   interrupted,       ///< SIGINT/SIGTERM
   output_error,      ///< a file could not be written (disk full, folder gone): nothing is complete
 };

@@ -1,12 +1,14 @@
 #include "sim/run/simulation.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
 #include "controllers/core/plugin_registry.hpp"
 #include "sim/metrics/command_tracker.hpp"
+#include "sim/metrics/fto_response.hpp"
 #include "sim/run/atomic_file.hpp"
 #include "sim/run/trajectory_recorder.hpp"
 #include "sim/scenario/number_format.hpp"
@@ -28,6 +30,7 @@ controllers::GoToGoalConfig go_to_goal_of(const controllers::ControllerConfig& c
   config.cruise_speed_mps = c.cruise_speed_mps;
   config.heading_gain = c.heading_gain;
   config.max_yaw_rate_radps = c.max_yaw_rate_degps * kDegToRad;
+  config.max_accel_mps2 = c.max_accel_mps2;
   return config;
 }
 
@@ -43,14 +46,24 @@ void write_laps(const std::filesystem::path& dir, const std::vector<controllers:
   write_file_atomic(dir / "laps.csv", text);
 }
 
-void write_ftos(const std::filesystem::path& dir, const std::vector<controllers::FtoRecord>& records) {
-  std::string text = "index,t_s,t_a,tau_s,placed_s,side,x1_m,y1_m,x2_m,y2_m,in_way,avoided\n";
+void write_ftos(const std::filesystem::path& dir, const std::vector<controllers::FtoRecord>& records,
+                const std::vector<metrics::FtoResponse>& responses) {
+  std::string text = "index,t_s,t_a,tau_s,placed_s,side,x1_m,y1_m,x2_m,y2_m,in_way,avoided,"
+                     "mean_speed_mps,sideways_m,max_heading_change_deg\n";
   for (const auto& r : records) {
     text += std::to_string(r.index) + "," + scenario::format_number(r.t_s) + "," + scenario::format_number(r.t_a) +
             "," + scenario::format_number(r.tau_s) + "," + scenario::format_number(r.placed_s) + "," +
             std::to_string(r.side) + "," + scenario::format_number(r.a_m.x()) + "," +
             scenario::format_number(r.a_m.y()) + "," + scenario::format_number(r.b_m.x()) + "," +
-            scenario::format_number(r.b_m.y()) + "," + (r.in_way ? "1," : "0,") + (r.avoided ? "1" : "0") + "\n";
+            scenario::format_number(r.b_m.y()) + "," + (r.in_way ? "1," : "0,") + (r.avoided ? "1," : "0,");
+    const auto it = std::find_if(responses.begin(), responses.end(), [&](const auto& x) { return x.index == r.index; });
+    if (it != responses.end()) {
+      text += scenario::format_number(it->mean_forward_mps) + "," + scenario::format_number(it->sideways_m) + "," +
+              scenario::format_number(it->max_heading_change_rad * 180.0 / std::numbers::pi);
+    } else {
+      text += ",,";  // never seen active (it appeared on the run's last tick)
+    }
+    text += "\n";
   }
   write_file_atomic(dir / "ftos.csv", text);
 }
@@ -119,6 +132,7 @@ RunResult Simulation::run(const RunOptions& options) {
 
   // One trajectory row: the state after the step just taken.
   metrics::CommandTracker tracker(scenario_.metrics.tracking_window_s);
+  metrics::FtoResponseTracker responses;
   const double slip_threshold = scenario_.metrics.slip_threshold;
   auto sample = [&]() -> TrajectorySample {
     return {result.sim_time_s, robot.pose(), robot.body_velocity(), robot.wheel(WheelSide::left),
@@ -173,6 +187,16 @@ RunResult Simulation::run(const RunOptions& options) {
       }
       if (mission_.laps_completed() > laps_before) crossings.push_back(cross_section_.take_lap_crossing());
       if (mission_.finished()) break;
+      const auto& workspace = scenario_.workspace;
+      if (pose.x_m < workspace.min_m.x() || pose.y_m < workspace.min_m.y() || pose.x_m > workspace.max_m.x() ||
+          pose.y_m > workspace.max_m.y()) {
+        result.status = RunStatus::left_workspace;
+        result.message = "the robot left the workspace at (" + scenario::format_number(std::round(pose.x_m * 100) / 100) +
+                         ", " + scenario::format_number(std::round(pose.y_m * 100) / 100) + ") at t = " +
+                         scenario::format_number(std::round(t_s * 10) / 10) +
+                         " s (workspace.walls: true makes its border a wall)";
+        break;
+      }
       if (mission_.time_without_progress_s(t_s) > scenario_.mission.stuck_timeout_s) {
         result.status = RunStatus::stuck;
         result.message = "no progress toward waypoint " + std::to_string(mission_.goal_index()) + " for " +
@@ -184,6 +208,7 @@ RunResult Simulation::run(const RunOptions& options) {
       const controllers::FilterContext context{t_s, pose, mission_.goal_m()};
       for (auto& filter : filters_) filter->apply(context, sensed);
       if (injector_->active_index()) fto_active_at_s = t_s;
+      responses.observe(injector_->active_index().value_or(0), pose, robot.body_velocity().forward_mps);
       const controllers::DriveCommand request = avoider_->step(pose, sensed, mission_.goal_m(), t_s);
       if (avoider_->mode() != "to_goal") injector_->mark_active_avoided();
       if (const auto verdict = avoider_->unreachable(); verdict && verdict->at_s > verdict_at_s) {
@@ -267,7 +292,8 @@ RunResult Simulation::run(const RunOptions& options) {
     // A failed write leaves trajectory.csv.part: no reader takes it for a result.
     if (result.status != RunStatus::output_error) recorder.finish();
     write_laps(options.out_dir, mission_.laps(), crossings);
-    write_ftos(options.out_dir, injector_->records());
+    responses.finish();
+    write_ftos(options.out_dir, injector_->records(), responses.responses());
   } catch (const std::exception& e) {
     result.status = RunStatus::output_error;
     result.message = e.what();
@@ -276,6 +302,7 @@ RunResult Simulation::run(const RunOptions& options) {
   record_.ftos = injector_->records();
   record_.reach_errors_m = mission_.reach_errors_m();
   record_.tracking_errors_m = tracker.window_errors_m();
+  record_.fto_responses = responses.responses();
   result.ftos = static_cast<std::int64_t>(injector_->records().size());
   return result;
 }

@@ -6,6 +6,7 @@
 #include "sim/metrics/adversary_observer.hpp"
 #include "sim/metrics/cross_section.hpp"
 #include "sim/metrics/fto_intervals.hpp"
+#include "sim/metrics/fto_response.hpp"
 #include "sim/metrics/paper_table1.hpp"
 #include "sim/metrics/statistics.hpp"
 
@@ -154,4 +155,30 @@ TEST_CASE("the streaming adversary equals the whole-track one: exact fractions a
   CHECK(*observer.straight_quantile_s(0.5) == *quantile(runs, 0.5));
   CHECK(*observer.straight_quantile_s(0.9) == *quantile(runs, 0.9));
   CHECK(*observer.straight_mean_s() == *mean(runs));
+}
+
+TEST_CASE("the response to each FTO: mean speed, sideways dodge, largest heading change", "[metrics]") {
+  FtoResponseTracker tracker;
+  // Heading +y at (1, 1); FTO 1 active for 5 ticks while the robot veers right on an
+  // arc, then none, then FTO 2 still active when the run ends.
+  tracker.observe(0, {1, 1, std::numbers::pi / 2}, 0.25);
+  const double yaws[] = {std::numbers::pi / 2, 1.3, 1.1, 0.9, 1.2};
+  const double xs[] = {1.0, 1.02, 1.06, 1.12, 1.15};
+  const double speeds[] = {0.25, 0.24, 0.22, 0.2, 0.24};
+  for (int k = 0; k < 5; ++k) tracker.observe(1, {xs[k], 1.0 + 0.05 * k, yaws[k]}, speeds[k]);
+  tracker.observe(0, {1.2, 1.3, 1.5}, 0.25);
+  tracker.observe(2, {1.2, 1.4, 0.0}, 0.1);
+  tracker.observe(2, {1.2, 1.6, 0.0}, 0.3);
+  tracker.finish();
+  REQUIRE(tracker.responses().size() == 2);
+  const FtoResponse& first = tracker.responses()[0];
+  CHECK(first.index == 1);
+  CHECK_THAT(first.mean_forward_mps, WithinAbs((0.25 + 0.24 + 0.22 + 0.2 + 0.24) / 5, 1e-12));
+  CHECK_THAT(first.sideways_m, WithinAbs(-0.15, 1e-12));  // 0.15 m to the right of +y, at its last tick
+  CHECK_THAT(first.max_heading_change_rad, WithinAbs(std::numbers::pi / 2 - 0.9, 1e-12));
+  const FtoResponse& second = tracker.responses()[1];
+  CHECK(second.index == 2);
+  CHECK_THAT(second.mean_forward_mps, WithinAbs(0.2, 1e-12));
+  CHECK_THAT(second.sideways_m, WithinAbs(0.2, 1e-12));  // heading +x, moved 0.2 m along +y: left
+  CHECK(second.max_heading_change_rad == 0.0);
 }

@@ -411,11 +411,28 @@ TEST_CASE("table1 repeats cases over seeds and takes another source and avoider"
   CHECK(run_protean("table1 --cases 9 --quiet --out '" + (fs::path(dir.path()) / "bad").string() + "'").exit_status == 2);
 }
 
+TEST_CASE("a robot that leaves an open workspace ends the run as left_workspace", "[cli][run]") {
+  // A fictive wall across a 0.8 m wide strip: any way round it leaves the strip.
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "run";
+  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --no-render --set fto.source=scripted "
+                                  "--set 'fto.scripted=[{polygon_m: [[0.4, 3], [1.6, 3], [1.6, 3.1], [0.4, 3.1]], "
+                                  "start_s: 0, active_s: 100}]' --set 'workspace.min_m=[0.6, 0]' --set "
+                                  "'workspace.max_m=[1.4, 12]' --set 'mission.waypoints_m=[[1, 1], [1, 11]]' --out '" +
+                                  out.string() + "'");
+  INFO(result.output);
+  CHECK(result.exit_status == 3);
+  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  CHECK(summary["status"] == "left_workspace");
+  CHECK_THAT(summary["message"].get<std::string>(), Catch::Contains("the robot left the workspace at"));
+  CHECK(summary["collisions"] == 0);
+}
+
 TEST_CASE("compare runs every scenario with every avoider into one table", "[cli][compare]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "cmp";
   const auto result = run_protean("compare '" + kWorlds + "/traps/u_facing.yaml' '" + kWorlds +
-                                  "/traps/closed_ring.yaml' --avoiders tangent_bug,bug0 --set mission.stuck_timeout_s=40 "
+                                  "/traps/closed_ring.yaml' --avoiders tangent_bug,bug0 --set mission.stuck_timeout_s=60 "
                                   "--quiet --out '" + out.string() + "'");
   INFO(result.output);
   REQUIRE(result.exit_status == 0);  // runs that end early are results, not failures

@@ -214,6 +214,8 @@ int table1(const Table1Options& options) {
       {"firing_fraction_ctr", "firing_fraction_ctr", 0, 3},
       {"straight_median_s", "straight_median_s", 0, 2},
       {"straight_time_fraction", "straight_time_fraction", 0, 3},
+      {"fto_speed_ratio_median", "fto_speed_ratio_median", 0, 2},
+      {"fto_dodge_median_m", "fto_dodge_median_m", 0, 3},
   };
   auto values_of = [&](const Row& row, const Column& column) {
     std::vector<std::optional<double>> values;
@@ -241,8 +243,9 @@ int table1(const Table1Options& options) {
     csv << "," << c.name << (options.repeat > 1 ? "," + c.name + "_std" : "");
   }
   md << " | MTBFTO measured (s) | lap time +% | path +% | CV error 1 s med/p90 (m) | CV error 2 s med/p90 (m) | "
-        "CV error 4 s med/p90 (m) | firing solution CV / CTR | straight run median (s) | time in aimable runs |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "CV error 4 s med/p90 (m) | firing solution CV / CTR | straight run median (s) | time in aimable runs | "
+        "speed during FTOs / cruise | sideways dodge (m) | collisions |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   csv << "\n";
   for (const auto& row : rows) {
     std::int64_t laps = 0;
@@ -277,7 +280,8 @@ int table1(const Table1Options& options) {
        << cell("cv_p90_1s_m", 3) << " | " << cell("cv_median_2s_m", 3) << " / " << cell("cv_p90_2s_m", 3) << " | "
        << cell("cv_median_4s_m", 3) << " / " << cell("cv_p90_4s_m", 3) << " | " << cell("firing_fraction_cv", 3)
        << " / " << cell("firing_fraction_ctr", 3) << " | " << cell("straight_median_s", 1) << " | "
-       << cell("straight_time_fraction", 3) << " |\n";
+       << cell("straight_time_fraction", 3) << " | " << cell("fto_speed_ratio_median", 2) << " | "
+       << cell("fto_dodge_median_m", 3) << " | " << collisions << " |\n";
   }
   double simulated_s = 0.0;
   std::int64_t steps = 0;
@@ -300,7 +304,9 @@ int table1(const Table1Options& options) {
          << " m over a whole " << sim::scenario::format_number(world.metrics.aim_s)
          << " s aim window (constant-velocity / constant-turn-rate predictor); straight runs: no heading change over "
          << sim::scenario::format_number(world.metrics.heading_change_threshold_deg) << " deg, 0.5 s or longer; aimable: "
-         << "at least the aim time.\n\n";
+         << "at least the aim time; speed during FTOs and sideways dodge: medians over the FTOs of the robot's mean "
+         << "forward speed while each was active and of its sideways displacement when it vanished (ftos.csv); "
+         << "collisions: over all the row's runs.\n\n";
   // Pictures: each case's first three laps (the paper's figures 7, 8, 10), and RMSD
   // against MTBFTO for the cases run.
   if (world.output.render) {
