@@ -60,6 +60,7 @@ set_tests_properties("sim: slow physics" PROPERTIES LABELS "slow")
 protean_add_test_binary(protean_scenario_run_tests
   scenarios/avoidance_test.cpp
   scenarios/trap_worlds_test.cpp
+  scenarios/zigzag_test.cpp
   support/run_process.cpp
 )
 target_link_libraries(protean_scenario_run_tests PRIVATE protean_sim)

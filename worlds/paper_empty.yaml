@@ -7,9 +7,13 @@ name: paper_empty
 description: "Case study 5.1: square patrol contour, no real obstacles, case-1 FTOs"
 seed: 1
 
+# The paper's 12 m x 12 m square is where its figures look; the plane goes on beyond it,
+# open (no walls): its FTOs push the robot up to v t_a,max (1.25 m in cases 5-8) off the
+# contour per dodge, so the workspace (outside which a run ends as left_workspace) has
+# 4 m more on every side. See docs/controllers.md, "Readings the paper leaves open".
 workspace:
-  min_m: [0, 0]
-  max_m: [12, 12]
+  min_m: [-4, -4]
+  max_m: [16, 16]
 
 ground:
   friction: 0.8
@@ -38,6 +42,14 @@ fto:
   seed_xy: [0.18, 0.35]
   t_s_range_s: [2, 20]
   t_a_range_s: [0.3, 2.5]
+  # The readings the paper leaves open (docs/controllers.md, "Readings the paper leaves
+  # open"): the segment enters the field of view at the sensor's range (the default of
+  # appear_distance_m), centred on the heading; the tie between its two equally near ends
+  # is broken by the chaotic generator itself (so allies can recompute the side too);
+  # the segment stays where it appeared in the world, like a real obstacle.
+  placement: centred
+  tie_rule: source
+  frame: world
 
 mission:
   waypoints_m: [[1, 1], [1, 11], [11, 11], [11, 1]]

@@ -7,7 +7,7 @@ version: 1
 name: paper_obstacles
 description: "Case study 5.2: square patrol contour with real obstacles, case-1 FTOs"
 seed: 1
-workspace: {min_m: [0, 0], max_m: [12, 12]}
+workspace: {min_m: [-4, -4], max_m: [16, 16]}  # open, as paper_empty.yaml
 ground: {friction: 0.8}
 robot:
   urdf: robots/patrol_bot.urdf
@@ -24,6 +24,7 @@ obstacles:
   - {type: mesh, name: block, file: meshes/unit_cube.obj, position_m: [7.8, 0.7], scale: 0.5}
 sensor: {ray_count: 72, fov_deg: 360, min_range_m: 0.02, max_range_m: 0.5, rate_hz: 20}
 controller: {avoider: tangent_bug, rate_hz: 20, cruise_speed_mps: 0.25}
-fto: {enabled: true, source: cat_map, seed_xy: [0.18, 0.35], t_s_range_s: [2, 20], t_a_range_s: [0.3, 2.5]}
+fto: {enabled: true, source: cat_map, seed_xy: [0.18, 0.35], t_s_range_s: [2, 20], t_a_range_s: [0.3, 2.5],
+      placement: centred, tie_rule: source, frame: world}  # as paper_empty.yaml
 mission: {waypoints_m: [[1, 1], [1, 11], [11, 11], [11, 1]], loop: true, laps: 1}
 metrics: {cross_section_point_m: [4, 1], cross_section_axis: x}

@@ -18,6 +18,9 @@ constexpr double kMinFreeM = 0.15;          ///< an arc must be free this far: r
 constexpr double kGuardMarginM = 0.05;      ///< free beyond the speed guard's stop distance: not a crawl (m)
 constexpr double kArcClearanceShare = 0.8;  ///< an arc must keep this share of the clearance from every hit
 constexpr int kArcFan = 24;                 ///< candidate yaw rates between the limits
+constexpr double kTurnInPlaceRad = 0.8;     ///< following: above this heading error, turn on the spot...
+constexpr double kSweptTurnRad = 0.3;       ///< ...unless a swept turn is clear; tried above this error
+constexpr double kSweptLagShare = 0.7;      ///< a swept turn is checked clear also at this share of its yaw rate
 constexpr double kTrackM = 0.1;             ///< the followed point moves less than this between ticks
 constexpr double kGapM = 0.02;              ///< another obstacle this much nearer takes over
 constexpr double kReattachM = 0.15;         ///< after a vanish, what is left within clearance + this is followed
@@ -191,13 +194,36 @@ std::optional<FollowStep> BoundaryFollower::step(const Pose2& pose, const ScanPo
       std::clamp(config_.follow_gain * (d - config_.clearance_m), -kMaxCorrectionRad, kMaxCorrectionRad);
   const double tangent = std::atan2(travel.y(), travel.x()) + obstacle_side * correction;
   const GoToGoalConfig& steering = config_.steering;
+  const double required_m = required_clearance_m(points, x);
+  const double nearest_m = nearest_hit_distance(points, x);
   // Heading control toward `heading`, with a feed-forward yaw rate scaled by the speed.
   auto steer = [&](double heading, double feed_forward_per_m) {
     const double error = wrap_angle(heading - pose.yaw_rad);
     DriveCommand command;
-    if (std::abs(error) < steering.turn_in_place_rad) {
-      command.v_mps = steering.cruise_speed_mps * std::cos(error) * std::cos(error);
+    result.swept = false;
+    if (std::abs(error) >= kSweptTurnRad && nearest_m >= config_.clearance_m) {
+      // Far off, with room all round: a swept turn, at the fastest speed whose arc through
+      // the whole heading error (and room to stop beyond) keeps the clearance share from
+      // every hit. (Already within the clearance, in a corner or a gap, the turn is
+      // careful: slow, or on the spot.)
+      for (const double share : {1.0, 0.5}) {
+        const DriveCommand swept{share * steering.cruise_speed_mps, std::copysign(steering.max_yaw_rate_radps, error)};
+        const double arc_m = swept.v_mps / std::abs(swept.omega_radps) * std::abs(error);
+        const double needed_m = std::min(arc_m + kMinFreeM, kArcLookaheadM);
+        // The whole clearance (not the share a careful turn may use: a swept turn must not
+        // carry the robot into a pocket it cannot keep its clearance in), and on the wider
+        // arc of a turn that lags the command too.
+        const DriveCommand lagging{swept.v_mps, kSweptLagShare * swept.omega_radps};
+        if (free_length(pose, points, swept, config_.clearance_m) >= needed_m &&
+            free_length(pose, points, lagging, config_.clearance_m) >= needed_m) {
+          result.swept = true;
+          return swept;
+        }
+      }
     }
+    // Slower the more the heading is off (a boundary is hugged, not swept past); on the
+    // spot when far off with no clear arc (a wall just ahead, a concave corner).
+    if (std::abs(error) < kTurnInPlaceRad) command.v_mps = steering.cruise_speed_mps * std::cos(error) * std::cos(error);
     command.omega_radps = std::clamp(feed_forward_per_m * command.v_mps + steering.heading_gain * error,
                                      -steering.max_yaw_rate_radps, steering.max_yaw_rate_radps);
     return command;
@@ -205,7 +231,6 @@ std::optional<FollowStep> BoundaryFollower::step(const Pose2& pose, const ScanPo
   // Round a convex boundary the path is an arc of radius (boundary radius + distance):
   // turn at the rate that arc needs, or the robot drifts out of range of a wall's end.
   const double curvature = std::isfinite(radius_m) ? obstacle_side / (radius_m + d) : 0.0;
-  const double required_m = required_clearance_m(points, x);
   auto free_along = [&](double heading) {
     return free_arc_length(points, {x, heading, 0.0, kArcLookaheadM}, required_m);
   };
@@ -232,10 +257,11 @@ std::optional<FollowStep> BoundaryFollower::step(const Pose2& pose, const ScanPo
       escaping_ = false;
     } else {
       result.command = {0.0, -obstacle_side * config_.steering.max_yaw_rate_radps};
+      result.swept = false;
       return result;
     }
   }
-  result.command = safe_command(pose, points, command, obstacle_side, required_m);
+  result.command = result.swept ? command : safe_command(pose, points, command, obstacle_side, required_m);
   escaping_ = result.command.v_mps <= 0.0 && command.v_mps > 0.0;
   return result;
 }

@@ -34,6 +34,7 @@ struct FollowStep {
   std::optional<std::size_t> ray;    ///< the ray that sees it; empty when it is out of view (remembered)
   bool corner = false;               ///< going round a convex corner or a wall's end
   bool vanished = false;             ///< the boundary followed a tick ago vanished; this is what is left
+  bool swept = false;                ///< a turn at speed whose whole arc was checked clear: brake only on that arc
 };
 
 class BoundaryFollower {

@@ -30,7 +30,7 @@ void BugAvoider::reset_goal() {
 
 DriveCommand BugAvoider::step(const Pose2& pose, const RangeScan& scan, const Eigen::Vector2d& goal_m, double) {
   to_world(pose, scan, points_);
-  return guard_speed(decide(pose, goal_m), pose, points_, speed_guard_for(config_.clearance_m));
+  return guard_speed(decide(pose, goal_m), pose, points_, speed_guard_for(config_.clearance_m, steering_.max_accel_mps2));
 }
 
 DriveCommand BugAvoider::decide(const Pose2& pose, const Eigen::Vector2d& goal_m) {

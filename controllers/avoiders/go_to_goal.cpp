@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace protean::controllers {
 
@@ -14,10 +15,14 @@ DriveCommand steer_toward(const Pose2& pose, const Eigen::Vector2d& target_m, co
   command.omega_radps = std::clamp(config.heading_gain * error_rad, -config.max_yaw_rate_radps,
                                    config.max_yaw_rate_radps);
   if (std::abs(error_rad) < config.turn_in_place_rad) {
-    // Slow down while the heading error is large and when the target is close.
-    const double alignment = std::cos(error_rad);
+    // Turn while driving: the forward arc through the target (tangent to the heading) has
+    // radius d / (2 sin|e|); at up to the cruise speed the robot can drive it as long as
+    // its turn rate allows, v <= omega_max R. Only a target behind is turned to on the spot.
+    const double sine = std::abs(std::sin(error_rad));
+    const double arc_speed = sine > 1e-9 ? config.max_yaw_rate_radps * distance_m / (2.0 * sine)
+                                         : std::numeric_limits<double>::infinity();
     const double approach = std::clamp(distance_m / config.slow_down_distance_m, 0.2, 1.0);
-    command.v_mps = config.cruise_speed_mps * speed_scale * alignment * alignment * approach;
+    command.v_mps = std::min(config.cruise_speed_mps * speed_scale * approach, arc_speed);
   }
   return command;
 }

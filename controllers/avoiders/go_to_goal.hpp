@@ -1,5 +1,6 @@
 #pragma once
-// Straight at the goal, no avoidance: turn toward it, drive when roughly facing it.
+// Straight at the goal, no avoidance: turn toward it while driving on, on the spot only
+// when it is behind.
 
 #include "controllers/core/avoider.hpp"
 
@@ -9,8 +10,9 @@ struct GoToGoalConfig {
   double cruise_speed_mps = 0.25;
   double heading_gain = 2.0;              ///< yaw rate per rad of heading error (1/s)
   double max_yaw_rate_radps = 1.57;
-  double turn_in_place_rad = 0.8;         ///< above this heading error, stop and turn
+  double turn_in_place_rad = 1.5707963267948966;  ///< above this heading error (the target behind), turn on the spot
   double slow_down_distance_m = 0.3;      ///< approach speed ramps down inside this
+  double max_accel_mps2 = 0.5;            ///< the acceleration limit: what braking can count on (m/s^2)
 };
 
 class GoToGoal final : public Avoider {

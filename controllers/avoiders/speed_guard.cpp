@@ -11,6 +11,7 @@ namespace protean::controllers {
 namespace {
 constexpr double kCreepRoomM = 0.02;    ///< room beyond the reflex distance a creep needs (m)
 constexpr double kTurnProbeRad = 0.1;   ///< how far a turn is tried ahead of time (rad)
+constexpr double kTurnMarginM = 0.03;   ///< standing still, a turn keeping the footprint this far from every hit (m)
 
 /// The least distance from the hits to the body's rectangle after turning `turn_rad`
 /// on the spot (about the axle).
@@ -49,47 +50,79 @@ double free_distance_ahead(const Pose2& pose, const ScanPoints& points, double h
   return free;
 }
 
-SpeedGuardConfig speed_guard_for(double clearance_m) {
+SpeedGuardConfig speed_guard_for(double clearance_m, double brake_mps2) {
   constexpr double kBodyShare = 0.7;  // the robot's circumscribed radius as a share of the clearance
   SpeedGuardConfig config;
   config.half_width_m = kBodyShare * clearance_m;
   config.stop_m = clearance_m - 0.02;
   config.slow_m = clearance_m + 0.1;
   config.too_close_m = kBodyShare * clearance_m + 0.02;
+  config.brake_mps2 = brake_mps2;
+  config.arc_room_m = clearance_m;
   return config;
 }
 
-DriveCommand guard_speed(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
-                         const SpeedGuardConfig& config) {
+namespace {
+
+std::optional<DriveCommand> reflex(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
+                                   const SpeedGuardConfig& config) {
   const Eigen::Vector2d x = pose.position_m();
   std::optional<Eigen::Vector2d> nearest;
   for (std::size_t i = 0; i < points.point_W.size(); ++i) {
     if (points.hit[i] && (!nearest || (points.point_W[i] - x).norm() < (*nearest - x).norm())) nearest = points.point_W[i];
   }
   if (nearest && (*nearest - x).norm() < config.too_close_m) {
-    // Creep the way, ahead or back, with more room in a body-wide corridor (not simply away
-    // from the nearest point: between two obstacles, backing off one can put the rear
-    // into the other); if neither has room, only turn, slowly.
+    // Creep the way, ahead or back, with more room in a corridor as wide as the body (not
+    // simply away from the nearest point: between two obstacles, backing off one can put
+    // the rear into the other; and not the guard's wider corridor, or the obstacle beside
+    // the robot that triggered the reflex blocks both ways); if neither has room, only
+    // turn, slowly.
     Pose2 reversed = pose;
     reversed.yaw_rad += std::numbers::pi;
-    const double ahead = free_distance_ahead(pose, points, config.half_width_m);
-    const double behind = free_distance_ahead(reversed, points, config.half_width_m);
+    const double body_corridor_m = config.body_half_width_m + kCreepRoomM;
+    const double ahead = free_distance_ahead(pose, points, body_corridor_m);
+    const double behind = free_distance_ahead(reversed, points, body_corridor_m);
     double v = 0.0;
     if (std::max(ahead, behind) > config.too_close_m + kCreepRoomM) v = ahead >= behind ? config.creep_mps : -config.creep_mps;
     double omega = std::clamp(command.omega_radps, -config.creep_yaw_rate_radps, config.creep_yaw_rate_radps);
-    // Turning swings the corners about the axle: not into a hit.
+    // Turning swings the corners about the axle: not into a hit. Standing still (no room
+    // either way), a turn that brings a corner nearer is still taken while the footprint
+    // keeps a margin from every hit, or the robot could stand for ever in a tight spot.
     const double now = footprint_clearance(pose, points, config, 0.0);
-    if (omega != 0.0 && footprint_clearance(pose, points, config, std::copysign(kTurnProbeRad, omega)) < now) {
-      omega = footprint_clearance(pose, points, config, -std::copysign(kTurnProbeRad, omega)) > now
+    const double enough = v == 0.0 ? std::min(now, kTurnMarginM) : now;
+    if (omega != 0.0 && footprint_clearance(pose, points, config, std::copysign(kTurnProbeRad, omega)) < enough) {
+      omega = footprint_clearance(pose, points, config, -std::copysign(kTurnProbeRad, omega)) >= enough
                   ? -std::copysign(config.creep_yaw_rate_radps, omega)
                   : 0.0;
     }
-    return {v, omega};
+    return DriveCommand{v, omega};
   }
+  return std::nullopt;
+}
+
+}  // namespace
+
+DriveCommand guard_speed(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
+                         const SpeedGuardConfig& config) {
+  if (const auto creep = reflex(command, pose, points, config)) return *creep;
   if (command.v_mps <= 0.0) return command;
   const double free = free_distance_ahead(pose, points, config.half_width_m);
   const double scale = std::clamp((free - config.stop_m) / (config.slow_m - config.stop_m), 0.0, 1.0);
   return {command.v_mps * scale, command.omega_radps};
+}
+
+DriveCommand guard_speed_on_arc(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
+                                const SpeedGuardConfig& config) {
+  if (const auto creep = reflex(command, pose, points, config)) return *creep;
+  if (command.v_mps <= 0.0) return command;
+  // Within the clearance of a hit (a gap, a corner) the corners' swing in a sharp turn
+  // matters: by the free distance straight ahead, as guard_speed.
+  if (nearest_hit_distance(points, pose.position_m()) < config.arc_room_m) return guard_speed(command, pose, points, config);
+  // Free along the arc in the body-wide band, less the margin the corridor stops at.
+  const geometry::Arc arc{pose.position_m(), pose.yaw_rad, command.omega_radps / command.v_mps, config.slow_m};
+  const double room = free_arc_length(points, arc, config.half_width_m) - (config.stop_m - config.half_width_m);
+  const double limit = std::sqrt(2.0 * config.brake_mps2 * std::max(0.0, room));
+  return {std::min(command.v_mps, limit), command.omega_radps};
 }
 
 }  // namespace protean::controllers

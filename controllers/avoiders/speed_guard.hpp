@@ -1,9 +1,12 @@
 #pragma once
-// The last word before a command leaves an avoider: forward speed limited by the free
-// distance ahead in a body-wide corridor, so a turn that cuts a corner slows and turns
-// instead of touching; and a reflex when an obstacle is already closer than the body
-// plus a margin on any side (a corner passed diagonally): creep the way with room,
-// turning slowly, and only the way the body's corners do not sweep into a hit.
+// The last word before a command leaves an avoider. Forward speed is limited either by
+// the free distance straight ahead in a body-wide corridor (boundary following, Bug:
+// a turn that cuts a corner slows and turns instead of touching), or by the braking
+// distance along the arc the command drives (motion to a goal or an obstacle's end: a
+// turn away from an obstacle ahead is driven at speed, a course into it brakes in time).
+// And a reflex when an obstacle is already closer than the body plus a margin on any
+// side (a corner passed diagonally): creep the way with room, turning slowly, and only
+// the way the body's corners do not sweep into a hit.
 
 #include "controllers/avoiders/scan_geometry.hpp"
 #include "controllers/core/types.hpp"
@@ -14,6 +17,8 @@ struct SpeedGuardConfig {
   double half_width_m = 0.2;  ///< body half-width plus margin (m)
   double stop_m = 0.2;        ///< free distance (from the centre) at which v drops to 0 (m)
   double slow_m = 0.35;       ///< free distance below which v is scaled down (m)
+  double brake_mps2 = 0.5;    ///< on an arc: the deceleration counted on (the acceleration limit) (m/s^2)
+  double arc_room_m = 0.3;    ///< on an arc only with no hit nearer than this (m)
   double too_close_m = 0.23;  ///< any hit nearer than this (from the centre) triggers the reflex (m)
   double creep_mps = 0.05;    ///< the reflex's speed away from the obstacle (m/s)
   double creep_yaw_rate_radps = 0.4;  ///< the reflex's yaw-rate limit (rad/s)
@@ -26,13 +31,21 @@ struct SpeedGuardConfig {
 };
 
 /// The guard of an avoider that keeps `clearance_m`: a body-wide corridor (0.7 x the
-/// clearance), stopping 2 cm inside the clearance, slowing from 0.1 m beyond it.
-SpeedGuardConfig speed_guard_for(double clearance_m);
+/// clearance), stopping 2 cm inside the clearance, slowing from 0.1 m beyond it; on an
+/// arc, braking at `brake_mps2` to stop where the corridor would.
+SpeedGuardConfig speed_guard_for(double clearance_m, double brake_mps2 = 0.5);
 
 /// The free distance along the robot's heading inside the corridor (max range if free).
 double free_distance_ahead(const Pose2& pose, const ScanPoints& points, double half_width_m);
 
+/// The reflex, then speed by the free distance straight ahead.
 DriveCommand guard_speed(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
                          const SpeedGuardConfig& config);
+
+/// The reflex, then speed by the braking distance along the command's arc: the fastest at
+/// which the robot can still stop before the body-wide band would come within the stop
+/// distance of a hit. With a hit nearer than `arc_room_m`, as guard_speed.
+DriveCommand guard_speed_on_arc(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
+                                const SpeedGuardConfig& config);
 
 }  // namespace protean::controllers

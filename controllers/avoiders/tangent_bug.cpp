@@ -9,6 +9,7 @@ constexpr double kHeuristicMarginM = 0.05;  ///< h must grow this much to call i
 constexpr double kJumpM = 0.15;             ///< range jump that marks an obstacle end
 constexpr double kCorridorShare = 0.8;      ///< corridor half-width as a share of the clearance
 constexpr double kImprovementM = 0.05;      ///< d_followed must fall this much to count as progress
+constexpr int kLocalMinimumTicks = 5;       ///< the heuristic must stay up this many control ticks
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 }  // namespace
 
@@ -16,12 +17,13 @@ TangentBug::TangentBug(const TangentBugConfig& config, const GoToGoalConfig& ste
     : config_(config),
       steering_(steering),
       follower_({config.clearance_m, config.follow_gain, steering}),
-      guard_(speed_guard_for(config.clearance_m)) {}
+      guard_(speed_guard_for(config.clearance_m, steering.max_accel_mps2)) {}
 
 void TangentBug::reset_goal() {
   mode_ = Mode::to_goal;
   committed_side_ = 0;
   best_heuristic_m_ = kInfinity;
+  rising_ticks_ = 0;
   d_reach_m_ = kInfinity;
   follower_.reset();
   forget_boundary();
@@ -39,13 +41,19 @@ std::string_view TangentBug::mode() const {
 
 DriveCommand TangentBug::step(const Pose2& pose, const RangeScan& scan, const Eigen::Vector2d& goal_m, double t_s) {
   to_world(pose, scan, points_);
-  return guard_speed(decide(pose, goal_m, t_s), pose, points_, guard_);
+  const DriveCommand d = decide(pose, goal_m, t_s);
+  // Following hugs a boundary: speed by what is straight ahead, but for a swept turn the
+  // follower found clear all along its arc. Motion to the goal or to an obstacle's end:
+  // by the braking distance on its arc, so a dodge is driven at speed.
+  const bool straight = mode_ == Mode::follow && !swept_;
+  return straight ? guard_speed(d, pose, points_, guard_) : guard_speed_on_arc(d, pose, points_, guard_);
 }
 
 void TangentBug::stop_following(int committed_side, bool forget_followed) {
   mode_ = Mode::to_goal;
   committed_side_ = committed_side;
   best_heuristic_m_ = kInfinity;
+  rising_ticks_ = 0;
   follower_.reset();
   if (forget_followed) forget_boundary();
 }
@@ -63,6 +71,7 @@ std::optional<DriveCommand> TangentBug::start_following(int side, const Pose2& p
     const auto step = follower_.step(pose, points_, candidate);
     if (!step) continue;
     mode_ = Mode::follow;
+    swept_ = step->swept;
     side_ = candidate;
     if (step->ray) d_followed_m_ = std::min(d_followed_m_, obstacle_closest_distance(points_, *step->ray, kJumpM, goal_m));
     // The loop is watched from the first following on: leaving for a point that turns out
@@ -86,6 +95,7 @@ std::optional<DriveCommand> TangentBug::keep_following(const Pose2& pose, const 
     stop_following(side_, true);
     return std::nullopt;
   }
+  swept_ = step->swept;
   if (step->vanished) {
     // Part of the followed obstacle was fictive: what was learnt of it goes (d_followed,
     // the loop), the way round stays.
@@ -136,6 +146,7 @@ DriveCommand TangentBug::decide(const Pose2& pose, const Eigen::Vector2d& goal_m
     mode_ = Mode::to_goal;
     committed_side_ = 0;
     best_heuristic_m_ = kInfinity;
+    rising_ticks_ = 0;
     return steer_toward(pose, goal_m, steering_);
   }
 
@@ -160,9 +171,13 @@ DriveCommand TangentBug::decide(const Pose2& pose, const Eigen::Vector2d& goal_m
     if (const auto command = start_following(side_, pose, goal_m, t_s)) return *command;
     return steer_toward(pose, goal_m, steering_);
   }
-  if (best_h > best_heuristic_m_ + kHeuristicMarginM) {
-    // A local minimum. Keep going round the way the robot already was: the new end may be
-    // on the far side.
+  // A local minimum: the heuristic of the best end has risen above the least it reached
+  // (going on would take the robot away from the goal), and stays up for a few ticks, not
+  // one tick's jitter of the ends as the rays see more of an obstacle coming into view.
+  const bool rising = best_h > best_heuristic_m_ + kHeuristicMarginM;
+  rising_ticks_ = rising ? rising_ticks_ + 1 : 0;
+  if (rising_ticks_ >= kLocalMinimumTicks) {
+    // Keep going round the way the robot already was: the new end may be on the far side.
     if (const auto command = start_following(mode_ == Mode::to_end ? side_ : best->obstacle_side, pose, goal_m, t_s)) {
       return *command;
     }
@@ -170,6 +185,9 @@ DriveCommand TangentBug::decide(const Pose2& pose, const Eigen::Vector2d& goal_m
   best_heuristic_m_ = std::min(best_heuristic_m_, best_h);
   mode_ = Mode::to_end;
   side_ = best->obstacle_side;
+  // One side per encounter: the way round chosen at first sight is kept until the goal
+  // is in clear view again (no pivoting from one end to the other as the view changes).
+  if (committed_side_ == 0) committed_side_ = side_;
   target_m_ = best->target_m;
   return steer_toward(pose, best->target_m, steering_);
 }

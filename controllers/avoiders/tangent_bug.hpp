@@ -17,8 +17,8 @@
 //   * when the robot comes back onto its own track heading the same way with no progress
 //     in d_followed since, it has been all the way round: the goal is unreachable
 //     (`unreachable()`), and it goes on following (the run decides).
-// Until the goal is in clear view again, motion to goal keeps to ends on the side it was
-// going round (no reversal).
+// The side is chosen once per encounter: until the goal is in clear view again, motion
+// to goal keeps to ends on the side it first went for or was going round (no reversal).
 
 #include <limits>
 #include <optional>
@@ -68,8 +68,10 @@ class TangentBug final : public Avoider {
   std::vector<ObstacleEnd> ends_;
   Mode mode_ = Mode::to_goal;
   int side_ = 1;
+  bool swept_ = false;  ///< the follower's last command was a swept turn checked clear on its arc
   int committed_side_ = 0;  ///< 0: free to choose; else only ends with this obstacle side
   double best_heuristic_m_ = std::numeric_limits<double>::infinity();
+  int rising_ticks_ = 0;  ///< control ticks the heuristic has stayed above its best
   double d_followed_m_ = std::numeric_limits<double>::infinity();
   double d_followed_at_anchor_m_ = std::numeric_limits<double>::infinity();  ///< when the loop was anchored
   double d_reach_m_ = std::numeric_limits<double>::infinity();

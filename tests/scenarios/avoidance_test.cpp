@@ -127,10 +127,10 @@ TEST_CASE("a 3-lap patrol with FTOs: laps done, every FTO logged, no collision, 
     }
     return worst;
   };
-  // Measured: 0.17 m with FTOs, below 0.1 m without (most FTOs vanish before the robot
-  // is round their end: see the README).
-  CHECK(max_offset(without) < 0.1);
-  CHECK(max_offset(with) > 0.12);
+  // Without FTOs the only offsets are the corners, cut by turning while driving.
+  WARN("largest offset from the contour: " << max_offset(with) << " m with FTOs, " << max_offset(without) << " m without");
+  CHECK(max_offset(without) < 0.15);
+  CHECK(max_offset(with) > 0.3);
   CHECK(max_offset(with) > 2.0 * max_offset(without));
   CHECK(with.result.sim_time_s > without.result.sim_time_s);
 }

@@ -15,9 +15,9 @@
 namespace protean::test {
 
 struct TrajectoryRow {
-  double t_s, x_m, y_m;
+  double t_s, x_m, y_m, yaw_rad, v_forward_mps;
   std::string mode;
-  int fto;
+  int fto;  ///< the active FTO's index, 0 for none
 };
 
 struct FinishedRun {
@@ -50,7 +50,8 @@ inline FinishedRun run_simulation(const sim::Scenario& scenario) {
   FinishedRun run;
   run.result = sim::run_scenario(scenario, simulation, options);
   for (const auto& cells : read_csv(dir.path() + "/trajectory.csv")) {
-    run.rows.push_back({std::stod(cells[0]), std::stod(cells[1]), std::stod(cells[2]), cells[22], std::stoi(cells[23])});
+    run.rows.push_back({std::stod(cells[0]), std::stod(cells[1]), std::stod(cells[2]), std::stod(cells[3]),
+                        std::stod(cells[4]), cells[22], std::stoi(cells[23])});
   }
   run.ftos = read_csv(dir.path() + "/ftos.csv");
   run.laps = read_csv(dir.path() + "/laps.csv");

@@ -4,6 +4,7 @@
 version: 1
 name: trap_pillar_field
 description: "Pillars on the patrol contour with case-1 FTOs, 2 laps"
+workspace: {min_m: [0, 0], max_m: [12, 12], walls: true}
 robot: {start: {position_m: [1, 1], yaw_deg: 90}}
 fto: {enabled: true, source: cat_map, seed_xy: [0.18, 0.35], t_s_range_s: [2, 20], t_a_range_s: [0.3, 2.5]}
 mission: {waypoints_m: [[1, 1], [1, 11], [11, 11], [11, 1]], loop: true, laps: 2, stuck_timeout_s: 200}
