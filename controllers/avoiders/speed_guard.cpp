@@ -100,15 +100,21 @@ std::optional<DriveCommand> reflex(const DriveCommand& command, const Pose2& pos
   return std::nullopt;
 }
 
+/// Forward speed scaled by the free distance straight ahead in the body-wide corridor.
+DriveCommand limit_straight(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
+                            const SpeedGuardConfig& config) {
+  if (command.v_mps <= 0.0) return command;
+  const double free = free_distance_ahead(pose, points, config.half_width_m);
+  const double scale = std::clamp((free - config.stop_m) / (config.slow_m - config.stop_m), 0.0, 1.0);
+  return {command.v_mps * scale, command.omega_radps};
+}
+
 }  // namespace
 
 DriveCommand guard_speed(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
                          const SpeedGuardConfig& config) {
   if (const auto creep = reflex(command, pose, points, config)) return *creep;
-  if (command.v_mps <= 0.0) return command;
-  const double free = free_distance_ahead(pose, points, config.half_width_m);
-  const double scale = std::clamp((free - config.stop_m) / (config.slow_m - config.stop_m), 0.0, 1.0);
-  return {command.v_mps * scale, command.omega_radps};
+  return limit_straight(command, pose, points, config);
 }
 
 DriveCommand guard_speed_on_arc(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
@@ -117,7 +123,7 @@ DriveCommand guard_speed_on_arc(const DriveCommand& command, const Pose2& pose, 
   if (command.v_mps <= 0.0) return command;
   // Within the clearance of a hit (a gap, a corner) the corners' swing in a sharp turn
   // matters: by the free distance straight ahead, as guard_speed.
-  if (nearest_hit_distance(points, pose.position_m()) < config.arc_room_m) return guard_speed(command, pose, points, config);
+  if (nearest_hit_distance(points, pose.position_m()) < config.arc_room_m) return limit_straight(command, pose, points, config);
   // Free along the arc in the body-wide band, less the margin the corridor stops at.
   const geometry::Arc arc{pose.position_m(), pose.yaw_rad, command.omega_radps / command.v_mps, config.slow_m};
   const double room = free_arc_length(points, arc, config.half_width_m) - (config.stop_m - config.half_width_m);

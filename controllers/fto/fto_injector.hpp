@@ -9,8 +9,9 @@
 // tie rule picks the side the robot is led to (from the source, fixed, or alternating),
 // realised only through the geometry: the segment is nudged by side_offset_m away from
 // that side, so that end is the nearer one, and turned by tie_tilt_deg so that end is
-// farther ahead (what decides when the ends are beyond the sensor's range). In the robot frame the segment moves with
-// the robot's position while active. Scripted FTOs are fixed polygons.
+// farther ahead (what decides when the ends are beyond the sensor's range). In the robot
+// frame the segment moves with the robot's position while active. Scripted FTOs are
+// fixed polygons.
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -1,7 +1,7 @@
 #include "sim/run/simulation.hpp"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>

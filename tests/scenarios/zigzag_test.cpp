@@ -56,6 +56,13 @@ void check_zigzag(const std::string& world) {
     // The tie rule's side (ftos.csv column 6) is the side the robot takes, where it dodges.
     REQUIRE(index >= 1);
     REQUIRE(static_cast<std::size_t>(index) <= run.ftos.size());
+    // ftos.csv's own account of the response (columns 13-14) is the same one, within what
+    // sampling a tick apart allows (the run observes before the command, the rows after
+    // the step; an FTO of 0.3 s has 6 samples).
+    const auto& fto_row = run.ftos[static_cast<std::size_t>(index - 1)];
+    REQUIRE(fto_row.size() >= 15);
+    CHECK_THAT(std::stod(fto_row[12]), Catch::Matchers::WithinAbs(d.speed_sum_mps / d.samples, 0.02));
+    CHECK_THAT(std::stod(fto_row[13]), Catch::Matchers::WithinAbs(signed_m, 0.02));
     if (std::abs(signed_m) > 0.05) {
       ++dodged;
       if (signed_m * std::stod(run.ftos[static_cast<std::size_t>(index - 1)][5]) > 0) ++on_chosen_side;
