@@ -34,6 +34,7 @@ protean_add_test_binary(protean_controllers_tests
   controllers/patrol_mission_test.cpp
   controllers/polygon_test.cpp
   controllers/scan_geometry_test.cpp
+  controllers/speed_guard_test.cpp
   controllers/tangent_bug_test.cpp
 )
 target_link_libraries(protean_controllers_tests PRIVATE protean_controllers)

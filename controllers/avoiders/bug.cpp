@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "controllers/avoiders/speed_guard.hpp"
-
 namespace protean::controllers {
 
 namespace {
@@ -20,17 +18,19 @@ double distance_to_line(const Eigen::Vector2d& p, const Eigen::Vector2d& a, cons
 }  // namespace
 
 BugAvoider::BugAvoider(Variant variant, const BugConfig& config, const GoToGoalConfig& steering)
-    : variant_(variant), config_(config), steering_(steering), follower_({config.clearance_m, config.follow_gain, steering}) {}
+    : variant_(variant), config_(config), steering_(steering), follower_({config.clearance_m, config.follow_gain, steering}),
+      guard_(speed_guard_for(config.clearance_m, steering.max_accel_mps2)) {}
 
 void BugAvoider::reset_goal() {
   following_ = false;
   m_line_start_.reset();
   follower_.reset();
+  guard_.reset();
 }
 
 DriveCommand BugAvoider::step(const Pose2& pose, const RangeScan& scan, const Eigen::Vector2d& goal_m, double) {
   to_world(pose, scan, points_);
-  return guard_speed(decide(pose, goal_m), pose, points_, speed_guard_for(config_.clearance_m, steering_.max_accel_mps2));
+  return guard_.straight(decide(pose, goal_m), pose, points_);
 }
 
 DriveCommand BugAvoider::decide(const Pose2& pose, const Eigen::Vector2d& goal_m) {

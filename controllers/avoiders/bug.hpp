@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "controllers/avoiders/boundary_follower.hpp"
+#include "controllers/avoiders/speed_guard.hpp"
 #include "controllers/core/avoider.hpp"
 #include "controllers/core/controller_config.hpp"
 
@@ -29,6 +30,7 @@ class BugAvoider final : public Avoider {
   BugConfig config_;
   GoToGoalConfig steering_;
   BoundaryFollower follower_;
+  SpeedGuard guard_;
   ScanPoints points_;
   bool following_ = false;
   std::optional<Eigen::Vector2d> m_line_start_;

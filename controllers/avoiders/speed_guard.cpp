@@ -11,16 +11,21 @@ namespace protean::controllers {
 namespace {
 constexpr double kCreepRoomM = 0.02;    ///< room beyond the reflex distance a creep needs (m)
 constexpr double kTurnProbeRad = 0.1;   ///< how far a turn is tried ahead of time (rad)
-constexpr double kTurnMarginM = 0.03;   ///< standing still, a turn keeping the footprint this far from every hit (m)
+constexpr double kStandingProbeRad = 0.04;  ///< standing, turned to the margin in finer steps: about two ticks' turn (rad)
+constexpr double kTurnMarginM = 0.03;   ///< a turn may bring the footprint this near a hit, no nearer (m)
+constexpr double kCreepProbeM = 0.05;   ///< how far a creep is tried ahead of time (m)
+constexpr double kCreepFloorM = 0.02;   ///< a creep may bring the footprint this near a hit, no nearer (m)
+constexpr int kAskedTicks = 10;         ///< ticks in a row the avoider must drive the other way to turn a creep round
 
-/// The least distance from the hits to the body's rectangle after turning `turn_rad`
-/// on the spot (about the axle).
-double footprint_clearance(const Pose2& pose, const ScanPoints& points, const SpeedGuardConfig& config, double turn_rad) {
+/// The least distance from the hits to the body's rectangle after moving `shift_m`
+/// along the heading and then turning `turn_rad` on the spot (about the axle).
+double footprint_clearance(const Pose2& pose, const ScanPoints& points, const SpeedGuardConfig& config, double turn_rad,
+                           double shift_m = 0.0) {
   const double yaw = pose.yaw_rad + turn_rad;
   const Eigen::Vector2d heading(std::cos(yaw), std::sin(yaw));
   const Eigen::Vector2d left(-heading.y(), heading.x());
   // The axle stays put: the pose point moves round it.
-  const Eigen::Vector2d axle = pose.position_m() + config.turn_centre_x_m * pose.heading();
+  const Eigen::Vector2d axle = pose.position_m() + (shift_m + config.turn_centre_x_m) * pose.heading();
   const Eigen::Vector2d centre = axle - config.turn_centre_x_m * heading;
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < points.point_W.size(); ++i) {
@@ -62,43 +67,89 @@ SpeedGuardConfig speed_guard_for(double clearance_m, double brake_mps2) {
   return config;
 }
 
-namespace {
-
-std::optional<DriveCommand> reflex(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
-                                   const SpeedGuardConfig& config) {
+std::optional<DriveCommand> SpeedGuard::reflex(const DriveCommand& command, const Pose2& pose,
+                                               const ScanPoints& points) {
+  const SpeedGuardConfig& config = config_;
   const Eigen::Vector2d x = pose.position_m();
   std::optional<Eigen::Vector2d> nearest;
   for (std::size_t i = 0; i < points.point_W.size(); ++i) {
     if (points.hit[i] && (!nearest || (points.point_W[i] - x).norm() < (*nearest - x).norm())) nearest = points.point_W[i];
   }
-  if (nearest && (*nearest - x).norm() < config.too_close_m) {
-    // Creep the way, ahead or back, with more room in a corridor as wide as the body (not
-    // simply away from the nearest point: between two obstacles, backing off one can put
-    // the rear into the other; and not the guard's wider corridor, or the obstacle beside
-    // the robot that triggered the reflex blocks both ways); if neither has room, only
-    // turn, slowly.
-    Pose2 reversed = pose;
-    reversed.yaw_rad += std::numbers::pi;
-    const double body_corridor_m = config.body_half_width_m + kCreepRoomM;
-    const double ahead = free_distance_ahead(pose, points, body_corridor_m);
-    const double behind = free_distance_ahead(reversed, points, body_corridor_m);
-    double v = 0.0;
-    if (std::max(ahead, behind) > config.too_close_m + kCreepRoomM) v = ahead >= behind ? config.creep_mps : -config.creep_mps;
-    double omega = std::clamp(command.omega_radps, -config.creep_yaw_rate_radps, config.creep_yaw_rate_radps);
-    // Turning swings the corners about the axle: not into a hit. Standing still (no room
-    // either way), a turn that brings a corner nearer is still taken while the footprint
-    // keeps a margin from every hit, or the robot could stand for ever in a tight spot.
-    const double now = footprint_clearance(pose, points, config, 0.0);
-    const double enough = v == 0.0 ? std::min(now, kTurnMarginM) : now;
-    if (omega != 0.0 && footprint_clearance(pose, points, config, std::copysign(kTurnProbeRad, omega)) < enough) {
-      omega = footprint_clearance(pose, points, config, -std::copysign(kTurnProbeRad, omega)) >= enough
-                  ? -std::copysign(config.creep_yaw_rate_radps, omega)
-                  : 0.0;
-    }
-    return DriveCommand{v, omega};
+  if (!nearest || (*nearest - x).norm() >= config.too_close_m) {
+    reset();
+    return std::nullopt;
   }
-  return std::nullopt;
+  // Creep ahead or back: a way has room when a corridor as wide as the body is free
+  // beyond the reflex distance (not the guard's wider corridor, or the obstacle beside
+  // the robot that triggered the reflex blocks both ways), and is usable when creeping
+  // keeps the footprint 2 cm clear (below the 3 cm a turn keeps: a robot turned to its
+  // margin beside a wall may still creep along it, a hair off parallel). The way taken is kept while usable: chosen afresh every
+  // tick (by room, or by which way the avoider's command happens to drive as its heading
+  // error swings about 90 deg), the choice flips and the robot rocks on the spot for
+  // ever. The first way is the one the avoider drives, where usable: the reflex gets the
+  // robot on past a corner it is passing, not back where the avoider drives it in again;
+  // and the creep turns round when the avoider drives the other way for kAskedTicks in
+  // a row (or a creep kept for ever backs the robot round an obstacle at its side).
+  Pose2 reversed = pose;
+  reversed.yaw_rad += std::numbers::pi;
+  const double body_corridor_m = config.body_half_width_m + kCreepRoomM;
+  const double ahead = free_distance_ahead(pose, points, body_corridor_m);
+  const double behind = free_distance_ahead(reversed, points, body_corridor_m);
+  const double now = footprint_clearance(pose, points, config, 0.0);
+  const auto usable = [&](int sign) {
+    return (sign > 0 ? ahead : behind) > config.too_close_m + kCreepRoomM &&
+           footprint_clearance(pose, points, config, 0.0, sign * kCreepProbeM) >= std::min(now, kCreepFloorM);
+  };
+  const auto distance_after = [&](int sign) {
+    return nearest_hit_distance(points, x + sign * kCreepProbeM * pose.heading());
+  };
+  const int wanted = command.v_mps > 0.0 ? 1 : (command.v_mps < 0.0 ? -1 : 0);
+  const double omega_wanted = std::clamp(command.omega_radps, -config.creep_yaw_rate_radps, config.creep_yaw_rate_radps);
+  // Turning swings the corners about the axle: a turn is taken while the footprint keeps
+  // a margin from every hit (a corner may come nearer, down to the margin: turning away
+  // from a wall beside the robot swings the rear toward it, and without that turn a
+  // robot creeping along a wall a little too close never gets off it).
+  const auto turns = [&](double omega, double probe_rad) {
+    return omega != 0.0 &&
+           footprint_clearance(pose, points, config, std::copysign(probe_rad, omega)) >= std::min(now, kTurnMarginM);
+  };
+  // The way the avoider drives, and for how many ticks in a row.
+  asked_ticks_ = wanted != 0 && wanted == asked_sign_ ? asked_ticks_ + 1 : (wanted != 0 ? 1 : 0);
+  asked_sign_ = wanted;
+  if (creep_sign_ != 0 && wanted == -creep_sign_ && asked_ticks_ >= kAskedTicks && usable(wanted)) {
+    // The avoider has driven the other way for a while (not a tick's flicker of its
+    // command): the creep follows it.
+    creep_sign_ = wanted;
+  } else if (creep_sign_ == 0 || !usable(creep_sign_)) {
+    // No way taken yet, or the way taken has run out: the way the avoider drives if
+    // usable; else turn as it asks, standing (in fine steps, up to the margin: a turn
+    // made bit by bit between short creeps); else the usable way that leaves the nearest
+    // hit farther.
+    creep_sign_ = 0;
+    if (wanted != 0 && usable(wanted)) {
+      creep_sign_ = wanted;
+    } else {
+      if (turns(omega_wanted, kStandingProbeRad)) return DriveCommand{0.0, omega_wanted};
+      const bool forward = usable(1);
+      const bool back = usable(-1);
+      if (forward && back) creep_sign_ = distance_after(1) >= distance_after(-1) ? 1 : -1;
+      else creep_sign_ = forward ? 1 : (back ? -1 : 0);
+    }
+  }
+  const double v = creep_sign_ * config.creep_mps;
+  // Creeping, a turn that cannot be taken is dropped, not reversed (turning against the
+  // avoider while it creeps takes the robot where the avoider's turn cannot follow).
+  // Standing with no way usable, the opposite turn, or the robot could stand for ever.
+  double omega = 0.0;
+  if (v != 0.0) {
+    if (turns(omega_wanted, kTurnProbeRad)) omega = omega_wanted;
+  } else if (turns(-omega_wanted, kStandingProbeRad)) {
+    omega = -std::copysign(config.creep_yaw_rate_radps, omega_wanted);
+  }
+  return DriveCommand{v, omega};
 }
+
+namespace {
 
 /// Forward speed scaled by the free distance straight ahead in the body-wide corridor.
 DriveCommand limit_straight(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
@@ -111,15 +162,14 @@ DriveCommand limit_straight(const DriveCommand& command, const Pose2& pose, cons
 
 }  // namespace
 
-DriveCommand guard_speed(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
-                         const SpeedGuardConfig& config) {
-  if (const auto creep = reflex(command, pose, points, config)) return *creep;
-  return limit_straight(command, pose, points, config);
+DriveCommand SpeedGuard::straight(const DriveCommand& command, const Pose2& pose, const ScanPoints& points) {
+  if (const auto creep = reflex(command, pose, points)) return *creep;
+  return limit_straight(command, pose, points, config_);
 }
 
-DriveCommand guard_speed_on_arc(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
-                                const SpeedGuardConfig& config) {
-  if (const auto creep = reflex(command, pose, points, config)) return *creep;
+DriveCommand SpeedGuard::on_arc(const DriveCommand& command, const Pose2& pose, const ScanPoints& points) {
+  const SpeedGuardConfig& config = config_;
+  if (const auto creep = reflex(command, pose, points)) return *creep;
   if (command.v_mps <= 0.0) return command;
   // Within the clearance of a hit (a gap, a corner) the corners' swing in a sharp turn
   // matters: by the free distance straight ahead, as guard_speed.

@@ -5,8 +5,14 @@
 // distance along the arc the command drives (motion to a goal or an obstacle's end: a
 // turn away from an obstacle ahead is driven at speed, a course into it brakes in time).
 // And a reflex when an obstacle is already closer than the body plus a margin on any
-// side (a corner passed diagonally): creep the way with room, turning slowly, and only
-// the way the body's corners do not sweep into a hit.
+// side (a corner passed diagonally): creep ahead or back, turning slowly, and only the
+// way the body's corners do not sweep into a hit. The creep goes the way the avoider
+// drives where that way is usable, then keeps the way it took while that stays usable
+// (chosen afresh every tick by which way has more room, the choice flips as a far corner
+// enters and leaves the corridor, and the robot rocks to and fro on the spot for ever),
+// turning round only when the avoider drives the other way for half a second.
+
+#include <optional>
 
 #include "controllers/avoiders/scan_geometry.hpp"
 #include "controllers/core/types.hpp"
@@ -38,14 +44,36 @@ SpeedGuardConfig speed_guard_for(double clearance_m, double brake_mps2 = 0.5);
 /// The free distance along the robot's heading inside the corridor (max range if free).
 double free_distance_ahead(const Pose2& pose, const ScanPoints& points, double half_width_m);
 
-/// The reflex, then speed by the free distance straight ahead.
-DriveCommand guard_speed(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
-                         const SpeedGuardConfig& config);
+class SpeedGuard {
+ public:
+  explicit SpeedGuard(const SpeedGuardConfig& config) : config_(config) {}
 
-/// The reflex, then speed by the braking distance along the command's arc: the fastest at
-/// which the robot can still stop before the body-wide band would come within the stop
-/// distance of a hit. With a hit nearer than `arc_room_m`, as guard_speed.
-DriveCommand guard_speed_on_arc(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
-                                const SpeedGuardConfig& config);
+  /// The reflex, then speed by the free distance straight ahead.
+  DriveCommand straight(const DriveCommand& command, const Pose2& pose, const ScanPoints& points);
+
+  /// The reflex, then speed by the braking distance along the command's arc: the fastest
+  /// at which the robot can still stop before the body-wide band would come within the
+  /// stop distance of a hit. With a hit nearer than `arc_room_m`, as `straight`.
+  DriveCommand on_arc(const DriveCommand& command, const Pose2& pose, const ScanPoints& points);
+
+  /// Forgets the way the reflex was creeping (a new goal, or out of the reflex).
+  void reset() {
+    creep_sign_ = 0;
+    asked_sign_ = 0;
+    asked_ticks_ = 0;
+  }
+
+  const SpeedGuardConfig& config() const { return config_; }
+  /// The way the reflex is creeping: +1 ahead, -1 back, 0 not creeping.
+  int creep_sign() const { return creep_sign_; }
+
+ private:
+  std::optional<DriveCommand> reflex(const DriveCommand& command, const Pose2& pose, const ScanPoints& points);
+
+  SpeedGuardConfig config_;
+  int creep_sign_ = 0;
+  int asked_sign_ = 0;   ///< the way the avoider's command drove on the last reflex tick
+  int asked_ticks_ = 0;  ///< reflex ticks in a row it has driven that way
+};
 
 }  // namespace protean::controllers

@@ -26,6 +26,7 @@ void TangentBug::reset_goal() {
   rising_ticks_ = 0;
   d_reach_m_ = kInfinity;
   follower_.reset();
+  guard_.reset();
   forget_boundary();
   unreachable_.reset();
 }
@@ -46,7 +47,7 @@ DriveCommand TangentBug::step(const Pose2& pose, const RangeScan& scan, const Ei
   // follower found clear all along its arc. Motion to the goal or to an obstacle's end:
   // by the braking distance on its arc, so a dodge is driven at speed.
   const bool straight = mode_ == Mode::follow && !swept_;
-  return straight ? guard_speed(d, pose, points_, guard_) : guard_speed_on_arc(d, pose, points_, guard_);
+  return straight ? guard_.straight(d, pose, points_) : guard_.on_arc(d, pose, points_);
 }
 
 void TangentBug::stop_following(int committed_side, bool forget_followed) {

@@ -63,7 +63,7 @@ class TangentBug final : public Avoider {
   GoToGoalConfig steering_;
   BoundaryFollower follower_;
   LoopDetector loop_;
-  SpeedGuardConfig guard_;
+  SpeedGuard guard_;
   ScanPoints points_;
   std::vector<ObstacleEnd> ends_;
   Mode mode_ = Mode::to_goal;

@@ -53,6 +53,19 @@ TEST_CASE("TangentBug finds the gap in a wall", "[scenario][avoider]") {
   CHECK(through_gap);
 }
 
+TEST_CASE("beside the L's arm, where Table 1 runs rocked on the spot, the robot creeps clear and goes on",
+          "[scenario][avoider]") {
+  // 0.2 m above the arm of paper_obstacles' L, heading east a little toward it: too close
+  // to turn, both ways open. The reflex used to choose its way by room every tick, and
+  // as the L's far corner came and went at the corridor's edge it rocked there for ever
+  // (Table 1 runs on this world ended `stuck` so).
+  const auto run = test::run_simulation(test::world_file(
+      "paper_obstacles", {"robot.start.position_m=[6.2, 11.5]", "robot.start.yaw_deg=-3.7", "fto.enabled=false",
+                          "mission.waypoints_m=[[11, 11]]", "mission.loop=false", "mission.laps=1",
+                          "mission.stuck_timeout_s=60", "output.render=false"}));
+  require_clean_arrival(run);
+}
+
 TEST_CASE("Bug0 and Bug2 also get round a box", "[scenario][avoider]") {
   for (const std::string avoider : {"bug0", "bug2"}) {
     INFO(avoider);
