@@ -11,12 +11,6 @@ using controllers::SpeedGuard;
 using test::box;
 
 namespace {
-controllers::ScanPoints points_at(const Pose2& pose, const std::vector<test::Polygon>& polygons) {
-  controllers::ScanPoints points;
-  controllers::to_world(pose, test::synthetic_scan(pose, polygons), points);
-  return points;
-}
-
 // The guard TangentBug uses: clearance 0.3 m, so the reflex is within 0.23 m of a hit.
 SpeedGuard guard() { return SpeedGuard(controllers::speed_guard_for(0.3)); }
 
@@ -26,7 +20,7 @@ constexpr double kCreepMps = 0.05;
 TEST_CASE("the reflex creeps the way the avoider drives, past a corner beside the robot", "[controllers][guard]") {
   // A box ahead on the left whose corner is 0.21 m beside the robot, a little ahead.
   const Pose2 pose{0, 0, 0};
-  const auto points = points_at(pose, {box(0.28, 0.41, 0.5, 0.4)});
+  const auto points = test::scan_points(pose, {box(0.28, 0.41, 0.5, 0.4)});
   // Told nothing (standing), it backs off the corner: backing leaves it farther.
   auto standing = guard();
   const DriveCommand off = standing.straight({0.0, 0.0}, pose, points);
@@ -44,18 +38,18 @@ TEST_CASE("the reflex keeps the way it creeps while that way stays usable", "[co
   const Pose2 pose{0, 0, 0};
   const test::Polygon wall = box(0, -0.25, 4, 0.1);
   auto g = guard();
-  const DriveCommand first = g.straight({0.0, 0.0}, pose, points_at(pose, {wall}));
+  const DriveCommand first = g.straight({0.0, 0.0}, pose, test::scan_points(pose, {wall}));
   REQUIRE(first.v_mps != 0.0);
   const int way = first.v_mps > 0.0 ? 1 : -1;
   // Something 0.4 m along that way: less room there than the other way, still enough.
   // Chosen afresh by room the creep would turn round (and, as the far thing comes and
   // goes at the range's edge, rock to and fro on the spot): it keeps its way.
   const test::Polygon across = box(way * 0.45, 0, 0.1, 0.6);
-  const DriveCommand kept = g.straight({0.0, 0.0}, pose, points_at(pose, {wall, across}));
+  const DriveCommand kept = g.straight({0.0, 0.0}, pose, test::scan_points(pose, {wall, across}));
   CHECK(kept.v_mps == Approx(way * kCreepMps));
   // Only when that way runs out of room does it turn round.
   const test::Polygon near = box(way * 0.29, 0, 0.1, 0.6);
-  const DriveCommand back = g.straight({0.0, 0.0}, pose, points_at(pose, {wall, near}));
+  const DriveCommand back = g.straight({0.0, 0.0}, pose, test::scan_points(pose, {wall, near}));
   CHECK(back.v_mps == Approx(-way * kCreepMps));
   g.reset();
   CHECK(g.creep_sign() == 0);
@@ -66,7 +60,7 @@ TEST_CASE("creeping, a turn that would swing a corner into a hit is dropped, not
   // swings the rear right corner within the margin of it; a right turn would be free
   // (the front is past the wall's end) but is against what the avoider asks.
   const Pose2 pose{0, 0, 0};
-  const auto points = points_at(pose, {box(-0.49, -0.25, 1.02, 0.1)});
+  const auto points = test::scan_points(pose, {box(-0.49, -0.25, 1.02, 0.1)});
   auto g = guard();
   const DriveCommand c = g.straight({0.25, 1.0}, pose, points);
   CHECK(c.v_mps == Approx(kCreepMps));
@@ -83,7 +77,7 @@ TEST_CASE("creeping along a wall a little too close, the robot may turn off it d
   // The wall 0.215 m to the right: 6 cm beside the body, inside the reflex distance.
   // Turning left swings the rear toward the wall, by less than the 3 cm margin allows.
   const Pose2 pose{0, 0, 0};
-  const auto points = points_at(pose, {box(0, -0.265, 4, 0.1)});
+  const auto points = test::scan_points(pose, {box(0, -0.265, 4, 0.1)});
   auto g = guard();
   const DriveCommand c = g.straight({0.25, 1.0}, pose, points);
   CHECK(c.v_mps == Approx(kCreepMps));
@@ -95,7 +89,7 @@ TEST_CASE("hemmed in ahead and behind, the reflex turns as asked while the footp
   // Walls 0.24 m ahead and 0.24 m behind the pose point, with the sides open: no room to
   // creep either way, room to turn.
   const Pose2 pose{0, 0, 0};
-  const auto points = points_at(pose, {box(0.29, 0, 0.1, 1.0), box(-0.29, 0, 0.1, 1.0), box(0, 0.22, 0.1, 0.02)});
+  const auto points = test::scan_points(pose, {box(0.29, 0, 0.1, 1.0), box(-0.29, 0, 0.1, 1.0), box(0, 0.22, 0.1, 0.02)});
   auto g = guard();
   const DriveCommand c = g.straight({0.0, 1.5}, pose, points);
   CHECK(c.v_mps == 0.0);

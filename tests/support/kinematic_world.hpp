@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "controllers/avoiders/scan_geometry.hpp"
 #include "controllers/core/avoider.hpp"
 #include "controllers/core/diff_drive_kinematics.hpp"
 #include "controllers/geometry/ray_cast.hpp"
@@ -40,6 +41,13 @@ inline controllers::RangeScan synthetic_scan(const controllers::Pose2& pose, con
     scan.range_m.push_back(range);
   }
   return scan;
+}
+
+/// That scan as the avoiders see it: hit points in the world frame.
+inline controllers::ScanPoints scan_points(const controllers::Pose2& pose, const std::vector<Polygon>& polygons) {
+  controllers::ScanPoints points;
+  controllers::to_world(pose, synthetic_scan(pose, polygons), points);
+  return points;
 }
 
 /// The least distance from `p` to the outlines of `polygons` (0 inside one).
