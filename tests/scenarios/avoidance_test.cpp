@@ -60,7 +60,7 @@ TEST_CASE("beside the L's arm, where Table 1 runs rocked on the spot, the robot 
   // as the L's far corner came and went at the corridor's edge it rocked there for ever
   // (Table 1 runs on this world ended `stuck` so).
   const auto run = test::run_simulation(test::world_file(
-      "paper_obstacles", {"robot.start.position_m=[6.2, 11.5]", "robot.start.yaw_deg=-3.7", "fto.enabled=false",
+      "paper_obstacles.yaml", {"robot.start.position_m=[6.2, 11.5]", "robot.start.yaw_deg=-3.7", "fto.enabled=false",
                           "mission.waypoints_m=[[11, 11]]", "mission.loop=false", "mission.laps=1",
                           "mission.stuck_timeout_s=60", "output.render=false"}));
   require_clean_arrival(run);
