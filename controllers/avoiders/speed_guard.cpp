@@ -83,13 +83,14 @@ std::optional<DriveCommand> SpeedGuard::reflex(const DriveCommand& command, cons
   // beyond the reflex distance (not the guard's wider corridor, or the obstacle beside
   // the robot that triggered the reflex blocks both ways), and is usable when creeping
   // keeps the footprint 2 cm clear (below the 3 cm a turn keeps: a robot turned to its
-  // margin beside a wall may still creep along it, a hair off parallel). The way taken is kept while usable: chosen afresh every
-  // tick (by room, or by which way the avoider's command happens to drive as its heading
-  // error swings about 90 deg), the choice flips and the robot rocks on the spot for
-  // ever. The first way is the one the avoider drives, where usable: the reflex gets the
-  // robot on past a corner it is passing, not back where the avoider drives it in again;
-  // and the creep turns round when the avoider drives the other way for kAskedTicks in
-  // a row (or a creep kept for ever backs the robot round an obstacle at its side).
+  // margin beside a wall may still creep along it, a hair off parallel). The way taken
+  // is kept while usable: chosen afresh every tick (by room, or by which way the
+  // avoider's command happens to drive as its heading error swings about 90 deg), the
+  // choice flips and the robot rocks on the spot for ever. The first way is the one the
+  // avoider drives, where usable: the reflex gets the robot on past a corner it is
+  // passing, not back where the avoider drives it in again; and the creep turns round
+  // when the avoider drives the other way for kAskedTicks in a row (or a creep kept for
+  // ever backs the robot round an obstacle at its side).
   Pose2 reversed = pose;
   reversed.yaw_rad += std::numbers::pi;
   const double body_corridor_m = config.body_half_width_m + kCreepRoomM;
@@ -172,7 +173,7 @@ DriveCommand SpeedGuard::on_arc(const DriveCommand& command, const Pose2& pose, 
   if (const auto creep = reflex(command, pose, points)) return *creep;
   if (command.v_mps <= 0.0) return command;
   // Within the clearance of a hit (a gap, a corner) the corners' swing in a sharp turn
-  // matters: by the free distance straight ahead, as guard_speed.
+  // matters: by the free distance straight ahead, as `straight`.
   if (nearest_hit_distance(points, pose.position_m()) < config.arc_room_m) return limit_straight(command, pose, points, config);
   // Free along the arc in the body-wide band, less the margin the corridor stops at.
   const geometry::Arc arc{pose.position_m(), pose.yaw_rad, command.omega_radps / command.v_mps, config.slow_m};

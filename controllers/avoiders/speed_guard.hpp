@@ -10,7 +10,7 @@
 // drives where that way is usable, then keeps the way it took while that stays usable
 // (chosen afresh every tick by which way has more room, the choice flips as a far corner
 // enters and leaves the corridor, and the robot rocks to and fro on the spot for ever),
-// turning round only when the avoider drives the other way for half a second.
+// turning round only when the avoider drives the other way 10 control ticks in a row.
 
 #include <optional>
 
@@ -63,7 +63,6 @@ class SpeedGuard {
     asked_ticks_ = 0;
   }
 
-  const SpeedGuardConfig& config() const { return config_; }
   /// The way the reflex is creeping: +1 ahead, -1 back, 0 not creeping.
   int creep_sign() const { return creep_sign_; }
 
