@@ -237,6 +237,14 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
           set_colour({60, 60, 60, 255});
           box(X, Eigen::Vector3d::Constant(1.6 * shape.radius_m));
           break;
+        case sim::ShapeDescription::Kind::mesh:
+          set_colour(kChassis);
+          gl::api().Begin(GL_TRIANGLES);
+          for (const auto& t : shape.triangles) {
+            triangle(X * shape.vertices_m[t[0]], X * shape.vertices_m[t[1]], X * shape.vertices_m[t[2]]);
+          }
+          gl::api().End();
+          break;
       }
     }
   }

@@ -47,6 +47,7 @@ protean_add_test_binary(protean_sim_tests
   sim/range_sensor_test.cpp
   sim/slip_test.cpp
   sim/robot_description_test.cpp
+  sim/shipped_robots_test.cpp
   sim/wheel_motor_test.cpp
   sim/workspace_walls_test.cpp
   support/run_process.cpp
@@ -61,6 +62,7 @@ set_tests_properties("sim: slow physics" PROPERTIES LABELS "slow")
 protean_add_test_binary(protean_scenario_run_tests
   scenarios/avoidance_test.cpp
   scenarios/trap_worlds_test.cpp
+  scenarios/shipped_robots_lap_test.cpp
   scenarios/zigzag_test.cpp
   support/run_process.cpp
 )

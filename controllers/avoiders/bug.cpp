@@ -17,9 +17,10 @@ double distance_to_line(const Eigen::Vector2d& p, const Eigen::Vector2d& a, cons
 }
 }  // namespace
 
-BugAvoider::BugAvoider(Variant variant, const BugConfig& config, const GoToGoalConfig& steering)
+BugAvoider::BugAvoider(Variant variant, const BugConfig& config, const GoToGoalConfig& steering,
+                       const BodyFootprint& body)
     : variant_(variant), config_(config), steering_(steering), follower_({config.clearance_m, config.follow_gain, steering}),
-      guard_(speed_guard_for(config.clearance_m, steering.max_accel_mps2)) {}
+      guard_(speed_guard_for(config.clearance_m, steering.max_accel_mps2, body)) {}
 
 void BugAvoider::reset_goal() {
   following_ = false;

@@ -19,7 +19,7 @@ namespace protean::controllers {
 class BugAvoider final : public Avoider {
  public:
   enum class Variant { bug0, bug2 };
-  BugAvoider(Variant variant, const BugConfig& config, const GoToGoalConfig& steering);
+  BugAvoider(Variant variant, const BugConfig& config, const GoToGoalConfig& steering, const BodyFootprint& body = {});
   DriveCommand step(const Pose2& pose, const RangeScan& scan, const Eigen::Vector2d& goal_m, double t_s) override;
   void reset_goal() override;
   std::string_view mode() const override { return following_ ? "follow" : "to_goal"; }

@@ -25,16 +25,16 @@ double footprint_clearance(const Pose2& pose, const ScanPoints& points, const Sp
   const Eigen::Vector2d heading(std::cos(yaw), std::sin(yaw));
   const Eigen::Vector2d left(-heading.y(), heading.x());
   // The axle stays put: the pose point moves round it.
-  const Eigen::Vector2d axle = pose.position_m() + (shift_m + config.turn_centre_x_m) * pose.heading();
-  const Eigen::Vector2d centre = axle - config.turn_centre_x_m * heading;
+  const Eigen::Vector2d axle = pose.position_m() + (shift_m + config.body.turn_centre_x_m) * pose.heading();
+  const Eigen::Vector2d centre = axle - config.body.turn_centre_x_m * heading;
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < points.point_W.size(); ++i) {
     if (!points.hit[i]) continue;
     const Eigen::Vector2d r = points.point_W[i] - centre;
     const double along = r.dot(heading);
     const double across = r.dot(left);
-    const double dx = std::max({along - config.body_front_m, -config.body_back_m - along, 0.0});
-    const double dy = std::max(std::abs(across) - config.body_half_width_m, 0.0);
+    const double dx = std::max({along - config.body.front_m, -config.body.back_m - along, 0.0});
+    const double dy = std::max(std::abs(across) - config.body.half_width_m, 0.0);
     best = std::min(best, std::hypot(dx, dy));
   }
   return best;
@@ -55,7 +55,7 @@ double free_distance_ahead(const Pose2& pose, const ScanPoints& points, double h
   return free;
 }
 
-SpeedGuardConfig speed_guard_for(double clearance_m, double brake_mps2) {
+SpeedGuardConfig speed_guard_for(double clearance_m, double brake_mps2, const BodyFootprint& body) {
   constexpr double kBodyShare = 0.7;  // the robot's circumscribed radius as a share of the clearance
   SpeedGuardConfig config;
   config.half_width_m = kBodyShare * clearance_m;
@@ -64,6 +64,7 @@ SpeedGuardConfig speed_guard_for(double clearance_m, double brake_mps2) {
   config.too_close_m = kBodyShare * clearance_m + 0.02;
   config.brake_mps2 = brake_mps2;
   config.arc_room_m = clearance_m;
+  config.body = body;
   return config;
 }
 
@@ -93,7 +94,7 @@ std::optional<DriveCommand> SpeedGuard::reflex(const DriveCommand& command, cons
   // ever backs the robot round an obstacle at its side).
   Pose2 reversed = pose;
   reversed.yaw_rad += std::numbers::pi;
-  const double body_corridor_m = config.body_half_width_m + kCreepRoomM;
+  const double body_corridor_m = config.body.half_width_m + kCreepRoomM;
   const double ahead = free_distance_ahead(pose, points, body_corridor_m);
   const double behind = free_distance_ahead(reversed, points, body_corridor_m);
   const double now = footprint_clearance(pose, points, config, 0.0);

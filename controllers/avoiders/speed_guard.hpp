@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "controllers/avoiders/scan_geometry.hpp"
+#include "controllers/core/body_footprint.hpp"
 #include "controllers/core/types.hpp"
 
 namespace protean::controllers {
@@ -28,18 +29,13 @@ struct SpeedGuardConfig {
   double too_close_m = 0.23;  ///< any hit nearer than this (from the centre) triggers the reflex (m)
   double creep_mps = 0.05;    ///< the reflex's speed away from the obstacle (m/s)
   double creep_yaw_rate_radps = 0.4;  ///< the reflex's yaw-rate limit (rad/s)
-  /// The body's footprint as a rectangle in the robot frame (x forward from the pose
-  /// point), and the point it turns about on the spot (the axle's middle): patrol_bot's.
-  double body_front_m = 0.15;
-  double body_back_m = 0.15;
-  double body_half_width_m = 0.155;
-  double turn_centre_x_m = 0.06;
+  BodyFootprint body;  ///< the robot's footprint, and the point it turns about on the spot
 };
 
 /// The guard of an avoider that keeps `clearance_m`: a body-wide corridor (0.7 x the
 /// clearance), stopping 2 cm inside the clearance, slowing from 0.1 m beyond it; on an
 /// arc, braking at `brake_mps2` to stop where the corridor would.
-SpeedGuardConfig speed_guard_for(double clearance_m, double brake_mps2 = 0.5);
+SpeedGuardConfig speed_guard_for(double clearance_m, double brake_mps2 = 0.5, const BodyFootprint& body = {});
 
 /// The free distance along the robot's heading inside the corridor (max range if free).
 double free_distance_ahead(const Pose2& pose, const ScanPoints& points, double half_width_m);

@@ -13,11 +13,11 @@ constexpr int kLocalMinimumTicks = 5;       ///< the heuristic must stay up this
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 }  // namespace
 
-TangentBug::TangentBug(const TangentBugConfig& config, const GoToGoalConfig& steering)
+TangentBug::TangentBug(const TangentBugConfig& config, const GoToGoalConfig& steering, const BodyFootprint& body)
     : config_(config),
       steering_(steering),
       follower_({config.clearance_m, config.follow_gain, steering}),
-      guard_(speed_guard_for(config.clearance_m, steering.max_accel_mps2)) {}
+      guard_(speed_guard_for(config.clearance_m, steering.max_accel_mps2, body)) {}
 
 void TangentBug::reset_goal() {
   mode_ = Mode::to_goal;

@@ -34,7 +34,7 @@ namespace protean::controllers {
 
 class TangentBug final : public Avoider {
  public:
-  TangentBug(const TangentBugConfig& config, const GoToGoalConfig& steering);
+  TangentBug(const TangentBugConfig& config, const GoToGoalConfig& steering, const BodyFootprint& body = {});
   DriveCommand step(const Pose2& pose, const RangeScan& scan, const Eigen::Vector2d& goal_m, double t_s) override;
   void reset_goal() override;
   std::string_view mode() const override;

@@ -17,12 +17,12 @@ void register_builtins(PluginRegistry& registry) {
     return std::make_unique<GoToGoal>(c.steering);
   });
   registry.add_avoider("tangent_bug", "TangentBug (Kamon, Rimon, Rivlin 1998), the paper's avoider",
-                       [](const PluginContext& c) { return std::make_unique<TangentBug>(c.controller.tangent_bug, c.steering); });
+                       [](const PluginContext& c) { return std::make_unique<TangentBug>(c.controller.tangent_bug, c.steering, c.body); });
   registry.add_avoider("bug0", "Bug0: to the goal, follow the boundary while blocked", [](const PluginContext& c) {
-    return std::make_unique<BugAvoider>(BugAvoider::Variant::bug0, c.controller.bug, c.steering);
+    return std::make_unique<BugAvoider>(BugAvoider::Variant::bug0, c.controller.bug, c.steering, c.body);
   });
   registry.add_avoider("bug2", "Bug2: leave the boundary on the m-line, closer to the goal", [](const PluginContext& c) {
-    return std::make_unique<BugAvoider>(BugAvoider::Variant::bug2, c.controller.bug, c.steering);
+    return std::make_unique<BugAvoider>(BugAvoider::Variant::bug2, c.controller.bug, c.steering, c.body);
   });
   registry.add_filter("fto_injector", "the paper's fictive-temporary obstacles, per ray min(real, fictive)",
                       [](const PluginContext& c) {

@@ -18,18 +18,21 @@
 
 #include "controllers/avoiders/go_to_goal.hpp"
 #include "controllers/core/avoider.hpp"
+#include "controllers/core/body_footprint.hpp"
 #include "controllers/core/controller_config.hpp"
 #include "controllers/core/sensor_filter.hpp"
 #include "controllers/fto/fto_config.hpp"
 
 namespace protean::controllers {
 
-/// What a plugin is built from: the scenario's controller and FTO settings.
+/// What a plugin is built from: the scenario's controller and FTO settings, and the
+/// robot's footprint.
 struct PluginContext {
   const ControllerConfig& controller;
   const FtoConfig& fto;
   GoToGoalConfig steering;  ///< the speed and turn limits in force
   std::uint64_t seed = 1;
+  BodyFootprint body;       ///< the robot's plan view (from its collision shapes)
 };
 
 using AvoiderFactory = std::function<std::unique_ptr<Avoider>(const PluginContext&)>;

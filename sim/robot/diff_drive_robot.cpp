@@ -3,11 +3,15 @@
 #include "sim/robot/wheel_slip.hpp"
 
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
+#include "sim/scenario/number_format.hpp"
 #include "sim/scenario/scenario_error.hpp"
 #include "sim/world/collision_groups.hpp"
 
@@ -61,33 +65,11 @@ std::pair<Eigen::Matrix3d, Eigen::Vector3d> principal_axes(const Eigen::Matrix3d
 }
 
 double lowest_point_z(const RobotDescription& robot) {
-  double lowest = 0.0;
-  bool first = true;
+  double lowest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < robot.links.size(); ++i) {
     const auto& link = robot.links[i];
     const Eigen::Isometry3d X_CL = i == 0 ? Eigen::Isometry3d::Identity() : link.X_CJ;
-    for (const auto& shape : link.shapes) {
-      const Eigen::Isometry3d X_CS = X_CL * shape.X_LS;
-      double z = X_CS.translation().z();
-      switch (shape.kind) {
-        case ShapeDescription::Kind::sphere: z -= shape.radius_m; break;
-        case ShapeDescription::Kind::cylinder: {
-          // Lowest point of a cylinder: its axis tilt decides between rim and end cap.
-          const Eigen::Vector3d axis = X_CS.linear().col(2);
-          const double radial = std::sqrt(std::max(0.0, 1.0 - axis.z() * axis.z()));
-          z -= shape.radius_m * radial + 0.5 * shape.length_m * std::abs(axis.z());
-          break;
-        }
-        case ShapeDescription::Kind::box: {
-          const Eigen::Vector3d half = 0.5 * shape.box_size_m;
-          const Eigen::Matrix3d& R = X_CS.linear();
-          z -= std::abs(R(2, 0)) * half.x() + std::abs(R(2, 1)) * half.y() + std::abs(R(2, 2)) * half.z();
-          break;
-        }
-      }
-      if (first || z < lowest) lowest = z;
-      first = false;
-    }
+    for (const auto& shape : link.shapes) lowest = std::min(lowest, sim::lowest_point_z(shape, X_CL * shape.X_LS));
   }
   return lowest;
 }
@@ -100,12 +82,62 @@ std::unique_ptr<btCollisionShape> make_shape(const ShapeDescription& shape) {
       return std::make_unique<btCylinderShapeZ>(btVector3(shape.radius_m, shape.radius_m, 0.5 * shape.length_m));
     case ShapeDescription::Kind::sphere:
       return std::make_unique<btSphereShape>(shape.radius_m);
+    case ShapeDescription::Kind::mesh: {
+      // A moving body collides as the mesh's convex hull (Bullet has no concave moving shapes).
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const auto& v : shape.vertices_m) hull->addPoint(to_bt(v), false);
+      hull->recalcLocalAabb();
+      hull->setMargin(0.001);
+      return hull;
+    }
   }
   return nullptr;
 }
 
-WheelMotorConfig motor_config(const RobotDescription& robot, const RobotConfig& config) {
-  return {config.motor.kp_nm_per_radps, config.motor.ki_nm_per_rad, robot.torque_limit_nm, robot.max_wheel_speed_radps};
+std::string three_digits(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
+/// The speed loop's gains for this robot at this physics step: designed from the
+/// bandwidth, or the scenario's, which are refused where a slipping wheel would make
+/// the discrete loop unstable.
+MotorGains design_gains(const RobotDescription& robot, const RobotConfig& config, double dt_s) {
+  const MotorConfig& motor = config.motor;
+  MotorGains gains;
+  for (const int index : {robot.left_wheel, robot.right_wheel}) {
+    const LinkDescription& wheel = robot.links[index];
+    WheelInertia inertia;
+    inertia.axle_kgm2 = wheel.axle_inertia_kgm2();
+    inertia.loaded_kgm2 = inertia.axle_kgm2 + 0.5 * robot.total_mass_kg() * robot.wheel_radius_m * robot.wheel_radius_m;
+    const MotorGains side = design_motor_gains(motor.bandwidth_hz, motor.kp_nm_per_radps, motor.ki_nm_per_rad, inertia, dt_s);
+    if (!speed_loop_stable(side.kp_nm_per_radps, side.ki_nm_per_rad, inertia.axle_kgm2, dt_s)) {
+      const bool kp_given = motor.kp_nm_per_radps.has_value();
+      const double limit = max_stable_kp(side.ki_nm_per_rad, inertia.axle_kgm2, dt_s);
+      const std::string hint = limit > 0.0 ? "; with this ki, kp below " + three_digits(limit) : "";
+      throw scenario::ScenarioError(
+          {config.urdf_file, 0, 0}, kp_given ? "robot.motor.kp_nm_per_radps" : "robot.motor.ki_nm_per_rad",
+          "wheel-loop gains stable when wheel '" + wheel.name + "' slips: kp dt / J < 2 - ki dt^2 / (2 J) with J = " +
+              three_digits(inertia.axle_kgm2) + " kg m^2 (its axle inertia) and dt = 1/" +
+              three_digits(std::round(1.0 / dt_s)) + " s" + hint + " (docs/physics.md, Motors)",
+          "kp " + three_digits(side.kp_nm_per_radps) + " N m s/rad, ki " + three_digits(side.ki_nm_per_rad) +
+              " N m/rad (kp dt / J = " + three_digits(side.kp_nm_per_radps * dt_s / inertia.axle_kgm2) + ")");
+    }
+    // Both wheels get the gains of the one whose loop is tighter (they are twins in any
+    // robot that drives straight).
+    if (gains.kp_nm_per_radps == 0.0 || side.kp_nm_per_radps < gains.kp_nm_per_radps) gains = side;
+  }
+  return gains;
+}
+
+WheelMotorConfig motor_config(const RobotDescription& robot, const MotorGains& gains) {
+  WheelMotorConfig motor;
+  motor.kp_nm_per_radps = gains.kp_nm_per_radps;
+  motor.ki_nm_per_rad = gains.ki_nm_per_rad;
+  motor.torque_limit_nm = robot.torque_limit_nm;
+  motor.max_speed_radps = robot.max_wheel_speed_radps;
+  return motor;
 }
 
 }  // namespace
@@ -113,7 +145,8 @@ WheelMotorConfig motor_config(const RobotDescription& robot, const RobotConfig& 
 DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description, const RobotConfig& config)
     : world_(world),
       description_(std::move(description)),
-      motors_{WheelMotor(motor_config(description_, config)), WheelMotor(motor_config(description_, config))} {
+      gains_(design_gains(description_, config, world.dt_s())),
+      motors_{WheelMotor(motor_config(description_, gains_)), WheelMotor(motor_config(description_, gains_))} {
   const auto& links = description_.links;
   const int link_count = static_cast<int>(links.size()) - 1;
   frames_.resize(links.size());
@@ -264,6 +297,13 @@ void DiffDriveRobot::apply_wheel_torques(double left_nm, double right_nm) {
     body_->addJointTorque(index[side] - 1, spin_sign_[side] * torque);
     wheels_[side].torque_nm = torque;
   }
+}
+
+std::optional<WheelSide> DiffDriveRobot::runaway_wheel(double window_s) const {
+  for (const auto side : {WheelSide::left, WheelSide::right}) {
+    if (motors_[static_cast<int>(side)].runaway_s() >= window_s) return side;
+  }
+  return std::nullopt;
 }
 
 Eigen::Isometry3d DiffDriveRobot::link_transform(int link_index) const {

@@ -9,11 +9,13 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "controllers/core/diff_drive_kinematics.hpp"
 #include "controllers/core/types.hpp"
 #include "sim/robot/robot_config.hpp"
+#include "sim/robot/motor_design.hpp"
 #include "sim/robot/robot_description.hpp"
 #include "sim/robot/wheel_motor.hpp"
 #include "sim/world/physics_world.hpp"
@@ -72,6 +74,11 @@ class DiffDriveRobot {
   controllers::DiffDriveGeometry drive_geometry() const;
   bool owns(const btCollisionObject* object) const;
   double max_wheel_speed_radps() const { return description_.max_wheel_speed_radps; }
+  /// The wheel speed loops' gains in force (designed or the scenario's).
+  const MotorGains& motor_gains() const { return gains_; }
+  /// A wheel whose speed loop has run away (far above its target, torque saturated)
+  /// for at least `window_s`, or none.
+  std::optional<WheelSide> runaway_wheel(double window_s) const;
 
  private:
   struct LinkFrames {
@@ -89,6 +96,7 @@ class DiffDriveRobot {
   std::unique_ptr<btMultiBody> body_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;
+  MotorGains gains_;
   std::array<WheelMotor, 2> motors_;
   std::array<WheelState, 2> wheels_{};
   std::array<double, 2> spin_sign_{1.0, 1.0};  ///< joint velocity sign that rolls forward

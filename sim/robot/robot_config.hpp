@@ -5,14 +5,20 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace protean::sim {
 
+/// The wheel speed loops. By default their gains follow from `bandwidth_hz`, the wheel's
+/// inertia and the physics step (sim/robot/motor_design.hpp); explicit gains replace
+/// that, and are refused when the discrete loop would be unstable.
 struct MotorConfig {
   std::optional<double> torque_limit_nm;        ///< saturation (N m); empty: URDF effort
   std::optional<double> max_wheel_speed_radps;  ///< target clamp (rad/s); empty: URDF velocity
-  double kp_nm_per_radps = 0.08;                ///< PI proportional gain (N m per rad/s)
-  double ki_nm_per_rad = 1.0;                    ///< PI integral gain (N m per rad)
+  double bandwidth_hz = 2.5;                    ///< speed-loop crossover with the wheel on the ground (Hz)
+  std::optional<double> kp_nm_per_radps;        ///< PI proportional gain (N m per rad/s); empty: designed
+  std::optional<double> ki_nm_per_rad;          ///< PI integral gain (N m per rad); empty: designed
+  double runaway_window_s = 0.5;                ///< a wheel far above its target this long, torque saturated: motor_error
 };
 
 /// Contact coefficients of the robot's parts; the effective coefficient of a contact is
@@ -33,6 +39,9 @@ struct RobotConfig {
   std::optional<double> chassis_mass_kg;    ///< empty: URDF mass
   Eigen::Vector3d chassis_com_offset_m{0.0, 0.0, 0.0};  ///< added to the URDF inertial origin
   std::optional<double> wheel_radius_m;     ///< empty: URDF cylinder radius
+  std::string left_wheel_joint;             ///< empty: found by joint type and axle direction
+  std::string right_wheel_joint;
+  std::vector<std::string> package_paths;   ///< folders that package:// mesh URIs resolve in
 };
 
 }  // namespace protean::sim

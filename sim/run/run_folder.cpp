@@ -127,7 +127,9 @@ void write_summary(const std::filesystem::path& dir, const Scenario& scenario, c
   nlohmann::ordered_json events = nlohmann::ordered_json::array();
   for (const auto& e : result.collision_events) events.push_back({{"t_s", e.t_s}, {"x_m", e.x_m}, {"y_m", e.y_m}});
   summary["collision_events"] = events;
-  if (result.status == RunStatus::physics_error) summary["error_time_s"] = result.error_time_s;
+  if (result.status == RunStatus::physics_error || result.status == RunStatus::motor_error) {
+    summary["error_time_s"] = result.error_time_s;
+  }
   summary["max_joint_offset_error_m"] = result.max_joint_offset_error_m;
   if (!metrics.is_null()) summary["metrics"] = metrics;
   nlohmann::ordered_json versions;

@@ -7,6 +7,7 @@ std::string_view to_string(RunStatus status) {
     case RunStatus::completed: return "completed";
     case RunStatus::duration_reached: return "duration_reached";
     case RunStatus::physics_error: return "physics_error";
+    case RunStatus::motor_error: return "motor_error";
     case RunStatus::stuck: return "stuck";
     case RunStatus::unreachable: return "unreachable";
     case RunStatus::left_workspace: return "left_workspace";

@@ -12,6 +12,7 @@ enum class RunStatus {
   completed,         ///< every mission lap done
   duration_reached,  ///< duration_s ran out first
   physics_error,     ///< non-finite or runaway state: the run stopped there
+  motor_error,       ///< a wheel's speed loop ran away (far above its target, torque saturated)
   stuck,             ///< no progress toward the waypoint for mission.stuck_timeout_s
   unreachable,       ///< the avoider went all the way round the obstacle in its way (no FTO involved)
   left_workspace,    ///< the robot drove out of the workspace rectangle (an open one: no walls)

@@ -68,6 +68,13 @@ void write_ftos(const std::filesystem::path& dir, const std::vector<controllers:
   write_file_atomic(dir / "ftos.csv", text);
 }
 
+/// `value` to `digits` significant digits, for messages.
+double round_to(double value, int digits) {
+  if (value == 0.0 || !std::isfinite(value)) return value;
+  const double scale = std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(std::abs(value)))));
+  return std::round(value * scale) / scale;
+}
+
 [[noreturn]] void unknown_plugin(const std::string& key, const std::string& name, const std::string& choices) {
   throw scenario::ScenarioError({"scenario", 0, 0}, key, choices + " (or a plugin's, loaded with --plugin)",
                                 "'" + name + "'");
@@ -83,7 +90,8 @@ Simulation::Simulation(const Scenario& scenario)
       cross_section_(scenario_.metrics) {
   const auto& controller = scenario_.controller;
   const auto seed = static_cast<std::uint64_t>(scenario_.seed);
-  const controllers::PluginContext context{controller, scenario_.fto, go_to_goal_of(controller), seed};
+  const controllers::PluginContext context{controller, scenario_.fto, go_to_goal_of(controller), seed,
+                                           world_.robot().description().footprint()};
   auto& registry = controllers::plugin_registry();
   try {
     avoider_ = registry.make_avoider(controller.avoider, context);
@@ -242,6 +250,25 @@ RunResult Simulation::run(const RunOptions& options) {
       recorder.record(sample());
       result.status = RunStatus::physics_error;
       result.message = "physics blow-up at t = " + scenario::format_number(result.sim_time_s) + " s: " + what;
+      result.error_time_s = result.sim_time_s;
+      break;
+    }
+    if (const auto runaway = robot.runaway_wheel(scenario_.robot.motor.runaway_window_s)) {
+      recorder.record(sample());
+      const WheelState& wheel = robot.wheel(*runaway);
+      const auto& link = robot.description().links[*runaway == WheelSide::left ? robot.description().left_wheel
+                                                                                 : robot.description().right_wheel];
+      result.status = RunStatus::motor_error;
+      result.message = std::string(*runaway == WheelSide::left ? "left" : "right") + " wheel ('" + link.joint_name +
+                       "') ran away at t = " + scenario::format_number(std::round(result.sim_time_s * 100) / 100) + " s: " +
+                       scenario::format_number(std::round(wheel.speed_radps * 100) / 100) + " rad/s against a target of " +
+                       scenario::format_number(std::round(wheel.target_radps * 100) / 100) + " rad/s, torque saturated at " +
+                       scenario::format_number(robot.description().torque_limit_nm) + " N m for " +
+                       scenario::format_number(scenario_.robot.motor.runaway_window_s) +
+                       " s: the speed loop (kp " + scenario::format_number(round_to(robot.motor_gains().kp_nm_per_radps, 3)) +
+                       ", ki " + scenario::format_number(round_to(robot.motor_gains().ki_nm_per_rad, 3)) +
+                       ") cannot hold it: gains too stiff for the wheel (lower robot.motor.bandwidth_hz or the "
+                       "explicit gains) or too little torque for the robot (robot.motor.torque_limit_nm)";
       result.error_time_s = result.sim_time_s;
       break;
     }

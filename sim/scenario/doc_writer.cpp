@@ -93,6 +93,11 @@ void DocWriter::texts(std::string_view key, std::vector<std::string>& values,
   row(key, "list of names", list_text(values), "registered names", doc);
 }
 
+void DocWriter::directories(std::string_view key, std::vector<std::string>& paths,
+                            std::string_view doc) {
+  row(key, "list of folders", list_text(paths), "existing folders; relative to the scenario's folder", doc);
+}
+
 void DocWriter::points(std::string_view key, std::vector<Eigen::Vector2d>& values,
                        std::size_t min_count, std::size_t max_count, std::string_view doc) {
   std::vector<std::string> items;

@@ -94,6 +94,10 @@ class FieldVisitor {
                         std::int64_t max, std::string_view doc) = 0;
   virtual void texts(std::string_view key, std::vector<std::string>& values,
                      std::string_view doc) = 0;
+  /// Folder paths, relative ones taken from the scenario file's folder; the reader turns
+  /// them absolute and checks that each is a folder.
+  virtual void directories(std::string_view key, std::vector<std::string>& paths,
+                           std::string_view doc) = 0;
   virtual void points(std::string_view key, std::vector<Eigen::Vector2d>& values,
                       std::size_t min_count, std::size_t max_count, std::string_view doc) = 0;
   virtual void number_map(std::string_view key, std::map<std::string, double>& values,

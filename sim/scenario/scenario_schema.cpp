@@ -118,8 +118,15 @@ void describe_motor(FieldVisitor& v, MotorConfig& m) {
                     "wheel torque saturation (N m); null: the URDF joint effort");
   v.optional_number("max_wheel_speed_radps", m.max_wheel_speed_radps, positive(),
                     "wheel speed target clamp (rad/s); null: the URDF joint velocity");
-  v.number("kp_nm_per_radps", m.kp_nm_per_radps, non_negative(), "PI proportional gain (N m per rad/s)");
-  v.number("ki_nm_per_rad", m.ki_nm_per_rad, non_negative(), "PI integral gain (N m per rad)");
+  v.number("bandwidth_hz", m.bandwidth_hz, {0.0, 100.0, true, false},
+           "speed-loop crossover with the wheel on the ground (Hz): kp and ki follow from it, the wheel's "
+           "inertia and the physics step (lowered where a slipping wheel would overshoot)");
+  v.optional_number("kp_nm_per_radps", m.kp_nm_per_radps, positive(),
+                    "PI proportional gain (N m per rad/s); null: designed from bandwidth_hz");
+  v.optional_number("ki_nm_per_rad", m.ki_nm_per_rad, non_negative(),
+                    "PI integral gain (N m per rad); null: designed from bandwidth_hz");
+  v.number("runaway_window_s", m.runaway_window_s, positive(),
+           "a wheel this long far faster than its target with the torque saturated ends the run as motor_error (s)");
 }
 
 void describe_contact(FieldVisitor& v, RobotContactConfig& c) {
@@ -147,6 +154,12 @@ void describe_robot(FieldVisitor& v, RobotConfig& r) {
          "shift of the chassis centre of mass from the URDF's, chassis frame (m)");
   v.optional_number("wheel_radius_m", r.wheel_radius_m, between(0.005, 1.0),
                     "driven-wheel radius (m); null: the URDF's");
+  v.text("left_wheel_joint", r.left_wheel_joint,
+         "URDF joint of the left driven wheel; empty: found by joint type and axle direction");
+  v.text("right_wheel_joint", r.right_wheel_joint, "URDF joint of the right driven wheel; empty: found");
+  v.directories("package_paths", r.package_paths,
+                "folders in which package://NAME/... mesh URIs are found (NAME/... inside them, or ... when the "
+                "folder is named NAME)");
 }
 
 void describe_sensor(FieldVisitor& v, RangeSensorConfig& s) {

@@ -332,6 +332,26 @@ void YamlReader::texts(std::string_view key, std::vector<std::string>& values, s
   values = std::move(read);
 }
 
+void YamlReader::directories(std::string_view key, std::vector<std::string>& paths, std::string_view) {
+  const YAML::Node node = lookup(key);
+  if (!node.IsDefined()) return;
+  const std::string path = path_of(key);
+  const std::size_t n = check_sequence(node, path, 0, 1000, "folders");
+  std::vector<std::string> read(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string item = path + "[" + std::to_string(i) + "]";
+    if (!node[i].IsScalar() || node[i].Scalar().empty()) error(node[i], item, "a folder path", describe_node(node[i]));
+    std::filesystem::path resolved(node[i].Scalar());
+    if (resolved.is_relative()) resolved = base_dir_ / resolved;
+    read[i] = std::filesystem::absolute(resolved).lexically_normal().string();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(read[i], ec)) {
+      error(node[i], item, "an existing folder", "'" + node[i].Scalar() + "' (no folder at " + read[i] + ")");
+    }
+  }
+  paths = std::move(read);
+}
+
 void YamlReader::points(std::string_view key, std::vector<Eigen::Vector2d>& values,
                         std::size_t min_count, std::size_t max_count, std::string_view) {
   const YAML::Node node = lookup(key);

@@ -87,6 +87,11 @@ void YamlWriter::texts(std::string_view name, std::vector<std::string>& values,
   comment(doc);
 }
 
+void YamlWriter::directories(std::string_view name, std::vector<std::string>& paths,
+                             std::string_view doc) {
+  texts(name, paths, doc);
+}
+
 void YamlWriter::points(std::string_view name, std::vector<Eigen::Vector2d>& values, std::size_t,
                         std::size_t, std::string_view doc) {
   key(name);

@@ -13,6 +13,10 @@
 #include <tiny_obj_loader.h>
 
 #include <cmath>
+#include <cctype>
+#include <cstdint>
+#include <cstring>
+#include <iterator>
 
 #include "sim/scenario/scenario_error.hpp"
 
@@ -100,6 +104,104 @@ TriangleMesh load_obj_mesh(const std::filesystem::path& file, double scale, cons
   });
   if (!has_area) fail(file, key_path, "at least one triangle of non-zero area", "only degenerate triangles");
   return mesh;
+}
+
+namespace {
+
+void check_surface(const TriangleMesh& mesh, const std::filesystem::path& file, const std::string& key_path) {
+  if (mesh.triangles.empty()) fail(file, key_path, "an STL file with facets", "none");
+  if (mesh.triangles.size() > kMaxMeshTriangles) {
+    fail(file, key_path, "at most " + std::to_string(kMaxMeshTriangles) + " triangles", std::to_string(mesh.triangles.size()));
+  }
+  for (const auto& v : mesh.vertices_m) {
+    if (!v.allFinite()) fail(file, key_path, "finite vertex coordinates", "a vertex that is not finite");
+  }
+}
+
+TriangleMesh read_binary_stl(const std::string& bytes, const std::filesystem::path& file, double scale,
+                             const std::string& key_path) {
+  std::uint32_t count = 0;
+  std::memcpy(&count, bytes.data() + 80, 4);
+  if (bytes.size() != 84 + 50 * static_cast<std::size_t>(count)) {
+    fail(file, key_path, "a binary STL of 84 + 50 x " + std::to_string(count) + " bytes", std::to_string(bytes.size()) + " bytes");
+  }
+  TriangleMesh mesh;
+  mesh.vertices_m.reserve(3 * static_cast<std::size_t>(count));
+  for (std::uint32_t t = 0; t < count; ++t) {
+    const char* facet = bytes.data() + 84 + 50 * static_cast<std::size_t>(t);
+    for (int corner = 0; corner < 3; ++corner) {
+      float xyz[3];
+      std::memcpy(xyz, facet + 12 + 12 * corner, 12);
+      mesh.vertices_m.emplace_back(scale * xyz[0], scale * xyz[1], scale * xyz[2]);
+    }
+    const int first = static_cast<int>(3 * t);
+    mesh.triangles.push_back({first, first + 1, first + 2});
+  }
+  return mesh;
+}
+
+TriangleMesh read_ascii_stl(const std::string& text, const std::filesystem::path& file, double scale,
+                            const std::string& key_path) {
+  TriangleMesh mesh;
+  std::istringstream in(text);
+  std::string line;
+  int corners = 0;
+  for (int number = 1; std::getline(in, line); ++number) {
+    std::istringstream fields(line);
+    std::string word;
+    if (!(fields >> word) || word != "vertex") continue;
+    Eigen::Vector3d v;
+    std::string token;
+    for (int k = 0; k < 3; ++k) {
+      if (!(fields >> token)) {
+        throw scenario::ScenarioError({file.string(), number, 0}, key_path, "'vertex x y z'", "a short vertex line");
+      }
+      const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), v[k]);
+      if (error != std::errc() || end != token.data() + token.size() || !std::isfinite(v[k])) {
+        throw scenario::ScenarioError({file.string(), number, 0}, key_path, "finite vertex coordinates", "'" + token + "'");
+      }
+    }
+    mesh.vertices_m.push_back(scale * v);
+    if (++corners % 3 == 0) {
+      const int first = corners - 3;
+      mesh.triangles.push_back({first, first + 1, first + 2});
+    }
+  }
+  if (corners % 3 != 0) fail(file, key_path, "facets of three vertices", std::to_string(corners) + " vertices");
+  return mesh;
+}
+
+}  // namespace
+
+TriangleMesh load_stl_mesh(const std::filesystem::path& file, double scale, const std::string& key_path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file, ec);
+  if (ec) fail(file, key_path, "a readable STL file", "no such file");
+  if (size > 512u * 1024u * 1024u) fail(file, key_path, "an STL file of at most 512 MiB", std::to_string(size) + " bytes");
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.size() < 15) fail(file, key_path, "an STL file", std::to_string(bytes.size()) + " bytes");
+  // A binary STL's 80-byte header may itself start with "solid": its size decides.
+  std::uint32_t count = 0;
+  if (bytes.size() >= 84) std::memcpy(&count, bytes.data() + 80, 4);
+  const bool binary = bytes.size() >= 84 && bytes.size() == 84 + 50 * static_cast<std::size_t>(count);
+  TriangleMesh mesh;
+  if (binary || bytes.compare(0, 5, "solid") != 0) {
+    mesh = read_binary_stl(bytes, file, scale, key_path);
+  } else {
+    mesh = read_ascii_stl(bytes, file, scale, key_path);
+  }
+  check_surface(mesh, file, key_path);
+  return mesh;
+}
+
+TriangleMesh load_mesh_file(const std::filesystem::path& file, double scale, const std::string& key_path) {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (extension == ".obj") return load_obj_mesh(file, scale, key_path);
+  if (extension == ".stl") return load_stl_mesh(file, scale, key_path);
+  fail(file, key_path, "a mesh file in OBJ or STL format (.obj, .stl)",
+       "'" + file.extension().string() + "' (convert it, e.g. with meshlab or assimp, or use a primitive collision)");
 }
 
 }  // namespace protean::sim

@@ -1,6 +1,6 @@
 #pragma once
-// Triangle meshes from Wavefront OBJ files, checked: bad files are ScenarioErrors
-// naming the file (and line where the parser gives one).
+// Triangle meshes from Wavefront OBJ and STL (binary or ASCII) files, checked: bad files
+// are ScenarioErrors naming the file (and line where the parser gives one).
 
 #include <Eigen/Core>
 #include <array>
@@ -20,5 +20,13 @@ inline constexpr std::size_t kMaxMeshTriangles = 1'000'000;
 
 /// Loads `file`, scaled by `scale`. `key_path` names the scenario key in errors.
 TriangleMesh load_obj_mesh(const std::filesystem::path& file, double scale, const std::string& key_path);
+
+/// Loads an STL file, binary or ASCII, scaled by `scale` (vertices shared by triangles
+/// are not merged).
+TriangleMesh load_stl_mesh(const std::filesystem::path& file, double scale, const std::string& key_path);
+
+/// OBJ or STL by the file's extension (either case); anything else (COLLADA .dae, ...)
+/// is refused, saying which formats are read.
+TriangleMesh load_mesh_file(const std::filesystem::path& file, double scale, const std::string& key_path);
 
 }  // namespace protean::sim

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "sim/scenario/scenario_error.hpp"
 #include "tests/support/tiny_world.hpp"
 
 using namespace protean;
@@ -158,13 +159,32 @@ TEST_CASE("joints do not drift apart in a two-hour run", "[sim][robot][slow][.sl
   WARN("worst joint pivot mismatch over " << world.time_s() << " s: " << worst << " m");
 }
 
-TEST_CASE("an absurd motor gain is caught as a physics blow-up", "[sim][robot]") {
-  sim::RobotWorld world(test::scenario_from("robot: {motor: {torque_limit_nm: 1e6, kp_nm_per_radps: 1e4}}"));
-  world.robot().set_wheel_targets({5.0, 5.0});
+TEST_CASE("wheel-loop gains that a slipping wheel would make unstable are refused", "[sim][robot][motor]") {
+  // patrol_bot's wheel: J = 2.5e-4 kg m^2 about its axle, dt = 1/240 s; with ki = 1 the
+  // discrete loop is stable for kp dt / J < 2 - ki dt^2 / (2 J), kp < 0.1179.
+  const auto refusal = [](const std::string& motor) -> std::string {
+    try {
+      sim::RobotWorld world(test::scenario_from("robot: {motor: " + motor + "}"));
+    } catch (const sim::scenario::ScenarioError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  CHECK(refusal("{kp_nm_per_radps: 0.117, ki_nm_per_rad: 1.0}") == "accepted");
+  const std::string refused = refusal("{kp_nm_per_radps: 0.119, ki_nm_per_rad: 1.0}");
+  CHECK_THAT(refused, Catch::Contains("robot.motor.kp_nm_per_radps") && Catch::Contains("kp below 0.118") &&
+                          Catch::Contains("left_wheel"));
+  CHECK_THAT(refusal("{kp_nm_per_radps: 1e4}"), Catch::Contains("stable when wheel"));
+  // The gains as they were before they were designed (0.08, 1.0) are still accepted.
+  CHECK(refusal("{kp_nm_per_radps: 0.08, ki_nm_per_rad: 1.0}") == "accepted");
+}
+
+TEST_CASE("an absurd wheel torque is caught as a physics blow-up", "[sim][robot]") {
+  sim::RobotWorld world(test::scenario_from("robot: {motor: {torque_limit_nm: 1e6}}"));
   std::string what;
   bool blew_up = false;
   for (int k = 0; k < 240 && !blew_up; ++k) {
-    world.step();
+    world.step_with_torques(1e6, -1e6);
     blew_up = world.robot().state_is_invalid(5.0, &what);
   }
   CHECK(blew_up);

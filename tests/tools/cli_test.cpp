@@ -156,7 +156,7 @@ TEST_CASE("a physics blow-up ends the run as physics_error with valid files", "[
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "run";
   const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --out '" + out.string() +
-                                  "' --set robot.motor.torque_limit_nm=1e6 --set robot.motor.kp_nm_per_radps=1e4");
+                                  "' --set physics.max_speed_mps=0.1");  // cruise is 0.25: a "blow-up" at once
   CHECK(result.exit_status == 3);
   const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
   CHECK(summary["status"] == "physics_error");
@@ -170,6 +170,32 @@ TEST_CASE("a physics blow-up ends the run as physics_error with valid files", "[
   CHECK_FALSE(last.empty());
   const auto columns = [](const std::string& line) { return std::count(line.begin(), line.end(), ','); };
   CHECK(columns(last) == columns(header));
+}
+
+TEST_CASE("a wheel motor that cannot hold its wheel ends the run as motor_error, naming it", "[cli][motor]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "run";
+  // cargo_bot (4 kg) with 0.02 N m per wheel cannot brake as the command limiter asks:
+  // the wheel stays far above its target with the torque saturated.
+  const auto result = run_protean("run '" + kWorlds + "/cargo_bot.yaml' --quiet --out '" + out.string() +
+                                  "' --set robot.motor.torque_limit_nm=0.02");
+  CHECK(result.exit_status == 3);
+  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  CHECK(summary["status"] == "motor_error");
+  CHECK(summary.contains("error_time_s"));
+  CHECK_THAT(summary["message"].get<std::string>(), Catch::Contains("wheel_joint') ran away") &&
+                                                        Catch::Contains("robot.motor.torque_limit_nm"));
+}
+
+TEST_CASE("wheel-loop gains a slipping wheel would make unstable are bad input: status 2, nothing written", "[cli][motor]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "run";
+  // The gains patrol_bot used before they were designed, on burger_bot's 16x lighter wheels.
+  const auto result = run_protean("run '" + kWorlds + "/burger_bot.yaml' --quiet --out '" + out.string() +
+                                  "' --set robot.motor.kp_nm_per_radps=0.08 --set robot.motor.ki_nm_per_rad=1");
+  CHECK(result.exit_status == 2);
+  CHECK_THAT(result.output, Catch::Contains("robot.motor.kp_nm_per_radps") && Catch::Contains("kp below"));
+  CHECK_FALSE(fs::exists(out / "summary.json"));
 }
 
 TEST_CASE("a malformed robot or mesh file is bad input: status 2, no run folder", "[cli]") {

@@ -17,6 +17,28 @@ struct CheckOptions {
   std::vector<std::string> plugins;
   bool print = false;
 };
+/// What the URDF became: the robot as built, its motor gains, and the loader's notes.
+void print_robot(const sim::DiffDriveRobot& robot) {
+  const auto& d = robot.description();
+  int casters = 0;
+  for (const auto& link : d.links) casters += link.role == sim::LinkRole::caster;
+  const auto fmt = [](double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", value);
+    return std::string(text);
+  };
+  const auto& gains = robot.motor_gains();
+  std::printf("robot '%s': %s kg, wheels r = %s m, track %s m ('%s', '%s'), %d caster%s; wheel loops kp %s N m s/rad, "
+              "ki %s N m/rad, crossover %s Hz%s\n",
+              d.name.c_str(), fmt(d.total_mass_kg()).c_str(), fmt(d.wheel_radius_m).c_str(),
+              fmt(d.track_width_m).c_str(), d.links[d.left_wheel].joint_name.c_str(),
+              d.links[d.right_wheel].joint_name.c_str(), casters, casters == 1 ? "" : "s",
+              fmt(gains.kp_nm_per_radps).c_str(), fmt(gains.ki_nm_per_rad).c_str(),
+              fmt(gains.crossover_hz).c_str(),
+              gains.lowered ? " (lowered to what a slipping wheel allows)" : "");
+  for (const auto& note : d.notes) std::printf("note: %s\n", note.c_str());
+}
+
 }  // namespace
 
 Command add_check_command(CLI::App& app) {
@@ -40,6 +62,7 @@ Command add_check_command(CLI::App& app) {
                             options->file.c_str(), scenario.name.c_str(), scenario.obstacles.size(),
                             scenario.mission.waypoints_m.size(),
                             scenario.fto.enabled ? "FTOs on" : "FTOs off");
+                print_robot(simulation.world().robot());
               }
               return static_cast<int>(kExitOk);
             } catch (const sim::scenario::ScenarioError& e) {

@@ -1,2 +1,2 @@
-# expect: wheel_not_cylinder.urdf | a cylinder collision on wheel link 'left_wheel'
+# expect: wheel_not_cylinder.urdf | a cylinder or sphere collision on wheel link 'left_wheel'
 robot: {urdf: assets/wheel_not_cylinder.urdf}

@@ -1,0 +1,69 @@
+// Every robot shipped in worlds/robots drives as the physics tests demand of patrol_bot:
+// straight at its cruise speed within 2 % after 2 s with under 1 mm of drift per metre,
+// and on an arc at the commanded yaw rate. Each drives with the wheel-loop gains designed
+// for it (none of them sets gains), so this is also the test of that design.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+#include "tests/support/tiny_world.hpp"
+
+using namespace protean;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+struct ShippedRobot {
+  std::string urdf;
+  double cruise_mps;  ///< as its world drives it
+};
+
+const ShippedRobot kRobots[] = {{"robots/patrol_bot.urdf", 0.25}, {"robots/burger_bot.urdf", 0.2},
+                                {"robots/cargo_bot.urdf", 0.25}};
+
+std::string robot_at(const ShippedRobot& robot, double x, double y) {
+  return "robot: {urdf: " + robot.urdf + ", start: {position_m: [" + std::to_string(x) + ", " + std::to_string(y) +
+         "], yaw_deg: 0}}";
+}
+
+}  // namespace
+
+TEST_CASE("every shipped robot drives straight within the physics tolerances", "[sim][robot][robots]") {
+  for (const auto& robot : kRobots) {
+    INFO(robot.urdf);
+    sim::RobotWorld world(test::scenario_from(robot_at(robot, 0.5, 1.0)));
+    controllers::CommandLimiter limiter({1.0, 3.0, 0.5, 6.0});
+    for (double t = 0.0; t < 2.0 - 1e-9; t += 0.05) test::drive(world, limiter.limit({robot.cruise_mps, 0.0}, 0.05), 0.05);
+    const double speed_mps = world.robot().body_velocity().forward_mps;
+    CHECK_THAT(speed_mps, WithinRel(robot.cruise_mps, 0.02));
+    const controllers::Pose2 start = world.robot().pose();
+    test::drive(world, {robot.cruise_mps, 0.0}, 10.0 / robot.cruise_mps);  // 10 m
+    const controllers::Pose2 end = world.robot().pose();
+    CHECK_THAT(end.x_m - start.x_m, WithinAbs(10.0, 0.05));
+    CHECK(std::abs(end.y_m - start.y_m) < 0.01);  // under 1 mm per metre
+    WARN(robot.urdf << ": speed after 2 s " << speed_mps << " m/s; lateral drift over 10 m "
+                    << 1000.0 * std::abs(end.y_m - start.y_m) << " mm; wheel-loop kp "
+                    << world.robot().motor_gains().kp_nm_per_radps << ", crossover "
+                    << world.robot().motor_gains().crossover_hz << " Hz");
+  }
+}
+
+TEST_CASE("every shipped robot follows the commanded yaw rate on an arc", "[sim][robot][robots]") {
+  for (const auto& robot : kRobots) {
+    INFO(robot.urdf);
+    sim::RobotWorld world(test::scenario_from(robot_at(robot, 6.0, 6.0)));
+    // A 1 m radius: tighter, a wide robot's flat tyres scrub (cargo_bot's inner wheel at
+    // 0.4 m slips 10 % across its 4 cm width).
+    const controllers::DriveCommand arc{0.8 * robot.cruise_mps, 0.8 * robot.cruise_mps / 1.0};
+    test::drive(world, arc, 4.0);
+    double sum = 0.0;
+    int n = 0;
+    test::drive(world, arc, 1.0, [&] {
+      sum += world.robot().body_velocity().yaw_rate_radps;
+      ++n;
+    });
+    CHECK_THAT(sum / n, WithinRel(arc.omega_radps, 0.05));
+    CHECK_THAT(world.robot().body_velocity().forward_mps, WithinRel(arc.v_mps, 0.05));
+  }
+}
