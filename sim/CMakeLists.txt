@@ -27,6 +27,8 @@ add_library(protean_sim
   metrics/slip_statistics.cpp
   metrics/statistics.cpp
   robot/diff_drive_robot.cpp
+  robot/mass_properties.cpp
+  robot/mesh_uri.cpp
   robot/motor_design.cpp
   robot/robot_description.cpp
   robot/wheel_motor.cpp

@@ -120,7 +120,7 @@ MotorGains design_gains(const RobotDescription& robot, const RobotConfig& config
           {config.urdf_file, 0, 0}, kp_given ? "robot.motor.kp_nm_per_radps" : "robot.motor.ki_nm_per_rad",
           "wheel-loop gains stable when wheel '" + wheel.name + "' slips: kp dt / J < 2 - ki dt^2 / (2 J) with J = " +
               three_digits(inertia.axle_kgm2) + " kg m^2 (its axle inertia) and dt = 1/" +
-              three_digits(std::round(1.0 / dt_s)) + " s" + hint + " (docs/physics.md, Motors)",
+              three_digits(std::round(1.0 / dt_s)) + " s" + hint + " (docs/physics.md, \"Motor gains\")",
           "kp " + three_digits(side.kp_nm_per_radps) + " N m s/rad, ki " + three_digits(side.ki_nm_per_rad) +
               " N m/rad (kp dt / J = " + three_digits(side.kp_nm_per_radps * dt_s / inertia.axle_kgm2) + ")");
     }

@@ -14,6 +14,8 @@
 #include <optional>
 #include <sstream>
 
+#include "sim/robot/mass_properties.hpp"
+#include "sim/robot/mesh_uri.hpp"
 #include "sim/scenario/scenario_error.hpp"
 #include "sim/world/mesh_loader.hpp"
 
@@ -75,46 +77,17 @@ std::string join(const std::vector<std::string>& items) {
   return text.empty() ? "none" : text;
 }
 
-/// Where a mesh URI points: package://NAME/rest in a package path (NAME/rest inside it,
-/// or rest when the folder itself is NAME), file:// paths, and paths relative to the URDF.
-std::optional<std::filesystem::path> resolve_mesh_uri(const std::string& uri, const std::filesystem::path& urdf_dir,
-                                                      const std::vector<std::string>& package_paths) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const std::string package_scheme = "package://";
-  const std::string file_scheme = "file://";
-  if (uri.rfind(package_scheme, 0) == 0) {
-    const std::string rest = uri.substr(package_scheme.size());
-    const auto slash = rest.find('/');
-    const std::string package = rest.substr(0, slash);
-    const std::string inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
-    for (const auto& folder : package_paths) {
-      const fs::path root(folder);
-      if (fs::is_regular_file(root / package / inside, ec)) return root / package / inside;
-      if (root.filename() == package && fs::is_regular_file(root / inside, ec)) return root / inside;
-    }
-    return std::nullopt;
-  }
-  fs::path path = uri.rfind(file_scheme, 0) == 0 ? fs::path(uri.substr(file_scheme.size())) : fs::path(uri);
-  if (path.is_relative()) path = urdf_dir / path;
-  if (fs::is_regular_file(path, ec)) return path;
-  return std::nullopt;
-}
-
 struct ParseContext {
   std::string origin;
   std::filesystem::path urdf_dir;
   const RobotConfig& config;
-  std::vector<std::string>& notes;
-  int visual_meshes = 0;
+  std::map<const urdf::Link*, std::vector<ShapeDescription>> shapes;  ///< each link's, read once
 };
 
 std::vector<ShapeDescription> read_shapes(const urdf::Link& link, ParseContext& context) {
-  std::vector<ShapeDescription> shapes;
+  if (const auto it = context.shapes.find(&link); it != context.shapes.end()) return it->second;
+  std::vector<ShapeDescription>& shapes = context.shapes[&link];
   const std::string& origin = context.origin;
-  for (const auto& visual : link.visual_array) {
-    if (visual && visual->geometry && visual->geometry->type == urdf::Geometry::MESH) ++context.visual_meshes;
-  }
   for (const auto& collision : link.collision_array) {
     if (!collision || !collision->geometry) continue;
     ShapeDescription shape;
@@ -168,13 +141,6 @@ std::vector<ShapeDescription> read_shapes(const urdf::Link& link, ParseContext& 
   return shapes;
 }
 
-/// One link's mass properties in some frame G: mass, centre of mass and inertia about it.
-struct MassPart {
-  double mass_kg = 0.0;
-  Eigen::Vector3d com_m{0, 0, 0};
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-};
-
 /// The link's inertial, or nothing for a massless frame. Negative or non-finite masses
 /// and inertias that are not positive semi-definite are refused.
 std::optional<MassPart> read_mass(const urdf::Link& link, const Eigen::Isometry3d& X_GL, const std::string& origin) {
@@ -225,18 +191,11 @@ LinkDescription describe_group(const Group& group, ParseContext& context) {
     d.X_LI = to_isometry(in.origin);
     d.inertia_I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   } else if (!parts.empty()) {
-    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-    for (const auto& p : parts) {
-      d.mass_kg += p.mass_kg;
-      moment += p.mass_kg * p.com_m;
-    }
-    const Eigen::Vector3d com = moment / d.mass_kg;
-    for (const auto& p : parts) {
-      const Eigen::Vector3d r = p.com_m - com;  // parallel axes
-      d.inertia_I += p.inertia + p.mass_kg * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
-    }
+    const MassPart whole = combine_mass(parts);
+    d.mass_kg = whole.mass_kg;
+    d.inertia_I = whole.inertia;
     d.X_LI = Eigen::Isometry3d::Identity();
-    d.X_LI.translation() = com;
+    d.X_LI.translation() = whole.com_m;
   }
   return d;
 }
@@ -458,35 +417,28 @@ controllers::BodyFootprint RobotDescription::footprint() const {
   double front = -std::numeric_limits<double>::infinity();
   double back = front;
   double side = front;
+  const auto extend = [&](const Eigen::Vector3d& p, double pad_m) {
+    front = std::max(front, p.x() + pad_m);
+    back = std::max(back, pad_m - p.x());
+    side = std::max(side, std::abs(p.y()) + pad_m);
+  };
   for (std::size_t i = 0; i < links.size(); ++i) {
     const Eigen::Isometry3d X_CL = i == 0 ? Eigen::Isometry3d::Identity() : links[i].X_CJ;
     for (const auto& shape : links[i].shapes) {
       const Eigen::Isometry3d X = X_CL * shape.X_LS;
-      std::vector<Eigen::Vector3d> corners;
-      if (shape.kind == ShapeDescription::Kind::mesh) {
-        corners = shape.vertices_m;
+      if (shape.kind == ShapeDescription::Kind::sphere) {
+        extend(X.translation(), shape.radius_m);
+      } else if (shape.kind == ShapeDescription::Kind::mesh) {
+        for (const auto& v : shape.vertices_m) extend(X * v, 0.0);
       } else {
-        // The shape's bounding box in its own frame (a cylinder's or sphere's contains it).
-        Eigen::Vector3d half = 0.5 * shape.box_size_m;
-        if (shape.kind == ShapeDescription::Kind::cylinder) half = {shape.radius_m, shape.radius_m, 0.5 * shape.length_m};
-        if (shape.kind == ShapeDescription::Kind::sphere) half = Eigen::Vector3d::Constant(shape.radius_m);
-        if (shape.kind == ShapeDescription::Kind::sphere) {
-          corners = {Eigen::Vector3d::Zero()};
-          const Eigen::Vector3d c = X.translation();
-          front = std::max(front, c.x() + shape.radius_m);
-          back = std::max(back, shape.radius_m - c.x());
-          side = std::max(side, std::abs(c.y()) + shape.radius_m);
-          continue;
-        }
+        // The corners of the shape's box (a cylinder's bounding box contains it).
+        const Eigen::Vector3d half = shape.kind == ShapeDescription::Kind::box
+                                         ? Eigen::Vector3d(0.5 * shape.box_size_m)
+                                         : Eigen::Vector3d(shape.radius_m, shape.radius_m, 0.5 * shape.length_m);
         for (int k = 0; k < 8; ++k) {
-          corners.emplace_back((k & 1 ? 1 : -1) * half.x(), (k & 2 ? 1 : -1) * half.y(), (k & 4 ? 1 : -1) * half.z());
+          extend(X * Eigen::Vector3d((k & 1 ? 1 : -1) * half.x(), (k & 2 ? 1 : -1) * half.y(), (k & 4 ? 1 : -1) * half.z()),
+                 0.0);
         }
-      }
-      for (const auto& corner : corners) {
-        const Eigen::Vector3d p = X * corner;
-        front = std::max(front, p.x());
-        back = std::max(back, -p.x());
-        side = std::max(side, std::abs(p.y()));
       }
     }
   }
@@ -517,7 +469,7 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
 
   RobotDescription robot;
   robot.name = model->getName();
-  ParseContext context{origin, std::filesystem::path(origin).parent_path(), config, robot.notes};
+  ParseContext context{origin, std::filesystem::path(origin).parent_path(), config, {}};
   TreeWalk tree;
   walk(*root, Eigen::Isometry3d::Identity(), true, tree, origin);
   const auto wheel_joints = find_wheels(*model, tree, config, origin);
@@ -635,9 +587,14 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
   require_rigid_body(chassis, "the chassis", origin);
   if (chassis.merged_links.size() > 1) robot.notes.push_back("merged into the chassis: " + join(chassis.merged_links));
   if (!locked.empty()) robot.notes.push_back("joints locked at their zero position: " + join(locked));
-  if (context.visual_meshes > 0) {
-    robot.notes.push_back(std::to_string(context.visual_meshes) +
-                          " visual mesh(es) not read: images draw the collision shapes");
+  int visual_meshes = 0;
+  for (const auto& [name, link] : model->links_) {
+    for (const auto& visual : link->visual_array) {
+      visual_meshes += visual && visual->geometry && visual->geometry->type == urdf::Geometry::MESH;
+    }
+  }
+  if (visual_meshes > 0) {
+    robot.notes.push_back(std::to_string(visual_meshes) + " visual mesh(es) not read: images draw the collision shapes");
   }
 
   // Description order: chassis, then the links in URDF child order (patrol_bot: wheels,

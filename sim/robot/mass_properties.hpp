@@ -1,0 +1,20 @@
+#pragma once
+// The mass properties of a rigid body made of parts, all in one frame.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace protean::sim {
+
+struct MassPart {
+  double mass_kg = 0.0;
+  Eigen::Vector3d com_m{0, 0, 0};
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about com_m (kg m^2)
+};
+
+/// The parts as one body: masses summed, the centre of mass their mass-weighted mean,
+/// each inertia moved to it by the parallel-axis theorem and summed. `parts` must hold
+/// a positive total mass.
+MassPart combine_mass(const std::vector<MassPart>& parts);
+
+}  // namespace protean::sim
