@@ -94,11 +94,7 @@ std::unique_ptr<btCollisionShape> make_shape(const ShapeDescription& shape) {
   return nullptr;
 }
 
-std::string three_digits(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
-}
+std::string three_digits(double value) { return scenario::format_significant(value, 3); }
 
 /// The speed loop's gains for this robot at this physics step: designed from the
 /// bandwidth, or the scenario's, which are refused where a slipping wheel would make

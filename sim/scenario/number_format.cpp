@@ -1,5 +1,7 @@
 #include "sim/scenario/number_format.hpp"
 
+#include <cstdio>
+
 #include <array>
 #include <charconv>
 #include <limits>
@@ -40,6 +42,12 @@ std::optional<std::int64_t> parse_integer(std::string_view text) {
   const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
   if (result.ec != std::errc() || result.ptr != text.data() + text.size()) return std::nullopt;
   return value;
+}
+
+std::string format_significant(double value, int digits) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.*g", digits, value);
+  return text;
 }
 
 }  // namespace protean::sim::scenario

@@ -12,6 +12,9 @@ namespace protean::sim::scenario {
 /// Shortest decimal text that parses back to exactly `value` ("0.25", "1e-05").
 std::string format_number(double value);
 
+/// `value` with `digits` significant digits ("%.*g"), for messages meant for people.
+std::string format_significant(double value, int digits);
+
 /// A decimal or scientific number, or YAML's .inf/.nan spellings; nothing else.
 std::optional<double> parse_number(std::string_view text);
 

@@ -32,13 +32,20 @@ std::string first_line(const std::string& text) {
   const auto end = text.find('\n');
   return end == std::string::npos ? text : text.substr(0, end);
 }
+
+/// Refuses a missing file, or one over 512 MiB, as a `format` mesh.
+void check_mesh_file(const std::filesystem::path& file, const std::string& key_path, const std::string& format) {
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(file, ec);
+  if (ec) fail(file, key_path, "a readable " + format + " file", "no such file");
+  if (bytes > 512u * 1024u * 1024u) {
+    fail(file, key_path, "an " + format + " file of at most 512 MiB", std::to_string(bytes) + " bytes");
+  }
+}
 }  // namespace
 
 TriangleMesh load_obj_mesh(const std::filesystem::path& file, double scale, const std::string& key_path) {
-  std::error_code ec;
-  const auto bytes = std::filesystem::file_size(file, ec);
-  if (ec) fail(file, key_path, "a readable OBJ file", "no such file");
-  if (bytes > 512u * 1024u * 1024u) fail(file, key_path, "an OBJ file of at most 512 MiB", std::to_string(bytes) + " bytes");
+  check_mesh_file(file, key_path, "OBJ");
 
   // tinyobjloader reads a coordinate it cannot parse ("nan", "1e999", "x") as 0 without a
   // word: check the vertex lines ourselves, with their line numbers.
@@ -174,10 +181,7 @@ TriangleMesh read_ascii_stl(const std::string& text, const std::filesystem::path
 }  // namespace
 
 TriangleMesh load_stl_mesh(const std::filesystem::path& file, double scale, const std::string& key_path) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(file, ec);
-  if (ec) fail(file, key_path, "a readable STL file", "no such file");
-  if (size > 512u * 1024u * 1024u) fail(file, key_path, "an STL file of at most 512 MiB", std::to_string(size) + " bytes");
+  check_mesh_file(file, key_path, "STL");
   std::ifstream in(file, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (bytes.size() < 15) fail(file, key_path, "an STL file", std::to_string(bytes.size()) + " bytes");

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "sim/run/simulation.hpp"
+#include "sim/scenario/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/plugin_options.hpp"
@@ -22,11 +23,7 @@ void print_robot(const sim::DiffDriveRobot& robot) {
   const auto& d = robot.description();
   int casters = 0;
   for (const auto& link : d.links) casters += link.role == sim::LinkRole::caster;
-  const auto fmt = [](double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.4g", value);
-    return std::string(text);
-  };
+  const auto fmt = [](double value) { return sim::scenario::format_significant(value, 4); };
   const auto& gains = robot.motor_gains();
   std::printf("robot '%s': %s kg, wheels r = %s m, track %s m ('%s', '%s'), %d caster%s; wheel loops kp %s N m s/rad, "
               "ki %s N m/rad, crossover %s Hz%s\n",
