@@ -33,6 +33,7 @@ add_library(protean_sim
   robot/robot_description.cpp
   robot/wheel_motor.cpp
   bench/bare_loop.cpp
+  bench/scenery.cpp
   run/atomic_file.cpp
   run/folder_lock.cpp
   run/robot_world.cpp

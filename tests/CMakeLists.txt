@@ -47,6 +47,7 @@ protean_add_test_binary(protean_sim_tests
   sim/range_sensor_test.cpp
   sim/slip_test.cpp
   sim/robot_description_test.cpp
+  sim/scenery_test.cpp
   sim/shipped_robots_test.cpp
   sim/wheel_motor_test.cpp
   sim/workspace_walls_test.cpp

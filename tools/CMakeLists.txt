@@ -1,5 +1,6 @@
 add_executable(protean
   protean/bench_command.cpp
+  protean/bench_scaling_world.cpp
   protean/check_command.cpp
   protean/compare_command.cpp
   protean/job_pool.cpp

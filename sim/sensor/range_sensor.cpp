@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 
@@ -46,27 +47,46 @@ double RangeSensor::cast(const btCollisionWorld& world, const Eigen::Vector3d& f
   return std::max(config_.min_range_m, callback.m_closestHitFraction * config_.max_range_m);
 }
 
+namespace {
+
+/// Hands every broadphase proxy whose box meets the query box to a function.
+template <typename Visit>
+struct ProxyVisitor final : btBroadphaseAabbCallback {
+  explicit ProxyVisitor(Visit visit) : visit_(std::move(visit)) {}
+  bool process(const btBroadphaseProxy* proxy) override { return visit_(*proxy); }
+  Visit visit_;
+};
+
+}  // namespace
+
 bool RangeSensor::collect_sectors(const btCollisionWorld& world, const Eigen::Vector3d& origin_W) {
   sectors_.clear();
-  const btCollisionObjectArray& objects = world.getCollisionObjectArray();
-  for (int i = 0; i < objects.size(); ++i) {
-    const btBroadphaseProxy* proxy = objects[i]->getBroadphaseHandle();
-    if (proxy == nullptr) continue;
+  // The broadphase tree holds every object, the static scenery included (which is not in
+  // the world's object list: see PhysicsWorld), and finds those near the sensor without
+  // visiting the rest. Its box query is a read, although Bullet does not declare it const.
+  constexpr double kPad = 1e-6;
+  const double ox = origin_W.x(), oy = origin_W.y();
+  const double reach = config_.max_range_m + kPad;
+  const btVector3 query_min(ox - reach, oy - reach, origin_W.z() - kPad);
+  const btVector3 query_max(ox + reach, oy + reach, origin_W.z() + kPad);
+  bool inside = false;
+  ProxyVisitor visitor([&](const btBroadphaseProxy& proxy) {
     // Bullet's own filter test for a ray (group kGroupSensorRay, mask kMaskSensorRay).
-    if ((proxy->m_collisionFilterGroup & kMaskSensorRay) == 0 || (kGroupSensorRay & proxy->m_collisionFilterMask) == 0) {
-      continue;
+    if ((proxy.m_collisionFilterGroup & kMaskSensorRay) == 0 || (kGroupSensorRay & proxy.m_collisionFilterMask) == 0) {
+      return true;
     }
     // The broadphase box (already padded by Bullet's margin), a hair larger still.
-    constexpr double kPad = 1e-6;
-    const double x0 = proxy->m_aabbMin.x() - kPad, x1 = proxy->m_aabbMax.x() + kPad;
-    const double y0 = proxy->m_aabbMin.y() - kPad, y1 = proxy->m_aabbMax.y() + kPad;
+    const double x0 = proxy.m_aabbMin.x() - kPad, x1 = proxy.m_aabbMax.x() + kPad;
+    const double y0 = proxy.m_aabbMin.y() - kPad, y1 = proxy.m_aabbMax.y() + kPad;
     // Horizontal rays at the origin's height miss boxes above or below it.
-    if (origin_W.z() < proxy->m_aabbMin.z() - kPad || origin_W.z() > proxy->m_aabbMax.z() + kPad) continue;
-    const double ox = origin_W.x(), oy = origin_W.y();
+    if (origin_W.z() < proxy.m_aabbMin.z() - kPad || origin_W.z() > proxy.m_aabbMax.z() + kPad) return true;
     const double dx = std::max({x0 - ox, 0.0, ox - x1});
     const double dy = std::max({y0 - oy, 0.0, oy - y1});
-    if (dx == 0.0 && dy == 0.0) return false;  // inside the box: anything goes
-    if (dx * dx + dy * dy > config_.max_range_m * config_.max_range_m) continue;
+    if (dx == 0.0 && dy == 0.0) {
+      inside = true;  // inside the box: anything goes
+      return true;
+    }
+    if (dx * dx + dy * dy > config_.max_range_m * config_.max_range_m) return true;
     // Seen from outside, a box subtends less than half a turn around the direction to
     // its centre; its corners bound the sector.
     const double centre = std::atan2(0.5 * (y0 + y1) - oy, 0.5 * (x0 + x1) - ox);
@@ -80,8 +100,10 @@ bool RangeSensor::collect_sectors(const btCollisionWorld& world, const Eigen::Ve
     }
     constexpr double kAngleMarginRad = 1e-9;
     sectors_.push_back({centre + 0.5 * (low + high), 0.5 * (high - low) + kAngleMarginRad});
-  }
-  return true;
+    return true;
+  });
+  const_cast<btCollisionWorld&>(world).getBroadphase()->aabbTest(query_min, query_max, visitor);
+  return !inside;
 }
 
 bool RangeSensor::may_hit(double angle_W_rad) const {

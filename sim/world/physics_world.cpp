@@ -16,7 +16,8 @@ PhysicsWorld::PhysicsWorld(const PhysicsConfig& physics, const GroundConfig& gro
       broadphase_(std::make_unique<btDbvtBroadphase>()),
       solver_(std::make_unique<ContactFrictionSolver>(FrictionMap(ground))),
       world_(std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
-                                                         collision_config_.get())) {
+                                                         collision_config_.get())),
+      scenery_in_object_list_(physics.scenery_in_object_list) {
   world_->setGravity(btVector3(0, 0, -physics.gravity_mps2));
   btContactSolverInfo& info = world_->getSolverInfo();
   info.m_numIterations = static_cast<int>(physics.solver_iterations);
@@ -30,7 +31,7 @@ PhysicsWorld::PhysicsWorld(const PhysicsConfig& physics, const GroundConfig& gro
   ground_->setFriction(1.0);  // the solver sets each ground contact's friction itself
   ground_->setRollingFriction(ground.rolling_friction);
   ground_->setRestitution(0.0);
-  world_->addCollisionObject(ground_.get(), kGroupGround, kMaskGround);
+  add_scenery(*ground_, kGroupGround, kMaskGround);
   solver_->set_ground(ground_.get());
 
   obstacle_shapes_.reserve(obstacles.size());
@@ -41,16 +42,47 @@ PhysicsWorld::PhysicsWorld(const PhysicsConfig& physics, const GroundConfig& gro
     object->setWorldTransform(obstacle_shapes_.back().transform);
     object->setFriction(kObstacleFriction);
     object->setRestitution(0.0);
-    world_->addCollisionObject(object.get(), kGroupObstacle, kMaskObstacle);
+    add_scenery(*object, kGroupObstacle, kMaskObstacle);
     solver_->add_obstacle(object.get());
     obstacle_objects_.push_back(std::move(object));
   }
-  world_->updateAabbs();
+  if (scenery_in_object_list_) world_->updateAabbs();
 }
 
 PhysicsWorld::~PhysicsWorld() {
-  for (auto& object : obstacle_objects_) world_->removeCollisionObject(object.get());
-  world_->removeCollisionObject(ground_.get());
+  for (auto& object : obstacle_objects_) remove_scenery(*object);
+  remove_scenery(*ground_);
+}
+
+void PhysicsWorld::add_scenery(btCollisionObject& object, int group, int mask) {
+  if (scenery_in_object_list_) {
+    world_->addCollisionObject(&object, group, mask);
+    return;
+  }
+  // What addCollisionObject and the first updateAabbs give a static object: its shape's
+  // bounds grown by the contact breaking threshold, a proxy in the broadphase (created in
+  // the same order, so with the same ids), and the island tag of static objects.
+  btVector3 min_W, max_W;
+  object.getCollisionShape()->getAabb(object.getWorldTransform(), min_W, max_W);
+  const btVector3 threshold(gContactBreakingThreshold, gContactBreakingThreshold, gContactBreakingThreshold);
+  min_W -= threshold;
+  max_W += threshold;
+  object.setBroadphaseHandle(broadphase_->createProxy(min_W, max_W, object.getCollisionShape()->getShapeType(),
+                                                      &object, group, mask, dispatcher_.get()));
+  object.setIslandTag(-1);
+  object.setCompanionId(-2);
+}
+
+void PhysicsWorld::remove_scenery(btCollisionObject& object) {
+  if (scenery_in_object_list_) {
+    world_->removeCollisionObject(&object);
+    return;
+  }
+  btBroadphaseProxy* proxy = object.getBroadphaseHandle();
+  if (proxy == nullptr) return;
+  broadphase_->getOverlappingPairCache()->cleanProxyFromPairs(proxy, dispatcher_.get());
+  broadphase_->destroyProxy(proxy, dispatcher_.get());
+  object.setBroadphaseHandle(nullptr);
 }
 
 void PhysicsWorld::step() {

@@ -1,6 +1,13 @@
 #pragma once
 // The Bullet world (double precision): gravity, the ground plane, the static obstacles,
 // and the fixed step. Bodies are added by their owners (the robot).
+//
+// The scenery (ground and obstacles) never moves, so it lives in Bullet's broadphase
+// only: each object gets its bounding box once, when it is added, and is found by the
+// broadphase tree (contacts, rays) but is not in the world's object list, which Bullet
+// walks several times a step (bounds, islands, kinematic state). A step then costs the
+// same with 10 or 10,000 obstacles off the robot's way. Contacts and rays are exactly
+// those of a world holding the scenery in its list (a test compares the two).
 
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <btBulletCollisionCommon.h>
@@ -35,6 +42,8 @@ class PhysicsWorld {
   ContactFrictionSolver& contacts() { return *solver_; }
   const ContactFrictionSolver& contacts() const { return *solver_; }
   const btCollisionObject* ground() const { return ground_.get(); }
+  /// Rays and box queries over the scenery go through this (it holds every object).
+  const btBroadphaseInterface& broadphase() const { return *broadphase_; }
   /// Static obstacles in scenario order (for drawing and tests).
   const std::vector<std::unique_ptr<btCollisionObject>>& obstacles() const { return obstacle_objects_; }
 
@@ -46,10 +55,14 @@ class PhysicsWorld {
   std::unique_ptr<btDbvtBroadphase> broadphase_;
   std::unique_ptr<ContactFrictionSolver> solver_;
   std::unique_ptr<btMultiBodyDynamicsWorld> world_;
+  bool scenery_in_object_list_;
   std::unique_ptr<btStaticPlaneShape> ground_shape_;
   std::unique_ptr<btCollisionObject> ground_;
   std::vector<ObstacleShape> obstacle_shapes_;
   std::vector<std::unique_ptr<btCollisionObject>> obstacle_objects_;
+
+  void add_scenery(btCollisionObject& object, int group, int mask);
+  void remove_scenery(btCollisionObject& object);
 };
 
 }  // namespace protean::sim

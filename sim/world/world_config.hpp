@@ -50,6 +50,10 @@ struct PhysicsConfig {
   std::int64_t solver_iterations = 10;
   double gravity_mps2 = 9.81;        ///< magnitude, pointing -z (m/s^2)
   double max_speed_mps = 5.0;        ///< a robot body faster than this is a blow-up (m/s)
+  /// Not a scenario key: true puts the ground and obstacles in Bullet's object list as
+  /// Bullet's examples do, so every step visits each of them (see PhysicsWorld). The
+  /// reference that a test and `protean bench --what scaling-world` compare against.
+  bool scenery_in_object_list = false;
 };
 
 }  // namespace protean::sim

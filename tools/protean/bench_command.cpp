@@ -20,6 +20,8 @@
 #include "sim/run/simulation.hpp"
 #include "sim/sensor/range_sensor.hpp"
 #include "sim/scenario/scenario_loader.hpp"
+#include "tools/protean/bench_options.hpp"
+#include "tools/protean/bench_scaling_world.hpp"
 #include "tools/protean/commands.hpp"
 
 namespace protean::tools {
@@ -27,24 +29,6 @@ namespace protean::tools {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct BenchOptions {
-  std::vector<std::string> what{"pipeline", "sensor"};
-  std::vector<std::string> worlds{(sim::scenario::worlds_dir() / "paper_empty.yaml").string(),
-                                  (sim::scenario::worlds_dir() / "paper_obstacles.yaml").string()};
-  double duration_s = 120.0;
-  int repeat = 5;
-  std::string out_dir;
-  std::vector<std::string> overrides;
-
-  bool wants(const std::string& item) const { return std::find(what.begin(), what.end(), item) != what.end(); }
-};
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n == 0 ? 0.0 : (n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]));
-}
 
 struct PipelineFigures {
   std::vector<double> bare_rtf, pipeline_rtf, ratio;
@@ -288,6 +272,7 @@ int bench_command(const BenchOptions& options) {
     if (options.wants("sensor")) {
       for (const auto& world : options.worlds) bench_sensor(options, world, out_dir);
     }
+    if (options.wants("scaling-world")) bench_scaling_world(options, options.worlds.front(), out_dir);
     bench_processes(options, out_dir);
     if (options.out_dir.empty()) fs::remove_all(out_dir);
     return kExitOk;
@@ -303,9 +288,10 @@ Command add_bench_command(CLI::App& app) {
   auto options = std::make_shared<BenchOptions>();
   CLI::App* sub = app.add_subcommand("bench", "Measure the pipeline against bare Bullet, and where its time goes");
   sub->add_option("--what", options->what,
-                  "figures to measure: pipeline, sensor, memory, render, table1, scaling (table1 takes minutes)")
+                  "figures to measure: pipeline, sensor, memory, render, table1, scaling, scaling-world "
+                  "(table1 and scaling-world take minutes)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"pipeline", "sensor", "memory", "render", "table1", "scaling"}));
+      ->check(CLI::IsMember({"pipeline", "sensor", "memory", "render", "table1", "scaling", "scaling-world"}));
   sub->add_option("--world", options->worlds, "scenarios to measure (default paper_empty and paper_obstacles)");
   sub->add_option("--duration", options->duration_s, "simulated seconds per measurement")->check(CLI::Range(1.0, 36000.0));
   sub->add_option("--repeat", options->repeat, "measurements per figure (the median is printed)")->check(CLI::Range(1, 1000));
