@@ -44,7 +44,7 @@ FrameWriter::~FrameWriter() {
 }
 
 void FrameWriter::capture(const sim::Simulation& simulation) {
-  trail_.push_back(simulation.world().robot().pose().position_m());
+  trail_.push_back(simulation.engine().pose().position_m());
   const Image image = renderer_.draw(simulation, trail_);
   if (pngs_) {
     char name[32];

@@ -1,5 +1,7 @@
 #include "render/run_folder_plot.hpp"
 
+#include "sim/world/obstacle_footprint.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -42,62 +44,18 @@ std::size_t column(const std::vector<std::string>& header, const std::string& na
   return static_cast<std::size_t>(it - header.begin());
 }
 
-std::vector<Eigen::Vector2d> convex_hull(std::vector<Eigen::Vector2d> points) {
-  std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-  };
-  std::vector<Eigen::Vector2d> hull(2 * points.size());
-  std::size_t k = 0;
-  for (const auto& p : points) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0) --k;
-    hull[k++] = p;
-  }
-  for (std::size_t i = points.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
-    hull[k++] = points[i];
-  }
-  hull.resize(k > 1 ? k - 1 : k);
-  return hull;
-}
 
 }  // namespace
-
-std::vector<Eigen::Vector2d> obstacle_footprint(const sim::ObstacleConfig& o, std::size_t index) {
-  std::vector<Eigen::Vector2d> local;
-  switch (o.type) {
-    case sim::ObstacleType::box: {
-      const double hx = 0.5 * o.size_m.x();
-      const double hy = 0.5 * o.size_m.y();
-      local = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
-      break;
-    }
-    case sim::ObstacleType::prism:
-      local = o.polygon_m;
-      break;
-    case sim::ObstacleType::mesh: {
-      const auto mesh = sim::load_obj_mesh(o.mesh_file, o.mesh_scale, "obstacles[" + std::to_string(index) + "].file");
-      for (const auto& v : mesh.vertices_m) local.emplace_back(v.x(), v.y());
-      local = convex_hull(local);
-      break;
-    }
-  }
-  const double yaw = o.yaw_deg * std::numbers::pi / 180.0;
-  const double c = std::cos(yaw);
-  const double s = std::sin(yaw);
-  std::vector<Eigen::Vector2d> world;
-  for (const auto& p : local) world.push_back(o.position_m + Eigen::Vector2d(c * p.x() - s * p.y(), s * p.x() + c * p.y()));
-  return world;
-}
 
 TrajectoryPlotData load_run_plot(const std::filesystem::path& dir, const std::vector<std::int64_t>& laps_shown) {
   const sim::Scenario scenario = sim::scenario::load_scenario_file(dir / "scenario.yaml");
   TrajectoryPlotData data;
-  data.title = scenario.name + (scenario.fto.enabled ? "" : " (no FTOs)");
+  data.title = scenario.name + (scenario.fto.enabled ? "" : " (no FTOs)") +
+               (scenario.physics.engine == sim::EngineKind::kinematic ? " (kinematic engine)" : "");
   data.workspace_min_m = scenario.workspace.min_m;
   data.workspace_max_m = scenario.workspace.max_m;
   data.workspace_walls = scenario.workspace.walls;
-  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) data.obstacles_m.push_back(obstacle_footprint(scenario.obstacles[i], i));
+  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) data.obstacles_m.push_back(sim::obstacle_footprint(scenario.obstacles[i], i));
   for (const auto& patch : scenario.ground.patches) {
     data.patches_m.push_back({patch.min_m, {patch.max_m.x(), patch.min_m.y()}, patch.max_m, {patch.min_m.x(), patch.max_m.y()}});
     data.patch_friction.push_back(patch.friction);
@@ -175,6 +133,16 @@ TrajectoryPlotData load_run_plot(const std::filesystem::path& dir, const std::ve
     }
     data.laps.back().points_m.push_back(p);
     data.laps.back().slip.push_back(std::max(std::abs(cells[left_slip]), std::abs(cells[right_slip])));
+  }
+
+  // A run without wheels (the kinematic engine) leaves the slip columns empty: it has
+  // no slip to colour.
+  bool any_slip = false;
+  for (const auto& lap : data.laps) {
+    for (const double slip : lap.slip) any_slip = any_slip || !std::isnan(slip);
+  }
+  if (!any_slip) {
+    for (auto& lap : data.laps) lap.slip.clear();
   }
 
   const auto ftos_file = dir / "ftos.csv";

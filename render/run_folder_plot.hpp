@@ -14,9 +14,6 @@ namespace protean::render {
 /// Throws ScenarioError / std::runtime_error when a file is missing or malformed.
 TrajectoryPlotData load_run_plot(const std::filesystem::path& run_dir, const std::vector<std::int64_t>& laps_shown);
 
-/// The footprint of an obstacle on the ground (a mesh: the convex hull of its vertices).
-std::vector<Eigen::Vector2d> obstacle_footprint(const sim::ObstacleConfig& obstacle, std::size_t index);
-
 /// Renders `run_dir` into `png` with the scenario's output settings and `laps_shown`.
 void render_run_folder(const std::filesystem::path& run_dir, const std::filesystem::path& png,
                        const sim::OutputConfig& output);

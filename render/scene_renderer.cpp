@@ -9,6 +9,7 @@
 #include "controllers/geometry/polygon.hpp"
 #include "render/run_folder_plot.hpp"
 #include "sim/world/mesh_loader.hpp"
+#include "sim/world/obstacle_footprint.hpp"
 #include "sim/world/workspace_walls.hpp"
 
 namespace protean::render {
@@ -152,7 +153,7 @@ SceneRenderer::SceneRenderer(const sim::Scenario& scenario, int width_px, int he
 SceneRenderer::~SceneRenderer() = default;
 
 Camera SceneRenderer::camera_for(const sim::Simulation& simulation) const {
-  const auto pose = simulation.world().robot().pose();
+  const auto pose = simulation.engine().pose();
   const Eigen::Vector3d robot(pose.x_m, pose.y_m, 0.1);
   const Eigen::Vector3d heading(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad), 0.0);
   if (mode_ == CameraMode::chase) return {robot - 1.3 * heading + Eigen::Vector3d(0, 0, 0.9), robot + 0.5 * heading, 50.0};
@@ -214,12 +215,12 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
       }
       gl::api().End();
     } else {
-      extruded(obstacle_footprint(o, i), 0.0, o.type == sim::ObstacleType::box ? o.size_m.z() : o.height_m);
+      extruded(sim::obstacle_footprint(o, i), 0.0, o.type == sim::ObstacleType::box ? o.size_m.z() : o.height_m);
     }
   }
 
   // The robot's links at their simulated poses.
-  const auto& robot = simulation.world().robot();
+  const sim::Engine& robot = simulation.engine();
   const auto& links = robot.description().links;
   for (std::size_t i = 0; i < links.size(); ++i) {
     const Eigen::Isometry3d X_WL = robot.link_transform(static_cast<int>(i));

@@ -120,7 +120,7 @@ Image plot_trajectory(const TrajectoryPlotData& data, const TrajectoryPlotOption
   // Laps (or slip).
   for (const auto& lap : data.laps) {
     const auto px = view.path_px(lap.points_m);
-    if (options.slip_overlay && lap.slip.size() == lap.points_m.size()) {
+    if (options.slip_overlay && !lap.slip.empty() && lap.slip.size() == lap.points_m.size()) {
       for (std::size_t i = 1; i < px.size(); ++i) {
         canvas.polyline({px[i - 1], px[i]}, palette::slip(lap.slip[i] / options.slip_full_scale), 1.5 * line_px);
       }
@@ -158,7 +158,9 @@ Image plot_trajectory(const TrajectoryPlotData& data, const TrajectoryPlotOption
   const double lx = w - margin - legend_width + 0.1 * legend_width;
   double ly = margin;
   const double row = 12 * text_scale;
-  if (options.slip_overlay) {
+  bool has_slip = false;
+  for (const auto& lap : data.laps) has_slip = has_slip || (!lap.slip.empty() && lap.slip.size() == lap.points_m.size());
+  if (options.slip_overlay && has_slip) {
     canvas.text({lx, ly}, "|slip ratio|", kText, text_scale);
     ly += row * 1.3;
     const double bar_h = 0.4 * h;

@@ -34,6 +34,10 @@ add_library(protean_sim
   robot/wheel_motor.cpp
   bench/bare_loop.cpp
   bench/scenery.cpp
+  engine/bullet_engine.cpp
+  engine/footprint_world.cpp
+  engine/kinematic_engine.cpp
+  engine/make_engine.cpp
   run/atomic_file.cpp
   run/folder_lock.cpp
   run/robot_world.cpp
@@ -44,9 +48,11 @@ add_library(protean_sim
   run/trajectory_recorder.cpp
   run/versions.cpp
   sensor/range_sensor.cpp
+  sensor/scan_frame.cpp
   world/contact_friction_solver.cpp
   world/friction_map.cpp
   world/mesh_loader.cpp
+  world/obstacle_footprint.cpp
   world/obstacle_shapes.cpp
   world/physics_world.cpp
   world/workspace_walls.cpp

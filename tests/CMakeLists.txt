@@ -42,6 +42,8 @@ catch_discover_tests(protean_controllers_tests TEST_PREFIX "controllers: " PROPE
 
 protean_add_test_binary(protean_sim_tests
   sim/diff_drive_robot_test.cpp
+  sim/kinematic_engine_test.cpp
+  sim/bullet_golden_test.cpp
   sim/metrics_test.cpp
   sim/mesh_loader_test.cpp
   sim/range_sensor_test.cpp

@@ -5,11 +5,6 @@
 
 namespace protean::sim {
 
-namespace {
-/// Separate random streams from the one master seed.
-constexpr std::uint64_t kSensorNoiseStream = 0x5e45'0000'0000'0001ull;
-}
-
 RobotWorld::RobotWorld(const Scenario& scenario)
     : physics_(std::make_unique<PhysicsWorld>(scenario.physics, scenario.ground,
                                             solid_obstacles(scenario.workspace, scenario.obstacles))),

@@ -130,7 +130,11 @@ void write_summary(const std::filesystem::path& dir, const Scenario& scenario, c
   if (result.status == RunStatus::physics_error || result.status == RunStatus::motor_error) {
     summary["error_time_s"] = result.error_time_s;
   }
-  summary["max_joint_offset_error_m"] = result.max_joint_offset_error_m;
+  if (result.max_joint_offset_error_m) {
+    summary["max_joint_offset_error_m"] = *result.max_joint_offset_error_m;
+  } else {
+    summary["max_joint_offset_error_m"] = nullptr;  // an engine without joints
+  }
   if (!metrics.is_null()) summary["metrics"] = metrics;
   nlohmann::ordered_json versions;
   for (const auto& [name, version] : dependency_versions()) versions[name] = version;

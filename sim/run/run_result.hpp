@@ -2,6 +2,7 @@
 // How a run ended and what it cost.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -47,7 +48,7 @@ struct RunResult {
   std::vector<CollisionEvent> collision_events;  ///< the first kMaxCollisionEvents
   static constexpr std::size_t kMaxCollisionEvents = 100;
   double error_time_s = 0.0;    ///< when a physics_error happened (s)
-  double max_joint_offset_error_m = 0.0;  ///< worst joint pivot mismatch seen (m)
+  std::optional<double> max_joint_offset_error_m;  ///< worst joint pivot mismatch seen; none without joints (m)
 
   double real_time_factor() const { return wall_time_s > 0.0 ? sim_time_s / wall_time_s : 0.0; }
 };

@@ -7,6 +7,8 @@
 #include <numbers>
 
 #include "controllers/core/plugin_registry.hpp"
+#include "sim/engine/bullet_engine.hpp"
+#include "sim/engine/make_engine.hpp"
 #include "sim/metrics/command_tracker.hpp"
 #include "sim/metrics/fto_response.hpp"
 #include "sim/run/atomic_file.hpp"
@@ -68,13 +70,6 @@ void write_ftos(const std::filesystem::path& dir, const std::vector<controllers:
   write_file_atomic(dir / "ftos.csv", text);
 }
 
-/// `value` to `digits` significant digits, for messages.
-double round_to(double value, int digits) {
-  if (value == 0.0 || !std::isfinite(value)) return value;
-  const double scale = std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(std::abs(value)))));
-  return std::round(value * scale) / scale;
-}
-
 [[noreturn]] void unknown_plugin(const std::string& key, const std::string& name, const std::string& choices) {
   throw scenario::ScenarioError({"scenario", 0, 0}, key, choices + " (or a plugin's, loaded with --plugin)",
                                 "'" + name + "'");
@@ -84,14 +79,14 @@ double round_to(double value, int digits) {
 
 Simulation::Simulation(const Scenario& scenario)
     : scenario_(scenario),
-      world_(scenario_),
+      engine_(make_engine(scenario_)),
       mission_(scenario_.mission, scenario_.robot.start_position_m),
       limiter_(limits_of(scenario_.controller)),
       cross_section_(scenario_.metrics) {
   const auto& controller = scenario_.controller;
   const auto seed = static_cast<std::uint64_t>(scenario_.seed);
   const controllers::PluginContext context{controller, scenario_.fto, go_to_goal_of(controller), seed,
-                                           world_.robot().description().footprint()};
+                                           engine_->description().footprint()};
   auto& registry = controllers::plugin_registry();
   try {
     avoider_ = registry.make_avoider(controller.avoider, context);
@@ -111,6 +106,16 @@ Simulation::Simulation(const Scenario& scenario)
 
 Simulation::~Simulation() = default;
 
+RobotWorld* Simulation::bullet_world() {
+  auto* bullet = dynamic_cast<BulletEngine*>(engine_.get());
+  return bullet ? &bullet->world() : nullptr;
+}
+
+const RobotWorld* Simulation::bullet_world() const {
+  const auto* bullet = dynamic_cast<const BulletEngine*>(engine_.get());
+  return bullet ? &bullet->world() : nullptr;
+}
+
 RunResult Simulation::run(const RunOptions& options) {
   const std::int64_t physics_hz = scenario_.physics.physics_hz;
   const std::int64_t sensor_every = physics_hz / scenario_.sensor.rate_hz;
@@ -129,8 +134,8 @@ RunResult Simulation::run(const RunOptions& options) {
   std::optional<Eigen::Vector2d> last_sensed_m;
   double driven_m = 0.0;
   controllers::DriveCommand command;
-  DiffDriveRobot& robot = world_.robot();
-  const controllers::DiffDriveGeometry geometry = robot.drive_geometry();
+  Engine& engine = *engine_;
+  const controllers::DiffDriveGeometry geometry = engine.drive_geometry();
   RunResult result;
   result.status = RunStatus::completed;
   bool touching_obstacle = false;
@@ -143,8 +148,8 @@ RunResult Simulation::run(const RunOptions& options) {
   metrics::FtoResponseTracker responses;
   const double slip_threshold = scenario_.metrics.slip_threshold;
   auto sample = [&]() -> TrajectorySample {
-    return {result.sim_time_s, robot.pose(), robot.body_velocity(), robot.wheel(WheelSide::left),
-            robot.wheel(WheelSide::right), command, mission_.goal_index(), avoider_->mode(),
+    return {result.sim_time_s, engine.pose(), engine.body_velocity(), engine.wheel(WheelSide::left),
+            engine.wheel(WheelSide::right), command, mission_.goal_index(), avoider_->mode(),
             injector_->active_index().value_or(0), tracker.kinematic_pose(), tracker.current_error_m()};
   };
   // Phase timing for benchmarks only: `lap(slot)` charges the time since the last lap.
@@ -172,10 +177,10 @@ RunResult Simulation::run(const RunOptions& options) {
     // The pose is read where it is used: on sensing and control ticks only.
     const bool sensing = k % sensor_every == 0;
     const bool deciding = k % control_every == 0;
-    const controllers::Pose2 pose = sensing || deciding ? robot.pose() : controllers::Pose2{};
+    const controllers::Pose2 pose = sensing || deciding ? engine.pose() : controllers::Pose2{};
     lap(&StepProfile::observe_s);
     if (sensing) {
-      world_.sense(scan);
+      engine.sense(scan);
       lap(&StepProfile::sense_s);
       record_.adversary->observe(pose.position_m());
       if (last_sensed_m) driven_m += (pose.position_m() - *last_sensed_m).norm();
@@ -216,7 +221,7 @@ RunResult Simulation::run(const RunOptions& options) {
       const controllers::FilterContext context{t_s, pose, mission_.goal_m()};
       for (auto& filter : filters_) filter->apply(context, sensed);
       if (injector_->active_index()) fto_active_at_s = t_s;
-      responses.observe(injector_->active_index().value_or(0), pose, robot.body_velocity().forward_mps);
+      responses.observe(injector_->active_index().value_or(0), pose, engine.body_velocity().forward_mps);
       const controllers::DriveCommand request = avoider_->step(pose, sensed, mission_.goal_m(), t_s);
       if (avoider_->mode() != "to_goal") injector_->mark_active_avoided();
       if (const auto verdict = avoider_->unreachable(); verdict && verdict->at_s > verdict_at_s) {
@@ -236,56 +241,38 @@ RunResult Simulation::run(const RunOptions& options) {
         }
       }
       command = limiter_.limit(request, control_dt_s);
-      robot.set_wheel_targets(controllers::wheel_speeds_for(command, geometry));
+      engine.set_wheel_targets(controllers::wheel_speeds_for(command, geometry));
       lap(&StepProfile::decide_s);
     }
-    world_.step();
+    engine.step();
     lap(&StepProfile::physics_s);
     ++result.physics_steps;
     result.sim_time_s = static_cast<double>(k + 1) / static_cast<double>(physics_hz);
 
-    std::string what;
-    if (robot.state_is_invalid(scenario_.physics.max_speed_mps, &what)) {
-      // The state that blew up is the last row: it is what a person debugging needs.
+    if (const auto fault = engine.fault()) {
+      // The state that ended the run is the last row: it is what a person debugging needs.
       recorder.record(sample());
-      result.status = RunStatus::physics_error;
-      result.message = "physics blow-up at t = " + scenario::format_number(result.sim_time_s) + " s: " + what;
-      result.error_time_s = result.sim_time_s;
-      break;
-    }
-    if (const auto runaway = robot.runaway_wheel(scenario_.robot.motor.runaway_window_s)) {
-      recorder.record(sample());
-      const WheelState& wheel = robot.wheel(*runaway);
-      const auto& link = robot.description().links[*runaway == WheelSide::left ? robot.description().left_wheel
-                                                                                 : robot.description().right_wheel];
-      result.status = RunStatus::motor_error;
-      result.message = std::string(*runaway == WheelSide::left ? "left" : "right") + " wheel ('" + link.joint_name +
-                       "') ran away at t = " + scenario::format_number(std::round(result.sim_time_s * 100) / 100) + " s: " +
-                       scenario::format_number(std::round(wheel.speed_radps * 100) / 100) + " rad/s against a target of " +
-                       scenario::format_number(std::round(wheel.target_radps * 100) / 100) + " rad/s, torque saturated at " +
-                       scenario::format_number(robot.description().torque_limit_nm) + " N m for " +
-                       scenario::format_number(scenario_.robot.motor.runaway_window_s) +
-                       " s: the speed loop (kp " + scenario::format_number(round_to(robot.motor_gains().kp_nm_per_radps, 3)) +
-                       ", ki " + scenario::format_number(round_to(robot.motor_gains().ki_nm_per_rad, 3)) +
-                       ") cannot hold it: gains too stiff for the wheel (lower robot.motor.bandwidth_hz or the "
-                       "explicit gains) or too little torque for the robot (robot.motor.torque_limit_nm)";
+      result.status = fault->status;
+      result.message = fault->message;
       result.error_time_s = result.sim_time_s;
       break;
     }
     for (const WheelSide side : {WheelSide::left, WheelSide::right}) {
-      const WheelState& wheel = robot.wheel(side);
-      if (wheel.in_contact) record_.slip.add(std::abs(wheel.slip_ratio), slip_threshold);
+      const std::optional<WheelState> wheel = engine.wheel(side);
+      if (wheel && wheel->in_contact) record_.slip.add(std::abs(wheel->slip_ratio), slip_threshold);
     }
-    const bool touching = world_.physics().contacts().robot_touches_obstacle();
+    const bool touching = engine.touches_obstacle();
     if (touching && !touching_obstacle) {
       ++result.collisions;
       if (result.collision_events.size() < RunResult::kMaxCollisionEvents) {
-        const controllers::Pose2 now = robot.pose();
+        const controllers::Pose2 now = engine.pose();
         result.collision_events.push_back({result.sim_time_s, now.x_m, now.y_m});
       }
     }
     touching_obstacle = touching;
-    result.max_joint_offset_error_m = std::max(result.max_joint_offset_error_m, robot.joint_offset_error_m());
+    if (const auto offset = engine.joint_offset_error_m()) {
+      result.max_joint_offset_error_m = std::max(result.max_joint_offset_error_m.value_or(0.0), *offset);
+    }
 
     lap(&StepProfile::observe_s);
     if (options.on_frame && (k + 1) % frame_every == 0) options.on_frame(*this, result.sim_time_s);

@@ -2,7 +2,7 @@
 // One run: the fixed-step loop that ties the physical world to the controllers, in the
 // one documented tick order:
 //
-//   every physics step k (t = k / physics_hz):
+//   every physics step k (t = k / physics_hz) of the engine (sim/engine/engine.hpp):
 //     1. sense    (k % sensor_every == 0)   ray-cast scan of the real world
 //     2. decide   (k % control_every == 0)  mission -> FTO injector and other filters
 //                                           (sensed = min(real, fictive)) -> avoider
@@ -25,6 +25,7 @@
 #include "controllers/mission/patrol_mission.hpp"
 #include "sim/metrics/cross_section.hpp"
 #include "sim/metrics/run_metrics.hpp"
+#include "sim/engine/engine.hpp"
 #include "sim/run/robot_world.hpp"
 #include "sim/run/run_folder.hpp"
 #include "sim/run/run_result.hpp"
@@ -44,8 +45,12 @@ class Simulation {
   /// Asks a running simulation to stop at the next step (thread- and signal-safe).
   void request_stop() { stop_requested_.store(true); }
 
-  RobotWorld& world() { return world_; }
-  const RobotWorld& world() const { return world_; }
+  /// The engine the scenario asked for (physics.engine).
+  Engine& engine() { return *engine_; }
+  const Engine& engine() const { return *engine_; }
+  /// The Bullet world when the engine is Bullet, else null (for what only it has).
+  RobotWorld* bullet_world();
+  const RobotWorld* bullet_world() const;
   const controllers::RangeScan& real_scan() const { return scan_; }
   const controllers::RangeScan& sensed_scan() const { return sensed_; }
   const Scenario& scenario() const { return scenario_; }
@@ -56,7 +61,7 @@ class Simulation {
 
  private:
   Scenario scenario_;
-  RobotWorld world_;
+  std::unique_ptr<Engine> engine_;
   std::unique_ptr<controllers::Avoider> avoider_;
   std::vector<std::unique_ptr<controllers::SensorFilter>> filters_;  ///< the chain, in order
   controllers::FtoFilter* injector_ = nullptr;  ///< the chain's first FTO filter, or no_ftos_

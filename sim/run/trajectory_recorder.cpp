@@ -17,7 +17,12 @@ void append(std::string& line, double value) {
   line += ',';
 }
 
-void append_wheel(std::string& line, const WheelState& wheel) {
+void append_wheel(std::string& line, const std::optional<WheelState>& state) {
+  if (!state) {
+    line += ",,,,,,";  // no wheels (the kinematic engine): nothing to report, nothing faked
+    return;
+  }
+  const WheelState& wheel = *state;
   append(line, wheel.speed_radps);
   append(line, wheel.target_radps);
   append(line, wheel.torque_nm);

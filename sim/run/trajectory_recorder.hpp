@@ -3,10 +3,11 @@
 // wheel's speed, torque and slip, and what the controller asked for.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "controllers/core/types.hpp"
-#include "sim/robot/diff_drive_robot.hpp"
+#include "sim/robot/robot_state.hpp"
 #include "sim/run/atomic_file.hpp"
 
 namespace protean::sim {
@@ -15,8 +16,8 @@ struct TrajectorySample {
   double t_s = 0.0;
   controllers::Pose2 pose;
   BodyVelocity velocity;
-  WheelState left;
-  WheelState right;
+  std::optional<WheelState> left;   ///< none for an engine without wheels: empty cells
+  std::optional<WheelState> right;
   controllers::DriveCommand command;  ///< the limited command in force
   std::size_t goal_index = 0;
   std::string_view mode;

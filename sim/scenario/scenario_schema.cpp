@@ -104,7 +104,13 @@ void describe_obstacle(FieldVisitor& v, ObstacleConfig& o) {
   }
 }
 
+constexpr std::array<std::pair<EngineKind, std::string_view>, 2> kEngines{{
+    {EngineKind::bullet, "bullet"}, {EngineKind::kinematic, "kinematic"}}};
+
 void describe_physics(FieldVisitor& v, PhysicsConfig& p) {
+  v.enumeration("engine", p.engine, kEngines,
+                "bullet (the multibody robot on wheel torques: friction, slip) or kinematic (the paper's "
+                "idealised unicycle, 2D rays against obstacle outlines; docs/physics.md \"Engines\")");
   v.integer("physics_hz", p.physics_hz, 60, kMaxRateHz,
             "fixed physics step rate (Hz); 240 or more for the small wheels");
   v.integer("solver_iterations", p.solver_iterations, 1, 1000, "Bullet constraint-solver iterations");

@@ -28,7 +28,7 @@ std::vector<double> ray_angles_rad(std::int64_t ray_count, double fov_deg) {
 }
 
 RangeSensor::RangeSensor(const RangeSensorConfig& config, std::uint64_t noise_seed)
-    : config_(config), angles_rad_(ray_angles_rad(config.ray_count, config.fov_deg)), noise_rng_(noise_seed) {}
+    : config_(config), angles_rad_(ray_angles_rad(config.ray_count, config.fov_deg)), noise_(config, noise_seed) {}
 
 double RangeSensor::cast(const btCollisionWorld& world, const Eigen::Vector3d& from_W,
                          const Eigen::Vector3d& direction_W) const {
@@ -117,16 +117,10 @@ bool RangeSensor::may_hit(double angle_W_rad) const {
 
 void RangeSensor::scan(const btCollisionWorld& world, const Eigen::Isometry3d& X_W_chassis, double t_s,
                        controllers::RangeScan& scan) {
-  const double mount_yaw_rad = config_.mount_yaw_deg * std::numbers::pi / 180.0;
   const Eigen::Vector3d origin_W = X_W_chassis * config_.mount_position_m;
   const double chassis_yaw = std::atan2(X_W_chassis.linear()(1, 0), X_W_chassis.linear()(0, 0));
-  scan.t_s = t_s;
-  scan.max_range_m = config_.max_range_m;
-  scan.min_range_m = config_.min_range_m;
-  scan.origin_R = config_.mount_position_m.head<2>();
-  scan.mount_yaw_rad = mount_yaw_rad;
-  scan.angle_rad.resize(angles_rad_.size());
-  scan.range_m.resize(angles_rad_.size());
+  begin_scan(config_, t_s, angles_rad_.size(), scan);
+  const double mount_yaw_rad = scan.mount_yaw_rad;
   const bool cull = culling_ && collect_sectors(world, origin_W);
   for (std::size_t i = 0; i < angles_rad_.size(); ++i) {
     // The fan stays horizontal whatever the chassis pitch: rays in the world's plane.
@@ -138,9 +132,7 @@ void RangeSensor::scan(const btCollisionWorld& world, const Eigen::Isometry3d& X
       range = cast(world, origin_W, direction_W);
       ++rays_cast_;
     }
-    if (config_.noise_stddev_m > 0.0 && range < config_.max_range_m) {
-      range = std::clamp(range + config_.noise_stddev_m * noise_(noise_rng_), config_.min_range_m, config_.max_range_m);
-    }
+    range = noise_.apply(range);
     scan.angle_rad[i] = angle_R;
     scan.range_m[i] = range;
   }

@@ -19,6 +19,7 @@
 
 #include "controllers/core/types.hpp"
 #include "sim/sensor/range_sensor_config.hpp"
+#include "sim/sensor/scan_frame.hpp"
 
 namespace protean::sim {
 
@@ -60,9 +61,12 @@ class RangeSensor {
   bool culling_ = true;
   std::vector<Sector> sectors_;
   std::int64_t rays_cast_ = 0;
-  std::mt19937_64 noise_rng_;
-  std::normal_distribution<double> noise_{0.0, 1.0};
+  RangeNoise noise_;
 };
+
+/// The sensor noise's random stream: the scenario seed XOR this (separate streams from
+/// the one master seed).
+inline constexpr std::uint64_t kSensorNoiseStream = 0x5e45'0000'0000'0001ull;
 
 /// Evenly spread ray angles over `fov_deg` centred on 0 (a full circle has no duplicate).
 std::vector<double> ray_angles_rad(std::int64_t ray_count, double fov_deg);

@@ -45,7 +45,12 @@ struct ObstacleConfig {
   double mesh_scale = 1.0;                          ///< mesh: uniform scale of the OBJ
 };
 
+/// What moves the robot: Bullet's multibody on wheel torques, or the paper's idealised
+/// unicycle (sim/engine/).
+enum class EngineKind { bullet, kinematic };
+
 struct PhysicsConfig {
+  EngineKind engine = EngineKind::bullet;
   std::int64_t physics_hz = 240;     ///< fixed physics step rate (Hz)
   std::int64_t solver_iterations = 10;
   double gravity_mps2 = 9.81;        ///< magnitude, pointing -z (m/s^2)

@@ -12,7 +12,7 @@ TEST_CASE("a 3D frame shows the robot where the camera model puts it", "[render]
       "robot: {start: {position_m: [6, 6], yaw_deg: 30}}\nfto: {enabled: false}\n"
       "output: {frame_size_px: [320, 240]}");
   sim::Simulation simulation(scenario);
-  for (int i = 0; i < 60; ++i) simulation.world().step();  // settle on the ground
+  for (int i = 0; i < 60; ++i) simulation.engine().step();  // settle on the ground
   for (const auto mode : {CameraMode::chase, CameraMode::overview}) {
     SceneRenderer renderer(scenario, 320, 240, mode);
     const Image image = renderer.draw(simulation, {});
@@ -20,7 +20,7 @@ TEST_CASE("a 3D frame shows the robot where the camera model puts it", "[render]
     REQUIRE(image.height == 240);
     const Camera camera = renderer.camera_for(simulation);
     // The middle of the chassis' top face.
-    const Eigen::Vector3d top = simulation.world().robot().chassis_transform() * Eigen::Vector3d(-0.05, 0.0, 0.05);
+    const Eigen::Vector3d top = simulation.engine().chassis_transform() * Eigen::Vector3d(-0.05, 0.0, 0.05);
     const auto px = camera.project(top, 320, 240);
     REQUIRE(px);
     INFO("projected to " << px->transpose());

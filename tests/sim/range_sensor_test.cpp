@@ -130,7 +130,7 @@ TEST_CASE("the culling sensor reads exactly what casting every ray reads", "[sim
     sim::Simulation simulation(scenario);
     sim::RunOptions options;
     options.out_dir = dir.path();
-    options.on_frame = [&poses](const sim::Simulation& s, double) { poses.push_back(s.world().robot().chassis_transform()); };
+    options.on_frame = [&poses](const sim::Simulation& s, double) { poses.push_back(s.engine().chassis_transform()); };
     simulation.run(options);
   }
   REQUIRE(poses.size() >= 600);

@@ -437,6 +437,36 @@ TEST_CASE("table1 repeats cases over seeds and takes another source and avoider"
   CHECK(run_protean("table1 --cases 9 --quiet --out '" + (fs::path(dir.path()) / "bad").string() + "'").exit_status == 2);
 }
 
+TEST_CASE("the kinematic engine is taken by check, run, render and table1", "[cli][kinematic]") {
+  TempDir dir;
+  const auto check = run_protean("check worlds/paper_obstacles.yaml --set physics.engine=kinematic");
+  INFO(check.output);
+  CHECK(check.exit_status == 0);
+  CHECK_THAT(check.output, Catch::Contains("on the kinematic engine"));
+  const fs::path run = fs::path(dir.path()) / "run";
+  const auto ran = run_protean("run worlds/paper_obstacles.yaml --set physics.engine=kinematic --quiet --out '" +
+                               run.string() + "'");
+  INFO(ran.output);
+  REQUIRE(ran.exit_status == 0);
+  CHECK(fs::exists(run / "trajectory.png"));
+  CHECK(fs::exists(run / "baseline" / "summary.json"));
+  const auto summary = nlohmann::json::parse(read_file(run / "summary.json"));
+  CHECK(summary["status"] == "completed");
+  CHECK(summary["max_joint_offset_error_m"].is_null());
+  CHECK(summary["metrics"]["slip_mean"].is_null());
+  const auto slip = run_protean("render '" + run.string() + "' --slip --out '" + (run / "slip.png").string() + "'");
+  CHECK(slip.exit_status == 0);
+  const fs::path table = fs::path(dir.path()) / "t1";
+  const auto t1 = run_protean("table1 --engine kinematic --laps 1 --cases 1 --quiet --out '" + table.string() + "'");
+  INFO(t1.output);
+  REQUIRE(t1.exit_status == 0);
+  CHECK_THAT(read_file(table / "table1.md"), Catch::Contains("engine kinematic"));
+  CHECK_THAT(read_file(table / "case1" / "scenario.yaml"), Catch::Contains("engine: kinematic"));
+  const auto bad = run_protean("check worlds/paper_empty.yaml --set physics.engine=mujoco");
+  CHECK(bad.exit_status == 2);
+  CHECK_THAT(bad.output, Catch::Contains("physics.engine"));
+}
+
 TEST_CASE("a robot that leaves an open workspace ends the run as left_workspace", "[cli][run]") {
   // A fictive wall across a 0.8 m wide strip: any way round it leaves the strip.
   TempDir dir;

@@ -42,7 +42,8 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
   // The frame hook, called every step, collects the wheel torques for the bare loop.
   overrides.push_back("output.frame_rate_hz=" + std::to_string(
       sim::scenario::load_scenario_file(world, options.overrides).physics.physics_hz));
-  const sim::Scenario scenario = sim::scenario::load_scenario_file(world, overrides);
+  sim::Scenario scenario = sim::scenario::load_scenario_file(world, overrides);
+  scenario.physics.engine = sim::EngineKind::bullet;  // the bare loop is Bullet's
   PipelineFigures f;
   bool retraced = true;
   for (int r = 0; r < options.repeat; ++r) {
@@ -55,12 +56,12 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
     std::vector<sim::bench::WheelTorques> torques;
     torques.reserve(static_cast<std::size_t>(options.duration_s * static_cast<double>(scenario.physics.physics_hz)) + 1);
     run.on_frame = [&torques](const sim::Simulation& s, double) {
-      const auto& robot = s.world().robot();
+      const auto& robot = s.bullet_world()->robot();
       torques.push_back({robot.wheel(sim::WheelSide::left).torque_nm, robot.wheel(sim::WheelSide::right).torque_nm});
     };
     const sim::RunResult result = simulation.run(run);
     const auto bare = sim::bench::run_bare_loop(scenario, torques);
-    const controllers::Pose2 end = simulation.world().robot().pose();
+    const controllers::Pose2 end = simulation.engine().pose();
     retraced = retraced && bare.final_x_m == end.x_m && bare.final_y_m == end.y_m;
     const double pipeline_rtf = result.sim_time_s / result.wall_time_s;
     f.bare_rtf.push_back(bare.real_time_factor());
@@ -90,6 +91,27 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
   std::printf("    decide (controllers)   %8.2f\n", per_step_us(&sim::StepProfile::decide_s));
   std::printf("    observe (slip, checks) %8.2f\n", per_step_us(&sim::StepProfile::observe_s));
   std::printf("    record (rows, samples) %8.2f\n", per_step_us(&sim::StepProfile::record_s));
+
+  // The same runs on the kinematic engine (no frame hook: nothing to replay).
+  sim::Scenario kinematic = scenario;
+  kinematic.physics.engine = sim::EngineKind::kinematic;
+  kinematic.output.frame_rate_hz = sim::OutputConfig{}.frame_rate_hz;
+  std::vector<double> rtf, step_us, engine_us;
+  for (int r = 0; r < options.repeat; ++r) {
+    sim::StepProfile profile;
+    sim::Simulation simulation(kinematic);
+    sim::RunOptions run;
+    run.out_dir = out_dir;
+    run.profile = &profile;
+    const sim::RunResult result = simulation.run(run);
+    rtf.push_back(result.real_time_factor());
+    step_us.push_back(result.wall_time_s / static_cast<double>(result.physics_steps) * 1e6);
+    engine_us.push_back((profile.physics_s + profile.sense_s) / static_cast<double>(profile.steps) * 1e6);
+  }
+  std::printf("  kinematic engine         %8.0f x real time, %.2f us a step (%.2f of it moving and sensing;\n"
+              "                           Bullet's physics and sensing above: %.2f)\n",
+              median(rtf), median(step_us), median(engine_us),
+              per_step_us(&sim::StepProfile::physics_s) + per_step_us(&sim::StepProfile::sense_s));
 }
 
 /// A child protean process (this very binary): its wall time and peak resident memory.
@@ -134,7 +156,7 @@ void bench_sensor(const BenchOptions& options, const std::string& world, const f
     sim::Simulation simulation(scenario);
     sim::RunOptions run;
     run.out_dir = out_dir;
-    run.on_frame = [&poses](const sim::Simulation& s, double) { poses.push_back(s.world().robot().chassis_transform()); };
+    run.on_frame = [&poses](const sim::Simulation& s, double) { poses.push_back(s.engine().chassis_transform()); };
     simulation.run(run);
   }
   sim::RobotWorld bodies(scenario);

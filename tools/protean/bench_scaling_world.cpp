@@ -35,7 +35,7 @@ Measured measure(const sim::Scenario& scenario, int repeat, const fs::path& out_
     run.out_dir = out_dir;
     const sim::RunResult result = simulation.run(run);
     rtf.push_back(result.real_time_factor());
-    const controllers::Pose2 end = simulation.world().robot().pose();
+    const controllers::Pose2 end = simulation.engine().pose();
     if (r > 0 && (end.x_m != m.final_x_m || end.y_m != m.final_y_m)) m.same_path_each_repeat = false;
     m.final_x_m = end.x_m;
     m.final_y_m = end.y_m;

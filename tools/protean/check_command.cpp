@@ -36,6 +36,19 @@ void print_robot(const sim::DiffDriveRobot& robot) {
   for (const auto& note : d.notes) std::printf("note: %s\n", note.c_str());
 }
 
+/// The kinematic engine's robot: the footprint and wheel geometry it moves with.
+void print_kinematic_robot(const sim::Engine& engine) {
+  const auto& d = engine.description();
+  const auto fp = d.footprint();
+  const auto fmt = [](double value) { return sim::scenario::format_significant(value, 4); };
+  std::printf("robot '%s' on the kinematic engine: a unicycle turning about the axle (%s m ahead of the chassis "
+              "frame), wheels r = %s m, track %s m, top wheel speed %s rad/s; body %s m long, %s m wide "
+              "(no masses, motors or slip)\n",
+              d.name.c_str(), fmt(fp.turn_centre_x_m).c_str(), fmt(d.wheel_radius_m).c_str(), fmt(d.track_width_m).c_str(),
+              fmt(d.max_wheel_speed_radps).c_str(), fmt(fp.front_m + fp.back_m).c_str(), fmt(2.0 * fp.half_width_m).c_str());
+  for (const auto& note : d.notes) std::printf("note: %s\n", note.c_str());
+}
+
 }  // namespace
 
 Command add_check_command(CLI::App& app) {
@@ -59,7 +72,11 @@ Command add_check_command(CLI::App& app) {
                             options->file.c_str(), scenario.name.c_str(), scenario.obstacles.size(),
                             scenario.mission.waypoints_m.size(),
                             scenario.fto.enabled ? "FTOs on" : "FTOs off");
-                print_robot(simulation.world().robot());
+                if (const auto* bullet = simulation.bullet_world()) {
+                  print_robot(bullet->robot());
+                } else {
+                  print_kinematic_robot(simulation.engine());
+                }
               }
               return static_cast<int>(kExitOk);
             } catch (const sim::scenario::ScenarioError& e) {

@@ -172,7 +172,9 @@ std::vector<Setting> settings_of(std::vector<SweepRow>& rows) {
 }
 
 /// Every numeric column of the runs' summaries, in first-seen order.
-std::vector<std::string> numeric_columns(const std::vector<SweepRow>& rows) {
+/// The result columns of the runs' summaries: those holding a number in some run, or
+/// (`with_empty`) also those every run leaves empty (null: a kinematic run's slip).
+std::vector<std::string> result_columns(const std::vector<SweepRow>& rows, bool with_empty) {
   static const std::vector<std::string> kNotResults{"wall_time_s", "real_time_factor", "versions", "collision_events",
                                                     "scenario", "seed"};
   std::vector<std::string> columns;
@@ -182,13 +184,14 @@ std::vector<std::string> numeric_columns(const std::vector<SweepRow>& rows) {
       if (std::find(kNotResults.begin(), kNotResults.end(), key) == kNotResults.end()) flatten(value, key, cells);
     }
     for (const auto& [column, cell] : cells) {
-      if (summary_number(row.summary, column) && std::find(columns.begin(), columns.end(), column) == columns.end()) {
-        columns.push_back(column);
-      }
+      const bool counts = summary_number(row.summary, column) || (with_empty && cell.empty());
+      if (counts && std::find(columns.begin(), columns.end(), column) == columns.end()) columns.push_back(column);
     }
   }
   return columns;
 }
+
+std::vector<std::string> numeric_columns(const std::vector<SweepRow>& rows) { return result_columns(rows, false); }
 
 /// Mean and sample standard deviation of a column over a setting's runs.
 std::pair<std::optional<double>, std::optional<double>> mean_and_std(const Setting& setting, const std::string& column) {
@@ -239,7 +242,7 @@ std::string sweep_means_csv(const std::vector<SweepParameter>& parameters, std::
 
 std::string sweep_means_markdown(const std::vector<SweepParameter>& parameters, std::vector<SweepRow> rows,
                                  const std::vector<std::string>& columns) {
-  const auto known = numeric_columns(rows);
+  const auto known = result_columns(rows, true);
   for (const auto& c : columns) {
     if (std::find(known.begin(), known.end(), c) == known.end()) {
       throw std::invalid_argument("--table: no run has a numeric column '" + c + "' (see sweep.csv for the columns)");

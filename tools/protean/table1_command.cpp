@@ -41,6 +41,7 @@ struct Table1Options {
   std::vector<int> cases{1, 2, 3, 4, 5, 6, 7, 8};
   std::string source = "cat_map";
   std::string avoider = "tangent_bug";
+  std::string engine;  ///< empty: the world's own physics.engine
   int repeat = 1;
   int jobs = 0;
   bool quiet = false;
@@ -115,6 +116,7 @@ int table1(const Table1Options& options) {
   std::vector<std::string> common = options.overrides;
   common.insert(common.end(), {"mission.laps=" + std::to_string(options.laps), "fto.source=" + options.source,
                                "controller.avoider=" + options.avoider, "metrics.compare_with_fto_free=false"});
+  if (!options.engine.empty()) common.push_back("physics.engine=" + options.engine);
   sim::Scenario world;
   try {
     world = sim::scenario::load_scenario_file(options.world, common);
@@ -293,7 +295,8 @@ int table1(const Table1Options& options) {
   }
   std::ostringstream header;
   header << "# Table 1 on " << world_name << "\n\n"
-         << options.laps << " laps per run, source " << options.source << ", avoider " << options.avoider << ", "
+         << options.laps << " laps per run, engine " << (world.physics.engine == sim::EngineKind::kinematic ? "kinematic" : "bullet")
+         << ", source " << options.source << ", avoider " << options.avoider << ", "
          << options.repeat << " seed(s) per case" << (options.repeat > 1 ? " (mean ± standard deviation)" : "")
          << "; " << jobs.size() << " runs (" << fixed(simulated_s, 0) << " simulated s, " << steps
          << " physics steps) in " << fixed(wall_s, 1) << " s wall on " << parallel << " parallel jobs.\n"
@@ -369,6 +372,8 @@ Command add_table1_command(CLI::App& app) {
   sub->add_option("--source", options->source, "FTO source")
       ->check(CLI::IsMember({"cat_map", "cat_map_lattice", "mt19937"}))->capture_default_str();
   sub->add_option("--avoider", options->avoider, "avoider")->capture_default_str();
+  sub->add_option("--engine", options->engine, "bullet or kinematic (default: the world's physics.engine)")
+      ->check(CLI::IsMember({"bullet", "kinematic"}));
   sub->add_option("--repeat", options->repeat, "seeds per case (mean and spread)")->check(CLI::Range(1, 1000));
   sub->add_option("--jobs", options->jobs, "parallel runs (default: all cores)")->check(CLI::NonNegativeNumber);
   sub->add_option("--set", options->overrides, "override a key in every run: key.path=value");

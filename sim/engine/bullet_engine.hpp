@@ -1,0 +1,44 @@
+#pragma once
+// The physical engine: the Bullet world, the multibody robot on its wheel motors and
+// the ray-cast sensor (RobotWorld), behind the engine interface.
+
+#include <memory>
+
+#include "sim/engine/engine.hpp"
+#include "sim/run/robot_world.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace protean::sim {
+
+class BulletEngine final : public Engine {
+ public:
+  explicit BulletEngine(const Scenario& scenario);
+
+  const char* name() const override { return "bullet"; }
+  void set_wheel_targets(const controllers::WheelSpeeds& targets) override { world_.robot().set_wheel_targets(targets); }
+  void step() override { world_.step(); }
+  void sense(controllers::RangeScan& scan) override { world_.sense(scan); }
+  double time_s() const override { return world_.time_s(); }
+
+  controllers::Pose2 pose() const override { return world_.robot().pose(); }
+  BodyVelocity body_velocity() const override { return world_.robot().body_velocity(); }
+  Eigen::Isometry3d chassis_transform() const override { return world_.robot().chassis_transform(); }
+  Eigen::Isometry3d link_transform(int link_index) const override { return world_.robot().link_transform(link_index); }
+  std::optional<WheelState> wheel(WheelSide side) const override { return world_.robot().wheel(side); }
+  bool touches_obstacle() const override { return world_.physics().contacts().robot_touches_obstacle(); }
+  std::optional<EngineFault> fault() const override;
+  std::optional<double> joint_offset_error_m() const override { return world_.robot().joint_offset_error_m(); }
+  const RobotDescription& description() const override { return world_.robot().description(); }
+
+  /// The Bullet side itself, for what only it has (torques, the bare-physics benchmark).
+  RobotWorld& world() { return world_; }
+  const RobotWorld& world() const { return world_; }
+
+ private:
+  RobotWorld world_;
+  double physics_hz_;
+  double max_speed_mps_;
+  double runaway_window_s_;
+};
+
+}  // namespace protean::sim

@@ -1,0 +1,85 @@
+#include "sim/engine/footprint_world.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "controllers/geometry/ray_cast.hpp"
+#include "sim/world/obstacle_footprint.hpp"
+
+namespace protean::sim {
+
+namespace {
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// Whether segments p0-p1 and q0-q1 meet (touching counts).
+bool segments_meet(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& q0,
+                   const Eigen::Vector2d& q1) {
+  const Eigen::Vector2d r = p1 - p0, s = q1 - q0;
+  const double d1 = cross(r, q0 - p0), d2 = cross(r, q1 - p0);
+  const double d3 = cross(s, p0 - q0), d4 = cross(s, p1 - q0);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  auto on = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p, double side) {
+    return side == 0.0 && p.x() >= std::min(a.x(), b.x()) && p.x() <= std::max(a.x(), b.x()) &&
+           p.y() >= std::min(a.y(), b.y()) && p.y() <= std::max(a.y(), b.y());
+  };
+  return on(p0, p1, q0, d1) || on(p0, p1, q1, d2) || on(q0, q1, p0, d3) || on(q0, q1, p1, d4);
+}
+
+}  // namespace
+
+FootprintWorld::FootprintWorld(const std::vector<ObstacleConfig>& solids) {
+  outlines_.reserve(solids.size());
+  for (std::size_t i = 0; i < solids.size(); ++i) {
+    const ObstacleOutline outline = obstacle_outline(solids[i], i);
+    Outline o;
+    o.polygon_m = outline.polygon_m;
+    o.bottom_m = outline.bottom_m;
+    o.top_m = outline.top_m;
+    o.min_m = o.max_m = o.polygon_m.front();
+    for (const auto& p : o.polygon_m) {
+      o.min_m = o.min_m.cwiseMin(p);
+      o.max_m = o.max_m.cwiseMax(p);
+    }
+    outlines_.push_back(std::move(o));
+  }
+}
+
+double FootprintWorld::cast(const Eigen::Vector2d& origin_W, const Eigen::Vector2d& direction_W, double height_m,
+                            double max_range_m) const {
+  double best = max_range_m;
+  for (const Outline& o : outlines_) {
+    if (height_m < o.bottom_m || height_m > o.top_m) continue;
+    // Outlines whose box lies beyond the nearest hit so far cannot be nearer.
+    const double dx = std::max({o.min_m.x() - origin_W.x(), 0.0, origin_W.x() - o.max_m.x()});
+    const double dy = std::max({o.min_m.y() - origin_W.y(), 0.0, origin_W.y() - o.max_m.y()});
+    if (dx * dx + dy * dy > best * best) continue;
+    best = std::min(best, controllers::geometry::ray_polygon_distance(origin_W, direction_W, o.polygon_m, best));
+  }
+  return best;
+}
+
+bool FootprintWorld::overlaps(const std::vector<Eigen::Vector2d>& body_W) const {
+  Eigen::Vector2d lo = body_W.front(), hi = lo;
+  for (const auto& p : body_W) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  for (const Outline& o : outlines_) {
+    if (o.max_m.x() < lo.x() || o.min_m.x() > hi.x() || o.max_m.y() < lo.y() || o.min_m.y() > hi.y()) continue;
+    // Two outlines overlap when an edge of one crosses an edge of the other, or one lies
+    // inside the other.
+    if (controllers::geometry::point_in_polygon(body_W.front(), o.polygon_m)) return true;
+    if (controllers::geometry::point_in_polygon(o.polygon_m.front(), body_W)) return true;
+    for (std::size_t i = 0; i < body_W.size(); ++i) {
+      const auto& a = body_W[i];
+      const auto& b = body_W[(i + 1) % body_W.size()];
+      for (std::size_t j = 0; j < o.polygon_m.size(); ++j) {
+        if (segments_meet(a, b, o.polygon_m[j], o.polygon_m[(j + 1) % o.polygon_m.size()])) return true;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace protean::sim

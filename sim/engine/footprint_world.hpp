@@ -1,0 +1,40 @@
+#pragma once
+// The kinematic engine's world: every solid obstacle (and wall) as its outline on the
+// ground with the heights it fills. Horizontal rays meet the outlines' edges; the robot's
+// footprint touches an obstacle when the two outlines overlap.
+//
+// Boxes and prisms are exact; a mesh is the convex hull of its vertices seen from above
+// (a concave building is drawn and sensed as its hull). A ray sees an obstacle when the
+// ray's height lies within the obstacle's heights, as Bullet's horizontal rays do.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "sim/world/world_config.hpp"
+
+namespace protean::sim {
+
+class FootprintWorld {
+ public:
+  explicit FootprintWorld(const std::vector<ObstacleConfig>& solids);
+
+  /// Distance along the unit `direction_W` from `origin_W` (at height `height_m`) to the
+  /// first obstacle edge, or `max_range_m`. An origin inside an outline reads 0.
+  double cast(const Eigen::Vector2d& origin_W, const Eigen::Vector2d& direction_W, double height_m,
+              double max_range_m) const;
+
+  /// Whether the convex polygon `body_W` overlaps an obstacle outline.
+  bool overlaps(const std::vector<Eigen::Vector2d>& body_W) const;
+
+  std::size_t size() const { return outlines_.size(); }
+
+ private:
+  struct Outline {
+    std::vector<Eigen::Vector2d> polygon_m;
+    Eigen::Vector2d min_m, max_m;  ///< bounding box
+    double bottom_m = 0.0, top_m = 0.0;
+  };
+  std::vector<Outline> outlines_;
+};
+
+}  // namespace protean::sim

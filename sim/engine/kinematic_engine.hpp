@@ -1,0 +1,66 @@
+#pragma once
+// The paper's idealised robot: a unicycle that does exactly what the limited command
+// asks, with an ideal range sensor, in the same scenario.
+//
+// * Motion: the wheel speed targets (clamped to the wheels' top speed, as the motors
+//   clamp them) give (v, omega) by the drive geometry; the middle of the axle moves on
+//   the exact arc of constant (v, omega) each step, and the pose point (the chassis
+//   frame) is carried rigidly with it. No acceleration beyond the command limiter's, no
+//   motor lag, no slip: the same limiter as the Bullet robot's, upstream.
+// * Body: the plan-view rectangle of the URDF's collision shapes (the footprint the
+//   controllers use). It touches an obstacle when it overlaps an obstacle's outline;
+//   the touch is counted as a collision, and the robot drives on through it.
+// * Sensor: the same rays (count, field, mount, ranges, seeded noise on hits) cast in
+//   2D against the obstacles' outlines at the sensor's height (FootprintWorld).
+// * No wheels, no joints: the wheel states are empty, as are the trajectory columns
+//   that need them.
+
+#include <vector>
+
+#include "sim/engine/engine.hpp"
+#include "sim/engine/footprint_world.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "sim/sensor/scan_frame.hpp"
+
+namespace protean::sim {
+
+class KinematicEngine final : public Engine {
+ public:
+  explicit KinematicEngine(const Scenario& scenario);
+
+  const char* name() const override { return "kinematic"; }
+  void set_wheel_targets(const controllers::WheelSpeeds& targets) override;
+  void step() override;
+  void sense(controllers::RangeScan& scan) override;
+  double time_s() const override { return static_cast<double>(steps_) / physics_hz_; }
+
+  controllers::Pose2 pose() const override;
+  BodyVelocity body_velocity() const override;
+  Eigen::Isometry3d chassis_transform() const override;
+  Eigen::Isometry3d link_transform(int link_index) const override;
+  std::optional<WheelState> wheel(WheelSide) const override { return std::nullopt; }
+  bool touches_obstacle() const override { return touching_; }
+  std::optional<EngineFault> fault() const override { return std::nullopt; }
+  std::optional<double> joint_offset_error_m() const override { return std::nullopt; }
+  const RobotDescription& description() const override { return description_; }
+
+ private:
+  std::vector<Eigen::Vector2d> body_outline() const;
+
+  RobotDescription description_;
+  controllers::BodyFootprint footprint_;
+  RangeSensorConfig sensor_;
+  std::vector<double> ray_angles_rad_;
+  FootprintWorld world_;
+  double physics_hz_;
+  double chassis_height_m_;  ///< the chassis frame's height when every wheel touches the ground
+  std::int64_t steps_ = 0;
+  // The axle's middle and the heading; the command in force.
+  Eigen::Vector2d axle_m_{0.0, 0.0};
+  double yaw_rad_ = 0.0;
+  controllers::DriveCommand command_;
+  bool touching_ = false;
+  RangeNoise noise_;
+};
+
+}  // namespace protean::sim

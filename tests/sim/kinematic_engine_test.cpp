@@ -1,0 +1,279 @@
+// The kinematic engine: the paper's idealised robot behind the same interface as the
+// Bullet robot. Its own motion and rays, and how closely it agrees with Bullet.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/engine/bullet_engine.hpp"
+#include "sim/engine/footprint_world.hpp"
+#include "sim/engine/kinematic_engine.hpp"
+#include "sim/run/simulation.hpp"
+#include "sim/world/obstacle_footprint.hpp"
+#include "sim/world/workspace_walls.hpp"
+#include "tests/support/run_simulation.hpp"
+#include "tests/support/tiny_world.hpp"
+
+using namespace protean;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+/// Drives `engine` for `duration_s` with `request` through the scenario's command limiter
+/// at its control rate, as a run does.
+void drive_limited(sim::Engine& engine, const sim::Scenario& scenario, const controllers::DriveCommand& request,
+                   double duration_s) {
+  const auto& c = scenario.controller;
+  controllers::CommandLimiter limiter({c.cruise_speed_mps, c.max_yaw_rate_degps * kDegToRad, c.max_accel_mps2,
+                                       c.max_yaw_accel_degps2 * kDegToRad});
+  const std::int64_t control_every = scenario.physics.physics_hz / c.rate_hz;
+  const double control_dt = 1.0 / static_cast<double>(c.rate_hz);
+  const auto steps = static_cast<std::int64_t>(std::llround(duration_s * static_cast<double>(scenario.physics.physics_hz)));
+  for (std::int64_t k = 0; k < steps; ++k) {
+    if (k % control_every == 0) {
+      engine.set_wheel_targets(controllers::wheel_speeds_for(limiter.limit(request, control_dt), engine.drive_geometry()));
+    }
+    engine.step();
+  }
+}
+
+/// `polygon` grown outward by `d_m` (each vertex moved along its corner's miter).
+std::vector<Eigen::Vector2d> grow(const std::vector<Eigen::Vector2d>& polygon, double d_m) {
+  double area2 = 0.0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const auto& a = polygon[i];
+    const auto& b = polygon[(i + 1) % polygon.size()];
+    area2 += a.x() * b.y() - a.y() * b.x();
+  }
+  const double outward = area2 > 0 ? 1.0 : -1.0;  // counter-clockwise: outward is to the right
+  std::vector<Eigen::Vector2d> result;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const auto& prev = polygon[(i + polygon.size() - 1) % polygon.size()];
+    const auto& p = polygon[i];
+    const auto& next = polygon[(i + 1) % polygon.size()];
+    const Eigen::Vector2d e0 = (p - prev).normalized(), e1 = (next - p).normalized();
+    const Eigen::Vector2d n0(outward * e0.y(), -outward * e0.x()), n1(outward * e1.y(), -outward * e1.x());
+    result.push_back(p + d_m * (n0 + n1) / (1.0 + n0.dot(n1)));
+  }
+  return result;
+}
+
+}  // namespace
+
+TEST_CASE("the kinematic robot drives exact straight lines and circles about its axle", "[kinematic]") {
+  const sim::Scenario scenario = test::scenario_from("robot: {start: {position_m: [2, 3], yaw_deg: 30}}\n");
+  sim::KinematicEngine engine(scenario);
+  const double d = engine.description().footprint().turn_centre_x_m;
+  const auto start = engine.pose();
+  CHECK_THAT(start.x_m, WithinAbs(2.0, 1e-12));
+  CHECK_THAT(start.y_m, WithinAbs(3.0, 1e-12));
+
+  engine.set_wheel_targets(controllers::wheel_speeds_for({0.25, 0.0}, engine.drive_geometry()));
+  for (int k = 0; k < 2400; ++k) engine.step();  // 10 s at 240 Hz
+  const auto line = engine.pose();
+  CHECK_THAT(line.x_m, WithinAbs(2.0 + 2.5 * std::cos(30 * kDegToRad), 1e-9));
+  CHECK_THAT(line.y_m, WithinAbs(3.0 + 2.5 * std::sin(30 * kDegToRad), 1e-9));
+  CHECK_THAT(engine.time_s(), WithinAbs(10.0, 1e-12));
+  CHECK(engine.body_velocity().forward_mps == 0.25);
+
+  // One full turn in 10 s: the axle comes back to where it was, and so does the pose.
+  const double w = 2.0 * std::numbers::pi / 10.0;
+  engine.set_wheel_targets(controllers::wheel_speeds_for({0.25, w}, engine.drive_geometry()));
+  for (int k = 0; k < 1200; ++k) engine.step();
+  // Half a turn: the axle is a diameter (2 v / w) across, the heading reversed.
+  const auto half = engine.pose();
+  const Eigen::Vector2d axle_start = line.position_m() + d * Eigen::Vector2d(std::cos(line.yaw_rad), std::sin(line.yaw_rad));
+  const Eigen::Vector2d axle_half = half.position_m() + d * Eigen::Vector2d(std::cos(half.yaw_rad), std::sin(half.yaw_rad));
+  CHECK_THAT((axle_half - axle_start).norm(), WithinAbs(2.0 * 0.25 / w, 1e-9));
+  CHECK_THAT(std::abs(std::remainder(half.yaw_rad - line.yaw_rad, 2 * std::numbers::pi)), WithinAbs(std::numbers::pi, 1e-9));
+  CHECK_THAT(engine.body_velocity().lateral_mps, WithinAbs(-d * w, 1e-12));
+  for (int k = 0; k < 1200; ++k) engine.step();
+  const auto full = engine.pose();
+  CHECK_THAT(full.x_m, WithinAbs(line.x_m, 1e-9));
+  CHECK_THAT(full.y_m, WithinAbs(line.y_m, 1e-9));
+
+  // The wheels' top speed bounds it as the motors bound the Bullet robot.
+  engine.set_wheel_targets({100.0, 100.0});
+  CHECK_THAT(engine.body_velocity().forward_mps,
+             WithinAbs(engine.description().max_wheel_speed_radps * engine.description().wheel_radius_m, 1e-12));
+  CHECK_FALSE(engine.wheel(sim::WheelSide::left).has_value());
+  CHECK_FALSE(engine.fault().has_value());
+  CHECK_FALSE(engine.joint_offset_error_m().has_value());
+}
+
+TEST_CASE("the kinematic robot's body touches an obstacle when its footprint overlaps the obstacle's", "[kinematic]") {
+  // patrol_bot reaches 0.15 m ahead of its chassis frame.
+  auto at = [](double x) {
+    return test::scenario_from("robot: {start: {position_m: [" + std::to_string(x) +
+                               ", 0], yaw_deg: 0}}\nobstacles:\n  - {type: box, position_m: [1.0, 0], size_m: [0.2, 0.2, 0.3]}\n");
+  };
+  CHECK(sim::KinematicEngine(at(0.75)).touches_obstacle());   // front at 0.90 = the box's face
+  CHECK(sim::KinematicEngine(at(1.0)).touches_obstacle());    // inside
+  CHECK_FALSE(sim::KinematicEngine(at(0.70)).touches_obstacle());
+  // Driving into it: touching from the step the front reaches the face, and on through it.
+  sim::KinematicEngine engine(at(0.5));
+  engine.set_wheel_targets(controllers::wheel_speeds_for({0.25, 0.0}, engine.drive_geometry()));
+  int first_touch = -1;
+  for (int k = 0; k < 480 && first_touch < 0; ++k) {
+    engine.step();
+    if (engine.touches_obstacle()) first_touch = k + 1;
+  }
+  CHECK_THAT(first_touch / 240.0, WithinAbs(0.25 / 0.25, 2.0 / 240.0));
+}
+
+TEST_CASE("kinematic rays read what Bullet's rays read against boxes, prisms, meshes and walls", "[kinematic]") {
+  const sim::Scenario scenario = test::world_file("paper_obstacles.yaml", {"duration_s=120"});
+  // Poses the Bullet robot passed through, near the obstacles and far from them.
+  std::vector<Eigen::Isometry3d> poses;
+  {
+    sim::Simulation simulation(scenario);
+    test::TempDir dir;
+    sim::RunOptions options;
+    options.out_dir = dir.path();
+    options.on_frame = [&poses](const sim::Simulation& s, double) { poses.push_back(s.engine().chassis_transform()); };
+    simulation.run(options);
+  }
+  REQUIRE(poses.size() > 1000);
+  sim::RobotWorld bullet(scenario);
+  sim::RangeSensor sensor(scenario.sensor, 1);
+  const auto solids = sim::solid_obstacles(scenario.workspace, scenario.obstacles);
+  const sim::FootprintWorld outlines(solids);
+  // Bullet's hulls and meshes carry a 1 mm margin: a ray that runs along a face within
+  // it hits early. The outlines grown by 2 mm bound Bullet's reading from below.
+  std::vector<sim::ObstacleConfig> grown;
+  for (std::size_t i = 0; i < solids.size(); ++i) {
+    const sim::ObstacleOutline outline = sim::obstacle_outline(solids[i], i);
+    sim::ObstacleConfig o;
+    o.type = sim::ObstacleType::prism;
+    o.polygon_m = grow(outline.polygon_m, 0.002);
+    o.height_m = outline.top_m;
+    grown.push_back(o);
+  }
+  const sim::FootprintWorld grown_outlines(grown);
+  // Bullet rounds a box's vertical edges by its collision margin (0.04 m, Bullet's default
+  // for boxes, which sim/world/obstacle_shapes keeps): rays that meet a box within that
+  // of an edge are compared apart.
+  std::vector<Eigen::Vector2d> box_corners;
+  for (const auto& o : sim::solid_obstacles(scenario.workspace, scenario.obstacles)) {
+    if (o.type != sim::ObstacleType::box) continue;
+    for (const auto& p : sim::obstacle_footprint(o, 0)) box_corners.push_back(p);
+  }
+  auto near_box_edge = [&](const Eigen::Vector2d& p) {
+    for (const auto& c : box_corners) {
+      if ((p - c).norm() < 0.045) return true;
+    }
+    return false;
+  };
+  controllers::RangeScan scan;
+  double worst = 0.0, worst_near_edges = 0.0;
+  int hits = 0, near_edges = 0;
+  for (const auto& X : poses) {
+    sensor.scan(bullet.physics().bullet(), X, 0.0, scan);
+    const Eigen::Vector3d origin = X * scenario.sensor.mount_position_m;
+    const double yaw = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
+    for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
+      const double a = yaw + scan.angle_rad[i];
+      const Eigen::Vector2d direction(std::cos(a), std::sin(a));
+      const double max_range = scenario.sensor.max_range_m;
+      const double min_range = scenario.sensor.min_range_m;
+      double range = outlines.cast(origin.head<2>(), direction, origin.z(), max_range);
+      if (range < max_range) range = std::max(range, min_range);
+      double early = grown_outlines.cast(origin.head<2>(), direction, origin.z(), max_range);
+      if (early < max_range) early = std::max(early, min_range);
+      // How far Bullet's reading lies outside [early, range].
+      const double difference = std::max({0.0, early - scan.range_m[i], scan.range_m[i] - range});
+      const bool hit = std::min(range, scan.range_m[i]) < scenario.sensor.max_range_m;
+      hits += hit;
+      if (hit && near_box_edge(origin.head<2>() + std::min(range, scan.range_m[i]) * direction)) {
+        ++near_edges;
+        worst_near_edges = std::max(worst_near_edges, difference);
+      } else {
+        worst = std::max(worst, difference);
+      }
+    }
+  }
+  INFO("worst reading outside the bounds " << worst << " m over " << hits - near_edges << " hits; " << worst_near_edges
+                           << " m over " << near_edges << " hits near a box edge");
+  CHECK(hits > 1000);
+  CHECK(near_edges < hits / 10);
+  // Elsewhere Bullet reads between the outline and the outline grown by 2 mm (to 0.1 mm).
+  CHECK(worst < 0.0001);
+  CHECK(worst_near_edges < 0.5);  // (a ray that grazes the rounded edge reads max range)
+}
+
+TEST_CASE("on a straight line and on arcs at the default limits the kinematic and Bullet robots agree", "[kinematic]") {
+  const sim::Scenario scenario = test::scenario_from("robot: {start: {position_m: [0, 0], yaw_deg: 0}}\n");
+  struct Case {
+    controllers::DriveCommand request;
+    double duration_s;
+  };
+  for (const Case c : {Case{{0.25, 0.0}, 20.0}, Case{{0.25, 0.25}, 20.0}, Case{{0.25, -0.5}, 10.0}, Case{{0.1, 0.5}, 10.0}}) {
+    INFO("v " << c.request.v_mps << " m/s, omega " << c.request.omega_radps << " rad/s");
+    sim::BulletEngine bullet(scenario);
+    sim::KinematicEngine kinematic(scenario);
+    drive_limited(bullet, scenario, c.request, c.duration_s);
+    drive_limited(kinematic, scenario, c.request, c.duration_s);
+    const auto a = bullet.pose();
+    const auto b = kinematic.pose();
+    INFO("Bullet (" << a.x_m << ", " << a.y_m << ", " << a.yaw_rad << "), kinematic (" << b.x_m << ", " << b.y_m << ", "
+                    << b.yaw_rad << ")");
+    // The Bullet robot's wheel loops lag the command and its tyres scrub in turns: after
+    // 2.5 m (measured: 1.2 mm apart) and after turning 5 rad on arcs of 0.2-1 m radius
+    // (measured: 1.8-2.8 cm and 1.0-1.3 deg apart), within 3 cm and 1.5 deg.
+    CHECK((a.position_m() - b.position_m()).norm() < 0.03);
+    CHECK(std::abs(std::remainder(a.yaw_rad - b.yaw_rad, 2 * std::numbers::pi)) < 1.5 * kDegToRad);
+    CHECK_THAT(bullet.body_velocity().forward_mps, WithinAbs(kinematic.body_velocity().forward_mps, 0.01));
+  }
+}
+
+TEST_CASE("without FTOs the kinematic and Bullet robots drive paper_empty's lap alike", "[kinematic]") {
+  const std::vector<std::string> sets{"fto.enabled=false", "metrics.compare_with_fto_free=false", "output.render=false"};
+  const auto bullet = test::run_simulation(test::world_file("paper_empty.yaml", sets));
+  auto kinematic_sets = sets;
+  kinematic_sets.push_back("physics.engine=kinematic");
+  const auto kinematic = test::run_simulation(test::world_file("paper_empty.yaml", kinematic_sets));
+  REQUIRE(bullet.result.status == sim::RunStatus::completed);
+  REQUIRE(kinematic.result.status == sim::RunStatus::completed);
+  const double lap_bullet = std::stod(bullet.laps.at(0).at(3));
+  const double lap_kinematic = std::stod(kinematic.laps.at(0).at(3));
+  INFO("lap " << lap_bullet << " s on Bullet, " << lap_kinematic << " s kinematic");
+  CHECK_THAT(lap_kinematic, WithinAbs(lap_bullet, 0.005 * lap_bullet));  // measured: equal to 0.1 s
+  // The same path: at every recorded time, the two robots within 2 cm (measured: 6.5 mm).
+  double worst = 0.0;
+  const std::size_t n = std::min(bullet.rows.size(), kinematic.rows.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    worst = std::max(worst, std::hypot(bullet.rows[i].x_m - kinematic.rows[i].x_m, bullet.rows[i].y_m - kinematic.rows[i].y_m));
+  }
+  INFO("worst distance between the two at equal times " << worst << " m");
+  CHECK(worst < 0.02);
+  CHECK(kinematic.result.collisions == 0);
+}
+
+TEST_CASE("a kinematic run writes the same files with the wheel columns empty", "[kinematic]") {
+  test::TempDir dir;
+  const sim::Scenario scenario =
+      test::world_file("paper_obstacles.yaml", {"physics.engine=kinematic", "duration_s=30", "metrics.compare_with_fto_free=false"});
+  sim::Simulation simulation(scenario);
+  sim::RunOptions options;
+  options.out_dir = dir.path();
+  const sim::RunResult result = sim::run_scenario(scenario, simulation, options);
+  CHECK(result.status == sim::RunStatus::duration_reached);
+  CHECK_FALSE(result.max_joint_offset_error_m.has_value());
+  const auto rows = test::read_csv(dir.path() + "/trajectory.csv");
+  REQUIRE(rows.size() == 600);
+  for (const auto& row : rows) {
+    REQUIRE(row.size() == 27);
+    for (std::size_t c = 7; c <= 18; ++c) CHECK(row[c].empty());
+    CHECK_FALSE(row[1].empty());
+    CHECK_FALSE(row[19].empty());
+  }
+  // Same scenario, same seed: the same run.
+  test::TempDir again;
+  sim::Simulation second(scenario);
+  options.out_dir = again.path();
+  sim::run_scenario(scenario, second, options);
+  std::ifstream a(dir.path() + "/trajectory.csv"), b(again.path() + "/trajectory.csv");
+  CHECK(std::string(std::istreambuf_iterator<char>(a), {}) == std::string(std::istreambuf_iterator<char>(b), {}));
+}
