@@ -120,7 +120,16 @@ void apply_override(YAML::Node& root, const std::string& option, OverrideOrigins
 Scenario read_scenario(YAML::Node root, const std::string& origin,
                        const std::filesystem::path& base_dir, std::span<const std::string> overrides) {
   OverrideOrigins origins;
-  if (!root.IsDefined() || root.IsNull()) root.reset(YAML::Node(YAML::NodeType::Map));
+  // A truncated or emptied file must never run as if it were a scenario: the built-in
+  // defaults are the paper's case study, which would run without a word.
+  if (!root.IsDefined() || root.IsNull()) {
+    throw ScenarioError({origin, 0, 0}, "", "a scenario (at least 'version: 1' and what differs from the defaults)",
+                        "an empty scenario (no keys: blank, or comments only)");
+  }
+  if (root.IsMap() && !root["version"].IsDefined()) {
+    throw ScenarioError({origin, 1, 1}, "version", "'version: 1' (the scenario format version; every scenario states it)",
+                        "no version key");
+  }
   for (const auto& option : overrides) apply_override(root, option, origins);
   Scenario scenario = default_scenario();
   YamlReader reader(root, origin, base_dir, origins);

@@ -12,8 +12,11 @@ using namespace protean::sim::scenario;
 
 namespace {
 
+/// `yaml` as a scenario; the version line every scenario states is added at the end (so
+/// that error line numbers stay those of `yaml`) unless `yaml` has one.
 Scenario load_text(const std::string& yaml, std::vector<std::string> overrides = {}) {
-  return load_scenario_text(yaml, "inline.yaml", worlds_dir(), overrides);
+  const std::string text = yaml.find("version:") == std::string::npos ? yaml + "\nversion: 1\n" : yaml;
+  return load_scenario_text(text, "inline.yaml", worlds_dir(), overrides);
 }
 
 std::string error_of(const std::string& yaml, std::vector<std::string> overrides = {}) {
@@ -36,8 +39,8 @@ std::vector<std::filesystem::path> shipped_worlds() {
 
 }  // namespace
 
-TEST_CASE("an empty scenario is the paper's case study with every default", "[scenario]") {
-  const Scenario s = load_text("");
+TEST_CASE("a scenario with only its version is the paper's case study with every default", "[scenario]") {
+  const Scenario s = load_text("version: 1\n");
   CHECK(s.physics.physics_hz == 240);
   CHECK(s.sensor.max_range_m == 0.5);
   CHECK(s.sensor.min_range_m == 0.02);
@@ -45,6 +48,18 @@ TEST_CASE("an empty scenario is the paper's case study with every default", "[sc
   CHECK(s.fto.seed_xy == Eigen::Vector2d(0.18, 0.35));
   CHECK(s.mission.waypoints_m.size() == 4);
   CHECK(std::filesystem::exists(s.robot.urdf_file));
+}
+
+TEST_CASE("an empty or comment-only scenario, or one without a version, is refused", "[scenario]") {
+  for (const std::string text : {"", "\n\n", "# all commented out\n# seed: 2\n", "~\n"}) {
+    INFO("'" << text << "'");
+    CHECK_THROWS_WITH(load_scenario_text(text, "inline.yaml", worlds_dir()), Catch::Contains("an empty scenario"));
+  }
+  CHECK_THROWS_WITH(load_scenario_text("seed: 2\n", "inline.yaml", worlds_dir()),
+                    Catch::Contains("inline.yaml:1:1: version: expected 'version: 1'"));
+  // --set cannot stand in for the file's own version.
+  const std::vector<std::string> sets{"version=1"};
+  CHECK_THROWS_WITH(load_scenario_text("", "inline.yaml", worlds_dir(), sets), Catch::Contains("an empty scenario"));
 }
 
 TEST_CASE("every shipped world validates", "[scenario]") {

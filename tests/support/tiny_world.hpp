@@ -11,9 +11,10 @@
 
 namespace protean::test {
 
-/// The default scenario with `yaml` on top (relative paths resolve in worlds/).
+/// The default scenario with `yaml` on top (relative paths resolve in worlds/; the
+/// version line is added).
 inline sim::Scenario scenario_from(const std::string& yaml) {
-  return sim::scenario::load_scenario_text(yaml, "test.yaml", sim::scenario::worlds_dir());
+  return sim::scenario::load_scenario_text(yaml + "\nversion: 1\n", "test.yaml", sim::scenario::worlds_dir());
 }
 
 /// Steps `world` for `duration_s` with wheel speed targets realising `command`,

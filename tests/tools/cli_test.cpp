@@ -205,9 +205,9 @@ TEST_CASE("a malformed robot or mesh file is bad input: status 2, no run folder"
   const std::string bad_obj = dir.path() + "/bad.obj";
   std::ofstream(bad_obj) << "v 0 0 0\nf 1 2 3\n";
   const std::string scenario_a = dir.path() + "/a.yaml";
-  std::ofstream(scenario_a) << "robot: {urdf: bad.urdf}\n";
+  std::ofstream(scenario_a) << "version: 1\nrobot: {urdf: bad.urdf}\n";
   const std::string scenario_b = dir.path() + "/b.yaml";
-  std::ofstream(scenario_b) << "obstacles: [{type: mesh, file: bad.obj}]\n";
+  std::ofstream(scenario_b) << "version: 1\nobstacles: [{type: mesh, file: bad.obj}]\n";
   for (const auto& [scenario, fragment] : {std::pair{scenario_a, std::string("bad.urdf: robot.urdf: expected a valid URDF")},
                                            std::pair{scenario_b, std::string("bad.obj: obstacles[0].file: expected")}}) {
     const fs::path out = fs::path(dir.path()) / "out";
@@ -439,12 +439,12 @@ TEST_CASE("table1 repeats cases over seeds and takes another source and avoider"
 
 TEST_CASE("the kinematic engine is taken by check, run, render and table1", "[cli][kinematic]") {
   TempDir dir;
-  const auto check = run_protean("check worlds/paper_obstacles.yaml --set physics.engine=kinematic");
+  const auto check = run_protean("check '" + kWorlds + "/paper_obstacles.yaml' --set physics.engine=kinematic");
   INFO(check.output);
   CHECK(check.exit_status == 0);
   CHECK_THAT(check.output, Catch::Contains("on the kinematic engine"));
   const fs::path run = fs::path(dir.path()) / "run";
-  const auto ran = run_protean("run worlds/paper_obstacles.yaml --set physics.engine=kinematic --quiet --out '" +
+  const auto ran = run_protean("run '" + kWorlds + "/paper_obstacles.yaml' --set physics.engine=kinematic --quiet --out '" +
                                run.string() + "'");
   INFO(ran.output);
   REQUIRE(ran.exit_status == 0);
@@ -462,7 +462,7 @@ TEST_CASE("the kinematic engine is taken by check, run, render and table1", "[cl
   REQUIRE(t1.exit_status == 0);
   CHECK_THAT(read_file(table / "table1.md"), Catch::Contains("engine kinematic"));
   CHECK_THAT(read_file(table / "case1" / "scenario.yaml"), Catch::Contains("engine: kinematic"));
-  const auto bad = run_protean("check worlds/paper_empty.yaml --set physics.engine=mujoco");
+  const auto bad = run_protean("check '" + kWorlds + "/paper_empty.yaml' --set physics.engine=mujoco");
   CHECK(bad.exit_status == 2);
   CHECK_THAT(bad.output, Catch::Contains("physics.engine"));
 }

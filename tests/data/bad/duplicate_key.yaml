@@ -2,3 +2,4 @@
 sensor:
   ray_count: 10
   ray_count: 20
+version: 1

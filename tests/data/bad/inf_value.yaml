@@ -2,3 +2,4 @@
 robot:
   start:
     yaw_deg: .inf
+version: 1

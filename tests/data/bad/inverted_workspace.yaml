@@ -2,3 +2,4 @@
 workspace:
   min_m: [5, 5]
   max_m: [1, 1]
+version: 1

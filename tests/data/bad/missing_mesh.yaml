@@ -2,3 +2,4 @@
 obstacles:
   - type: mesh
     file: meshes/nope.obj
+version: 1

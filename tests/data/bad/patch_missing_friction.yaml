@@ -3,3 +3,4 @@ ground:
   patches:
     - min_m: [0, 0]
       max_m: [1, 1]
+version: 1

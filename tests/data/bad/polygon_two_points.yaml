@@ -2,3 +2,4 @@
 obstacles:
   - type: prism
     polygon_m: [[0, 0], [1, 0]]
+version: 1

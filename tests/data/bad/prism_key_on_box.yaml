@@ -3,3 +3,4 @@ obstacles:
   - type: box
     size_m: [1, 1, 1]
     polygon_m: [[0, 0], [1, 0], [0, 1]]
+version: 1

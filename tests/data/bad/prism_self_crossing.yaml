@@ -2,3 +2,4 @@
 obstacles:
   - type: prism
     polygon_m: [[0, 0], [1, 1], [1, 0], [0, 1]]
+version: 1

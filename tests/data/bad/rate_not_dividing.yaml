@@ -3,3 +3,4 @@ physics:
   physics_hz: 240
 sensor:
   rate_hz: 7
+version: 1

@@ -2,3 +2,4 @@
 duration_s: 0
 mission:
   laps: 0
+version: 1

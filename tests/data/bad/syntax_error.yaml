@@ -2,3 +2,4 @@
 workspace:
   min_m: [0, 0
   max_m: [12, 12]
+version: 1

@@ -2,3 +2,4 @@
 name: x
 sensr:
   rate_hz: 20
+version: 1

@@ -2,3 +2,4 @@
 obstacles:
   - type: sphere
     position_m: [2, 2]
+version: 1

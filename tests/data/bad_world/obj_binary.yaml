@@ -1,2 +1,3 @@
 # expect: binary.obj | obstacles[0].file | vertices
 obstacles: [{type: mesh, file: assets/binary.obj}]
+version: 1

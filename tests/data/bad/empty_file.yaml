@@ -1,0 +1,1 @@
+# expect: an empty scenario | no keys
