@@ -1,6 +1,7 @@
 # protean_render: pixels. OSMesa offscreen OpenGL, PNG output, trajectory images.
 add_library(protean_render
   canvas_2d.cpp
+  font.cpp
   gl_api.cpp
   image.cpp
   offscreen_context.cpp
@@ -15,5 +16,8 @@ target_include_directories(protean_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(protean_render PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(protean_render PUBLIC protean_sim PRIVATE PkgConfig::LIBPNG protean_stb ${CMAKE_DL_LIBS})
 protean_target_defaults(protean_render)
+# Text: DejaVu Sans from Debian's fonts-dejavu-core (tools/install_deps.sh installs it).
+find_file(PROTEAN_FONT_FILE DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH REQUIRED)
+target_compile_definitions(protean_render PRIVATE PROTEAN_FONT_FILE="${PROTEAN_FONT_FILE}")
 # stb's headers are not ours to warn about.
-set_source_files_properties(canvas_2d.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-missing-field-initializers;-Wno-unused-function")
+set_source_files_properties(font.cpp PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-shadow;-Wno-missing-field-initializers;-Wno-unused-function;-Wno-sign-conversion;-Wno-double-promotion;-Wno-cast-qual;-Wno-old-style-cast;-Wno-useless-cast")

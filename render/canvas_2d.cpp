@@ -11,14 +11,8 @@
 #include <string>
 
 #include "controllers/geometry/polygon.hpp"
+#include "render/font.hpp"
 #include "render/offscreen_context.hpp"
-
-// stb_easy_font's functions are static; its own includes are already done above.
-#include <math.h>
-#include <stdlib.h>
-namespace {
-#include <stb_easy_font.h>
-}  // namespace
 
 namespace protean::render {
 
@@ -156,20 +150,11 @@ void Canvas2D::disc(const Eigen::Vector2d& centre, double radius, Rgba c) {
 }
 
 void Canvas2D::text(const Eigen::Vector2d& at, const std::string& text, Rgba c, double scale) {
-  static thread_local std::vector<char> buffer(1 << 16);
-  const int quads = stb_easy_font_print(0, 0, const_cast<char*>(text.c_str()), nullptr, buffer.data(),
-                                        static_cast<int>(buffer.size()));
-  // stb_easy_font writes quads of 16-byte vertices (x, y, z as floats, then a colour).
-  auto corner = [&](int quad_index, int k) {
-    float v[2];
-    std::memcpy(v, buffer.data() + (quad_index * 4 + k) * 16, sizeof v);
-    return Eigen::Vector2d(at.x() + scale * v[0], at.y() + scale * v[1]);
-  };
-  for (int q = 0; q < quads; ++q) quad(corner(q, 0), corner(q, 1), corner(q, 2), corner(q, 3), c);
+  texts_.push_back({at, text, c, scale});
 }
 
 double Canvas2D::text_width(const std::string& text, double scale) const {
-  return scale * stb_easy_font_width(const_cast<char*>(text.c_str()));
+  return Font::sans().width_px(text, kEmPerScale * scale);
 }
 
 Image Canvas2D::finish() {
@@ -239,6 +224,12 @@ Image Canvas2D::finish() {
   }
   gl::api().DisableClientState(GL_COLOR_ARRAY);
   gl::api().DisableClientState(GL_VERTEX_ARRAY);
+  // Text last, at the final resolution: the glyphs are anti-aliased by the rasteriser.
+  const Font& font = Font::sans();
+  for (const auto& t : texts_) {
+    const double em = kEmPerScale * t.scale;
+    font.draw(image, t.at_px.x(), t.at_px.y() + font.cap_height_px(em), t.text, t.colour, em);
+  }
   return image;
 }
 

@@ -30,7 +30,9 @@ class Canvas2D {
   void polygon(const std::vector<Eigen::Vector2d>& points_px, Rgba colour);  ///< filled, convex or not
   void rectangle(const Eigen::Vector2d& min_px, const Eigen::Vector2d& max_px, Rgba colour);
   void disc(const Eigen::Vector2d& centre_px, double radius_px, Rgba colour);
-  /// Text with its top-left corner at `at_px`; `scale` 1 is about 7 px per line.
+  /// Text (UTF-8, DejaVu Sans) with the top of its capitals at `at_px.y()` and its left
+  /// end at `at_px.x()`; `scale` 1 makes capitals 7 px tall. Text is drawn over
+  /// everything else, at the final resolution (render/font.hpp).
   void text(const Eigen::Vector2d& at_px, const std::string& text, Rgba colour, double scale = 2.0);
   double text_width(const std::string& text, double scale = 2.0) const;
 
@@ -52,6 +54,15 @@ class Canvas2D {
   int supersample_;
   Rgba background_{255, 255, 255, 255};
   std::vector<Vertex> vertices_;  ///< triangles in drawing order
+  struct Text {
+    Eigen::Vector2d at_px;
+    std::string text;
+    Rgba colour;
+    double scale;
+  };
+  std::vector<Text> texts_;
+  /// The em that makes capitals 7 px tall at scale 1 (DejaVu Sans: caps are 0.73 em).
+  static constexpr double kEmPerScale = 9.6;
 };
 
 /// Maps a world rectangle into a pixel rectangle, same scale on both axes, centred.

@@ -1,9 +1,13 @@
 #include "render/scene_renderer.hpp"
 
+#include "render/font.hpp"
 #include "render/gl_api.hpp"
 
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <numbers>
 
 #include "controllers/geometry/polygon.hpp"
@@ -135,7 +139,7 @@ SceneRenderer::SceneRenderer(const sim::Scenario& scenario, int width_px, int he
       mode_(mode),
       scenario_(scenario),
       solids_(sim::solid_obstacles(scenario.workspace, scenario.obstacles)),
-      context_(width_px, height_px) {
+      context_(width_px * kSupersample, height_px * kSupersample) {
   for (std::size_t i = 0; i < solids_.size(); ++i) {
     const auto& o = solids_[i];
     StaticMesh mesh;
@@ -147,6 +151,7 @@ SceneRenderer::SceneRenderer(const sim::Scenario& scenario, int width_px, int he
       mesh.triangles = loaded.triangles;
     }
     obstacles_.push_back(std::move(mesh));
+    footprints_.push_back(sim::obstacle_footprint(o, i));
   }
 }
 
@@ -166,7 +171,7 @@ Camera SceneRenderer::camera_for(const sim::Simulation& simulation) const {
 
 Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<Eigen::Vector2d>& trail_m) {
   const Camera camera = camera_for(simulation);
-  gl::api().Viewport(0, 0, width_, height_);
+  gl::api().Viewport(0, 0, width_ * kSupersample, height_ * kSupersample);
   gl::api().ClearColor(0.85f, 0.9f, 0.97f, 1.0f);
   gl::api().Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl::api().Enable(GL_DEPTH_TEST);
@@ -204,6 +209,55 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
   }
   gl::api().End();
 
+  // A 1 m floor grid, for scale.
+  gl::api().Disable(GL_LIGHTING);
+  set_colour({165, 165, 160, 255});
+  gl::api().LineWidth(1.0f * kSupersample);
+  gl::api().Begin(GL_LINES);
+  for (double x = std::ceil(lo.x()); x <= hi.x(); x += 1.0) {
+    gl::api().Vertex3d(x, lo.y(), 0.003);
+    gl::api().Vertex3d(x, hi.y(), 0.003);
+  }
+  for (double y = std::ceil(lo.y()); y <= hi.y(); y += 1.0) {
+    gl::api().Vertex3d(lo.x(), y, 0.003);
+    gl::api().Vertex3d(hi.x(), y, 0.003);
+  }
+  gl::api().End();
+  // Soft contact shadows under the obstacles and the robot: the footprint grown in
+  // steps, each a faint dark layer, darkest where they all overlap.
+  const auto& robot_engine = simulation.engine();
+  const auto fp = robot_engine.description().footprint();
+  const controllers::Pose2 pose_now = robot_engine.pose();
+  const Eigen::Vector2d h(std::cos(pose_now.yaw_rad), std::sin(pose_now.yaw_rad)), n(-h.y(), h.x());
+  const Eigen::Vector2d c = pose_now.position_m();
+  std::vector<std::vector<Eigen::Vector2d>> shadows{
+      {c + fp.front_m * h - fp.half_width_m * n, c + fp.front_m * h + fp.half_width_m * n,
+       c - fp.back_m * h + fp.half_width_m * n, c - fp.back_m * h - fp.half_width_m * n}};
+  for (std::size_t i = 0; i < solids_.size(); ++i) shadows.push_back(footprints_[i]);
+  gl::api().Enable(GL_BLEND);
+  gl::api().BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl::api().DepthMask(GL_FALSE);
+  for (const auto& outline : shadows) {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const auto& p : outline) centre += p;
+    centre /= static_cast<double>(outline.size());
+    for (const double grow_m : {0.08, 0.05, 0.025, 0.0}) {
+      set_colour({0, 0, 0, 255}, 0.10f);
+      gl::api().Begin(GL_TRIANGLE_FAN);
+      gl::api().Vertex3d(centre.x(), centre.y(), 0.004);
+      for (std::size_t k = 0; k <= outline.size(); ++k) {
+        const Eigen::Vector2d p = outline[k % outline.size()];
+        const Eigen::Vector2d away = (p - centre).norm() > 1e-9 ? Eigen::Vector2d((p - centre).normalized()) : Eigen::Vector2d::Zero();
+        const Eigen::Vector2d q = p + grow_m * away;
+        gl::api().Vertex3d(q.x(), q.y(), 0.004);
+      }
+      gl::api().End();
+    }
+  }
+  gl::api().DepthMask(GL_TRUE);
+  gl::api().Disable(GL_BLEND);
+  gl::api().Enable(GL_LIGHTING);
+
   // Obstacles.
   set_colour({110, 110, 120, 255});
   for (std::size_t i = 0; i < solids_.size(); ++i) {
@@ -215,7 +269,7 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
       }
       gl::api().End();
     } else {
-      extruded(sim::obstacle_footprint(o, i), 0.0, o.type == sim::ObstacleType::box ? o.size_m.z() : o.height_m);
+      extruded(footprints_[i], 0.0, o.type == sim::ObstacleType::box ? o.size_m.z() : o.height_m);
     }
   }
 
@@ -257,7 +311,7 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
     const Eigen::Isometry3d X = robot.chassis_transform();
     const Eigen::Vector3d origin = X * simulation.scenario().sensor.mount_position_m;
     const double yaw = robot.pose().yaw_rad;
-    gl::api().LineWidth(1.0f);
+    gl::api().LineWidth(1.0f * kSupersample);
     gl::api().Begin(GL_LINES);
     for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
       const double a = yaw + scan.angle_rad[i];
@@ -270,7 +324,7 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
   }
   // The trail so far.
   set_colour({31, 119, 180, 255});
-  gl::api().LineWidth(2.0f);
+  gl::api().LineWidth(2.0f * kSupersample);
   gl::api().Begin(GL_LINE_STRIP);
   for (const auto& p : trail_m) gl::api().Vertex3d(p.x(), p.y(), 0.005);
   gl::api().End();
@@ -283,7 +337,33 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
   gl::api().DepthMask(GL_TRUE);
   gl::api().Disable(GL_BLEND);
   gl::api().Finish();
-  return downsample_gl_buffer(context_.pixels(), width_, height_, 1);
+  Image image = downsample_gl_buffer(context_.pixels(), width_ * kSupersample, height_ * kSupersample, kSupersample);
+  draw_overlay(image, simulation);
+  return image;
+}
+
+void SceneRenderer::draw_overlay(Image& image, const sim::Simulation& simulation) const {
+  // What a person watching needs to read: the simulated time, the lap, the FTO state.
+  const auto active = simulation.injector().active_index();
+  char line[160];
+  std::snprintf(line, sizeof line, "t = %.1f s    lap %lld    %s", simulation.engine().time_s(),
+                static_cast<long long>(simulation.laps_completed() + 1),
+                active ? ("FTO " + std::to_string(*active) + " active").c_str() : "no FTO");
+  const Font& font = Font::sans();
+  const double em = std::max(11.0, 0.032 * height_);
+  const double pad = 0.5 * em;
+  const double w = font.width_px(line, em) + 2 * pad;
+  const double h = font.cap_height_px(em) + 2 * pad;
+  // A translucent white box under the text.
+  for (int y = 0; y < static_cast<int>(std::ceil(h)) && y + 4 < image.height; ++y) {
+    for (int x = 0; x < static_cast<int>(std::ceil(w)) && x + 4 < image.width; ++x) {
+      std::uint8_t* p = &image.rgba[(static_cast<std::size_t>(y + 4) * static_cast<std::size_t>(image.width) +
+                                     static_cast<std::size_t>(x + 4)) * 4];
+      for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>((p[k] + 3 * 255) / 4);
+    }
+  }
+  font.draw(image, 4 + pad, 4 + pad + font.cap_height_px(em), line,
+            active ? Rgba{200, 30, 30, 255} : Rgba{30, 30, 30, 255}, em);
 }
 
 }  // namespace protean::render

@@ -3,7 +3,9 @@
 // or a fixed overview) with simple lighting of the ground and its friction patches, the
 // obstacles, the robot's chassis, wheels (a stripe shows them turn) and caster at their
 // simulated poses, the sensor's ray fan (hits in red), the active FTO as a translucent
-// ghost wall, and the trail so far.
+// ghost wall, and the trail so far; a 1 m floor grid and soft contact shadows give
+// scale and contact; drawn 2x supersampled (antialiased), with an overlay naming the
+// simulated time, the lap and the FTO state.
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -38,6 +40,8 @@ class SceneRenderer {
   Image draw(const sim::Simulation& simulation, const std::vector<Eigen::Vector2d>& trail_m);
 
   static constexpr Rgba kChassis{235, 120, 30, 255};
+  /// Each side drawn this many times larger, then averaged down: antialiasing.
+  static constexpr int kSupersample = 2;
 
  private:
   struct StaticMesh {
@@ -50,6 +54,9 @@ class SceneRenderer {
   sim::Scenario scenario_;
   std::vector<sim::ObstacleConfig> solids_;  ///< the obstacles and the workspace's walls
   std::vector<StaticMesh> obstacles_;  ///< world-frame triangles of mesh solids
+  std::vector<std::vector<Eigen::Vector2d>> footprints_;  ///< each solid's outline on the ground
+
+  void draw_overlay(Image& image, const sim::Simulation& simulation) const;
   OffscreenContext context_;
 };
 

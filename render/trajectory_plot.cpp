@@ -41,6 +41,7 @@ constexpr Rgba kWaypoint{0, 0, 0, 255};
 constexpr Rgba kCross{200, 0, 160, 255};
 
 std::string format(double value, const char* pattern) {
+  if (std::abs(value) < 1e-12) value = 0.0;  // no "-0" label (a tick computed as -0.0 or -1e-17)
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, pattern, value);
   return buffer;

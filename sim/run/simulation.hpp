@@ -56,6 +56,8 @@ class Simulation {
   const Scenario& scenario() const { return scenario_; }
   /// The filter that injects FTOs (a stand-in with none if the chain has no FTO filter).
   const controllers::FtoFilter& injector() const { return *injector_; }
+  /// Laps of the mission completed so far.
+  std::int64_t laps_completed() const { return mission_.laps_completed(); }
   /// What the run recorded for its metrics (complete after run()).
   const metrics::RunRecord& record() const { return record_; }
 

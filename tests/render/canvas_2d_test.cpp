@@ -54,3 +54,35 @@ TEST_CASE("long paths are simplified without moving them off their pixels", "[re
   // And nothing drawn well away from it.
   CHECK(near(image.at(400, static_cast<int>(300.0 + 120.0 * std::sin(400.0 / 60.0)) + 6), kWhite, 0));
 }
+
+TEST_CASE("text is set in DejaVu Sans, anti-aliased, and measured as drawn", "[render]") {
+  Canvas2D canvas(200, 60, 2);
+  canvas.clear({255, 255, 255, 255});
+  canvas.text({10, 10}, "FTO -0.5 m", {0, 0, 0, 255}, 2.0);
+  const double width = canvas.text_width("FTO -0.5 m", 2.0);
+  const Image image = canvas.finish();
+  int left = 200, right = -1, top = 60, bottom = -1, partial = 0;
+  for (int y = 0; y < 60; ++y) {
+    for (int x = 0; x < 200; ++x) {
+      const Rgba p = image.at(x, y);
+      if (p.r < 200) {
+        left = std::min(left, x);
+        right = std::max(right, x);
+        top = std::min(top, y);
+        bottom = std::max(bottom, y);
+      }
+      partial += p.r > 20 && p.r < 235;
+    }
+  }
+  CHECK(left >= 10);
+  CHECK(left <= 12);
+  CHECK(right <= 10 + width + 1);
+  CHECK(right >= 10 + width - 6);
+  // Capitals 14 px tall at scale 2, their tops at y = 10.
+  CHECK(top >= 9);
+  CHECK(top <= 11);
+  CHECK(bottom >= 23);
+  CHECK(partial > 30);
+  // A letter O is wider than a digit 0: a real typeface, not a bitmap font.
+  CHECK(canvas.text_width("O", 2.0) > canvas.text_width("0", 2.0));
+}

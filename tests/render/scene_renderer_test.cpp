@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <set>
+
 #include "tests/support/tiny_world.hpp"
 
 using namespace protean;
@@ -36,4 +38,35 @@ TEST_CASE("a 3D frame shows the robot where the camera model puts it", "[render]
     const Rgba corner = image.at(2, 2);
     CHECK_FALSE((corner.r > corner.g + 30 && corner.g > corner.b));
   }
+}
+
+TEST_CASE("a 3D frame is antialiased and carries the time, lap and FTO state over a grid", "[render][3d]") {
+  const sim::Scenario scenario = test::scenario_from(
+      "robot: {start: {position_m: [6, 6], yaw_deg: 30}}\nfto: {enabled: false}\n");
+  sim::Simulation simulation(scenario);
+  for (int i = 0; i < 60; ++i) simulation.engine().step();
+  SceneRenderer renderer(scenario, 640, 480, CameraMode::chase);
+  const Image image = renderer.draw(simulation, {});
+  // The overlay: a light box top left holding dark text.
+  int dark = 0, light = 0, partial = 0;
+  for (int y = 6; y < 30; ++y) {
+    for (int x = 6; x < 200; ++x) {
+      const Rgba p = image.at(x, y);
+      dark += p.r < 80;
+      light += p.r > 230;
+      partial += p.r >= 80 && p.r <= 230;
+    }
+  }
+  CHECK(dark > 50);
+  CHECK(light > 1000);
+  CHECK(partial > 20);  // anti-aliased glyph edges
+  // Supersampled: below the robot only the flat-lit floor and its grid lines show, and
+  // the lines' edges fade into the floor through in-between shades rather than jumping
+  // between two colours.
+  std::set<int> shades;
+  for (int y = 440; y < 480; ++y) {
+    for (int x = 0; x < 640; ++x) shades.insert(image.at(x, y).r);
+  }
+  INFO(shades.size() << " shades");
+  CHECK(shades.size() > 3);  // measured: 5 shades supersampled, 2 without
 }
