@@ -49,7 +49,7 @@ void FrameWriter::capture(const sim::Simulation& simulation) {
   if (pngs_) {
     char name[32];
     std::snprintf(name, sizeof name, "%06lld.png", static_cast<long long>(count_));
-    write_png(frames_dir_ / name, image, 1);
+    write_png(frames_dir_ / name, image, 1, true);  // frames are opaque
   }
   if (ffmpeg_ != nullptr && std::fwrite(image.rgba.data(), 1, image.rgba.size(), ffmpeg_) != image.rgba.size()) {
     pclose(ffmpeg_);

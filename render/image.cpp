@@ -28,6 +28,20 @@ void downsample_gl_rows(const std::uint8_t* gl_rgba, int width, int rows, int fa
     for (int y = 0; y < rows; ++y) std::memcpy(out + y * row, gl_rgba + static_cast<std::size_t>(rows - 1 - y) * row, row);
     return;
   }
+  if (factor == 2) {
+    // The common case (images and frames are drawn 2x), without the general loop's
+    // divisions: the same rounding, (sum + 2) / 4.
+    const std::size_t row = static_cast<std::size_t>(width) * 4;
+    for (int y = 0; y < out_rows; ++y) {
+      const std::uint8_t* a = gl_rgba + static_cast<std::size_t>(rows - 1 - 2 * y) * row;  // bottom-up rows
+      const std::uint8_t* b = a - row;
+      std::uint8_t* o = out + static_cast<std::size_t>(y) * out_width * 4;
+      for (int x = 0; x < out_width; ++x, a += 8, b += 8, o += 4) {
+        for (int c = 0; c < 4; ++c) o[c] = static_cast<std::uint8_t>((a[c] + a[c + 4] + b[c] + b[c + 4] + 2) >> 2);
+      }
+    }
+    return;
+  }
   const int samples = factor * factor;
   for (int y = 0; y < out_rows; ++y) {
     for (int x = 0; x < out_width; ++x) {
@@ -62,7 +76,7 @@ void append_bytes(png_structp png, png_bytep data, png_size_t size) {
 void flush_nothing(png_structp) {}
 }  // namespace
 
-void write_png(const std::filesystem::path& path, const Image& image, int compression) {
+void write_png(const std::filesystem::path& path, const Image& image, int compression, bool opaque) {
   std::string bytes;
   bytes.reserve(image.rgba.size() / 4);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -77,12 +91,16 @@ void write_png(const std::filesystem::path& path, const Image& image, int compre
   }
   png_set_write_fn(png, &bytes, append_bytes, flush_nothing);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-               PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+               opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+
   // One cheap row filter ("up": plots and frames repeat rows) and fast zlib: encoding is
   // what limits frame rates, not drawing.
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   png_set_compression_level(png, compression);
   png_write_info(png, info);
+  // An opaque image is written as RGB: libpng drops each pixel's alpha byte itself.
+  if (opaque) png_set_filler(png, 0, PNG_FILLER_AFTER);
   for (int y = 0; y < image.height; ++y) {
     png_write_row(png, const_cast<png_bytep>(image.rgba.data() + static_cast<std::size_t>(y) * image.width * 4));
   }

@@ -28,9 +28,10 @@ Image downsample_gl_buffer(const std::uint8_t* gl_rgba, int width, int height, i
 /// buffer (`width` wide) become image rows from `first_row` down.
 void downsample_gl_rows(const std::uint8_t* gl_rgba, int width, int rows, int factor, Image& image, int first_row);
 
-/// Writes a PNG (through a temporary name); `compression` 0 (fast) to 9 (small).
+/// Writes a PNG (through a temporary name); `compression` 0 (fast) to 9 (small);
+/// `opaque` writes RGB without the alpha channel (3D frames: a quarter less to encode).
 /// Throws std::runtime_error when the file cannot be written.
-void write_png(const std::filesystem::path& path, const Image& image, int compression = 1);
+void write_png(const std::filesystem::path& path, const Image& image, int compression = 1, bool opaque = false);
 
 /// Reads a PNG as RGBA (for tests and tools that look at images). Throws
 /// std::runtime_error when the file is missing or not a PNG.
