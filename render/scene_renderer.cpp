@@ -150,8 +150,15 @@ SceneRenderer::SceneRenderer(const sim::Scenario& scenario, int width_px, int he
       for (const auto& v : loaded.vertices_m) mesh.vertices_m.push_back(X * v);
       mesh.triangles = loaded.triangles;
     }
+    if (o.type == sim::ObstacleType::mesh) {
+      // The outline from the mesh just read (as obstacle_footprint: its hull from above).
+      std::vector<Eigen::Vector2d> plan;
+      for (const auto& v : mesh.vertices_m) plan.emplace_back(v.x(), v.y());
+      footprints_.push_back(sim::convex_hull(std::move(plan)));
+    } else {
+      footprints_.push_back(sim::obstacle_footprint(o, i));
+    }
     obstacles_.push_back(std::move(mesh));
-    footprints_.push_back(sim::obstacle_footprint(o, i));
   }
 }
 

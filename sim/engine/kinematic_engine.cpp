@@ -10,19 +10,6 @@
 
 namespace protean::sim {
 
-namespace {
-
-double chassis_height(const RobotDescription& robot) {
-  double lowest = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < robot.links.size(); ++i) {
-    const Eigen::Isometry3d X_CL = i == 0 ? Eigen::Isometry3d::Identity() : robot.links[i].X_CJ;
-    for (const auto& shape : robot.links[i].shapes) lowest = std::min(lowest, lowest_point_z(shape, X_CL * shape.X_LS));
-  }
-  return -lowest;
-}
-
-}  // namespace
-
 KinematicEngine::KinematicEngine(const Scenario& scenario)
     : description_(load_robot_description(scenario.robot)),
       footprint_(description_.footprint()),
@@ -30,7 +17,7 @@ KinematicEngine::KinematicEngine(const Scenario& scenario)
       ray_angles_rad_(ray_angles_rad(scenario.sensor.ray_count, scenario.sensor.fov_deg)),
       world_(solid_obstacles(scenario.workspace, scenario.obstacles)),
       physics_hz_(static_cast<double>(scenario.physics.physics_hz)),
-      chassis_height_m_(chassis_height(description_)),
+      chassis_height_m_(-lowest_point_z(description_)),
       noise_(scenario.sensor, static_cast<std::uint64_t>(scenario.seed) ^ kSensorNoiseStream) {
   yaw_rad_ = scenario.robot.start_yaw_deg * std::numbers::pi / 180.0;
   const Eigen::Vector2d heading(std::cos(yaw_rad_), std::sin(yaw_rad_));

@@ -64,15 +64,6 @@ std::pair<Eigen::Matrix3d, Eigen::Vector3d> principal_axes(const Eigen::Matrix3d
   return {R, D.diagonal()};
 }
 
-double lowest_point_z(const RobotDescription& robot) {
-  double lowest = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < robot.links.size(); ++i) {
-    const auto& link = robot.links[i];
-    const Eigen::Isometry3d X_CL = i == 0 ? Eigen::Isometry3d::Identity() : link.X_CJ;
-    for (const auto& shape : link.shapes) lowest = std::min(lowest, sim::lowest_point_z(shape, X_CL * shape.X_LS));
-  }
-  return lowest;
-}
 
 std::unique_ptr<btCollisionShape> make_shape(const ShapeDescription& shape) {
   switch (shape.kind) {

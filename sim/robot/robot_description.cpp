@@ -621,6 +621,16 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
   return robot;
 }
 
+double lowest_point_z(const RobotDescription& robot) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < robot.links.size(); ++i) {
+    const auto& link = robot.links[i];
+    const Eigen::Isometry3d X_CL = i == 0 ? Eigen::Isometry3d::Identity() : link.X_CJ;
+    for (const auto& shape : link.shapes) lowest = std::min(lowest, lowest_point_z(shape, X_CL * shape.X_LS));
+  }
+  return lowest;
+}
+
 RobotDescription load_robot_description(const RobotConfig& config) {
   std::ifstream in(config.urdf_file);
   if (!in) fail(config.urdf_file, "a readable URDF file", "no such file");

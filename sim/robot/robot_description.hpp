@@ -68,6 +68,10 @@ struct RobotDescription {
   controllers::BodyFootprint footprint() const;
 };
 
+/// The lowest z of any collision shape of `robot` (wheels at zero angle) in the chassis
+/// frame: the chassis frame stands -this above a flat floor.
+double lowest_point_z(const RobotDescription& robot);
+
 /// Reads `config.urdf_file` and applies the config's overrides (mass, centre of mass,
 /// wheel radius, torque and speed limits). Throws ScenarioError naming the file and the
 /// link or joint at fault.

@@ -20,28 +20,26 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+/// One run: its speed and where it ended (the same end means the same path).
 struct Measured {
-  double real_time_factor = 0.0;  ///< median over the repeats
+  double real_time_factor = 0.0;
   double final_x_m = 0.0, final_y_m = 0.0;
-  bool same_path_each_repeat = true;
 };
 
-Measured measure(const sim::Scenario& scenario, int repeat, const fs::path& out_dir) {
-  Measured m;
+Measured measure(const sim::Scenario& scenario, const fs::path& out_dir) {
+  sim::Simulation simulation(scenario);
+  sim::RunOptions run;
+  run.out_dir = out_dir;
+  const sim::RunResult result = simulation.run(run);
+  const controllers::Pose2 end = simulation.engine().pose();
+  return {result.real_time_factor(), end.x_m, end.y_m};
+}
+
+/// The median speed of `repeat` runs.
+double median_speed(const sim::Scenario& scenario, int repeat, const fs::path& out_dir) {
   std::vector<double> rtf;
-  for (int r = 0; r < repeat; ++r) {
-    sim::Simulation simulation(scenario);
-    sim::RunOptions run;
-    run.out_dir = out_dir;
-    const sim::RunResult result = simulation.run(run);
-    rtf.push_back(result.real_time_factor());
-    const controllers::Pose2 end = simulation.engine().pose();
-    if (r > 0 && (end.x_m != m.final_x_m || end.y_m != m.final_y_m)) m.same_path_each_repeat = false;
-    m.final_x_m = end.x_m;
-    m.final_y_m = end.y_m;
-  }
-  m.real_time_factor = median(rtf);
-  return m;
+  for (int r = 0; r < repeat; ++r) rtf.push_back(measure(scenario, out_dir).real_time_factor);
+  return median(rtf);
 }
 
 bool same_end(const Measured& a, const Measured& b) { return a.final_x_m == b.final_x_m && a.final_y_m == b.final_y_m; }
@@ -149,32 +147,29 @@ void bench_scaling_world(const BenchOptions& options, const std::string& world, 
     }
     worlds.push_back(std::move(scenario));
   }
+  // Every run of every world must end where the empty world's first run ended.
+  const Measured reference = measure(worlds.front(), runs);
+  bool same_path = true;
   auto measure_all = [&](bool listed) {
     std::vector<std::vector<double>> rtf(worlds.size());
-    std::vector<Measured> ends(worlds.size());
     for (int r = 0; r < options.repeat; ++r) {
       for (std::size_t i = 0; i < worlds.size(); ++i) {
         sim::Scenario scenario = worlds[i];
         scenario.physics.scenery_in_object_list = listed;
-        const Measured m = measure(scenario, 1, runs);
+        const Measured m = measure(scenario, runs);
         rtf[i].push_back(m.real_time_factor);
-        if (r > 0 && !same_end(m, ends[i])) ends[i].same_path_each_repeat = false;
-        ends[i].final_x_m = m.final_x_m;
-        ends[i].final_y_m = m.final_y_m;
+        same_path = same_path && same_end(m, reference);
       }
     }
-    for (std::size_t i = 0; i < worlds.size(); ++i) ends[i].real_time_factor = median(rtf[i]);
-    return ends;
+    std::vector<double> medians;
+    for (const auto& values : rtf) medians.push_back(median(values));
+    return medians;
   };
-  const std::vector<Measured> out = measure_all(false);
-  const std::vector<Measured> listed = measure_all(true);
-  bool same_path = true;
+  const std::vector<double> out = measure_all(false);
+  const std::vector<double> listed = measure_all(true);
   for (std::size_t i = 0; i < worlds.size(); ++i) {
-    same_path = same_path && out[i].same_path_each_repeat && listed[i].same_path_each_repeat && same_end(out[i], out[0]) &&
-                same_end(listed[i], out[0]);
-    std::printf("  | %lld | %.0f | %.2f | %.0f | %.2f |\n", static_cast<long long>(counts[i]), out[i].real_time_factor,
-                out[i].real_time_factor / out[0].real_time_factor, listed[i].real_time_factor,
-                listed[i].real_time_factor / listed[0].real_time_factor);
+    std::printf("  | %lld | %.0f | %.2f | %.0f | %.2f |\n", static_cast<long long>(counts[i]), out[i], out[i] / out[0],
+                listed[i], listed[i] / listed[0]);
   }
   std::printf("\n  every run drove the same path as the empty world's: %s\n\n",
               same_path ? "yes" : "NO (boxes were seen, or the two ways differ)");
@@ -203,13 +198,13 @@ void bench_scaling_world(const BenchOptions& options, const std::string& world, 
     sim::Scenario meshed = base;
     meshed.sensor.ray_count = rays;
     meshed.obstacles.push_back(building_mesh(b, obj));
-    const Measured as_box = measure(boxed, options.repeat, runs);
-    const Measured as_mesh = measure(meshed, options.repeat, runs);
+    const double box_rtf = median_speed(boxed, options.repeat, runs);
+    const double mesh_rtf = median_speed(meshed, options.repeat, runs);
     const double box_us = scan_us_beside(boxed, b, options.repeat);
     const double mesh_us = scan_us_beside(meshed, b, options.repeat);
-    std::printf("  | box | %lld | %.0f | %.1f | 1.00 |\n", static_cast<long long>(rays), as_box.real_time_factor, box_us);
+    std::printf("  | box | %lld | %.0f | %.1f | 1.00 |\n", static_cast<long long>(rays), box_rtf, box_us);
     std::printf("  | %lld-triangle mesh | %lld | %.0f | %.1f | %.2f |\n", static_cast<long long>(triangles),
-                static_cast<long long>(rays), as_mesh.real_time_factor, mesh_us, mesh_us / box_us);
+                static_cast<long long>(rays), mesh_rtf, mesh_us, mesh_us / box_us);
     std::fflush(stdout);
   }
   std::printf("\n");
