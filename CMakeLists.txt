@@ -16,6 +16,7 @@ option(PROTEAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(PROTEAN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PROTEAN_SANITIZER_TEST "Register the test that builds and runs the fast tests under the sanitizers" ON)
 option(PROTEAN_FUZZ "Build the libFuzzer targets (clang): instruments everything for fuzzing" OFF)
+option(PROTEAN_PYTHON "Build the Python module into build/python (pybind11)" ON)
 
 # Same scenario and seed on the same build must give bit-identical output: no FMA
 # contraction, no fast-math.

@@ -21,3 +21,15 @@ target_include_directories(protean_stb SYSTEM INTERFACE ${STB_INCLUDE_DIR})
 if(PROTEAN_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
 endif()
+
+# The Python module (tools/python): pybind11 and the interpreter's headers (pybind11-dev,
+# python3-dev; numpy is needed at run time only, python3-numpy).
+if(PROTEAN_PYTHON)
+  # Debian's interpreter, where tools/install_deps.sh puts numpy and pytest (not one a
+  # version manager put first on PATH); -DPython3_EXECUTABLE=... chooses another.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+endif()

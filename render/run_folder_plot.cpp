@@ -181,4 +181,12 @@ void render_run_folder(const std::filesystem::path& run_dir, const std::filesyst
   write_png(png, plot_trajectory(load_run_plot(run_dir, output.laps_shown), options));
 }
 
+void render_run_images(const std::filesystem::path& run_dir, const sim::Scenario& scenario) {
+  render_run_folder(run_dir, run_dir / "trajectory.png", scenario.output);
+  if (scenario.fto.enabled && scenario.metrics.compare_with_fto_free &&
+      std::filesystem::exists(run_dir / "baseline" / "summary.json")) {
+    render_run_folder(run_dir / "baseline", run_dir / "baseline" / "trajectory.png", scenario.output);
+  }
+}
+
 }  // namespace protean::render

@@ -18,4 +18,8 @@ TrajectoryPlotData load_run_plot(const std::filesystem::path& run_dir, const std
 void render_run_folder(const std::filesystem::path& run_dir, const std::filesystem::path& png,
                        const sim::OutputConfig& output);
 
+/// The images `protean run` draws when a run has ended (output.render): trajectory.png,
+/// and baseline/trajectory.png when the run has its FTO-free baseline.
+void render_run_images(const std::filesystem::path& run_dir, const sim::Scenario& scenario);
+
 }  // namespace protean::render

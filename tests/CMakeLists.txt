@@ -128,3 +128,11 @@ if(PROTEAN_SANITIZER_TEST)
   set_tests_properties("fuzz: a finding fails its test and the reproducer is kept" PROPERTIES
     LABELS "fuzz" TIMEOUT 900 RESOURCE_LOCK fuzz_build ENVIRONMENT "PROTEAN_CI=$ENV{PROTEAN_CI}")
 endif()
+
+# The Python module, through pytest with the interpreter it was built for.
+if(PROTEAN_PYTHON)
+  add_test(NAME "python: the protean module (pytest)"
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties("python: the protean module (pytest)" PROPERTIES
+    LABELS "python" TIMEOUT 600 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+endif()

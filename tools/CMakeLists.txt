@@ -22,3 +22,7 @@ target_link_libraries(protean PRIVATE protean_sim protean_render CLI11::CLI11)
 protean_target_defaults(protean)
 # Plugins loaded with --plugin resolve the registry's symbols against the executable.
 set_target_properties(protean PROPERTIES ENABLE_EXPORTS ON)
+
+if(PROTEAN_PYTHON)
+  add_subdirectory(python)
+endif()

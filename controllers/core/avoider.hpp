@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "controllers/core/types.hpp"
@@ -33,6 +34,9 @@ class Avoider {
   /// The latest finding that the current goal is unreachable, if the avoider can tell
   /// (complete avoiders such as TangentBug do; the default cannot).
   virtual std::optional<UnreachableGoal> unreachable() const { return std::nullopt; }
+  /// Why the avoider could not decide, once it could not (e.g. a Python avoider that
+  /// raised: the message carries its traceback); the run then ends as avoider_error.
+  virtual std::optional<std::string> failure() const { return std::nullopt; }
 };
 
 }  // namespace protean::controllers

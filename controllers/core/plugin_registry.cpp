@@ -43,35 +43,63 @@ std::vector<std::pair<std::string, std::string>> listing(const Map& map) {
 }  // namespace
 
 void PluginRegistry::add_avoider(const std::string& name, const std::string& description, AvoiderFactory factory) {
+  const std::lock_guard lock(mutex_);
   avoiders_[name] = {description, std::move(factory)};
 }
 
+void PluginRegistry::remove_avoider(const std::string& name) {
+  const std::lock_guard lock(mutex_);
+  avoiders_.erase(name);
+}
+
 void PluginRegistry::add_filter(const std::string& name, const std::string& description, FilterFactory factory) {
+  const std::lock_guard lock(mutex_);
   filters_[name] = {description, std::move(factory)};
 }
 
 std::unique_ptr<Avoider> PluginRegistry::make_avoider(const std::string& name, const PluginContext& context) const {
-  const auto it = avoiders_.find(name);
-  if (it == avoiders_.end()) throw std::out_of_range("one of: " + avoider_names());
-  return it->second.factory(context);
+  AvoiderFactory factory;
+  {
+    const std::lock_guard lock(mutex_);
+    const auto it = avoiders_.find(name);
+    if (it == avoiders_.end()) throw std::out_of_range("one of: " + names_of(avoiders_));
+    factory = it->second.factory;
+  }
+  return factory(context);
 }
 
 std::unique_ptr<SensorFilter> PluginRegistry::make_filter(const std::string& name, const PluginContext& context) const {
-  const auto it = filters_.find(name);
-  if (it == filters_.end()) {
-    std::string names;
-    for (const auto& [n, e] : filters_) names += (names.empty() ? "" : ", ") + n;
-    throw std::out_of_range("one of: " + (names.empty() ? std::string("(no filters registered)") : names));
+  FilterFactory factory;
+  {
+    const std::lock_guard lock(mutex_);
+    const auto it = filters_.find(name);
+    if (it == filters_.end()) {
+      const std::string names = names_of(filters_);
+      throw std::out_of_range("one of: " + (names.empty() ? std::string("(no filters registered)") : names));
+    }
+    factory = it->second.factory;
   }
-  return it->second.factory(context);
+  return factory(context);
 }
 
-std::vector<std::pair<std::string, std::string>> PluginRegistry::avoiders() const { return listing(avoiders_); }
-std::vector<std::pair<std::string, std::string>> PluginRegistry::filters() const { return listing(filters_); }
+std::vector<std::pair<std::string, std::string>> PluginRegistry::avoiders() const {
+  const std::lock_guard lock(mutex_);
+  return listing(avoiders_);
+}
+std::vector<std::pair<std::string, std::string>> PluginRegistry::filters() const {
+  const std::lock_guard lock(mutex_);
+  return listing(filters_);
+}
 
 std::string PluginRegistry::avoider_names() const {
+  const std::lock_guard lock(mutex_);
+  return names_of(avoiders_);
+}
+
+template <class Map>
+std::string PluginRegistry::names_of(const Map& entries) {
   std::string names;
-  for (const auto& [name, entry] : avoiders_) names += (names.empty() ? "" : ", ") + name;
+  for (const auto& [name, entry] : entries) names += (names.empty() ? "" : ", ") + name;
   return names;
 }
 

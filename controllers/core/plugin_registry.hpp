@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,8 @@ using FilterFactory = std::function<std::unique_ptr<SensorFilter>(const PluginCo
 class PluginRegistry {
  public:
   void add_avoider(const std::string& name, const std::string& description, AvoiderFactory factory);
+  /// Takes an avoider out again (the Python module's per-run avoiders).
+  void remove_avoider(const std::string& name);
   void add_filter(const std::string& name, const std::string& description, FilterFactory factory);
 
   /// Throws std::out_of_range naming the registered choices when `name` is unknown.
@@ -58,6 +61,10 @@ class PluginRegistry {
     std::string description;
     Factory factory;
   };
+  template <class Map>
+  static std::string names_of(const Map& entries);
+
+  mutable std::mutex mutex_;  ///< runs in threads (the Python module) build avoiders while others register
   std::map<std::string, Entry<AvoiderFactory>> avoiders_;
   std::map<std::string, Entry<FilterFactory>> filters_;
 };

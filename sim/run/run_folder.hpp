@@ -10,6 +10,7 @@
 
 #include "sim/run/run_result.hpp"
 #include "sim/run/step_profile.hpp"
+#include "sim/run/trajectory_table.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace protean::sim {
@@ -31,6 +32,8 @@ struct RunOptions {
   std::function<void(const Simulation&, double t_s)> on_frame;
   /// When set, filled with the wall time of each phase of the tick order (for benchmarks).
   StepProfile* profile = nullptr;
+  /// When set, trajectory.csv's columns are also kept here as the rows are written.
+  TrajectoryTable* trajectory_table = nullptr;
 };
 
 /// Creates `dir` (and parents) and checks it is writable; throws std::runtime_error if not.

@@ -11,6 +11,7 @@ std::string_view to_string(RunStatus status) {
     case RunStatus::stuck: return "stuck";
     case RunStatus::unreachable: return "unreachable";
     case RunStatus::left_workspace: return "left_workspace";
+    case RunStatus::avoider_error: return "avoider_error";
     case RunStatus::interrupted: return "interrupted";
     case RunStatus::output_error: return "output_error";
   }

@@ -17,7 +17,8 @@ enum class RunStatus {
   stuck,             ///< no progress toward the waypoint for mission.stuck_timeout_s
   unreachable,       ///< the avoider went all the way round the obstacle in its way (no FTO involved)
   left_workspace,    ///< the robot drove out of the workspace rectangle (an open one: no walls)
-  interrupted,       ///< SIGINT/SIGTERM
+  avoider_error,     ///< the avoider failed (a Python avoider raised): the run stopped at that tick
+  interrupted,       ///< SIGINT/SIGTERM, or stopped by hand
   output_error,      ///< a file could not be written (disk full, folder gone): nothing is complete
 };
 

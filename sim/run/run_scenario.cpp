@@ -5,6 +5,12 @@ namespace protean::sim {
 RunResult run_scenario(const Scenario& scenario, Simulation& simulation, const RunOptions& options) {
   write_resolved_scenario(options.out_dir, scenario);
   const RunResult result = simulation.run(options);
+  complete_run_folder(scenario, simulation, options, result);
+  return result;
+}
+
+void complete_run_folder(const Scenario& scenario, const Simulation& simulation, const RunOptions& options,
+                         const RunResult& result) {
   std::optional<metrics::Baseline> baseline;
   if (scenario.fto.enabled && scenario.metrics.compare_with_fto_free && result.status != RunStatus::interrupted &&
       result.status != RunStatus::output_error) {
@@ -22,7 +28,6 @@ RunResult run_scenario(const Scenario& scenario, Simulation& simulation, const R
   }
   write_summary(options.out_dir, scenario, result,
                 metrics::to_json(metrics::compute_run_metrics(scenario, simulation.record(), baseline)));
-  return result;
 }
 
 }  // namespace protean::sim

@@ -13,4 +13,10 @@ namespace protean::sim {
 /// Never throws for a failed run: the status says how it ended.
 RunResult run_scenario(const Scenario& scenario, Simulation& simulation, const RunOptions& options);
 
+/// What run_scenario does after the run: the FTO-free baseline run (when the scenario
+/// asks for it) and summary.json. For a simulation stepped by hand (start, advance,
+/// finish) into a folder that already holds scenario.yaml.
+void complete_run_folder(const Scenario& scenario, const Simulation& simulation, const RunOptions& options,
+                         const RunResult& result);
+
 }  // namespace protean::sim

@@ -116,198 +116,280 @@ const RobotWorld* Simulation::bullet_world() const {
   return bullet ? &bullet->world() : nullptr;
 }
 
-RunResult Simulation::run(const RunOptions& options) {
-  const std::int64_t physics_hz = scenario_.physics.physics_hz;
-  const std::int64_t sensor_every = physics_hz / scenario_.sensor.rate_hz;
-  const std::int64_t control_every = physics_hz / scenario_.controller.rate_hz;
-  const std::int64_t record_every = physics_hz / scenario_.output.trajectory_rate_hz;
-  const double control_dt_s = 1.0 / static_cast<double>(scenario_.controller.rate_hz);
-  const double duration_s = scenario_.duration_s;
-  const std::int64_t laps_wanted = scenario_.mission.laps;
+/// The run loop's state between calls of `advance` (everything `run` once kept in locals).
+struct Simulation::Loop {
+  Loop(Simulation& simulation, const RunOptions& run_options)
+      : sim(simulation),
+        options(run_options),
+        physics_hz(sim.scenario_.physics.physics_hz),
+        sensor_every(physics_hz / sim.scenario_.sensor.rate_hz),
+        control_every(physics_hz / sim.scenario_.controller.rate_hz),
+        record_every(physics_hz / sim.scenario_.output.trajectory_rate_hz),
+        frame_every(physics_hz / sim.scenario_.output.frame_rate_hz),
+        control_dt_s(1.0 / static_cast<double>(sim.scenario_.controller.rate_hz)),
+        duration_s(sim.scenario_.duration_s),
+        laps_wanted(sim.scenario_.mission.laps),
+        recorder(options.out_dir / "trajectory.csv", options.trajectory_table),
+        geometry(sim.engine_->drive_geometry()),
+        tracker(sim.scenario_.metrics.tracking_window_s),
+        slip_threshold(sim.scenario_.metrics.slip_threshold),
+        profile(options.profile) {
+    sim.record_.adversary.emplace(metrics::adversary_settings(sim.scenario_));
+    result.status = RunStatus::completed;
+  }
 
-  TrajectoryRecorder recorder(options.out_dir / "trajectory.csv");
-  controllers::RangeScan& scan = scan_;
-  controllers::RangeScan& sensed = sensed_;
-  const std::int64_t frame_every = physics_hz / scenario_.output.frame_rate_hz;
-  std::vector<std::optional<double>>& crossings = record_.crossings;
-  record_.adversary.emplace(metrics::adversary_settings(scenario_));
-  std::optional<Eigen::Vector2d> last_sensed_m;
-  double driven_m = 0.0;
-  controllers::DriveCommand command;
-  Engine& engine = *engine_;
-  const controllers::DiffDriveGeometry geometry = engine.drive_geometry();
-  RunResult result;
-  result.status = RunStatus::completed;
-  bool touching_obstacle = false;
-  // When an FTO was last active, and the avoider's last finding of an unreachable goal.
-  double fto_active_at_s = -std::numeric_limits<double>::infinity();
-  double verdict_at_s = -std::numeric_limits<double>::infinity();
-
-  // One trajectory row: the state after the step just taken.
-  metrics::CommandTracker tracker(scenario_.metrics.tracking_window_s);
-  metrics::FtoResponseTracker responses;
-  const double slip_threshold = scenario_.metrics.slip_threshold;
-  auto sample = [&]() -> TrajectorySample {
+  /// One trajectory row: the state after the step just taken.
+  TrajectorySample sample() const {
+    const Engine& engine = *sim.engine_;
     return {result.sim_time_s, engine.pose(), engine.body_velocity(), engine.wheel(WheelSide::left),
-            engine.wheel(WheelSide::right), command, mission_.goal_index(), avoider_->mode(),
-            injector_->active_index().value_or(0), tracker.kinematic_pose(), tracker.current_error_m()};
-  };
-  // Phase timing for benchmarks only: `lap(slot)` charges the time since the last lap.
-  StepProfile* const profile = options.profile;
-  auto phase_start = std::chrono::steady_clock::now();
-  auto lap = [&](double StepProfile::*slot) {
+            engine.wheel(WheelSide::right), command, sim.mission_.goal_index(), sim.avoider_->mode(),
+            sim.injector_->active_index().value_or(0), tracker.kinematic_pose(), tracker.current_error_m()};
+  }
+  /// Phase timing for benchmarks only: charges the time since the last lap to `slot`.
+  void lap(double StepProfile::*slot) {
     if (profile == nullptr) return;
     const auto now = std::chrono::steady_clock::now();
     profile->*slot += std::chrono::duration<double>(now - phase_start).count();
     phase_start = now;
-  };
-  const auto wall_start = std::chrono::steady_clock::now();
-  for (std::int64_t k = 0;; ++k) {
-    const double t_s = static_cast<double>(k) / static_cast<double>(physics_hz);
-    if (mission_.finished()) break;
-    if (duration_s > 0.0 && t_s >= duration_s) {
-      result.status = RunStatus::duration_reached;
-      break;
-    }
-    if (stop_requested_.load()) {
-      result.status = RunStatus::interrupted;
-      result.message = "stopped on request";
-      break;
-    }
-    // The pose is read where it is used: on sensing and control ticks only.
-    const bool sensing = k % sensor_every == 0;
-    const bool deciding = k % control_every == 0;
-    const controllers::Pose2 pose = sensing || deciding ? engine.pose() : controllers::Pose2{};
-    lap(&StepProfile::observe_s);
-    if (sensing) {
-      engine.sense(scan);
-      lap(&StepProfile::sense_s);
-      record_.adversary->observe(pose.position_m());
-      if (last_sensed_m) driven_m += (pose.position_m() - *last_sensed_m).norm();
-      last_sensed_m = pose.position_m();
-      for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
-        if (scan.hit(i)) record_.min_clearance_m = std::min(record_.min_clearance_m.value_or(scan.range_m[i]), scan.range_m[i]);
-      }
-      lap(&StepProfile::record_s);
-    }
-    if (deciding) {
-      tracker.advance(pose, command, k == 0 ? 0.0 : control_dt_s);  // the command in force since the last tick
-      cross_section_.observe(pose.position_m());
-      const std::int64_t laps_before = mission_.laps_completed();
-      if (mission_.update(pose.position_m(), t_s)) {
-        avoider_->reset_goal();
-        record_.path_marks.emplace_back(t_s, driven_m);
-      }
-      if (mission_.laps_completed() > laps_before) crossings.push_back(cross_section_.take_lap_crossing());
-      if (mission_.finished()) break;
-      const auto& workspace = scenario_.workspace;
-      if (pose.x_m < workspace.min_m.x() || pose.y_m < workspace.min_m.y() || pose.x_m > workspace.max_m.x() ||
-          pose.y_m > workspace.max_m.y()) {
-        result.status = RunStatus::left_workspace;
-        result.message = "the robot left the workspace at (" + scenario::format_number(std::round(pose.x_m * 100) / 100) +
-                         ", " + scenario::format_number(std::round(pose.y_m * 100) / 100) + ") at t = " +
-                         scenario::format_number(std::round(t_s * 10) / 10) +
-                         " s (workspace.walls: true makes its border a wall)";
-        break;
-      }
-      if (mission_.time_without_progress_s(t_s) > scenario_.mission.stuck_timeout_s) {
-        result.status = RunStatus::stuck;
-        result.message = "no progress toward waypoint " + std::to_string(mission_.goal_index()) + " for " +
-                         scenario::format_number(scenario_.mission.stuck_timeout_s) + " s";
-        break;
-      }
-      // The interface block: the avoider sees min(real, fictive) and nothing else.
-      sensed = scan;
-      const controllers::FilterContext context{t_s, pose, mission_.goal_m()};
-      for (auto& filter : filters_) filter->apply(context, sensed);
-      if (injector_->active_index()) fto_active_at_s = t_s;
-      responses.observe(injector_->active_index().value_or(0), pose, engine.body_velocity().forward_mps);
-      const controllers::DriveCommand request = avoider_->step(pose, sensed, mission_.goal_m(), t_s);
-      if (avoider_->mode() != "to_goal") injector_->mark_active_avoided();
-      if (const auto verdict = avoider_->unreachable(); verdict && verdict->at_s > verdict_at_s) {
-        verdict_at_s = verdict->at_s;
-        // A loop round an obstacle that was partly fictive proves nothing about the world.
-        if (fto_active_at_s < verdict->since_s) {
-          const Eigen::Vector2d& goal = mission_.goal_m();
-          result.status = RunStatus::unreachable;
-          result.message = "waypoint " + std::to_string(mission_.goal_index()) + " at (" +
-                           scenario::format_number(goal.x()) + ", " + scenario::format_number(goal.y()) +
-                           ") is unreachable: following the obstacle in the way, the robot went all the way round (" +
-                           scenario::format_number(std::round(verdict->loop_m * 10.0) / 10.0) + " m, from t = " +
-                           scenario::format_number(std::round(verdict->since_s * 10.0) / 10.0) + " s to " +
-                           scenario::format_number(std::round(t_s * 10.0) / 10.0) +
-                           " s) without finding a way nearer to it";
-          break;
-        }
-      }
-      command = limiter_.limit(request, control_dt_s);
-      engine.set_wheel_targets(controllers::wheel_speeds_for(command, geometry));
-      lap(&StepProfile::decide_s);
-    }
-    engine.step();
-    lap(&StepProfile::physics_s);
-    ++result.physics_steps;
-    result.sim_time_s = static_cast<double>(k + 1) / static_cast<double>(physics_hz);
+  }
+  /// One physics step k of the tick order; false when the run ends instead.
+  bool tick();
 
-    if (const auto fault = engine.fault()) {
-      // The state that ended the run is the last row: it is what a person debugging needs.
-      recorder.record(sample());
-      result.status = fault->status;
-      result.message = fault->message;
-      result.error_time_s = result.sim_time_s;
-      break;
-    }
-    for (const WheelSide side : {WheelSide::left, WheelSide::right}) {
-      const std::optional<WheelState> wheel = engine.wheel(side);
-      if (wheel && wheel->in_contact) record_.slip.add(std::abs(wheel->slip_ratio), slip_threshold);
-    }
-    const bool touching = engine.touches_obstacle();
-    if (touching && !touching_obstacle) {
-      ++result.collisions;
-      if (result.collision_events.size() < RunResult::kMaxCollisionEvents) {
-        const controllers::Pose2 now = engine.pose();
-        result.collision_events.push_back({result.sim_time_s, now.x_m, now.y_m});
-      }
-    }
-    touching_obstacle = touching;
-    if (const auto offset = engine.joint_offset_error_m()) {
-      result.max_joint_offset_error_m = std::max(result.max_joint_offset_error_m.value_or(0.0), *offset);
-    }
+  Simulation& sim;
+  RunOptions options;
+  const std::int64_t physics_hz;
+  const std::int64_t sensor_every;
+  const std::int64_t control_every;
+  const std::int64_t record_every;
+  const std::int64_t frame_every;
+  const double control_dt_s;
+  const double duration_s;
+  const std::int64_t laps_wanted;
+  TrajectoryRecorder recorder;
+  const controllers::DiffDriveGeometry geometry;
+  metrics::CommandTracker tracker;
+  metrics::FtoResponseTracker responses;
+  const double slip_threshold;
+  StepProfile* const profile;
+  std::chrono::steady_clock::time_point phase_start = std::chrono::steady_clock::now();
+  std::optional<Eigen::Vector2d> last_sensed_m;
+  double driven_m = 0.0;
+  controllers::DriveCommand command;
+  RunResult result;
+  bool touching_obstacle = false;
+  // When an FTO was last active, and the avoider's last finding of an unreachable goal.
+  double fto_active_at_s = -std::numeric_limits<double>::infinity();
+  double verdict_at_s = -std::numeric_limits<double>::infinity();
+  std::int64_t k = 0;
+  bool ended = false;
+  double wall_s = 0.0;  ///< time spent in advance()
+};
 
-    lap(&StepProfile::observe_s);
-    if (options.on_frame && (k + 1) % frame_every == 0) options.on_frame(*this, result.sim_time_s);
-    if ((k + 1) % record_every == 0) {
-      recorder.record(sample());
-      lap(&StepProfile::record_s);
-      if (!recorder.ok()) {
-        result.status = RunStatus::output_error;
-        result.message = "writing trajectory.csv failed at t = " + scenario::format_number(result.sim_time_s) +
-                         " s (disk full, a file size limit, or the folder gone)";
-        break;
+bool Simulation::Loop::tick() {
+  Engine& engine = *sim.engine_;
+  controllers::PatrolMission& mission = sim.mission_;
+  controllers::RangeScan& scan = sim.scan_;
+  controllers::RangeScan& sensed = sim.sensed_;
+  metrics::RunRecord& record = sim.record_;
+  const Scenario& scenario = sim.scenario_;
+  const double t_s = static_cast<double>(k) / static_cast<double>(physics_hz);
+  if (mission.finished()) return false;
+  if (duration_s > 0.0 && t_s >= duration_s) {
+    result.status = RunStatus::duration_reached;
+    return false;
+  }
+  if (sim.stop_requested_.load()) {
+    result.status = RunStatus::interrupted;
+    result.message = "stopped on request";
+    return false;
+  }
+  // The pose is read where it is used: on sensing and control ticks only.
+  const bool sensing = k % sensor_every == 0;
+  const bool deciding = k % control_every == 0;
+  const controllers::Pose2 pose = sensing || deciding ? engine.pose() : controllers::Pose2{};
+  lap(&StepProfile::observe_s);
+  if (sensing) {
+    engine.sense(scan);
+    lap(&StepProfile::sense_s);
+    record.adversary->observe(pose.position_m());
+    if (last_sensed_m) driven_m += (pose.position_m() - *last_sensed_m).norm();
+    last_sensed_m = pose.position_m();
+    for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
+      if (scan.hit(i)) record.min_clearance_m = std::min(record.min_clearance_m.value_or(scan.range_m[i]), scan.range_m[i]);
+    }
+    lap(&StepProfile::record_s);
+  }
+  if (deciding) {
+    tracker.advance(pose, command, k == 0 ? 0.0 : control_dt_s);  // the command in force since the last tick
+    sim.cross_section_.observe(pose.position_m());
+    const std::int64_t laps_before = mission.laps_completed();
+    if (mission.update(pose.position_m(), t_s)) {
+      sim.avoider_->reset_goal();
+      record.path_marks.emplace_back(t_s, driven_m);
+    }
+    if (mission.laps_completed() > laps_before) record.crossings.push_back(sim.cross_section_.take_lap_crossing());
+    if (mission.finished()) return false;
+    const auto& workspace = scenario.workspace;
+    if (pose.x_m < workspace.min_m.x() || pose.y_m < workspace.min_m.y() || pose.x_m > workspace.max_m.x() ||
+        pose.y_m > workspace.max_m.y()) {
+      result.status = RunStatus::left_workspace;
+      result.message = "the robot left the workspace at (" + scenario::format_number(std::round(pose.x_m * 100) / 100) +
+                       ", " + scenario::format_number(std::round(pose.y_m * 100) / 100) + ") at t = " +
+                       scenario::format_number(std::round(t_s * 10) / 10) +
+                       " s (workspace.walls: true makes its border a wall)";
+      return false;
+    }
+    if (mission.time_without_progress_s(t_s) > scenario.mission.stuck_timeout_s) {
+      result.status = RunStatus::stuck;
+      result.message = "no progress toward waypoint " + std::to_string(mission.goal_index()) + " for " +
+                       scenario::format_number(scenario.mission.stuck_timeout_s) + " s";
+      return false;
+    }
+    // The interface block: the avoider sees min(real, fictive) and nothing else.
+    sensed = scan;
+    const controllers::FilterContext context{t_s, pose, mission.goal_m()};
+    for (auto& filter : sim.filters_) filter->apply(context, sensed);
+    if (sim.injector_->active_index()) fto_active_at_s = t_s;
+    responses.observe(sim.injector_->active_index().value_or(0), pose, engine.body_velocity().forward_mps);
+    const controllers::DriveCommand request = sim.avoider_->step(pose, sensed, mission.goal_m(), t_s);
+    if (auto failure = sim.avoider_->failure()) {
+      // The avoider itself failed (a Python avoider raised): the run ends at this tick.
+      result.status = RunStatus::avoider_error;
+      result.message = "the avoider failed at t = " + scenario::format_number(t_s) + " s: " + *failure;
+      return false;
+    }
+    if (sim.avoider_->mode() != "to_goal") sim.injector_->mark_active_avoided();
+    if (const auto verdict = sim.avoider_->unreachable(); verdict && verdict->at_s > verdict_at_s) {
+      verdict_at_s = verdict->at_s;
+      // A loop round an obstacle that was partly fictive proves nothing about the world.
+      if (fto_active_at_s < verdict->since_s) {
+        const Eigen::Vector2d& goal = mission.goal_m();
+        result.status = RunStatus::unreachable;
+        result.message = "waypoint " + std::to_string(mission.goal_index()) + " at (" +
+                         scenario::format_number(goal.x()) + ", " + scenario::format_number(goal.y()) +
+                         ") is unreachable: following the obstacle in the way, the robot went all the way round (" +
+                         scenario::format_number(std::round(verdict->loop_m * 10.0) / 10.0) + " m, from t = " +
+                         scenario::format_number(std::round(verdict->since_s * 10.0) / 10.0) + " s to " +
+                         scenario::format_number(std::round(t_s * 10.0) / 10.0) +
+                         " s) without finding a way nearer to it";
+        return false;
       }
     }
-    if (options.on_progress && k % 2400 == 0) {
-      RunProgress progress;
-      progress.sim_time_s = result.sim_time_s;
-      progress.laps_completed = mission_.laps_completed();
-      double fraction = duration_s > 0.0 ? result.sim_time_s / duration_s : 0.0;
-      if (laps_wanted > 0) {
-        fraction = std::max(fraction, static_cast<double>(mission_.laps_completed()) / static_cast<double>(laps_wanted));
-      }
-      progress.fraction = fraction;
-      options.on_progress(progress);
+    command = sim.limiter_.limit(request, control_dt_s);
+    engine.set_wheel_targets(controllers::wheel_speeds_for(command, geometry));
+    lap(&StepProfile::decide_s);
+  }
+  engine.step();
+  lap(&StepProfile::physics_s);
+  ++result.physics_steps;
+  result.sim_time_s = static_cast<double>(k + 1) / static_cast<double>(physics_hz);
+
+  if (const auto fault = engine.fault()) {
+    // The state that ended the run is the last row: it is what a person debugging needs.
+    recorder.record(sample());
+    result.status = fault->status;
+    result.message = fault->message;
+    result.error_time_s = result.sim_time_s;
+    return false;
+  }
+  for (const WheelSide side : {WheelSide::left, WheelSide::right}) {
+    const std::optional<WheelState> wheel = engine.wheel(side);
+    if (wheel && wheel->in_contact) record.slip.add(std::abs(wheel->slip_ratio), slip_threshold);
+  }
+  const bool touching = engine.touches_obstacle();
+  if (touching && !touching_obstacle) {
+    ++result.collisions;
+    if (result.collision_events.size() < RunResult::kMaxCollisionEvents) {
+      const controllers::Pose2 now = engine.pose();
+      result.collision_events.push_back({result.sim_time_s, now.x_m, now.y_m});
     }
   }
+  touching_obstacle = touching;
+  if (const auto offset = engine.joint_offset_error_m()) {
+    result.max_joint_offset_error_m = std::max(result.max_joint_offset_error_m.value_or(0.0), *offset);
+  }
+
+  lap(&StepProfile::observe_s);
+  if (options.on_frame && (k + 1) % frame_every == 0) options.on_frame(sim, result.sim_time_s);
+  if ((k + 1) % record_every == 0) {
+    recorder.record(sample());
+    lap(&StepProfile::record_s);
+    if (!recorder.ok()) {
+      result.status = RunStatus::output_error;
+      result.message = "writing trajectory.csv failed at t = " + scenario::format_number(result.sim_time_s) +
+                       " s (disk full, a file size limit, or the folder gone)";
+      return false;
+    }
+  }
+  if (options.on_progress && k % 2400 == 0) {
+    RunProgress progress;
+    progress.sim_time_s = result.sim_time_s;
+    progress.laps_completed = mission.laps_completed();
+    double fraction = duration_s > 0.0 ? result.sim_time_s / duration_s : 0.0;
+    if (laps_wanted > 0) {
+      fraction = std::max(fraction, static_cast<double>(mission.laps_completed()) / static_cast<double>(laps_wanted));
+    }
+    progress.fraction = fraction;
+    options.on_progress(progress);
+  }
+  ++k;
+  return true;
+}
+
+RunResult Simulation::run(const RunOptions& options) {
+  start(options);
+  advance(std::numeric_limits<double>::infinity());
+  return finish();
+}
+
+void Simulation::start(const RunOptions& options) {
+  if (loop_) throw std::logic_error("Simulation::start: a simulation runs once");
+  loop_ = std::make_unique<Loop>(*this, options);
+}
+
+bool Simulation::advance(double until_s) {
+  if (!loop_) throw std::logic_error("Simulation::advance before start");
+  Loop& loop = *loop_;
+  if (loop.ended) return false;
+  const auto wall_start = std::chrono::steady_clock::now();
+  loop.phase_start = wall_start;
+  while (static_cast<double>(loop.k) / static_cast<double>(loop.physics_hz) < until_s) {
+    if (!loop.tick()) {
+      loop.ended = true;
+      break;
+    }
+  }
+  loop.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return !loop.ended;
+}
+
+bool Simulation::finished() const { return loop_ && loop_->ended; }
+
+double Simulation::time_s() const {
+  return loop_ ? static_cast<double>(loop_->k) / static_cast<double>(loop_->physics_hz) : 0.0;
+}
+
+RunResult Simulation::finish() {
+  if (!loop_) throw std::logic_error("Simulation::finish before start");
+  Loop& loop = *loop_;
+  if (!loop.ended) {
+    // Ended by hand before the mission did: the run stops where it is.
+    loop.ended = true;
+    loop.result.status = RunStatus::interrupted;
+    loop.result.message = "stopped by hand at t = " + scenario::format_number(time_s()) + " s";
+  }
+  RunResult result = loop.result;
+  StepProfile* const profile = loop.profile;
   if (profile) profile->steps += result.physics_steps;
-  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.wall_time_s = loop.wall_s;
   result.laps_completed = mission_.laps_completed();
-  result.path_length_m = driven_m;
+  result.path_length_m = loop.driven_m;
   try {
     // A failed write leaves trajectory.csv.part: no reader takes it for a result.
-    if (result.status != RunStatus::output_error) recorder.finish();
-    write_laps(options.out_dir, mission_.laps(), crossings);
-    responses.finish();
-    write_ftos(options.out_dir, injector_->records(), responses.responses());
+    if (result.status != RunStatus::output_error) loop.recorder.finish();
+    write_laps(loop.options.out_dir, mission_.laps(), record_.crossings);
+    loop.responses.finish();
+    write_ftos(loop.options.out_dir, injector_->records(), loop.responses.responses());
   } catch (const std::exception& e) {
     result.status = RunStatus::output_error;
     result.message = e.what();
@@ -315,8 +397,8 @@ RunResult Simulation::run(const RunOptions& options) {
   record_.laps = mission_.laps();
   record_.ftos = injector_->records();
   record_.reach_errors_m = mission_.reach_errors_m();
-  record_.tracking_errors_m = tracker.window_errors_m();
-  record_.fto_responses = responses.responses();
+  record_.tracking_errors_m = loop.tracker.window_errors_m();
+  record_.fto_responses = loop.responses.responses();
   result.ftos = static_cast<std::int64_t>(injector_->records().size());
   return result;
 }

@@ -7,6 +7,8 @@
 //     2. decide   (k % control_every == 0)  mission -> FTO injector and other filters
 //                                           (sensed = min(real, fictive)) -> avoider
 //                                           -> limited (v, omega) -> wheel speed targets
+//                                           (an avoider that reports a failure ends the
+//                                           run here: avoider_error)
 //     3. actuate                            wheel PI loops -> saturated torques
 //     4. step                               Bullet advances 1 / physics_hz
 //     5. observe                            wheel slip, contacts, blow-up check
@@ -15,6 +17,7 @@
 // Nothing moves the robot but the wheel torques and contact forces.
 
 #include <atomic>
+#include <optional>
 #include <memory>
 #include <string>
 
@@ -39,8 +42,22 @@ class Simulation {
   explicit Simulation(const Scenario& scenario);
   ~Simulation();
 
-  /// Runs to the end and writes trajectory.csv, laps.csv and ftos.csv into options.out_dir.
+  /// Runs to the end and writes trajectory.csv, laps.csv and ftos.csv into options.out_dir:
+  /// start(options), advance() to the end, finish().
   RunResult run(const RunOptions& options);
+
+  /// Stepping by hand (a notebook, a learning loop): start once, advance as often as
+  /// wanted, finish once. The run is the one `run` would make.
+  void start(const RunOptions& options);
+  /// Steps until simulated time reaches `until_s` or the run ends; true while it goes on.
+  bool advance(double until_s);
+  /// The run has ended (its mission done, its duration reached, or a failure).
+  bool finished() const;
+  /// Simulated time of the next step (s).
+  double time_s() const;
+  /// Writes the files and returns the result; a run not yet ended ends here
+  /// (status interrupted).
+  RunResult finish();
 
   /// Asks a running simulation to stop at the next step (thread- and signal-safe).
   void request_stop() { stop_requested_.store(true); }
@@ -75,6 +92,8 @@ class Simulation {
   controllers::RangeScan scan_;    ///< the last real scan
   controllers::RangeScan sensed_;  ///< the last scan the avoider saw
   std::atomic<bool> stop_requested_{false};
+  struct Loop;
+  std::unique_ptr<Loop> loop_;
 };
 
 }  // namespace protean::sim

@@ -1,36 +1,12 @@
 #include "sim/run/trajectory_recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sim/scenario/number_format.hpp"
 
 namespace protean::sim {
-
-namespace {
-void append(std::string& line, double value) {
-  // CSV readers (pandas, numpy) spell non-finite values nan and inf.
-  if (!std::isfinite(value)) {
-    line += value != value ? "nan," : (value > 0 ? "inf," : "-inf,");
-    return;
-  }
-  line += scenario::format_number(value);
-  line += ',';
-}
-
-void append_wheel(std::string& line, const std::optional<WheelState>& state) {
-  if (!state) {
-    line += ",,,,,,";  // no wheels (the kinematic engine): nothing to report, nothing faked
-    return;
-  }
-  const WheelState& wheel = *state;
-  append(line, wheel.speed_radps);
-  append(line, wheel.target_radps);
-  append(line, wheel.torque_nm);
-  append(line, wheel.slip_ratio);
-  append(line, wheel.lateral_slip_mps);
-  line += wheel.in_contact ? "1," : "0,";
-}
-}  // namespace
 
 const char* TrajectoryRecorder::header() {
   return "t_s,x_m,y_m,yaw_rad,v_forward_mps,v_lateral_mps,omega_radps,"
@@ -39,33 +15,86 @@ const char* TrajectoryRecorder::header() {
          "cmd_v_mps,cmd_omega_radps,goal_index,mode,fto,kin_x_m,kin_y_m,tracking_error_m\n";
 }
 
-TrajectoryRecorder::TrajectoryRecorder(const std::filesystem::path& file) : file_(file) {
+TrajectoryRecorder::TrajectoryRecorder(const std::filesystem::path& file, TrajectoryTable* table)
+    : file_(file), table_(table) {
   file_.stream() << header();
   line_.reserve(512);
+  if (table_ != nullptr) {
+    *table_ = TrajectoryTable{};
+    std::string names = header();
+    names.pop_back();  // the newline
+    for (std::size_t start = 0; start <= names.size();) {
+      const std::size_t comma = std::min(names.find(',', start), names.size());
+      table_->names.push_back(names.substr(start, comma - start));
+      start = comma + 1;
+    }
+    table_->numbers.resize(table_->names.size());
+    table_->text.resize(table_->names.size());
+  }
+}
+
+void TrajectoryRecorder::number(double value) {
+  // CSV readers (pandas, numpy) spell non-finite values nan and inf.
+  if (!std::isfinite(value)) {
+    line_ += value != value ? "nan," : (value > 0 ? "inf," : "-inf,");
+  } else {
+    line_ += scenario::format_number(value);
+    line_ += ',';
+  }
+  if (table_ != nullptr) table_->numbers[column_].push_back(value);
+  ++column_;
+}
+
+void TrajectoryRecorder::integer(std::int64_t value) {
+  line_ += std::to_string(value);
+  line_ += ',';
+  if (table_ != nullptr) table_->numbers[column_].push_back(static_cast<double>(value));
+  ++column_;
+}
+
+void TrajectoryRecorder::empty() {
+  line_ += ',';  // nothing to report, nothing faked
+  if (table_ != nullptr) table_->numbers[column_].push_back(std::numeric_limits<double>::quiet_NaN());
+  ++column_;
+}
+
+void TrajectoryRecorder::text(std::string_view value) {
+  line_ += value;
+  line_ += ',';
+  if (table_ != nullptr) table_->text[column_].emplace_back(value);
+  ++column_;
 }
 
 void TrajectoryRecorder::record(const TrajectorySample& s) {
   line_.clear();
-  append(line_, s.t_s);
-  append(line_, s.pose.x_m);
-  append(line_, s.pose.y_m);
-  append(line_, s.pose.yaw_rad);
-  append(line_, s.velocity.forward_mps);
-  append(line_, s.velocity.lateral_mps);
-  append(line_, s.velocity.yaw_rate_radps);
-  append_wheel(line_, s.left);
-  append_wheel(line_, s.right);
-  append(line_, s.command.v_mps);
-  append(line_, s.command.omega_radps);
-  line_ += std::to_string(s.goal_index);
-  line_ += ',';
-  line_ += s.mode;
-  line_ += ',';
-  line_ += std::to_string(s.fto_index);
-  line_ += ',';
-  append(line_, s.kinematic.x_m);
-  append(line_, s.kinematic.y_m);
-  append(line_, s.tracking_error_m);
+  column_ = 0;
+  number(s.t_s);
+  number(s.pose.x_m);
+  number(s.pose.y_m);
+  number(s.pose.yaw_rad);
+  number(s.velocity.forward_mps);
+  number(s.velocity.lateral_mps);
+  number(s.velocity.yaw_rate_radps);
+  for (const auto& state : {s.left, s.right}) {
+    if (!state) {
+      for (int i = 0; i < 6; ++i) empty();  // no wheels (the kinematic engine)
+      continue;
+    }
+    number(state->speed_radps);
+    number(state->target_radps);
+    number(state->torque_nm);
+    number(state->slip_ratio);
+    number(state->lateral_slip_mps);
+    integer(state->in_contact ? 1 : 0);
+  }
+  number(s.command.v_mps);
+  number(s.command.omega_radps);
+  integer(static_cast<std::int64_t>(s.goal_index));
+  text(s.mode);
+  integer(s.fto_index);
+  number(s.kinematic.x_m);
+  number(s.kinematic.y_m);
+  number(s.tracking_error_m);
   line_.back() = '\n';
   file_.stream() << line_;
   ++rows_;

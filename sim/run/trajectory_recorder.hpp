@@ -9,6 +9,7 @@
 #include "controllers/core/types.hpp"
 #include "sim/robot/robot_state.hpp"
 #include "sim/run/atomic_file.hpp"
+#include "sim/run/trajectory_table.hpp"
 
 namespace protean::sim {
 
@@ -28,7 +29,8 @@ struct TrajectorySample {
 
 class TrajectoryRecorder {
  public:
-  explicit TrajectoryRecorder(const std::filesystem::path& file);
+  /// Writes `file`; also fills `table` (when given) with the same columns.
+  explicit TrajectoryRecorder(const std::filesystem::path& file, TrajectoryTable* table = nullptr);
   void record(const TrajectorySample& sample);
   /// Renames the file into place; rows written so far stay valid whatever ended the run.
   void finish();
@@ -39,7 +41,14 @@ class TrajectoryRecorder {
   static const char* header();
 
  private:
+  void number(double value);
+  void integer(std::int64_t value);
+  void empty();
+  void text(std::string_view value);
+
   AtomicOutputFile file_;
+  TrajectoryTable* table_;
+  std::size_t column_ = 0;
   std::string line_;
   std::int64_t rows_ = 0;
 };

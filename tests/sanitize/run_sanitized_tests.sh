@@ -9,7 +9,7 @@ source_dir=$(realpath "$1")
 build_dir=$(realpath -m "$2")
 if [[ ! -f $build_dir/CMakeCache.txt ]]; then
   cmake -S "$source_dir" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPROTEAN_SANITIZE=ON \
-    -DPROTEAN_SANITIZER_TEST=OFF >"$build_dir.configure.log" 2>&1 || { cat "$build_dir.configure.log"; exit 1; }
+    -DPROTEAN_SANITIZER_TEST=OFF -DPROTEAN_PYTHON=OFF >"$build_dir.configure.log" 2>&1 || { cat "$build_dir.configure.log"; exit 1; }
 fi
 binaries=(protean_scenario_tests protean_controllers_tests protean_sim_tests protean_scenario_run_tests)
 cmake --build "$build_dir" -j2 --target "${binaries[@]}" >"$build_dir.build.log" 2>&1 ||

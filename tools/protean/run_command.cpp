@@ -233,12 +233,7 @@ int run(const RunCommandOptions& options) {
   if (scenario.output.render) {
     // The image is drawn from the files just written, as `protean render` would.
     try {
-      render::render_run_folder(run_options.out_dir, run_options.out_dir / "trajectory.png", scenario.output);
-      if (scenario.fto.enabled && scenario.metrics.compare_with_fto_free &&
-          std::filesystem::exists(run_options.out_dir / "baseline" / "summary.json")) {
-        render::render_run_folder(run_options.out_dir / "baseline", run_options.out_dir / "baseline" / "trajectory.png",
-                                  scenario.output);
-      }
+      render::render_run_images(run_options.out_dir, scenario);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "protean: the run's files are written, but its image is not: %s (use --no-render "
                            "to skip images)\n", e.what());

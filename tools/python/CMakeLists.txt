@@ -1,0 +1,10 @@
+# The Python module: build/python/protean (import it with PYTHONPATH=build/python).
+pybind11_add_module(protean_python MODULE module.cpp python_avoider.cpp csv_columns.cpp)
+set_target_properties(protean_python PROPERTIES
+  OUTPUT_NAME _core
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/protean)
+target_include_directories(protean_python PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(protean_python PRIVATE protean_sim protean_render)
+protean_target_defaults(protean_python)
+# The package's Python side, next to the compiled part (copied again when it changes).
+configure_file(protean/__init__.py ${CMAKE_BINARY_DIR}/python/protean/__init__.py COPYONLY)

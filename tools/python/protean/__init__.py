@@ -1,0 +1,216 @@
+"""protean from Python: run, step and analyse patrol simulations, with numpy arrays.
+
+    import protean
+    run = protean.run("worlds/paper_empty.yaml", set={"mission.laps": 1})
+    run.status, run.summary["metrics"]["rmsd_m"], run.trajectory["x_m"]
+
+A run here is the run `protean run` makes (the same files in its folder). See
+docs/python.md.
+"""
+
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+
+from . import _core
+from ._core import Pose, Scan
+
+__all__ = ["ScenarioError", "Run", "Simulation", "run", "load", "sweep", "Pose", "Scan"]
+
+# Where the build put the protean program (next to this package: build/python/protean).
+_PROGRAM = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "bin", "protean")
+
+
+class ScenarioError(ValueError):
+    """Bad input (a scenario, a --set value, a URDF or mesh): nothing was written.
+
+    file, line and column say where (line and column 0 when unknown; file is
+    "--set key=value" for an override), key is the key path ("sensor.rate_hz")."""
+
+    def __init__(self, message, file="", line=0, column=0, key=""):
+        super().__init__(message)
+        self.file = file
+        self.line = line
+        self.column = column
+        self.key = key
+
+
+def _yaml_value(value):
+    """A Python value as the YAML text --set takes."""
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float)):
+        return repr(value)
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_yaml_value(v) for v in value) + "]"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{k}: {_yaml_value(v)}" for k, v in value.items()) + "}"
+    if hasattr(value, "tolist"):  # numpy scalars and arrays
+        return _yaml_value(value.tolist())
+    return str(value)
+
+
+def _overrides(set):
+    if set is None:
+        return []
+    if not isinstance(set, dict):
+        raise TypeError("set: a dict of key paths to values, e.g. {'mission.laps': 2}")
+    return [f"{key}={_yaml_value(value)}" for key, value in set.items()]
+
+
+def _check_folder(out, overwrite):
+    """Refuses a folder that holds files (a run or anything else) unless overwrite."""
+    if os.path.isdir(out) and os.listdir(out):
+        if not overwrite:
+            raise FileExistsError(f"{out} is not empty; pass overwrite=True to replace the run in it")
+        if not os.path.exists(os.path.join(out, "scenario.yaml")):
+            raise FileExistsError(f"{out} holds files that are not a run's; choose another folder")
+        shutil.rmtree(out)
+
+
+class Run:
+    """A finished run: status, summary (summary.json as a dict), and trajectory, ftos and
+    laps as dicts of column name to numpy arrays (float64; str for text columns), the
+    columns of trajectory.csv, ftos.csv and laps.csv."""
+
+    def __init__(self, out, status, message="", trajectory=None, keep=None):
+        self.out = out
+        self.status = status
+        self.message = message
+        self._trajectory = trajectory
+        self._keep = keep  # a temporary folder lives as long as its Run
+        self._ftos = None
+        self._laps = None
+        with open(os.path.join(out, "summary.json")) as f:
+            self.summary = json.load(f)
+
+    @property
+    def trajectory(self):
+        if self._trajectory is None:
+            self._trajectory = _core.read_csv(os.path.join(self.out, "trajectory.csv"))
+        return self._trajectory
+
+    @property
+    def ftos(self):
+        if self._ftos is None:
+            self._ftos = _core.read_csv(os.path.join(self.out, "ftos.csv"))
+        return self._ftos
+
+    @property
+    def laps(self):
+        if self._laps is None:
+            self._laps = _core.read_csv(os.path.join(self.out, "laps.csv"))
+        return self._laps
+
+    @property
+    def baseline(self):
+        """The FTO-free baseline run (a Run), or None when the run has none."""
+        folder = os.path.join(self.out, "baseline")
+        if not os.path.exists(os.path.join(folder, "summary.json")):
+            return None
+        return Run(folder, json.load(open(os.path.join(folder, "summary.json")))["status"])
+
+    def __repr__(self):
+        return f"Run(status={self.status!r}, out={self.out!r})"
+
+
+def run(scenario_path, out=None, set=None, avoider=None, overwrite=False):
+    """Runs a scenario to its end as `protean run` does and returns the Run.
+
+    out: the run folder (a temporary one, removed with the Run, when None); set: key
+    paths to values, as --set; avoider: a function f(pose, scan, goal, t_s) returning
+    (v_mps, omega_radps) or (v_mps, omega_radps, mode), called at the control rate in
+    place of controller.avoider. Raises ScenarioError for bad input (nothing written)."""
+    overrides = _overrides(set)
+    keep = None
+    if out is None:
+        keep = tempfile.TemporaryDirectory(prefix="protean-run-")
+        out = os.path.join(keep.name, "run")
+    else:
+        out = os.fspath(out)
+        _check_folder(out, overwrite)
+    result = _core.run(os.fspath(scenario_path), overrides, out, avoider)
+    return Run(out, result["status"], result["message"], result["trajectory"], keep)
+
+
+def load(run_folder):
+    """A run folder written earlier (by protean run, a sweep or this module) as a Run."""
+    run_folder = os.fspath(run_folder)
+    with open(os.path.join(run_folder, "summary.json")) as f:
+        summary = json.load(f)
+    return Run(run_folder, summary["status"], summary.get("message", ""))
+
+
+class Simulation:
+    """A run stepped by hand: step(seconds), then pose, scan (after FTO injection, as the
+    avoider sees it), t_s and finished; summary() once it has finished (or stop() to end
+    it where it is). The files go to out (a temporary folder when None)."""
+
+    def __init__(self, scenario_path, set=None, out=None, avoider=None, overwrite=False):
+        self._keep = None
+        if out is None:
+            self._keep = tempfile.TemporaryDirectory(prefix="protean-sim-")
+            out = os.path.join(self._keep.name, "run")
+        else:
+            out = os.fspath(out)
+            _check_folder(out, overwrite)
+        self.out = out
+        self._run = _core.SteppedRun(os.fspath(scenario_path), _overrides(set), out, avoider)
+        self._result = None
+
+    def step(self, seconds):
+        """Advances the simulation by `seconds` (or to the run's end); True while it goes on."""
+        return self._run.step(seconds)
+
+    @property
+    def pose(self):
+        return self._run.pose
+
+    @property
+    def scan(self):
+        return self._run.scan
+
+    @property
+    def t_s(self):
+        return self._run.t_s
+
+    @property
+    def finished(self):
+        return self._run.finished
+
+    def stop(self):
+        """Ends the run where it is (status interrupted) and writes its files; returns the Run."""
+        return self._finish()
+
+    def summary(self):
+        """summary.json of the finished run, as a dict."""
+        if not self._run.finished:
+            raise RuntimeError(f"the run has not finished (t = {self.t_s:.2f} s): step on, or stop() it")
+        return self._finish().summary
+
+    def _finish(self):
+        if self._result is None:
+            result = self._run.finish()
+            self._result = Run(self.out, result["status"], result["message"], result["trajectory"], self._keep)
+        return self._result
+
+
+def sweep(sweep_path, out, jobs=None):
+    """Runs a sweep file (protean sweep) into `out` and returns sweep.csv as a dict of
+    column name to numpy arrays (one row per run). Run again on the same folder, it
+    resumes (runs already done are not run again). Raises ScenarioError for a bad sweep
+    file, RuntimeError when the sweep fails."""
+    command = [_PROGRAM, "sweep", os.fspath(sweep_path), "--out", os.fspath(out), "--quiet"]
+    if jobs is not None:
+        command += ["--jobs", str(int(jobs))]
+    done = subprocess.run(command, capture_output=True, text=True)
+    table = os.path.join(os.fspath(out), "sweep.csv")
+    if done.returncode == 2:
+        raise ScenarioError(done.stderr.strip().removeprefix("protean: "), os.fspath(sweep_path))
+    if not os.path.exists(table):
+        raise RuntimeError(f"protean sweep failed (exit {done.returncode}): {done.stderr.strip()}")
+    return _core.read_csv(table)
