@@ -42,3 +42,18 @@ def test_a_sweep_returns_its_table(world, tmp_path):
     assert len(table["run"]) == 4
     assert set(table["status"]) == {"completed"}
     assert table["laps_completed"].dtype == np.float64 and set(table["laps_completed"]) == {3.0}
+
+
+def test_a_stepped_simulation_takes_a_python_avoider(world, tmp_path):
+    seen = []
+
+    def avoider(pose, scan, goal, t_s):
+        seen.append(t_s)
+        return 0.2, 0.0
+
+    sim = protean.Simulation(world("paper_empty.yaml"), out=tmp_path / "run", avoider=avoider,
+                             set={"duration_s": 3, "fto.enabled": False, "output.render": False})
+    while sim.step(1.0):
+        pass
+    assert sim.summary()["status"] == "duration_reached"
+    assert len(seen) == 60 and sim.pose.y_m > 1.2  # facing +y at the start, it drove on
