@@ -3,6 +3,7 @@ import csv
 import math
 import os
 import signal
+import subprocess
 import threading
 import time
 
@@ -127,3 +128,21 @@ def test_ctrl_c_stops_the_run_keeps_its_files_and_raises_keyboard_interrupt(worl
         timer.cancel()
         signal.signal(signal.SIGINT, previous)
     assert protean.load(tmp_path / "run").status == "interrupted"
+
+
+def test_a_folder_another_process_is_writing_is_refused(world, tmp_path):
+    program = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(protean.__file__)))),
+                           "bin", "protean")
+    out = tmp_path / "busy"
+    writer = subprocess.Popen([program, "run", world("paper_empty.yaml"), "--quiet", "--no-render", "--laps", "40",
+                               "--out", str(out)])
+    try:
+        for _ in range(500):
+            if protean._core.folder_writer(str(out)) == writer.pid:
+                break
+            time.sleep(0.01)
+        with pytest.raises(FileExistsError, match=f"being written by process {writer.pid}"):
+            protean.run(world("paper_empty.yaml"), out=out, overwrite=True, set=QUICK)
+    finally:
+        writer.kill()
+        writer.wait()

@@ -16,6 +16,7 @@
 
 #include "controllers/core/plugin_registry.hpp"
 #include "render/run_folder_plot.hpp"
+#include "sim/run/folder_lock.hpp"
 #include "sim/run/run_scenario.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/scenario/scenario_error.hpp"
@@ -82,6 +83,16 @@ sim::Scenario load(const fs::path& path, std::vector<std::string> overrides, con
   return sim::scenario::load_scenario_file(path, overrides);
 }
 
+/// Creates `out_dir` and takes its lock for the writer's life (one writer per folder, as
+/// for `protean run`); throws std::runtime_error naming the process that holds it.
+sim::FolderLock take_folder(const fs::path& out_dir) {
+  sim::prepare_run_folder(out_dir);
+  long holder = 0;
+  auto lock = sim::FolderLock::try_lock(out_dir, &holder);
+  if (!lock) throw std::runtime_error(out_dir.string() + " is being written by process " + std::to_string(holder));
+  return std::move(*lock);
+}
+
 py::dict outcome(const sim::RunResult& result, const fs::path& out_dir) {
   py::dict d;
   d["status"] = std::string(sim::to_string(result.status));
@@ -116,7 +127,7 @@ py::dict run(const fs::path& path, const std::vector<std::string>& overrides, co
   sim::RunResult result;
   {
     py::gil_scoped_release release;
-    sim::prepare_run_folder(out_dir);
+    const sim::FolderLock lock = take_folder(out_dir);
     result = sim::run_scenario(scenario, *simulation, options);
     simulation.reset();
     if (scenario.output.render && pending[0] == nullptr) render::render_run_images(out_dir, scenario);
@@ -140,7 +151,7 @@ class SteppedRun {
     simulation_ = std::make_unique<sim::Simulation>(scenario_);
     options_.out_dir = out_dir;
     options_.trajectory_table = &trajectory_;
-    sim::prepare_run_folder(out_dir);
+    lock_.emplace(take_folder(out_dir));
     sim::write_resolved_scenario(out_dir, scenario_);
     simulation_->start(options_);
   }
@@ -176,6 +187,7 @@ class SteppedRun {
       result_ = simulation_->finish();
       sim::complete_run_folder(scenario_, *simulation_, options_, *result_);
       if (scenario_.output.render) render::render_run_images(options_.out_dir, scenario_);
+      lock_.reset();
     }
     py::dict d = outcome(*result_, options_.out_dir);
     d["trajectory"] = to_arrays(trajectory_);
@@ -189,6 +201,7 @@ class SteppedRun {
   sim::TrajectoryTable trajectory_;
   sim::RunOptions options_;
   std::optional<sim::RunResult> result_;
+  std::optional<sim::FolderLock> lock_;
 };
 
 }  // namespace
@@ -227,6 +240,8 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("t_s", &Scan::t_s);
 
   m.def("run", &run, py::arg("scenario"), py::arg("overrides"), py::arg("out"), py::arg("avoider"));
+  m.def("folder_writer", &sim::folder_writer, py::arg("folder"),
+        "the process id of whoever is writing a run into `folder`, or None");
   m.def("read_csv", [](const fs::path& file) { return to_arrays(read_csv_columns(file)); }, py::arg("file"),
         "a CSV file of protean's as a dict of numpy arrays");
 

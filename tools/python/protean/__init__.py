@@ -63,8 +63,12 @@ def _overrides(set):
 
 
 def _check_folder(out, overwrite):
-    """Refuses a folder that holds files (a run or anything else) unless overwrite."""
-    if os.path.isdir(out) and os.listdir(out):
+    """Refuses a folder that holds files (a run or anything else) unless overwrite, and
+    one that a run (of this module or of protean run) is writing."""
+    writer = _core.folder_writer(out) if os.path.isdir(out) else None
+    if writer is not None:
+        raise FileExistsError(f"{out} is being written by process {writer}")
+    if os.path.isdir(out) and [name for name in os.listdir(out) if name != ".protean.lock"]:
         if not overwrite:
             raise FileExistsError(f"{out} is not empty; pass overwrite=True to replace the run in it")
         if not os.path.exists(os.path.join(out, "scenario.yaml")):
