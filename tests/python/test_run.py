@@ -146,3 +146,21 @@ def test_a_folder_another_process_is_writing_is_refused(world, tmp_path):
     finally:
         writer.kill()
         writer.wait()
+
+
+def test_progress_is_reported_while_the_run_steps_and_raising_in_it_stops_the_run(world, tmp_path):
+    seen = []
+    run = protean.run(world("paper_empty.yaml"), out=tmp_path / "run", set={**QUICK, "fto.enabled": False},
+                      progress=lambda fraction, t_s, laps: seen.append((fraction, t_s, laps)))
+    assert run.status == "completed"
+    assert len(seen) >= 10  # every 2400 physics steps of a 160 s lap
+    assert [t for _, t, _ in seen] == sorted(t for _, t, _ in seen)
+    assert all(0.0 <= f <= 1.0 for f, _, _ in seen)
+
+    def impatient(fraction, t_s, laps):
+        if t_s > 30:
+            raise TimeoutError("enough")
+
+    with pytest.raises(TimeoutError, match="enough"):
+        protean.run(world("paper_empty.yaml"), out=tmp_path / "stopped", set=QUICK, progress=impatient)
+    assert protean.load(tmp_path / "stopped").status == "interrupted"

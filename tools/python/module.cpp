@@ -104,7 +104,7 @@ py::dict outcome(const sim::RunResult& result, const fs::path& out_dir) {
 /// protean.run: the run as `protean run` makes it, into `out_dir` (created; it must not
 /// hold a run: the Python side checks), and its trajectory columns.
 py::dict run(const fs::path& path, const std::vector<std::string>& overrides, const fs::path& out_dir,
-             const py::object& avoider_function) {
+             const py::object& avoider_function, const py::object& progress) {
   std::unique_ptr<RegisteredAvoider> avoider;
   if (!avoider_function.is_none()) avoider = std::make_unique<RegisteredAvoider>(avoider_function);
   const sim::Scenario scenario = load(path, overrides, avoider.get());
@@ -113,13 +113,24 @@ py::dict run(const fs::path& path, const std::vector<std::string>& overrides, co
   sim::RunOptions options;
   options.out_dir = out_dir;
   options.trajectory_table = &trajectory;
-  // Ctrl-C in Python: seen now and then while the run steps; the run stops there (its
-  // files are written, status interrupted) and the KeyboardInterrupt is raised after.
+  // Now and then while the run steps (every 2400 physics steps): the progress callback,
+  // and Ctrl-C. Either raising stops the run there (its files are written, status
+  // interrupted) and the exception is raised after.
   PyObject* pending[3] = {nullptr, nullptr, nullptr};
   sim::Simulation* running = simulation.get();
-  options.on_progress = [&pending, running](const sim::RunProgress&) {
+  options.on_progress = [&pending, running, &progress](const sim::RunProgress& p) {
     py::gil_scoped_acquire gil;
-    if (pending[0] == nullptr && PyErr_CheckSignals() != 0) {
+    if (pending[0] != nullptr) return;
+    bool raised = PyErr_CheckSignals() != 0;
+    if (!raised && !progress.is_none()) {
+      try {
+        progress(p.fraction, p.sim_time_s, p.laps_completed);
+      } catch (py::error_already_set& e) {
+        e.restore();
+        raised = true;
+      }
+    }
+    if (raised) {
       PyErr_Fetch(&pending[0], &pending[1], &pending[2]);
       running->request_stop();
     }
@@ -239,7 +250,8 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("min_range_m", &Scan::min_range_m)
       .def_readonly("t_s", &Scan::t_s);
 
-  m.def("run", &run, py::arg("scenario"), py::arg("overrides"), py::arg("out"), py::arg("avoider"));
+  m.def("run", &run, py::arg("scenario"), py::arg("overrides"), py::arg("out"), py::arg("avoider"),
+        py::arg("progress") = py::none());
   m.def("folder_writer", &sim::folder_writer, py::arg("folder"),
         "the process id of whoever is writing a run into `folder`, or None");
   m.def("read_csv", [](const fs::path& file) { return to_arrays(read_csv_columns(file)); }, py::arg("file"),

@@ -122,13 +122,15 @@ class Run:
         return f"Run(status={self.status!r}, out={self.out!r})"
 
 
-def run(scenario_path, out=None, set=None, avoider=None, overwrite=False):
+def run(scenario_path, out=None, set=None, avoider=None, overwrite=False, progress=None):
     """Runs a scenario to its end as `protean run` does and returns the Run.
 
     out: the run folder (a temporary one, removed with the Run, when None); set: key
     paths to values, as --set; avoider: a function f(pose, scan, goal, t_s) returning
     (v_mps, omega_radps) or (v_mps, omega_radps, mode), called at the control rate in
-    place of controller.avoider. Raises ScenarioError for bad input (nothing written)."""
+    place of controller.avoider; progress: a function p(fraction, t_s, laps) called now
+    and then while the run steps (fraction of the laps or duration done). Raises
+    ScenarioError for bad input (nothing written)."""
     overrides = _overrides(set)
     keep = None
     if out is None:
@@ -137,7 +139,7 @@ def run(scenario_path, out=None, set=None, avoider=None, overwrite=False):
     else:
         out = os.fspath(out)
         _check_folder(out, overwrite)
-    result = _core.run(os.fspath(scenario_path), overrides, out, avoider)
+    result = _core.run(os.fspath(scenario_path), overrides, out, avoider, progress)
     return Run(out, result["status"], result["message"], result["trajectory"], keep)
 
 
