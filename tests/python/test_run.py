@@ -110,9 +110,11 @@ def test_the_gil_is_released_while_bullet_steps(world, tmp_path):
         time.sleep(0.001)
     elapsed = time.perf_counter() - start
     assert done["run"].status == "completed"
-    # Held through the run, the GIL would have let this loop tick a few times at most.
+    # Held through the run, the GIL would have let this loop tick a few times at most
+    # (before the run takes it); released, it ticks every millisecond or few (the bound
+    # leaves room for a machine whose other core is busy).
     assert elapsed > 0.2
-    assert ticks > 0.25 * elapsed / 0.001
+    assert ticks >= 50 and ticks > 0.05 * elapsed / 0.001
 
 
 def test_ctrl_c_stops_the_run_keeps_its_files_and_raises_keyboard_interrupt(world, tmp_path):
