@@ -73,7 +73,7 @@ def test_a_bad_scenario_raises_with_file_line_column_and_key_and_writes_nothing(
     error = caught.value
     assert (error.line, error.column, error.key) == (3, 15, "physics.physics_hz")
     assert error.file.endswith("negative_rate.yaml")
-    assert "negative_rate.yaml:3:15" in str(error)
+    assert "negative_rate.yaml:3:15" in str(error) and "physics.physics_hz" in str(error)
     assert not out.exists()
 
 

@@ -93,93 +93,53 @@ sim::FolderLock take_folder(const fs::path& out_dir) {
   return std::move(*lock);
 }
 
-py::dict outcome(const sim::RunResult& result, const fs::path& out_dir) {
-  py::dict d;
-  d["status"] = std::string(sim::to_string(result.status));
-  d["message"] = result.message;
-  d["out"] = out_dir;
-  return d;
-}
-
-/// protean.run: the run as `protean run` makes it, into `out_dir` (created; it must not
-/// hold a run: the Python side checks), and its trajectory columns.
-py::dict run(const fs::path& path, const std::vector<std::string>& overrides, const fs::path& out_dir,
-             const py::object& avoider_function, const py::object& progress) {
-  std::unique_ptr<RegisteredAvoider> avoider;
-  if (!avoider_function.is_none()) avoider = std::make_unique<RegisteredAvoider>(avoider_function);
-  const sim::Scenario scenario = load(path, overrides, avoider.get());
-  auto simulation = std::make_unique<sim::Simulation>(scenario);  // a bad URDF or mesh raises here
-  sim::TrajectoryTable trajectory;
-  sim::RunOptions options;
-  options.out_dir = out_dir;
-  options.trajectory_table = &trajectory;
-  // Now and then while the run steps (every 2400 physics steps): the progress callback,
-  // and Ctrl-C. Either raising stops the run there (its files are written, status
-  // interrupted) and the exception is raised after.
-  PyObject* pending[3] = {nullptr, nullptr, nullptr};
-  sim::Simulation* running = simulation.get();
-  options.on_progress = [&pending, running, &progress](const sim::RunProgress& p) {
-    py::gil_scoped_acquire gil;
-    if (pending[0] != nullptr) return;
-    bool raised = PyErr_CheckSignals() != 0;
-    if (!raised && !progress.is_none()) {
-      try {
-        progress(p.fraction, p.sim_time_s, p.laps_completed);
-      } catch (py::error_already_set& e) {
-        e.restore();
-        raised = true;
-      }
-    }
-    if (raised) {
-      PyErr_Fetch(&pending[0], &pending[1], &pending[2]);
-      running->request_stop();
-    }
-  };
-  sim::RunResult result;
-  {
-    py::gil_scoped_release release;
-    const sim::FolderLock lock = take_folder(out_dir);
-    result = sim::run_scenario(scenario, *simulation, options);
-    simulation.reset();
-    if (scenario.output.render && pending[0] == nullptr) render::render_run_images(out_dir, scenario);
-  }
-  if (pending[0] != nullptr) {
-    PyErr_Restore(pending[0], pending[1], pending[2]);
-    throw py::error_already_set();
-  }
-  py::dict d = outcome(result, out_dir);
-  d["trajectory"] = to_arrays(trajectory);
-  return d;
-}
-
-/// protean.Simulation: a run stepped by hand.
+/// A run into `out_dir`: protean.Simulation steps it by hand, protean.run steps it to its
+/// end in one call. Built before anything is written (bad input raises first), then the
+/// folder is created and locked and scenario.yaml written; finishing writes the rest as
+/// run_scenario does (files, the FTO-free baseline, summary.json) and the images.
 class SteppedRun {
  public:
   SteppedRun(const fs::path& path, const std::vector<std::string>& overrides, const fs::path& out_dir,
-             const py::object& avoider_function) {
+             const py::object& avoider_function, py::object progress)
+      : progress_(std::move(progress)) {
     if (!avoider_function.is_none()) avoider_ = std::make_unique<RegisteredAvoider>(avoider_function);
     scenario_ = load(path, overrides, avoider_.get());
-    simulation_ = std::make_unique<sim::Simulation>(scenario_);
+    simulation_ = std::make_unique<sim::Simulation>(scenario_);  // a bad URDF or mesh raises here
     options_.out_dir = out_dir;
     options_.trajectory_table = &trajectory_;
+    options_.on_progress = [this](const sim::RunProgress& p) { poll(p); };
     lock_.emplace(take_folder(out_dir));
     sim::write_resolved_scenario(out_dir, scenario_);
     simulation_->start(options_);
   }
   ~SteppedRun() {
     // A simulation dropped half-way still leaves complete files behind it.
-    if (simulation_ && !result_) {
-      try {
-        finish();
-      } catch (...) {
-      }
+    try {
+      complete();
+    } catch (...) {
     }
+    for (PyObject* object : pending_) Py_XDECREF(object);
   }
+  SteppedRun(const SteppedRun&) = delete;
+  SteppedRun& operator=(const SteppedRun&) = delete;
 
+  /// Advances by `seconds` (to the end at most) with the GIL released; true while the
+  /// run goes on. Ctrl-C or an exception in the progress callback stops the run there:
+  /// its files are written (status interrupted) and the exception is raised.
   bool step(double seconds) {
     if (result_) return false;
-    py::gil_scoped_release release;
-    return simulation_->advance(simulation_->time_s() + seconds);
+    bool going = false;
+    {
+      py::gil_scoped_release release;
+      going = simulation_->advance(simulation_->time_s() + seconds);
+    }
+    if (pending_[0] != nullptr) {
+      complete();
+      PyErr_Restore(pending_[0], pending_[1], pending_[2]);
+      pending_[0] = pending_[1] = pending_[2] = nullptr;
+      throw py::error_already_set();
+    }
+    return going;
   }
   bool finished() const { return result_.has_value() || simulation_->finished(); }
   double t_s() const { return simulation_->time_s(); }
@@ -191,21 +151,46 @@ class SteppedRun {
     const auto& s = simulation_->sensed_scan();
     return {read_only_array(s.angle_rad), read_only_array(s.range_m), s.max_range_m, s.min_range_m, s.t_s};
   }
-  /// Ends the run (where it is, if it has not ended) and writes its files.
+  /// Ends the run (where it is, if it has not ended), writes its files and returns the
+  /// trajectory's columns (status and message are in summary.json).
   py::dict finish() {
-    if (!result_) {
-      py::gil_scoped_release release;
-      result_ = simulation_->finish();
-      sim::complete_run_folder(scenario_, *simulation_, options_, *result_);
-      if (scenario_.output.render) render::render_run_images(options_.out_dir, scenario_);
-      lock_.reset();
-    }
-    py::dict d = outcome(*result_, options_.out_dir);
-    d["trajectory"] = to_arrays(trajectory_);
-    return d;
+    complete();
+    return to_arrays(trajectory_);
   }
 
  private:
+  /// Every 2400 physics steps while the run steps (GIL released): Ctrl-C and the
+  /// progress callback; either raising stops the run at the next step.
+  void poll(const sim::RunProgress& p) {
+    py::gil_scoped_acquire gil;
+    if (pending_[0] != nullptr) return;
+    bool raised = PyErr_CheckSignals() != 0;
+    if (!raised && !progress_.is_none()) {
+      try {
+        progress_(p.fraction, p.sim_time_s, p.laps_completed);
+      } catch (py::error_already_set& e) {
+        e.restore();
+        raised = true;
+      }
+    }
+    if (raised) {
+      PyErr_Fetch(&pending_[0], &pending_[1], &pending_[2]);
+      stopped_by_python_ = true;
+      simulation_->request_stop();
+    }
+  }
+
+  void complete() {
+    if (result_) return;
+    py::gil_scoped_release release;
+    result_ = simulation_->finish();
+    sim::complete_run_folder(scenario_, *simulation_, options_, *result_);
+    // Stopped from Python (Ctrl-C), the run returns at once: no images.
+    if (scenario_.output.render && !stopped_by_python_) render::render_run_images(options_.out_dir, scenario_);
+    lock_.reset();
+  }
+
+  py::object progress_;
   std::unique_ptr<RegisteredAvoider> avoider_;
   sim::Scenario scenario_;
   std::unique_ptr<sim::Simulation> simulation_;
@@ -213,6 +198,8 @@ class SteppedRun {
   sim::RunOptions options_;
   std::optional<sim::RunResult> result_;
   std::optional<sim::FolderLock> lock_;
+  PyObject* pending_[3] = {nullptr, nullptr, nullptr};  ///< the exception poll() caught, raised by step()
+  bool stopped_by_python_ = false;
 };
 
 }  // namespace
@@ -250,16 +237,15 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("min_range_m", &Scan::min_range_m)
       .def_readonly("t_s", &Scan::t_s);
 
-  m.def("run", &run, py::arg("scenario"), py::arg("overrides"), py::arg("out"), py::arg("avoider"),
-        py::arg("progress") = py::none());
   m.def("folder_writer", &sim::folder_writer, py::arg("folder"),
         "the process id of whoever is writing a run into `folder`, or None");
   m.def("read_csv", [](const fs::path& file) { return to_arrays(read_csv_columns(file)); }, py::arg("file"),
         "a CSV file of protean's as a dict of numpy arrays");
 
   py::class_<SteppedRun>(m, "SteppedRun")
-      .def(py::init<const fs::path&, const std::vector<std::string>&, const fs::path&, const py::object&>(),
-           py::arg("scenario"), py::arg("overrides"), py::arg("out"), py::arg("avoider"))
+      .def(py::init<const fs::path&, const std::vector<std::string>&, const fs::path&, const py::object&, py::object>(),
+           py::arg("scenario"), py::arg("overrides"), py::arg("out"), py::arg("avoider"),
+           py::arg("progress") = py::none())
       .def("step", &SteppedRun::step, py::arg("seconds"))
       .def_property_readonly("finished", &SteppedRun::finished)
       .def_property_readonly("t_s", &SteppedRun::t_s)

@@ -9,6 +9,7 @@ docs/python.md.
 """
 
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -77,49 +78,54 @@ def _check_folder(out, overwrite):
 
 
 class Run:
-    """A finished run: status, summary (summary.json as a dict), and trajectory, ftos and
-    laps as dicts of column name to numpy arrays (float64; str for text columns), the
-    columns of trajectory.csv, ftos.csv and laps.csv."""
+    """A finished run: status, message and summary (summary.json as a dict), and
+    trajectory, ftos and laps as dicts of column name to numpy arrays (float64; str for
+    text columns), the columns of trajectory.csv, ftos.csv and laps.csv."""
 
-    def __init__(self, out, status, message="", trajectory=None, keep=None):
+    def __init__(self, out, trajectory=None, keep=None):
         self.out = out
-        self.status = status
-        self.message = message
-        self._trajectory = trajectory
+        self._tables = {} if trajectory is None else {"trajectory": trajectory}
         self._keep = keep  # a temporary folder lives as long as its Run
-        self._ftos = None
-        self._laps = None
         with open(os.path.join(out, "summary.json")) as f:
             self.summary = json.load(f)
+        self.status = self.summary["status"]
+        self.message = self.summary.get("message", "")
+
+    def _table(self, name):
+        if name not in self._tables:
+            self._tables[name] = _core.read_csv(os.path.join(self.out, name + ".csv"))
+        return self._tables[name]
 
     @property
     def trajectory(self):
-        if self._trajectory is None:
-            self._trajectory = _core.read_csv(os.path.join(self.out, "trajectory.csv"))
-        return self._trajectory
+        return self._table("trajectory")
 
     @property
     def ftos(self):
-        if self._ftos is None:
-            self._ftos = _core.read_csv(os.path.join(self.out, "ftos.csv"))
-        return self._ftos
+        return self._table("ftos")
 
     @property
     def laps(self):
-        if self._laps is None:
-            self._laps = _core.read_csv(os.path.join(self.out, "laps.csv"))
-        return self._laps
+        return self._table("laps")
 
     @property
     def baseline(self):
         """The FTO-free baseline run (a Run), or None when the run has none."""
         folder = os.path.join(self.out, "baseline")
-        if not os.path.exists(os.path.join(folder, "summary.json")):
-            return None
-        return Run(folder, json.load(open(os.path.join(folder, "summary.json")))["status"])
+        return load(folder) if os.path.exists(os.path.join(folder, "summary.json")) else None
 
     def __repr__(self):
         return f"Run(status={self.status!r}, out={self.out!r})"
+
+
+def _folder(out, overwrite, prefix):
+    """The run folder to write, and the temporary folder holding it when out is None."""
+    if out is None:
+        keep = tempfile.TemporaryDirectory(prefix=prefix)
+        return os.path.join(keep.name, "run"), keep
+    out = os.fspath(out)
+    _check_folder(out, overwrite)
+    return out, None
 
 
 def run(scenario_path, out=None, set=None, avoider=None, overwrite=False, progress=None):
@@ -132,23 +138,15 @@ def run(scenario_path, out=None, set=None, avoider=None, overwrite=False, progre
     and then while the run steps (fraction of the laps or duration done). Raises
     ScenarioError for bad input (nothing written)."""
     overrides = _overrides(set)
-    keep = None
-    if out is None:
-        keep = tempfile.TemporaryDirectory(prefix="protean-run-")
-        out = os.path.join(keep.name, "run")
-    else:
-        out = os.fspath(out)
-        _check_folder(out, overwrite)
-    result = _core.run(os.fspath(scenario_path), overrides, out, avoider, progress)
-    return Run(out, result["status"], result["message"], result["trajectory"], keep)
+    out, keep = _folder(out, overwrite, "protean-run-")
+    stepped = _core.SteppedRun(os.fspath(scenario_path), overrides, out, avoider, progress)
+    stepped.step(math.inf)
+    return Run(out, stepped.finish(), keep)
 
 
 def load(run_folder):
     """A run folder written earlier (by protean run, a sweep or this module) as a Run."""
-    run_folder = os.fspath(run_folder)
-    with open(os.path.join(run_folder, "summary.json")) as f:
-        summary = json.load(f)
-    return Run(run_folder, summary["status"], summary.get("message", ""))
+    return Run(os.fspath(run_folder))
 
 
 class Simulation:
@@ -157,15 +155,9 @@ class Simulation:
     it where it is). The files go to out (a temporary folder when None)."""
 
     def __init__(self, scenario_path, set=None, out=None, avoider=None, overwrite=False):
-        self._keep = None
-        if out is None:
-            self._keep = tempfile.TemporaryDirectory(prefix="protean-sim-")
-            out = os.path.join(self._keep.name, "run")
-        else:
-            out = os.fspath(out)
-            _check_folder(out, overwrite)
-        self.out = out
-        self._run = _core.SteppedRun(os.fspath(scenario_path), _overrides(set), out, avoider)
+        overrides = _overrides(set)
+        self.out, self._keep = _folder(out, overwrite, "protean-sim-")
+        self._run = _core.SteppedRun(os.fspath(scenario_path), overrides, self.out, avoider)
         self._result = None
 
     def step(self, seconds):
@@ -200,8 +192,7 @@ class Simulation:
 
     def _finish(self):
         if self._result is None:
-            result = self._run.finish()
-            self._result = Run(self.out, result["status"], result["message"], result["trajectory"], self._keep)
+            self._result = Run(self.out, self._run.finish(), self._keep)
         return self._result
 
 
