@@ -18,6 +18,13 @@ workspace:
 ground:
   friction: 0.8
 
+# patrol_bot meets every physics tolerance at 120 Hz (tests/sim/shipped_robots_test.cpp),
+# half the default step rate: Table 1's 40-lap runs take half the time. Its wheel loop is
+# then designed at 1.44 Hz instead of 2.5 Hz (the fastest a slipping wheel allows at
+# this step; docs/physics.md, "Motor gains").
+physics:
+  physics_hz: 120
+
 robot:
   urdf: robots/patrol_bot.urdf
   start:

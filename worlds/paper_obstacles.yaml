@@ -9,6 +9,7 @@ description: "Case study 5.2: square patrol contour with real obstacles, case-1 
 seed: 1
 workspace: {min_m: [-4, -4], max_m: [16, 16]}  # open, as paper_empty.yaml
 ground: {friction: 0.8}
+physics: {physics_hz: 120}  # as paper_empty.yaml
 robot:
   urdf: robots/patrol_bot.urdf
   start: {position_m: [1, 1], yaw_deg: 90}

@@ -193,7 +193,13 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
     shapes_.push_back(std::move(compound));
     collider->setRestitution(0.0);
     collider->setActivationState(DISABLE_DEACTIVATION);
-    double ground_coefficient = 1.0;
+    RobotPart part;
+    // Where the link's ground contact belongs: the centre of its first collision shape
+    // (a wheel's tread, a caster's ball or skid), in the collider's frame.
+    const Eigen::Vector3d shape_centre_L =
+        link.shapes.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(link.shapes.front().X_LS.translation());
+    ContactCentre centre;
+    centre.centre_B = frames_[i].X_LB.inverse() * shape_centre_L;
     switch (link.role) {
       case LinkRole::left_wheel:
       case LinkRole::right_wheel: {
@@ -213,13 +219,20 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
                                           "link '" + link.name + "'");
           }
         }
+        centre.axis_B = axle_B.normalized();
+        centre.radius_m = description_.wheel_radius_m;
+        part.wheel = centre;
         collider->setFriction(1.0);
         collider->setAnisotropicFriction(to_bt(factors), btCollisionObject::CF_ANISOTROPIC_FRICTION);
         collider->setRollingFriction(config.contact.wheel_rolling_friction);
         break;
       }
       case LinkRole::caster:
-        ground_coefficient = config.contact.caster_friction;
+        part.ground_coefficient = config.contact.caster_friction;
+        // The robot's lateral axis (y of the chassis frame) in the caster's collider frame.
+        centre.axis_B = (frames_[i].X_LB.linear().transpose() * link.X_CJ.linear().transpose() * Eigen::Vector3d::UnitY())
+                            .normalized();
+        part.caster = centre;
         collider->setFriction(config.contact.caster_friction);
         break;
       case LinkRole::chassis:
@@ -228,7 +241,7 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
         break;
     }
     world_.bullet().addCollisionObject(collider.get(), kGroupRobot, kMaskRobot);
-    contacts.add_robot_part(collider.get(), ground_coefficient);
+    contacts.add_robot_part(collider.get(), part);
     if (i == 0) {
       body_->setBaseCollider(collider.get());
     } else {

@@ -2,8 +2,71 @@
 
 namespace protean::sim {
 
-void ContactFrictionSolver::add_robot_part(const btCollisionObject* collider, double ground_coefficient) {
-  robot_parts_[collider] = ground_coefficient;
+namespace {
+
+Eigen::Vector3d from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+btVector3 to_bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+/// Removes every point of `manifold` but its deepest, which it returns.
+btManifoldPoint& keep_deepest_point(btPersistentManifold& manifold) {
+  int deepest = 0;
+  for (int i = 1; i < manifold.getNumContacts(); ++i) {
+    if (manifold.getContactPoint(i).getDistance() < manifold.getContactPoint(deepest).getDistance()) deepest = i;
+  }
+  // Removing a point moves the last one into its slot: going down from the end, the
+  // deepest point, once it is the last, moves down with each removal.
+  for (int i = manifold.getNumContacts() - 1; i >= 0; --i) {
+    if (i == deepest) continue;
+    manifold.removeContactPoint(i);
+    if (deepest == manifold.getNumContacts()) deepest = i;
+  }
+  return manifold.getContactPoint(0);
+}
+
+/// Sets a point's world positions (on the part and on the ground) and the local ones
+/// Bullet refreshes them from in the next step.
+void place_point(btPersistentManifold& manifold, btManifoldPoint& point, bool part_is_a, const Eigen::Vector3d& on_part_W,
+                 const Eigen::Vector3d& on_ground_W) {
+  point.m_positionWorldOnA = to_bt(part_is_a ? on_part_W : on_ground_W);
+  point.m_positionWorldOnB = to_bt(part_is_a ? on_ground_W : on_part_W);
+  point.m_localPointA = manifold.getBody0()->getWorldTransform().invXform(point.m_positionWorldOnA);
+  point.m_localPointB = manifold.getBody1()->getWorldTransform().invXform(point.m_positionWorldOnB);
+}
+
+/// A wheel's one ground point: the lowest point of its middle disc (farthest along the
+/// ground's inward normal) and the ground point under it, at their true distance.
+void centre_wheel_contact(btPersistentManifold& manifold, bool wheel_is_a, const ContactCentre& disc) {
+  btManifoldPoint& point = keep_deepest_point(manifold);
+  const btTransform& X_W_wheel = (wheel_is_a ? manifold.getBody0() : manifold.getBody1())->getWorldTransform();
+  const Eigen::Vector3d centre_W = from_bt(X_W_wheel * to_bt(disc.centre_B));
+  const Eigen::Vector3d axle_W = from_bt(X_W_wheel.getBasis() * to_bt(disc.axis_B));
+  // Bullet's normal points from B to A: make it point from the ground to the wheel.
+  const Eigen::Vector3d up_W = from_bt(point.m_normalWorldOnB) * (wheel_is_a ? 1.0 : -1.0);
+  const Eigen::Vector3d down_W = (-up_W + axle_W * axle_W.dot(up_W)).normalized();
+  const Eigen::Vector3d on_wheel_W = centre_W + disc.radius_m * down_W;
+  const Eigen::Vector3d ground_W = from_bt(wheel_is_a ? point.m_positionWorldOnB : point.m_positionWorldOnA);
+  const double distance_m = up_W.dot(on_wheel_W - ground_W);
+  point.m_distance1 = distance_m;
+  place_point(manifold, point, wheel_is_a, on_wheel_W, on_wheel_W - distance_m * up_W);
+}
+
+/// A caster's one ground point: its deepest, moved along the robot's lateral axis onto
+/// the caster's centre line (a skid's two rear corners are equally deep on level ground).
+void centre_caster_contact(btPersistentManifold& manifold, bool caster_is_a, const ContactCentre& line) {
+  btManifoldPoint& point = keep_deepest_point(manifold);
+  const btTransform& X_W_caster = (caster_is_a ? manifold.getBody0() : manifold.getBody1())->getWorldTransform();
+  const Eigen::Vector3d centre_W = from_bt(X_W_caster * to_bt(line.centre_B));
+  const Eigen::Vector3d lateral_W = from_bt(X_W_caster.getBasis() * to_bt(line.axis_B));
+  const Eigen::Vector3d on_caster_W = from_bt(caster_is_a ? point.m_positionWorldOnA : point.m_positionWorldOnB);
+  const Eigen::Vector3d on_ground_W = from_bt(caster_is_a ? point.m_positionWorldOnB : point.m_positionWorldOnA);
+  const Eigen::Vector3d shift_W = -lateral_W * lateral_W.dot(on_caster_W - centre_W);
+  place_point(manifold, point, caster_is_a, on_caster_W + shift_W, on_ground_W + shift_W);
+}
+
+}  // namespace
+
+void ContactFrictionSolver::add_robot_part(const btCollisionObject* collider, const RobotPart& part) {
+  robot_parts_[collider] = part;
   contacts_[collider] = ColliderContact{};
 }
 
@@ -36,7 +99,12 @@ btScalar ContactFrictionSolver::solveGroupCacheFriendlySetup(btCollisionObject**
     if (part == nullptr) continue;
     const btCollisionObject* other = part == a ? b : a;
     if (other == ground_) {
-      const double coefficient = robot_parts_.at(part);
+      const RobotPart& rules = robot_parts_.at(part);
+      if (manifold->getNumContacts() > 0) {
+        if (rules.wheel) centre_wheel_contact(*manifold, part == a, *rules.wheel);
+        if (rules.caster) centre_caster_contact(*manifold, part == a, *rules.caster);
+      }
+      const double coefficient = rules.ground_coefficient;
       ColliderContact& seen = contacts_[part];
       for (int i = 0; i < manifold->getNumContacts(); ++i) {
         btManifoldPoint& point = manifold->getContactPoint(i);

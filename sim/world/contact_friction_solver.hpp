@@ -10,6 +10,7 @@
 #include <btBulletCollisionCommon.h>
 
 #include <Eigen/Core>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -24,15 +25,38 @@ struct ColliderContact {
   double depth_m = 0.0;              ///< its penetration (>= 0)
 };
 
+/// A line or disc of a robot part, in its collider's frame, where its ground contact
+/// belongs.
+struct ContactCentre {
+  Eigen::Vector3d centre_B{0, 0, 0};  ///< a wheel's tread centre; a caster's shape centre
+  Eigen::Vector3d axis_B{0, 0, 1};    ///< unit: a wheel's axle; a caster's lateral axis (the robot's y)
+  double radius_m = 0.0;              ///< a wheel's radius (a caster keeps the narrowphase's depth)
+};
+
+/// How the solver treats a robot collider's contacts with the ground.
+///
+/// Wheels and casters touch the ground at one point each, at their centre line. Bullet's
+/// narrowphase reports a cylinder lying on a plane (or a skid's box) at the end of its
+/// contact line that the chassis's slightest roll makes deeper, and keeps up to four such
+/// points per manifold as the wheel rolls. Traction acting at the inner rim of one wheel
+/// and the outer rim of the other turns a robot told to drive straight, and each point
+/// costs the solver three rows. So a wheel's manifold keeps one point (the one whose
+/// cached impulses it carries), placed exactly where its middle disc meets the ground; a
+/// caster's keeps its deepest point, moved sideways onto the caster's centre line.
+struct RobotPart {
+  double ground_coefficient = 1.0;  ///< times the ground's (1 for wheels: their anisotropy is on the collider)
+  std::optional<ContactCentre> wheel;
+  std::optional<ContactCentre> caster;
+};
+
 class ContactFrictionSolver final : public btMultiBodyConstraintSolver {
  public:
   explicit ContactFrictionSolver(FrictionMap friction) : friction_(std::move(friction)) {}
 
   void set_ground(const btCollisionObject* ground) { ground_ = ground; }
   void add_obstacle(const btCollisionObject* obstacle) { obstacles_.insert(obstacle); }
-  /// A robot collider and its coefficient against the ground (1 for wheels, whose
-  /// anisotropy is on the collider itself).
-  void add_robot_part(const btCollisionObject* collider, double ground_coefficient);
+  /// A robot collider and how its ground contacts are treated.
+  void add_robot_part(const btCollisionObject* collider, const RobotPart& part);
   void forget_robot_part(const btCollisionObject* collider);
 
   /// Clears the per-step observations; the world calls it before each step.
@@ -50,7 +74,7 @@ class ContactFrictionSolver final : public btMultiBodyConstraintSolver {
   FrictionMap friction_;
   const btCollisionObject* ground_ = nullptr;
   std::unordered_set<const btCollisionObject*> obstacles_;
-  std::unordered_map<const btCollisionObject*, double> robot_parts_;
+  std::unordered_map<const btCollisionObject*, RobotPart> robot_parts_;
   std::unordered_map<const btCollisionObject*, ColliderContact> contacts_;
   bool robot_touches_obstacle_ = false;
   ColliderContact none_;

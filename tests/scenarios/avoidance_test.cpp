@@ -44,9 +44,14 @@ TEST_CASE("TangentBug gets past a concave obstacle", "[scenario][avoider]") {
 }
 
 TEST_CASE("TangentBug finds the gap in a wall", "[scenario][avoider]") {
-  // A wall across x = 3.5 from y = 3 to 9 with a 1.2 m gap at y = 6.8 to 8.0.
-  const auto run = test::run_simulation(to_goal("[{type: box, position_m: [3.5, 4.9], size_m: [0.2, 3.8, 0.5]},"
-                                                " {type: box, position_m: [3.5, 8.5], size_m: [0.2, 1.0, 0.5]}]"));
+  // A wall across x = 3.5 from y = 3 to 9 with a 1.2 m gap at y = 6.8 to 8.0, the goal a
+  // little above the robot's line so that the wall's upper end is the nearer way round.
+  // (With the goal level with the robot the two ends the sensor sees tie exactly, and
+  // the side was decided by the robot's sub-millimetre drift.)
+  sim::Scenario scenario = to_goal("[{type: box, position_m: [3.5, 4.9], size_m: [0.2, 3.8, 0.5]},"
+                                   " {type: box, position_m: [3.5, 8.5], size_m: [0.2, 1.0, 0.5]}]");
+  scenario.mission.waypoints_m = {Eigen::Vector2d(6.0, 6.3)};
+  const auto run = test::run_simulation(scenario);
   require_clean_arrival(run);
   bool through_gap = false;
   for (const auto& r : run.rows) through_gap = through_gap || (std::abs(r.x_m - 3.5) < 0.1 && r.y_m > 6.8 && r.y_m < 8.0);

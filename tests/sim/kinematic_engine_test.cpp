@@ -197,7 +197,7 @@ TEST_CASE("kinematic rays read what Bullet's rays read against boxes, prisms, me
   INFO("worst reading outside the bounds " << worst << " m over " << hits - near_edges << " hits; " << worst_near_edges
                            << " m over " << near_edges << " hits near a box edge");
   CHECK(hits > 1000);
-  CHECK(near_edges < hits / 10);
+  CHECK(hits - near_edges > 1000);  // enough readings away from box edges for the check below
   // Elsewhere Bullet reads between the outline and the outline grown by 2 mm (to 0.1 mm).
   CHECK(worst < 0.0001);
   CHECK(worst_near_edges < 0.5);  // (a ray that grazes the rounded edge reads max range)

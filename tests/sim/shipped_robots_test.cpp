@@ -17,21 +17,26 @@ namespace {
 struct ShippedRobot {
   std::string urdf;
   double cruise_mps;  ///< as its world drives it
+  int physics_hz;     ///< the default rate, or the lower one its worlds run at
 };
 
-const ShippedRobot kRobots[] = {{"robots/patrol_bot.urdf", 0.25}, {"robots/burger_bot.urdf", 0.2},
-                                {"robots/cargo_bot.urdf", 0.25}};
+// patrol_bot twice: at the default rate and at the 120 Hz of the paper's worlds
+// (worlds/paper_empty.yaml, paper_obstacles.yaml).
+const ShippedRobot kRobots[] = {{"robots/patrol_bot.urdf", 0.25, 240},
+                                {"robots/patrol_bot.urdf", 0.25, 120},
+                                {"robots/burger_bot.urdf", 0.2, 240},
+                                {"robots/cargo_bot.urdf", 0.25, 240}};
 
 std::string robot_at(const ShippedRobot& robot, double x, double y) {
-  return "robot: {urdf: " + robot.urdf + ", start: {position_m: [" + std::to_string(x) + ", " + std::to_string(y) +
-         "], yaw_deg: 0}}";
+  return "physics: {physics_hz: " + std::to_string(robot.physics_hz) + "}\nrobot: {urdf: " + robot.urdf +
+         ", start: {position_m: [" + std::to_string(x) + ", " + std::to_string(y) + "], yaw_deg: 0}}";
 }
 
 }  // namespace
 
 TEST_CASE("every shipped robot drives straight within the physics tolerances", "[sim][robot][robots]") {
   for (const auto& robot : kRobots) {
-    INFO(robot.urdf);
+    INFO(robot.urdf << " at " << robot.physics_hz << " Hz");
     sim::RobotWorld world(test::scenario_from(robot_at(robot, 0.5, 1.0)));
     controllers::CommandLimiter limiter({1.0, 3.0, 0.5, 6.0});
     for (double t = 0.0; t < 2.0 - 1e-9; t += 0.05) test::drive(world, limiter.limit({robot.cruise_mps, 0.0}, 0.05), 0.05);
@@ -42,7 +47,7 @@ TEST_CASE("every shipped robot drives straight within the physics tolerances", "
     const controllers::Pose2 end = world.robot().pose();
     CHECK_THAT(end.x_m - start.x_m, WithinAbs(10.0, 0.05));
     CHECK(std::abs(end.y_m - start.y_m) < 0.01);  // under 1 mm per metre
-    WARN(robot.urdf << ": speed after 2 s " << speed_mps << " m/s; lateral drift over 10 m "
+    WARN(robot.urdf << " at " << robot.physics_hz << " Hz: speed after 2 s " << speed_mps << " m/s; lateral drift over 10 m "
                     << 1000.0 * std::abs(end.y_m - start.y_m) << " mm; wheel-loop kp "
                     << world.robot().motor_gains().kp_nm_per_radps << ", crossover "
                     << world.robot().motor_gains().crossover_hz << " Hz");
@@ -51,19 +56,27 @@ TEST_CASE("every shipped robot drives straight within the physics tolerances", "
 
 TEST_CASE("every shipped robot follows the commanded yaw rate on an arc", "[sim][robot][robots]") {
   for (const auto& robot : kRobots) {
-    INFO(robot.urdf);
+    INFO(robot.urdf << " at " << robot.physics_hz << " Hz");
     sim::RobotWorld world(test::scenario_from(robot_at(robot, 6.0, 6.0)));
     // A 1 m radius: tighter, a wide robot's flat tyres scrub (cargo_bot's inner wheel at
     // 0.4 m slips 10 % across its 4 cm width).
     const controllers::DriveCommand arc{0.8 * robot.cruise_mps, 0.8 * robot.cruise_mps / 1.0};
     test::drive(world, arc, 4.0);
+    // Averaged over a quarter turn: Bullet solves each ground contact's friction along
+    // two fixed world axes, so a light-wheeled robot's yaw rate swings with its heading
+    // (burger_bot's between -16 % and +17 %), with a period of a quarter turn.
+    const double quarter_turn_s = 0.5 * M_PI / arc.omega_radps;
     double sum = 0.0;
+    double forward_sum = 0.0;
     int n = 0;
-    test::drive(world, arc, 1.0, [&] {
+    test::drive(world, arc, quarter_turn_s, [&] {
       sum += world.robot().body_velocity().yaw_rate_radps;
+      forward_sum += world.robot().body_velocity().forward_mps;
       ++n;
     });
     CHECK_THAT(sum / n, WithinRel(arc.omega_radps, 0.05));
-    CHECK_THAT(world.robot().body_velocity().forward_mps, WithinRel(arc.v_mps, 0.05));
+    CHECK_THAT(forward_sum / n, WithinRel(arc.v_mps, 0.05));
+    WARN(robot.urdf << " at " << robot.physics_hz << " Hz: yaw rate over a quarter turn " << sum / n << " rad/s (commanded " << arc.omega_radps
+                    << "), forward speed " << forward_sum / n << " m/s (commanded " << arc.v_mps << ")");
   }
 }
