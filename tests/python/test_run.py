@@ -155,7 +155,7 @@ def test_progress_is_reported_while_the_run_steps_and_raising_in_it_stops_the_ru
     run = protean.run(world("paper_empty.yaml"), out=tmp_path / "run", set={**QUICK, "fto.enabled": False},
                       progress=lambda fraction, t_s, laps: seen.append((fraction, t_s, laps)))
     assert run.status == "completed"
-    assert len(seen) >= 10  # every 2400 physics steps of a 160 s lap
+    assert len(seen) >= 8  # every 2400 physics steps (20 s at paper_empty.yaml's 120 Hz) of a 160 s lap
     assert [t for _, t, _ in seen] == sorted(t for _, t, _ in seen)
     assert all(0.0 <= f <= 1.0 for f, _, _ in seen)
 
