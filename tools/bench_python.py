@@ -16,9 +16,10 @@ import protean
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WORLD = os.path.join(REPO, "worlds", "paper_empty.yaml")
 PROGRAM = os.path.join(REPO, "build", "bin", "protean")
-# The avoider called at every physics step (240 Hz), so that its calls weigh.
+# The avoider called at every physics step (240 Hz: the world's 120 Hz raised), so that its
+# calls weigh.
 SETTINGS = {"duration_s": 50, "fto.enabled": False, "output.render": False, "mission.waypoints_m": [[1, 1], [1, 15]],
-            "controller.rate_hz": 240}
+            "physics.physics_hz": 240, "controller.rate_hz": 240}
 
 
 def timed(function):

@@ -1,10 +1,11 @@
 #include "sim/run/trajectory_recorder.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
-#include "sim/scenario/number_format.hpp"
 
 namespace protean::sim {
 
@@ -38,7 +39,11 @@ void TrajectoryRecorder::number(double value) {
   if (!std::isfinite(value)) {
     line_ += value != value ? "nan," : (value > 0 ? "inf," : "-inf,");
   } else {
-    line_ += scenario::format_number(value);
+    // Shortest round-trip text, as scenario::format_number writes it, straight into the
+    // line: a row of 23 numbers is written 20 times a simulated second.
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    line_.append(buffer, result.ptr);
     line_ += ',';
   }
   if (table_ != nullptr) table_->numbers[column_].push_back(value);
@@ -46,7 +51,8 @@ void TrajectoryRecorder::number(double value) {
 }
 
 void TrajectoryRecorder::integer(std::int64_t value) {
-  line_ += std::to_string(value);
+  char buffer[24];
+  line_.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr);
   line_ += ',';
   if (table_ != nullptr) table_->numbers[column_].push_back(static_cast<double>(value));
   ++column_;
