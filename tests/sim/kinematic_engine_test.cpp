@@ -240,7 +240,8 @@ TEST_CASE("without FTOs the kinematic and Bullet robots drive paper_empty's lap 
   const double lap_kinematic = std::stod(kinematic.laps.at(0).at(3));
   INFO("lap " << lap_bullet << " s on Bullet, " << lap_kinematic << " s kinematic");
   CHECK_THAT(lap_kinematic, WithinAbs(lap_bullet, 0.005 * lap_bullet));  // measured: equal to 0.1 s
-  // The same path: at every recorded time, the two robots within 2 cm (measured: 6.5 mm).
+  // The same path: at every recorded time, the two robots within 2 cm (measured: 6.5 mm at
+  // 240 Hz; the test prints it).
   double worst = 0.0;
   const std::size_t n = std::min(bullet.rows.size(), kinematic.rows.size());
   for (std::size_t i = 0; i < n; ++i) {
@@ -248,6 +249,8 @@ TEST_CASE("without FTOs the kinematic and Bullet robots drive paper_empty's lap 
   }
   INFO("worst distance between the two at equal times " << worst << " m");
   CHECK(worst < 0.02);
+  WARN("paper_empty without FTOs: lap " << lap_bullet << " s on Bullet, " << lap_kinematic
+                                        << " s kinematic; the paths at most " << worst << " m apart at equal times");
   CHECK(kinematic.result.collisions == 0);
 }
 
