@@ -348,8 +348,12 @@ void DiffDriveRobot::update_after_step() {
     wheel.lateral_slip_mps = centre_v.dot(lateral_W);
     const double rim_mps = wheel.speed_radps * description_.wheel_radius_m;
     wheel.slip_ratio = longitudinal_slip_ratio(rim_mps, wheel.contact_speed_mps);
-    wheel.in_contact = world_.contacts().contact_of(colliders_[index[side]].get()).touches_ground;
+    wheel.in_contact = ground_contact(index[side]).touches_ground;
   }
+}
+
+const ColliderContact& DiffDriveRobot::ground_contact(int link_index) const {
+  return world_.contacts().contact_of(colliders_[link_index].get());
 }
 
 double DiffDriveRobot::joint_offset_error_m() const {

@@ -45,6 +45,9 @@ class DiffDriveRobot {
   Eigen::Isometry3d link_transform(int link_index) const;  ///< X_W_link, description order
   BodyVelocity body_velocity() const;
   const WheelState& wheel(WheelSide side) const { return wheels_[static_cast<int>(side)]; }
+  /// What the contact solver saw of a link's ground contact in the last step (its one
+  /// point, for a wheel or caster), description order.
+  const ColliderContact& ground_contact(int link_index) const;
   /// Largest distance between a joint's pivot as placed by the chassis and by the child
   /// link: zero up to rounding for a consistent multibody (m).
   double joint_offset_error_m() const;

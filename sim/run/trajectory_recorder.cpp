@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
+#include "sim/scenario/number_format.hpp"
 
 namespace protean::sim {
 
@@ -39,11 +40,7 @@ void TrajectoryRecorder::number(double value) {
   if (!std::isfinite(value)) {
     line_ += value != value ? "nan," : (value > 0 ? "inf," : "-inf,");
   } else {
-    // Shortest round-trip text, as scenario::format_number writes it, straight into the
-    // line: a row of 23 numbers is written 20 times a simulated second.
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    line_.append(buffer, result.ptr);
+    scenario::append_number(line_, value);
     line_ += ',';
   }
   if (table_ != nullptr) table_->numbers[column_].push_back(value);

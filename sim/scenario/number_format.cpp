@@ -12,9 +12,15 @@ std::string format_number(double value) {
   if (value != value) return ".nan";
   if (value == std::numeric_limits<double>::infinity()) return ".inf";
   if (value == -std::numeric_limits<double>::infinity()) return "-.inf";
+  std::string text;
+  append_number(text, value);
+  return text;
+}
+
+void append_number(std::string& out, double value) {
   std::array<char, 64> buffer{};
   const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return std::string(buffer.data(), result.ptr);
+  out.append(buffer.data(), result.ptr);
 }
 
 std::optional<double> parse_number(std::string_view text) {

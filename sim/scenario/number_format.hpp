@@ -12,6 +12,10 @@ namespace protean::sim::scenario {
 /// Shortest decimal text that parses back to exactly `value` ("0.25", "1e-05").
 std::string format_number(double value);
 
+/// Appends that text for a finite `value` to `out` (no string made per number: the
+/// trajectory writer's rows).
+void append_number(std::string& out, double value);
+
 /// `value` with `digits` significant digits ("%.*g"), for messages meant for people.
 std::string format_significant(double value, int digits);
 

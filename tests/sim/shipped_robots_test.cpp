@@ -80,3 +80,51 @@ TEST_CASE("every shipped robot follows the commanded yaw rate on an arc", "[sim]
                     << "), forward speed " << forward_sum / n << " m/s (commanded " << arc.v_mps << ")");
   }
 }
+
+TEST_CASE("every shipped robot touches the ground at one point per wheel and caster, on its centre line",
+          "[sim][robot][robots]") {
+  for (const auto& robot : kRobots) {
+    INFO(robot.urdf << " at " << robot.physics_hz << " Hz");
+    sim::RobotWorld world(test::scenario_from(robot_at(robot, 6.0, 6.0)));
+    const auto& links = world.robot().description().links;
+    // On an arc the chassis rolls a little, which is what tipped Bullet's cylinder
+    // contacts onto one rim edge or the other.
+    const controllers::DriveCommand arc{0.8 * robot.cruise_mps, 0.8 * robot.cruise_mps};
+    test::drive(world, arc, 2.0);
+    double worst_wheel_m = 0.0, worst_radius_m = 0.0, worst_caster_m = 0.0;
+    int wheels_seen = 0, casters_seen = 0;
+    test::drive(world, arc, 1.0, [&] {
+      const Eigen::Matrix3d R_W_C = world.robot().chassis_transform().linear();
+      for (std::size_t i = 0; i < links.size(); ++i) {
+        const auto& link = links[i];
+        const bool wheel = link.role == sim::LinkRole::left_wheel || link.role == sim::LinkRole::right_wheel;
+        if (!wheel && link.role != sim::LinkRole::caster) continue;
+        const sim::ColliderContact& contact = world.robot().ground_contact(static_cast<int>(i));
+        if (!contact.touches_ground) continue;
+        const Eigen::Isometry3d X_W_L = world.robot().link_transform(static_cast<int>(i));
+        const Eigen::Vector3d centre_W = X_W_L * Eigen::Vector3d(link.shapes.front().X_LS.translation());
+        const Eigen::Vector3d offset_W = contact.point_W - centre_W;
+        if (wheel) {
+          const Eigen::Vector3d axle_W = (X_W_L.linear() * link.axis_L).normalized();
+          worst_wheel_m = std::max(worst_wheel_m, std::abs(axle_W.dot(offset_W)));
+          worst_radius_m = std::max(worst_radius_m, std::abs(offset_W.norm() - world.robot().description().wheel_radius_m));
+          ++wheels_seen;
+        } else {
+          worst_caster_m = std::max(worst_caster_m, std::abs((R_W_C * Eigen::Vector3d::UnitY()).dot(offset_W)));
+          ++casters_seen;
+        }
+      }
+    });
+    // The point is placed before each step and the link is read after it: within the step
+    // a wheel rolls a few millimetres while its axle turns (under 3 um along the axle at
+    // 120 Hz), a caster slides sideways on the arc (under 0.3 mm). The rim edges Bullet
+    // reported are half a tread width off (9-20 mm), burger_bot's skid corners 10 mm.
+    CHECK(wheels_seen > 0);
+    CHECK(worst_wheel_m < 1e-5);    // in the tread's middle plane
+    CHECK(worst_radius_m < 2e-3);   // under the axle: the disc's lowest point or the ground below it
+    CHECK(worst_caster_m < 1e-3);   // on the caster's centre line
+    WARN(robot.urdf << " at " << robot.physics_hz << " Hz: wheel contacts off the middle plane by at most "
+                    << worst_wheel_m << " m, off the radius by " << worst_radius_m << " m; " << casters_seen
+                    << " caster contacts, off the centre line by " << worst_caster_m << " m");
+  }
+}
