@@ -125,7 +125,7 @@ def test_ctrl_c_stops_the_run_keeps_its_files_and_raises_keyboard_interrupt(worl
         start = time.perf_counter()
         with pytest.raises(KeyboardInterrupt):
             protean.run(world("paper_empty.yaml"), out=tmp_path / "run", set={"mission.laps": 40, "output.render": False})
-        assert time.perf_counter() - start < 5.0  # 40 laps take about a minute
+        assert time.perf_counter() - start < 5.0  # 40 laps take over 10 s
     finally:
         timer.cancel()
         signal.signal(signal.SIGINT, previous)

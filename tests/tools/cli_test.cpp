@@ -809,25 +809,37 @@ TEST_CASE("soak: 200 laps with FTOs complete without a collision, twice identica
 TEST_CASE("SIGINT stops a sweep with its finished runs kept, and the sweep resumes to the same table", "[cli][signal][sweep]") {
   TempDir dir;
   const std::string sweep = dir.path() + "/long.yaml";
+  // Runs of about 2 s each (1200 simulated s at paper_empty's 120 Hz), so that a signal
+  // sent just after the first two have finished finds the next two in mid-run.
   std::ofstream(sweep) << "version: 1\nscenario: " << kWorlds << "/paper_empty.yaml\nseeds: 2\n"
-                       << "set: {duration_s: 300, mission.laps: 0, metrics.compare_with_fto_free: false}\n"
+                       << "set: {duration_s: 1200, mission.laps: 0, metrics.compare_with_fto_free: false}\n"
                        << "parameters:\n  ground.friction: [0.8, 0.5, 0.3, 0.1]\n";
   const std::string out = dir.path() + "/out";
-  const auto stopped = protean::test::run_process("timeout --preserve-status -s INT 1.2 '" + std::string(PROTEAN_EXE) +
-                                                  "' sweep '" + sweep + "' --jobs 2 --out '" + out + "'");
+  // The signal is timed by what the sweep has done, not by the clock: a fixed delay
+  // either caught every run already finished or caught a run still starting up (before
+  // its handler exists, where it dies with no summary) on a slower or busier machine.
+  // The sweep alone gets SIGINT; it stops its running children with SIGTERM.
+  const std::string command = "{ '" + std::string(PROTEAN_EXE) + "' sweep '" + sweep + "' --jobs 2 --out '" + out +
+                              "' & pid=$!; i=0; until grep -qs duration_reached '" + out +
+                              "'/runs/*/summary.json || [ $i -ge 1200 ]; do i=$((i+1)); sleep 0.05; done;"
+                              " sleep 0.5; kill -INT $pid; wait $pid; }";
+  const auto stopped = protean::test::run_process(command);
   INFO(stopped.output);
   CHECK(stopped.exit_status == 3);
   CHECK_THAT(stopped.output, Catch::Contains("interrupted") && Catch::Contains("run the same command again"));
-  // What stopped says so; nothing half-written.
+  // What finished is kept and what stopped says so; nothing half-written.
   std::size_t interrupted = 0;
+  std::size_t finished = 0;
   for (const auto& entry : fs::recursive_directory_iterator(out)) {
     CHECK(entry.path().extension() != ".part");
-    if (entry.path().filename() == "summary.json" &&
-        nlohmann::json::parse(read_file(entry.path()))["status"] == "interrupted") {
-      ++interrupted;
-    }
+    if (entry.path().filename() != "summary.json") continue;
+    const auto status = nlohmann::json::parse(read_file(entry.path()))["status"];
+    if (status == "interrupted") ++interrupted;
+    if (status == "duration_reached") ++finished;
   }
   CHECK(interrupted >= 1);
+  CHECK(finished >= 1);
+  CHECK(finished < 8);
   const auto resumed = run_protean("sweep '" + sweep + "' --jobs 2 --out '" + out + "'");
   INFO(resumed.output);
   CHECK(resumed.exit_status == 0);
