@@ -26,11 +26,13 @@ add_library(protean_sim
   metrics/run_metrics.cpp
   metrics/slip_statistics.cpp
   metrics/statistics.cpp
+  robot/collision_shape.cpp
   robot/diff_drive_robot.cpp
   robot/mass_properties.cpp
   robot/mesh_uri.cpp
   robot/motor_design.cpp
   robot/robot_description.cpp
+  robot/wheel_gains.cpp
   robot/wheel_motor.cpp
   bench/bare_loop.cpp
   bench/scenery.cpp

@@ -3,16 +3,16 @@
 #include "sim/robot/wheel_slip.hpp"
 
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
-#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
-#include <BulletCollision/CollisionShapes/btCylinderShape.h>
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
-#include "sim/scenario/number_format.hpp"
 #include "sim/scenario/scenario_error.hpp"
+#include "sim/robot/collision_shape.hpp"
+#include "sim/robot/mass_properties.hpp"
+#include "sim/robot/wheel_gains.hpp"
+#include "sim/world/bullet_convert.hpp"
 #include "sim/world/collision_groups.hpp"
 
 namespace protean::sim {
@@ -22,118 +22,13 @@ namespace {
 constexpr double kChassisFriction = 0.5;  ///< chassis against anything
 constexpr double kMaxBodyRateRadps = 30.0;  ///< a chassis turning faster is a blow-up
 
-btVector3 to_bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-Eigen::Vector3d from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-
-btTransform to_bt(const Eigen::Isometry3d& X) {
-  const Eigen::Quaterniond q(X.linear());
-  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), to_bt(Eigen::Vector3d(X.translation())));
-}
-
-Eigen::Isometry3d from_bt(const btTransform& X) {
-  Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
-  const btQuaternion q = X.getRotation();
-  result.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
-  result.translation() = from_bt(X.getOrigin());
-  return result;
-}
-
-btQuaternion to_bt_quaternion(const Eigen::Matrix3d& R) {
-  const Eigen::Quaterniond q(R);
-  return btQuaternion(q.x(), q.y(), q.z(), q.w());
-}
-
-/// Principal axes of an inertia tensor, ordered and signed to stay close to the input
-/// frame (an already diagonal tensor gives the identity). Returns the rotation and the
-/// diagonal.
-std::pair<Eigen::Matrix3d, Eigen::Vector3d> principal_axes(const Eigen::Matrix3d& inertia) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(inertia);
-  const Eigen::Matrix3d V = eigen.eigenvectors();
-  Eigen::Matrix3d R;
-  std::array<bool, 3> used{false, false, false};
-  for (int k = 0; k < 3; ++k) {
-    int best = -1;
-    for (int j = 0; j < 3; ++j) {
-      if (!used[j] && (best < 0 || std::abs(V(k, j)) > std::abs(V(k, best)))) best = j;
-    }
-    used[best] = true;
-    R.col(k) = V(k, best) >= 0 ? V.col(best) : Eigen::Vector3d(-V.col(best));
-  }
-  if (R.determinant() < 0) R.col(2) = -R.col(2);
-  const Eigen::Matrix3d D = R.transpose() * inertia * R;
-  return {R, D.diagonal()};
-}
-
-
-std::unique_ptr<btCollisionShape> make_shape(const ShapeDescription& shape) {
-  switch (shape.kind) {
-    case ShapeDescription::Kind::box:
-      return std::make_unique<btBoxShape>(to_bt(Eigen::Vector3d(0.5 * shape.box_size_m)));
-    case ShapeDescription::Kind::cylinder:
-      return std::make_unique<btCylinderShapeZ>(btVector3(shape.radius_m, shape.radius_m, 0.5 * shape.length_m));
-    case ShapeDescription::Kind::sphere:
-      return std::make_unique<btSphereShape>(shape.radius_m);
-    case ShapeDescription::Kind::mesh: {
-      // A moving body collides as the mesh's convex hull (Bullet has no concave moving shapes).
-      auto hull = std::make_unique<btConvexHullShape>();
-      for (const auto& v : shape.vertices_m) hull->addPoint(to_bt(v), false);
-      hull->recalcLocalAabb();
-      hull->setMargin(0.001);
-      return hull;
-    }
-  }
-  return nullptr;
-}
-
-std::string three_digits(double value) { return scenario::format_significant(value, 3); }
-
-/// The speed loop's gains for this robot at this physics step: designed from the
-/// bandwidth, or the scenario's, which are refused where a slipping wheel would make
-/// the discrete loop unstable.
-MotorGains design_gains(const RobotDescription& robot, const RobotConfig& config, double dt_s) {
-  const MotorConfig& motor = config.motor;
-  MotorGains gains;
-  for (const int index : {robot.left_wheel, robot.right_wheel}) {
-    const LinkDescription& wheel = robot.links[index];
-    WheelInertia inertia;
-    inertia.axle_kgm2 = wheel.axle_inertia_kgm2();
-    inertia.loaded_kgm2 = inertia.axle_kgm2 + 0.5 * robot.total_mass_kg() * robot.wheel_radius_m * robot.wheel_radius_m;
-    const MotorGains side = design_motor_gains(motor.bandwidth_hz, motor.kp_nm_per_radps, motor.ki_nm_per_rad, inertia, dt_s);
-    if (!speed_loop_stable(side.kp_nm_per_radps, side.ki_nm_per_rad, inertia.axle_kgm2, dt_s)) {
-      const bool kp_given = motor.kp_nm_per_radps.has_value();
-      const double limit = max_stable_kp(side.ki_nm_per_rad, inertia.axle_kgm2, dt_s);
-      const std::string hint = limit > 0.0 ? "; with this ki, kp below " + three_digits(limit) : "";
-      throw scenario::ScenarioError(
-          {config.urdf_file, 0, 0}, kp_given ? "robot.motor.kp_nm_per_radps" : "robot.motor.ki_nm_per_rad",
-          "wheel-loop gains stable when wheel '" + wheel.name + "' slips: kp dt / J < 2 - ki dt^2 / (2 J) with J = " +
-              three_digits(inertia.axle_kgm2) + " kg m^2 (its axle inertia) and dt = 1/" +
-              three_digits(std::round(1.0 / dt_s)) + " s" + hint + " (docs/physics.md, \"Motor gains\")",
-          "kp " + three_digits(side.kp_nm_per_radps) + " N m s/rad, ki " + three_digits(side.ki_nm_per_rad) +
-              " N m/rad (kp dt / J = " + three_digits(side.kp_nm_per_radps * dt_s / inertia.axle_kgm2) + ")");
-    }
-    // Both wheels get the gains of the one whose loop is tighter (they are twins in any
-    // robot that drives straight).
-    if (gains.kp_nm_per_radps == 0.0 || side.kp_nm_per_radps < gains.kp_nm_per_radps) gains = side;
-  }
-  return gains;
-}
-
-WheelMotorConfig motor_config(const RobotDescription& robot, const MotorGains& gains) {
-  WheelMotorConfig motor;
-  motor.kp_nm_per_radps = gains.kp_nm_per_radps;
-  motor.ki_nm_per_rad = gains.ki_nm_per_rad;
-  motor.torque_limit_nm = robot.torque_limit_nm;
-  motor.max_speed_radps = robot.max_wheel_speed_radps;
-  return motor;
-}
-
 }  // namespace
 
 DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description, const RobotConfig& config)
     : world_(world),
       description_(std::move(description)),
-      gains_(design_gains(description_, config, world.dt_s())),
-      motors_{WheelMotor(motor_config(description_, gains_)), WheelMotor(motor_config(description_, gains_))} {
+      gains_(design_wheel_gains(description_, config, world.dt_s())),
+      motors_{WheelMotor(wheel_motor_config(description_, gains_)), WheelMotor(wheel_motor_config(description_, gains_))} {
   const auto& links = description_.links;
   const int link_count = static_cast<int>(links.size()) - 1;
   frames_.resize(links.size());
@@ -185,7 +80,7 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
     const auto& link = links[i];
     auto compound = std::make_unique<btCompoundShape>();
     for (const auto& shape : link.shapes) {
-      shapes_.push_back(make_shape(shape));
+      shapes_.push_back(make_collision_shape(shape));
       compound->addChildShape(to_bt(frames_[i].X_LB.inverse() * shape.X_LS), shapes_.back().get());
     }
     auto collider = std::make_unique<btMultiBodyLinkCollider>(body_.get(), i - 1);

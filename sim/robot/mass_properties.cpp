@@ -1,5 +1,9 @@
 #include "sim/robot/mass_properties.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <array>
+#include <cmath>
+
 namespace protean::sim {
 
 MassPart combine_mass(const std::vector<MassPart>& parts) {
@@ -15,6 +19,24 @@ MassPart combine_mass(const std::vector<MassPart>& parts) {
     whole.inertia += p.inertia + p.mass_kg * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
   }
   return whole;
+}
+
+std::pair<Eigen::Matrix3d, Eigen::Vector3d> principal_axes(const Eigen::Matrix3d& inertia) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(inertia);
+  const Eigen::Matrix3d V = eigen.eigenvectors();
+  Eigen::Matrix3d R;
+  std::array<bool, 3> used{false, false, false};
+  for (int k = 0; k < 3; ++k) {
+    int best = -1;
+    for (int j = 0; j < 3; ++j) {
+      if (!used[j] && (best < 0 || std::abs(V(k, j)) > std::abs(V(k, best)))) best = j;
+    }
+    used[best] = true;
+    R.col(k) = V(k, best) >= 0 ? V.col(best) : Eigen::Vector3d(-V.col(best));
+  }
+  if (R.determinant() < 0) R.col(2) = -R.col(2);
+  const Eigen::Matrix3d D = R.transpose() * inertia * R;
+  return {R, D.diagonal()};
 }
 
 }  // namespace protean::sim

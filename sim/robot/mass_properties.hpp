@@ -2,6 +2,7 @@
 // The mass properties of a rigid body made of parts, all in one frame.
 
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 namespace protean::sim {
@@ -16,5 +17,10 @@ struct MassPart {
 /// each inertia moved to it by the parallel-axis theorem and summed. `parts` must hold
 /// a positive total mass.
 MassPart combine_mass(const std::vector<MassPart>& parts);
+
+/// Principal axes of an inertia tensor, ordered and signed to stay close to the input
+/// frame (an already diagonal tensor gives the identity). Returns the rotation (its
+/// columns the axes) and the diagonal.
+std::pair<Eigen::Matrix3d, Eigen::Vector3d> principal_axes(const Eigen::Matrix3d& inertia);
 
 }  // namespace protean::sim

@@ -1,11 +1,10 @@
 #include "sim/world/contact_friction_solver.hpp"
 
+#include "sim/world/bullet_convert.hpp"
+
 namespace protean::sim {
 
 namespace {
-
-Eigen::Vector3d from_bt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-btVector3 to_bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 /// Removes every point of `manifold` but its deepest, which it returns.
 btManifoldPoint& keep_deepest_point(btPersistentManifold& manifold) {
