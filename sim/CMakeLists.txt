@@ -35,6 +35,7 @@ add_library(protean_sim
   robot/wheel_gains.cpp
   robot/wheel_motor.cpp
   bench/bare_loop.cpp
+  bench/rigid_body_robot.cpp
   bench/scenery.cpp
   engine/bullet_engine.cpp
   engine/footprint_world.cpp

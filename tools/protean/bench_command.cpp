@@ -16,6 +16,7 @@
 
 #include "render/image.hpp"
 #include "sim/bench/bare_loop.hpp"
+#include "sim/bench/rigid_body_robot.hpp"
 #include "sim/metrics/statistics.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/sensor/range_sensor.hpp"
@@ -32,8 +33,14 @@ namespace fs = std::filesystem;
 
 struct PipelineFigures {
   std::vector<double> bare_rtf, pipeline_rtf, ratio;
+  std::vector<double> bare_ms_per_sim_s, rigid_ms_per_sim_s, rigid_us_per_step, rigid_path_m, run_path_m;
   std::vector<sim::StepProfile> profiles;
 };
+
+/// The rate of the plain rigid-body robot the multibody model is measured against: the
+/// rate such a robot runs at (its light wheels on hinges want it), and the one issue 16's
+/// measurement of 7.6 us a step was made at.
+constexpr std::int64_t kRigidBodyRobotHz = 240;
 
 void bench_world(const BenchOptions& options, const std::string& world, const fs::path& out_dir) {
   std::vector<std::string> overrides = options.overrides;
@@ -54,13 +61,25 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
     run.out_dir = out_dir;
     run.profile = &profile;
     std::vector<sim::bench::WheelTorques> torques;
-    torques.reserve(static_cast<std::size_t>(options.duration_s * static_cast<double>(scenario.physics.physics_hz)) + 1);
-    run.on_frame = [&torques](const sim::Simulation& s, double) {
+    std::vector<sim::bench::WheelTargets> targets;
+    const auto frames = static_cast<std::size_t>(options.duration_s * static_cast<double>(scenario.physics.physics_hz)) + 1;
+    torques.reserve(frames);
+    targets.reserve(frames);
+    run.on_frame = [&torques, &targets](const sim::Simulation& s, double) {
       const auto& robot = s.bullet_world()->robot();
-      torques.push_back({robot.wheel(sim::WheelSide::left).torque_nm, robot.wheel(sim::WheelSide::right).torque_nm});
+      const auto& left = robot.wheel(sim::WheelSide::left);
+      const auto& right = robot.wheel(sim::WheelSide::right);
+      torques.push_back({left.torque_nm, right.torque_nm});
+      targets.push_back({left.target_radps, right.target_radps});
     };
     const sim::RunResult result = simulation.run(run);
     const auto bare = sim::bench::run_bare_loop(scenario, torques);
+    const auto rigid = sim::bench::run_rigid_body_robot(scenario, targets, scenario.physics.physics_hz, kRigidBodyRobotHz);
+    f.bare_ms_per_sim_s.push_back(bare.wall_time_s / bare.sim_time_s * 1e3);
+    f.rigid_ms_per_sim_s.push_back(rigid.ms_per_sim_s());
+    f.rigid_us_per_step.push_back(rigid.us_per_step());
+    f.rigid_path_m.push_back(rigid.path_m);
+    f.run_path_m.push_back(result.path_length_m);
     const controllers::Pose2 end = simulation.engine().pose();
     retraced = retraced && bare.final_x_m == end.x_m && bare.final_y_m == end.y_m;
     const double pipeline_rtf = result.sim_time_s / result.wall_time_s;
@@ -85,6 +104,18 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
                             *std::max_element(f.pipeline_rtf.begin(), f.pipeline_rtf.end());
   std::printf("  ratio b/a                %8.3f median of pairs, %.3f of the best times\n", median(f.ratio), best_ratio);
   std::printf("  (a) retraced (b)'s path exactly: %s\n", retraced ? "yes" : "NO (the comparison is off)");
+  // The model's own cost against the same robot in plain Bullet rigid bodies, per
+  // simulated second (the two step at different rates), measured in the same runs.
+  const double ours_ms = median(f.bare_ms_per_sim_s);
+  const double rigid_ms = median(f.rigid_ms_per_sim_s);
+  std::printf("  robot model, wall ms per simulated second (physics only, the same manoeuvres):\n");
+  const std::string ours = "(a) our multibody at " + std::to_string(scenario.physics.physics_hz) + " Hz";
+  const std::string theirs = "(r) plain rigid bodies at " + std::to_string(kRigidBodyRobotHz) + " Hz";
+  std::printf("    %-32s %7.3f  (%.2f us a step)\n", ours.c_str(), ours_ms,
+              ours_ms * 1e3 / static_cast<double>(scenario.physics.physics_hz));
+  std::printf("    %-32s %7.3f  (%.2f us a step; drove %.1f m where (b) drove %.1f m)\n", theirs.c_str(), rigid_ms,
+              median(f.rigid_us_per_step), median(f.rigid_path_m), median(f.run_path_m));
+  std::printf("    %-32s %7.3f  (below 1: ours costs less)\n", "ratio a/r", ours_ms / rigid_ms);
   std::printf("  where (b) goes, microseconds per physics step:\n");
   std::printf("    physics (PI + Bullet)  %8.2f\n", per_step_us(&sim::StepProfile::physics_s));
   std::printf("    sense (ray casts)      %8.2f\n", per_step_us(&sim::StepProfile::sense_s));
