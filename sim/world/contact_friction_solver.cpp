@@ -1,10 +1,19 @@
 #include "sim/world/contact_friction_solver.hpp"
 
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <algorithm>
+
 #include "sim/world/bullet_convert.hpp"
 
 namespace protean::sim {
 
 namespace {
+
+/// Below this sliding speed a caster's friction force falls linearly to zero (an
+/// explicit Coulomb force would flip sign every step about a standstill).
+constexpr double kCasterSlideMps = 0.01;
 
 /// Removes every point of `manifold` but its deepest, which it returns.
 btManifoldPoint& keep_deepest_point(btPersistentManifold& manifold) {
@@ -89,6 +98,7 @@ btScalar ContactFrictionSolver::solveGroupCacheFriendlySetup(btCollisionObject**
                                                              btTypedConstraint** constraints, int numConstraints,
                                                              const btContactSolverInfo& info,
                                                              btIDebugDraw* debugDrawer) {
+  caster_manifolds_.clear();
   for (int m = 0; m < numManifolds; ++m) {
     btPersistentManifold* manifold = manifolds[m];
     const btCollisionObject* a = manifold->getBody0();
@@ -101,7 +111,10 @@ btScalar ContactFrictionSolver::solveGroupCacheFriendlySetup(btCollisionObject**
       const RobotPart& rules = robot_parts_.at(part);
       if (manifold->getNumContacts() > 0) {
         if (rules.wheel) centre_wheel_contact(*manifold, part == a, *rules.wheel);
-        if (rules.caster) centre_caster_contact(*manifold, part == a, *rules.caster);
+        if (rules.caster) {
+          centre_caster_contact(*manifold, part == a, *rules.caster);
+          caster_manifolds_.push_back(manifold);
+        }
       }
       const double coefficient = rules.ground_coefficient;
       ColliderContact& seen = contacts_[part];
@@ -124,6 +137,97 @@ btScalar ContactFrictionSolver::solveGroupCacheFriendlySetup(btCollisionObject**
   }
   return btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(bodies, numBodies, manifolds, numManifolds,
                                                                    constraints, numConstraints, info, debugDrawer);
+}
+
+void ContactFrictionSolver::convertContacts(btPersistentManifold** manifolds, int numManifolds,
+                                            const btContactSolverInfo& info) {
+  if (caster_manifolds_.empty()) {
+    btMultiBodyConstraintSolver::convertContacts(manifolds, numManifolds, info);
+    return;
+  }
+  others_.clear();
+  for (int m = 0; m < numManifolds; ++m) {
+    if (std::find(caster_manifolds_.begin(), caster_manifolds_.end(), manifolds[m]) == caster_manifolds_.end()) {
+      others_.push_back(manifolds[m]);
+    }
+  }
+  btMultiBodyConstraintSolver::convertContacts(others_.data(), static_cast<int>(others_.size()), info);
+  for (btPersistentManifold* manifold : caster_manifolds_) {
+    // Bullet's write-back after the solve reads every normal row's friction rows: with
+    // none from the other contacts (only a caster on the ground) the caster keeps its own.
+    if (m_multiBodyFrictionContactConstraints.size() == 0) {
+      convertMultiBodyContact(manifold, info);
+      continue;
+    }
+    auto* object_a = const_cast<btCollisionObject*>(manifold->getBody0());
+    auto* object_b = const_cast<btCollisionObject*>(manifold->getBody1());
+    const btMultiBodyLinkCollider* fa = btMultiBodyLinkCollider::upcast(object_a);
+    const btMultiBodyLinkCollider* fb = btMultiBodyLinkCollider::upcast(object_b);
+    btMultiBody* body_a = fa != nullptr ? fa->m_multiBody : nullptr;
+    btMultiBody* body_b = fb != nullptr ? fb->m_multiBody : nullptr;
+    const int solver_a = body_a != nullptr ? -1 : getOrInitSolverBody(*object_a, info.m_timeStep);
+    const int solver_b = body_b != nullptr ? -1 : getOrInitSolverBody(*object_b, info.m_timeStep);
+    for (int i = 0; i < manifold->getNumContacts(); ++i) {
+      btManifoldPoint& point = manifold->getContactPoint(i);
+      if (point.getDistance() > manifold->getContactProcessingThreshold()) {
+        point.m_appliedImpulse = 0;  // as Bullet does: nothing to warm-start from
+        point.m_prevRHS = 0;
+        continue;
+      }
+      btMultiBodySolverConstraint& row = m_multiBodyNormalContactConstraints.expandNonInitializing();
+      row.m_orgConstraint = nullptr;
+      row.m_orgDofIndex = -1;
+      row.m_solverBodyIdA = solver_a;
+      row.m_solverBodyIdB = solver_b;
+      row.m_multiBodyA = body_a;
+      if (body_a != nullptr) row.m_linkA = fa->m_link;
+      row.m_multiBodyB = body_b;
+      if (body_b != nullptr) row.m_linkB = fb->m_link;
+      row.m_originalContactPoint = &point;
+      btScalar relaxation = 0;
+      setupMultiBodyContactConstraint(row, point.m_normalWorldOnB, point.m_appliedImpulse, point, info, relaxation, false);
+      // Only that write-back reads it: it copies the first pair's impulses into this
+      // point's lateral impulses, which nothing uses.
+      row.m_frictionIndex = 0;
+    }
+  }
+}
+
+void ContactFrictionSolver::apply_caster_friction(btDispatcher& dispatcher, double dt_s) {
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    const bool caster_is_a = b == ground_;
+    const btCollisionObject* part = caster_is_a ? a : (a == ground_ ? b : nullptr);
+    if (part == nullptr) continue;
+    const auto rules = robot_parts_.find(part);
+    if (rules == robot_parts_.end() || !rules->second.caster) continue;
+    const auto* collider = btMultiBodyLinkCollider::upcast(part);
+    if (collider == nullptr) continue;
+    btMultiBody& body = *collider->m_multiBody;
+    for (int i = 0; i < manifold->getNumContacts(); ++i) {
+      const btManifoldPoint& point = manifold->getContactPoint(i);
+      if (point.m_appliedImpulse <= 0.0) continue;
+      const btVector3& p_W = caster_is_a ? point.m_positionWorldOnA : point.m_positionWorldOnB;
+      const btVector3 up_W = point.m_normalWorldOnB * (caster_is_a ? 1.0 : -1.0);
+      // Casters are fixed to the chassis: the contact point moves with the base.
+      btVector3 v_W = body.getBaseVel() + body.getBaseOmega().cross(p_W - body.getBasePos());
+      v_W -= up_W * up_W.dot(v_W);
+      const double speed_mps = v_W.length();
+      if (speed_mps == 0.0) continue;
+      const double normal_n = point.m_appliedImpulse / dt_s;
+      const btVector3 force_W = v_W * (-point.m_combinedFriction * normal_n / std::max(speed_mps, kCasterSlideMps));
+      const btVector3 lever_W = p_W - part->getWorldTransform().getOrigin();
+      if (collider->m_link < 0) {
+        body.addBaseForce(force_W);
+        body.addBaseTorque(lever_W.cross(force_W));
+      } else {
+        body.addLinkForce(collider->m_link, force_W);
+        body.addLinkTorque(collider->m_link, lever_W.cross(force_W));
+      }
+    }
+  }
 }
 
 }  // namespace protean::sim

@@ -3,14 +3,17 @@
 // friction of a contact with the ground is the ground's coefficient at the contact
 // position (friction patches) times the robot part's coefficient. Wheels get separate
 // longitudinal and lateral coefficients through Bullet's anisotropic friction on their
-// colliders. It also notes, per step, which wheels touch the ground and whether any
-// robot body touches a real obstacle. No process-wide callbacks: one solver per world.
+// colliders. A caster's friction with the ground is a force applied before the step
+// instead of two solver rows (see convertContacts). It also notes, per step, which wheels
+// touch the ground and whether any robot body touches a real obstacle. No process-wide
+// callbacks: one solver per world.
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <btBulletCollisionCommon.h>
 
 #include <Eigen/Core>
 #include <optional>
+#include <vector>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -65,13 +68,28 @@ class ContactFrictionSolver final : public btMultiBodyConstraintSolver {
   bool robot_touches_obstacle() const { return robot_touches_obstacle_; }
   const FrictionMap& friction_map() const { return friction_; }
 
+  /// Applies each caster's ground friction for the coming step as a force (see
+  /// convertContacts): Coulomb friction of the last step's normal force against the
+  /// sliding velocity of the caster's contact point, viscous below kCasterSlideMps.
+  void apply_caster_friction(btDispatcher& dispatcher, double dt_s);
+
   btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies,
                                         btPersistentManifold** manifolds, int numManifolds,
                                         btTypedConstraint** constraints, int numConstraints,
                                         const btContactSolverInfo& info, btIDebugDraw* debugDrawer) override;
 
+ protected:
+  /// Bullet's rows, less a caster's two friction rows: its friction comes as a force
+  /// from apply_caster_friction instead. A caster slides on a coefficient of about 0.02,
+  /// so its friction is small and smooth, and the two rows it no longer needs are two of
+  /// the robot's nine (each costs a Jacobian solve to set up and a cone projection in
+  /// each iteration).
+  void convertContacts(btPersistentManifold** manifolds, int numManifolds, const btContactSolverInfo& info) override;
+
  private:
   FrictionMap friction_;
+  std::vector<btPersistentManifold*> caster_manifolds_;  ///< this step's caster-ground manifolds
+  std::vector<btPersistentManifold*> others_;            ///< scratch: the rest of them
   const btCollisionObject* ground_ = nullptr;
   std::unordered_set<const btCollisionObject*> obstacles_;
   std::unordered_map<const btCollisionObject*, RobotPart> robot_parts_;

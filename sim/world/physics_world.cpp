@@ -87,6 +87,7 @@ void PhysicsWorld::remove_scenery(btCollisionObject& object) {
 
 void PhysicsWorld::step() {
   solver_->begin_step();
+  solver_->apply_caster_friction(*dispatcher_, dt_s_);
   world_->stepSimulation(dt_s_, 0, dt_s_);
   ++steps_;
 }

@@ -2,7 +2,8 @@
 // wrote before the interface existed (tests/data/golden/, first written by commit d8e70ce
 // with `protean run worlds/paper_obstacles.yaml --duration 20 --no-render --set
 // metrics.compare_with_fto_free=false`; written again with it when each wheel and caster
-// got one centred ground contact and the paper's worlds 120 Hz). A change that moves
+// got one centred ground contact and the paper's worlds 120 Hz, and when casters lost their
+// friction rows for an explicit Coulomb force). A change that moves
 // Bullet's results on purpose writes them again with that command and says so in its
 // commit.
 #include <catch2/catch.hpp>

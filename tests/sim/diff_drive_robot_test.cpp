@@ -50,6 +50,43 @@ TEST_CASE("driving straight at 0.25 m/s on friction 0.8 holds speed and line", "
                           << end.x_m - start.x_m << " m: " << 1000.0 * std::abs(end.y_m - start.y_m) << " mm");
 }
 
+TEST_CASE("the caster drags with Coulomb friction: its coefficient times the load it carries", "[sim][robot]") {
+  // Driving straight at constant speed, the wheels' traction balances the caster's
+  // friction (rolling resistance is off), and with every force at ground level the
+  // caster carries the share of the weight the lever rule gives it.
+  auto traction_n = [](double caster_friction) {
+    sim::RobotWorld world(test::scenario_from("robot: {start: {position_m: [0.5, 1], yaw_deg: 0}, contact: {caster_friction: " +
+                                              std::to_string(caster_friction) + "}}"));
+    drive_limited(world, {0.25, 0.0}, 3.0);
+    double sum_nm = 0.0;
+    int n = 0;
+    test::drive(world, {0.25, 0.0}, 2.0, [&] {
+      sum_nm += world.robot().wheel(sim::WheelSide::left).torque_nm + world.robot().wheel(sim::WheelSide::right).torque_nm;
+      ++n;
+    });
+    return sum_nm / n / world.robot().description().wheel_radius_m;
+  };
+  sim::RobotWorld world(test::scenario_from(""));
+  const sim::RobotDescription& robot = world.robot().description();
+  double mass_kg = 0.0, moment_kgm = 0.0, caster_x_m = 0.0;
+  for (const auto& link : robot.links) {
+    const Eigen::Isometry3d X_C_L = &link == &robot.links.front() ? Eigen::Isometry3d::Identity() : link.X_CJ;
+    mass_kg += link.mass_kg;
+    moment_kgm += link.mass_kg * (X_C_L * link.X_LI).translation().x();
+    if (link.role == sim::LinkRole::caster) caster_x_m = (X_C_L * link.shapes.front().X_LS).translation().x();
+  }
+  const double axle_x_m = robot.links[robot.left_wheel].X_CJ.translation().x();
+  const double caster_load_n = mass_kg * 9.81 * (moment_kgm / mass_kg - axle_x_m) / (caster_x_m - axle_x_m);
+  const double ground_friction = 0.8;
+  const double low = traction_n(0.02);
+  const double high = traction_n(0.3);
+  CHECK_THAT(high - low, WithinRel((0.3 - 0.02) * ground_friction * caster_load_n, 0.03));
+  CHECK_THAT(low, WithinRel(0.02 * ground_friction * caster_load_n, 0.1));
+  WARN("caster load " << caster_load_n << " N; traction at caster friction 0.02: " << low << " N, at 0.3: " << high
+                      << " N (Coulomb: " << 0.02 * ground_friction * caster_load_n << " and "
+                      << 0.3 * ground_friction * caster_load_n << ")");
+}
+
 TEST_CASE("turning in place and on an arc follows the commanded yaw rate", "[sim][robot]") {
   // A turn on the spot pivots about the middle of the axle, 0.06 m ahead of the chassis
   // centre (patrol_bot's URDF): that point stays put, the centre circles round it.
