@@ -17,22 +17,35 @@ std::optional<Eigen::Vector2d> predict(const Track& track, std::size_t k, int le
   return predict_from(p[k], p[k - w], p[k - 2 * w], track.dt_s, lead_steps, predictor);
 }
 
+Extrapolation::Extrapolation(const Eigen::Vector2d& p_k, const Eigen::Vector2d& p_k_w, const Eigen::Vector2d& p_k_2w,
+                             double dt_s, Predictor predictor)
+    : p_k_(p_k), dt_s_(dt_s) {
+  const double window_s = static_cast<double>(kEstimationWindow) * dt_s;
+  v_ = (p_k - p_k_w) / window_s;
+  if (predictor == Predictor::constant_velocity) return;
+  const Eigen::Vector2d v_before = (p_k_w - p_k_2w) / window_s;
+  speed_ = v_.norm();
+  if (speed_ < 1e-6 || v_before.norm() < 1e-6) return;
+  const double heading = std::atan2(v_.y(), v_.x());
+  rate_ = controllers::wrap_angle(heading - std::atan2(v_before.y(), v_before.x())) / window_s;
+  if (std::abs(rate_) < 1e-9) return;
+  // The window's velocity is its chord's: start the arc half a window back in heading.
+  arc_ = true;
+  h0_ = heading + 0.5 * rate_ * window_s;
+  sin_h0_ = std::sin(h0_);
+  cos_h0_ = std::cos(h0_);
+}
+
+Eigen::Vector2d Extrapolation::at(int lead_steps) const {
+  const double lead_s = lead_steps * dt_s_;
+  if (!arc_) return p_k_ + v_ * lead_s;
+  const double h1 = h0_ + rate_ * lead_s;
+  return p_k_ + (speed_ / rate_) * Eigen::Vector2d(std::sin(h1) - sin_h0_, cos_h0_ - std::cos(h1));
+}
+
 Eigen::Vector2d predict_from(const Eigen::Vector2d& p_k, const Eigen::Vector2d& p_k_w, const Eigen::Vector2d& p_k_2w,
                              double dt_s, int lead_steps, Predictor predictor) {
-  const double window_s = static_cast<double>(kEstimationWindow) * dt_s;
-  const Eigen::Vector2d v = (p_k - p_k_w) / window_s;
-  const double lead_s = lead_steps * dt_s;
-  if (predictor == Predictor::constant_velocity) return p_k + v * lead_s;
-  const Eigen::Vector2d v_before = (p_k_w - p_k_2w) / window_s;
-  const double speed = v.norm();
-  if (speed < 1e-6 || v_before.norm() < 1e-6) return p_k + v * lead_s;
-  const double heading = std::atan2(v.y(), v.x());
-  const double rate = controllers::wrap_angle(heading - std::atan2(v_before.y(), v_before.x())) / window_s;
-  if (std::abs(rate) < 1e-9) return p_k + v * lead_s;
-  // The window's velocity is its chord's: start the arc half a window back in heading.
-  const double h0 = heading + 0.5 * rate * window_s;
-  const double h1 = h0 + rate * lead_s;
-  return p_k + (speed / rate) * Eigen::Vector2d(std::sin(h1) - std::sin(h0), std::cos(h0) - std::cos(h1));
+  return Extrapolation(p_k, p_k_w, p_k_2w, dt_s, predictor).at(lead_steps);
 }
 
 std::vector<double> prediction_errors(const Track& track, int lead_steps, Predictor predictor) {

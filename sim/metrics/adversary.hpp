@@ -30,7 +30,24 @@ inline constexpr int kEstimationWindow = 5;
 /// Where `predictor`, seeing samples up to `k`, expects the robot `lead_steps` later.
 std::optional<Eigen::Vector2d> predict(const Track& track, std::size_t k, int lead_steps, Predictor predictor);
 
-/// The same from the three samples it uses: at k, k - w and k - 2w (w = kEstimationWindow).
+/// What `predictor` reads from the three samples it uses (at k, k - w and k - 2w, w =
+/// kEstimationWindow), estimated once, to extrapolate to any lead.
+class Extrapolation {
+ public:
+  Extrapolation(const Eigen::Vector2d& p_k, const Eigen::Vector2d& p_k_w, const Eigen::Vector2d& p_k_2w, double dt_s,
+                Predictor predictor);
+  /// Where the robot is expected `lead_steps` samples after k.
+  Eigen::Vector2d at(int lead_steps) const;
+
+ private:
+  Eigen::Vector2d p_k_;
+  Eigen::Vector2d v_;
+  double dt_s_;
+  bool arc_ = false;  ///< on an arc (else straight on at v_)
+  double speed_ = 0.0, rate_ = 0.0, h0_ = 0.0, sin_h0_ = 0.0, cos_h0_ = 0.0;
+};
+
+/// The same for one lead.
 Eigen::Vector2d predict_from(const Eigen::Vector2d& p_k, const Eigen::Vector2d& p_k_w, const Eigen::Vector2d& p_k_2w,
                              double dt_s, int lead_steps, Predictor predictor);
 

@@ -100,9 +100,9 @@ void AdversaryObserver::observe(const Eigen::Vector2d& position_m) {
     for (int p = 0; p < 2; ++p) {
       ++tries_[p];
       bool hit = true;
+      const Extrapolation guess(at(k), at(k - w), at(k - 2 * w), dt, predictors[p]);
       for (int j = 1; j <= settings_.aim_steps && hit; ++j) {
-        hit = (predict_from(at(k), at(k - w), at(k - 2 * w), dt, j, predictors[p]) - at(k + j)).norm() <
-              settings_.hit_radius_m;
+        hit = (guess.at(j) - at(k + j)).norm() < settings_.hit_radius_m;
       }
       solutions_[p] += hit;
     }
