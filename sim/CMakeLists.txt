@@ -28,6 +28,7 @@ add_library(protean_sim
   metrics/statistics.cpp
   robot/collision_shape.cpp
   robot/diff_drive_robot.cpp
+  robot/link_friction.cpp
   robot/mass_properties.cpp
   robot/mesh_uri.cpp
   robot/motor_design.cpp

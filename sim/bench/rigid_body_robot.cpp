@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "sim/robot/collision_shape.hpp"
+#include "sim/robot/link_friction.hpp"
 #include "sim/robot/mass_properties.hpp"
 #include "sim/robot/robot_description.hpp"
 #include "sim/robot/wheel_gains.hpp"
@@ -21,8 +22,6 @@
 namespace protean::sim::bench {
 
 namespace {
-
-constexpr double kChassisFriction = 0.5;  // as the multibody robot's chassis
 
 /// A Bullet world of plain rigid bodies and everything its objects point into.
 struct RigidWorld {
@@ -59,7 +58,7 @@ void add_scenery(RigidWorld& w, const Scenario& scenario) {
     auto object = std::make_unique<btCollisionObject>();
     object->setCollisionShape(w.obstacle_shapes.back().shape.get());
     object->setWorldTransform(w.obstacle_shapes.back().transform);
-    object->setFriction(0.5);
+    object->setFriction(kObstacleFriction);
     w.world.addCollisionObject(object.get(), kGroupObstacle, kMaskObstacle);
     w.scenery.push_back(std::move(object));
   }
@@ -131,28 +130,7 @@ RigidBodyRobotResult run_rigid_body_robot(const Scenario& scenario, const std::v
     body->setWorldTransform(to_bt(X_W_C * X_C_L * X_LB[i]));
     body->setActivationState(DISABLE_DEACTIVATION);
     body->setRestitution(0.0);
-    switch (link.role) {
-      case LinkRole::left_wheel:
-      case LinkRole::right_wheel: {
-        const Eigen::Vector3d axle_B = X_LB[i].linear().transpose() * link.axis_L;
-        Eigen::Vector3d factors;
-        for (int k = 0; k < 3; ++k) {
-          factors[k] = std::abs(axle_B[k]) > 0.999 ? config.contact.wheel_lateral_friction
-                                                   : config.contact.wheel_longitudinal_friction;
-        }
-        body->setFriction(1.0);
-        body->setAnisotropicFriction(to_bt(factors), btCollisionObject::CF_ANISOTROPIC_FRICTION);
-        body->setRollingFriction(config.contact.wheel_rolling_friction);
-        break;
-      }
-      case LinkRole::caster:
-        body->setFriction(config.contact.caster_friction);
-        break;
-      case LinkRole::chassis:
-      case LinkRole::other:
-        body->setFriction(kChassisFriction);
-        break;
-    }
+    set_link_friction(*body, link, X_LB[i], config);
     w.world.addRigidBody(body.get(), kGroupRobot, kMaskRobot);
     w.bodies.push_back(std::move(body));
   }
@@ -185,11 +163,11 @@ RigidBodyRobotResult run_rigid_body_robot(const Scenario& scenario, const std::v
   const MotorGains gains = design_wheel_gains(robot, config, dt_s);
   std::array<WheelMotor, 2> motors{WheelMotor(wheel_motor_config(robot, gains)), WheelMotor(wheel_motor_config(robot, gains))};
   const std::array<int, 2> wheel_index{robot.left_wheel, robot.right_wheel};
-  std::array<Eigen::Vector3d, 2> forward_axle_C;  // the wheel's axis that turns it forward, in C
+  std::array<btVector3, 2> forward_axle_B0;  // the wheel's axis that turns it forward, in the chassis body frame
   for (int side = 0; side < 2; ++side) {
     const LinkDescription& link = robot.links[wheel_index[side]];
     const Eigen::Vector3d axis_C = link.X_CJ.linear() * link.axis_L;
-    forward_axle_C[side] = axis_C.y() >= 0 ? axis_C : Eigen::Vector3d(-axis_C);
+    forward_axle_B0[side] = to_bt(Eigen::Vector3d(X_B0_C.linear() * (axis_C.y() >= 0 ? axis_C : Eigen::Vector3d(-axis_C))));
   }
 
   RigidBodyRobotResult result;
@@ -210,7 +188,7 @@ RigidBodyRobotResult run_rigid_body_robot(const Scenario& scenario, const std::v
     const btMatrix3x3& R_W_B0 = chassis.getWorldTransform().getBasis();
     for (int side = 0; side < 2; ++side) {
       btRigidBody& wheel = *w.bodies[static_cast<std::size_t>(wheel_index[side])];
-      const btVector3 axle_W = R_W_B0 * to_bt(Eigen::Vector3d(X_B0_C.linear() * forward_axle_C[side]));
+      const btVector3 axle_W = R_W_B0 * forward_axle_B0[side];
       const double speed_radps = (wheel.getAngularVelocity() - chassis.getAngularVelocity()).dot(axle_W);
       const btVector3 torque_W = axle_W * motors[side].torque(speed_radps, dt_s);
       wheel.applyTorque(torque_W);

@@ -2,8 +2,9 @@
 // The yardstick for the robot model's cost: the scenario's robot built the way a user
 // writes it in plain Bullet, from rigid bodies and typed constraints. A chassis
 // btRigidBody, each wheel a btRigidBody on a btHingeConstraint driven by a torque (and
-// its reaction on the chassis), a ball caster on a btPoint2PointConstraint (any other
-// caster on a btFixedConstraint), Bullet's btSequentialImpulseConstraintSolver with the
+// its reaction on the chassis), each caster a ball on a btPoint2PointConstraint (a skid
+// becomes a ball where it touches the ground), any other link on a btFixedConstraint,
+// Bullet's btSequentialImpulseConstraintSolver with the
 // scenario's iterations and two friction directions, the ground plane and the
 // scenario's obstacles, double precision like ours. Same shapes, masses, inertias,
 // friction coefficients and wheel-loop gains (designed for its own rate) as the

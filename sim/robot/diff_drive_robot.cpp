@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <limits>
 
-#include "sim/scenario/scenario_error.hpp"
 #include "sim/robot/collision_shape.hpp"
+#include "sim/robot/link_friction.hpp"
 #include "sim/robot/mass_properties.hpp"
 #include "sim/robot/wheel_gains.hpp"
 #include "sim/world/bullet_convert.hpp"
@@ -19,7 +19,6 @@ namespace protean::sim {
 
 namespace {
 
-constexpr double kChassisFriction = 0.5;  ///< chassis against anything
 constexpr double kMaxBodyRateRadps = 30.0;  ///< a chassis turning faster is a blow-up
 
 }  // namespace
@@ -97,44 +96,23 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
     centre.centre_B = frames_[i].X_LB.inverse() * shape_centre_L;
     switch (link.role) {
       case LinkRole::left_wheel:
-      case LinkRole::right_wheel: {
-        // Bullet scales each friction direction by the collider's anisotropic factors
-        // (in its own frame): the axle axis gets the lateral factor, the two axes of
-        // the rolling plane the longitudinal one.
-        const Eigen::Vector3d axle_B = frames_[i].X_LB.linear().transpose() * link.axis_L;
-        Eigen::Vector3d factors;
-        for (int k = 0; k < 3; ++k) {
-          if (std::abs(axle_B[k]) > 0.999) {
-            factors[k] = config.contact.wheel_lateral_friction;
-          } else if (std::abs(axle_B[k]) < 1e-3) {
-            factors[k] = config.contact.wheel_longitudinal_friction;
-          } else {
-            throw scenario::ScenarioError({config.urdf_file, 0, 0}, "robot.urdf",
-                                          "wheel axles along a principal axis of the wheel's inertia",
-                                          "link '" + link.name + "'");
-          }
-        }
-        centre.axis_B = axle_B.normalized();
+      case LinkRole::right_wheel:
+        centre.axis_B = (frames_[i].X_LB.linear().transpose() * link.axis_L).normalized();
         centre.radius_m = description_.wheel_radius_m;
         part.wheel = centre;
-        collider->setFriction(1.0);
-        collider->setAnisotropicFriction(to_bt(factors), btCollisionObject::CF_ANISOTROPIC_FRICTION);
-        collider->setRollingFriction(config.contact.wheel_rolling_friction);
         break;
-      }
       case LinkRole::caster:
         part.ground_coefficient = config.contact.caster_friction;
         // The robot's lateral axis (y of the chassis frame) in the caster's collider frame.
         centre.axis_B = (frames_[i].X_LB.linear().transpose() * link.X_CJ.linear().transpose() * Eigen::Vector3d::UnitY())
                             .normalized();
         part.caster = centre;
-        collider->setFriction(config.contact.caster_friction);
         break;
       case LinkRole::chassis:
       case LinkRole::other:
-        collider->setFriction(kChassisFriction);
         break;
     }
+    set_link_friction(*collider, link, frames_[i].X_LB, config);
     world_.bullet().addCollisionObject(collider.get(), kGroupRobot, kMaskRobot);
     contacts.add_robot_part(collider.get(), part);
     if (i == 0) {

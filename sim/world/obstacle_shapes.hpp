@@ -29,4 +29,8 @@ ObstacleShape build_obstacle_shape(const ObstacleConfig& config, std::size_t ind
 /// Collision margin of hull and mesh shapes (m): small, so rays see the true surface.
 inline constexpr double kObstacleMarginM = 0.001;
 
+/// Coulomb coefficient of every obstacle's surface (against a robot part: Bullet
+/// multiplies the two).
+inline constexpr double kObstacleFriction = 0.5;
+
 }  // namespace protean::sim

@@ -4,10 +4,6 @@
 
 namespace protean::sim {
 
-namespace {
-constexpr double kObstacleFriction = 0.5;
-}
-
 PhysicsWorld::PhysicsWorld(const PhysicsConfig& physics, const GroundConfig& ground,
                            const std::vector<ObstacleConfig>& obstacles)
     : dt_s_(1.0 / static_cast<double>(physics.physics_hz)),
