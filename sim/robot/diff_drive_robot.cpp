@@ -29,15 +29,41 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
       gains_(design_wheel_gains(description_, config, world.dt_s())),
       motors_{WheelMotor(wheel_motor_config(description_, gains_)), WheelMotor(wheel_motor_config(description_, gains_))} {
   const auto& links = description_.links;
-  const int link_count = static_cast<int>(links.size()) - 1;
+  // The multibody: its base is the chassis with every link fixed to it (the casters)
+  // merged in, one rigid body (a fixed joint is rigid anyway, and each link of the
+  // multibody costs the articulated-body pass and every contact row's Jacobian solve);
+  // its links are the jointed ones (the wheels). Each Bullet body's frame is its centre
+  // of mass and principal axes.
   frames_.resize(links.size());
+  std::vector<MassPart> base_parts;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (i != 0 && links[i].revolute) continue;
+    const Eigen::Isometry3d X_CL = i == 0 ? Eigen::Isometry3d::Identity() : links[i].X_CJ;
+    const Eigen::Matrix3d R_CI = X_CL.linear() * links[i].X_LI.linear();
+    base_parts.push_back({links[i].mass_kg, X_CL * links[i].X_LI.translation(), R_CI * links[i].inertia_I * R_CI.transpose()});
+  }
+  const MassPart base = combine_mass(base_parts);
+  const auto [R_C_B0, base_diagonal] = principal_axes(base.inertia);
+  Eigen::Isometry3d X_C_B0 = Eigen::Isometry3d::Identity();
+  X_C_B0.linear() = R_C_B0;
+  X_C_B0.translation() = base.com_m;
+  std::vector<int> collider_links{0};  // the first link of each collider (the chassis, then each jointed link)
   std::vector<Eigen::Vector3d> inertia_diagonal(links.size());
   for (std::size_t i = 0; i < links.size(); ++i) {
+    LinkFrames& f = frames_[i];
+    if (i == 0 || !links[i].revolute) {
+      f.X_LB = (i == 0 ? Eigen::Isometry3d::Identity() : links[i].X_CJ.inverse()) * X_C_B0;
+      continue;
+    }
     const auto [R, diagonal] = principal_axes(links[i].inertia_I);
-    frames_[i].X_LB = links[i].X_LI;
-    frames_[i].X_LB.linear() = links[i].X_LI.linear() * R;
+    f.X_LB = links[i].X_LI;
+    f.X_LB.linear() = links[i].X_LI.linear() * R;
     inertia_diagonal[i] = diagonal;
+    f.collider = static_cast<int>(collider_links.size());
+    f.bullet_link = f.collider - 1;
+    collider_links.push_back(static_cast<int>(i));
   }
+  const int link_count = static_cast<int>(collider_links.size()) - 1;
 
   // Start pose: the chassis frame over the start point, lowered until its lowest point
   // is 0.5 mm above the ground.
@@ -46,26 +72,22 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
   X_W_C.translation() = Eigen::Vector3d(config.start_position_m.x(), config.start_position_m.y(),
                                         -lowest_point_z(description_) + 0.0005);
   X_W_C.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Isometry3d X_W_B0 = X_W_C * frames_[0].X_LB;
+  const Eigen::Isometry3d X_W_B0 = X_W_C * X_C_B0;
 
-  body_ = std::make_unique<btMultiBody>(link_count, links[0].mass_kg, to_bt(inertia_diagonal[0]), false, false);
+  body_ = std::make_unique<btMultiBody>(link_count, base.mass_kg, to_bt(base_diagonal), false, false);
   body_->setBaseWorldTransform(to_bt(X_W_B0));
-  const Eigen::Isometry3d X_B0_C = frames_[0].X_LB.inverse();
-  for (int i = 1; i <= link_count; ++i) {
-    const auto& link = links[i];
-    LinkFrames& f = frames_[i];
+  const Eigen::Isometry3d X_B0_C = X_C_B0.inverse();
+  for (int b = 1; b <= link_count; ++b) {
+    const auto& link = links[static_cast<std::size_t>(collider_links[static_cast<std::size_t>(b)])];
+    LinkFrames& f = frames_[static_cast<std::size_t>(collider_links[static_cast<std::size_t>(b)])];
     const Eigen::Matrix3d R_B0Bi = X_B0_C.linear() * link.X_CJ.linear() * f.X_LB.linear();
     f.pivot_in_parent_B = X_B0_C * link.X_CJ.translation();
     f.pivot_to_com_B = f.X_LB.linear().transpose() * f.X_LB.translation();
     const btQuaternion rot_parent_to_this = to_bt_quaternion(R_B0Bi.transpose());
-    if (link.revolute) {
-      const Eigen::Vector3d axis_B = f.X_LB.linear().transpose() * link.axis_L;
-      body_->setupRevolute(i - 1, link.mass_kg, to_bt(inertia_diagonal[i]), -1, rot_parent_to_this, to_bt(axis_B),
-                           to_bt(f.pivot_in_parent_B), to_bt(f.pivot_to_com_B), true);
-    } else {
-      body_->setupFixed(i - 1, link.mass_kg, to_bt(inertia_diagonal[i]), -1, rot_parent_to_this,
-                        to_bt(f.pivot_in_parent_B), to_bt(f.pivot_to_com_B));
-    }
+    const Eigen::Vector3d axis_B = f.X_LB.linear().transpose() * link.axis_L;
+    const auto& diagonal = inertia_diagonal[static_cast<std::size_t>(collider_links[static_cast<std::size_t>(b)])];
+    body_->setupRevolute(b - 1, link.mass_kg, to_bt(diagonal), -1, rot_parent_to_this, to_bt(axis_B),
+                         to_bt(f.pivot_in_parent_B), to_bt(f.pivot_to_com_B), true);
   }
   body_->setLinearDamping(0.0);
   body_->setAngularDamping(0.0);
@@ -73,38 +95,34 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
   body_->setUseGyroTerm(true);
   body_->finalizeMultiDof();
 
-  // Colliders: each link's shapes in a compound placed in its Bullet frame.
+  // Colliders, one per Bullet body: the shapes of each link it carries in a compound
+  // placed in its Bullet frame, each child with its link's contact rules.
   ContactFrictionSolver& contacts = world_.contacts();
-  for (int i = 0; i <= link_count; ++i) {
+  std::vector<std::vector<RobotPart>> children(collider_links.size());
+  std::vector<std::unique_ptr<btCompoundShape>> compounds(collider_links.size());
+  for (auto& compound : compounds) compound = std::make_unique<btCompoundShape>();
+  for (std::size_t i = 0; i < links.size(); ++i) {
     const auto& link = links[i];
-    auto compound = std::make_unique<btCompoundShape>();
-    for (const auto& shape : link.shapes) {
-      shapes_.push_back(make_collision_shape(shape));
-      compound->addChildShape(to_bt(frames_[i].X_LB.inverse() * shape.X_LS), shapes_.back().get());
-    }
-    auto collider = std::make_unique<btMultiBodyLinkCollider>(body_.get(), i - 1);
-    collider->setCollisionShape(compound.get());
-    shapes_.push_back(std::move(compound));
-    collider->setRestitution(0.0);
-    collider->setActivationState(DISABLE_DEACTIVATION);
+    const LinkFrames& f = frames_[i];
     RobotPart part;
+    part.link = static_cast<int>(i);
     // Where the link's ground contact belongs: the centre of its first collision shape
     // (a wheel's tread, a caster's ball or skid), in the collider's frame.
     const Eigen::Vector3d shape_centre_L =
         link.shapes.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(link.shapes.front().X_LS.translation());
     ContactCentre centre;
-    centre.centre_B = frames_[i].X_LB.inverse() * shape_centre_L;
+    centre.centre_B = f.X_LB.inverse() * shape_centre_L;
     switch (link.role) {
       case LinkRole::left_wheel:
       case LinkRole::right_wheel:
-        centre.axis_B = (frames_[i].X_LB.linear().transpose() * link.axis_L).normalized();
+        centre.axis_B = (f.X_LB.linear().transpose() * link.axis_L).normalized();
         centre.radius_m = description_.wheel_radius_m;
         part.wheel = centre;
         break;
       case LinkRole::caster:
         part.ground_coefficient = config.contact.caster_friction;
-        // The robot's lateral axis (y of the chassis frame) in the caster's collider frame.
-        centre.axis_B = (frames_[i].X_LB.linear().transpose() * link.X_CJ.linear().transpose() * Eigen::Vector3d::UnitY())
+        // The robot's lateral axis (y of the chassis frame) in the collider's frame.
+        centre.axis_B = (f.X_LB.linear().transpose() * link.X_CJ.linear().transpose() * Eigen::Vector3d::UnitY())
                             .normalized();
         part.caster = centre;
         break;
@@ -112,13 +130,31 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
       case LinkRole::other:
         break;
     }
-    set_link_friction(*collider, link, frames_[i].X_LB, config);
+    const std::size_t c = static_cast<std::size_t>(f.collider);
+    if (link_friction(link, config) != link_friction(links[static_cast<std::size_t>(collider_links[c])], config)) {
+      part.own_friction = link_friction(link, config);
+    }
+    for (const auto& shape : link.shapes) {
+      shapes_.push_back(make_collision_shape(shape));
+      compounds[c]->addChildShape(to_bt(f.X_LB.inverse() * shape.X_LS), shapes_.back().get());
+      children[c].push_back(part);
+    }
+  }
+  for (std::size_t c = 0; c < collider_links.size(); ++c) {
+    const int first = collider_links[c];
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(body_.get(), static_cast<int>(c) - 1);
+    collider->setCollisionShape(compounds[c].get());
+    shapes_.push_back(std::move(compounds[c]));
+    collider->setRestitution(0.0);
+    collider->setActivationState(DISABLE_DEACTIVATION);
+    set_link_friction(*collider, links[static_cast<std::size_t>(first)], frames_[static_cast<std::size_t>(first)].X_LB,
+                      config);
     world_.bullet().addCollisionObject(collider.get(), kGroupRobot, kMaskRobot);
-    contacts.add_robot_part(collider.get(), part);
-    if (i == 0) {
+    contacts.add_robot_collider(collider.get(), std::move(children[c]));
+    if (c == 0) {
       body_->setBaseCollider(collider.get());
     } else {
-      body_->getLink(i - 1).m_collider = collider.get();
+      body_->getLink(static_cast<int>(c) - 1).m_collider = collider.get();
     }
     colliders_.push_back(std::move(collider));
   }
@@ -138,7 +174,7 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
 DiffDriveRobot::~DiffDriveRobot() {
   world_.bullet().removeMultiBody(body_.get());
   for (auto& collider : colliders_) {
-    world_.contacts().forget_robot_part(collider.get());
+    world_.contacts().forget_robot_collider(collider.get());
     world_.bullet().removeCollisionObject(collider.get());
   }
 }
@@ -148,14 +184,16 @@ void DiffDriveRobot::set_wheel_targets(const controllers::WheelSpeeds& targets) 
   motors_[1].set_target(targets.right_radps);
 }
 
-double DiffDriveRobot::joint_speed(int link_index) const { return body_->getJointVel(link_index - 1); }
+double DiffDriveRobot::joint_speed(int link_index) const {
+  return body_->getJointVel(frames_[static_cast<std::size_t>(link_index)].bullet_link);
+}
 
 void DiffDriveRobot::apply_motor_torques(double dt_s) {
   const std::array<int, 2> index{description_.left_wheel, description_.right_wheel};
   for (int side = 0; side < 2; ++side) {
     const double speed = spin_sign_[side] * joint_speed(index[side]);
     const double torque = motors_[side].torque(speed, dt_s);
-    body_->addJointTorque(index[side] - 1, spin_sign_[side] * torque);
+    body_->addJointTorque(frames_[static_cast<std::size_t>(index[side])].bullet_link, spin_sign_[side] * torque);
     wheels_[side].torque_nm = torque;
     wheels_[side].target_radps = motors_[side].target_radps();
   }
@@ -167,7 +205,7 @@ void DiffDriveRobot::apply_wheel_torques(double left_nm, double right_nm) {
   const double limit = description_.torque_limit_nm;
   for (int side = 0; side < 2; ++side) {
     const double torque = std::clamp(request[side], -limit, limit);
-    body_->addJointTorque(index[side] - 1, spin_sign_[side] * torque);
+    body_->addJointTorque(frames_[static_cast<std::size_t>(index[side])].bullet_link, spin_sign_[side] * torque);
     wheels_[side].torque_nm = torque;
   }
 }
@@ -180,7 +218,8 @@ std::optional<WheelSide> DiffDriveRobot::runaway_wheel(double window_s) const {
 }
 
 Eigen::Isometry3d DiffDriveRobot::link_transform(int link_index) const {
-  return from_bt(colliders_[link_index]->getWorldTransform()) * frames_[link_index].X_LB.inverse();
+  const LinkFrames& f = frames_[static_cast<std::size_t>(link_index)];
+  return from_bt(colliders_[static_cast<std::size_t>(f.collider)]->getWorldTransform()) * f.X_LB.inverse();
 }
 
 Eigen::Isometry3d DiffDriveRobot::chassis_transform() const { return link_transform(0); }
@@ -226,16 +265,18 @@ void DiffDriveRobot::update_after_step() {
 }
 
 const ColliderContact& DiffDriveRobot::ground_contact(int link_index) const {
-  return world_.contacts().contact_of(colliders_[link_index].get());
+  const LinkFrames& f = frames_[static_cast<std::size_t>(link_index)];
+  return world_.contacts().contact_of(colliders_[static_cast<std::size_t>(f.collider)].get(), link_index);
 }
 
 double DiffDriveRobot::joint_offset_error_m() const {
   const Eigen::Isometry3d X_W_B0 = from_bt(colliders_[0]->getWorldTransform());
   double worst = 0.0;
-  for (std::size_t i = 1; i < colliders_.size(); ++i) {
-    const Eigen::Isometry3d X_W_Bi = from_bt(colliders_[i]->getWorldTransform());
-    const Eigen::Vector3d from_parent = X_W_B0 * frames_[i].pivot_in_parent_B;
-    const Eigen::Vector3d from_child = X_W_Bi * Eigen::Vector3d(-frames_[i].pivot_to_com_B);
+  for (const LinkFrames& f : frames_) {
+    if (f.bullet_link < 0) continue;  // part of the base
+    const Eigen::Isometry3d X_W_Bi = from_bt(colliders_[static_cast<std::size_t>(f.collider)]->getWorldTransform());
+    const Eigen::Vector3d from_parent = X_W_B0 * f.pivot_in_parent_B;
+    const Eigen::Vector3d from_child = X_W_Bi * Eigen::Vector3d(-f.pivot_to_com_B);
     worst = std::max(worst, (from_parent - from_child).norm());
   }
   return worst;
@@ -253,13 +294,13 @@ bool DiffDriveRobot::state_is_invalid(double max_speed_mps, std::string* what) c
   // Bullet clamps joint speeds at the multibody's max coordinate velocity: a joint held
   // there is running away, whatever the motor asked.
   const double clamp_radps = 0.99 * body_->getMaxCoordinateVelocity();
-  for (int j = 0; j < body_->getNumLinks(); ++j) {
-    if (!description_.links[j + 1].revolute) continue;  // fixed joints have no speed
-    const double speed = body_->getJointVel(j);
+  for (std::size_t i = 0; i < frames_.size(); ++i) {
+    if (frames_[i].bullet_link < 0) continue;  // part of the base: no joint speed
+    const double speed = body_->getJointVel(frames_[i].bullet_link);
     if (!std::isfinite(speed)) return report("non-finite joint speed");
     if (std::abs(speed) >= clamp_radps) {
-      return report("joint '" + description_.links[j + 1].joint_name + "' running away at " +
-                    std::to_string(speed) + " rad/s");
+      return report("joint '" + description_.links[i].joint_name + "' running away at " + std::to_string(speed) +
+                    " rad/s");
     }
   }
   if (w.norm() > kMaxBodyRateRadps) return report("chassis spinning at " + std::to_string(w.norm()) + " rad/s");

@@ -1,7 +1,8 @@
 #pragma once
 // The robot in the Bullet world: a btMultiBody built from its RobotDescription (reduced
-// coordinates, so joints cannot drift apart), moved only by the wheel motors' torques
-// (applied to the wheel joints, reaction on the chassis) and by contact forces.
+// coordinates, so joints cannot drift apart; links fixed to the chassis, its casters,
+// are part of its base), moved only by the wheel motors' torques (applied to the wheel
+// joints, reaction on the chassis) and by contact forces.
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
@@ -65,10 +66,14 @@ class DiffDriveRobot {
   std::optional<WheelSide> runaway_wheel(double window_s) const;
 
  private:
+  /// Where a description link is in the multibody: a jointed link (a wheel) is a Bullet
+  /// link with its own collider; a link fixed to the chassis is part of the base.
   struct LinkFrames {
-    Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();  ///< Bullet (COM, principal) frame in link frame
-    Eigen::Vector3d pivot_in_parent_B{0, 0, 0};
-    Eigen::Vector3d pivot_to_com_B{0, 0, 0};
+    Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();  ///< its Bullet body's (COM, principal) frame in link frame
+    int collider = 0;     ///< index into colliders_ (0: the base's)
+    int bullet_link = -1; ///< Bullet link index; -1: part of the base
+    Eigen::Vector3d pivot_in_parent_B{0, 0, 0};  ///< jointed links only
+    Eigen::Vector3d pivot_to_com_B{0, 0, 0};     ///< jointed links only
   };
 
   double joint_speed(int link_index) const;
@@ -76,7 +81,7 @@ class DiffDriveRobot {
 
   PhysicsWorld& world_;
   RobotDescription description_;
-  std::vector<LinkFrames> frames_;
+  std::vector<LinkFrames> frames_;  ///< description order
   std::unique_ptr<btMultiBody> body_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;

@@ -7,6 +7,20 @@
 
 namespace protean::sim {
 
+double link_friction(const LinkDescription& link, const RobotConfig& config) {
+  switch (link.role) {
+    case LinkRole::left_wheel:
+    case LinkRole::right_wheel:
+      return 1.0;
+    case LinkRole::caster:
+      return config.contact.caster_friction;
+    case LinkRole::chassis:
+    case LinkRole::other:
+      break;
+  }
+  return kChassisFriction;
+}
+
 void set_link_friction(btCollisionObject& collider, const LinkDescription& link, const Eigen::Isometry3d& X_LB,
                        const RobotConfig& config) {
   switch (link.role) {
@@ -28,17 +42,15 @@ void set_link_friction(btCollisionObject& collider, const LinkDescription& link,
                                         "link '" + link.name + "'");
         }
       }
-      collider.setFriction(1.0);
+      collider.setFriction(link_friction(link, config));
       collider.setAnisotropicFriction(to_bt(factors), btCollisionObject::CF_ANISOTROPIC_FRICTION);
       collider.setRollingFriction(config.contact.wheel_rolling_friction);
       return;
     }
     case LinkRole::caster:
-      collider.setFriction(config.contact.caster_friction);
-      return;
     case LinkRole::chassis:
     case LinkRole::other:
-      collider.setFriction(kChassisFriction);
+      collider.setFriction(link_friction(link, config));
       return;
   }
 }

@@ -16,6 +16,10 @@ namespace protean::sim {
 /// Coulomb coefficient of the chassis (and any link but wheels and casters) against anything.
 inline constexpr double kChassisFriction = 0.5;
 
+/// The Coulomb coefficient of `link`'s shapes against anything, before Bullet's
+/// anisotropic factors for a wheel (1) and the ground's coefficient for ground contacts.
+double link_friction(const LinkDescription& link, const RobotConfig& config);
+
 /// Sets `collider`'s friction for `link`, whose collider frame is its principal frame
 /// `X_LB` (in the link frame). Throws ScenarioError for a wheel whose axle is not along a
 /// principal axis of its inertia (Bullet's anisotropic factors act along those axes).

@@ -73,24 +73,37 @@ void centre_caster_contact(btPersistentManifold& manifold, bool caster_is_a, con
 
 }  // namespace
 
-void ContactFrictionSolver::add_robot_part(const btCollisionObject* collider, const RobotPart& part) {
-  robot_parts_[collider] = part;
-  contacts_[collider] = ColliderContact{};
+void ContactFrictionSolver::add_robot_collider(const btCollisionObject* collider, std::vector<RobotPart> children) {
+  for (const RobotPart& child : children) contacts_[{collider, child.link}] = ColliderContact{};
+  robot_parts_[collider] = std::move(children);
 }
 
-void ContactFrictionSolver::forget_robot_part(const btCollisionObject* collider) {
+void ContactFrictionSolver::forget_robot_collider(const btCollisionObject* collider) {
   robot_parts_.erase(collider);
-  contacts_.erase(collider);
+  for (auto it = contacts_.begin(); it != contacts_.end();) {
+    it = it->first.first == collider ? contacts_.erase(it) : std::next(it);
+  }
 }
 
 void ContactFrictionSolver::begin_step() {
-  for (auto& [collider, contact] : contacts_) contact = ColliderContact{};
+  for (auto& [key, contact] : contacts_) contact = ColliderContact{};
   robot_touches_obstacle_ = false;
 }
 
-const ColliderContact& ContactFrictionSolver::contact_of(const btCollisionObject* collider) const {
-  const auto it = contacts_.find(collider);
+const ColliderContact& ContactFrictionSolver::contact_of(const btCollisionObject* collider, int link) const {
+  const auto it = contacts_.find({collider, link});
   return it == contacts_.end() ? none_ : it->second;
+}
+
+const RobotPart* ContactFrictionSolver::part_of(const btCollisionObject* collider, const btManifoldPoint& point,
+                                                bool collider_is_a) const {
+  const auto it = robot_parts_.find(collider);
+  if (it == robot_parts_.end()) return nullptr;
+  const std::vector<RobotPart>& children = it->second;
+  // The compound's child shape the narrowphase reported this point for.
+  const int child = collider_is_a ? point.m_index0 : point.m_index1;
+  if (child >= 0 && child < static_cast<int>(children.size())) return &children[static_cast<std::size_t>(child)];
+  return children.size() == 1 ? &children.front() : nullptr;
 }
 
 btScalar ContactFrictionSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies,
@@ -101,27 +114,32 @@ btScalar ContactFrictionSolver::solveGroupCacheFriendlySetup(btCollisionObject**
   caster_manifolds_.clear();
   for (int m = 0; m < numManifolds; ++m) {
     btPersistentManifold* manifold = manifolds[m];
+    if (manifold->getNumContacts() == 0) continue;
     const btCollisionObject* a = manifold->getBody0();
     const btCollisionObject* b = manifold->getBody1();
-    const bool a_is_part = robot_parts_.count(a) > 0;
-    const btCollisionObject* part = a_is_part ? a : (robot_parts_.count(b) ? b : nullptr);
-    if (part == nullptr) continue;
-    const btCollisionObject* other = part == a ? b : a;
-    if (other == ground_) {
-      const RobotPart& rules = robot_parts_.at(part);
-      if (manifold->getNumContacts() > 0) {
-        if (rules.wheel) centre_wheel_contact(*manifold, part == a, *rules.wheel);
-        if (rules.caster) {
-          centre_caster_contact(*manifold, part == a, *rules.caster);
-          caster_manifolds_.push_back(manifold);
-        }
+    const bool part_is_a = robot_parts_.count(a) > 0;
+    const btCollisionObject* collider = part_is_a ? a : (robot_parts_.count(b) ? b : nullptr);
+    if (collider == nullptr) continue;
+    const btCollisionObject* other = part_is_a ? b : a;
+    if (obstacles_.count(other)) {
+      for (int i = 0; i < manifold->getNumContacts(); ++i) {
+        if (manifold->getContactPoint(i).getDistance() < 0.0) robot_touches_obstacle_ = true;
       }
-      const double coefficient = rules.ground_coefficient;
-      ColliderContact& seen = contacts_[part];
+    }
+    // Each child shape of a compound has its manifold: its first point names the child.
+    const RobotPart* rules = part_of(collider, manifold->getContactPoint(0), part_is_a);
+    if (rules == nullptr) continue;
+    if (other == ground_) {
+      if (rules->wheel) centre_wheel_contact(*manifold, part_is_a, *rules->wheel);
+      if (rules->caster) {
+        centre_caster_contact(*manifold, part_is_a, *rules->caster);
+        caster_manifolds_.push_back(manifold);
+      }
+      ColliderContact& seen = contacts_[{collider, rules->link}];
       for (int i = 0; i < manifold->getNumContacts(); ++i) {
         btManifoldPoint& point = manifold->getContactPoint(i);
         const btVector3& p = point.getPositionWorldOnB();
-        point.m_combinedFriction = friction_.friction_at({p.x(), p.y()}) * coefficient;
+        point.m_combinedFriction = friction_.friction_at({p.x(), p.y()}) * rules->ground_coefficient;
         const double depth = -point.getDistance();
         if (point.getDistance() < 1e-3 && (!seen.touches_ground || depth > seen.depth_m)) {
           seen.touches_ground = true;
@@ -129,10 +147,12 @@ btScalar ContactFrictionSolver::solveGroupCacheFriendlySetup(btCollisionObject**
           seen.depth_m = std::max(0.0, depth);
         }
       }
-    } else if (obstacles_.count(other)) {
-      for (int i = 0; i < manifold->getNumContacts(); ++i) {
-        if (manifold->getContactPoint(i).getDistance() < 0.0) robot_touches_obstacle_ = true;
-      }
+      continue;
+    }
+    if (rules->own_friction) {
+      // Bullet's rule for two colliders (the product, within +-10), with the shape's own coefficient.
+      const double combined = std::clamp(*rules->own_friction * other->getFriction(), -10.0, 10.0);
+      for (int i = 0; i < manifold->getNumContacts(); ++i) manifold->getContactPoint(i).m_combinedFriction = combined;
     }
   }
   return btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(bodies, numBodies, manifolds, numManifolds,
@@ -200,9 +220,9 @@ void ContactFrictionSolver::apply_caster_friction(btDispatcher& dispatcher, doub
     const btCollisionObject* b = manifold->getBody1();
     const bool caster_is_a = b == ground_;
     const btCollisionObject* part = caster_is_a ? a : (a == ground_ ? b : nullptr);
-    if (part == nullptr) continue;
-    const auto rules = robot_parts_.find(part);
-    if (rules == robot_parts_.end() || !rules->second.caster) continue;
+    if (part == nullptr || manifold->getNumContacts() == 0) continue;
+    const RobotPart* rules = part_of(part, manifold->getContactPoint(0), caster_is_a);
+    if (rules == nullptr || !rules->caster) continue;
     const auto* collider = btMultiBodyLinkCollider::upcast(part);
     if (collider == nullptr) continue;
     btMultiBody& body = *collider->m_multiBody;
@@ -211,7 +231,7 @@ void ContactFrictionSolver::apply_caster_friction(btDispatcher& dispatcher, doub
       if (point.m_appliedImpulse <= 0.0) continue;
       const btVector3& p_W = caster_is_a ? point.m_positionWorldOnA : point.m_positionWorldOnB;
       const btVector3 up_W = point.m_normalWorldOnB * (caster_is_a ? 1.0 : -1.0);
-      // Casters are fixed to the chassis: the contact point moves with the base.
+      // Casters are part of the multibody's base: the contact point moves with it.
       btVector3 v_W = body.getBaseVel() + body.getBaseOmega().cross(p_W - body.getBasePos());
       v_W -= up_W * up_W.dot(v_W);
       const double speed_mps = v_W.length();

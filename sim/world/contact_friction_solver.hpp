@@ -12,7 +12,9 @@
 #include <btBulletCollisionCommon.h>
 
 #include <Eigen/Core>
+#include <map>
 #include <optional>
+#include <utility>
 #include <vector>
 #include <unordered_map>
 #include <unordered_set>
@@ -36,7 +38,7 @@ struct ContactCentre {
   double radius_m = 0.0;              ///< a wheel's radius (a caster keeps the narrowphase's depth)
 };
 
-/// How the solver treats a robot collider's contacts with the ground.
+/// How the solver treats the ground contacts of one child shape of a robot collider.
 ///
 /// Wheels and casters touch the ground at one point each, at their centre line. Bullet's
 /// narrowphase reports a cylinder lying on a plane (or a skid's box) at the end of its
@@ -46,8 +48,16 @@ struct ContactCentre {
 /// costs the solver three rows. So a wheel's manifold keeps one point (the one whose
 /// cached impulses it carries), placed exactly where its middle disc meets the ground; a
 /// caster's keeps its deepest point, moved sideways onto the caster's centre line.
+///
+/// A collider's compound holds the shapes of one or more robot links (the chassis's
+/// collider also holds its casters': a link fixed to the chassis is part of the
+/// multibody's base); each child shape names its link, under which its contacts are seen.
 struct RobotPart {
+  int link = 0;                     ///< the robot link this shape belongs to (description order)
   double ground_coefficient = 1.0;  ///< times the ground's (1 for wheels: their anisotropy is on the collider)
+  /// The shape's own coefficient against anything but the ground, where it is not its
+  /// collider's (a caster on the chassis's collider); Bullet's product rule applies.
+  std::optional<double> own_friction;
   std::optional<ContactCentre> wheel;
   std::optional<ContactCentre> caster;
 };
@@ -58,13 +68,14 @@ class ContactFrictionSolver final : public btMultiBodyConstraintSolver {
 
   void set_ground(const btCollisionObject* ground) { ground_ = ground; }
   void add_obstacle(const btCollisionObject* obstacle) { obstacles_.insert(obstacle); }
-  /// A robot collider and how its ground contacts are treated.
-  void add_robot_part(const btCollisionObject* collider, const RobotPart& part);
-  void forget_robot_part(const btCollisionObject* collider);
+  /// A robot collider and how each child shape of its compound is treated (in child order).
+  void add_robot_collider(const btCollisionObject* collider, std::vector<RobotPart> children);
+  void forget_robot_collider(const btCollisionObject* collider);
 
   /// Clears the per-step observations; the world calls it before each step.
   void begin_step();
-  const ColliderContact& contact_of(const btCollisionObject* collider) const;
+  /// What was seen of the ground contacts of `link`'s shapes on `collider` this step.
+  const ColliderContact& contact_of(const btCollisionObject* collider, int link) const;
   bool robot_touches_obstacle() const { return robot_touches_obstacle_; }
   const FrictionMap& friction_map() const { return friction_; }
 
@@ -92,8 +103,11 @@ class ContactFrictionSolver final : public btMultiBodyConstraintSolver {
   std::vector<btPersistentManifold*> others_;            ///< scratch: the rest of them
   const btCollisionObject* ground_ = nullptr;
   std::unordered_set<const btCollisionObject*> obstacles_;
-  std::unordered_map<const btCollisionObject*, RobotPart> robot_parts_;
-  std::unordered_map<const btCollisionObject*, ColliderContact> contacts_;
+  /// The rules of `point`'s child shape of robot collider `collider` (null for other objects).
+  const RobotPart* part_of(const btCollisionObject* collider, const btManifoldPoint& point, bool collider_is_a) const;
+
+  std::unordered_map<const btCollisionObject*, std::vector<RobotPart>> robot_parts_;
+  std::map<std::pair<const btCollisionObject*, int>, ColliderContact> contacts_;  ///< by collider and link
   bool robot_touches_obstacle_ = false;
   ColliderContact none_;
 };

@@ -98,8 +98,10 @@ def test_the_gil_is_released_while_bullet_steps(world, tmp_path):
     done = {}
 
     def simulate():
+        # Four laps: about 0.7 s here, so that the bound below says something (one lap
+        # of paper_empty takes under 0.2 s since the caster joined the chassis).
         done["run"] = protean.run(world("paper_empty.yaml"), out=tmp_path / "run",
-                                  set={**QUICK, "fto.enabled": False})
+                                  set={**QUICK, "mission.laps": 4, "fto.enabled": False})
 
     worker = threading.Thread(target=simulate)
     ticks = 0

@@ -3,7 +3,8 @@
 // with `protean run worlds/paper_obstacles.yaml --duration 20 --no-render --set
 // metrics.compare_with_fto_free=false`; written again with it when each wheel and caster
 // got one centred ground contact and the paper's worlds 120 Hz, and when casters lost their
-// friction rows for an explicit Coulomb force). A change that moves
+// friction rows for an explicit Coulomb force, and when casters became part of the
+// multibody's base). A change that moves
 // Bullet's results on purpose writes them again with that command and says so in its
 // commit.
 #include <catch2/catch.hpp>
