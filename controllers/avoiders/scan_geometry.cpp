@@ -18,9 +18,14 @@ void to_world(const Pose2& pose, const RangeScan& scan, ScanPoints& points) {
   points.range_m.assign(scan.range_m.begin(), scan.range_m.end());
   points.hit.resize(n);
   points.max_range_m = scan.max_range_m;
+  if (points.angle_R != scan.angle_rad) {
+    points.angle_R = scan.angle_rad;
+    points.dir_R.resize(n);
+    for (std::size_t i = 0; i < n; ++i) points.dir_R[i] = {std::cos(scan.angle_rad[i]), std::sin(scan.angle_rad[i])};
+  }
   for (std::size_t i = 0; i < n; ++i) {
-    const double angle = pose.yaw_rad + scan.angle_rad[i];
-    points.dir_W[i] = {std::cos(angle), std::sin(angle)};
+    const Eigen::Vector2d& d = points.dir_R[i];
+    points.dir_W[i] = {c * d.x() - s * d.y(), s * d.x() + c * d.y()};
     points.point_W[i] = points.origin_W + scan.range_m[i] * points.dir_W[i];
     points.hit[i] = scan.range_m[i] < scan.max_range_m;
   }
@@ -75,11 +80,15 @@ void obstacle_ends(const ScanPoints& points, double clearance_m, double jump_m, 
 double reach_distance(const ScanPoints& points, const Eigen::Vector2d& goal_m, double half_width_m) {
   double best = std::numeric_limits<double>::infinity();
   const std::size_t n = points.point_W.size();
+  // The hits from the sensor origin, once (each ray is checked against all of them).
+  std::vector<Eigen::Vector2d> hits;
+  hits.reserve(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    if (points.hit[j]) hits.push_back(points.point_W[j] - points.origin_W);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     double free = points.max_range_m;
-    for (std::size_t j = 0; j < n; ++j) {
-      if (!points.hit[j]) continue;
-      const Eigen::Vector2d p = points.point_W[j] - points.origin_W;
+    for (const Eigen::Vector2d& p : hits) {
       const double along = p.dot(points.dir_W[i]);
       if (along <= 0.0 || along >= free + half_width_m) continue;
       const double lateral = std::abs(p.x() * points.dir_W[i].y() - p.y() * points.dir_W[i].x());

@@ -18,6 +18,11 @@ struct ScanPoints {
   std::vector<bool> hit;
   double max_range_m = 0.5;
   bool full_circle = true;                ///< the last ray neighbours the first
+  /// The scan's ray angles in the robot frame and their cosines and sines, kept while
+  /// the scans' angles stay the same (a sensor's do): a ray's world direction is then
+  /// its robot-frame one turned by the heading, without two trigonometric calls a ray.
+  std::vector<double> angle_R;
+  std::vector<Eigen::Vector2d> dir_R;
 };
 
 /// Fills `points` from `scan` seen at `pose` (vectors are reused).

@@ -63,6 +63,7 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
     f.bullet_link = f.collider - 1;
     collider_links.push_back(static_cast<int>(i));
   }
+  for (LinkFrames& f : frames_) f.X_BL = f.X_LB.inverse();
   const int link_count = static_cast<int>(collider_links.size()) - 1;
 
   // Start pose: the chassis frame over the start point, lowered until its lowest point
@@ -81,13 +82,13 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
     const auto& link = links[static_cast<std::size_t>(collider_links[static_cast<std::size_t>(b)])];
     LinkFrames& f = frames_[static_cast<std::size_t>(collider_links[static_cast<std::size_t>(b)])];
     const Eigen::Matrix3d R_B0Bi = X_B0_C.linear() * link.X_CJ.linear() * f.X_LB.linear();
-    f.pivot_in_parent_B = X_B0_C * link.X_CJ.translation();
-    f.pivot_to_com_B = f.X_LB.linear().transpose() * f.X_LB.translation();
+    f.pivot_in_parent_B = to_bt(Eigen::Vector3d(X_B0_C * link.X_CJ.translation()));
+    f.pivot_to_com_B = to_bt(Eigen::Vector3d(f.X_LB.linear().transpose() * f.X_LB.translation()));
     const btQuaternion rot_parent_to_this = to_bt_quaternion(R_B0Bi.transpose());
     const Eigen::Vector3d axis_B = f.X_LB.linear().transpose() * link.axis_L;
     const auto& diagonal = inertia_diagonal[static_cast<std::size_t>(collider_links[static_cast<std::size_t>(b)])];
     body_->setupRevolute(b - 1, link.mass_kg, to_bt(diagonal), -1, rot_parent_to_this, to_bt(axis_B),
-                         to_bt(f.pivot_in_parent_B), to_bt(f.pivot_to_com_B), true);
+                         f.pivot_in_parent_B, f.pivot_to_com_B, true);
   }
   body_->setLinearDamping(0.0);
   body_->setAngularDamping(0.0);
@@ -219,7 +220,7 @@ std::optional<WheelSide> DiffDriveRobot::runaway_wheel(double window_s) const {
 
 Eigen::Isometry3d DiffDriveRobot::link_transform(int link_index) const {
   const LinkFrames& f = frames_[static_cast<std::size_t>(link_index)];
-  return from_bt(colliders_[static_cast<std::size_t>(f.collider)]->getWorldTransform()) * f.X_LB.inverse();
+  return from_bt(colliders_[static_cast<std::size_t>(f.collider)]->getWorldTransform()) * f.X_BL;
 }
 
 Eigen::Isometry3d DiffDriveRobot::chassis_transform() const { return link_transform(0); }
@@ -270,14 +271,13 @@ const ColliderContact& DiffDriveRobot::ground_contact(int link_index) const {
 }
 
 double DiffDriveRobot::joint_offset_error_m() const {
-  const Eigen::Isometry3d X_W_B0 = from_bt(colliders_[0]->getWorldTransform());
+  // Checked every step: in Bullet's own arithmetic.
+  const btTransform& X_W_B0 = colliders_[0]->getWorldTransform();
   double worst = 0.0;
   for (const LinkFrames& f : frames_) {
     if (f.bullet_link < 0) continue;  // part of the base
-    const Eigen::Isometry3d X_W_Bi = from_bt(colliders_[static_cast<std::size_t>(f.collider)]->getWorldTransform());
-    const Eigen::Vector3d from_parent = X_W_B0 * f.pivot_in_parent_B;
-    const Eigen::Vector3d from_child = X_W_Bi * Eigen::Vector3d(-f.pivot_to_com_B);
-    worst = std::max(worst, (from_parent - from_child).norm());
+    const btTransform& X_W_Bi = colliders_[static_cast<std::size_t>(f.collider)]->getWorldTransform();
+    worst = std::max(worst, static_cast<double>((X_W_B0 * f.pivot_in_parent_B - X_W_Bi * -f.pivot_to_com_B).length()));
   }
   return worst;
 }

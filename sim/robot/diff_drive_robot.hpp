@@ -70,10 +70,11 @@ class DiffDriveRobot {
   /// link with its own collider; a link fixed to the chassis is part of the base.
   struct LinkFrames {
     Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();  ///< its Bullet body's (COM, principal) frame in link frame
+    Eigen::Isometry3d X_BL = Eigen::Isometry3d::Identity();  ///< its inverse
     int collider = 0;     ///< index into colliders_ (0: the base's)
     int bullet_link = -1; ///< Bullet link index; -1: part of the base
-    Eigen::Vector3d pivot_in_parent_B{0, 0, 0};  ///< jointed links only
-    Eigen::Vector3d pivot_to_com_B{0, 0, 0};     ///< jointed links only
+    btVector3 pivot_in_parent_B{0, 0, 0};  ///< jointed links only
+    btVector3 pivot_to_com_B{0, 0, 0};     ///< jointed links only
   };
 
   double joint_speed(int link_index) const;

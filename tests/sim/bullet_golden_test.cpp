@@ -4,7 +4,8 @@
 // metrics.compare_with_fto_free=false`; written again with it when each wheel and caster
 // got one centred ground contact and the paper's worlds 120 Hz, and when casters lost their
 // friction rows for an explicit Coulomb force, and when casters became part of the
-// multibody's base). A change that moves
+// multibody's base and scan rays were turned by the heading instead of two trigonometric
+// calls each). A change that moves
 // Bullet's results on purpose writes them again with that command and says so in its
 // commit.
 #include <catch2/catch.hpp>
