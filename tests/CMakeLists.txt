@@ -44,6 +44,7 @@ protean_add_test_binary(protean_sim_tests
   sim/diff_drive_robot_test.cpp
   sim/kinematic_engine_test.cpp
   sim/bullet_golden_test.cpp
+  sim/contact_rules_test.cpp
   sim/metrics_test.cpp
   sim/mesh_loader_test.cpp
   sim/range_sensor_test.cpp
