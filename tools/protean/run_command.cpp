@@ -257,10 +257,11 @@ int run(const RunCommandOptions& options) {
     }
   }
   if (!options.quiet) {
-    std::printf("%s: %s, %.1f s simulated in %.2f s (%.0fx real time), %lld laps -> %s\n",
+    std::printf("%s: %s, %.1f s simulated in %.2f s (%.0fx real time), %lld %s -> %s\n",
                 scenario.name.c_str(), std::string(sim::to_string(result.status)).c_str(),
                 result.sim_time_s, result.wall_time_s, result.real_time_factor(),
-                static_cast<long long>(result.laps_completed), folder->out.string().c_str());
+                static_cast<long long>(result.laps_completed), result.laps_completed == 1 ? "lap" : "laps",
+                folder->out.string().c_str());
     if (!result.message.empty()) std::printf("  %s\n", result.message.c_str());
   }
   if (result.status == sim::RunStatus::output_error && !folder->replacing()) {
