@@ -107,9 +107,8 @@ RigidBodyRobotResult run_rigid_body_robot(const Scenario& scenario, const std::v
   std::vector<Eigen::Isometry3d> X_LB(robot.links.size());
   for (std::size_t i = 0; i < robot.links.size(); ++i) {
     const LinkDescription& link = robot.links[i];
-    const auto [R, diagonal] = principal_axes(link.inertia_I);
-    X_LB[i] = link.X_LI;
-    X_LB[i].linear() = link.X_LI.linear() * R;
+    const PrincipalFrame frame = principal_frame(link.X_LI, link.inertia_I);
+    X_LB[i] = frame.X_FB;
     auto compound = std::make_unique<btCompoundShape>();
     if (link.role == LinkRole::caster && !link.revolute && !link.shapes.empty()) {
       const CasterBall ball = caster_ball(link);
@@ -123,7 +122,7 @@ RigidBodyRobotResult run_rigid_body_robot(const Scenario& scenario, const std::v
         compound->addChildShape(to_bt(X_LB[i].inverse() * shape.X_LS), w.shapes.back().get());
       }
     }
-    btRigidBody::btRigidBodyConstructionInfo body_info(link.mass_kg, nullptr, compound.get(), to_bt(diagonal));
+    btRigidBody::btRigidBodyConstructionInfo body_info(link.mass_kg, nullptr, compound.get(), to_bt(frame.inertia_diagonal));
     w.shapes.push_back(std::move(compound));
     auto body = std::make_unique<btRigidBody>(body_info);
     const Eigen::Isometry3d X_C_L = i == 0 ? Eigen::Isometry3d::Identity() : link.X_CJ;

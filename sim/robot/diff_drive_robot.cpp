@@ -43,10 +43,8 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
     base_parts.push_back({links[i].mass_kg, X_CL * links[i].X_LI.translation(), R_CI * links[i].inertia_I * R_CI.transpose()});
   }
   const MassPart base = combine_mass(base_parts);
-  const auto [R_C_B0, base_diagonal] = principal_axes(base.inertia);
-  Eigen::Isometry3d X_C_B0 = Eigen::Isometry3d::Identity();
-  X_C_B0.linear() = R_C_B0;
-  X_C_B0.translation() = base.com_m;
+  const PrincipalFrame base_frame = principal_frame(Eigen::Isometry3d(Eigen::Translation3d(base.com_m)), base.inertia);
+  const Eigen::Isometry3d& X_C_B0 = base_frame.X_FB;
   std::vector<int> collider_links{0};  // the first link of each collider (the chassis, then each jointed link)
   std::vector<Eigen::Vector3d> inertia_diagonal(links.size());
   for (std::size_t i = 0; i < links.size(); ++i) {
@@ -55,10 +53,9 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
       f.X_LB = (i == 0 ? Eigen::Isometry3d::Identity() : links[i].X_CJ.inverse()) * X_C_B0;
       continue;
     }
-    const auto [R, diagonal] = principal_axes(links[i].inertia_I);
-    f.X_LB = links[i].X_LI;
-    f.X_LB.linear() = links[i].X_LI.linear() * R;
-    inertia_diagonal[i] = diagonal;
+    const PrincipalFrame frame = principal_frame(links[i].X_LI, links[i].inertia_I);
+    f.X_LB = frame.X_FB;
+    inertia_diagonal[i] = frame.inertia_diagonal;
     f.collider = static_cast<int>(collider_links.size());
     f.bullet_link = f.collider - 1;
     collider_links.push_back(static_cast<int>(i));
@@ -75,7 +72,7 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
   X_W_C.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Isometry3d X_W_B0 = X_W_C * X_C_B0;
 
-  body_ = std::make_unique<btMultiBody>(link_count, base.mass_kg, to_bt(base_diagonal), false, false);
+  body_ = std::make_unique<btMultiBody>(link_count, base.mass_kg, to_bt(base_frame.inertia_diagonal), false, false);
   body_->setBaseWorldTransform(to_bt(X_W_B0));
   const Eigen::Isometry3d X_B0_C = X_C_B0.inverse();
   for (int b = 1; b <= link_count; ++b) {
@@ -112,7 +109,7 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
     const Eigen::Vector3d shape_centre_L =
         link.shapes.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(link.shapes.front().X_LS.translation());
     ContactCentre centre;
-    centre.centre_B = f.X_LB.inverse() * shape_centre_L;
+    centre.centre_B = f.X_BL * shape_centre_L;
     switch (link.role) {
       case LinkRole::left_wheel:
       case LinkRole::right_wheel:
@@ -137,7 +134,7 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
     }
     for (const auto& shape : link.shapes) {
       shapes_.push_back(make_collision_shape(shape));
-      compounds[c]->addChildShape(to_bt(f.X_LB.inverse() * shape.X_LS), shapes_.back().get());
+      compounds[c]->addChildShape(to_bt(f.X_BL * shape.X_LS), shapes_.back().get());
       children[c].push_back(part);
     }
   }

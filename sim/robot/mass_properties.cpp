@@ -39,4 +39,13 @@ std::pair<Eigen::Matrix3d, Eigen::Vector3d> principal_axes(const Eigen::Matrix3d
   return {R, D.diagonal()};
 }
 
+PrincipalFrame principal_frame(const Eigen::Isometry3d& X_FI, const Eigen::Matrix3d& inertia_I) {
+  const auto [R, diagonal] = principal_axes(inertia_I);
+  PrincipalFrame frame;
+  frame.X_FB = X_FI;
+  frame.X_FB.linear() = X_FI.linear() * R;
+  frame.inertia_diagonal = diagonal;
+  return frame;
+}
+
 }  // namespace protean::sim

@@ -231,21 +231,17 @@ void ContactFrictionSolver::apply_caster_friction(btDispatcher& dispatcher, doub
       if (point.m_appliedImpulse <= 0.0) continue;
       const btVector3& p_W = caster_is_a ? point.m_positionWorldOnA : point.m_positionWorldOnB;
       const btVector3 up_W = point.m_normalWorldOnB * (caster_is_a ? 1.0 : -1.0);
-      // Casters are part of the multibody's base: the contact point moves with it.
-      btVector3 v_W = body.getBaseVel() + body.getBaseOmega().cross(p_W - body.getBasePos());
+      // Casters are part of the multibody's base: the contact point moves with it, and
+      // the force acts on it with its moment about the base's centre of mass.
+      const btVector3 lever_W = p_W - body.getBasePos();
+      btVector3 v_W = body.getBaseVel() + body.getBaseOmega().cross(lever_W);
       v_W -= up_W * up_W.dot(v_W);
       const double speed_mps = v_W.length();
       if (speed_mps == 0.0) continue;
       const double normal_n = point.m_appliedImpulse / dt_s;
       const btVector3 force_W = v_W * (-point.m_combinedFriction * normal_n / std::max(speed_mps, kCasterSlideMps));
-      const btVector3 lever_W = p_W - part->getWorldTransform().getOrigin();
-      if (collider->m_link < 0) {
-        body.addBaseForce(force_W);
-        body.addBaseTorque(lever_W.cross(force_W));
-      } else {
-        body.addLinkForce(collider->m_link, force_W);
-        body.addLinkTorque(collider->m_link, lever_W.cross(force_W));
-      }
+      body.addBaseForce(force_W);
+      body.addBaseTorque(lever_W.cross(force_W));
     }
   }
 }

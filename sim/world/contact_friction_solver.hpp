@@ -59,7 +59,7 @@ struct RobotPart {
   /// collider's (a caster on the chassis's collider); Bullet's product rule applies.
   std::optional<double> own_friction;
   std::optional<ContactCentre> wheel;
-  std::optional<ContactCentre> caster;
+  std::optional<ContactCentre> caster;  ///< only on the multibody base's collider: its friction force acts on the base
 };
 
 class ContactFrictionSolver final : public btMultiBodyConstraintSolver {
