@@ -13,10 +13,13 @@ add_library(protean_controllers
   fto/fto_injector.cpp
   fto/fto_schedule.cpp
   fto/fto_source.cpp
+  fto/sensed_obstacles.cpp
   geometry/arc.cpp
   geometry/polygon.cpp
   geometry/ray_cast.cpp
   mission/patrol_mission.cpp
+  mission/workspace.cpp
+  mission/workspace_fence.cpp
 )
 target_include_directories(protean_controllers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(protean_controllers PUBLIC Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS})

@@ -36,6 +36,7 @@ protean_add_test_binary(protean_controllers_tests
   controllers/scan_geometry_test.cpp
   controllers/speed_guard_test.cpp
   controllers/tangent_bug_test.cpp
+  controllers/workspace_test.cpp
 )
 target_link_libraries(protean_controllers_tests PRIVATE protean_controllers)
 catch_discover_tests(protean_controllers_tests TEST_PREFIX "controllers: " PROPERTIES LABELS "unit")

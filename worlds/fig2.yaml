@@ -4,7 +4,9 @@
 version: 1
 name: fig2
 description: "Figure 2: the FTO covers the goal; the robot circles it until it vanishes"
-workspace: {min_m: [0, 0], max_m: [8, 8]}
+# The paper starts the robot at x = 0.1 m; the workspace begins 1 m before, so that its
+# body (0.15 m behind its centre) is inside it.
+workspace: {min_m: [-1, 0], max_m: [8, 8]}
 robot: {start: {position_m: [0.1, 4], yaw_deg: 0}}
 fto:
   source: scripted

@@ -109,6 +109,12 @@ double obstacle_closest_distance(const ScanPoints& points, std::size_t ray, doub
   return best;
 }
 
+std::vector<std::size_t> obstacle_rays(const ScanPoints& points, std::size_t ray, double jump_m) {
+  std::vector<std::size_t> rays;
+  for_each_on_obstacle(points, ray, jump_m, [&](std::size_t i) { rays.push_back(i); });
+  return rays;
+}
+
 std::optional<FollowStep> BoundaryFollower::step(const Pose2& pose, const ScanPoints& points, int obstacle_side) {
   const Eigen::Vector2d x = pose.position_m();
   const bool vanished = boundary_m_ && seen_through(points, *boundary_m_);
@@ -120,10 +126,13 @@ std::optional<FollowStep> BoundaryFollower::step(const Pose2& pose, const ScanPo
     return obstacle_side * relative >= -std::numbers::pi / 4;
   };
   auto distance_to = [&](std::size_t i) { return (points.point_W[i] - x).norm(); };
+  auto followable = [&](std::size_t i) {
+    return points.hit[i] && (!config_.border || inside_distance_m(*config_.border, points.point_W[i]) >= kOnBorderM);
+  };
   // The nearest hit on the side, of any obstacle.
   std::optional<std::size_t> nearest;
   for (std::size_t i = 0; i < points.point_W.size(); ++i) {
-    if (points.hit[i] && on_side(i) && (!nearest || distance_to(i) < distance_to(*nearest))) nearest = i;
+    if (followable(i) && on_side(i) && (!nearest || distance_to(i) < distance_to(*nearest))) nearest = i;
   }
   if (vanished) {
     // Part of a compound obstacle vanished (an FTO against a wall): follow what is left
@@ -139,14 +148,14 @@ std::optional<FollowStep> BoundaryFollower::step(const Pose2& pose, const ScanPo
     double seed_distance = kTrackM;
     for (std::size_t i = 0; i < points.point_W.size(); ++i) {
       const double d = (points.point_W[i] - *boundary_m_).norm();
-      if (points.hit[i] && d < seed_distance) {
+      if (followable(i) && d < seed_distance) {
         seed = i;
         seed_distance = d;
       }
     }
     if (seed) {
       for_each_on_obstacle(points, *seed, kJumpM, [&](std::size_t i) {
-        if (on_side(i) && (!tracked || distance_to(i) < distance_to(*tracked))) tracked = i;
+        if (followable(i) && on_side(i) && (!tracked || distance_to(i) < distance_to(*tracked))) tracked = i;
       });
     }
   }

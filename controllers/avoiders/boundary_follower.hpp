@@ -12,9 +12,11 @@
 
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 #include "controllers/avoiders/go_to_goal.hpp"
 #include "controllers/avoiders/scan_geometry.hpp"
+#include "controllers/mission/workspace.hpp"
 
 namespace protean::controllers {
 
@@ -22,6 +24,9 @@ struct BoundaryFollowerConfig {
   double clearance_m = 0.3;   ///< distance kept from the boundary (from the robot's centre)
   double follow_gain = 2.0;   ///< heading correction per metre of distance error (rad/m)
   GoToGoalConfig steering;    ///< speed and yaw-rate law
+  /// The workspace's border, never followed: hits on it keep the robot's paths clear but
+  /// are not the boundary followed (the border is not gone round). Empty: no border known.
+  std::optional<Workspace> border;
   double body_radius_m() const { return kBodyShare * clearance_m; }
   /// Share of the clearance the robot's body takes (the rest is margin).
   static constexpr double kBodyShare = 0.7;
@@ -83,10 +88,17 @@ class BoundaryFollower {
   bool escaping_ = false;  ///< hemmed in: turning away on the spot until the way ahead is free
 };
 
+/// A hit this near the border (inside W) is on the border: the fence or a wall along it.
+inline constexpr double kOnBorderM = 0.03;
+
 /// True when the rays see through `point_m`: it lies well inside the sensor's range, no
 /// hit is near it, and the rays passing near it read beyond it. (An obstacle that was
 /// there has vanished; an occluded or out-of-range point is not seen through.)
 bool seen_through(const ScanPoints& points, const Eigen::Vector2d& point_m);
+
+/// The rays of the obstacle that ray `ray` sees: the run of neighbouring hit rays without
+/// a range jump above `jump_m`.
+std::vector<std::size_t> obstacle_rays(const ScanPoints& points, std::size_t ray, double jump_m);
 
 /// The closest distance to `goal_m` among the hits of the obstacle that ray `ray` sees:
 /// the run of neighbouring hit rays without a range jump above `jump_m`.

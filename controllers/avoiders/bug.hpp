@@ -23,6 +23,7 @@ class BugAvoider final : public Avoider {
   DriveCommand step(const Pose2& pose, const RangeScan& scan, const Eigen::Vector2d& goal_m, double t_s) override;
   void reset_goal() override;
   std::string_view mode() const override { return following_ ? "follow" : "to_goal"; }
+  bool avoiding() const override { return following_; }
 
  private:
   DriveCommand decide(const Pose2& pose, const Eigen::Vector2d& goal_m);

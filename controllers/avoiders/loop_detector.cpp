@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "controllers/core/types.hpp"
 
 namespace protean::controllers {
+
+namespace {
+constexpr double kBackwardM = 1e-3;  ///< backing this far in a step is driving backwards (m)
+}  // namespace
 
 void LoopDetector::start(const Eigen::Vector2d& position_m, double yaw_rad, double t_s) {
   running_ = true;
@@ -23,15 +28,20 @@ void LoopDetector::stop() {
 
 std::optional<ClosedLoop> LoopDetector::update(const Eigen::Vector2d& position_m, double yaw_rad, double t_s) {
   if (!running_) return std::nullopt;
-  path_m_ += (position_m - last_m_).norm();
+  const Eigen::Vector2d moved = position_m - last_m_;
+  path_m_ += moved.norm();
   last_m_ = position_m;
+  // The way the robot goes, not the way it faces: creeping back and forth on the spot
+  // passes the same points both ways, and that is no loop.
+  const double forward_m = moved.dot(Eigen::Vector2d(std::cos(yaw_rad), std::sin(yaw_rad)));
+  travel_rad_ = forward_m < -kBackwardM ? wrap_angle(yaw_rad + std::numbers::pi) : yaw_rad;
   std::optional<ClosedLoop> loop;
   for (auto& crumb : breadcrumbs_) {
     const double distance = (position_m - crumb.position_m).norm();
     crumb.farthest_m = std::max(crumb.farthest_m, distance);
     if (!loop && distance < config_.return_radius_m && crumb.farthest_m > config_.leave_radius_m &&
         path_m_ - crumb.path_m >= config_.min_path_m &&
-        std::abs(wrap_angle(yaw_rad - crumb.yaw_rad)) < config_.max_heading_change_rad) {
+        std::abs(wrap_angle(travel_rad_ - crumb.yaw_rad)) < config_.max_heading_change_rad) {
       loop = ClosedLoop{crumb.t_s, t_s, path_m_ - crumb.path_m};
     }
   }
@@ -41,7 +51,7 @@ std::optional<ClosedLoop> LoopDetector::update(const Eigen::Vector2d& position_m
   }
   if (path_m_ >= next_breadcrumb_m_) {
     if (breadcrumbs_.size() >= config_.max_breadcrumbs) breadcrumbs_.erase(breadcrumbs_.begin());
-    breadcrumbs_.push_back({position_m, yaw_rad, t_s, path_m_, 0.0});
+    breadcrumbs_.push_back({position_m, travel_rad_, t_s, path_m_, 0.0});
     next_breadcrumb_m_ = path_m_ + config_.spacing_m;
   }
   return std::nullopt;

@@ -1,8 +1,8 @@
 #pragma once
 // Has the robot come round to where it has already been? Watches the path as
-// breadcrumbs (a point and heading every few centimetres of path): a loop is closed when
-// the robot comes back within a small radius of an earlier breadcrumb, heading the same
-// way, having gone well away from it and a real distance since. Boundary following that
+// breadcrumbs (a point and the direction of travel every few centimetres of path): a loop
+// is closed when the robot comes back within a small radius of an earlier breadcrumb,
+// going the same way, having gone well away from it and a real distance since. Boundary following that
 // goes all the way round an obstacle closes a loop where it started; an avoider that
 // repeats itself anywhere else closes one too.
 
@@ -37,6 +37,8 @@ class LoopDetector {
   void start(const Eigen::Vector2d& position_m, double yaw_rad, double t_s);
   void stop();
   bool running() const { return running_; }
+  /// Path driven since the watch started (m).
+  double path_m() const { return path_m_; }
 
   /// Advances along the path; returns the loop this position closes, if any (and then
   /// watches afresh from here).
@@ -45,7 +47,7 @@ class LoopDetector {
  private:
   struct Breadcrumb {
     Eigen::Vector2d position_m;
-    double yaw_rad;
+    double yaw_rad;     ///< direction of travel there
     double t_s;
     double path_m;      ///< path length when it was laid
     double farthest_m;  ///< farthest the robot has been from it since
@@ -56,6 +58,7 @@ class LoopDetector {
   Eigen::Vector2d last_m_{0, 0};
   double path_m_ = 0.0;
   double next_breadcrumb_m_ = 0.0;
+  double travel_rad_ = 0.0;  ///< direction of travel: the heading, or its opposite when backing
 };
 
 }  // namespace protean::controllers

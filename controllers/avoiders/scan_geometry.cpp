@@ -10,8 +10,7 @@ namespace protean::controllers {
 void to_world(const Pose2& pose, const RangeScan& scan, ScanPoints& points) {
   const double c = std::cos(pose.yaw_rad);
   const double s = std::sin(pose.yaw_rad);
-  points.origin_W = pose.position_m() + Eigen::Vector2d(c * scan.origin_R.x() - s * scan.origin_R.y(),
-                                                        s * scan.origin_R.x() + c * scan.origin_R.y());
+  points.origin_W = sensor_origin_W(pose, scan);
   const std::size_t n = scan.range_m.size();
   points.point_W.resize(n);
   points.dir_W.resize(n);
@@ -57,7 +56,7 @@ void obstacle_ends(const ScanPoints& points, double clearance_m, double jump_m, 
     // free_turn +1: the free side is counter-clockwise of the edge ray.
     const Eigen::Vector2d& dir = points.dir_W[edge];
     const Eigen::Vector2d perpendicular = free_turn > 0 ? Eigen::Vector2d(-dir.y(), dir.x()) : Eigen::Vector2d(dir.y(), -dir.x());
-    ends.push_back({points.point_W[edge], points.point_W[edge] + clearance_m * perpendicular, -free_turn});
+    ends.push_back({points.point_W[edge], points.point_W[edge] + clearance_m * perpendicular, -free_turn, edge});
   };
   for (std::size_t i = 0; i < pairs; ++i) {
     const std::size_t j = (i + 1) % n;

@@ -38,6 +38,7 @@ struct ObstacleEnd {
   Eigen::Vector2d edge_m;    ///< the last hit point of the obstacle
   Eigen::Vector2d target_m;  ///< `clearance` beside the edge, on the free side
   int obstacle_side = 0;     ///< +1: passing the target leaves the obstacle on the robot's left
+  std::size_t ray = 0;       ///< the ray that sees edge_m
 };
 
 /// The ends of the visible obstacles: range discontinuities (hit to no hit, or a jump

@@ -1,5 +1,6 @@
 #include "controllers/avoiders/tangent_bug.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace protean::controllers {
@@ -9,14 +10,22 @@ constexpr double kHeuristicMarginM = 0.05;  ///< h must grow this much to call i
 constexpr double kJumpM = 0.15;             ///< range jump that marks an obstacle end
 constexpr double kCorridorShare = 0.8;      ///< corridor half-width as a share of the clearance
 constexpr double kImprovementM = 0.05;      ///< d_followed must fall this much to count as progress
+constexpr double kSameEndM = 0.15;          ///< an end this near the last target is the same end
+constexpr double kTurnBackAgainM = 0.5;     ///< following turns back at the border again only this far on
+// The corridor share the end headed for must keep: less than the full corridor (0.8 of
+// the clearance), more than the speed guard's body-wide one (0.7), or an end it would
+// stop short of is kept for ever.
+constexpr double kKeepShare = 0.9;
 constexpr int kLocalMinimumTicks = 5;       ///< the heuristic must stay up this many control ticks
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 }  // namespace
 
-TangentBug::TangentBug(const TangentBugConfig& config, const GoToGoalConfig& steering, const BodyFootprint& body)
+TangentBug::TangentBug(const TangentBugConfig& config, const GoToGoalConfig& steering, const BodyFootprint& body,
+                       const std::optional<Workspace>& workspace)
     : config_(config),
       steering_(steering),
-      follower_({config.clearance_m, config.follow_gain, steering}),
+      workspace_(workspace),
+      follower_({config.clearance_m, config.follow_gain, steering, workspace}),
       guard_(speed_guard_for(config.clearance_m, steering.max_accel_mps2, body)) {}
 
 void TangentBug::reset_goal() {
@@ -60,6 +69,7 @@ void TangentBug::stop_following(int committed_side, bool forget_followed) {
 }
 
 void TangentBug::forget_boundary() {
+  turned_back_at_m_.reset();
   d_followed_m_ = kInfinity;
   d_followed_at_anchor_m_ = kInfinity;
   loop_.stop();
@@ -96,12 +106,39 @@ std::optional<DriveCommand> TangentBug::keep_following(const Pose2& pose, const 
     stop_following(side_, true);
     return std::nullopt;
   }
+  // The end of the followed obstacle the robot is going round leaves no way past the
+  // border (its aim point, as motion to goal would take it, within the clearance of the
+  // border): the way round this obstacle is not along the border (the long way round the
+  // room) but back round its other side. Closed there too, it turns back again: going to
+  // and fro between the two, it comes back onto its track the way it went, and the loop
+  // is closed (the obstacle and the border shut it off from the goal). Not again before it
+  // has got somewhere, or it would turn on the spot between two closed ends in view.
+  if (workspace_ && step->ray && way_round_closed(*step->ray) &&
+      (!turned_back_at_m_ || (pose.position_m() - *turned_back_at_m_).norm() > kTurnBackAgainM)) {
+    // The first time, the loop is watched from here: what the robot passed arriving is
+    // no part of the way to and fro (a breadcrumb laid backing off as it came would
+    // close a loop on the way back).
+    if (!turned_back_at_m_) loop_.start(pose.position_m(), pose.yaw_rad, t_s);
+    turned_back_at_m_ = pose.position_m();
+    side_ = -side_;
+    committed_side_ = side_;
+    // The follower keeps the point it followed: with nothing on the new side yet, it
+    // turns round to keep that point on it.
+    if (const auto turned = follower_.step(pose, points_, side_)) {
+      swept_ = turned->swept;
+      return turned->command;
+    }
+    stop_following(side_, false);
+    return std::nullopt;
+  }
   swept_ = step->swept;
   if (step->vanished) {
     // Part of the followed obstacle was fictive: what was learnt of it goes (d_followed,
-    // the loop), the way round stays.
-    forget_boundary();
-    loop_.start(pose.position_m(), pose.yaw_rad, t_s);
+    // the loop), and so does the way round, chosen with the fictive part in the way.
+    // Motion to goal chooses afresh in the real world (no FTO appears while the avoider
+    // goes round a real obstacle, so a choice made now stands).
+    stop_following(0, true);
+    return std::nullopt;
   }
   if (step->ray) d_followed_m_ = std::min(d_followed_m_, obstacle_closest_distance(points_, *step->ray, kJumpM, goal_m));
   if (d_followed_m_ < d_followed_at_anchor_m_ - kImprovementM) {
@@ -123,6 +160,17 @@ std::optional<DriveCommand> TangentBug::keep_following(const Pose2& pose, const 
     return std::nullopt;
   }
   return step->command;
+}
+
+bool TangentBug::way_round_closed(std::size_t followed_ray) {
+  const std::vector<std::size_t> rays = obstacle_rays(points_, followed_ray, kJumpM);
+  obstacle_ends(points_, config_.clearance_m, kJumpM, ends_);
+  for (const ObstacleEnd& end : ends_) {
+    // Passed with the obstacle on the side it is followed on: the end ahead.
+    if (end.obstacle_side != side_ || std::find(rays.begin(), rays.end(), end.ray) == rays.end()) continue;
+    if (inside_distance_m(*workspace_, end.target_m) < config_.clearance_m) return true;
+  }
+  return false;
 }
 
 DriveCommand TangentBug::decide(const Pose2& pose, const Eigen::Vector2d& goal_m, double t_s) {
@@ -152,24 +200,41 @@ DriveCommand TangentBug::decide(const Pose2& pose, const Eigen::Vector2d& goal_m
   }
 
   obstacle_ends(points_, config_.clearance_m, kJumpM, ends_);
+  if (workspace_) {
+    // A way round that passes nearer the border than the clearance is closed.
+    std::erase_if(ends_, [&](const ObstacleEnd& end) { return inside_distance_m(*workspace_, end.target_m) < config_.clearance_m; });
+  }
   const ObstacleEnd* best = nullptr;
   double best_h = kInfinity;
+  const ObstacleEnd* best_closed = nullptr;  // the best end whatever its corridor
+  double best_closed_h = kInfinity;
   bool committed_available = false;
   for (const auto& end : ends_) {
     committed_available = committed_available || end.obstacle_side == committed_side_;
   }
   for (const auto& end : ends_) {
     if (committed_available && end.obstacle_side != committed_side_) continue;
-    if (!corridor_clear(points_, x, end.target_m, half_width)) continue;
+    // Hysteresis again: the end the robot is heading for stays open while its corridor is
+    // clear at a little less than the full width, or a corner on the corridor's edge, seen
+    // by other rays as the robot turns, closes and opens it tick by tick and the robot
+    // stands turning between it and another end.
+    const bool current = mode_ == Mode::to_end && (end.target_m - target_m_).norm() < kSameEndM;
     const double h = (end.target_m - x).norm() + (goal_m - end.target_m).norm();
+    if (h < best_closed_h) {
+      best_closed_h = h;
+      best_closed = &end;
+    }
+    if (!corridor_clear(points_, x, end.target_m, current ? kKeepShare * half_width : half_width)) continue;
     if (h < best_h) {
       best_h = h;
       best = &end;
     }
   }
   if (best == nullptr) {
-    // Hemmed in on every side that is visible: follow what is nearest.
-    if (const auto command = start_following(side_, pose, goal_m, t_s)) return *command;
+    // Hemmed in on every side that is visible: follow what is nearest, round the way of
+    // the best end in view (whose corridor is closed from here), else the way it went.
+    const int side = best_closed ? best_closed->obstacle_side : side_;
+    if (const auto command = start_following(side, pose, goal_m, t_s)) return *command;
     return steer_toward(pose, goal_m, steering_);
   }
   // A local minimum: the heuristic of the best end has risen above the least it reached

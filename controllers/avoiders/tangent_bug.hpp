@@ -19,6 +19,12 @@
 //     (`unreachable()`), and it goes on following (the run decides).
 // The side is chosen once per encounter: until the goal is in clear view again, motion
 // to goal keeps to ends on the side it first went for or was going round (no reversal).
+// Knowing the workspace, it never heads for an end whose way round passes within the
+// clearance of the border (a gap between an obstacle and the border the robot cannot
+// use, seen before the border is in range); it never follows the border itself, and when
+// the end of the followed obstacle ahead leaves no such gap it turns back to go round the
+// obstacle's other side: the border is not followed round the room. Closed at both ends,
+// it goes to and fro between them, which closes a loop: the goal is shut off.
 
 #include <limits>
 #include <optional>
@@ -29,15 +35,18 @@
 #include "controllers/avoiders/speed_guard.hpp"
 #include "controllers/core/avoider.hpp"
 #include "controllers/core/controller_config.hpp"
+#include "controllers/mission/workspace.hpp"
 
 namespace protean::controllers {
 
 class TangentBug final : public Avoider {
  public:
-  TangentBug(const TangentBugConfig& config, const GoToGoalConfig& steering, const BodyFootprint& body = {});
+  TangentBug(const TangentBugConfig& config, const GoToGoalConfig& steering, const BodyFootprint& body = {},
+             const std::optional<Workspace>& workspace = std::nullopt);
   DriveCommand step(const Pose2& pose, const RangeScan& scan, const Eigen::Vector2d& goal_m, double t_s) override;
   void reset_goal() override;
   std::string_view mode() const override;
+  bool avoiding() const override { return mode_ != Mode::to_goal; }
   std::optional<UnreachableGoal> unreachable() const override { return unreachable_; }
 
   /// What the last step saw and chose (for drawing and debugging).
@@ -54,6 +63,9 @@ class TangentBug final : public Avoider {
   /// One tick of following; empty when following ends this tick.
   std::optional<DriveCommand> keep_following(const Pose2& pose, const Eigen::Vector2d& goal_m, double t_s,
                                              bool goal_clear);
+  /// Whether the end of the obstacle seen by `followed_ray` that following goes round next
+  /// leaves no way past the border.
+  bool way_round_closed(std::size_t followed_ray);
   /// Back to motion to goal; `committed_side` 0 frees the choice of ends.
   void stop_following(int committed_side, bool forget_followed);
   /// Forgets d_followed and stops watching for a loop (a new obstacle, or none).
@@ -61,6 +73,7 @@ class TangentBug final : public Avoider {
 
   TangentBugConfig config_;
   GoToGoalConfig steering_;
+  std::optional<Workspace> workspace_;  ///< the border, when the avoider knows it
   BoundaryFollower follower_;
   LoopDetector loop_;
   SpeedGuard guard_;
@@ -69,6 +82,7 @@ class TangentBug final : public Avoider {
   Mode mode_ = Mode::to_goal;
   int side_ = 1;
   bool swept_ = false;  ///< the follower's last command was a swept turn checked clear on its arc
+  std::optional<Eigen::Vector2d> turned_back_at_m_;  ///< where following last turned back at the border
   int committed_side_ = 0;  ///< 0: free to choose; else only ends with this obstacle side
   double best_heuristic_m_ = std::numeric_limits<double>::infinity();
   int rising_ticks_ = 0;  ///< control ticks the heuristic has stayed above its best

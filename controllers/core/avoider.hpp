@@ -31,6 +31,10 @@ class Avoider {
   virtual void reset_goal() {}
   /// Short name of the current behaviour for logs ("to_goal", "follow", ...).
   virtual std::string_view mode() const = 0;
+  /// Whether it is going round an obstacle now rather than heading for its goal. The FTO
+  /// injector holds new FTOs back meanwhile (the mission comes first); an avoider that
+  /// cannot tell says no, and only the stall rule holds FTOs back for it.
+  virtual bool avoiding() const { return false; }
   /// The latest finding that the current goal is unreachable, if the avoider can tell
   /// (complete avoiders such as TangentBug do; the default cannot).
   virtual std::optional<UnreachableGoal> unreachable() const { return std::nullopt; }

@@ -17,7 +17,10 @@ void register_builtins(PluginRegistry& registry) {
     return std::make_unique<GoToGoal>(c.steering);
   });
   registry.add_avoider("tangent_bug", "TangentBug (Kamon, Rimon, Rivlin 1998), the paper's avoider",
-                       [](const PluginContext& c) { return std::make_unique<TangentBug>(c.controller.tangent_bug, c.steering, c.body); });
+                       [](const PluginContext& c) {
+                         return std::make_unique<TangentBug>(c.controller.tangent_bug, c.steering, c.body,
+                                                             c.fence ? std::optional(c.workspace) : std::nullopt);
+                       });
   registry.add_avoider("bug0", "Bug0: to the goal, follow the boundary while blocked", [](const PluginContext& c) {
     return std::make_unique<BugAvoider>(BugAvoider::Variant::bug0, c.controller.bug, c.steering, c.body);
   });
@@ -26,10 +29,12 @@ void register_builtins(PluginRegistry& registry) {
   });
   registry.add_filter("fto_injector", "the paper's fictive-temporary obstacles, per ray min(real, fictive)",
                       [](const PluginContext& c) {
-                        // v in l = 2 v t_a; "in the way" within the avoider's corridor.
+                        // v in l = 2 v t_a; "in the way" within the avoider's corridor; the
+                        // dodges inside the workspace, passing ends at the avoider's clearance.
                         const double speed = c.fto.length_speed_mps.value_or(c.controller.cruise_speed_mps);
-                        return std::make_unique<FtoInjector>(c.fto, speed, 0.8 * c.controller.tangent_bug.clearance_m,
-                                                             c.seed);
+                        const double clearance = c.controller.tangent_bug.clearance_m;
+                        return std::make_unique<FtoInjector>(c.fto, speed, 0.8 * clearance, c.seed,
+                                                             DodgeRoom{c.workspace, clearance});
                       });
 }
 

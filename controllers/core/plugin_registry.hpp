@@ -23,17 +23,20 @@
 #include "controllers/core/controller_config.hpp"
 #include "controllers/core/sensor_filter.hpp"
 #include "controllers/fto/fto_config.hpp"
+#include "controllers/mission/workspace.hpp"
 
 namespace protean::controllers {
 
-/// What a plugin is built from: the scenario's controller and FTO settings, and the
-/// robot's footprint.
+/// What a plugin is built from: the scenario's controller and FTO settings, the robot's
+/// footprint and the workspace its mission keeps inside.
 struct PluginContext {
   const ControllerConfig& controller;
   const FtoConfig& fto;
   GoToGoalConfig steering;  ///< the speed and turn limits in force
   std::uint64_t seed = 1;
   BodyFootprint body;       ///< the robot's plan view (from its collision shapes)
+  Workspace workspace;      ///< the border the robot's footprint never crosses
+  bool fence = true;        ///< the avoider knows the border (workspace.fence)
 };
 
 using AvoiderFactory = std::function<std::unique_ptr<Avoider>(const PluginContext&)>;

@@ -12,6 +12,8 @@ struct FilterContext {
   double t_s = 0.0;
   Pose2 pose;
   Eigen::Vector2d goal_m{0.0, 0.0};
+  bool avoiding = false;       ///< the avoider was going round an obstacle at the last control tick
+  double no_progress_s = 0.0;  ///< time since the mission last came nearer its goal (s)
 };
 
 class SensorFilter {

@@ -31,6 +31,9 @@ struct RangeScan {
   bool hit(std::size_t i) const { return range_m[i] < max_range_m; }
 };
 
+/// Where the sensor of `scan` is in the world, the robot at `pose`.
+Eigen::Vector2d sensor_origin_W(const Pose2& pose, const RangeScan& scan);
+
 /// Body-frame velocity command of a differential-drive robot.
 struct DriveCommand {
   double v_mps = 0.0;        ///< forward speed

@@ -19,6 +19,14 @@ enum class FtoTieRule { source, left, right, alternate };
 /// Where the segment stays while active: fixed in the world where it appeared, or carried
 /// along with the robot (its position, not its turning: "in the robot's mind").
 enum class FtoFrame { world, robot };
+/// When the drawn dodge does not fit in the room it must keep to (FtoDodgeRoom): dodge to
+/// the other side if that one fits whole, else shorten it on the side with more room; or
+/// keep the drawn side and shorten it; or ignore the room. An FTO that fits nowhere even
+/// at the shortest length the ranges draw does not appear.
+enum class FtoDodgeFit { other_side, shorten, ignore };
+/// What a dodge keeps its clearance (and a margin) from: the border of W and the real
+/// obstacles the robot has sensed so far, or the border only.
+enum class FtoDodgeRoom { border_and_sensed, border };
 
 /// An FTO with a fixed shape and schedule (the paper's figures 1-3).
 struct ScriptedFtoConfig {
@@ -41,6 +49,14 @@ struct FtoConfig {
   double tie_tilt_deg = 10.0;                ///< turn of the segment that puts the chosen end farther ahead (deg)
   FtoFrame frame = FtoFrame::world;
   std::optional<double> length_speed_mps;    ///< v in l = 2 v t_a; empty: the cruise speed
+  FtoDodgeFit dodge_fit = FtoDodgeFit::other_side;
+  FtoDodgeRoom dodge_room = FtoDodgeRoom::border_and_sensed;
+  double dodge_margin_m = 0.1;               ///< a dodge keeps the avoider's clearance plus this (m)
+  /// No FTO appears while the avoider is going round a real obstacle (it said it was
+  /// avoiding at the last tick, Avoider::avoiding(), and no FTO was active then).
+  bool hold_while_avoiding = true;
+  /// Nor once the mission has made no progress toward its goal for this long (s); empty: never.
+  std::optional<double> hold_after_no_progress_s = 10.0;
   std::vector<ScriptedFtoConfig> scripted;   ///< used when source is scripted
 };
 

@@ -2,14 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "controllers/geometry/ray_cast.hpp"
 
 namespace protean::controllers {
 
-FtoInjector::FtoInjector(const FtoConfig& config, double speed_mps, double corridor_half_width_m, std::uint64_t seed)
-    : config_(config), speed_mps_(speed_mps), corridor_half_width_m_(corridor_half_width_m) {
+FtoInjector::FtoInjector(const FtoConfig& config, double speed_mps, double corridor_half_width_m, std::uint64_t seed,
+                         const DodgeRoom& room)
+    : config_(config), speed_mps_(speed_mps), corridor_half_width_m_(corridor_half_width_m), room_(room) {
   if (!config_.enabled) return;
   if (config_.source == FtoSourceKind::scripted) {
     std::stable_sort(config_.scripted.begin(), config_.scripted.end(),
@@ -19,6 +21,7 @@ FtoInjector::FtoInjector(const FtoConfig& config, double speed_mps, double corri
       const auto& s = config_.scripted[i];
       FtoRecord record;
       record.index = static_cast<std::int64_t>(i + 1);
+      record.draw = record.index;
       record.t_s = s.start_s - previous_end;
       record.t_a = s.active_s;
       record.tau_s = s.start_s;
@@ -50,29 +53,125 @@ int FtoInjector::dodge_side(const ScheduledFto& fto) const {
   return 1;
 }
 
-void FtoInjector::place(const ScheduledFto& fto, const FilterContext& context, double max_range_m) {
-  const Eigen::Vector2d heading = context.pose.heading();
+namespace {
+
+constexpr double kRunOutM = 0.5;    ///< past the end, the path is kept clear this far on (m)
+constexpr int kLengthSteps = 8;     ///< shorter dodges tried in this many steps
+constexpr double kOnBorderM = 0.03; ///< a hit this near the border is the border
+
+/// The segment of an FTO dodged on `side` (+1 left): its centre and its direction a -> b.
+struct SegmentFrame {
+  Eigen::Vector2d centre_m;
+  Eigen::Vector2d along;
+};
+
+SegmentFrame segment_frame(const FtoConfig& config, const Pose2& pose, double appear_m, int side) {
+  const Eigen::Vector2d heading = pose.heading();
   const Eigen::Vector2d left(-heading.y(), heading.x());
-  const int side = dodge_side(fto);
   // Centred on the heading, where an obstacle enters the field of view; nudged away from
   // the chosen side, so that end is the nearer one when both are in view, and turned so
   // that end is farther ahead: a segment longer than the sensor sees shows the avoider
   // only where it leaves the range circle, and of those two ends the one farther ahead is
   // the nearer to the goal (TangentBug's heuristic), whatever the nudge.
-  const Eigen::Vector2d centre = context.pose.position_m() + config_.appear_distance_m.value_or(max_range_m) * heading -
-                                 side * config_.side_offset_m * left;
-  const double tilt_rad = config_.tie_tilt_deg * std::numbers::pi / 180.0;
-  const Eigen::Vector2d along = std::cos(tilt_rad) * left + side * std::sin(tilt_rad) * heading;  // a -> b
-  const double half_length = speed_mps_ * fto.times.t_a;  // l / 2 = v t_a
+  const double tilt_rad = config.tie_tilt_deg * std::numbers::pi / 180.0;
+  return {pose.position_m() + appear_m * heading - side * config.side_offset_m * left,
+          std::cos(tilt_rad) * left + side * std::sin(tilt_rad) * heading};
+}
+
+}  // namespace
+
+double FtoInjector::room_m(int side, const FilterContext& context, double appear_m, double wanted_m) const {
+  // The chosen end is centre + side h along; the avoider passes it at the aim point, the
+  // clearance beyond it. That point must keep the clearance and the margin from the
+  // border, and the path round the end (from the robot to the aim point, and on past it)
+  // from every real obstacle sensed so far.
+  const SegmentFrame frame = segment_frame(config_, context.pose, appear_m, side);
+  const Eigen::Vector2d outward = side * frame.along;
+  const double keep_m = room_.clearance_m + config_.dodge_margin_m;
+  const Eigen::Vector2d first_aim_m = frame.centre_m + room_.clearance_m * outward;  // at h = 0
+  const double border_m = room_.workspace ? reach_inside_m(*room_.workspace, first_aim_m, outward, keep_m)
+                                          : std::numeric_limits<double>::infinity();
+  const double longest_m = std::min(border_m, wanted_m);
+  if (config_.dodge_room != FtoDodgeRoom::border_and_sensed || longest_m < 0.0) return longest_m;
+  const auto clear = [&](double h) {
+    const Eigen::Vector2d aim_m = first_aim_m + h * outward;
+    return !sensed_.near_segment(context.pose.position_m(), aim_m, keep_m) &&
+           !sensed_.near_segment(aim_m, aim_m + kRunOutM * context.pose.heading(), keep_m);
+  };
+  // The longest clear one of the lengths tried: the longest the border allows, then
+  // shorter by eighths.
+  for (int k = 0; k <= kLengthSteps; ++k) {
+    const double h = longest_m * (1.0 - static_cast<double>(k) / kLengthSteps);
+    if (clear(h)) return h;
+  }
+  return -1.0;
+}
+
+std::optional<FtoInjector::Dodge> FtoInjector::fit_inside(const Dodge& drawn, const FilterContext& context,
+                                                          double appear_m) const {
+  if (config_.dodge_fit == FtoDodgeFit::ignore) return drawn;
+  // Shorter than the shortest FTO the ranges draw is no FTO.
+  const double shortest_m = speed_mps_ * config_.t_a_range_s.x();
+  const double room_drawn = room_m(drawn.side, context, appear_m, drawn.half_length_m);
+  if (room_drawn >= drawn.half_length_m) return drawn;
+  Dodge fitted = drawn;
+  if (config_.dodge_fit == FtoDodgeFit::other_side) {
+    const double room_other = room_m(-drawn.side, context, appear_m, drawn.half_length_m);
+    if (room_other >= drawn.half_length_m) return Dodge{-drawn.side, drawn.half_length_m};
+    if (room_other > room_drawn) fitted.side = -drawn.side;
+    fitted.half_length_m = std::max(room_drawn, room_other);
+  } else {
+    fitted.half_length_m = room_drawn;
+  }
+  if (fitted.half_length_m < shortest_m) return std::nullopt;
+  return fitted;
+}
+
+void FtoInjector::remember(const FilterContext& context, const RangeScan& scan) {
+  const Eigen::Vector2d origin = sensor_origin_W(context.pose, scan);
+  for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
+    if (!scan.hit(i)) continue;
+    const double angle = context.pose.yaw_rad + scan.angle_rad[i];
+    const Eigen::Vector2d p = origin + scan.range_m[i] * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    // The border has its own rule (and the fence's hits are no obstacle).
+    if (room_.workspace && inside_distance_m(*room_.workspace, p) < kOnBorderM) continue;
+    sensed_.add(p);
+  }
+}
+
+bool FtoInjector::held_back(const FilterContext& context) {
+  // The avoider is going round something real (no FTO was there at the last tick).
+  if (config_.hold_while_avoiding && context.avoiding && !was_active_) {
+    ++holds_.avoiding;
+    return true;
+  }
+  if (config_.hold_after_no_progress_s && context.no_progress_s >= *config_.hold_after_no_progress_s) {
+    ++holds_.no_progress;
+    return true;
+  }
+  return false;
+}
+
+void FtoInjector::place(const ScheduledFto& fto, const FilterContext& context, double max_range_m) {
+  const double appear_m = config_.appear_distance_m.value_or(max_range_m);
+  const Dodge drawn{dodge_side(fto), speed_mps_ * fto.times.t_a};  // l / 2 = v t_a
+  const std::optional<Dodge> dodge = fit_inside(drawn, context, appear_m);
+  if (!dodge) {
+    ++holds_.no_room;
+    return;
+  }
+  const SegmentFrame frame = segment_frame(config_, context.pose, appear_m, dodge->side);
   FtoRecord record;
-  record.index = fto.index;
+  record.index = static_cast<std::int64_t>(records_.size()) + 1;
+  record.draw = fto.index;
   record.t_s = fto.times.t_s;
   record.t_a = fto.times.t_a;
   record.tau_s = fto.tau_s;
   record.placed_s = context.t_s;
-  record.side = side;
-  record.a_m = centre - half_length * along;
-  record.b_m = centre + half_length * along;
+  record.side = dodge->side;
+  record.side_drawn = drawn.side;
+  record.a_m = frame.centre_m - dodge->half_length_m * frame.along;
+  record.b_m = frame.centre_m + dodge->half_length_m * frame.along;
   record.polygon_m = geometry::thin_rectangle(record.a_m, record.b_m, config_.thickness_m);
   records_.push_back(std::move(record));
   active_record_ = records_.size() - 1;
@@ -87,11 +186,7 @@ void FtoInjector::carry_along(FtoRecord& record, const FilterContext& context) {
 }
 
 void FtoInjector::inject(FtoRecord& record, const FilterContext& context, RangeScan& scan) {
-  const double c = std::cos(context.pose.yaw_rad);
-  const double s = std::sin(context.pose.yaw_rad);
-  const Eigen::Vector2d origin = context.pose.position_m() +
-                                 Eigen::Vector2d(c * scan.origin_R.x() - s * scan.origin_R.y(),
-                                                 s * scan.origin_R.x() + c * scan.origin_R.y());
+  const Eigen::Vector2d origin = sensor_origin_W(context.pose, scan);
   const Eigen::Vector2d to_goal = context.goal_m - context.pose.position_m();
   const double goal_distance = to_goal.norm();
   const Eigen::Vector2d goal_dir = goal_distance > 0 ? Eigen::Vector2d(to_goal / goal_distance) : Eigen::Vector2d(1, 0);
@@ -116,9 +211,12 @@ void FtoInjector::inject(FtoRecord& record, const FilterContext& context, RangeS
 void FtoInjector::apply(const FilterContext& context, RangeScan& scan) {
   if (!config_.enabled) return;
   if (schedule_) {
+    // What the robot senses now is real (this filter comes before any fictive obstacle).
+    if (config_.dodge_room == FtoDodgeRoom::border_and_sensed) remember(context, scan);
     const FtoSchedule::Change change = schedule_->update(context.t_s);
     if (change.vanished) active_record_.reset();
-    if (change.appeared) place(*change.appeared, context, scan.max_range_m);
+    if (change.appeared && !held_back(context)) place(*change.appeared, context, scan.max_range_m);
+    was_active_ = active_record_.has_value();
     if (active_record_) {
       if (config_.frame == FtoFrame::robot) carry_along(records_[*active_record_], context);
       inject(records_[*active_record_], context, scan);

@@ -12,6 +12,15 @@
 // farther ahead (what decides when the ends are beyond the sensor's range). In the robot
 // frame the segment moves with the robot's position while active. Scripted FTOs are
 // fixed polygons.
+//
+// The mission comes first. A dodge goes round the chosen end to the aim point the
+// avoider passes it by (`clearance_m` beyond the end, along the segment). Where that point
+// would lie nearer the border of W than the clearance plus `dodge_margin_m`, or the path
+// to it and on past it would pass that near a real obstacle the robot has sensed (it
+// remembers them), `dodge_fit` turns the dodge to the other side or shortens the
+// segment, and an FTO that fits nowhere does not appear. Nor does one whose time comes
+// while the avoider is going round a real obstacle, or after the mission has stalled
+// (`hold_*`): its time passes unused and the schedule (eq. 2) goes on unchanged.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -21,13 +30,22 @@
 #include "controllers/fto/fto_config.hpp"
 #include "controllers/fto/fto_filter.hpp"
 #include "controllers/fto/fto_schedule.hpp"
+#include "controllers/fto/sensed_obstacles.hpp"
+#include "controllers/mission/workspace.hpp"
 
 namespace protean::controllers {
+
+/// Where a dodge may take the robot: inside the border, passing an end at the clearance.
+struct DodgeRoom {
+  std::optional<Workspace> workspace;  ///< the border the dodges keep inside; empty: none
+  double clearance_m = 0.30;           ///< how far beside an obstacle's end the avoider passes it (m)
+};
 
 class FtoInjector final : public FtoFilter {
  public:
   /// `speed_mps` is v in l = 2 v t_a; `corridor_half_width_m` decides "in the way".
-  FtoInjector(const FtoConfig& config, double speed_mps, double corridor_half_width_m, std::uint64_t seed);
+  FtoInjector(const FtoConfig& config, double speed_mps, double corridor_half_width_m, std::uint64_t seed,
+              const DodgeRoom& room = {});
 
   void apply(const FilterContext& context, RangeScan& scan) override;
 
@@ -35,9 +53,24 @@ class FtoInjector final : public FtoFilter {
   const std::vector<FtoRecord>& records() const override { return records_; }
   std::vector<const FtoRecord*> active() const override;
   void mark_active_avoided() override;
+  FtoHolds holds() const override { return holds_; }
 
  private:
+  /// A segment's chosen side and half-length.
+  struct Dodge {
+    int side = 1;
+    double half_length_m = 0.0;
+  };
   int dodge_side(const ScheduledFto& fto) const;
+  /// The dodge the border rule allows for the drawn one; empty when none fits.
+  std::optional<Dodge> fit_inside(const Dodge& drawn, const FilterContext& context, double appear_m) const;
+  /// How long the half-length on `side` may be (at most `wanted_m`) with the dodge in the
+  /// free room; negative when not even a point-long one fits.
+  double room_m(int side, const FilterContext& context, double appear_m, double wanted_m) const;
+  /// Remembers the real hits of `scan`.
+  void remember(const FilterContext& context, const RangeScan& scan);
+  /// Whether the mission holds this FTO back, counting it if so.
+  bool held_back(const FilterContext& context);
   void place(const ScheduledFto& fto, const FilterContext& context, double max_range_m);
   void carry_along(FtoRecord& record, const FilterContext& context);
   void inject(FtoRecord& record, const FilterContext& context, RangeScan& scan);
@@ -50,6 +83,10 @@ class FtoInjector final : public FtoFilter {
   std::optional<std::size_t> active_record_;
   std::vector<std::size_t> scripted_active_;
   Eigen::Vector2d placed_from_m_{0, 0};  ///< where the robot was when the active FTO appeared
+  DodgeRoom room_;
+  SensedObstacles sensed_;
+  FtoHolds holds_;
+  bool was_active_ = false;  ///< an FTO was active at the last tick
 };
 
 }  // namespace protean::controllers

@@ -1,5 +1,6 @@
 #include "sim/metrics/run_metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -88,11 +89,15 @@ RunMetrics compute_run_metrics(const Scenario& scenario, const RunRecord& record
   if (const auto own = baseline_of(record)) {
     m.mean_lap_s = own->mean_lap_s;
     m.mean_lap_path_m = own->mean_lap_path_m;
+    for (const auto& lap : record.laps) m.worst_lap_s = std::max(m.worst_lap_s.value_or(0.0), lap.end_s - lap.start_s);
     if (baseline && baseline->mean_lap_s > 0.0) {
       m.lap_time_overhead_pct = 100.0 * (own->mean_lap_s / baseline->mean_lap_s - 1.0);
       m.path_length_overhead_pct = 100.0 * (own->mean_lap_path_m / baseline->mean_lap_path_m - 1.0);
+      m.worst_lap_overhead_pct = 100.0 * (*m.worst_lap_s / baseline->mean_lap_s - 1.0);
     }
   }
+  m.longest_no_progress_s = record.longest_no_progress_s;
+  m.fto_holds = record.fto_holds;
   if (!record.reach_errors_m.empty()) {
     m.max_reach_error_m = *std::max_element(record.reach_errors_m.begin(), record.reach_errors_m.end());
   }
@@ -146,6 +151,12 @@ nlohmann::ordered_json to_json(const RunMetrics& m) {
   j["mean_lap_path_m"] = value(m.mean_lap_path_m);
   j["lap_time_overhead_pct"] = value(m.lap_time_overhead_pct);
   j["path_length_overhead_pct"] = value(m.path_length_overhead_pct);
+  j["worst_lap_s"] = value(m.worst_lap_s);
+  j["worst_lap_overhead_pct"] = value(m.worst_lap_overhead_pct);
+  j["longest_no_progress_s"] = m.longest_no_progress_s;
+  j["ftos_held_no_room"] = m.fto_holds.no_room;
+  j["ftos_held_avoiding"] = m.fto_holds.avoiding;
+  j["ftos_held_no_progress"] = m.fto_holds.no_progress;
   j["max_reach_error_m"] = value(m.max_reach_error_m);
   j["min_clearance_m"] = value(m.min_clearance_m);
   nlohmann::ordered_json leads = nlohmann::ordered_json::array();

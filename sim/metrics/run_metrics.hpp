@@ -30,6 +30,8 @@ struct RunRecord {
   SlipStatistics slip;                         ///< |slip ratio| of wheels on the ground, every step
   std::vector<double> tracking_errors_m;       ///< commanded vs real path, per window
   std::vector<FtoResponse> fto_responses;      ///< how the robot answered each FTO
+  double longest_no_progress_s = 0.0;          ///< longest time the mission did not come nearer its waypoint (s)
+  controllers::FtoHolds fto_holds;             ///< FTOs held back, by why
 };
 
 /// The FTO-free run of the same scenario, for the mission's overheads.
@@ -56,6 +58,10 @@ struct RunMetrics {
   std::optional<double> mean_lap_path_m;
   std::optional<double> lap_time_overhead_pct;
   std::optional<double> path_length_overhead_pct;
+  std::optional<double> worst_lap_s;                 ///< the longest single lap (s)
+  std::optional<double> worst_lap_overhead_pct;      ///< it against the FTO-free run's mean lap (%)
+  double longest_no_progress_s = 0.0;                ///< longest time without coming nearer the waypoint (s)
+  controllers::FtoHolds fto_holds;                   ///< FTOs held back, by why
   std::optional<double> max_reach_error_m;
   std::optional<double> min_clearance_m;
   std::vector<LeadErrors> lead_errors;

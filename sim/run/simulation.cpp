@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "controllers/core/plugin_registry.hpp"
+#include "controllers/mission/workspace_fence.hpp"
 #include "sim/engine/bullet_engine.hpp"
 #include "sim/engine/make_engine.hpp"
 #include "sim/metrics/command_tracker.hpp"
@@ -51,7 +52,7 @@ void write_laps(const std::filesystem::path& dir, const std::vector<controllers:
 void write_ftos(const std::filesystem::path& dir, const std::vector<controllers::FtoRecord>& records,
                 const std::vector<metrics::FtoResponse>& responses) {
   std::string text = "index,t_s,t_a,tau_s,placed_s,side,x1_m,y1_m,x2_m,y2_m,in_way,avoided,"
-                     "mean_speed_mps,sideways_m,max_heading_change_deg\n";
+                     "mean_speed_mps,sideways_m,max_heading_change_deg,draw,side_drawn\n";
   for (const auto& r : records) {
     text += std::to_string(r.index) + "," + scenario::format_number(r.t_s) + "," + scenario::format_number(r.t_a) +
             "," + scenario::format_number(r.tau_s) + "," + scenario::format_number(r.placed_s) + "," +
@@ -65,7 +66,7 @@ void write_ftos(const std::filesystem::path& dir, const std::vector<controllers:
     } else {
       text += ",,";  // never seen active (it appeared on the run's last tick)
     }
-    text += "\n";
+    text += "," + std::to_string(r.draw) + "," + std::to_string(r.side_drawn) + "\n";
   }
   write_file_atomic(dir / "ftos.csv", text);
 }
@@ -79,6 +80,7 @@ void write_ftos(const std::filesystem::path& dir, const std::vector<controllers:
 
 Simulation::Simulation(const Scenario& scenario)
     : scenario_(scenario),
+      workspace_{scenario_.workspace.min_m, scenario_.workspace.max_m},
       engine_(make_engine(scenario_)),
       mission_(scenario_.mission, scenario_.robot.start_position_m),
       limiter_(limits_of(scenario_.controller)),
@@ -86,12 +88,16 @@ Simulation::Simulation(const Scenario& scenario)
   const auto& controller = scenario_.controller;
   const auto seed = static_cast<std::uint64_t>(scenario_.seed);
   const controllers::PluginContext context{controller, scenario_.fto, go_to_goal_of(controller), seed,
-                                           engine_->description().footprint()};
+                                           engine_->description().footprint(), workspace_, scenario_.workspace.fence};
   auto& registry = controllers::plugin_registry();
   try {
     avoider_ = registry.make_avoider(controller.avoider, context);
   } catch (const std::out_of_range& e) {
     unknown_plugin("controller.avoider", controller.avoider, e.what());
+  }
+  // The border first, so every filter after it sees it as the avoider will.
+  if (scenario_.workspace.fence && !scenario_.workspace.walls) {
+    filters_.push_back(std::make_unique<controllers::WorkspaceFence>(workspace_));
   }
   for (std::size_t i = 0; i < controller.filters.size(); ++i) {
     try {
@@ -131,6 +137,7 @@ struct Simulation::Loop {
         laps_wanted(sim.scenario_.mission.laps),
         recorder(options.out_dir / "trajectory.csv", options.trajectory_table),
         geometry(sim.engine_->drive_geometry()),
+        footprint(sim.engine_->description().footprint()),
         tracker(sim.scenario_.metrics.tracking_window_s),
         slip_threshold(sim.scenario_.metrics.slip_threshold),
         profile(options.profile) {
@@ -167,6 +174,7 @@ struct Simulation::Loop {
   const std::int64_t laps_wanted;
   TrajectoryRecorder recorder;
   const controllers::DiffDriveGeometry geometry;
+  const controllers::BodyFootprint footprint;
   metrics::CommandTracker tracker;
   metrics::FtoResponseTracker responses;
   const double slip_threshold;
@@ -177,6 +185,8 @@ struct Simulation::Loop {
   controllers::DriveCommand command;
   RunResult result;
   bool touching_obstacle = false;
+  bool avoiding = false;  ///< the avoider was going round an obstacle at the last control tick
+  bool fto_was_active = false;  ///< an FTO was active at the last control tick
   // When an FTO was last active, and the avoider's last finding of an unreachable goal.
   double fto_active_at_s = -std::numeric_limits<double>::infinity();
   double verdict_at_s = -std::numeric_limits<double>::infinity();
@@ -229,17 +239,20 @@ bool Simulation::Loop::tick() {
     }
     if (mission.laps_completed() > laps_before) record.crossings.push_back(sim.cross_section_.take_lap_crossing());
     if (mission.finished()) return false;
-    const auto& workspace = scenario.workspace;
-    if (pose.x_m < workspace.min_m.x() || pose.y_m < workspace.min_m.y() || pose.x_m > workspace.max_m.x() ||
-        pose.y_m > workspace.max_m.y()) {
+    // The safety net: the footprint crossed the border (the mechanisms that keep it inside
+    // are the fence and the FTOs' border rule; a run should never end here).
+    if (const double inside_m = controllers::footprint_inside_distance_m(sim.workspace_, footprint, pose); inside_m < 0.0) {
       result.status = RunStatus::left_workspace;
-      result.message = "the robot left the workspace at (" + scenario::format_number(std::round(pose.x_m * 100) / 100) +
-                       ", " + scenario::format_number(std::round(pose.y_m * 100) / 100) + ") at t = " +
-                       scenario::format_number(std::round(t_s * 10) / 10) +
-                       " s (workspace.walls: true makes its border a wall)";
+      result.message = "the robot's footprint left the workspace by " +
+                       scenario::format_number(std::round(-inside_m * 1000) / 1000) + " m with the robot at (" +
+                       scenario::format_number(std::round(pose.x_m * 100) / 100) + ", " +
+                       scenario::format_number(std::round(pose.y_m * 100) / 100) + ") at t = " +
+                       scenario::format_number(std::round(t_s * 10) / 10) + " s";
       return false;
     }
-    if (mission.time_without_progress_s(t_s) > scenario.mission.stuck_timeout_s) {
+    const double no_progress_s = mission.time_without_progress_s(t_s);
+    record.longest_no_progress_s = std::max(record.longest_no_progress_s, no_progress_s);
+    if (no_progress_s > scenario.mission.stuck_timeout_s) {
       result.status = RunStatus::stuck;
       result.message = "no progress toward waypoint " + std::to_string(mission.goal_index()) + " for " +
                        scenario::format_number(scenario.mission.stuck_timeout_s) + " s";
@@ -247,9 +260,15 @@ bool Simulation::Loop::tick() {
     }
     // The interface block: the avoider sees min(real, fictive) and nothing else.
     sensed = scan;
-    const controllers::FilterContext context{t_s, pose, mission.goal_m()};
+    const controllers::FilterContext context{t_s, pose, mission.goal_m(), avoiding, no_progress_s};
     for (auto& filter : sim.filters_) filter->apply(context, sensed);
-    if (sim.injector_->active_index()) fto_active_at_s = t_s;
+    const bool fto_active = sim.injector_->active_index().has_value();
+    // An FTO passed, the robot rejoins the straight line toward the waypoint from where it
+    // is (the paper's algorithm): the avoider starts afresh toward its goal, with nothing
+    // of what it chose facing a fictive obstacle (as at a new waypoint).
+    if (fto_was_active && !fto_active) sim.avoider_->reset_goal();
+    fto_was_active = fto_active;
+    if (fto_active) fto_active_at_s = t_s;
     responses.observe(sim.injector_->active_index().value_or(0), pose, engine.body_velocity().forward_mps);
     const controllers::DriveCommand request = sim.avoider_->step(pose, sensed, mission.goal_m(), t_s);
     if (auto failure = sim.avoider_->failure()) {
@@ -258,6 +277,7 @@ bool Simulation::Loop::tick() {
       result.message = "the avoider failed at t = " + scenario::format_number(t_s) + " s: " + *failure;
       return false;
     }
+    avoiding = sim.avoider_->avoiding();
     if (sim.avoider_->mode() != "to_goal") sim.injector_->mark_active_avoided();
     if (const auto verdict = sim.avoider_->unreachable(); verdict && verdict->at_s > verdict_at_s) {
       verdict_at_s = verdict->at_s;
@@ -399,6 +419,7 @@ RunResult Simulation::finish() {
   record_.reach_errors_m = mission_.reach_errors_m();
   record_.tracking_errors_m = loop.tracker.window_errors_m();
   record_.fto_responses = loop.responses.responses();
+  record_.fto_holds = injector_->holds();
   result.ftos = static_cast<std::int64_t>(injector_->records().size());
   return result;
 }

@@ -4,8 +4,10 @@
 //
 //   every physics step k (t = k / physics_hz) of the engine (sim/engine/engine.hpp):
 //     1. sense    (k % sensor_every == 0)   ray-cast scan of the real world
-//     2. decide   (k % control_every == 0)  mission -> FTO injector and other filters
-//                                           (sensed = min(real, fictive)) -> avoider
+//     2. decide   (k % control_every == 0)  mission (the footprint inside the workspace)
+//                                           -> the border as a fence, FTO injector and
+//                                           other filters (sensed = min(real, fence,
+//                                           fictive)) -> avoider
 //                                           -> limited (v, omega) -> wheel speed targets
 //                                           (an avoider that reports a failure ends the
 //                                           run here: avoider_error)
@@ -26,6 +28,7 @@
 #include "controllers/core/sensor_filter.hpp"
 #include "controllers/fto/fto_filter.hpp"
 #include "controllers/mission/patrol_mission.hpp"
+#include "controllers/mission/workspace.hpp"
 #include "sim/metrics/cross_section.hpp"
 #include "sim/metrics/run_metrics.hpp"
 #include "sim/engine/engine.hpp"
@@ -80,6 +83,7 @@ class Simulation {
 
  private:
   Scenario scenario_;
+  controllers::Workspace workspace_;  ///< the border the mission keeps inside
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<controllers::Avoider> avoider_;
   std::vector<std::unique_ptr<controllers::SensorFilter>> filters_;  ///< the chain, in order

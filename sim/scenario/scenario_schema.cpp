@@ -46,6 +46,11 @@ void describe_workspace(FieldVisitor& v, WorkspaceConfig& w) {
   v.vec2("max_m", w.max_m, any_number(), "upper-right corner [x, y] (m)");
   v.boolean("walls", w.walls,
             "the border is a real wall just outside the rectangle (0.2 m thick, 0.5 m high): sensed, solid");
+  v.boolean("fence", w.fence,
+            "the avoider knows the border: without walls it senses it as a wall all the same (a virtual fence in its "
+            "rays), and it never goes round an obstacle by a gap to the border too narrow for its clearance, nor "
+            "follows the border round the room; false: the border is only where a run that leaves ends as "
+            "left_workspace");
   if (w.min_m.x() >= w.max_m.x() || w.min_m.y() >= w.max_m.y()) {
     v.fail("max_m", "a corner above and right of min_m " + pair_text(w.min_m), pair_text(w.max_m));
   }
@@ -233,6 +238,13 @@ constexpr std::array<std::pair<controllers::FtoTieRule, std::string_view>, 4> kF
     {controllers::FtoTieRule::alternate, "alternate"}}};
 constexpr std::array<std::pair<controllers::FtoFrame, std::string_view>, 2> kFtoFrames{{
     {controllers::FtoFrame::world, "world"}, {controllers::FtoFrame::robot, "robot"}}};
+constexpr std::array<std::pair<controllers::FtoDodgeFit, std::string_view>, 3> kFtoDodgeFits{{
+    {controllers::FtoDodgeFit::other_side, "other_side"},
+    {controllers::FtoDodgeFit::shorten, "shorten"},
+    {controllers::FtoDodgeFit::ignore, "ignore"}}};
+constexpr std::array<std::pair<controllers::FtoDodgeRoom, std::string_view>, 2> kFtoDodgeRooms{{
+    {controllers::FtoDodgeRoom::border_and_sensed, "border_and_sensed"},
+    {controllers::FtoDodgeRoom::border, "border"}}};
 
 void describe_fto(FieldVisitor& v, FtoConfig& f) {
   v.boolean("enabled", f.enabled, "inject fictive-temporary obstacles");
@@ -263,6 +275,21 @@ void describe_fto(FieldVisitor& v, FtoConfig& f) {
                 "world: fixed where it appeared; robot: carried along with the robot's position while active");
   v.optional_number("length_speed_mps", f.length_speed_mps, positive(),
                     "v in the length l = 2 v t_a (m/s); null: controller.cruise_speed_mps");
+  v.enumeration("dodge_fit", f.dodge_fit, kFtoDodgeFits,
+                "when the drawn dodge would take the robot within its clearance and dodge_margin_m of what "
+                "dodge_room names: other_side (the other side if that fits whole, else the side with more room, "
+                "shortened), shorten (the drawn side, shortened), ignore; an FTO that fits nowhere at the shortest "
+                "length the ranges draw does not appear");
+  v.enumeration("dodge_room", f.dodge_room, kFtoDodgeRooms,
+                "what a dodge keeps clear of: border_and_sensed (the workspace's border and every real obstacle the "
+                "robot has sensed so far, remembered on a 0.1 m grid) or border");
+  v.number("dodge_margin_m", f.dodge_margin_m, non_negative(),
+           "room a dodge keeps beyond the avoider's clearance (m)");
+  v.boolean("hold_while_avoiding", f.hold_while_avoiding,
+            "no FTO appears while the avoider is going round a real obstacle (it says so, as the built-in ones do "
+            "when not in motion to goal, with no FTO active then): its time passes unused");
+  v.optional_number("hold_after_no_progress_s", f.hold_after_no_progress_s, positive(),
+                    "nor once the mission has not come nearer its waypoint for this long (s); null: never");
   v.list_of("scripted", "fixed FTOs, used when source is scripted", f.scripted,
             describe_scripted_fto, 0, 10000);
   check_range_pair(v, "t_s_range_s", f.t_s_range_s);
@@ -344,7 +371,7 @@ void describe(FieldVisitor& v, Scenario& s) {
   v.integer("seed", s.seed, 0, kMaxInt, "master seed: sensor noise and non-chaotic FTO sources");
   v.number("duration_s", s.duration_s, between(0.0, kMaxDurationS),
            "simulated-time cap (s); 0: until the mission's laps are done");
-  v.section("workspace", "the rectangle the mission happens in", [&](FieldVisitor& w) { describe_workspace(w, s.workspace); });
+  v.section("workspace", "the rectangle the mission happens in: the robot's footprint never leaves it", [&](FieldVisitor& w) { describe_workspace(w, s.workspace); });
   v.section("ground", "ground plane friction", [&](FieldVisitor& w) { describe_ground(w, s.ground); });
   v.list_of("obstacles", "static obstacles", s.obstacles, describe_obstacle, 0, 10000);
   v.section("physics", "the fixed-step physics", [&](FieldVisitor& w) { describe_physics(w, s.physics); });

@@ -9,11 +9,13 @@
 
 namespace protean::sim {
 
-/// The rectangle the mission happens in (world frame, z up).
+/// The rectangle the mission happens in (world frame, z up): the robot's footprint
+/// never leaves it.
 struct WorkspaceConfig {
   Eigen::Vector2d min_m{0.0, 0.0};    ///< lower-left corner (m)
   Eigen::Vector2d max_m{12.0, 12.0};  ///< upper-right corner (m)
   bool walls = false;                 ///< the border is a real wall (sensed, solid)
+  bool fence = true;                  ///< the avoider knows the border (senses it as a wall when there is none)
 };
 
 /// An axis-aligned region of the ground with its own friction coefficient.

@@ -183,3 +183,151 @@ TEST_CASE("scripted FTOs are fixed polygons with their own times", "[controllers
   injector.apply({20.0, {1.7, 4, 0}, {7.4, 4}}, later);
   CHECK(later.range_m[ahead(later)] == 0.5);
 }
+
+namespace {
+
+/// The first cat-map FTO (t = 11.54 s, t_a = 2.236 s: half-length 0.559 m at 0.25 m/s,
+/// drawn to the right) placed for a robot at `pose`, with the border rule `rule` in W.
+FtoInjector border_injector(FtoDodgeFit rule, const Workspace& workspace) {
+  FtoConfig config;
+  config.tie_tilt_deg = 0.0;  // perpendicular, for arithmetic by hand
+  config.dodge_fit = rule;
+  return FtoInjector(config, 0.25, 0.24, 1, DodgeRoom{workspace, 0.3});
+}
+
+}  // namespace
+
+TEST_CASE("a dodge that would take the robot near the border goes to the other side", "[controllers][fto][workspace]") {
+  // Heading +x at y = 1 in [0, 12]^2. Drawn right: the end at y = 1.05 - 0.559, its aim
+  // point 0.3 m beyond at y = 0.191, within the clearance and margin (0.4 m) of the
+  // border. On the left the aim point is at y = 0.95 + 0.559 + 0.3: it fits, whole.
+  auto injector = border_injector(FtoDodgeFit::other_side, {{0, 0}, {12, 12}});
+  RangeScan scan = empty_scan();
+  injector.apply({11.55, {5, 1, 0}, {11, 1}}, scan);
+  REQUIRE(injector.records().size() == 1);
+  const FtoRecord& fto = injector.records().front();
+  CHECK(fto.side_drawn == -1);
+  CHECK(fto.side == 1);
+  CHECK_THAT((fto.b_m - fto.a_m).norm(), WithinAbs(2 * 0.25 * 2.236, 1e-9));
+  CHECK_THAT(0.5 * (fto.a_m.y() + fto.b_m.y()), WithinAbs(0.95, 1e-12));  // nudged away from the left
+  // Far from the border the drawn side stands.
+  auto open = border_injector(FtoDodgeFit::other_side, {{0, 0}, {12, 12}});
+  RangeScan open_scan = empty_scan();
+  open.apply({11.55, {5, 6, 0}, {11, 6}}, open_scan);
+  CHECK(open.records().front().side == -1);
+}
+
+TEST_CASE("the shorten rule keeps the drawn side and shortens the dodge to fit", "[controllers][fto][workspace]") {
+  // The right aim point may come down to y = 0.4: from 1.05 - 0.3 that leaves 0.35 m.
+  auto injector = border_injector(FtoDodgeFit::shorten, {{0, 0}, {12, 12}});
+  RangeScan scan = empty_scan();
+  injector.apply({11.55, {5, 1, 0}, {11, 1}}, scan);
+  REQUIRE(injector.records().size() == 1);
+  const FtoRecord& fto = injector.records().front();
+  CHECK(fto.side == -1);
+  CHECK_THAT(std::min(fto.a_m.y(), fto.b_m.y()), WithinAbs(0.70, 1e-12));
+  CHECK_THAT(std::max(fto.a_m.y(), fto.b_m.y()), WithinAbs(1.40, 1e-12));
+}
+
+TEST_CASE("cramped on both sides, the dodge is shortened on the side with more room", "[controllers][fto][workspace]") {
+  // A strip 2 m wide, the robot at y = 1.1: the right aim point has 0.85 - 0.4 = 0.45 m,
+  // the left one 1.6 - 1.35 = 0.25 m; neither takes the drawn 0.559 m.
+  auto injector = border_injector(FtoDodgeFit::other_side, {{0, 0}, {12, 2}});
+  RangeScan scan = empty_scan();
+  injector.apply({11.55, {5, 1.1, 0}, {11, 1.1}}, scan);
+  REQUIRE(injector.records().size() == 1);
+  const FtoRecord& fto = injector.records().front();
+  CHECK(fto.side == -1);
+  CHECK_THAT((fto.b_m - fto.a_m).norm(), WithinAbs(2 * 0.45, 1e-9));
+}
+
+TEST_CASE("an FTO that fits nowhere does not appear; the schedule goes on", "[controllers][fto][workspace]") {
+  // A strip 1.2 m wide: from y = 0.6 neither aim point keeps 0.4 m from the border.
+  auto injector = border_injector(FtoDodgeFit::other_side, {{0, 0}, {12, 1.2}});
+  for (int k = 0; k < 20 * 30; ++k) {
+    RangeScan scan = empty_scan();
+    const RangeScan before = scan;
+    injector.apply({k / 20.0, {5, 0.6, 0}, {11, 0.6}}, scan);
+    CHECK(scan.range_m == before.range_m);
+  }
+  CHECK(injector.records().empty());
+  CHECK(injector.holds().no_room == 2);  // the draws at 11.54 s and 23.16 s
+  // With the border ignored it appears as drawn.
+  auto ignoring = border_injector(FtoDodgeFit::ignore, {{0, 0}, {12, 1.2}});
+  RangeScan scan = empty_scan();
+  ignoring.apply({11.55, {5, 0.6, 0}, {11, 0.6}}, scan);
+  CHECK(ignoring.records().size() == 1);
+}
+
+TEST_CASE("no FTO appears while the avoider is going round a real obstacle", "[controllers][fto]") {
+  FtoConfig config;
+  FtoInjector injector(config, 0.25, 0.24, 1);
+  for (int k = 0; k < 20 * 30; ++k) {
+    const double t = k / 20.0;
+    RangeScan scan = empty_scan();
+    // Avoiding from 11 s to 12 s, with no FTO about: the first draw (11.54 s) passes.
+    FilterContext context{t, {1, 1, 0}, {11, 1}};
+    context.avoiding = t >= 11.0 && t < 12.0;
+    injector.apply(context, scan);
+  }
+  CHECK(injector.holds().avoiding == 1);
+  REQUIRE(injector.records().size() == 1);
+  // The second draw appears when eq. 2 says, as if the first had been shown.
+  const FtoRecord& fto = injector.records().front();
+  CHECK(fto.index == 1);
+  CHECK(fto.draw == 2);
+  CHECK_THAT(fto.tau_s, WithinAbs(11.54 + 2.236 + 9.38, 1e-9));
+  // Avoiding an FTO is no reason to hold the next one back: with t_s = 0 the second
+  // appears as the first vanishes, the avoider still going round the first.
+  FtoConfig back_to_back;
+  back_to_back.t_s_range_s = {0.0, 0.0};
+  FtoInjector chained(back_to_back, 0.25, 0.24, 1);
+  for (int k = 0; k < 20 * 10; ++k) {
+    RangeScan scan = empty_scan();
+    FilterContext context{k / 20.0, {1, 1, 0}, {11, 1}};
+    context.avoiding = k > 0 && chained.active_index().has_value();
+    chained.apply(context, scan);
+  }
+  CHECK(chained.holds().total() == 0);
+  CHECK(chained.records().size() >= 3);
+}
+
+TEST_CASE("no FTO appears once the mission has made no progress for a while", "[controllers][fto]") {
+  for (const bool rule : {true, false}) {
+    FtoConfig config;
+    if (!rule) config.hold_after_no_progress_s.reset();
+    FtoInjector injector(config, 0.25, 0.24, 1);
+    for (int k = 0; k < 20 * 12; ++k) {
+      RangeScan scan = empty_scan();
+      FilterContext context{k / 20.0, {1, 1, 0}, {11, 1}};
+      context.no_progress_s = k / 20.0;  // no progress since the start
+      injector.apply(context, scan);
+    }
+    CHECK(injector.records().size() == (rule ? 0u : 1u));
+    CHECK(injector.holds().no_progress == (rule ? 1 : 0));
+  }
+}
+
+TEST_CASE("a dodge keeps clear of the real obstacles the robot has sensed", "[controllers][fto]") {
+  // At (5, 5) heading +x the robot sees a real obstacle 0.45 m to its right, at
+  // (5, 4.55). The first FTO is drawn to the right: its path to the aim point
+  // (5.5, 4.19) passes 0.19 m from that obstacle, within the clearance and margin
+  // (0.4 m); to the left it passes nowhere near. Remembering what it sensed, the dodge
+  // goes left; keeping clear of the border only, it goes right.
+  for (const FtoDodgeRoom room : {FtoDodgeRoom::border_and_sensed, FtoDodgeRoom::border}) {
+    FtoConfig config;
+    config.tie_tilt_deg = 0.0;
+    config.dodge_room = room;
+    FtoInjector injector(config, 0.25, 0.24, 1, DodgeRoom{Workspace{{0, 0}, {12, 12}}, 0.3});
+    RangeScan seen = empty_scan();
+    seen.range_m[ahead(seen) - 18] = 0.45;  // the ray at -90 degrees
+    injector.apply({11.0, {5, 5, 0}, {11, 5}}, seen);
+    RangeScan scan = empty_scan();
+    injector.apply({11.55, {5, 5, 0}, {11, 5}}, scan);
+    REQUIRE(injector.records().size() == 1);
+    const FtoRecord& fto = injector.records().front();
+    CHECK(fto.side_drawn == -1);
+    CHECK(fto.side == (room == FtoDodgeRoom::border_and_sensed ? 1 : -1));
+    CHECK_THAT((fto.b_m - fto.a_m).norm(), WithinAbs(2 * 0.25 * 2.236, 1e-9));
+  }
+}

@@ -66,3 +66,17 @@ TEST_CASE("stopping forgets the path; starting again watches afresh", "[controll
   detector.stop();
   CHECK_FALSE(detector.running());
 }
+
+TEST_CASE("backing over the ground just driven is no loop: a loop is travel the same way", "[controllers][loop]") {
+  // Facing +x all the while: 1 m forward, then 1 m back (creeping, as the speed guard's
+  // reflex does). Where it faces is the same at every point, the way it goes is not.
+  // Forward once more, it repeats itself: that is a loop, as going round twice is.
+  LoopDetector detector;
+  detector.start({0, 0}, 0.0, 0.0);
+  double t = 0.0;
+  for (int k = 1; k <= 400; ++k) CHECK_FALSE(detector.update({k * 0.0025, 0.0}, 0.0, t += 0.05));
+  for (int k = 1; k <= 400; ++k) CHECK_FALSE(detector.update({1.0 - k * 0.0025, 0.0}, 0.0, t += 0.05));
+  bool looped = false;
+  for (int k = 1; k <= 400 && !looped; ++k) looped = detector.update({k * 0.0025, 0.0}, 0.0, t += 0.05).has_value();
+  CHECK(looped);
+}

@@ -20,6 +20,13 @@ controllers::GoToGoalConfig steering() {
 
 controllers::TangentBug tangent_bug() { return controllers::TangentBug({}, steering()); }
 
+// The workspace [0, 12]^2 walled, and an avoider that knows it or not.
+const controllers::Workspace kRoom{{0, 0}, {12, 12}};
+std::vector<Polygon> room_walls() { return {box(6, -0.1, 12.4, 0.2), box(6, 12.1, 12.4, 0.2), box(-0.1, 6, 0.2, 12), box(12.1, 6, 0.2, 12)}; }
+controllers::TangentBug tangent_bug_in(const std::optional<controllers::Workspace>& workspace) {
+  return controllers::TangentBug({}, steering(), {}, workspace);
+}
+
 // A U whose 1.6 m pocket faces a robot at (1, 6) heading +x; its bottom at x = 5.2.
 const std::vector<Polygon> kU{box(5.2, 6, 0.2, 2.0), box(4.2, 6.9, 2.2, 0.2), box(4.2, 5.1, 2.2, 0.2)};
 // A closed square ring round (6, 6).
@@ -86,4 +93,66 @@ TEST_CASE("an obstacle that vanishes while followed ends the following; the goal
   // Straight on once it vanished: the goal is 6 m from the start, the detour short.
   CHECK(outcome.t_s < 45.0);
   CHECK_FALSE(outcome.unreachable);
+}
+
+TEST_CASE("knowing the workspace, TangentBug goes round an obstacle that meets the border by its open end",
+          "[controllers][avoider][workspace]") {
+  // An arm from the east wall across the way down x = 11, its west end at x = 10.2: the
+  // gap between it and the wall is closed. First seen, the arm's two ends are where the
+  // sensor's range cuts it, and the one toward the wall is the better; not knowing the
+  // border, the robot goes that way, follows the wall and goes the long way round the
+  // room (about 180 s).
+  const std::vector<Polygon> world = [] {
+    auto w = room_walls();
+    w.push_back(box(11.1, 6, 1.8, 0.2));
+    return w;
+  }();
+  for (const bool knows : {true, false}) {
+    INFO((knows ? "knows the border" : "does not know the border"));
+    auto avoider = tangent_bug_in(knows ? std::optional(kRoom) : std::nullopt);
+    const auto outcome = test::drive_kinematic(avoider, {11.0, 8.5, -std::numbers::pi / 2}, {11.3, 3.5}, 120.0, world);
+    CHECK(outcome.min_distance_m > 0.2);
+    CHECK(outcome.reached == knows);
+    if (knows) CHECK(outcome.t_s < 40.0);  // 5 m, and round the arm's west end
+  }
+}
+
+TEST_CASE("TangentBug follows an obstacle through a gap by the border, not the border beyond it",
+          "[controllers][avoider][workspace]") {
+  // A wall from the south wall up to y = 11.3: the only way east is the 0.7 m gap at its
+  // top. Through it, the robot follows the wall down its far side, not the north wall.
+  const std::vector<Polygon> world = [] {
+    auto w = room_walls();
+    w.push_back(box(4, 5.65, 0.2, 11.3));
+    return w;
+  }();
+  auto avoider = tangent_bug_in(kRoom);
+  const auto outcome = test::drive_kinematic(avoider, {2, 6, 0}, {6, 6}, 200.0, world);
+  CHECK(outcome.reached);
+  CHECK(outcome.min_distance_m > 0.2);
+  // Down the wall to where it meets the south wall, turned back there, up, through and
+  // down its far side: about 100 s. Along the north wall it would have gone east of x = 7.
+  CHECK(outcome.t_s < 150.0);
+  double east_m = 0.0;
+  for (const auto& pose : outcome.path) east_m = std::max(east_m, pose.x_m);
+  CHECK(east_m < 7.0);
+}
+
+TEST_CASE("a goal shut off by an obstacle and the border is found unreachable", "[controllers][avoider][workspace]") {
+  // A ring round (11, 6) whose east side stands 0.1 m from the east wall: the ring and the
+  // wall close the goal in. Following the ring, the robot is turned back at the wall on
+  // one side, then on the other, and coming back the way it first went closes the loop.
+  const std::vector<Polygon> world = [] {
+    auto w = room_walls();
+    for (const auto& b : {box(10.2, 6, 0.2, 1.8), box(11.8, 6, 0.2, 1.8), box(11, 5.2, 1.8, 0.2), box(11, 6.8, 1.8, 0.2)}) {
+      w.push_back(b);
+    }
+    return w;
+  }();
+  auto avoider = tangent_bug_in(kRoom);
+  const auto outcome = test::drive_kinematic(avoider, {7, 6, 0}, {11, 6}, 300.0, world);
+  CHECK_FALSE(outcome.reached);
+  REQUIRE(outcome.unreachable);
+  CHECK(outcome.t_s < 100.0);
+  CHECK(outcome.min_distance_m > 0.2);
 }

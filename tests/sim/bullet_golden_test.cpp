@@ -5,7 +5,8 @@
 // got one centred ground contact and the paper's worlds 120 Hz, and when casters lost their
 // friction rows for an explicit Coulomb force, and when casters became part of the
 // multibody's base and scan rays were turned by the heading instead of two trigonometric
-// calls each). A change that moves
+// calls each, and when the paper's worlds took the paper's 12 m workspace and the mission
+// rules of docs/controllers.md, "The mission comes first"). A change that moves
 // Bullet's results on purpose writes them again with that command and says so in its
 // commit.
 #include <catch2/catch.hpp>

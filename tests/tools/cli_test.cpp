@@ -467,21 +467,28 @@ TEST_CASE("the kinematic engine is taken by check, run, render and table1", "[cl
   CHECK_THAT(bad.output, Catch::Contains("physics.engine"));
 }
 
-TEST_CASE("a robot that leaves an open workspace ends the run as left_workspace", "[cli][run]") {
-  // A fictive wall across a 0.8 m wide strip: any way round it leaves the strip.
+TEST_CASE("a robot whose footprint leaves an open workspace ends the run as left_workspace", "[cli][run]") {
+  // A fictive wall across a 0.8 m wide strip: any way round it leaves the strip. The
+  // fence off, the avoider does not know the border: the safety net ends the run.
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "run";
   const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --no-render --set fto.source=scripted "
                                   "--set 'fto.scripted=[{polygon_m: [[0.4, 3], [1.6, 3], [1.6, 3.1], [0.4, 3.1]], "
                                   "start_s: 0, active_s: 100}]' --set 'workspace.min_m=[0.6, 0]' --set "
-                                  "'workspace.max_m=[1.4, 12]' --set 'mission.waypoints_m=[[1, 1], [1, 11]]' --out '" +
-                                  out.string() + "'");
+                                  "'workspace.max_m=[1.4, 12]' --set workspace.fence=false --set "
+                                  "'mission.waypoints_m=[[1, 1], [1, 11]]' --out '" + out.string() + "'");
   INFO(result.output);
   CHECK(result.exit_status == 3);
   const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
   CHECK(summary["status"] == "left_workspace");
-  CHECK_THAT(summary["message"].get<std::string>(), Catch::Contains("the robot left the workspace at"));
+  CHECK_THAT(summary["message"].get<std::string>(), Catch::Contains("the robot's footprint left the workspace by"));
   CHECK(summary["collisions"] == 0);
+  // The footprint, not the centre: the centre was still inside when the run ended.
+  const auto rows = read_file(out / "trajectory.csv");
+  const auto last = rows.substr(rows.rfind('\n', rows.size() - 2) + 1);
+  const double x_m = std::stod(last.substr(last.find(',') + 1));
+  CHECK(x_m > 0.6);
+  CHECK(x_m < 1.4);
 }
 
 TEST_CASE("compare runs every scenario with every avoider into one table", "[cli][compare]") {
