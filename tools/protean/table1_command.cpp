@@ -10,6 +10,7 @@
 #include <numeric>
 #include <sstream>
 #include <thread>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -237,17 +238,36 @@ int table1(const Table1Options& options) {
     return values;
   };
 
+  // The mission's cost at its worst: over all the row's runs, the longest single lap
+  // against the FTO-free run's mean lap, and the longest time without coming nearer the
+  // waypoint; and how many runs completed their laps.
+  auto worst_of = [&](const Row& row) {
+    std::optional<double> worst_lap_pct;
+    std::optional<double> no_progress_s;
+    int completed = 0;
+    for (const auto& s : row.summaries) {
+      if (const auto lap = metric(s, "worst_lap_s"); lap && baseline_lap > 0) {
+        worst_lap_pct = std::max(worst_lap_pct.value_or(-100.0), 100.0 * (*lap / baseline_lap - 1.0));
+      }
+      if (const auto t = metric(s, "longest_no_progress_s")) no_progress_s = std::max(no_progress_s.value_or(0.0), *t);
+      completed += s.value("status", "") == "completed" ? 1 : 0;
+    }
+    return std::tuple{worst_lap_pct, no_progress_s, completed};
+  };
+
   std::ostringstream csv;
   std::ostringstream md;
-  csv << "case,t_s_min_s,t_s_max_s,t_a_min_s,t_a_max_s,mtbfto_eq6_s,paper_mtbfto_s,mtbfto_expected_s,runs,laps,collisions";
+  csv << "case,t_s_min_s,t_s_max_s,t_a_min_s,t_a_max_s,mtbfto_eq6_s,paper_mtbfto_s,mtbfto_expected_s,runs,laps,collisions,"
+         "completed,worst_lap_overhead_pct,longest_no_progress_s";
   md << "| case | t_s (s) | t_a (s) | MTBFTO eq. 6 (s) | MTBFTO expected (s) | RMSD at P (m)";
   for (const auto& c : columns) {
     csv << "," << c.name << (options.repeat > 1 ? "," + c.name + "_std" : "");
   }
   md << " | MTBFTO measured (s) | lap time +% | path +% | CV error 1 s med/p90 (m) | CV error 2 s med/p90 (m) | "
         "CV error 4 s med/p90 (m) | firing solution CV / CTR | straight run median (s) | time in aimable runs | "
-        "speed during FTOs / cruise | sideways dodge (m) | collisions |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "speed during FTOs / cruise | sideways dodge (m) | worst lap +% | longest without progress (s) | "
+        "runs completed | collisions |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   csv << "\n";
   for (const auto& row : rows) {
     std::int64_t laps = 0;
@@ -264,6 +284,8 @@ int table1(const Table1Options& options) {
     csv << row.label << "," << (has_fto ? fixed(ts.x(), 1) + "," + fixed(ts.y(), 1) + "," + fixed(ta.x(), 1) + "," + fixed(ta.y(), 1) : ",,,")
         << "," << fixed(eq6, 2) << "," << (has_fto ? fixed(row.paper->paper_mtbfto_s, 2) : "") << "," << fixed(expected, 2)
         << "," << row.summaries.size() << "," << laps << "," << collisions;
+    const auto [worst_lap_pct, no_progress_s, completed] = worst_of(row);
+    csv << "," << completed << "," << fixed(worst_lap_pct, 2) << "," << fixed(no_progress_s, 2);
     std::map<std::string, std::pair<std::optional<double>, std::optional<double>>> agg;
     for (const auto& c : columns) {
       agg[c.name] = spread(values_of(row, c));
@@ -283,7 +305,8 @@ int table1(const Table1Options& options) {
        << cell("cv_median_4s_m", 3) << " / " << cell("cv_p90_4s_m", 3) << " | " << cell("firing_fraction_cv", 3)
        << " / " << cell("firing_fraction_ctr", 3) << " | " << cell("straight_median_s", 1) << " | "
        << cell("straight_time_fraction", 3) << " | " << cell("fto_speed_ratio_median", 2) << " | "
-       << cell("fto_dodge_median_m", 3) << " | " << collisions << " |\n";
+       << cell("fto_dodge_median_m", 3) << " | " << fixed(worst_lap_pct, 1) << " | " << fixed(no_progress_s, 1) << " | "
+       << completed << "/" << row.summaries.size() << " | " << collisions << " |\n";
   }
   double simulated_s = 0.0;
   std::int64_t steps = 0;
@@ -309,6 +332,8 @@ int table1(const Table1Options& options) {
          << sim::scenario::format_number(world.metrics.heading_change_threshold_deg) << " deg, 0.5 s or longer; aimable: "
          << "at least the aim time; speed during FTOs and sideways dodge: medians over the FTOs of the robot's mean "
          << "forward speed while each was active and of its sideways displacement when it vanished (ftos.csv); "
+         << "worst lap and longest without progress: the longest single lap of any of the row's runs against the "
+         << "FTO-free run's mean lap, and the longest time any of them went without coming 5 cm nearer its waypoint; "
          << "collisions: over all the row's runs.\n\n";
   // Pictures: each case's first three laps (the paper's figures 7, 8, 10), and RMSD
   // against MTBFTO for the cases run.
