@@ -9,7 +9,7 @@ version: 1
 name: burger_bot
 description: "Case study 5.1 with a TurtleBot3-Burger-sized robot from a ROS-style URDF"
 seed: 1
-workspace: {min_m: [-4, -4], max_m: [16, 16]}  # open, as paper_empty.yaml
+workspace: {min_m: [0, 0], max_m: [12, 12]}  # the paper's, open, as paper_empty.yaml
 ground: {friction: 0.8}
 robot:
   urdf: robots/burger_bot.urdf

@@ -7,13 +7,13 @@ name: paper_empty
 description: "Case study 5.1: square patrol contour, no real obstacles, case-1 FTOs"
 seed: 1
 
-# The paper's 12 m x 12 m square is where its figures look; the plane goes on beyond it,
-# open (no walls): its FTOs push the robot up to v t_a,max (1.25 m in cases 5-8) off the
-# contour per dodge, so the workspace (outside which a run ends as left_workspace) has
-# 4 m more on every side. See docs/controllers.md, "Readings the paper leaves open".
+# The paper's 144 square metre workspace (section 5), open (no walls): the robot's
+# footprint never leaves it. The avoider knows its border (workspace.fence, the default)
+# and every FTO's dodge is placed to keep inside it (fto.dodge_room); docs/controllers.md,
+# "The mission comes first".
 workspace:
-  min_m: [-4, -4]
-  max_m: [16, 16]
+  min_m: [0, 0]
+  max_m: [12, 12]
 
 ground:
   friction: 0.8

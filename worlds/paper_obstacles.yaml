@@ -7,7 +7,7 @@ version: 1
 name: paper_obstacles
 description: "Case study 5.2: square patrol contour with real obstacles, case-1 FTOs"
 seed: 1
-workspace: {min_m: [-4, -4], max_m: [16, 16]}  # open, as paper_empty.yaml
+workspace: {min_m: [0, 0], max_m: [12, 12]}  # the paper's, open, as paper_empty.yaml
 ground: {friction: 0.8}
 physics: {physics_hz: 120}  # as paper_empty.yaml
 robot:

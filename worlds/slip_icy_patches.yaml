@@ -6,10 +6,10 @@ name: slip_icy_patches
 description: "The paper's contour and case-1 FTOs, dry floor with icy patches across two edges"
 seed: 1
 
-# Open, 4 m beyond the paper's square on every side, as worlds/paper_empty.yaml.
+# The paper's workspace, open, as worlds/paper_empty.yaml.
 workspace:
-  min_m: [-4, -4]
-  max_m: [16, 16]
+  min_m: [0, 0]
+  max_m: [12, 12]
 
 ground:
   friction: 0.8
