@@ -81,6 +81,14 @@ add_test(NAME "scenarios: random trap worlds reached or found unreachable"
           ${CMAKE_CURRENT_BINARY_DIR}/random_traps)
 set_tests_properties("scenarios: random trap worlds reached or found unreachable" PROPERTIES LABELS "scenario" TIMEOUT 600)
 
+# Generated patrol worlds (tools/traps/patrol_worlds.py), each in all eight Table-1
+# timings: every one feasible without FTOs must complete every FTO run, no collision. The
+# first six worlds of the 200-world study (seed 1000; docs/controllers.md, "Worlds it was
+# not tuned on", which also lists the study's misses): a guard that they stay kept.
+add_test(NAME "scenarios: generated patrol worlds keep their mission with FTOs on"
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tools/traps/patrol_check.sh 6 1000 ${CMAKE_CURRENT_BINARY_DIR}/patrol_worlds $<TARGET_FILE:protean>)
+set_tests_properties("scenarios: generated patrol worlds keep their mission with FTOs on" PROPERTIES LABELS "scenario" TIMEOUT 600)
+
 # A plugin built the way a user builds one: headers only, symbols from the executable.
 add_library(protean_test_circle_plugin MODULE plugins/circle_avoider.cpp)
 target_include_directories(protean_test_circle_plugin PRIVATE ${PROJECT_SOURCE_DIR})

@@ -21,6 +21,20 @@ void LoopDetector::start(const Eigen::Vector2d& position_m, double yaw_rad, doub
   update(position_m, yaw_rad, t_s);
 }
 
+double LoopDetector::area_since(std::size_t first, const Eigen::Vector2d& position_m) const {
+  // The shoelace over the breadcrumbs from `first` on and the robot's position, closed.
+  double twice = 0.0;
+  Eigen::Vector2d previous = breadcrumbs_[first].position_m;
+  for (std::size_t k = first + 1; k <= breadcrumbs_.size(); ++k) {
+    const Eigen::Vector2d& next = k < breadcrumbs_.size() ? breadcrumbs_[k].position_m : position_m;
+    twice += previous.x() * next.y() - next.x() * previous.y();
+    previous = next;
+  }
+  const Eigen::Vector2d& start = breadcrumbs_[first].position_m;
+  twice += previous.x() * start.y() - start.x() * previous.y();
+  return 0.5 * twice;
+}
+
 void LoopDetector::stop() {
   running_ = false;
   breadcrumbs_.clear();
@@ -36,12 +50,14 @@ std::optional<ClosedLoop> LoopDetector::update(const Eigen::Vector2d& position_m
   const double forward_m = moved.dot(Eigen::Vector2d(std::cos(yaw_rad), std::sin(yaw_rad)));
   travel_rad_ = forward_m < -kBackwardM ? wrap_angle(yaw_rad + std::numbers::pi) : yaw_rad;
   std::optional<ClosedLoop> loop;
-  for (auto& crumb : breadcrumbs_) {
+  for (std::size_t k = 0; k < breadcrumbs_.size(); ++k) {
+    auto& crumb = breadcrumbs_[k];
     const double distance = (position_m - crumb.position_m).norm();
     crumb.farthest_m = std::max(crumb.farthest_m, distance);
     if (!loop && distance < config_.return_radius_m && crumb.farthest_m > config_.leave_radius_m &&
         path_m_ - crumb.path_m >= config_.min_path_m &&
-        std::abs(wrap_angle(travel_rad_ - crumb.yaw_rad)) < config_.max_heading_change_rad) {
+        std::abs(wrap_angle(travel_rad_ - crumb.yaw_rad)) < config_.max_heading_change_rad &&
+        std::abs(area_since(k, position_m)) >= config_.min_area_m2) {
       loop = ClosedLoop{crumb.t_s, t_s, path_m_ - crumb.path_m};
     }
   }

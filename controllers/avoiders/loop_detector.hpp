@@ -2,7 +2,8 @@
 // Has the robot come round to where it has already been? Watches the path as
 // breadcrumbs (a point and the direction of travel every few centimetres of path): a loop
 // is closed when the robot comes back within a small radius of an earlier breadcrumb,
-// going the same way, having gone well away from it and a real distance since. Boundary following that
+// going the same way, having gone well away from it and a real distance since, round
+// some area (not to and fro). Boundary following that
 // goes all the way round an obstacle closes a loop where it started; an avoider that
 // repeats itself anywhere else closes one too.
 
@@ -17,6 +18,10 @@ struct LoopDetectorConfig {
   double leave_radius_m = 0.6;    ///< having first got this far from it (m)
   double min_path_m = 1.5;        ///< and driven at least this far since it (m)
   double max_heading_change_rad = 1.0;  ///< heading within this of the breadcrumb's
+  /// and the path since it goes round this much area (shoelace, m^2): going to and fro
+  /// over the same ground encloses none, going round the smallest obstacle at a 0.3 m
+  /// clearance encloses 0.28 m^2.
+  double min_area_m2 = 0.2;
   double spacing_m = 0.1;         ///< path between breadcrumbs (m)
   std::size_t max_breadcrumbs = 20000;  ///< older ones are dropped (2 km of path)
 };
@@ -45,6 +50,9 @@ class LoopDetector {
   std::optional<ClosedLoop> update(const Eigen::Vector2d& position_m, double yaw_rad, double t_s);
 
  private:
+  /// The signed area the path encloses from breadcrumb `first` to `position_m` (m^2).
+  double area_since(std::size_t first, const Eigen::Vector2d& position_m) const;
+
   struct Breadcrumb {
     Eigen::Vector2d position_m;
     double yaw_rad;     ///< direction of travel there

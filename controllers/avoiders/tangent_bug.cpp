@@ -109,16 +109,23 @@ std::optional<DriveCommand> TangentBug::keep_following(const Pose2& pose, const 
   // The end of the followed obstacle the robot is going round leaves no way past the
   // border (its aim point, as motion to goal would take it, within the clearance of the
   // border): the way round this obstacle is not along the border (the long way round the
-  // room) but back round its other side. Closed there too, it turns back again: going to
-  // and fro between the two, it comes back onto its track the way it went, and the loop
-  // is closed (the obstacle and the border shut it off from the goal). Not again before it
-  // has got somewhere, or it would turn on the spot between two closed ends in view.
+  // room) but back round its other side. Closed there too, it turns back again; back at
+  // the first end with no nearer point of the boundary found, the obstacle and the border
+  // shut it off from the goal: that is a loop closed (the run decides, knowing whether
+  // FTOs were about). Not again before it has got somewhere, or it would turn on the spot
+  // between two closed ends in view.
   if (workspace_ && step->ray && way_round_closed(*step->ray) &&
       (!turned_back_at_m_ || (pose.position_m() - *turned_back_at_m_).norm() > kTurnBackAgainM)) {
-    // The first time, the loop is watched from here: what the robot passed arriving is
-    // no part of the way to and fro (a breadcrumb laid backing off as it came would
-    // close a loop on the way back).
-    if (!turned_back_at_m_) loop_.start(pose.position_m(), pose.yaw_rad, t_s);
+    if (!turned_back_at_m_) {
+      // The loop is watched from here: what the robot passed arriving is no part of it.
+      loop_.start(pose.position_m(), pose.yaw_rad, t_s);
+      first_turned_back_s_ = t_s;
+      d_followed_at_turn_m_ = d_followed_m_;
+      turned_back_ = 0;
+    }
+    if (++turned_back_ >= 3 && d_followed_m_ > d_followed_at_turn_m_ - kImprovementM) {
+      unreachable_ = UnreachableGoal{first_turned_back_s_, t_s, loop_.path_m()};
+    }
     turned_back_at_m_ = pose.position_m();
     side_ = -side_;
     committed_side_ = side_;

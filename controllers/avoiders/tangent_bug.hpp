@@ -23,8 +23,9 @@
 // clearance of the border (a gap between an obstacle and the border the robot cannot
 // use, seen before the border is in range); it never follows the border itself, and when
 // the end of the followed obstacle ahead leaves no such gap it turns back to go round the
-// obstacle's other side: the border is not followed round the room. Closed at both ends,
-// it goes to and fro between them, which closes a loop: the goal is shut off.
+// obstacle's other side: the border is not followed round the room. Closed at both ends
+// (turned back at one, then the other, then the first again with no progress), the goal
+// is shut off: `unreachable()`.
 
 #include <limits>
 #include <optional>
@@ -83,6 +84,9 @@ class TangentBug final : public Avoider {
   int side_ = 1;
   bool swept_ = false;  ///< the follower's last command was a swept turn checked clear on its arc
   std::optional<Eigen::Vector2d> turned_back_at_m_;  ///< where following last turned back at the border
+  int turned_back_ = 0;                ///< times following turned back at the border in this encounter
+  double first_turned_back_s_ = 0.0;   ///< when it first did (s)
+  double d_followed_at_turn_m_ = std::numeric_limits<double>::infinity();  ///< d_followed then
   int committed_side_ = 0;  ///< 0: free to choose; else only ends with this obstacle side
   double best_heuristic_m_ = std::numeric_limits<double>::infinity();
   int rising_ticks_ = 0;  ///< control ticks the heuristic has stayed above its best

@@ -67,16 +67,20 @@ TEST_CASE("stopping forgets the path; starting again watches afresh", "[controll
   CHECK_FALSE(detector.running());
 }
 
-TEST_CASE("backing over the ground just driven is no loop: a loop is travel the same way", "[controllers][loop]") {
-  // Facing +x all the while: 1 m forward, then 1 m back (creeping, as the speed guard's
-  // reflex does). Where it faces is the same at every point, the way it goes is not.
-  // Forward once more, it repeats itself: that is a loop, as going round twice is.
+TEST_CASE("going to and fro over the same ground is no loop: a loop goes round", "[controllers][loop]") {
+  // Facing +x all the while: 1 m forward, 1 m back (creeping, as the speed guard's reflex
+  // does), and forward again. The way it faces is the same at every point; backing, the
+  // way it goes is not; forward again it repeats itself, but round no area.
   LoopDetector detector;
   detector.start({0, 0}, 0.0, 0.0);
   double t = 0.0;
-  for (int k = 1; k <= 400; ++k) CHECK_FALSE(detector.update({k * 0.0025, 0.0}, 0.0, t += 0.05));
-  for (int k = 1; k <= 400; ++k) CHECK_FALSE(detector.update({1.0 - k * 0.0025, 0.0}, 0.0, t += 0.05));
-  bool looped = false;
-  for (int k = 1; k <= 400 && !looped; ++k) looped = detector.update({k * 0.0025, 0.0}, 0.0, t += 0.05).has_value();
-  CHECK(looped);
+  for (int pass = 0; pass < 4; ++pass) {
+    for (int k = 1; k <= 400; ++k) {
+      const double x = pass % 2 == 0 ? k * 0.0025 : 1.0 - k * 0.0025;
+      CHECK_FALSE(detector.update({x, 0.0}, 0.0, t += 0.05));
+    }
+  }
+  // A loop round a post, 0.35 m from it (0.38 m^2), is one.
+  LoopDetector round;
+  CHECK(walk_circle(round, 0.35, 1.5));
 }

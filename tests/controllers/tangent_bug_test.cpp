@@ -141,7 +141,7 @@ TEST_CASE("TangentBug follows an obstacle through a gap by the border, not the b
 TEST_CASE("a goal shut off by an obstacle and the border is found unreachable", "[controllers][avoider][workspace]") {
   // A ring round (11, 6) whose east side stands 0.1 m from the east wall: the ring and the
   // wall close the goal in. Following the ring, the robot is turned back at the wall on
-  // one side, then on the other, and coming back the way it first went closes the loop.
+  // one side, then on the other, and back at the first with no nearer point found.
   const std::vector<Polygon> world = [] {
     auto w = room_walls();
     for (const auto& b : {box(10.2, 6, 0.2, 1.8), box(11.8, 6, 0.2, 1.8), box(11, 5.2, 1.8, 0.2), box(11, 6.8, 1.8, 0.2)}) {

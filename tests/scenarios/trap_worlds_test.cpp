@@ -46,3 +46,24 @@ TEST_CASE("the U defeats Bug0 (it is allowed to), not Bug2", "[scenario][traps]"
   CHECK(bug2.result.status == sim::RunStatus::completed);
   CHECK(bug2.result.collisions == 0);
 }
+
+TEST_CASE("in the paper's open workspace the robot stays inside and gets round a dock and a U with FTOs on",
+          "[scenario][traps][workspace]") {
+  for (const std::string file : {"bounded_pillars.yaml", "dock_on_border.yaml", "u_facing_open.yaml"}) {
+    INFO(file);
+    const auto run = run_trap(file);
+    INFO(run.result.message);
+    CHECK(run.result.status == sim::RunStatus::completed);
+    CHECK(run.result.collisions == 0);
+    CHECK(run.result.ftos > 20);  // the FTOs were there all along
+  }
+}
+
+TEST_CASE("without the mission's rules the FTOs push the robot out of an open workspace", "[scenario][traps][workspace]") {
+  // The avoider not knowing the border, the dodges not kept inside it: the first long
+  // dodge toward the border 1 m away takes the footprint across it.
+  const auto run = test::run_simulation(test::world_file(
+      "traps/bounded_pillars.yaml", {"workspace.fence=false", "fto.dodge_fit=ignore"}));
+  INFO(run.result.message);
+  CHECK(run.result.status == sim::RunStatus::left_workspace);
+}
