@@ -86,6 +86,17 @@ Simulation::Simulation(const Scenario& scenario)
       limiter_(limits_of(scenario_.controller)),
       cross_section_(scenario_.metrics) {
   const auto& controller = scenario_.controller;
+  // The robot starts with its whole footprint inside the workspace, or the run would end
+  // left_workspace before it began.
+  const controllers::Pose2 start{scenario_.robot.start_position_m.x(), scenario_.robot.start_position_m.y(),
+                                 scenario_.robot.start_yaw_deg * kDegToRad};
+  if (const double inside_m = controllers::footprint_inside_distance_m(workspace_, engine_->description().footprint(), start);
+      inside_m < 0.0) {
+    throw scenario::ScenarioError({"scenario", 0, 0}, "robot.start.position_m",
+                                  "a start whose footprint lies inside the workspace",
+                                  "the robot's body " + scenario::format_number(std::round(-inside_m * 1000) / 1000) +
+                                      " m across its border");
+  }
   const auto seed = static_cast<std::uint64_t>(scenario_.seed);
   const controllers::PluginContext context{controller, scenario_.fto, go_to_goal_of(controller), seed,
                                            engine_->description().footprint(), workspace_, scenario_.workspace.fence};

@@ -491,6 +491,18 @@ TEST_CASE("a robot whose footprint leaves an open workspace ends the run as left
   CHECK(x_m < 1.4);
 }
 
+TEST_CASE("a start whose footprint crosses the border is refused before anything runs", "[cli][run]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "run";
+  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --set 'robot.start.position_m=[0.1, 5]' "
+                                  "--out '" + out.string() + "'");
+  INFO(result.output);
+  CHECK(result.exit_status == 2);
+  CHECK_THAT(result.output, Catch::Contains("robot.start.position_m"));
+  CHECK_THAT(result.output, Catch::Contains("footprint"));
+  CHECK_FALSE(fs::exists(out / "summary.json"));
+}
+
 TEST_CASE("compare runs every scenario with every avoider into one table", "[cli][compare]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "cmp";
