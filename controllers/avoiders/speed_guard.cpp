@@ -16,6 +16,13 @@ constexpr double kTurnMarginM = 0.03;   ///< a turn may bring the footprint this
 constexpr double kCreepProbeM = 0.05;   ///< how far a creep is tried ahead of time (m)
 constexpr double kCreepFloorM = 0.02;   ///< a creep may bring the footprint this near a hit, no nearer (m)
 constexpr int kAskedTicks = 10;         ///< ticks in a row the avoider must drive the other way to turn a creep round
+constexpr double kStillM = 0.03;        ///< a robot within this of one spot is standing still (m)
+constexpr int kStillTicksKept = 10;     ///< commands given this long still are kept; later ones not
+constexpr int kStandingTicks = 100;     ///< still (5 s at 20 Hz) in the reflex: a usable way is crept regardless
+constexpr int kWedgedTicks = 200;       ///< still beside an obstacle 10 s: unwinding
+constexpr std::size_t kHistoryTicks = 200;   ///< commands remembered for an unwind (10 s at 20 Hz)
+constexpr std::size_t kMinUnwindTicks = 20;  ///< an unwind goes back at least this many commands
+constexpr double kUnwindClearM = 0.05;  ///< ...and until the nearest hit is this beyond the reflex distance (m)
 
 /// The least distance from the hits to the body's rectangle after moving `shift_m`
 /// along the heading and then turning `turn_rad` on the spot (about the axle).
@@ -131,7 +138,9 @@ std::optional<DriveCommand> SpeedGuard::reflex(const DriveCommand& command, cons
     if (wanted != 0 && usable(wanted)) {
       creep_sign_ = wanted;
     } else {
-      if (turns(omega_wanted, kStandingProbeRad)) return DriveCommand{0.0, omega_wanted};
+      // Standing too long (turning as asked one way and then the other, on the spot), a
+      // usable way is crept whatever the avoider asks.
+      if (still_ticks_ < kStandingTicks && turns(omega_wanted, kStandingProbeRad)) return DriveCommand{0.0, omega_wanted};
       const bool forward = usable(1);
       const bool back = usable(-1);
       if (forward && back) creep_sign_ = distance_after(1) >= distance_after(-1) ? 1 : -1;
@@ -164,12 +173,60 @@ DriveCommand limit_straight(const DriveCommand& command, const Pose2& pose, cons
 
 }  // namespace
 
+std::optional<DriveCommand> SpeedGuard::unwind(const Pose2& pose, const ScanPoints& points) {
+  // Still: within a few centimetres of one spot, tick after tick.
+  if ((pose.position_m() - still_at_m_).norm() < kStillM) {
+    ++still_ticks_;
+  } else {
+    still_at_m_ = pose.position_m();
+    still_ticks_ = 0;
+  }
+  if (!unwinding_) {
+    const bool near = nearest_hit_distance(points, pose.position_m()) < config_.too_close_m + kUnwindClearM;
+    if (!near || still_ticks_ < kWedgedTicks || history_.size() < kMinUnwindTicks) return std::nullopt;
+    // Wedged: still beside an obstacle, long after creeping any usable way was tried. The
+    // way the robot came in is free (it just came that way): it goes back along it, each
+    // command of the last seconds negated, the latest first (the unicycle's motion run
+    // backward).
+    unwinding_ = history_.size();
+    unwound_ticks_ = 0;
+  }
+  const bool clear = nearest_hit_distance(points, pose.position_m()) >= config_.too_close_m + kUnwindClearM;
+  if (*unwinding_ == 0 || (clear && unwound_ticks_ >= kMinUnwindTicks)) {
+    unwinding_.reset();
+    history_.clear();
+    still_ticks_ = 0;
+    unwound_ = true;
+    reset();
+    return std::nullopt;
+  }
+  --*unwinding_;
+  ++unwound_ticks_;
+  const DriveCommand& forward = history_[*unwinding_];
+  return DriveCommand{-forward.v_mps, -forward.omega_radps};
+}
+
+DriveCommand SpeedGuard::remember(const DriveCommand& command) {
+  // The way it came: what it gave while it moved (not while it stood turning this way and
+  // that, which would crowd the way in out of the history).
+  if (still_ticks_ > kStillTicksKept) return command;
+  history_.push_back(command);
+  if (history_.size() > kHistoryTicks) history_.erase(history_.begin());
+  return command;
+}
+
 DriveCommand SpeedGuard::straight(const DriveCommand& command, const Pose2& pose, const ScanPoints& points) {
-  if (const auto creep = reflex(command, pose, points)) return *creep;
-  return limit_straight(command, pose, points, config_);
+  if (const auto back = unwind(pose, points)) return *back;
+  if (const auto creep = reflex(command, pose, points)) return remember(*creep);
+  return remember(limit_straight(command, pose, points, config_));
 }
 
 DriveCommand SpeedGuard::on_arc(const DriveCommand& command, const Pose2& pose, const ScanPoints& points) {
+  if (const auto back = unwind(pose, points)) return *back;
+  return remember(arc_command(command, pose, points));
+}
+
+DriveCommand SpeedGuard::arc_command(const DriveCommand& command, const Pose2& pose, const ScanPoints& points) {
   const SpeedGuardConfig& config = config_;
   if (const auto creep = reflex(command, pose, points)) return *creep;
   if (command.v_mps <= 0.0) return command;

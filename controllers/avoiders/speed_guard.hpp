@@ -11,8 +11,15 @@
 // (chosen afresh every tick by which way has more room, the choice flips as a far corner
 // enters and leaves the corridor, and the robot rocks to and fro on the spot for ever),
 // turning round only when the avoider drives the other way 10 control ticks in a row.
+// Still for 5 s in the reflex (turning as asked one way and then the other, on the spot),
+// it creeps a usable way whatever the avoider asks; still beside an obstacle for 10 s (a
+// corner too narrow to turn in), it goes back the way it came: the last commands it gave,
+// negated, the latest first, until clear of the reflex distance; the avoider learns that
+// it was unwound.
 
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "controllers/avoiders/scan_geometry.hpp"
 #include "controllers/core/body_footprint.hpp"
@@ -52,6 +59,10 @@ class SpeedGuard {
   /// stop distance of a hit. With a hit nearer than `arc_room_m`, as `straight`.
   DriveCommand on_arc(const DriveCommand& command, const Pose2& pose, const ScanPoints& points);
 
+  /// Whether an unwind has ended since the last call (and forgets it): the way the avoider
+  /// was going led into a wedge.
+  bool take_unwound() { return std::exchange(unwound_, false); }
+
   /// Forgets the way the reflex was creeping (a new goal, or out of the reflex).
   void reset() {
     creep_sign_ = 0;
@@ -64,11 +75,23 @@ class SpeedGuard {
 
  private:
   std::optional<DriveCommand> reflex(const DriveCommand& command, const Pose2& pose, const ScanPoints& points);
+  /// The arc guard after the reflex.
+  DriveCommand arc_command(const DriveCommand& command, const Pose2& pose, const ScanPoints& points);
+  /// Going back the way it came, when wedged; empty when not.
+  std::optional<DriveCommand> unwind(const Pose2& pose, const ScanPoints& points);
+  /// Keeps a command given, for an unwind.
+  DriveCommand remember(const DriveCommand& command);
 
   SpeedGuardConfig config_;
   int creep_sign_ = 0;
   int asked_sign_ = 0;   ///< the way the avoider's command drove on the last reflex tick
   int asked_ticks_ = 0;  ///< reflex ticks in a row it has driven that way
+  Eigen::Vector2d still_at_m_{0.0, 0.0};  ///< where the robot has stood still since
+  int still_ticks_ = 0;                   ///< guard calls in a row within kStillM of it
+  std::vector<DriveCommand> history_;      ///< the commands given, the latest last
+  std::optional<std::size_t> unwinding_;   ///< the next command to undo, while unwinding
+  std::size_t unwound_ticks_ = 0;
+  bool unwound_ = false;
 };
 
 }  // namespace protean::controllers

@@ -56,7 +56,14 @@ DriveCommand TangentBug::step(const Pose2& pose, const RangeScan& scan, const Ei
   // follower found clear all along its arc. Motion to the goal or to an obstacle's end:
   // by the braking distance on its arc, so a dodge is driven at speed.
   const bool straight = mode_ == Mode::follow && !swept_;
-  return straight ? guard_.straight(d, pose, points_) : guard_.on_arc(d, pose, points_);
+  const DriveCommand command = straight ? guard_.straight(d, pose, points_) : guard_.on_arc(d, pose, points_);
+  if (guard_.take_unwound()) {
+    // The way round it was taking led into a wedge the guard backed out of: the other way.
+    side_ = -side_;
+    if (committed_side_ != 0) committed_side_ = side_;
+    follower_.reset();
+  }
+  return command;
 }
 
 void TangentBug::stop_following(int committed_side, bool forget_followed) {

@@ -67,3 +67,19 @@ TEST_CASE("without the mission's rules the FTOs push the robot out of an open wo
   INFO(run.result.message);
   CHECK(run.result.status == sim::RunStatus::left_workspace);
 }
+
+TEST_CASE("a robot wedged in the L's inner corner backs out the way it came and does its laps",
+          "[scenario][traps][workspace]") {
+  // table1 --engine kinematic --repeat 5 --world worlds/paper_obstacles.yaml, case 8, fifth
+  // seed: in lap 38 the robot follows the L into its 0.5 m inner corner, where neither a
+  // creep nor a turn keeps the footprint's margins. Still there for 10 s, the speed guard
+  // unwinds its last commands and TangentBug goes round the other way.
+  const auto run = test::run_simulation(test::world_file(
+      "paper_obstacles.yaml", {"physics.engine=kinematic", "mission.laps=40", "metrics.compare_with_fto_free=false",
+                               "fto.t_s_range_s=[0, 7]", "fto.t_a_range_s=[0.3, 5]",
+                               "fto.seed_xy=[0.6738271564, 0.7450617284]"}));
+  INFO(run.result.message);
+  CHECK(run.result.status == sim::RunStatus::completed);
+  CHECK(run.result.laps_completed == 40);
+  CHECK(run.result.collisions == 0);
+}
