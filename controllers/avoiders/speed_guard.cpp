@@ -22,6 +22,8 @@ constexpr int kStandingTicks = 100;     ///< still (5 s at 20 Hz) in the reflex:
 constexpr int kWedgedTicks = 200;       ///< still beside an obstacle 10 s: unwinding
 constexpr std::size_t kHistoryTicks = 200;   ///< commands remembered for an unwind (10 s at 20 Hz)
 constexpr std::size_t kMinUnwindTicks = 20;  ///< an unwind goes back at least this many commands
+constexpr double kStepS = 0.05;         ///< an unwind step is checked a control tick ahead (s)
+constexpr double kUnwindFloorM = 0.005; ///< ...and may bring the footprint this near a hit, no nearer (m)
 constexpr double kUnwindClearM = 0.05;  ///< ...and until the nearest hit is this beyond the reflex distance (m)
 
 /// The least distance from the hits to the body's rectangle after moving `shift_m`
@@ -190,9 +192,27 @@ std::optional<DriveCommand> SpeedGuard::unwind(const Pose2& pose, const ScanPoin
     // backward).
     unwinding_ = history_.size();
     unwound_ticks_ = 0;
+    unwind_done_ = 0.0;
   }
   const bool clear = nearest_hit_distance(points, pose.position_m()) >= config_.too_close_m + kUnwindClearM;
-  if (*unwinding_ == 0 || (clear && unwound_ticks_ >= kMinUnwindTicks)) {
+  // Each step back must keep the footprint off every hit (the way back is the way in only
+  // as far as the robot retraces it): where it would not, the unwind ends here.
+  const auto blocked = [&](const DriveCommand& back) {
+    const double now = footprint_clearance(pose, points, config_, 0.0);
+    return footprint_clearance(pose, points, config_, back.omega_radps * kStepS, back.v_mps * kStepS) <
+           std::min(now, kUnwindFloorM);
+  };
+  // The command undone, slowed to the reflex's creep with its curvature kept (the same
+  // path, in as many ticks as that takes).
+  DriveCommand back;
+  double share = 1.0;
+  if (*unwinding_ > 0) {
+    const DriveCommand& forward = history_[*unwinding_ - 1];
+    share = std::min({1.0 - unwind_done_, config_.creep_mps / std::max(std::abs(forward.v_mps), 1e-9),
+                      config_.creep_yaw_rate_radps / std::max(std::abs(forward.omega_radps), 1e-9)});
+    back = {-share * forward.v_mps, -share * forward.omega_radps};
+  }
+  if (*unwinding_ == 0 || (clear && unwound_ticks_ >= kMinUnwindTicks) || blocked(back)) {
     unwinding_.reset();
     history_.clear();
     still_ticks_ = 0;
@@ -200,10 +220,14 @@ std::optional<DriveCommand> SpeedGuard::unwind(const Pose2& pose, const ScanPoin
     reset();
     return std::nullopt;
   }
-  --*unwinding_;
+  // This tick undoes `share` of the command's tick.
+  unwind_done_ += share;
+  if (unwind_done_ >= 1.0 - 1e-9) {
+    unwind_done_ = 0.0;
+    --*unwinding_;
+  }
   ++unwound_ticks_;
-  const DriveCommand& forward = history_[*unwinding_];
-  return DriveCommand{-forward.v_mps, -forward.omega_radps};
+  return back;
 }
 
 DriveCommand SpeedGuard::remember(const DriveCommand& command) {

@@ -14,8 +14,9 @@
 // Still for 5 s in the reflex (turning as asked one way and then the other, on the spot),
 // it creeps a usable way whatever the avoider asks; still beside an obstacle for 10 s (a
 // corner too narrow to turn in), it goes back the way it came: the last commands it gave,
-// negated, the latest first, until clear of the reflex distance; the avoider learns that
-// it was unwound.
+// negated, the latest first, slowed to the creep (same path, more ticks), while each step
+// keeps the footprint off every hit, until clear of the reflex distance; the avoider
+// learns that it was unwound.
 
 #include <optional>
 #include <utility>
@@ -91,6 +92,7 @@ class SpeedGuard {
   std::vector<DriveCommand> history_;      ///< the commands given, the latest last
   std::optional<std::size_t> unwinding_;   ///< the next command to undo, while unwinding
   std::size_t unwound_ticks_ = 0;
+  double unwind_done_ = 0.0;  ///< the share of the command being undone that is undone
   bool unwound_ = false;
 };
 
