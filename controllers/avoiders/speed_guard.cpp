@@ -25,6 +25,9 @@ constexpr std::size_t kMinUnwindTicks = 20;  ///< an unwind goes back at least t
 constexpr double kStepS = 0.05;         ///< an unwind step is checked a control tick ahead (s)
 constexpr double kUnwindFloorM = 0.005; ///< ...and may bring the footprint this near a hit, no nearer (m)
 constexpr double kUnwindClearM = 0.05;  ///< ...and until the nearest hit is this beyond the reflex distance (m)
+constexpr double kArcProbeS = 1.0;      ///< a creep's arc is tried this far ahead of time (s)
+constexpr int kArcProbeSteps = 8;       ///< ...in this many steps
+constexpr int kArcTries = 5;            ///< arcs tried: the asked turn rate, then halved, four times
 
 /// The least distance from the hits to the body's rectangle after moving `shift_m`
 /// along the heading and then turning `turn_rad` on the spot (about the axle).
@@ -47,6 +50,38 @@ double footprint_clearance(const Pose2& pose, const ScanPoints& points, const Sp
     best = std::min(best, std::hypot(dx, dy));
   }
   return best;
+}
+
+/// Where an arc the unicycle drives at (v, omega) for `duration_s` (about the axle, as the
+/// robot turns) takes the robot, and the least footprint clearance on the way, checked in
+/// `steps` steps.
+struct ArcProbe {
+  double clearance_m = std::numeric_limits<double>::infinity();
+  Pose2 end;
+};
+
+ArcProbe probe_arc(const Pose2& pose, const ScanPoints& points, const SpeedGuardConfig& config, double v_mps,
+                   double omega_radps, double duration_s, int steps) {
+  const double c = config.body.turn_centre_x_m;
+  Eigen::Vector2d axle = pose.position_m() + c * pose.heading();
+  double yaw = pose.yaw_rad;
+  const double dt = duration_s / steps;
+  ArcProbe probe;
+  for (int k = 0; k < steps; ++k) {
+    // Exact on the circle: the chord, along the mid-step heading.
+    const double mid = yaw + 0.5 * omega_radps * dt;
+    const double chord = std::abs(omega_radps * dt) > 1e-9
+                             ? 2.0 * v_mps / omega_radps * std::sin(0.5 * omega_radps * dt)
+                             : v_mps * dt;
+    axle += chord * Eigen::Vector2d(std::cos(mid), std::sin(mid));
+    yaw += omega_radps * dt;
+    probe.end = pose;
+    probe.end.yaw_rad = yaw;
+    probe.end.x_m = axle.x() - c * std::cos(yaw);
+    probe.end.y_m = axle.y() - c * std::sin(yaw);
+    probe.clearance_m = std::min(probe.clearance_m, footprint_clearance(probe.end, points, config, 0.0));
+  }
+  return probe;
 }
 }  // namespace
 
@@ -124,6 +159,33 @@ std::optional<DriveCommand> SpeedGuard::reflex(const DriveCommand& command, cons
     return omega != 0.0 &&
            footprint_clearance(pose, points, config, std::copysign(probe_rad, omega)) >= std::min(now, kTurnMarginM);
   };
+  // A turn the robot cannot make on the spot it may make on the move: on a gentle arc the
+  // corners sweep less (parallel to a wall and too near it to turn, the robot drives off
+  // it on an arc the way the avoider asks to turn; creeping straight along the wall it
+  // would stay in the reflex for ever). The asked rate, else gentler: the first whose arc
+  // keeps the turn's margin for a second's creep; and how much farther from the nearest
+  // hit the arc takes the robot sideways (its axle, the point the arc carries, across the
+  // heading: the distance to the nearest of the sampled hits jumps from ray to ray by
+  // more than a gentle arc gains).
+  struct CreepArc {
+    double omega_radps;
+    double gain_m;
+  };
+  const double turn_centre_m = config.body.turn_centre_x_m;
+  const Eigen::Vector2d axle = x + turn_centre_m * pose.heading();
+  const Eigen::Vector2d left(-pose.heading().y(), pose.heading().x());
+  const Eigen::Vector2d away = (axle - *nearest).dot(left) >= 0.0 ? left : Eigen::Vector2d(-left);
+  const auto creep_arc = [&](int sign, double omega) -> std::optional<CreepArc> {
+    if (sign == 0 || omega == 0.0) return std::nullopt;
+    for (int k = 0; k < kArcTries; ++k, omega *= 0.5) {
+      const ArcProbe probe = probe_arc(pose, points, config, sign * config.creep_mps, omega, kArcProbeS, kArcProbeSteps);
+      if (probe.clearance_m >= std::min(now, kTurnMarginM)) {
+        const Eigen::Vector2d axle_end = probe.end.position_m() + turn_centre_m * probe.end.heading();
+        return CreepArc{omega, (axle_end - axle).dot(away)};
+      }
+    }
+    return std::nullopt;
+  };
   // The way the avoider drives, and for how many ticks in a row.
   asked_ticks_ = wanted != 0 && wanted == asked_sign_ ? asked_ticks_ + 1 : (wanted != 0 ? 1 : 0);
   asked_sign_ = wanted;
@@ -149,13 +211,32 @@ std::optional<DriveCommand> SpeedGuard::reflex(const DriveCommand& command, cons
       else creep_sign_ = forward ? 1 : (back ? -1 : 0);
     }
   }
+  // The avoider asks for a turn on the spot that cannot be made: creeping the way whose
+  // arc makes it and leaves the nearest hit farther (backing, the turn that swings the
+  // front off a wall beside the robot takes the robot toward the wall; ahead, off it).
+  std::optional<CreepArc> arc;
+  if (creep_sign_ != 0 && !turns(omega_wanted, kTurnProbeRad)) {
+    arc = creep_arc(creep_sign_, omega_wanted);
+    if (wanted == 0 && (!arc || arc->gain_m <= 0.0) && usable(-creep_sign_)) {
+      const auto other = creep_arc(-creep_sign_, omega_wanted);
+      if (other && other->gain_m > 0.0) {
+        creep_sign_ = -creep_sign_;
+        arc = other;
+      }
+    }
+  }
   const double v = creep_sign_ * config.creep_mps;
   // Creeping, a turn that cannot be taken is dropped, not reversed (turning against the
-  // avoider while it creeps takes the robot where the avoider's turn cannot follow).
+  // avoider while it creeps takes the robot where the avoider's turn cannot follow): on
+  // the spot if it can, else on an arc as gentle as it takes.
   // Standing with no way usable, the opposite turn, or the robot could stand for ever.
   double omega = 0.0;
   if (v != 0.0) {
-    if (turns(omega_wanted, kTurnProbeRad)) omega = omega_wanted;
+    if (turns(omega_wanted, kTurnProbeRad)) {
+      omega = omega_wanted;
+    } else if (arc) {
+      omega = arc->omega_radps;
+    }
   } else if (turns(-omega_wanted, kStandingProbeRad)) {
     omega = -std::copysign(config.creep_yaw_rate_radps, omega_wanted);
   }

@@ -10,7 +10,10 @@
 // drives where that way is usable, then keeps the way it took while that stays usable
 // (chosen afresh every tick by which way has more room, the choice flips as a far corner
 // enters and leaves the corridor, and the robot rocks to and fro on the spot for ever),
-// turning round only when the avoider drives the other way 10 control ticks in a row.
+// turning round only when the avoider drives the other way 10 control ticks in a row. A
+// turn it cannot make on the spot it makes on the move, on an arc as gentle as keeps the
+// footprint's margin; asked to turn on the spot beside a wall, it creeps the way whose
+// arc takes it off the wall (creeping straight along it, it would stay in the reflex).
 // Still for 5 s in the reflex (turning as asked one way and then the other, on the spot),
 // it creeps a usable way whatever the avoider asks; still beside an obstacle for 10 s (a
 // corner too narrow to turn in), it goes back the way it came: the last commands it gave,

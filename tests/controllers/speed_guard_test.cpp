@@ -55,16 +55,19 @@ TEST_CASE("the reflex keeps the way it creeps while that way stays usable", "[co
   CHECK(g.creep_sign() == 0);
 }
 
-TEST_CASE("creeping, a turn that would swing a corner into a hit is dropped, not reversed", "[controllers][guard]") {
+TEST_CASE("creeping, a turn that would swing a corner into a hit is made gently or dropped, not reversed", "[controllers][guard]") {
   // A wall 0.2 m to the right that ends beside the robot: a left turn about the axle
   // swings the rear right corner within the margin of it; a right turn would be free
   // (the front is past the wall's end) but is against what the avoider asks.
   const Pose2 pose{0, 0, 0};
   const auto points = test::scan_points(pose, {box(-0.49, -0.25, 1.02, 0.1)});
+  // Creeping on, the left turn is made only on an arc gentle enough to keep the margin
+  // (a twentieth of the creep's rate limit or less), never reversed.
   auto g = guard();
   const DriveCommand c = g.straight({0.25, 1.0}, pose, points);
   CHECK(c.v_mps == Approx(kCreepMps));
-  CHECK(c.omega_radps == 0.0);
+  CHECK(c.omega_radps >= 0.0);
+  CHECK(c.omega_radps <= 0.4 / 8 + 1e-12);
   // The turn the other way swings nothing nearer: asked for, it is taken, slowly.
   auto other = guard();
   const DriveCommand right = other.straight({0.25, -1.0}, pose, points);
@@ -94,4 +97,42 @@ TEST_CASE("hemmed in ahead and behind, the reflex turns as asked while the footp
   const DriveCommand c = g.straight({0.0, 1.5}, pose, points);
   CHECK(c.v_mps == 0.0);
   CHECK(c.omega_radps == Approx(0.4));
+}
+
+TEST_CASE("parallel to a wall and too near it to turn, the creep drives off it on an arc the way the avoider turns",
+          "[controllers][guard]") {
+  // The wall's face 0.2 m to the right: inside the reflex distance, and too near for
+  // the turn on the spot the avoider asks for (left, away from the wall: the rear swings
+  // onto it). The creep was backing along the wall; backing while turning left also
+  // brings the rear onto it. Creeping straight on, the robot would stay beside the wall
+  // for ever (a generated world's run went 115 s that way, 5 m along a wall).
+  const Pose2 pose{0, 0, 0};
+  const auto points = test::scan_points(pose, {box(0, -0.25, 4, 0.1)});
+  auto g = guard();
+  const DriveCommand backing = g.straight({-0.25, 0.0}, pose, points);
+  REQUIRE(backing.v_mps == Approx(-kCreepMps));
+  const DriveCommand off = g.straight({0.0, 1.571}, pose, points);
+  CHECK(off.v_mps == Approx(kCreepMps));
+  CHECK(off.omega_radps > 0.0);
+  CHECK(g.creep_sign() == 1);
+  // The arc it drives keeps the turn's margin: over a second's creep the body's rectangle
+  // stays at least 3 cm off the wall (the face at y = -0.2; the body's right side is
+  // at -0.155 when parallel), checked on the unicycle's exact arc about the axle.
+  const controllers::BodyFootprint body;
+  for (int k = 1; k <= 20; ++k) {
+    const double t = 0.05 * k;
+    const double yaw = off.omega_radps * t;
+    const double r = off.v_mps / off.omega_radps;
+    const Eigen::Vector2d axle(body.turn_centre_x_m + r * std::sin(yaw), r * (1.0 - std::cos(yaw)));
+    const Eigen::Vector2d heading(std::cos(yaw), std::sin(yaw));
+    const Eigen::Vector2d left(-heading.y(), heading.x());
+    const Eigen::Vector2d centre = axle - body.turn_centre_x_m * heading;
+    double lowest = 1e9;
+    for (const double along : {body.front_m, -body.back_m}) {
+      for (const double across : {body.half_width_m, -body.half_width_m}) {
+        lowest = std::min(lowest, (centre + along * heading + across * left).y());
+      }
+    }
+    CHECK(lowest - (-0.2) >= 0.03 - 1e-9);
+  }
 }
