@@ -17,6 +17,8 @@ constexpr double kTurnBackAgainM = 0.5;     ///< following turns back at the bor
 // stop short of is kept for ever.
 constexpr double kKeepShare = 0.9;
 constexpr int kLocalMinimumTicks = 5;       ///< the heuristic must stay up this many control ticks
+constexpr double kBesideM = 0.1;            ///< a hit within the clearance and this of the robot: it is at the boundary (m)
+constexpr double kDetourM = 0.5;            ///< an open end worse than a closed one by this is a detour (m)
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 }  // namespace
 
@@ -250,6 +252,15 @@ DriveCommand TangentBug::decide(const Pose2& pose, const Eigen::Vector2d& goal_m
     const int side = best_closed ? best_closed->obstacle_side : side_;
     if (const auto command = start_following(side, pose, goal_m, t_s)) return *command;
     return steer_toward(pose, goal_m, steering_);
+  }
+  // At the boundary on first sight (an obstacle within the clearance of the robot, as
+  // where a dodge has put it), with the best end's corridor closed (its own corner beside
+  // the robot closes it) and every open end a detour: it goes round the best end's way,
+  // following, not the long way round by an end in the open (the whole of a block, after
+  // a dodge that put the robot between it and a wall).
+  if (committed_side_ == 0 && best_closed != nullptr && best_closed->obstacle_side != best->obstacle_side &&
+      best_closed_h + kDetourM < best_h && nearest_hit_distance(points_, x) < config_.clearance_m + kBesideM) {
+    if (const auto command = start_following(best_closed->obstacle_side, pose, goal_m, t_s)) return *command;
   }
   // A local minimum: the heuristic of the best end has risen above the least it reached
   // (going on would take the robot away from the goal), and stays up for a few ticks, not

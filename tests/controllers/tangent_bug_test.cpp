@@ -156,3 +156,33 @@ TEST_CASE("a goal shut off by an obstacle and the border is found unreachable", 
   CHECK(outcome.t_s < 100.0);
   CHECK(outcome.min_distance_m > 0.2);
 }
+
+TEST_CASE("put by a dodge between a wall's end and a block, TangentBug goes round the wall's end, not the block",
+          "[controllers][avoider]") {
+  // A generated world's corner (patrol_1169, its obstacles as generated): a block, a wall
+  // beside its west side joined to it by two arms, whose top end stands 0.25 m above the
+  // block's, and a second wall farther west. A dodge has put the robot about 0.3 m from
+  // the wall's corner with the goal 1.2 m away to the west-north-west: the wall's end is
+  // the best way round, but its corridor is closed by that corner; the only open end is
+  // the block's top, the long way round the block (about 128 s from each of these starts
+  // without the rule). It follows round the wall's end. Nine starts a few centimetres and
+  // degrees apart, as the rays sample the corner differently from each.
+  const std::vector<Polygon> world{box(3.905, 7.994, 2.602, 11.706), box(0.905, 12.294, 0.2, 3.615),
+                                   box(2.319, 12.294, 0.2, 3.615),   box(2.918, 12.832, 1.054, 0.2),
+                                   box(2.918, 11.43, 1.054, 0.2),    box(4, -0.1, 8.4, 0.2),
+                                   box(4, 16.1, 8.4, 0.2),           box(-0.1, 8, 0.2, 16),
+                                   box(8.1, 8, 0.2, 16)};
+  for (const double x : {2.70, 2.74, 2.78}) {
+    for (const double yaw : {-2.7, -2.8, -2.9}) {
+      INFO("start (" << x << ", 14.22), yaw " << yaw << " rad");
+      auto avoider = tangent_bug();
+      const auto outcome = test::drive_kinematic(avoider, {x, 14.22, yaw}, {1.612, 14.839}, 150.0, world);
+      CHECK(outcome.reached);
+      CHECK(outcome.t_s < 30.0);
+      CHECK(outcome.min_distance_m > 0.2);
+      double east_m = 0.0;
+      for (const auto& pose : outcome.path) east_m = std::max(east_m, pose.x_m);
+      CHECK(east_m < 3.5);
+    }
+  }
+}
