@@ -163,7 +163,10 @@ std::optional<DriveCommand> SpeedGuard::reflex(const DriveCommand& command, cons
   // corners sweep less (parallel to a wall and too near it to turn, the robot drives off
   // it on an arc the way the avoider asks to turn; creeping straight along the wall it
   // would stay in the reflex for ever). The asked rate, else gentler: the first whose arc
-  // keeps the turn's margin for a second's creep; and how much farther from the nearest
+  // keeps the turn's margin for a second's creep (the whole margin, even when the robot
+  // is already nearer: the hits sample a wall, and an arc that only keeps the footprint
+  // as near as it is swung a corner between two of them over the workspace's border);
+  // and how much farther from the nearest
   // hit the arc takes the robot sideways (its axle, the point the arc carries, across the
   // heading: the distance to the nearest of the sampled hits jumps from ray to ray by
   // more than a gentle arc gains).
@@ -179,7 +182,7 @@ std::optional<DriveCommand> SpeedGuard::reflex(const DriveCommand& command, cons
     if (sign == 0 || omega == 0.0) return std::nullopt;
     for (int k = 0; k < kArcTries; ++k, omega *= 0.5) {
       const ArcProbe probe = probe_arc(pose, points, config, sign * config.creep_mps, omega, kArcProbeS, kArcProbeSteps);
-      if (probe.clearance_m >= std::min(now, kTurnMarginM)) {
+      if (probe.clearance_m >= kTurnMarginM) {
         const Eigen::Vector2d axle_end = probe.end.position_m() + turn_centre_m * probe.end.heading();
         return CreepArc{omega, (axle_end - axle).dot(away)};
       }

@@ -59,6 +59,18 @@ TEST_CASE("in the paper's open workspace the robot stays inside and gets round a
   }
 }
 
+TEST_CASE("creeping off the border on an arc, the robot's footprint stays inside it", "[scenario][traps][workspace]") {
+  // Case-7 timings in the U world: a dodge ends 0.2 m from the border, and the reflex
+  // creeps off it. An arc that only kept the footprint as near the sampled border as it
+  // already was swung a rear corner between two rays' hits and over the border (the run
+  // ended left_workspace at t = 417 s); the arc must keep the whole 3 cm margin.
+  const auto run = test::run_simulation(test::world_file(
+      "traps/u_facing_open.yaml", {"fto.t_s_range_s=[0, 10]", "fto.t_a_range_s=[0.3, 5]"}));
+  INFO(run.result.message);
+  CHECK(run.result.status == sim::RunStatus::completed);
+  CHECK(run.result.collisions == 0);
+}
+
 TEST_CASE("without the mission's rules the FTOs push the robot out of an open workspace", "[scenario][traps][workspace]") {
   // The avoider not knowing the border, the dodges not kept inside it: the first long
   // dodge toward the border 1 m away takes the footprint across it.
