@@ -127,7 +127,7 @@ std::optional<FollowStep> BoundaryFollower::step(const Pose2& pose, const ScanPo
   };
   auto distance_to = [&](std::size_t i) { return (points.point_W[i] - x).norm(); };
   auto followable = [&](std::size_t i) {
-    return points.hit[i] && (!config_.border || inside_distance_m(*config_.border, points.point_W[i]) >= kOnBorderM);
+    return points.hit[i] && (!config_.border || !on_border(*config_.border, points.point_W[i]));
   };
   // The nearest hit on the side, of any obstacle.
   std::optional<std::size_t> nearest;

@@ -88,9 +88,6 @@ class BoundaryFollower {
   bool escaping_ = false;  ///< hemmed in: turning away on the spot until the way ahead is free
 };
 
-/// A hit this near the border (inside W) is on the border: the fence or a wall along it.
-inline constexpr double kOnBorderM = 0.03;
-
 /// True when the rays see through `point_m`: it lies well inside the sensor's range, no
 /// hit is near it, and the rays passing near it read beyond it. (An obstacle that was
 /// there has vanished; an occluded or out-of-range point is not seen through.)

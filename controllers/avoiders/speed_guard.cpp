@@ -165,11 +165,10 @@ std::optional<DriveCommand> SpeedGuard::reflex(const DriveCommand& command, cons
   // would stay in the reflex for ever). The asked rate, else gentler: the first whose arc
   // keeps the turn's margin for a second's creep (the whole margin, even when the robot
   // is already nearer: the hits sample a wall, and an arc that only keeps the footprint
-  // as near as it is swung a corner between two of them over the workspace's border);
-  // and how much farther from the nearest
-  // hit the arc takes the robot sideways (its axle, the point the arc carries, across the
-  // heading: the distance to the nearest of the sampled hits jumps from ray to ray by
-  // more than a gentle arc gains).
+  // as near as it is swung a corner between two of them over the workspace's border).
+  // And how far the arc takes the robot sideways off the nearest hit: its axle, the point
+  // the arc carries, across the heading (the distance to the nearest of the sampled hits
+  // jumps from ray to ray by more than a gentle arc gains).
   struct CreepArc {
     double omega_radps;
     double gain_m;
@@ -217,8 +216,9 @@ std::optional<DriveCommand> SpeedGuard::reflex(const DriveCommand& command, cons
   // The avoider asks for a turn on the spot that cannot be made: creeping the way whose
   // arc makes it and leaves the nearest hit farther (backing, the turn that swings the
   // front off a wall beside the robot takes the robot toward the wall; ahead, off it).
+  const bool turns_here = turns(omega_wanted, kTurnProbeRad);
   std::optional<CreepArc> arc;
-  if (creep_sign_ != 0 && !turns(omega_wanted, kTurnProbeRad)) {
+  if (creep_sign_ != 0 && !turns_here) {
     arc = creep_arc(creep_sign_, omega_wanted);
     if (wanted == 0 && (!arc || arc->gain_m <= 0.0) && usable(-creep_sign_)) {
       const auto other = creep_arc(-creep_sign_, omega_wanted);
@@ -235,7 +235,7 @@ std::optional<DriveCommand> SpeedGuard::reflex(const DriveCommand& command, cons
   // Standing with no way usable, the opposite turn, or the robot could stand for ever.
   double omega = 0.0;
   if (v != 0.0) {
-    if (turns(omega_wanted, kTurnProbeRad)) {
+    if (turns_here) {
       omega = omega_wanted;
     } else if (arc) {
       omega = arc->omega_radps;

@@ -184,9 +184,13 @@ bool TangentBug::way_round_closed(std::size_t followed_ray) {
   for (const ObstacleEnd& end : ends_) {
     // Passed with the obstacle on the side it is followed on: the end ahead.
     if (end.obstacle_side != side_ || std::find(rays.begin(), rays.end(), end.ray) == rays.end()) continue;
-    if (inside_distance_m(*workspace_, end.target_m) < config_.clearance_m) return true;
+    if (closed_by_border(end)) return true;
   }
   return false;
+}
+
+bool TangentBug::closed_by_border(const ObstacleEnd& end) const {
+  return workspace_ && inside_distance_m(*workspace_, end.target_m) < config_.clearance_m;
 }
 
 DriveCommand TangentBug::decide(const Pose2& pose, const Eigen::Vector2d& goal_m, double t_s) {
@@ -218,7 +222,7 @@ DriveCommand TangentBug::decide(const Pose2& pose, const Eigen::Vector2d& goal_m
   obstacle_ends(points_, config_.clearance_m, kJumpM, ends_);
   if (workspace_) {
     // A way round that passes nearer the border than the clearance is closed.
-    std::erase_if(ends_, [&](const ObstacleEnd& end) { return inside_distance_m(*workspace_, end.target_m) < config_.clearance_m; });
+    std::erase_if(ends_, [&](const ObstacleEnd& end) { return closed_by_border(end); });
   }
   const ObstacleEnd* best = nullptr;
   double best_h = kInfinity;

@@ -67,6 +67,9 @@ class TangentBug final : public Avoider {
   /// Whether the end of the obstacle seen by `followed_ray` that following goes round next
   /// leaves no way past the border.
   bool way_round_closed(std::size_t followed_ray);
+  /// Whether the way round by `end` passes nearer the border than the clearance (closed,
+  /// as a gap between two obstacles narrower than the robot needs).
+  bool closed_by_border(const ObstacleEnd& end) const;
   /// Back to motion to goal; `committed_side` 0 frees the choice of ends.
   void stop_following(int committed_side, bool forget_followed);
   /// Forgets d_followed and stops watching for a loop (a new obstacle, or none).

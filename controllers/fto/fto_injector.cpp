@@ -57,7 +57,6 @@ namespace {
 
 constexpr double kRunOutM = 0.5;    ///< past the end, the path is kept clear this far on (m)
 constexpr int kLengthSteps = 8;     ///< shorter dodges tried in this many steps
-constexpr double kOnBorderM = 0.03; ///< a hit this near the border is the border
 
 /// The segment of an FTO dodged on `side` (+1 left): its centre and its direction a -> b.
 struct SegmentFrame {
@@ -134,7 +133,7 @@ void FtoInjector::remember(const FilterContext& context, const RangeScan& scan) 
     const double angle = context.pose.yaw_rad + scan.angle_rad[i];
     const Eigen::Vector2d p = origin + scan.range_m[i] * Eigen::Vector2d(std::cos(angle), std::sin(angle));
     // The border has its own rule (and the fence's hits are no obstacle).
-    if (room_.workspace && inside_distance_m(*room_.workspace, p) < kOnBorderM) continue;
+    if (room_.workspace && on_border(*room_.workspace, p)) continue;
     sensed_.add(p);
   }
 }

@@ -11,6 +11,10 @@ double inside_distance_m(const Workspace& workspace, const Eigen::Vector2d& p_W)
                    workspace.max_m.y() - p_W.y()});
 }
 
+bool on_border(const Workspace& workspace, const Eigen::Vector2d& p_W) {
+  return inside_distance_m(workspace, p_W) < kOnBorderM;
+}
+
 double footprint_inside_distance_m(const Workspace& workspace, const BodyFootprint& body, const Pose2& pose) {
   const Eigen::Vector2d forward = pose.heading();
   const Eigen::Vector2d left(-forward.y(), forward.x());
@@ -37,13 +41,7 @@ double reach_inside_m(const Workspace& workspace, const Eigen::Vector2d& p_W, co
 
 double distance_to_border_m(const Workspace& workspace, const Eigen::Vector2d& origin_W, const Eigen::Vector2d& dir_W) {
   if (inside_distance_m(workspace, origin_W) <= 0.0) return 0.0;
-  double distance = std::numeric_limits<double>::infinity();
-  for (int axis = 0; axis < 2; ++axis) {
-    const double d = dir_W[axis];
-    if (d > 0.0) distance = std::min(distance, (workspace.max_m[axis] - origin_W[axis]) / d);
-    if (d < 0.0) distance = std::min(distance, (workspace.min_m[axis] - origin_W[axis]) / d);
-  }
-  return distance;
+  return reach_inside_m(workspace, origin_W, dir_W, 0.0);
 }
 
 }  // namespace protean::controllers

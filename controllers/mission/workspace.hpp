@@ -16,9 +16,15 @@ struct Workspace {
   Eigen::Vector2d max_m{12.0, 12.0};  ///< upper-right corner (m)
 };
 
+/// A hit this near the border (inside W) is on the border: the fence or a wall along it.
+inline constexpr double kOnBorderM = 0.03;
+
 /// Distance from `p_W` to the nearest side of the border: positive inside, negative
 /// outside (by how far it is beyond the side it crossed most).
 double inside_distance_m(const Workspace& workspace, const Eigen::Vector2d& p_W);
+
+/// Whether `p_W` is on the border (within kOnBorderM inside it) or beyond it.
+bool on_border(const Workspace& workspace, const Eigen::Vector2d& p_W);
 
 /// The least inside distance of the four corners of the body's rectangle at `pose`
 /// (negative: part of the footprint is outside).
