@@ -36,6 +36,7 @@ The whole study (about 10 minutes on two cores for 200 worlds):
 """
 import csv
 import math
+import os
 import random
 import sys
 
@@ -308,6 +309,7 @@ class World:
 
 
 def generate(count, seed, folder):
+    os.makedirs(folder, exist_ok=True)
     paths = []
     for index in range(seed, seed + count):
         world = World(random.Random(index), index).build()
