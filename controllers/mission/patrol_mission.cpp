@@ -1,5 +1,7 @@
 #include "controllers/mission/patrol_mission.hpp"
 
+#include <cmath>
+
 namespace protean::controllers {
 
 PatrolMission::PatrolMission(MissionConfig config, const Eigen::Vector2d& start_m)
@@ -15,6 +17,16 @@ PatrolMission::PatrolMission(MissionConfig config, const Eigen::Vector2d& start_
 void PatrolMission::start_goal(double t_s, const Eigen::Vector2d& position_m) {
   best_distance_m_ = (goal_m() - position_m).norm();
   last_progress_s_ = t_s;
+  last_headway_s_ = t_s;
+  ground_covered_.clear();
+  covers_new_ground(position_m);
+}
+
+bool PatrolMission::covers_new_ground(const Eigen::Vector2d& position_m) {
+  // Cells keyed by their integer coordinates, 2^31 cells each way (a billion metres).
+  const auto cell = [](double v_m) { return static_cast<std::int64_t>(std::floor(v_m / ground_cell_m)); };
+  const std::int64_t key = cell(position_m.x()) * (std::int64_t{1} << 32) + cell(position_m.y());
+  return ground_covered_.insert(key).second;
 }
 
 bool PatrolMission::update(const Eigen::Vector2d& position_m, double t_s) {
@@ -23,7 +35,9 @@ bool PatrolMission::update(const Eigen::Vector2d& position_m, double t_s) {
   if (distance_m < best_distance_m_ - progress_step_m) {
     best_distance_m_ = distance_m;
     last_progress_s_ = t_s;
+    last_headway_s_ = t_s;
   }
+  if (covers_new_ground(position_m)) last_headway_s_ = t_s;
   if (distance_m > config_.reach_tolerance_m) return false;
   reach_errors_m_.push_back(distance_m);
 

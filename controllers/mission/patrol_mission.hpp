@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
+#include <unordered_set>
 #include <vector>
 
 #include "controllers/mission/mission_config.hpp"
@@ -35,11 +36,19 @@ class PatrolMission {
   const std::vector<double>& reach_errors_m() const { return reach_errors_m_; }
   /// Simulated time since the distance to the goal last improved by progress_step_m.
   double time_without_progress_s(double t_s) const { return t_s - last_progress_s_; }
+  /// Simulated time since the robot last came nearer its goal (as above) or entered ground
+  /// it had not covered on its way to this goal (a square of ground_cell_m): the stuck
+  /// test. A way round an obstacle leads away from the goal over new ground; a robot that
+  /// circles, rocks or shuttles covers the same ground again.
+  double time_stalled_s(double t_s) const { return t_s - last_headway_s_; }
 
   static constexpr double progress_step_m = 0.05;
+  static constexpr double ground_cell_m = 0.5;
 
  private:
   void start_goal(double t_s, const Eigen::Vector2d& position_m);
+  /// True the first time the robot enters the cell holding `position_m` for this goal.
+  bool covers_new_ground(const Eigen::Vector2d& position_m);
 
   MissionConfig config_;
   std::size_t target_ = 0;
@@ -49,6 +58,8 @@ class PatrolMission {
   bool finished_ = false;
   double best_distance_m_ = 0.0;
   double last_progress_s_ = 0.0;
+  double last_headway_s_ = 0.0;
+  std::unordered_set<std::int64_t> ground_covered_;  ///< cells entered on the way to this goal
 };
 
 }  // namespace protean::controllers

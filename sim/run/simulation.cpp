@@ -263,10 +263,12 @@ bool Simulation::Loop::tick() {
     }
     const double no_progress_s = mission.time_without_progress_s(t_s);
     record.longest_no_progress_s = std::max(record.longest_no_progress_s, no_progress_s);
-    if (no_progress_s > scenario.mission.stuck_timeout_s) {
+    // Stuck: neither nearer the goal nor on new ground for the timeout (a long way round
+    // an obstacle is not stuck, however long it keeps away from the goal).
+    if (mission.time_stalled_s(t_s) > scenario.mission.stuck_timeout_s) {
       result.status = RunStatus::stuck;
-      result.message = "no progress toward waypoint " + std::to_string(mission.goal_index()) + " for " +
-                       scenario::format_number(scenario.mission.stuck_timeout_s) + " s";
+      result.message = "no progress toward waypoint " + std::to_string(mission.goal_index()) +
+                       " and no new ground for " + scenario::format_number(scenario.mission.stuck_timeout_s) + " s";
       return false;
     }
     // The interface block: the avoider sees min(real, fictive) and nothing else.

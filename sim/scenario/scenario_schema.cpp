@@ -314,7 +314,7 @@ void describe_mission(FieldVisitor& v, MissionConfig& m) {
   v.integer("laps", m.laps, 0, 1000000, "laps to complete; 0: run for duration_s");
   v.number("reach_tolerance_m", m.reach_tolerance_m, positive(), "a waypoint is reached inside this radius (m)");
   v.number("stuck_timeout_s", m.stuck_timeout_s, positive(),
-           "no progress toward the waypoint this long ends the run as stuck (s)");
+           "neither nearer the waypoint nor on new ground this long ends the run as stuck (s)");
 }
 
 constexpr std::array<std::pair<CrossSectionAxis, std::string_view>, 2> kAxes{{

@@ -1,6 +1,7 @@
 #include "controllers/mission/patrol_mission.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 using namespace protean::controllers;
 
@@ -34,6 +35,38 @@ TEST_CASE("progress toward the waypoint is tracked for stuck detection", "[contr
   CHECK(mission.time_without_progress_s(5.0) == 0.0);
   mission.update({1.01, 0}, 20.0);  // less than progress_step_m closer
   CHECK(mission.time_without_progress_s(20.0) == 15.0);
+}
+
+TEST_CASE("a way round away from the goal covers new ground and is not stalled; circling is", "[controllers][mission]") {
+  MissionConfig config;
+  config.waypoints_m = {{0, 0}, {0, -1}};
+  PatrolMission mission(config, {0, 0});  // goal: (0, -1)
+  // Away from the goal along a straight line at 0.25 m/s for 200 s: no progress, but a
+  // new 0.5 m cell every 2 s.
+  double t = 0.0;
+  for (int i = 1; i <= 2000; ++i) {
+    t = 0.1 * i;
+    mission.update({0.025 * i, 0.25}, t);
+  }
+  CHECK(mission.time_without_progress_s(t) == Approx(200.0));
+  CHECK(mission.time_stalled_s(t) < 2.0 + 1e-9);
+  // Then round a circle of radius 0.4 m about (50, 0.65), again and again: the cells of
+  // the first round are all it ever covers.
+  const double t0 = t;
+  double last_new_s = t0;
+  for (int i = 1; i <= 3000; ++i) {
+    t = t0 + 0.1 * i;
+    const double a = 0.25 * 0.1 * i / 0.4;  // at 0.25 m/s
+    const double before = mission.time_stalled_s(t);
+    mission.update({50.0 - 0.4 * std::cos(a) + 0.4, 0.65 - 0.4 * std::sin(a)}, t);
+    if (mission.time_stalled_s(t) < before) last_new_s = t;
+  }
+  CHECK(last_new_s < t0 + 2.0 * 3.14159 * 0.4 / 0.25 + 0.2);  // within the first round
+  CHECK(mission.time_stalled_s(t) == Approx(t - last_new_s));
+  CHECK(mission.time_stalled_s(t) > 290.0);
+  // A new goal starts with no ground covered.
+  mission.update({0, -1}, t + 1.0);
+  CHECK(mission.time_stalled_s(t + 1.0) == 0.0);
 }
 
 TEST_CASE("an open route ends after one pass", "[controllers][mission]") {

@@ -40,6 +40,25 @@ TEST_CASE("a goal inside a closed ring ends the run as unreachable after one loo
   CHECK(inside.result.sim_time_s < 100.0);
 }
 
+TEST_CASE("the long way round a block, twice the no-progress limit away from the goal, is not stuck",
+          "[scenario][traps]") {
+  // A walled 10 m x 5 m yard, a 7 m x 2 m block in it, the corridor on its left closed by a
+  // wall: the goal, 3.45 m straight ahead, is 21 m round the block. The robot keeps away
+  // from the goal for about a minute, on new ground all the way; the run ended `stuck`
+  // at 35 s while the stuck test counted only the distance to the goal.
+  const auto run = test::run_simulation(test::scenario_from(
+      "workspace: {min_m: [0, 0], max_m: [10, 5], walls: true}\n"
+      "robot: {start: {position_m: [0.75, 4.2], yaw_deg: -90}}\n"
+      "fto: {enabled: false}\n"
+      "mission: {waypoints_m: [[0.75, 0.75]], loop: false, laps: 1, stuck_timeout_s: 30}\n"
+      "obstacles: [{type: box, position_m: [5, 2.5], size_m: [7, 2, 0.5]},"
+      " {type: box, position_m: [0.75, 2.5], size_m: [1.5, 0.2, 0.5]}]\n"));
+  INFO(run.result.message);
+  REQUIRE(run.result.status == sim::RunStatus::completed);
+  CHECK(run.result.collisions == 0);
+  CHECK(run.result.sim_time_s > 60.0);  // the way round was taken
+}
+
 TEST_CASE("the U defeats Bug0 (it is allowed to), not Bug2", "[scenario][traps]") {
   CHECK(run_trap("u_facing.yaml", "bug0").result.status == sim::RunStatus::stuck);
   const auto bug2 = run_trap("u_facing.yaml", "bug2");
