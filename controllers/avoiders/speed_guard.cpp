@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <tuple>
 
 namespace protean::controllers {
 
@@ -28,6 +29,10 @@ constexpr double kUnwindClearM = 0.05;  ///< ...and until the nearest hit is thi
 constexpr double kArcProbeS = 1.0;      ///< a creep's arc is tried this far ahead of time (s)
 constexpr int kArcProbeSteps = 8;       ///< ...in this many steps
 constexpr int kArcTries = 5;            ///< arcs tried: the asked turn rate, then halved, four times
+constexpr double kEscapeTurnStepRad = 0.02;  ///< a way out's turn is tried in steps this fine (rad)
+constexpr double kEscapeShiftStepM = 0.01;   ///< ...and its creep in steps this fine (m)
+constexpr double kEscapeShiftMaxM = 0.6;     ///< ...no longer than this (m)
+constexpr double kEscapeOvershootM = 0.1;    ///< a way out creeps at most this beyond its plan (m)
 
 /// The least distance from the hits to the body's rectangle after moving `shift_m`
 /// along the heading and then turning `turn_rad` on the spot (about the axle).
@@ -82,6 +87,49 @@ ArcProbe probe_arc(const Pose2& pose, const ScanPoints& points, const SpeedGuard
     probe.clearance_m = std::min(probe.clearance_m, footprint_clearance(probe.end, points, config, 0.0));
   }
   return probe;
+}
+
+/// The way out of a wedge from `pose`: the smallest turn on the spot (either way, up to
+/// half a turn) after which a straight creep ahead or back, of at most kEscapeShiftMaxM,
+/// brings the pose point `clear_m` from every hit, the footprint keeping kTurnMarginM
+/// from the hits all the way (turn and creep alike, checked in fine steps). Empty when
+/// there is none.
+std::optional<std::tuple<double, int, double>> plan_escape(const Pose2& pose, const ScanPoints& points,
+                                                           const SpeedGuardConfig& config, double clear_m) {
+  const auto creep_out = [&](double turn_rad, int sign) -> std::optional<double> {
+    Pose2 turned = pose;
+    const double c = config.body.turn_centre_x_m;
+    const Eigen::Vector2d axle = pose.position_m() + c * pose.heading();
+    turned.yaw_rad = pose.yaw_rad + turn_rad;
+    turned.x_m = axle.x() - c * std::cos(turned.yaw_rad);
+    turned.y_m = axle.y() - c * std::sin(turned.yaw_rad);
+    for (double shift = kEscapeShiftStepM; shift <= kEscapeShiftMaxM + 1e-9; shift += kEscapeShiftStepM) {
+      if (footprint_clearance(turned, points, config, 0.0, sign * shift) < kTurnMarginM) return std::nullopt;
+      if (nearest_hit_distance(points, turned.position_m() + sign * shift * turned.heading()) >= clear_m) return shift;
+    }
+    return std::nullopt;
+  };
+  // Each way, the turns that keep the margin from the start: a turn is tried only while
+  // every step of it so far did.
+  bool open[2] = {true, true};
+  for (double turn = 0.0; turn <= std::numbers::pi + 1e-9; turn += kEscapeTurnStepRad) {
+    for (int w = 0; w < 2; ++w) {
+      const double signed_turn = w == 0 ? turn : -turn;
+      if (!open[w]) continue;
+      if (footprint_clearance(pose, points, config, signed_turn) < kTurnMarginM) {
+        open[w] = false;
+        continue;
+      }
+      std::optional<std::tuple<double, int, double>> best;
+      for (const int sign : {1, -1}) {
+        const auto shift = creep_out(signed_turn, sign);
+        if (shift && (!best || *shift < std::get<2>(*best))) best = std::tuple{pose.yaw_rad + signed_turn, sign, *shift};
+      }
+      if (best) return best;
+    }
+    if (!open[0] && !open[1]) break;
+  }
+  return std::nullopt;
 }
 }  // namespace
 
@@ -267,9 +315,18 @@ std::optional<DriveCommand> SpeedGuard::unwind(const Pose2& pose, const ScanPoin
     still_at_m_ = pose.position_m();
     still_ticks_ = 0;
   }
+  if (escape_) return escape_step(pose, points);
   if (!unwinding_) {
     const bool near = nearest_hit_distance(points, pose.position_m()) < config_.too_close_m + kUnwindClearM;
-    if (!near || still_ticks_ < kWedgedTicks || history_.size() < kMinUnwindTicks) return std::nullopt;
+    if (!near || still_ticks_ < kWedgedTicks) return std::nullopt;
+    if (history_.size() < kMinUnwindTicks) {
+      // No way in to go back along: a way out planned from here, tried once a wedge.
+      still_ticks_ = 0;
+      const auto plan = plan_escape(pose, points, config_, config_.too_close_m + kUnwindClearM);
+      if (!plan) return std::nullopt;
+      escape_ = Escape{std::get<0>(*plan), std::get<1>(*plan), std::get<2>(*plan)};
+      return escape_step(pose, points);
+    }
     // Wedged: still beside an obstacle, long after creeping any usable way was tried. The
     // way the robot came in is free (it just came that way): it goes back along it, each
     // command of the last seconds negated, the latest first (the unicycle's motion run
@@ -312,6 +369,35 @@ std::optional<DriveCommand> SpeedGuard::unwind(const Pose2& pose, const ScanPoin
   }
   ++unwound_ticks_;
   return back;
+}
+
+std::optional<DriveCommand> SpeedGuard::escape_step(const Pose2& pose, const ScanPoints& points) {
+  const auto end = [&]() -> std::optional<DriveCommand> {
+    escape_.reset();
+    history_.clear();
+    still_ticks_ = 0;
+    reset();
+    return std::nullopt;
+  };
+  // The plan was checked against the hits seen when it was made; each step is checked
+  // against the hits seen now, a centimetre more lenient (the robot does not follow the
+  // plan to the millimetre): where it would come nearer, the way out ends there.
+  const double floor_m = kTurnMarginM - 0.01;
+  if (!escape_->turned) {
+    const double left_rad = wrap_angle(escape_->yaw_rad - pose.yaw_rad);
+    if (std::abs(left_rad) > 0.5 * config_.creep_yaw_rate_radps * kStepS) {
+      const double omega = std::clamp(left_rad / kStepS, -config_.creep_yaw_rate_radps, config_.creep_yaw_rate_radps);
+      if (footprint_clearance(pose, points, config_, omega * kStepS) < floor_m) return end();
+      return DriveCommand{0.0, omega};
+    }
+    escape_->turned = true;
+    escape_->from_m = pose.position_m();
+  }
+  const double v = escape_->sign * config_.creep_mps;
+  const bool clear = nearest_hit_distance(points, pose.position_m()) >= config_.too_close_m + kUnwindClearM;
+  const bool done = (pose.position_m() - escape_->from_m).norm() >= escape_->shift_m + kEscapeOvershootM;
+  if (clear || done || footprint_clearance(pose, points, config_, 0.0, v * kStepS) < floor_m) return end();
+  return DriveCommand{v, 0.0};
 }
 
 DriveCommand SpeedGuard::remember(const DriveCommand& command) {

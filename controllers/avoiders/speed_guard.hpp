@@ -19,7 +19,10 @@
 // corner too narrow to turn in), it goes back the way it came: the last commands it gave,
 // negated, the latest first, slowed to the creep (same path, more ticks), while each step
 // keeps the footprint off every hit, until clear of the reflex distance; the avoider
-// learns that it was unwound.
+// learns that it was unwound. With no way in to go back along (put there by hand, or an
+// unwind that ran out), it plans its way out instead: the smallest turn on the spot after
+// which a straight creep ahead or back leaves the reflex distance, both keeping the
+// footprint's 3 cm margin from the hits it sees.
 
 #include <optional>
 #include <utility>
@@ -85,6 +88,18 @@ class SpeedGuard {
   std::optional<DriveCommand> unwind(const Pose2& pose, const ScanPoints& points);
   /// Keeps a command given, for an unwind.
   DriveCommand remember(const DriveCommand& command);
+  /// The next step of a planned way out; empty when it has ended.
+  std::optional<DriveCommand> escape_step(const Pose2& pose, const ScanPoints& points);
+
+  /// A way out planned from where the robot stands: turn on the spot to `yaw_rad`, then
+  /// creep straight (`sign` +1 ahead, -1 back) until clear of the reflex, at most `shift_m`.
+  struct Escape {
+    double yaw_rad = 0.0;
+    int sign = 0;
+    double shift_m = 0.0;
+    bool turned = false;
+    Eigen::Vector2d from_m{0.0, 0.0};  ///< where the creep began
+  };
 
   SpeedGuardConfig config_;
   int creep_sign_ = 0;
@@ -97,6 +112,7 @@ class SpeedGuard {
   std::size_t unwound_ticks_ = 0;
   double unwind_done_ = 0.0;  ///< the share of the command being undone that is undone
   bool unwound_ = false;
+  std::optional<Escape> escape_;
 };
 
 }  // namespace protean::controllers

@@ -19,6 +19,16 @@ sim::Scenario to_goal(const std::string& obstacles, const std::string& avoider =
                              "obstacles: " + obstacles + "\n");
 }
 
+/// paper_obstacles with the robot put by hand at `start` (x, y, yaw_deg), FTOs off, one
+/// goal to reach within a 60 s no-progress limit.
+test::FinishedRun from_by_hand_in_paper_obstacles(const std::string& position_m, const std::string& yaw_deg,
+                                                  const std::string& goal_m) {
+  return test::run_simulation(test::world_file(
+      "paper_obstacles.yaml", {"robot.start.position_m=" + position_m, "robot.start.yaw_deg=" + yaw_deg,
+                               "fto.enabled=false", "mission.waypoints_m=[" + goal_m + "]", "mission.loop=false",
+                               "mission.laps=1", "mission.stuck_timeout_s=60", "output.render=false"}));
+}
+
 void require_clean_arrival(const test::FinishedRun& run) {
   INFO(run.result.message);
   REQUIRE(run.result.status == sim::RunStatus::completed);
@@ -64,11 +74,16 @@ TEST_CASE("beside the L's arm, where Table 1 runs rocked on the spot, the robot 
   // to turn, both ways open. The reflex used to choose its way by room every tick, and
   // as the L's far corner came and went at the corridor's edge it rocked there for ever
   // (Table 1 runs on this world ended `stuck` so).
-  const auto run = test::run_simulation(test::world_file(
-      "paper_obstacles.yaml", {"robot.start.position_m=[6.2, 11.5]", "robot.start.yaw_deg=-3.7", "fto.enabled=false",
-                          "mission.waypoints_m=[[11, 11]]", "mission.loop=false", "mission.laps=1",
-                          "mission.stuck_timeout_s=60", "output.render=false"}));
-  require_clean_arrival(run);
+  require_clean_arrival(from_by_hand_in_paper_obstacles("[6.2, 11.5]", "-3.7", "[11, 11]"));
+}
+
+TEST_CASE("put by hand in the L's inner corner, with no way in to go back along, the robot plans its way out",
+          "[scenario][avoider]") {
+  // 0.23 m under the arm, facing the other arm: the turn the avoider asks for swings the
+  // rear into the arm, and a creep either way brings a corner within its margin, so it
+  // rocked on the spot until `stuck` (it has no history to unwind). Still for 10 s, the
+  // guard turns a little the other way and backs out along the arm.
+  require_clean_arrival(from_by_hand_in_paper_obstacles("[6.02, 10.77]", "-13", "[5, 10]"));
 }
 
 TEST_CASE("Bug0 and Bug2 also get round a box", "[scenario][avoider]") {
