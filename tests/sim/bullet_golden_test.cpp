@@ -1,14 +1,9 @@
-// The Bullet engine behind the engine interface writes, byte for byte, what the run loop
-// wrote before the interface existed (tests/data/golden/, first written by commit d8e70ce
-// with `protean run worlds/paper_obstacles.yaml --duration 20 --no-render --set
-// metrics.compare_with_fto_free=false`; written again with it when each wheel and caster
-// got one centred ground contact and the paper's worlds 120 Hz, and when casters lost their
-// friction rows for an explicit Coulomb force, and when casters became part of the
-// multibody's base and scan rays were turned by the heading instead of two trigonometric
-// calls each, and when the paper's worlds took the paper's 12 m workspace and the mission
-// rules of docs/controllers.md, "The mission comes first"). A change that moves
-// Bullet's results on purpose writes them again with that command and says so in its
-// commit.
+// Determinism, not correctness: the same scenario on the same build writes, byte for byte,
+// what tests/data/golden/ holds (`protean run worlds/paper_obstacles.yaml --duration 20
+// --no-render --set metrics.compare_with_fto_free=false`). The stored files are this
+// code's own output, so this test says nothing about whether the physics is right (the
+// other tests do). A change that moves Bullet's results on purpose writes them again with
+// that command and says so in its commit subject.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -29,7 +24,7 @@ std::string read_file(const std::filesystem::path& path) {
 }
 }  // namespace
 
-TEST_CASE("the Bullet engine writes what the run loop wrote before the engine interface", "[golden]") {
+TEST_CASE("determinism: 20 s of paper_obstacles on Bullet write, byte for byte, the stored trajectory and FTOs", "[golden]") {
   const sim::Scenario scenario =
       test::world_file("paper_obstacles.yaml", {"duration_s=20", "output.render=false", "metrics.compare_with_fto_free=false"});
   test::TempDir dir;

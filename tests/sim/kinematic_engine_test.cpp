@@ -168,7 +168,7 @@ TEST_CASE("kinematic rays read what Bullet's rays read against boxes, prisms, me
   };
   controllers::RangeScan scan;
   double worst = 0.0, worst_near_edges = 0.0;
-  int hits = 0, near_edges = 0;
+  int hits = 0, near_edges = 0, grazing = 0;
   for (const auto& X : poses) {
     sensor.scan(bullet.physics().bullet(), X, 0.0, scan);
     const Eigen::Vector3d origin = X * scenario.sensor.mount_position_m;
@@ -188,19 +188,31 @@ TEST_CASE("kinematic rays read what Bullet's rays read against boxes, prisms, me
       hits += hit;
       if (hit && near_box_edge(origin.head<2>() + std::min(range, scan.range_m[i]) * direction)) {
         ++near_edges;
-        worst_near_edges = std::max(worst_near_edges, difference);
+        // A ray that grazes the rounded edge misses it and reads max range; any other
+        // reading near an edge lies within the rounding of it.
+        if (scan.range_m[i] >= scenario.sensor.max_range_m) {
+          ++grazing;
+        } else {
+          worst_near_edges = std::max(worst_near_edges, difference);
+        }
       } else {
         worst = std::max(worst, difference);
       }
     }
   }
   INFO("worst reading outside the bounds " << worst << " m over " << hits - near_edges << " hits; " << worst_near_edges
-                           << " m over " << near_edges << " hits near a box edge");
+                           << " m over " << near_edges - grazing << " hits near a box edge, and " << grazing
+                           << " that graze one and read max range");
   CHECK(hits > 1000);
   CHECK(hits - near_edges > 1000);  // enough readings away from box edges for the check below
   // Elsewhere Bullet reads between the outline and the outline grown by 2 mm (to 0.1 mm).
   CHECK(worst < 0.0001);
-  CHECK(worst_near_edges < 0.5);  // (a ray that grazes the rounded edge reads max range)
+  // Near an edge a reading may lie beyond the sharp outline by no more than the rounding's
+  // radius, the 0.04 m margin (measured: 0.0143 m over 203 hits); and few rays graze the
+  // rounded edge and miss it (measured: 12 of 215).
+  CHECK(near_edges - grazing > 100);
+  CHECK(worst_near_edges < 0.04);
+  CHECK(grazing < 0.15 * near_edges);
 }
 
 TEST_CASE("on a straight line and on arcs at the default limits the kinematic and Bullet robots agree", "[kinematic]") {
