@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <optional>
 
 #include "sim/scenario/scenario_error.hpp"
 #include "tests/support/tiny_world.hpp"
@@ -39,15 +40,52 @@ TEST_CASE("driving straight at 0.25 m/s on friction 0.8 holds speed and line", "
   sim::RobotWorld world(test::scenario_from("robot: {start: {position_m: [0.5, 1], yaw_deg: 0}}"));
   drive_limited(world, {0.25, 0.0}, 2.0);
   const double speed_mps = world.robot().body_velocity().forward_mps;
-  CHECK_THAT(speed_mps, WithinRel(0.25, 0.02));
+  // Bounds about 10x what was measured: speed 6.5e-7 relative, distance 3.1e-7 m off 10 m,
+  // drift 0.0125 mm (a wheel radius 1 % off in the controllers' model drives 0.1 m short).
+  CHECK_THAT(speed_mps, WithinRel(0.25, 1e-5));
   const controllers::Pose2 start = world.robot().pose();
   test::drive(world, {0.25, 0.0}, 40.0);  // 10 m
   const controllers::Pose2 end = world.robot().pose();
-  CHECK_THAT(end.x_m - start.x_m, WithinAbs(10.0, 0.05));
-  CHECK(std::abs(end.y_m - start.y_m) < 0.01);  // under 1 mm per metre
+  CHECK_THAT(end.x_m - start.x_m, WithinAbs(10.0, 5e-6));
+  CHECK(std::abs(end.y_m - start.y_m) < 1.5e-4);
   // The measured figures (the README quotes them).
   WARN("speed after 2 s " << speed_mps << " m/s (" << 100.0 * (speed_mps / 0.25 - 1.0) << " %); lateral drift over "
                           << end.x_m - start.x_m << " m: " << 1000.0 * std::abs(end.y_m - start.y_m) << " mm");
+}
+
+TEST_CASE("the wheel speed loop on the ground has its designed bandwidth", "[sim][robot][motor]") {
+  // The loop is designed (sim/robot/motor_design.hpp) as kp = J w, ki = kp w / 2 on the
+  // wheel's inertia with the robot's mass on it, J, for a crossover w = 2 pi 2.5 Hz
+  // (robot.motor.bandwidth_hz). Closed, on an ideal wheel, a speed step of size 1 gives
+  //   y(t) = 1 - exp(-a t) (cos(a t) - sin(a t)),  a = w / 2,
+  // (poles a(-1 +- i), the PI's zero at -a): 63 % at a t = 0.3906 (49.8 ms), the peak
+  // 1 + exp(-pi/2) = 1.208 at a t = pi/2. Driven from rest by a step of 0.1 m/s (within the
+  // torque limit), the robot rises to 63 % in 58.3 ms, 17 % later than the ideal wheel (its
+  // tyres and chassis are not rigid, the loop runs at 240 Hz), and peaks at 1.198. A loop
+  // designed 30 % slower rises in 79 ms.
+  sim::RobotWorld world(test::scenario_from("robot: {start: {position_m: [2, 2], yaw_deg: 0}}"));
+  const double step_mps = 0.1;
+  std::optional<double> rise_s;
+  double peak_mps = 0.0;
+  test::drive(world, {step_mps, 0.0}, 1.0, [&] {
+    const double v = world.robot().body_velocity().forward_mps;
+    if (!rise_s && v >= (1.0 - std::exp(-1.0)) * step_mps) rise_s = world.time_s();
+    peak_mps = std::max(peak_mps, v);
+  });
+  REQUIRE(rise_s);
+  // The ideal 63 % time, by bisection on the closed form (not by the code under test).
+  const double a = 0.5 * 2.0 * M_PI * 2.5;
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 60; ++k) {
+    const double x = 0.5 * (lo + hi);
+    (1.0 - std::exp(-x) * (std::cos(x) - std::sin(x)) < 1.0 - std::exp(-1.0) ? lo : hi) = x;
+  }
+  const double ideal_rise_s = lo / a;
+  CHECK(ideal_rise_s == Approx(0.0498).margin(0.0001));
+  INFO("63 % after " << *rise_s << " s (ideal wheel " << ideal_rise_s << " s); peak " << peak_mps / step_mps << " of the step");
+  CHECK(*rise_s > 0.9 * ideal_rise_s);
+  CHECK(*rise_s < 1.3 * ideal_rise_s);
+  CHECK_THAT(peak_mps / step_mps, WithinAbs(1.0 + std::exp(-M_PI / 2.0), 0.03));
 }
 
 TEST_CASE("the caster drags with Coulomb friction: its coefficient times the load it carries", "[sim][robot]") {
@@ -101,16 +139,18 @@ TEST_CASE("turning in place and on an arc follows the commanded yaw rate", "[sim
     const Eigen::Vector2d axle_start = axle();
     double axle_drift_m = 0.0;
     test::drive(world, {0.0, omega}, 3.0, [&] { axle_drift_m = std::max(axle_drift_m, (axle() - axle_start).norm()); });
-    CHECK_THAT(mean_yaw_rate(world, {0.0, omega}, 1.0), WithinRel(omega, 0.05));
-    CHECK(axle_drift_m < 0.025);  // measured: 9, 17 and 10 mm
-    CHECK((world.robot().pose().position_m() - Eigen::Vector2d(6.0, 6.0)).norm() < 2 * kAxleAheadM + 0.025);
+    // Measured: yaw rate 0.06, 0.27 and 0.14 % off; the axle's middle drifts 0.8, 1.2 and 3.2 mm.
+    CHECK_THAT(mean_yaw_rate(world, {0.0, omega}, 1.0), WithinRel(omega, 0.01));
+    CHECK(axle_drift_m < 0.01);
+    CHECK((world.robot().pose().position_m() - Eigen::Vector2d(6.0, 6.0)).norm() < 2 * kAxleAheadM + 0.01);
   }
   for (const auto& [v, omega] : {std::pair{0.2, 0.5}, std::pair{0.25, -1.0}}) {
     INFO("arc, v = " << v << ", omega = " << omega);
     sim::RobotWorld world(test::scenario_from("robot: {start: {position_m: [6, 6], yaw_deg: 0}}"));
     test::drive(world, {v, omega}, 4.0);
-    CHECK_THAT(mean_yaw_rate(world, {v, omega}, 1.0), WithinRel(omega, 0.05));
-    CHECK_THAT(world.robot().body_velocity().forward_mps, WithinRel(v, 0.05));
+    // Measured: yaw rate 0.035 and 0.17 % off, forward speed 0.36 and 0.11 %.
+    CHECK_THAT(mean_yaw_rate(world, {v, omega}, 1.0), WithinRel(omega, 0.01));
+    CHECK_THAT(world.robot().body_velocity().forward_mps, WithinRel(v, 0.01));
   }
 }
 
@@ -181,7 +221,7 @@ TEST_CASE("wheel joints stay together while driving", "[sim][robot]") {
   sim::RobotWorld world(test::scenario_from("robot: {start: {position_m: [2, 2], yaw_deg: 0}}"));
   double worst = 0.0;
   test::drive(world, {0.25, 0.6}, 60.0, [&] { worst = std::max(worst, world.robot().joint_offset_error_m()); });
-  CHECK(worst < 1e-6);
+  CHECK(worst < 1e-13);  // measured: 0 (the pivots agree to the last bit)
 }
 
 TEST_CASE("joints do not drift apart in a two-hour run", "[sim][robot][slow][.slow]") {
@@ -192,7 +232,7 @@ TEST_CASE("joints do not drift apart in a two-hour run", "[sim][robot][slow][.sl
     worst = std::max(worst, world.robot().joint_offset_error_m());
   }
   CHECK(world.time_s() >= 7200.0);
-  CHECK(worst < 1e-3);
+  CHECK(worst < 1e-13);  // measured: 7.1e-15 m
   WARN("worst joint pivot mismatch over " << world.time_s() << " s: " << worst << " m");
 }
 

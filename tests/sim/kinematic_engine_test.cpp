@@ -251,9 +251,11 @@ TEST_CASE("without FTOs the kinematic and Bullet robots drive paper_empty's lap 
   const double lap_bullet = std::stod(bullet.laps.at(0).at(3));
   const double lap_kinematic = std::stod(kinematic.laps.at(0).at(3));
   INFO("lap " << lap_bullet << " s on Bullet, " << lap_kinematic << " s kinematic");
-  CHECK_THAT(lap_kinematic, WithinAbs(lap_bullet, 0.005 * lap_bullet));  // measured: equal to 0.1 s
-  // The same path: at every recorded time, the two robots within 2 cm (measured: 6.5 mm at
-  // 240 Hz; the test prints it).
+  // Laps are timed to the 0.05 s control tick; measured: equal (160.9 s both). Within two
+  // ticks (0.06 % of the lap).
+  CHECK_THAT(lap_kinematic, WithinAbs(lap_bullet, 0.1 + 1e-9));
+  // The same path: at every recorded time, the two robots within 2 cm (measured: 11.5 mm
+  // at the paper's 120 Hz; the test prints it).
   double worst = 0.0;
   const std::size_t n = std::min(bullet.rows.size(), kinematic.rows.size());
   for (std::size_t i = 0; i < n; ++i) {

@@ -18,14 +18,25 @@ struct ShippedRobot {
   std::string urdf;
   double cruise_mps;  ///< as its world drives it
   int physics_hz;     ///< the default rate, or the lower one its worlds run at
+  // Bounds, about 10x what each robot measured at this commit (measured in brackets below):
+  double speed_rel;    ///< speed 2 s after a start from rest, relative to the command
+  double distance_m;   ///< distance driven in 10 m at the commanded speed, off 10 m
+  double drift_m;      ///< lateral drift over those 10 m
+  double yaw_rel;      ///< mean yaw rate over a quarter turn on a 1 m arc, relative
+  double forward_rel;  ///< mean forward speed on that arc, relative
 };
 
 // patrol_bot twice: at the default rate and at the 120 Hz of the paper's worlds
-// (worlds/paper_empty.yaml, paper_obstacles.yaml).
-const ShippedRobot kRobots[] = {{"robots/patrol_bot.urdf", 0.25, 240},
-                                {"robots/patrol_bot.urdf", 0.25, 120},
-                                {"robots/burger_bot.urdf", 0.2, 240},
-                                {"robots/cargo_bot.urdf", 0.25, 240}};
+// (worlds/paper_empty.yaml, paper_obstacles.yaml). Measured: patrol_bot at 240 Hz speed
+// 6.5e-7, distance 3.1e-7 m, drift 1.25e-5 m, yaw 6.9e-4, forward 2.0e-3; at 120 Hz 2.1e-4,
+// 1.35e-5 m, 2.5e-5 m, 1.6e-3, 4.0e-3; burger_bot 3.1e-3, 2.3e-5 m, 2.24e-3 m, 2.27e-2,
+// 3.3e-3; cargo_bot 6.4e-7, 2.9e-7 m, 7.1e-6 m, 7.0e-4, 1.5e-3. burger_bot's drift and yaw
+// bounds are 4.5x and 2.2x: its light wheels' contacts are solved along two fixed world
+// axes, so its yaw rate swings with its heading (see the arc test below).
+const ShippedRobot kRobots[] = {{"robots/patrol_bot.urdf", 0.25, 240, 1e-5, 5e-6, 1.5e-4, 7e-3, 2e-2},
+                                {"robots/patrol_bot.urdf", 0.25, 120, 2e-3, 1.5e-4, 3e-4, 1.5e-2, 4e-2},
+                                {"robots/burger_bot.urdf", 0.2, 240, 2e-2, 2.5e-4, 1e-2, 5e-2, 3e-2},
+                                {"robots/cargo_bot.urdf", 0.25, 240, 1e-5, 5e-6, 1e-4, 7e-3, 1.5e-2}};
 
 std::string robot_at(const ShippedRobot& robot, double x, double y) {
   return "physics: {physics_hz: " + std::to_string(robot.physics_hz) + "}\nrobot: {urdf: " + robot.urdf +
@@ -41,12 +52,12 @@ TEST_CASE("every shipped robot drives straight within the physics tolerances", "
     controllers::CommandLimiter limiter({1.0, 3.0, 0.5, 6.0});
     for (double t = 0.0; t < 2.0 - 1e-9; t += 0.05) test::drive(world, limiter.limit({robot.cruise_mps, 0.0}, 0.05), 0.05);
     const double speed_mps = world.robot().body_velocity().forward_mps;
-    CHECK_THAT(speed_mps, WithinRel(robot.cruise_mps, 0.02));
+    CHECK_THAT(speed_mps, WithinRel(robot.cruise_mps, robot.speed_rel));
     const controllers::Pose2 start = world.robot().pose();
     test::drive(world, {robot.cruise_mps, 0.0}, 10.0 / robot.cruise_mps);  // 10 m
     const controllers::Pose2 end = world.robot().pose();
-    CHECK_THAT(end.x_m - start.x_m, WithinAbs(10.0, 0.05));
-    CHECK(std::abs(end.y_m - start.y_m) < 0.01);  // under 1 mm per metre
+    CHECK_THAT(end.x_m - start.x_m, WithinAbs(10.0, robot.distance_m));
+    CHECK(std::abs(end.y_m - start.y_m) < robot.drift_m);
     WARN(robot.urdf << " at " << robot.physics_hz << " Hz: speed after 2 s " << speed_mps << " m/s; lateral drift over 10 m "
                     << 1000.0 * std::abs(end.y_m - start.y_m) << " mm; wheel-loop kp "
                     << world.robot().motor_gains().kp_nm_per_radps << ", crossover "
@@ -74,8 +85,8 @@ TEST_CASE("every shipped robot follows the commanded yaw rate on an arc", "[sim]
       forward_sum += world.robot().body_velocity().forward_mps;
       ++n;
     });
-    CHECK_THAT(sum / n, WithinRel(arc.omega_radps, 0.05));
-    CHECK_THAT(forward_sum / n, WithinRel(arc.v_mps, 0.05));
+    CHECK_THAT(sum / n, WithinRel(arc.omega_radps, robot.yaw_rel));
+    CHECK_THAT(forward_sum / n, WithinRel(arc.v_mps, robot.forward_rel));
     WARN(robot.urdf << " at " << robot.physics_hz << " Hz: yaw rate over a quarter turn " << sum / n << " rad/s (commanded " << arc.omega_radps
                     << "), forward speed " << forward_sum / n << " m/s (commanded " << arc.v_mps << ")");
   }
