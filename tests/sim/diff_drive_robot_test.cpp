@@ -86,6 +86,9 @@ TEST_CASE("the wheel speed loop on the ground has its designed bandwidth", "[sim
   CHECK(*rise_s > 0.9 * ideal_rise_s);
   CHECK(*rise_s < 1.3 * ideal_rise_s);
   CHECK_THAT(peak_mps / step_mps, WithinAbs(1.0 + std::exp(-M_PI / 2.0), 0.03));
+  WARN("wheel loop: 63 % of a 0.1 m/s step after " << *rise_s << " s (ideal wheel " << ideal_rise_s << " s), peak "
+                                                  << peak_mps / step_mps << " of the step (ideal " << 1.0 + std::exp(-M_PI / 2.0)
+                                                  << ")");
 }
 
 TEST_CASE("the caster drags with Coulomb friction: its coefficient times the load it carries", "[sim][robot]") {
