@@ -97,6 +97,30 @@ TEST_CASE("the adversary predicts a straight line and fails on a zig-zag", "[met
   }
 }
 
+TEST_CASE("the firing fraction of a zig-zag worked by hand", "[metrics][adversary]") {
+  // The zig-zag above: 0.25 m/s, a 90 deg turn every 2 s (40 samples at 20 Hz), 60 s; a
+  // 2 s aim (40 samples). Constant velocity, at a time s into a leg:
+  // * s >= 0.25 s (the 5-sample window inside the leg): the velocity is the leg's exactly;
+  //   the aim's end lies s past the next turn, where the prediction is v s sqrt(2) off
+  //   (the two legs are perpendicular), and the error only grows until then. A hit
+  //   within r while s < r / (v sqrt(2)): for r = 0.3 m, s < 0.849 s, s = 0.25 ... 0.80.
+  // * s < 0.25 s: the window spans the turn, its velocity v ((0.25 - s) u1 + s u2) / 0.25;
+  //   the error grows to (2 - s) v sqrt(2) (0.25 - s) / 0.25 at the next turn and falls
+  //   after it: 0.707, 0.552, 0.403, 0.262 and 0.127 m for s = 0 ... 0.2. For r = 0.3 m
+  //   s = 0.15 and 0.2 hit.
+  // So the samples 3 ... 16 of every leg hit; the tries are the samples 10 ... 1160 (two
+  // windows before, the whole aim after): 399 of 1151. Nothing hits at r = 0.02 m (the
+  // least error is 0.0884 m, at s = 0.25), everything at 1 m (the largest is 0.707 m).
+  const Track zig = make_track([](double t) { return zigzag(t, 2.0); }, 60.0);
+  int hits = 0, tries = 0;
+  for (int k = 10; k <= 1160; ++k, ++tries) hits += (k % 40 >= 3 && k % 40 <= 16);
+  REQUIRE(tries == 1151);
+  CHECK(*firing_solution_fraction(zig, 40, 0.3, Predictor::constant_velocity) == Approx(399.0 / 1151.0).epsilon(1e-12));
+  CHECK(hits == 399);
+  CHECK(*firing_solution_fraction(zig, 40, 0.02, Predictor::constant_velocity) == 0.0);
+  CHECK(*firing_solution_fraction(zig, 40, 1.0, Predictor::constant_velocity) == 1.0);
+}
+
 TEST_CASE("the constant-turn-rate predictor follows an arc that defeats constant velocity", "[metrics][adversary]") {
   const Track arc = make_track([](double t) { return Eigen::Vector2d(2.0 * std::cos(0.125 * t), 2.0 * std::sin(0.125 * t)); }, 40.0);
   const double cv = *quantile(prediction_errors(arc, 40, Predictor::constant_velocity), 0.5);
