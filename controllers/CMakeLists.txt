@@ -15,6 +15,7 @@ add_library(protean_controllers
   fto/fto_source.cpp
   fto/sensed_obstacles.cpp
   geometry/arc.cpp
+  geometry/grid_cells.cpp
   geometry/polygon.cpp
   geometry/ray_cast.cpp
   mission/patrol_mission.cpp

@@ -5,7 +5,6 @@
 #include <limits>
 #include <numbers>
 #include <optional>
-#include <tuple>
 
 namespace protean::controllers {
 
@@ -89,48 +88,6 @@ ArcProbe probe_arc(const Pose2& pose, const ScanPoints& points, const SpeedGuard
   return probe;
 }
 
-/// The way out of a wedge from `pose`: the smallest turn on the spot (either way, up to
-/// half a turn) after which a straight creep ahead or back, of at most kEscapeShiftMaxM,
-/// brings the pose point `clear_m` from every hit, the footprint keeping kTurnMarginM
-/// from the hits all the way (turn and creep alike, checked in fine steps). Empty when
-/// there is none.
-std::optional<std::tuple<double, int, double>> plan_escape(const Pose2& pose, const ScanPoints& points,
-                                                           const SpeedGuardConfig& config, double clear_m) {
-  const auto creep_out = [&](double turn_rad, int sign) -> std::optional<double> {
-    Pose2 turned = pose;
-    const double c = config.body.turn_centre_x_m;
-    const Eigen::Vector2d axle = pose.position_m() + c * pose.heading();
-    turned.yaw_rad = pose.yaw_rad + turn_rad;
-    turned.x_m = axle.x() - c * std::cos(turned.yaw_rad);
-    turned.y_m = axle.y() - c * std::sin(turned.yaw_rad);
-    for (double shift = kEscapeShiftStepM; shift <= kEscapeShiftMaxM + 1e-9; shift += kEscapeShiftStepM) {
-      if (footprint_clearance(turned, points, config, 0.0, sign * shift) < kTurnMarginM) return std::nullopt;
-      if (nearest_hit_distance(points, turned.position_m() + sign * shift * turned.heading()) >= clear_m) return shift;
-    }
-    return std::nullopt;
-  };
-  // Each way, the turns that keep the margin from the start: a turn is tried only while
-  // every step of it so far did.
-  bool open[2] = {true, true};
-  for (double turn = 0.0; turn <= std::numbers::pi + 1e-9; turn += kEscapeTurnStepRad) {
-    for (int w = 0; w < 2; ++w) {
-      const double signed_turn = w == 0 ? turn : -turn;
-      if (!open[w]) continue;
-      if (footprint_clearance(pose, points, config, signed_turn) < kTurnMarginM) {
-        open[w] = false;
-        continue;
-      }
-      std::optional<std::tuple<double, int, double>> best;
-      for (const int sign : {1, -1}) {
-        const auto shift = creep_out(signed_turn, sign);
-        if (shift && (!best || *shift < std::get<2>(*best))) best = std::tuple{pose.yaw_rad + signed_turn, sign, *shift};
-      }
-      if (best) return best;
-    }
-    if (!open[0] && !open[1]) break;
-  }
-  return std::nullopt;
-}
 }  // namespace
 
 double free_distance_ahead(const Pose2& pose, const ScanPoints& points, double half_width_m) {
@@ -322,9 +279,8 @@ std::optional<DriveCommand> SpeedGuard::unwind(const Pose2& pose, const ScanPoin
     if (history_.size() < kMinUnwindTicks) {
       // No way in to go back along: a way out planned from here, tried once a wedge.
       still_ticks_ = 0;
-      const auto plan = plan_escape(pose, points, config_, config_.too_close_m + kUnwindClearM);
-      if (!plan) return std::nullopt;
-      escape_ = Escape{std::get<0>(*plan), std::get<1>(*plan), std::get<2>(*plan)};
+      escape_ = plan_escape(pose, points, config_, config_.too_close_m + kUnwindClearM);
+      if (!escape_) return std::nullopt;
       return escape_step(pose, points);
     }
     // Wedged: still beside an obstacle, long after creeping any usable way was tried. The
@@ -371,6 +327,48 @@ std::optional<DriveCommand> SpeedGuard::unwind(const Pose2& pose, const ScanPoin
   return back;
 }
 
+/// The way out of a wedge from `pose`: the smallest turn on the spot (either way, up to
+/// half a turn) after which a straight creep ahead or back, of at most kEscapeShiftMaxM,
+/// brings the pose point `clear_m` from every hit, the footprint keeping kTurnMarginM
+/// from the hits all the way (turn and creep alike, checked in fine steps). Empty when
+/// there is none.
+std::optional<SpeedGuard::Escape> SpeedGuard::plan_escape(const Pose2& pose, const ScanPoints& points,
+                                                          const SpeedGuardConfig& config, double clear_m) {
+  const auto creep_out = [&](double turn_rad, int sign) -> std::optional<double> {
+    Pose2 turned = pose;
+    const double c = config.body.turn_centre_x_m;
+    const Eigen::Vector2d axle = pose.position_m() + c * pose.heading();
+    turned.yaw_rad = pose.yaw_rad + turn_rad;
+    turned.x_m = axle.x() - c * std::cos(turned.yaw_rad);
+    turned.y_m = axle.y() - c * std::sin(turned.yaw_rad);
+    for (double shift = kEscapeShiftStepM; shift <= kEscapeShiftMaxM + 1e-9; shift += kEscapeShiftStepM) {
+      if (footprint_clearance(turned, points, config, 0.0, sign * shift) < kTurnMarginM) return std::nullopt;
+      if (nearest_hit_distance(points, turned.position_m() + sign * shift * turned.heading()) >= clear_m) return shift;
+    }
+    return std::nullopt;
+  };
+  // Each way, the turns that keep the margin from the start: a turn is tried only while
+  // every step of it so far did.
+  bool open[2] = {true, true};
+  for (double turn = 0.0; turn <= std::numbers::pi + 1e-9; turn += kEscapeTurnStepRad) {
+    for (int w = 0; w < 2; ++w) {
+      const double signed_turn = w == 0 ? turn : -turn;
+      if (!open[w]) continue;
+      if (footprint_clearance(pose, points, config, signed_turn) < kTurnMarginM) {
+        open[w] = false;
+        continue;
+      }
+      std::optional<Escape> best;
+      for (const int sign : {1, -1}) {
+        const auto shift = creep_out(signed_turn, sign);
+        if (shift && (!best || *shift < best->shift_m)) best = Escape{pose.yaw_rad + signed_turn, sign, *shift};
+      }
+      if (best) return best;
+    }
+    if (!open[0] && !open[1]) break;
+  }
+  return std::nullopt;
+}
 std::optional<DriveCommand> SpeedGuard::escape_step(const Pose2& pose, const ScanPoints& points) {
   const auto end = [&]() -> std::optional<DriveCommand> {
     escape_.reset();
@@ -380,9 +378,10 @@ std::optional<DriveCommand> SpeedGuard::escape_step(const Pose2& pose, const Sca
     return std::nullopt;
   };
   // The plan was checked against the hits seen when it was made; each step is checked
-  // against the hits seen now, a centimetre more lenient (the robot does not follow the
-  // plan to the millimetre): where it would come nearer, the way out ends there.
-  const double floor_m = kTurnMarginM - 0.01;
+  // against the hits seen now, down to the creep's floor (a centimetre more lenient: the
+  // robot does not follow the plan to the millimetre): where it would come nearer, the
+  // way out ends there.
+  const double floor_m = kCreepFloorM;
   if (!escape_->turned) {
     const double left_rad = wrap_angle(escape_->yaw_rad - pose.yaw_rad);
     if (std::abs(left_rad) > 0.5 * config_.creep_yaw_rate_radps * kStepS) {

@@ -88,9 +88,6 @@ class SpeedGuard {
   std::optional<DriveCommand> unwind(const Pose2& pose, const ScanPoints& points);
   /// Keeps a command given, for an unwind.
   DriveCommand remember(const DriveCommand& command);
-  /// The next step of a planned way out; empty when it has ended.
-  std::optional<DriveCommand> escape_step(const Pose2& pose, const ScanPoints& points);
-
   /// A way out planned from where the robot stands: turn on the spot to `yaw_rad`, then
   /// creep straight (`sign` +1 ahead, -1 back) until clear of the reflex, at most `shift_m`.
   struct Escape {
@@ -100,6 +97,12 @@ class SpeedGuard {
     bool turned = false;
     Eigen::Vector2d from_m{0.0, 0.0};  ///< where the creep began
   };
+  /// The way out from `pose`, if there is one, that leaves the pose point `clear_m` from
+  /// every hit.
+  static std::optional<Escape> plan_escape(const Pose2& pose, const ScanPoints& points, const SpeedGuardConfig& config,
+                                           double clear_m);
+  /// The next step of a planned way out; empty when it has ended.
+  std::optional<DriveCommand> escape_step(const Pose2& pose, const ScanPoints& points);
 
   SpeedGuardConfig config_;
   int creep_sign_ = 0;

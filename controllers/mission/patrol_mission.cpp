@@ -1,7 +1,5 @@
 #include "controllers/mission/patrol_mission.hpp"
 
-#include <cmath>
-
 namespace protean::controllers {
 
 PatrolMission::PatrolMission(MissionConfig config, const Eigen::Vector2d& start_m)
@@ -19,14 +17,7 @@ void PatrolMission::start_goal(double t_s, const Eigen::Vector2d& position_m) {
   last_progress_s_ = t_s;
   last_headway_s_ = t_s;
   ground_covered_.clear();
-  covers_new_ground(position_m);
-}
-
-bool PatrolMission::covers_new_ground(const Eigen::Vector2d& position_m) {
-  // Cells keyed by their integer coordinates, 2^31 cells each way (a billion metres).
-  const auto cell = [](double v_m) { return static_cast<std::int64_t>(std::floor(v_m / ground_cell_m)); };
-  const std::int64_t key = cell(position_m.x()) * (std::int64_t{1} << 32) + cell(position_m.y());
-  return ground_covered_.insert(key).second;
+  ground_covered_.insert(position_m);
 }
 
 bool PatrolMission::update(const Eigen::Vector2d& position_m, double t_s) {
@@ -37,7 +28,7 @@ bool PatrolMission::update(const Eigen::Vector2d& position_m, double t_s) {
     last_progress_s_ = t_s;
     last_headway_s_ = t_s;
   }
-  if (covers_new_ground(position_m)) last_headway_s_ = t_s;
+  if (ground_covered_.insert(position_m)) last_headway_s_ = t_s;
   if (distance_m > config_.reach_tolerance_m) return false;
   reach_errors_m_.push_back(distance_m);
 

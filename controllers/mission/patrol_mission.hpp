@@ -5,9 +5,9 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
-#include <unordered_set>
 #include <vector>
 
+#include "controllers/geometry/grid_cells.hpp"
 #include "controllers/mission/mission_config.hpp"
 
 namespace protean::controllers {
@@ -47,8 +47,6 @@ class PatrolMission {
 
  private:
   void start_goal(double t_s, const Eigen::Vector2d& position_m);
-  /// True the first time the robot enters the cell holding `position_m` for this goal.
-  bool covers_new_ground(const Eigen::Vector2d& position_m);
 
   MissionConfig config_;
   std::size_t target_ = 0;
@@ -59,7 +57,7 @@ class PatrolMission {
   double best_distance_m_ = 0.0;
   double last_progress_s_ = 0.0;
   double last_headway_s_ = 0.0;
-  std::unordered_set<std::int64_t> ground_covered_;  ///< cells entered on the way to this goal
+  geometry::GridCells ground_covered_{ground_cell_m};  ///< cells entered on the way to this goal
 };
 
 }  // namespace protean::controllers
