@@ -262,6 +262,50 @@ DriveCommand limit_straight(const DriveCommand& command, const Pose2& pose, cons
   return {command.v_mps * scale, command.omega_radps};
 }
 
+/// The command, or a way to make its turn when the turn would swing a corner of the
+/// footprint nearer a hit than the turn's margin (and nearer than it is now). Outside the
+/// reflex distance the corners still sweep: a turn on the spot swings the rear corners of
+/// the default robot 0.26 m about the axle, beyond the reflex's 0.23 m from the centre.
+/// Dropping the turn alone leaves a robot asked to turn on the spot standing for ever;
+/// instead the turn is made on the move at the reflex's creep, ahead or back (the way the
+/// command drives first), on an arc as gentle as keeps the margin for a second's creep;
+/// where no arc does, a straight creep the way after which the turn swings less near;
+/// where neither, the command as it was.
+DriveCommand keep_swing(const DriveCommand& command, const Pose2& pose, const ScanPoints& points,
+                        const SpeedGuardConfig& config) {
+  if (command.omega_radps == 0.0) return command;
+  const BodyFootprint& body = config.body;
+  const double reach_m =
+      std::hypot(std::max(body.front_m - body.turn_centre_x_m, body.back_m + body.turn_centre_x_m), body.half_width_m);
+  const Eigen::Vector2d axle = pose.position_m() + body.turn_centre_x_m * pose.heading();
+  if (nearest_hit_distance(points, axle) > reach_m + kTurnMarginM) return command;
+  const double now = footprint_clearance(pose, points, config, 0.0);
+  const double keep_m = std::min(now, kTurnMarginM);
+  const double turn_rad = std::copysign(kTurnProbeRad, command.omega_radps);
+  const double shift_m = command.v_mps * kTurnProbeRad / std::abs(command.omega_radps);
+  if (footprint_clearance(pose, points, config, turn_rad, shift_m) >= keep_m) return command;
+  const int first = command.v_mps < 0.0 ? -1 : 1;
+  const double omega_creep = std::clamp(command.omega_radps, -config.creep_yaw_rate_radps, config.creep_yaw_rate_radps);
+  for (const int sign : {first, -first}) {
+    double omega = omega_creep;
+    for (int k = 0; k < kArcTries; ++k, omega *= 0.5) {
+      const double v = sign * config.creep_mps;
+      if (probe_arc(pose, points, config, v, omega, kArcProbeS, kArcProbeSteps).clearance_m >= keep_m) return {v, omega};
+    }
+  }
+  std::optional<DriveCommand> creep;
+  double best = -std::numeric_limits<double>::infinity();
+  for (const int sign : {first, -first}) {
+    if (footprint_clearance(pose, points, config, 0.0, sign * kCreepProbeM) < std::min(now, kCreepFloorM)) continue;
+    const double after = footprint_clearance(pose, points, config, turn_rad, sign * kCreepProbeM);
+    if (after > best) {
+      best = after;
+      creep = DriveCommand{sign * config.creep_mps, 0.0};
+    }
+  }
+  return creep ? *creep : command;
+}
+
 }  // namespace
 
 std::optional<DriveCommand> SpeedGuard::unwind(const Pose2& pose, const ScanPoints& points) {
@@ -411,7 +455,7 @@ DriveCommand SpeedGuard::remember(const DriveCommand& command) {
 DriveCommand SpeedGuard::straight(const DriveCommand& command, const Pose2& pose, const ScanPoints& points) {
   if (const auto back = unwind(pose, points)) return *back;
   if (const auto creep = reflex(command, pose, points)) return remember(*creep);
-  return remember(limit_straight(command, pose, points, config_));
+  return remember(keep_swing(limit_straight(command, pose, points, config_), pose, points, config_));
 }
 
 DriveCommand SpeedGuard::on_arc(const DriveCommand& command, const Pose2& pose, const ScanPoints& points) {
@@ -422,10 +466,12 @@ DriveCommand SpeedGuard::on_arc(const DriveCommand& command, const Pose2& pose, 
 DriveCommand SpeedGuard::arc_command(const DriveCommand& command, const Pose2& pose, const ScanPoints& points) {
   const SpeedGuardConfig& config = config_;
   if (const auto creep = reflex(command, pose, points)) return *creep;
-  if (command.v_mps <= 0.0) return command;
+  if (command.v_mps <= 0.0) return keep_swing(command, pose, points, config);
   // Within the clearance of a hit (a gap, a corner) the corners' swing in a sharp turn
   // matters: by the free distance straight ahead, as `straight`.
-  if (nearest_hit_distance(points, pose.position_m()) < config.arc_room_m) return limit_straight(command, pose, points, config);
+  if (nearest_hit_distance(points, pose.position_m()) < config.arc_room_m) {
+    return keep_swing(limit_straight(command, pose, points, config), pose, points, config);
+  }
   // Free along the arc in the body-wide band, less the margin the corridor stops at.
   const geometry::Arc arc{pose.position_m(), pose.yaw_rad, command.omega_radps / command.v_mps, config.slow_m};
   const double room = free_arc_length(points, arc, config.half_width_m) - (config.stop_m - config.half_width_m);

@@ -22,7 +22,10 @@
 // learns that it was unwound. With no way in to go back along (put there by hand, or an
 // unwind that ran out), it plans its way out instead: the smallest turn on the spot after
 // which a straight creep ahead or back leaves the reflex distance, both keeping the
-// footprint's 3 cm margin from the hits it sees.
+// footprint's 3 cm margin from the hits it sees. Outside the reflex, a turn whose swing
+// would bring a corner of the footprint within that margin (the rear corners swing wider
+// about the axle than the reflex distance) is made on the move instead, at the creep on
+// an arc as gentle as keeps the margin; where no arc does, after a straight creep.
 
 #include <optional>
 #include <utility>

@@ -1,6 +1,8 @@
 #include "controllers/avoiders/speed_guard.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
 
 #include "tests/support/kinematic_world.hpp"
 
@@ -135,4 +137,43 @@ TEST_CASE("parallel to a wall and too near it to turn, the creep drives off it o
     }
     CHECK(lowest - (-0.2) >= 0.03 - 1e-9);
   }
+}
+
+TEST_CASE("a turn on the spot beside a wall, outside the reflex, does not swing a rear corner into it, and is still made",
+          "[controllers][guard]") {
+  // The wall's face 0.24 m to the right, parallel to the heading: beyond the reflex's
+  // 0.23 m, 8.5 cm from the body's side. Turning left on the spot about the axle (6 cm
+  // ahead of the centre) swings the rear right corner, 0.261 m from the axle, down to
+  // y = -0.261 at 53.6 deg: 2.1 cm into the wall (worked by hand). Checked only once the
+  // centre, which swings round the axle too, comes within the reflex's 0.23 m, the turn
+  // came to 1.1 cm of the wall here, and a generated world's run left its walled border
+  // so. Driven at 20 Hz exactly as the guard commands, asked all along for 1.57 rad/s on
+  // the spot, the robot keeps the 3 cm margin (less a hair between the sensor's rays) and
+  // still turns the quarter turn it is asked (standing, the turn dropped, it would stay).
+  const test::Polygon wall = box(0, -0.29, 4, 0.1);
+  const controllers::BodyFootprint body;
+  auto g = guard();
+  Pose2 pose{0, 0, 0};
+  double lowest_m = 1e9;
+  for (int k = 0; k < 400 && pose.yaw_rad < std::numbers::pi / 2; ++k) {
+    const DriveCommand c = g.straight({0.0, 1.571}, pose, test::scan_points(pose, {wall}));
+    // The unicycle about the axle, one tick (exact on the circle).
+    Eigen::Vector2d axle = pose.position_m() + body.turn_centre_x_m * pose.heading();
+    const double dyaw = c.omega_radps * 0.05;
+    const double chord = std::abs(dyaw) > 1e-12 ? 2.0 * c.v_mps / c.omega_radps * std::sin(0.5 * dyaw) : c.v_mps * 0.05;
+    axle += chord * Eigen::Vector2d(std::cos(pose.yaw_rad + 0.5 * dyaw), std::sin(pose.yaw_rad + 0.5 * dyaw));
+    pose.yaw_rad += dyaw;
+    pose.x_m = axle.x() - body.turn_centre_x_m * std::cos(pose.yaw_rad);
+    pose.y_m = axle.y() - body.turn_centre_x_m * std::sin(pose.yaw_rad);
+    const Eigen::Vector2d heading = pose.heading();
+    const Eigen::Vector2d left(-heading.y(), heading.x());
+    for (const double along : {body.front_m, -body.back_m}) {
+      for (const double across : {body.half_width_m, -body.half_width_m}) {
+        lowest_m = std::min(lowest_m, (pose.position_m() + along * heading + across * left).y() - (-0.24));
+      }
+    }
+  }
+  INFO("lowest " << lowest_m << " yaw " << pose.yaw_rad);
+  CHECK(lowest_m >= 0.025);
+  CHECK(pose.yaw_rad >= std::numbers::pi / 2);
 }
