@@ -11,7 +11,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev libpng-dev fonts-dejavu-core
   slurm-wlm munge
   clang libclang-rt-14-dev
-  python3 python3-yaml python3-dev python3-numpy python3-pytest pybind11-dev
+  python3 python3-yaml python3-dev python3-numpy python3-pytest python3-matplotlib pybind11-dev
   ffmpeg
 )
 
