@@ -70,6 +70,7 @@ protean_add_test_binary(protean_scenario_run_tests
   scenarios/trap_worlds_test.cpp
   scenarios/shipped_robots_lap_test.cpp
   scenarios/zigzag_test.cpp
+  scenarios/table1_expectations_test.cpp
   support/run_process.cpp
 )
 target_link_libraries(protean_scenario_run_tests PRIVATE protean_sim)

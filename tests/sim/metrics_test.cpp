@@ -129,6 +129,30 @@ TEST_CASE("the constant-turn-rate predictor follows an arc that defeats constant
   CHECK(cv > 10 * ctr);
 }
 
+TEST_CASE("the firing fraction on a circle worked by hand: all or nothing, either side of the constant-velocity error",
+          "[metrics][adversary]") {
+  // A circle of R = 2 m at 0.25 m/s (0.125 rad/s), 2 s aims, the 0.25 s window. In complex
+  // form p = R e^{i phi}: the constant-velocity estimate is the window's chord over its
+  // 0.25 s, so the prediction T = 2 s ahead is off by
+  //   R |e^{i w T} - 1 - (T / 0.25)(1 - e^{-i w 0.25})|
+  //   = 2 |(-0.031088, 0.247404) - 8 (0.000488, 0.031245)| = 2 x 0.035087 = 0.070174 m,
+  // the same at every sample (the circle has no preferred point), and less at shorter
+  // leads. So every aim hits within 0.0712 m and none within 0.0692 m. Constant turn
+  // rate reads the heading and the turn rate from two chords exactly, the speed as the
+  // chord's, short of R w by the factor sin(x)/x, x = w 0.25 / 2: its arc is R (1 - sin(x)
+  // / x) too tight, and its prediction 2 s ahead off by that times |e^{i w T} - 1| =
+  // 2 sin(w T / 2): 2 x 4.069e-5 x 0.24935 = 20.29 um. Every aim hits within 21 um,
+  // none within 19.5 um.
+  const Track circle = make_track(
+      [](double t) { return Eigen::Vector2d(2.0 * std::cos(0.125 * t), 2.0 * std::sin(0.125 * t)); }, 60.0);
+  CHECK(*quantile(prediction_errors(circle, 40, Predictor::constant_velocity), 1.0) == Approx(0.070174).margin(1e-6));
+  CHECK(*firing_solution_fraction(circle, 40, 0.0712, Predictor::constant_velocity) == 1.0);
+  CHECK(*firing_solution_fraction(circle, 40, 0.0692, Predictor::constant_velocity) == 0.0);
+  CHECK(*quantile(prediction_errors(circle, 40, Predictor::constant_turn_rate), 1.0) == Approx(20.29e-6).margin(0.01e-6));
+  CHECK(*firing_solution_fraction(circle, 40, 21e-6, Predictor::constant_turn_rate) == 1.0);
+  CHECK(*firing_solution_fraction(circle, 40, 19.5e-6, Predictor::constant_turn_rate) == 0.0);
+}
+
 TEST_CASE("straight runs: a run counts once it ends; leg-long runs on a zig-zag", "[metrics][adversary]") {
   const double threshold = 10.0 * std::numbers::pi / 180.0;
   // A line that never turns: its run has no end within the track, so none is counted.

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "sim/run/run_scenario.hpp"
 #include "tests/support/run_process.hpp"
 #include "tests/support/tiny_world.hpp"
@@ -25,6 +27,7 @@ struct FinishedRun {
   std::vector<TrajectoryRow> rows;
   std::vector<std::vector<std::string>> ftos;  ///< ftos.csv rows, split, without header
   std::vector<std::vector<std::string>> laps;
+  nlohmann::json summary;  ///< summary.json
 };
 
 inline std::vector<std::vector<std::string>> read_csv(const std::string& path) {
@@ -55,6 +58,8 @@ inline FinishedRun run_simulation(const sim::Scenario& scenario) {
   }
   run.ftos = read_csv(dir.path() + "/ftos.csv");
   run.laps = read_csv(dir.path() + "/laps.csv");
+  std::ifstream summary(dir.path() + "/summary.json");
+  run.summary = nlohmann::json::parse(summary);
   return run;
 }
 
