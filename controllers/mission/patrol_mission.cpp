@@ -1,5 +1,7 @@
 #include "controllers/mission/patrol_mission.hpp"
 
+#include <cmath>
+
 namespace protean::controllers {
 
 PatrolMission::PatrolMission(MissionConfig config, const Eigen::Vector2d& start_m)
@@ -18,6 +20,8 @@ void PatrolMission::start_goal(double t_s, const Eigen::Vector2d& position_m) {
   last_headway_s_ = t_s;
   ground_covered_.clear();
   ground_covered_.insert(position_m);
+  for (auto& crossed : ground_crossed_) crossed.clear();
+  heading_from_m_ = position_m;
 }
 
 bool PatrolMission::update(const Eigen::Vector2d& position_m, double t_s) {
@@ -29,6 +33,14 @@ bool PatrolMission::update(const Eigen::Vector2d& position_m, double t_s) {
     last_headway_s_ = t_s;
   }
   if (ground_covered_.insert(position_m)) last_headway_s_ = t_s;
+  const Eigen::Vector2d moved_m = position_m - heading_from_m_;
+  if (moved_m.norm() >= heading_step_m) {
+    // The quarter of the compass the motion is in: 0 east, 1 north, 2 west, 3 south.
+    const int quarter = std::abs(moved_m.x()) >= std::abs(moved_m.y()) ? (moved_m.x() >= 0.0 ? 0 : 2)
+                                                                       : (moved_m.y() >= 0.0 ? 1 : 3);
+    if (ground_crossed_[static_cast<std::size_t>(quarter)].insert(position_m)) last_headway_s_ = t_s;
+    heading_from_m_ = position_m;
+  }
   if (distance_m > config_.reach_tolerance_m) return false;
   reach_errors_m_.push_back(distance_m);
 

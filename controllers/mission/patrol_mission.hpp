@@ -3,6 +3,7 @@
 // the robot is still making progress.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -36,14 +37,18 @@ class PatrolMission {
   const std::vector<double>& reach_errors_m() const { return reach_errors_m_; }
   /// Simulated time since the distance to the goal last improved by progress_step_m.
   double time_without_progress_s(double t_s) const { return t_s - last_progress_s_; }
-  /// Simulated time since the robot last came nearer its goal (as above) or entered ground
-  /// it had not covered on its way to this goal (a square of ground_cell_m): the stuck
-  /// test. A way round an obstacle leads away from the goal over new ground; a robot that
-  /// circles, rocks or shuttles covers the same ground again.
+  /// Simulated time since the robot last came nearer its goal (as above), entered ground
+  /// it had not covered on its way to this goal (a square of ground_cell_m), or crossed
+  /// covered ground in a quarter of the compass it had not crossed it in: the stuck test.
+  /// A way round an obstacle leads away from the goal over new ground, and a way round
+  /// turned back (at a border, an unwind) retraces it the other way; a robot that circles,
+  /// rocks or shuttles covers the same ground the same ways again.
   double time_stalled_s(double t_s) const { return t_s - last_headway_s_; }
 
   static constexpr double progress_step_m = 0.05;
   static constexpr double ground_cell_m = 0.5;
+  /// The direction of motion is read over this much of it (m).
+  static constexpr double heading_step_m = 0.05;
 
  private:
   void start_goal(double t_s, const Eigen::Vector2d& position_m);
@@ -58,6 +63,11 @@ class PatrolMission {
   double last_progress_s_ = 0.0;
   double last_headway_s_ = 0.0;
   geometry::GridCells ground_covered_{ground_cell_m};  ///< cells entered on the way to this goal
+  /// ...and those crossed moving within each quarter of the compass (east, north, west,
+  /// south, each +-45 deg)
+  std::array<geometry::GridCells, 4> ground_crossed_{geometry::GridCells{ground_cell_m}, geometry::GridCells{ground_cell_m},
+                                                     geometry::GridCells{ground_cell_m}, geometry::GridCells{ground_cell_m}};
+  Eigen::Vector2d heading_from_m_{0.0, 0.0};  ///< where the current direction of motion is read from
 };
 
 }  // namespace protean::controllers

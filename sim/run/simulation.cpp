@@ -263,8 +263,9 @@ bool Simulation::Loop::tick() {
     }
     const double no_progress_s = mission.time_without_progress_s(t_s);
     record.longest_no_progress_s = std::max(record.longest_no_progress_s, no_progress_s);
-    // Stuck: neither nearer the goal nor on new ground for the timeout (a long way round
-    // an obstacle is not stuck, however long it keeps away from the goal).
+    // Stuck: neither nearer the goal nor on new ground (a square not entered, or not
+    // crossed in this direction) for the timeout: a long way round an obstacle is not
+    // stuck, however long it keeps away from the goal, nor is that way retraced.
     if (mission.time_stalled_s(t_s) > scenario.mission.stuck_timeout_s) {
       result.status = RunStatus::stuck;
       result.message = "no progress toward waypoint " + std::to_string(mission.goal_index()) +

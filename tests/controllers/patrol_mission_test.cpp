@@ -1,5 +1,6 @@
 #include "controllers/mission/patrol_mission.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -67,6 +68,37 @@ TEST_CASE("a way round away from the goal covers new ground and is not stalled; 
   // A new goal starts with no ground covered.
   mission.update({0, -1}, t + 1.0);
   CHECK(mission.time_stalled_s(t + 1.0) == 0.0);
+}
+
+TEST_CASE("a way round turned back retraces its ground the other way and is not stalled; shuttling is",
+          "[controllers][mission]") {
+  MissionConfig config;
+  config.waypoints_m = {{0, 0}, {0, -1}};
+  PatrolMission mission(config, {0, 0});  // goal: (0, -1)
+  // East along y = 0.25 for 20 m at 0.25 m/s (80 s), no nearer the goal: new ground.
+  double t = 0.0;
+  const auto drive_to = [&](double x_from, double x_to, double& worst_stall_s) {
+    const int steps = static_cast<int>(std::lround(std::abs(x_to - x_from) / 0.025));
+    for (int i = 1; i <= steps; ++i) {
+      t += 0.1;
+      mission.update({x_from + (x_to - x_from) * i / steps, 0.25}, t);
+      worst_stall_s = std::max(worst_stall_s, mission.time_stalled_s(t));
+    }
+  };
+  double out_s = 0.0, back_s = 0.0, shuttle_s = 0.0;
+  drive_to(0.0, 20.0, out_s);
+  // Turned back (at a border, say) and west along the same line, 60 s: every cell is
+  // covered already, but not westward. Counted by cells alone, stalled for the 60 s.
+  drive_to(20.0, 5.0, back_s);
+  CHECK(out_s < 2.0 + 1e-9);
+  CHECK(back_s < 2.0 + 1e-9);
+  // Then to and fro over the same 2 m, 40 times (640 s): after the first trip each way
+  // nothing is new.
+  for (int k = 0; k < 40; ++k) {
+    drive_to(5.0, 3.0, shuttle_s);
+    drive_to(3.0, 5.0, shuttle_s);
+  }
+  CHECK(mission.time_stalled_s(t) > 600.0);
 }
 
 TEST_CASE("an open route ends after one pass", "[controllers][mission]") {

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "sim/metrics/paper_table1.hpp"
+#include "sim/scenario/number_format.hpp"
+#include "sim/scenario/sweep_spec.hpp"
 #include "tests/support/run_simulation.hpp"
 
 using namespace protean;
@@ -127,6 +129,84 @@ TEST_CASE("the FTO-free lap: the contour at cruise speed plus the start and the 
       CHECK(crossing_m < 1.0);
       CHECK(1.0 - crossing_m <= offset_bound_m);
       CHECK(run.result.collisions == 0);
+    }
+  }
+}
+
+namespace {
+
+/// A statistic of Table 1 measured over 20 seeds: its mean and the spread between seeds.
+struct Reference {
+  const char* key;  ///< summary.json's metrics key, or "lap_time_overhead_pct"
+  double mean;
+  double seed_sd;
+};
+
+struct CaseReference {
+  int number;
+  std::vector<Reference> statistics;
+};
+
+}  // namespace
+
+TEST_CASE("Table 1's cases 1 and 8 on the kinematic engine: five seeds agree with the 20-seed reference statistics",
+          "[scenario][expectations][reference]") {
+  // The references: `protean table1 --engine kinematic --repeat 20` on paper_empty (seeds
+  // as table1 draws them, r = 0 ... 19), mean and standard deviation between the seeds,
+  // measured at 8790ac9 (the turn's swing checked outside the reflex). Five of those seeds (r = 0 ... 4) must give a mean within three
+  // standard errors of the seed spread, 3 sd / sqrt(5), of each reference. That holds
+  // while a change moves results by rounding, and fails when it moves a statistic by
+  // more than the seeds do. A change that must move these says so in its commit subject
+  // and measures the table again. The five seeds gave, case 1: RMSD 0.377 m, MTBFTO
+  // 12.31 s, lap overhead 9.56 %, CV firing fraction 0.8449; case 8: 1.128 m, 6.169 s,
+  // 54.12 %, 0.6688 (the test prints them when one fails).
+  const std::vector<CaseReference> references{
+      {1,
+       {{"rmsd_m", 0.37368, 0.04607},
+        {"mtbfto_measured_s", 12.3621, 0.1636},
+        {"lap_time_overhead_pct", 9.604, 0.298},
+        {"firing_fraction_cv", 0.84425, 0.00360}}},
+      {8,
+       {{"rmsd_m", 1.07708, 0.11109},
+        {"mtbfto_measured_s", 6.1515, 0.0516},
+        {"lap_time_overhead_pct", 53.552, 1.074},
+        {"firing_fraction_cv", 0.66949, 0.00358}}},
+  };
+  const auto common = with(kQuiet, {"mission.laps=40", "fto.source=cat_map"});
+  const auto baseline = test::run_simulation(test::world_file("paper_empty.yaml", with(common, {"fto.enabled=false"})));
+  REQUIRE(baseline.result.status == sim::RunStatus::completed);
+  const double baseline_lap_s = baseline.summary["metrics"]["mean_lap_s"].get<double>();
+  constexpr int kSeeds = 5;
+  for (const auto& reference : references) {
+    const auto& c = sim::metrics::kPaperTable1[static_cast<std::size_t>(reference.number - 1)];
+    std::vector<std::vector<double>> values(reference.statistics.size());
+    for (int r = 0; r < kSeeds; ++r) {
+      const Eigen::Vector2d xy = sim::scenario::shifted_seed_xy({0.18, 0.35}, r);
+      const auto run = test::run_simulation(test::world_file(
+          "paper_empty.yaml",
+          with(common, {"fto.t_s_range_s=[" + sim::scenario::format_number(c.t_s_min_s) + ", " +
+                            sim::scenario::format_number(c.t_s_max_s) + "]",
+                        "fto.t_a_range_s=[" + sim::scenario::format_number(c.t_a_min_s) + ", " +
+                            sim::scenario::format_number(c.t_a_max_s) + "]",
+                        "fto.seed_xy=[" + sim::scenario::format_number(xy.x()) + ", " +
+                            sim::scenario::format_number(xy.y()) + "]"})));
+      REQUIRE(run.result.status == sim::RunStatus::completed);
+      CHECK(run.result.collisions == 0);
+      const auto& metrics = run.summary["metrics"];
+      for (std::size_t i = 0; i < reference.statistics.size(); ++i) {
+        const std::string key = reference.statistics[i].key;
+        values[i].push_back(key == "lap_time_overhead_pct"
+                                ? 100.0 * (metrics["mean_lap_s"].get<double>() / baseline_lap_s - 1.0)
+                                : metrics[key].get<double>());
+      }
+    }
+    for (std::size_t i = 0; i < reference.statistics.size(); ++i) {
+      const Reference& ref = reference.statistics[i];
+      const double mean = sample_of(values[i]).mean;
+      const double tolerance = 3.0 * ref.seed_sd / std::sqrt(static_cast<double>(kSeeds));
+      INFO("case " << reference.number << " " << ref.key << ": " << mean << " over " << kSeeds << " seeds, reference "
+                   << ref.mean << " +- " << tolerance);
+      CHECK_THAT(mean, Catch::WithinAbs(ref.mean, tolerance));
     }
   }
 }

@@ -111,11 +111,13 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
   std::printf("  robot model, wall ms per simulated second (physics only, the same manoeuvres):\n");
   const std::string ours = "(a) our multibody at " + std::to_string(scenario.physics.physics_hz) + " Hz";
   const std::string theirs = "(r) plain rigid bodies at " + std::to_string(kRigidBodyRobotHz) + " Hz";
-  std::printf("    %-32s %7.3f  (%.2f us a step)\n", ours.c_str(), ours_ms,
-              ours_ms * 1e3 / static_cast<double>(scenario.physics.physics_hz));
+  const double ours_step_us = ours_ms * 1e3 / static_cast<double>(scenario.physics.physics_hz);
+  std::printf("    %-32s %7.3f  (%.2f us a step)\n", ours.c_str(), ours_ms, ours_step_us);
   std::printf("    %-32s %7.3f  (%.2f us a step; drove %.1f m where (b) drove %.1f m)\n", theirs.c_str(), rigid_ms,
               median(f.rigid_us_per_step), median(f.rigid_path_m), median(f.run_path_m));
-  std::printf("    %-32s %7.3f  (below 1: ours costs less)\n", "ratio a/r", ours_ms / rigid_ms);
+  // Like for like, per step; and per simulated second, each at the rate it needs.
+  std::printf("    %-32s %7.3f  (below 1: ours costs less)\n", "ratio a/r per step", ours_step_us / median(f.rigid_us_per_step));
+  std::printf("    %-32s %7.3f  (each at its own rate)\n", "ratio a/r per simulated second", ours_ms / rigid_ms);
   std::printf("  where (b) goes, microseconds per physics step:\n");
   std::printf("    physics (PI + Bullet)  %8.2f\n", per_step_us(&sim::StepProfile::physics_s));
   std::printf("    sense (ray casts)      %8.2f\n", per_step_us(&sim::StepProfile::sense_s));
