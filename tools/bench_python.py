@@ -18,8 +18,9 @@ WORLD = os.path.join(REPO, "worlds", "paper_empty.yaml")
 PROGRAM = os.path.join(REPO, "build", "bin", "protean")
 # The avoider called at every physics step (240 Hz: the world's 120 Hz raised), so that its
 # calls weigh.
+# The workspace is widened so that the 50 s drive, 12.5 m, stays inside it.
 SETTINGS = {"duration_s": 50, "fto.enabled": False, "output.render": False, "mission.waypoints_m": [[1, 1], [1, 15]],
-            "physics.physics_hz": 240, "controller.rate_hz": 240}
+            "workspace.max_m": [12, 16], "physics.physics_hz": 240, "controller.rate_hz": 240}
 
 
 def timed(function):
