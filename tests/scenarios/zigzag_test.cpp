@@ -74,6 +74,9 @@ void check_zigzag(const std::string& world) {
   const double sideways = median(sideways_m);
   WARN(world << ": " << dodges.size() << " FTOs, median speed " << speed << " x cruise, median dodge " << sideways
              << " m");
+  // What "dodged at cruise speed" means, a threshold of the behaviour rather than a bound
+  // on an error: measured 0.94 x cruise and 0.136 m (paper_empty), 0.94 and 0.240 m
+  // (paper_obstacles).
   CHECK(speed >= 0.8);
   CHECK(sideways >= 0.10);
 }

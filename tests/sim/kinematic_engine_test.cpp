@@ -231,12 +231,17 @@ TEST_CASE("on a straight line and on arcs at the default limits the kinematic an
     const auto b = kinematic.pose();
     INFO("Bullet (" << a.x_m << ", " << a.y_m << ", " << a.yaw_rad << "), kinematic (" << b.x_m << ", " << b.y_m << ", "
                     << b.yaw_rad << ")");
-    // The Bullet robot's wheel loops lag the command and its tyres scrub in turns: after
-    // 2.5 m (measured: 1.2 mm apart) and after turning 5 rad on arcs of 0.2-1 m radius
-    // (measured: 1.8-2.8 cm and 1.0-1.3 deg apart), within 3 cm and 1.5 deg.
-    CHECK((a.position_m() - b.position_m()).norm() < 0.03);
-    CHECK(std::abs(std::remainder(a.yaw_rad - b.yaw_rad, 2 * std::numbers::pi)) < 1.5 * kDegToRad);
-    CHECK_THAT(bullet.body_velocity().forward_mps, WithinAbs(kinematic.body_velocity().forward_mps, 0.01));
+    // The Bullet robot's wheel loops lag the command and its tyres scrub in turns.
+    // Measured: after 5 m straight 0.5 mm and 7e-5 deg apart; after turning 5 rad on arcs
+    // of 0.2-1 m radius 3.0-10.5 mm and 0.28-0.94 deg apart; forward speeds within
+    // 5.9e-5 m/s. Bounds: straight 5 mm and 0.001 deg (10x); on the arcs 3 cm and 1.5 deg
+    // (3x and 1.6x: what the scrubbing tyres really make, not worth a closer bound);
+    // speeds 6e-4 m/s (10x).
+    const bool straight = c.request.omega_radps == 0.0;
+    CHECK((a.position_m() - b.position_m()).norm() < (straight ? 0.005 : 0.03));
+    CHECK(std::abs(std::remainder(a.yaw_rad - b.yaw_rad, 2 * std::numbers::pi)) <
+          (straight ? 0.001 : 1.5) * kDegToRad);
+    CHECK_THAT(bullet.body_velocity().forward_mps, WithinAbs(kinematic.body_velocity().forward_mps, 6e-4));
   }
 }
 
