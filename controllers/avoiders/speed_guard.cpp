@@ -88,6 +88,23 @@ ArcProbe probe_arc(const Pose2& pose, const ScanPoints& points, const SpeedGuard
   return probe;
 }
 
+/// A turn made on the move at the creep (`sign` +1 ahead, -1 back): the first of the
+/// asked rate and its halves (kArcTries in all) whose second-long arc keeps the footprint
+/// `keep_m` from every hit, with the arc's end; empty when none does.
+struct CreepArcProbe {
+  double omega_radps;
+  Pose2 end;
+};
+std::optional<CreepArcProbe> gentlest_creep_arc(const Pose2& pose, const ScanPoints& points,
+                                                const SpeedGuardConfig& config, int sign, double omega_radps,
+                                                double keep_m) {
+  for (int k = 0; k < kArcTries; ++k, omega_radps *= 0.5) {
+    const ArcProbe probe = probe_arc(pose, points, config, sign * config.creep_mps, omega_radps, kArcProbeS, kArcProbeSteps);
+    if (probe.clearance_m >= keep_m) return CreepArcProbe{omega_radps, probe.end};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 double free_distance_ahead(const Pose2& pose, const ScanPoints& points, double half_width_m) {
@@ -184,14 +201,10 @@ std::optional<DriveCommand> SpeedGuard::reflex(const DriveCommand& command, cons
   const Eigen::Vector2d away = (axle - *nearest).dot(left) >= 0.0 ? left : Eigen::Vector2d(-left);
   const auto creep_arc = [&](int sign, double omega) -> std::optional<CreepArc> {
     if (sign == 0 || omega == 0.0) return std::nullopt;
-    for (int k = 0; k < kArcTries; ++k, omega *= 0.5) {
-      const ArcProbe probe = probe_arc(pose, points, config, sign * config.creep_mps, omega, kArcProbeS, kArcProbeSteps);
-      if (probe.clearance_m >= kTurnMarginM) {
-        const Eigen::Vector2d axle_end = probe.end.position_m() + turn_centre_m * probe.end.heading();
-        return CreepArc{omega, (axle_end - axle).dot(away)};
-      }
-    }
-    return std::nullopt;
+    const auto arc = gentlest_creep_arc(pose, points, config, sign, omega, kTurnMarginM);
+    if (!arc) return std::nullopt;
+    const Eigen::Vector2d axle_end = arc->end.position_m() + turn_centre_m * arc->end.heading();
+    return CreepArc{arc->omega_radps, (axle_end - axle).dot(away)};
   };
   // The way the avoider drives, and for how many ticks in a row.
   asked_ticks_ = wanted != 0 && wanted == asked_sign_ ? asked_ticks_ + 1 : (wanted != 0 ? 1 : 0);
@@ -287,10 +300,8 @@ DriveCommand keep_swing(const DriveCommand& command, const Pose2& pose, const Sc
   const int first = command.v_mps < 0.0 ? -1 : 1;
   const double omega_creep = std::clamp(command.omega_radps, -config.creep_yaw_rate_radps, config.creep_yaw_rate_radps);
   for (const int sign : {first, -first}) {
-    double omega = omega_creep;
-    for (int k = 0; k < kArcTries; ++k, omega *= 0.5) {
-      const double v = sign * config.creep_mps;
-      if (probe_arc(pose, points, config, v, omega, kArcProbeS, kArcProbeSteps).clearance_m >= keep_m) return {v, omega};
+    if (const auto arc = gentlest_creep_arc(pose, points, config, sign, omega_creep, keep_m)) {
+      return {sign * config.creep_mps, arc->omega_radps};
     }
   }
   std::optional<DriveCommand> creep;
