@@ -33,7 +33,7 @@ void to_world(const Pose2& pose, const RangeScan& scan, ScanPoints& points) {
 }
 
 bool corridor_clear(const ScanPoints& points, const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m,
-                    double half_width_m, double extra_m) {
+                    double half_width_m, double extra_m, double behind_m) {
   const Eigen::Vector2d d = to_m - from_m;
   const double length = d.norm();
   if (length < 1e-9) return true;
@@ -43,7 +43,7 @@ bool corridor_clear(const ScanPoints& points, const Eigen::Vector2d& from_m, con
     const Eigen::Vector2d p = points.point_W[i] - from_m;
     const double along = p.dot(u);
     const double lateral = std::abs(p.x() * u.y() - p.y() * u.x());
-    if (along > -0.05 && along < length + extra_m && lateral < half_width_m) return false;
+    if (along > -behind_m && along < length + extra_m && lateral < half_width_m) return false;
   }
   return true;
 }

@@ -29,9 +29,9 @@ struct ScanPoints {
 void to_world(const Pose2& pose, const RangeScan& scan, ScanPoints& points);
 
 /// True if no sensed hit lies within `half_width_m` of the segment from `from_m` to
-/// `to_m` (ahead of `from_m`, up to `extra_m` beyond `to_m`).
+/// `to_m` (from `behind_m` behind `from_m` to `extra_m` beyond `to_m`).
 bool corridor_clear(const ScanPoints& points, const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m,
-                    double half_width_m, double extra_m = 0.0);
+                    double half_width_m, double extra_m = 0.0, double behind_m = 0.05);
 
 /// A visible obstacle end and the free point beside it that an avoider can aim at.
 struct ObstacleEnd {

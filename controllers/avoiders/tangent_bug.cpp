@@ -203,7 +203,12 @@ DriveCommand TangentBug::decide(const Pose2& pose, const Eigen::Vector2d& goal_m
   // to count as clear, or an obstacle corner on the corridor's edge makes the mode
   // flicker tick by tick and the robot stand turning back and forth.
   const double goal_half_width = mode_ == Mode::to_goal ? half_width : config_.clearance_m;
-  const bool goal_clear = corridor_clear(points_, x, goal_m, goal_half_width);
+  // And driving to the goal, what is beside the robot's rear is no longer in its way (the
+  // guard keeps the corners' swing off it): only hits ahead of the pose point count, or a
+  // corner on the corridor's back edge, swung in and out by the pose point as the robot
+  // turns on the spot about the axle, flips the mode tick by tick.
+  const double goal_behind_m = mode_ == Mode::to_goal ? 0.0 : 0.05;
+  const bool goal_clear = corridor_clear(points_, x, goal_m, goal_half_width, 0.0, goal_behind_m);
 
   if (mode_ == Mode::follow) {
     if (const auto command = keep_following(pose, goal_m, t_s, goal_clear)) return *command;

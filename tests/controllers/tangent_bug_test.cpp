@@ -186,3 +186,41 @@ TEST_CASE("put by a dodge between a wall's end and a block, TangentBug goes roun
     }
   }
 }
+
+TEST_CASE("turning on the spot beside a U's arm, TangentBug does not flip between the goal and following",
+          "[controllers][avoider]") {
+  // A generated world's corner (patrol_11028, its obstacles as generated): the robot just
+  // east of the end of a U's arm, the goal 3.6 m to the south and the way to it clear, the
+  // arm's corner beside the robot's rear. Turning on the spot about the axle (6 cm ahead of
+  // the pose point) swings the pose point, and with it the corridor test's back edge (5 cm
+  // behind the pose point): the arm's corner fell inside it and out again, the mode flipped
+  // between motion to the goal and following 5 to 17 times in this half turn and back
+  // (tick by tick, in the run: the robot stood turning to and fro for 120 s and ended
+  // `stuck`). Driving to the goal, only hits ahead of the pose point count: at most the
+  // two switches of a real decision and its end.
+  const std::vector<Polygon> world{test::rotated_box(4.797, 5.266, 1.662, 0.2, -std::numbers::pi / 2),
+                                   test::rotated_box(5.592, 5.997, 0.2, 1.591, -std::numbers::pi / 2),
+                                   test::rotated_box(5.592, 4.535, 0.2, 1.591, -std::numbers::pi / 2),
+                                   test::rotated_box(4.826, 1.731, 2.198, 0.2, std::numbers::pi),
+                                   test::rotated_box(6.512, 6.073, 0.289, 0.575, -48.03 * std::numbers::pi / 180)};
+  const double axle_m = controllers::BodyFootprint{}.turn_centre_x_m;
+  for (const double x : {6.60, 6.62, 6.64}) {
+    for (const double y : {4.40, 4.42}) {
+      INFO("start (" << x << ", " << y << "), yaw 1.4 rad");
+      auto avoider = tangent_bug_in(controllers::Workspace{{0, 0}, {8, 9}});
+      const Eigen::Vector2d axle = Eigen::Vector2d(x, y) + axle_m * Eigen::Vector2d(std::cos(1.4), std::sin(1.4));
+      // From 1.4 rad down to -1.45 rad (the goal's bearing) in 100 ticks, and back.
+      int switches = 0;
+      std::string last(avoider.mode());
+      for (int k = 0; k <= 200; ++k) {
+        const double yaw = 1.4 - 0.0285 * (k <= 100 ? k : 200 - k);
+        const Pose2 pose{axle.x() - axle_m * std::cos(yaw), axle.y() - axle_m * std::sin(yaw), yaw};
+        avoider.step(pose, test::synthetic_scan(pose, world), {7.064, 0.878}, k * 0.05);
+        const std::string mode(avoider.mode());
+        if (mode != last) ++switches;
+        last = mode;
+      }
+      CHECK(switches <= 2);
+    }
+  }
+}

@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "controllers/avoiders/scan_geometry.hpp"
@@ -23,6 +24,18 @@ using Polygon = std::vector<Eigen::Vector2d>;
 /// An axis-aligned box centred at (cx, cy) of size sx x sy.
 inline Polygon box(double cx, double cy, double sx, double sy) {
   return {{cx - sx / 2, cy - sy / 2}, {cx + sx / 2, cy - sy / 2}, {cx + sx / 2, cy + sy / 2}, {cx - sx / 2, cy + sy / 2}};
+}
+
+/// A box centred at (cx, cy) of size sx x sy, turned `yaw_rad` about its centre.
+inline Polygon rotated_box(double cx, double cy, double sx, double sy, double yaw_rad) {
+  const Eigen::Vector2d centre(cx, cy);
+  const Eigen::Vector2d u(std::cos(yaw_rad), std::sin(yaw_rad));
+  const Eigen::Vector2d v(-u.y(), u.x());
+  Polygon polygon;
+  for (const auto& [a, b] : {std::pair{-0.5, -0.5}, std::pair{0.5, -0.5}, std::pair{0.5, 0.5}, std::pair{-0.5, 0.5}}) {
+    polygon.push_back(centre + a * sx * u + b * sy * v);
+  }
+  return polygon;
 }
 
 /// The scan an ideal sensor at the robot's centre reads among `polygons`.
@@ -75,10 +88,12 @@ struct KinematicOutcome {
 
 /// Drives `avoider` from `start` to `goal_m` among `polygons` at 20 Hz, through the
 /// default command limits, until the goal is within 0.15 m, the avoider finds it
-/// unreachable, or `max_s` passes. `world_at(t)` may change the polygons over time.
+/// unreachable, or `max_s` passes. `world_at(t)` may change the polygons over time. The
+/// unicycle turns about a point `turn_centre_x_m` ahead of the pose point (the robot's
+/// axle; 0: about the pose point).
 template <class WorldAt>
 KinematicOutcome drive_kinematic(controllers::Avoider& avoider, controllers::Pose2 start, const Eigen::Vector2d& goal_m,
-                                 double max_s, WorldAt&& world_at) {
+                                 double max_s, WorldAt&& world_at, double turn_centre_x_m = 0.0) {
   constexpr double kDt = 0.05;
   controllers::CommandLimiter limiter({0.25, std::numbers::pi / 2, 0.5, 2 * std::numbers::pi});
   KinematicOutcome outcome;
@@ -95,17 +110,20 @@ KinematicOutcome drive_kinematic(controllers::Avoider& avoider, controllers::Pos
     const auto command = limiter.limit(avoider.step(pose, synthetic_scan(pose, polygons), goal_m, t), kDt);
     if ((outcome.unreachable = avoider.unreachable())) return outcome;
     for (int k = 0; k < 10; ++k) {  // exact enough: 5 ms substeps
-      pose.x_m += command.v_mps * std::cos(pose.yaw_rad) * kDt / 10;
-      pose.y_m += command.v_mps * std::sin(pose.yaw_rad) * kDt / 10;
+      const Eigen::Vector2d axle = pose.position_m() + (turn_centre_x_m + command.v_mps * kDt / 10) * pose.heading();
       pose.yaw_rad = controllers::wrap_angle(pose.yaw_rad + command.omega_radps * kDt / 10);
+      pose.x_m = axle.x() - turn_centre_x_m * std::cos(pose.yaw_rad);
+      pose.y_m = axle.y() - turn_centre_x_m * std::sin(pose.yaw_rad);
     }
   }
   return outcome;
 }
 
 inline KinematicOutcome drive_kinematic(controllers::Avoider& avoider, controllers::Pose2 start,
-                                        const Eigen::Vector2d& goal_m, double max_s, const std::vector<Polygon>& polygons) {
-  return drive_kinematic(avoider, start, goal_m, max_s, [&](double) -> const std::vector<Polygon>& { return polygons; });
+                                        const Eigen::Vector2d& goal_m, double max_s, const std::vector<Polygon>& polygons,
+                                        double turn_centre_x_m = 0.0) {
+  return drive_kinematic(
+      avoider, start, goal_m, max_s, [&](double) -> const std::vector<Polygon>& { return polygons; }, turn_centre_x_m);
 }
 
 }  // namespace protean::test
