@@ -20,6 +20,8 @@ constexpr double kStillM = 0.03;        ///< a robot within this of one spot is 
 constexpr int kStillTicksKept = 10;     ///< commands given this long still are kept; later ones not
 constexpr int kStandingTicks = 100;     ///< still (5 s at 20 Hz) in the reflex: a usable way is crept regardless
 constexpr int kWedgedTicks = 200;       ///< still beside an obstacle 10 s: unwinding
+constexpr double kConfinedM = 0.15;     ///< a robot within this of one spot is confined there (m)...
+constexpr int kConfinedTicks = 600;     ///< ...and 30 s of it beside an obstacle: a way out is planned
 constexpr std::size_t kHistoryTicks = 200;   ///< commands remembered for an unwind (10 s at 20 Hz)
 constexpr std::size_t kMinUnwindTicks = 20;  ///< an unwind goes back at least this many commands
 constexpr double kStepS = 0.05;         ///< an unwind step is checked a control tick ahead (s)
@@ -327,9 +329,28 @@ std::optional<DriveCommand> SpeedGuard::unwind(const Pose2& pose, const ScanPoin
     still_at_m_ = pose.position_m();
     still_ticks_ = 0;
   }
+  // Confined: within a hand's breadth of one spot. Rocking to and fro between two hits
+  // moves the robot more than kStillM each way, so it never counts as still, but keeps
+  // it there for ever.
+  if ((pose.position_m() - confined_at_m_).norm() < kConfinedM) {
+    ++confined_ticks_;
+  } else {
+    confined_at_m_ = pose.position_m();
+    confined_ticks_ = 0;
+  }
   if (escape_) return escape_step(pose, points);
   if (!unwinding_) {
     const bool near = nearest_hit_distance(points, pose.position_m()) < config_.too_close_m + kUnwindClearM;
+    if (near && confined_ticks_ >= kConfinedTicks) {
+      // Long confined beside an obstacle: the commands remembered are the rocking, not the
+      // way in, so no unwind; a way out planned from here, tried once every kConfinedTicks.
+      confined_ticks_ = 0;
+      still_ticks_ = 0;
+      history_.clear();
+      escape_ = plan_escape(pose, points, config_, config_.too_close_m + kUnwindClearM);
+      if (!escape_) return std::nullopt;
+      return escape_step(pose, points);
+    }
     if (!near || still_ticks_ < kWedgedTicks) return std::nullopt;
     if (history_.size() < kMinUnwindTicks) {
       // No way in to go back along: a way out planned from here, tried once a wedge.
@@ -385,10 +406,12 @@ std::optional<DriveCommand> SpeedGuard::unwind(const Pose2& pose, const ScanPoin
 /// The way out of a wedge from `pose`: the smallest turn on the spot (either way, up to
 /// half a turn) after which a straight creep ahead or back, of at most kEscapeShiftMaxM,
 /// brings the pose point `clear_m` from every hit, the footprint keeping kTurnMarginM
-/// from the hits all the way (turn and creep alike, checked in fine steps). Empty when
-/// there is none.
+/// from the hits all the way (turn and creep alike, checked in fine steps), or as much of
+/// it as the robot has where it stands (a robot already nearer than the margin could
+/// otherwise never plan a way out). Empty when there is none.
 std::optional<SpeedGuard::Escape> SpeedGuard::plan_escape(const Pose2& pose, const ScanPoints& points,
                                                           const SpeedGuardConfig& config, double clear_m) {
+  const double keep_m = std::min(footprint_clearance(pose, points, config, 0.0), kTurnMarginM);
   const auto creep_out = [&](double turn_rad, int sign) -> std::optional<double> {
     Pose2 turned = pose;
     const double c = config.body.turn_centre_x_m;
@@ -397,7 +420,7 @@ std::optional<SpeedGuard::Escape> SpeedGuard::plan_escape(const Pose2& pose, con
     turned.x_m = axle.x() - c * std::cos(turned.yaw_rad);
     turned.y_m = axle.y() - c * std::sin(turned.yaw_rad);
     for (double shift = kEscapeShiftStepM; shift <= kEscapeShiftMaxM + 1e-9; shift += kEscapeShiftStepM) {
-      if (footprint_clearance(turned, points, config, 0.0, sign * shift) < kTurnMarginM) return std::nullopt;
+      if (footprint_clearance(turned, points, config, 0.0, sign * shift) < keep_m) return std::nullopt;
       if (nearest_hit_distance(points, turned.position_m() + sign * shift * turned.heading()) >= clear_m) return shift;
     }
     return std::nullopt;
@@ -409,14 +432,14 @@ std::optional<SpeedGuard::Escape> SpeedGuard::plan_escape(const Pose2& pose, con
     for (int w = 0; w < 2; ++w) {
       const double signed_turn = w == 0 ? turn : -turn;
       if (!open[w]) continue;
-      if (footprint_clearance(pose, points, config, signed_turn) < kTurnMarginM) {
+      if (footprint_clearance(pose, points, config, signed_turn) < keep_m) {
         open[w] = false;
         continue;
       }
       std::optional<Escape> best;
       for (const int sign : {1, -1}) {
         const auto shift = creep_out(signed_turn, sign);
-        if (shift && (!best || *shift < best->shift_m)) best = Escape{pose.yaw_rad + signed_turn, sign, *shift};
+        if (shift && (!best || *shift < best->shift_m)) best = Escape{pose.yaw_rad + signed_turn, sign, *shift, keep_m};
       }
       if (best) return best;
     }
@@ -433,10 +456,10 @@ std::optional<DriveCommand> SpeedGuard::escape_step(const Pose2& pose, const Sca
     return std::nullopt;
   };
   // The plan was checked against the hits seen when it was made; each step is checked
-  // against the hits seen now, down to the creep's floor (a centimetre more lenient: the
-  // robot does not follow the plan to the millimetre): where it would come nearer, the
-  // way out ends there.
-  const double floor_m = kCreepFloorM;
+  // against the hits seen now, down to the creep's floor, or a centimetre below the
+  // plan's margin if that is less (the robot does not follow the plan to the
+  // millimetre): where it would come nearer, the way out ends there.
+  const double floor_m = std::max(kUnwindFloorM, std::min(kCreepFloorM, escape_->keep_m - 0.01));
   if (!escape_->turned) {
     const double left_rad = wrap_angle(escape_->yaw_rad - pose.yaw_rad);
     if (std::abs(left_rad) > 0.5 * config_.creep_yaw_rate_radps * kStepS) {

@@ -22,10 +22,14 @@
 // learns that it was unwound. With no way in to go back along (put there by hand, or an
 // unwind that ran out), it plans its way out instead: the smallest turn on the spot after
 // which a straight creep ahead or back leaves the reflex distance, both keeping the
-// footprint's 3 cm margin from the hits it sees. Outside the reflex, a turn whose swing
-// would bring a corner of the footprint within that margin (the rear corners swing wider
-// about the axle than the reflex distance) is made on the move instead, at the creep on
-// an arc as gentle as keeps the margin; where no arc does, after a straight creep.
+// footprint's 3 cm margin from the hits it sees (or as much of it as the robot has where
+// it stands). Confined within 0.15 m of one spot for 30 s beside an obstacle (rocking to
+// and fro between two hits, more than the 3 cm that counts as still, so never wedged),
+// it plans its way out the same way: the commands it gave are the rocking, not the way
+// in. Outside the reflex, a turn whose swing would bring a corner of the footprint
+// within that margin (the rear corners swing wider about the axle than the reflex
+// distance) is made on the move instead, at the creep on an arc as gentle as keeps the
+// margin; where no arc does, after a straight creep.
 
 #include <optional>
 #include <utility>
@@ -97,6 +101,7 @@ class SpeedGuard {
     double yaw_rad = 0.0;
     int sign = 0;
     double shift_m = 0.0;
+    double keep_m = 0.0;  ///< the footprint's margin from the hits the plan keeps (m)
     bool turned = false;
     Eigen::Vector2d from_m{0.0, 0.0};  ///< where the creep began
   };
@@ -113,6 +118,8 @@ class SpeedGuard {
   int asked_ticks_ = 0;  ///< reflex ticks in a row it has driven that way
   Eigen::Vector2d still_at_m_{0.0, 0.0};  ///< where the robot has stood still since
   int still_ticks_ = 0;                   ///< guard calls in a row within kStillM of it
+  Eigen::Vector2d confined_at_m_{0.0, 0.0};  ///< where the robot has been confined since
+  int confined_ticks_ = 0;                   ///< guard calls in a row within kConfinedM of it
   std::vector<DriveCommand> history_;      ///< the commands given, the latest last
   std::optional<std::size_t> unwinding_;   ///< the next command to undo, while unwinding
   std::size_t unwound_ticks_ = 0;

@@ -187,6 +187,34 @@ TEST_CASE("put by a dodge between a wall's end and a block, TangentBug goes roun
   }
 }
 
+TEST_CASE("rocking to and fro in a pocket it cannot turn in, the robot plans its way out and reaches the goal",
+          "[controllers][avoider]") {
+  // A generated world's corner (patrol_11135, its obstacles as generated, walls on): the
+  // top of a U's arm and the back of a second U, 8 cm apart, with the robot between them
+  // and its right side 2 cm from the arm's corner, nearer than the 3 cm a turn keeps.
+  // Each way the reflex creeps runs out within a few centimetres, and no turn keeps the
+  // margin: the robot rocks to and fro, more than the 3 cm that counts as standing still,
+  // so it was never wedged (without the confinement rule, 3 of these 4 starts stay for
+  // the 60 s; in the run, 120 s and `stuck`). Confined within 0.15 m for 30 s it plans a
+  // way out, with the margin it has where it stands (with the full 3 cm there is none),
+  // and reaches the goal behind it. Driven about the axle as the robot turns.
+  const std::vector<Polygon> world{box(7.55, 5.865, 9.739, 7.352), box(8.001, 8.648, 2.0, 0.2),
+                                   box(7.102, 9.155, 0.2, 1.014),  box(8.901, 9.155, 0.2, 1.014),
+                                   box(9.184, 10.655, 0.2, 2.309), box(9.697, 9.601, 1.026, 0.2),
+                                   box(9.697, 11.71, 1.026, 0.2),  box(7, -0.1, 14.4, 0.2),
+                                   box(7, 12.1, 14.4, 0.2),        box(-0.1, 6, 0.2, 12),
+                                   box(14.1, 6, 0.2, 12)};
+  for (const double x : {8.75, 8.78}) {
+    for (const double yaw : {0.6, 0.7}) {
+      INFO("start (" << x << ", 9.85), yaw " << yaw << " rad");
+      auto avoider = tangent_bug_in(controllers::Workspace{{0, 0}, {14, 12}});
+      const auto outcome = test::drive_kinematic(avoider, {x, 9.85, yaw}, {7.5, 10.5}, 60.0, world, controllers::BodyFootprint{}.turn_centre_x_m);
+      CHECK(outcome.reached);
+      CHECK(outcome.min_distance_m > 0.17);
+    }
+  }
+}
+
 TEST_CASE("turning on the spot beside a U's arm, TangentBug does not flip between the goal and following",
           "[controllers][avoider]") {
   // A generated world's corner (patrol_11028, its obstacles as generated): the robot just
