@@ -2,6 +2,7 @@ add_executable(protean
   protean/bench_command.cpp
   protean/bench_scaling_world.cpp
   protean/check_command.cpp
+  protean/claimed_keys.cpp
   protean/compare_command.cpp
   protean/job_pool.cpp
   protean/main.cpp

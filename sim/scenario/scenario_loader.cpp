@@ -139,6 +139,17 @@ Scenario read_scenario(YAML::Node root, const std::string& origin,
 
 }  // namespace
 
+std::string override_key_path(const std::string& option) {
+  const auto eq = option.find('=');
+  if (eq == std::string::npos) throw ScenarioError({"--set " + option, 0, 0}, "", "key.path=value", "no '='");
+  return parse_override_path("--set " + option, option.substr(0, eq)).normalized;
+}
+
+bool key_path_within(const std::string& inner, const std::string& outer) {
+  if (inner.size() < outer.size() || inner.compare(0, outer.size(), outer) != 0) return false;
+  return inner.size() == outer.size() || inner[outer.size()] == '.' || inner[outer.size()] == '[';
+}
+
 std::filesystem::path worlds_dir() { return std::filesystem::path(PROTEAN_WORLDS_DIR); }
 
 Scenario default_scenario() {

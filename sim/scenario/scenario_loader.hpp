@@ -22,6 +22,14 @@ Scenario load_scenario_text(std::string_view yaml, const std::string& origin,
                             const std::filesystem::path& base_dir,
                             std::span<const std::string> overrides = {});
 
+/// The key path an override sets, as errors name it ("obstacles[0].size_m" for
+/// "obstacles.0.size_m=[1, 1, 1]"). Throws ScenarioError when it has no key path.
+std::string override_key_path(const std::string& option);
+
+/// Whether key path `inner` is `outer` or a key inside it ("fto.t_s_range_s" in "fto",
+/// "obstacles[0].size_m" in "obstacles"): an override of either then touches the other.
+bool key_path_within(const std::string& inner, const std::string& outer);
+
 /// The resolved scenario as YAML (every key, defaults filled in, documented).
 std::string scenario_to_yaml(const Scenario& scenario);
 

@@ -125,6 +125,18 @@ SweepSpec load_sweep_file(const std::filesystem::path& file_in) {
     }
     spec.parameters.push_back(std::move(parameter));
   }
+  // A key both fixed and swept (or one inside the other): the parameter's values would
+  // replace the fixed value in every run, without a word.
+  for (const auto& parameter : spec.parameters) {
+    const std::string swept = override_key_path(parameter.key + "=0");
+    for (const auto& fixed : spec.fixed) {
+      const std::string key = override_key_path(fixed.yaml);
+      if (key_path_within(key, swept) || key_path_within(swept, key)) {
+        throw ScenarioError(fixed.where, "set." + key, "a key that is not also swept under parameters",
+                            "'" + key + "', swept as parameters." + parameter.key);
+      }
+    }
+  }
   // What the runs are made of, not where the files are: shards on other machines agree.
   std::string canonical = read_text(spec.scenario_file) + "\n--\nseeds " + std::to_string(spec.seeds) + "\n";
   for (const auto& f : spec.fixed) canonical += "set " + f.yaml + "\n";

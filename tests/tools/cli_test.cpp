@@ -767,6 +767,50 @@ TEST_CASE("bad robots, meshes, sweep files and --set values are refused with sta
   CHECK(cases >= 30);
 }
 
+TEST_CASE("a --set of a key the command sets itself is refused with status 2, naming what to use", "[cli]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "out";
+  const std::string world = "'" + kWorlds + "/paper_empty.yaml'";
+  struct Refusal {
+    std::string command;
+    std::string names;  // what the message must name
+  };
+  // table1 used to run these with its own values and exit 0: the cat map, t_s in [2, 20].
+  const std::vector<Refusal> refusals{
+      {"table1 --cases 1 --laps 1 --set fto.source=mt19937", "use --source"},
+      {"table1 --cases 1 --laps 1 --set fto.source=keyed", "use --source"},
+      {"table1 --cases 1 --laps 1 --set 'fto.t_s_range_s=[5, 6]'", "--cases"},
+      {"table1 --cases 1 --set 'fto={enabled: false}'", "table1 sets fto."},
+      {"table1 --cases 1 --set mission.laps=3", "use --laps"},
+      {"table1 --cases 1 --set 'fto.seed_xy=[0.1, 0.2]'", "--repeat"},
+      {"table1 --cases 1 --engine kinematic --set physics.engine=bullet", "use --engine"},
+      {"compare " + world + " --avoiders bug0,tangent_bug --set controller.avoider=bug2", "use --avoiders"},
+      {"run " + world + " --laps 2 --set mission.laps=3", "--laps"},
+      {"run " + world + " --no-render --set output.render=true", "--no-render"},
+      {"bench --set duration_s=3", "use --duration"},
+  };
+  for (const auto& refusal : refusals) {
+    const bool bench = refusal.command.rfind("bench", 0) == 0;
+    const auto result = run_protean(refusal.command + (bench ? "" : " --quiet") + " --out '" + out.string() + "'");
+    INFO(refusal.command << ": " << result.output);
+    CHECK(result.exit_status == 2);
+    CHECK_THAT(result.output, Catch::Contains("would be dropped") && Catch::Contains(refusal.names));
+    CHECK_FALSE(fs::exists(out));
+  }
+  // A sweep's runs draw nothing: a sweep that sets output.render is refused before any run.
+  const std::string sweep = dir.path() + "/render.yaml";
+  std::ofstream(sweep) << "version: 1\nscenario: " << kWorlds << "/paper_empty.yaml\nset: {output.render: true}\n"
+                       << "parameters:\n  ground.friction: [0.8]\n";
+  const auto swept = run_protean("sweep '" + sweep + "' --quiet --out '" + out.string() + "'");
+  CHECK(swept.exit_status == 2);
+  CHECK_THAT(swept.output, Catch::Contains("protean render"));
+  CHECK_FALSE(fs::exists(out));
+  // Keys the commands leave alone still pass.
+  const auto table = run_protean("table1 --cases 1 --laps 1 --engine kinematic --quiet --jobs 2 --set fto.hold_after_no_progress_s=5 --out '" +
+                                 out.string() + "'");
+  CHECK(table.exit_status == 0);
+}
+
 TEST_CASE("a full disk or an unwritable folder: a clear error, never a silent partial result", "[cli][faults]") {
   TempDir dir;
   // Not enough room for what the run would write: refused before it starts, nothing left.

@@ -23,6 +23,7 @@
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/protean/bench_options.hpp"
 #include "tools/protean/bench_scaling_world.hpp"
+#include "tools/protean/claimed_keys.hpp"
 #include "tools/protean/commands.hpp"
 
 namespace protean::tools {
@@ -316,6 +317,12 @@ void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
 }
 
 int bench_command(const BenchOptions& options) {
+  const std::vector<ClaimedKey> claimed{{"mission.laps", "the benchmarks run for a fixed time or lap count of their own"},
+                                        {"duration_s", "use --duration"},
+                                        {"output.frame_rate_hz", "the pipeline benchmark draws a frame every physics step"},
+                                        {"metrics.compare_with_fto_free", "the benchmarks time one run at a time"},
+                                        {"output.render", "the benchmarks choose when to draw"}};
+  if (!overrides_free_of("bench", options.overrides, claimed)) return kExitBadInput;
   try {
     const fs::path out_dir = options.out_dir.empty() ? fs::temp_directory_path() / ("protean-bench-" + std::to_string(getpid()))
                                                      : fs::path(options.out_dir);

@@ -15,6 +15,7 @@
 #include "controllers/core/plugin_registry.hpp"
 #include "sim/run/atomic_file.hpp"
 #include "sim/scenario/scenario_loader.hpp"
+#include "tools/protean/claimed_keys.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/plugin_options.hpp"
 #include "tools/protean/job_pool.hpp"
@@ -68,6 +69,8 @@ std::string csv_text(std::string text) {
 }
 
 int compare(const CompareOptions& options) {
+  const ClaimedKey avoider_key{"controller.avoider", "use --avoiders"};
+  if (!overrides_free_of("compare", options.overrides, {&avoider_key, 1})) return kExitBadInput;
   if (!load_plugins(options.plugins)) return kExitBadInput;
   const auto& registry = controllers::plugin_registry();
   for (const auto& avoider : options.avoiders) {

@@ -15,6 +15,7 @@
 #include "sim/run/run_scenario.hpp"
 #include "sim/scenario/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
+#include "tools/protean/claimed_keys.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/output_lock.hpp"
 #include "tools/protean/plugin_options.hpp"
@@ -124,6 +125,21 @@ void give_back(OutputFolder& folder) {
 }
 
 int run(const RunCommandOptions& options) {
+  // An option and a --set of the key it sets, both given: the option would win unseen.
+  std::vector<ClaimedKey> claimed;
+  const auto claim = [&](bool given, const char* key, const char* option) {
+    if (given) claimed.push_back({key, std::string("give either ") + option + " or the --set, not both"});
+  };
+  claim(options.duration_s >= 0.0, "duration_s", "--duration");
+  claim(options.laps >= 0, "mission.laps", "--laps");
+  claim(options.no_render, "output.render", "--no-render");
+  claim(options.frames, "output.frames", "--frames");
+  claim(options.video, "output.video", "--video");
+  claim(options.fps > 0, "output.frame_rate_hz", "--fps");
+  claim(options.frame_size_px.size() == 2, "output.frame_size_px", "--size");
+  claim(!options.camera.empty(), "output.frame_camera", "--camera");
+  claim(!options.laps_shown.empty(), "output.laps_shown", "--laps-shown");
+  if (!overrides_free_of("run's option", options.overrides, claimed)) return kExitBadInput;
   // --duration and --laps are overrides like any --set, so they are validated the same way.
   std::vector<std::string> overrides = options.overrides;
   if (options.duration_s >= 0.0) overrides.push_back("duration_s=" + sim::scenario::format_number(options.duration_s));

@@ -12,6 +12,7 @@
 #include "sim/run/atomic_file.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "sim/scenario/sweep_spec.hpp"
+#include "tools/protean/claimed_keys.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/job_pool.hpp"
 #include "tools/protean/output_lock.hpp"
@@ -65,6 +66,13 @@ int sweep_command(const SweepOptions& options) {
   std::vector<SweepRun> runs;
   try {
     spec = sim::scenario::load_sweep_file(options.sweep_file);
+    // The runs draw no images (--no-render): a sweep that sets output.render would be
+    // refused by every run.
+    std::vector<std::string> keys;
+    for (const auto& f : spec.fixed) keys.push_back(f.yaml);
+    for (const auto& p : spec.parameters) keys.push_back(p.key + "=" + p.values.front().yaml);
+    const ClaimedKey render{"output.render", "draw a run folder's images with protean render"};
+    if (!overrides_free_of("sweep", keys, {&render, 1})) return kExitBadInput;
     for (auto& run : sim::scenario::expand_sweep(spec)) {
       if (!sim::scenario::in_shard(run, shard_k, shard_n)) continue;
       // Every run is checked before any starts: a bad value costs a message, not a night.

@@ -23,6 +23,7 @@
 #include "sim/scenario/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "sim/scenario/sweep_spec.hpp"
+#include "tools/protean/claimed_keys.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/job_pool.hpp"
 #include "tools/protean/output_lock.hpp"
@@ -111,6 +112,19 @@ int table1(const Table1Options& options) {
       return kExitBadInput;
     }
   }
+  // What the table sets in its runs itself: a --set of it would be dropped.
+  std::vector<ClaimedKey> claimed{
+      {"mission.laps", "use --laps"},
+      {"fto.source", "use --source"},
+      {"controller.avoider", "use --avoider"},
+      {"fto.enabled", "the table runs an FTO-free row and its cases with FTOs"},
+      {"fto.t_s_range_s", "the cases set it (choose them with --cases; other timings: protean sweep)"},
+      {"fto.t_a_range_s", "the cases set it (choose them with --cases; other timings: protean sweep)"},
+      {options.source == "mt19937" ? "seed" : "fto.seed_xy", "--repeat sets it, one draw per repeat (other draws: protean sweep)"},
+      {"metrics.compare_with_fto_free", "the table runs its own FTO-free row"},
+      {"output.render", "the table draws its own images; draw a run folder with protean render"}};
+  if (!options.engine.empty()) claimed.push_back({"physics.engine", "use --engine"});
+  if (!overrides_free_of("table1", options.overrides, claimed)) return kExitBadInput;
   const std::string world_name = fs::path(options.world).stem().string();
   const fs::path out = options.out_dir.empty() ? fs::path("runs") / ("table1-" + world_name) : fs::path(options.out_dir);
   // Validate the world and every case's settings before starting anything.
