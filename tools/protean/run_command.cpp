@@ -6,6 +6,7 @@
 #include <optional>
 #include <unistd.h>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/frame_writer.hpp"
@@ -125,39 +126,34 @@ void give_back(OutputFolder& folder) {
 }
 
 int run(const RunCommandOptions& options) {
+  // The options that set a scenario key, as overrides like any --set (so they are
+  // validated the same way), each the option's name and "key=value" when given.
+  std::vector<std::pair<const char*, std::string>> set_by_option;
+  const auto option_sets = [&](bool given, const char* option, const char* key, const std::string& value) {
+    if (given) set_by_option.emplace_back(option, std::string(key) + "=" + value);
+  };
+  const auto list_of = [](const auto& values) {
+    std::string list;
+    for (const auto v : values) list += (list.empty() ? "" : ", ") + std::to_string(v);
+    return "[" + list + "]";
+  };
+  option_sets(options.duration_s >= 0.0, "--duration", "duration_s", sim::scenario::format_number(options.duration_s));
+  option_sets(options.laps >= 0, "--laps", "mission.laps", std::to_string(options.laps));
+  option_sets(options.no_render, "--no-render", "output.render", "false");
+  option_sets(options.frames, "--frames", "output.frames", "true");
+  option_sets(options.video, "--video", "output.video", "true");
+  option_sets(options.fps > 0, "--fps", "output.frame_rate_hz", std::to_string(options.fps));
+  option_sets(options.frame_size_px.size() == 2, "--size", "output.frame_size_px", list_of(options.frame_size_px));
+  option_sets(!options.camera.empty(), "--camera", "output.frame_camera", options.camera);
+  option_sets(!options.laps_shown.empty(), "--laps-shown", "output.laps_shown", list_of(options.laps_shown));
   // An option and a --set of the key it sets, both given: the option would win unseen.
   std::vector<ClaimedKey> claimed;
-  const auto claim = [&](bool given, const char* key, const char* option) {
-    if (given) claimed.push_back({key, std::string("give either ") + option + " or the --set, not both"});
-  };
-  claim(options.duration_s >= 0.0, "duration_s", "--duration");
-  claim(options.laps >= 0, "mission.laps", "--laps");
-  claim(options.no_render, "output.render", "--no-render");
-  claim(options.frames, "output.frames", "--frames");
-  claim(options.video, "output.video", "--video");
-  claim(options.fps > 0, "output.frame_rate_hz", "--fps");
-  claim(options.frame_size_px.size() == 2, "output.frame_size_px", "--size");
-  claim(!options.camera.empty(), "output.frame_camera", "--camera");
-  claim(!options.laps_shown.empty(), "output.laps_shown", "--laps-shown");
-  if (!overrides_free_of("run's option", options.overrides, claimed)) return kExitBadInput;
-  // --duration and --laps are overrides like any --set, so they are validated the same way.
   std::vector<std::string> overrides = options.overrides;
-  if (options.duration_s >= 0.0) overrides.push_back("duration_s=" + sim::scenario::format_number(options.duration_s));
-  if (options.laps >= 0) overrides.push_back("mission.laps=" + std::to_string(options.laps));
-  if (options.no_render) overrides.push_back("output.render=false");
-  if (options.frames) overrides.push_back("output.frames=true");
-  if (options.video) overrides.push_back("output.video=true");
-  if (options.fps > 0) overrides.push_back("output.frame_rate_hz=" + std::to_string(options.fps));
-  if (options.frame_size_px.size() == 2) {
-    overrides.push_back("output.frame_size_px=[" + std::to_string(options.frame_size_px[0]) + ", " +
-                        std::to_string(options.frame_size_px[1]) + "]");
+  for (const auto& [option, set] : set_by_option) {
+    claimed.push_back({sim::scenario::override_key_path(set), std::string("give either ") + option + " or the --set, not both"});
+    overrides.push_back(set);
   }
-  if (!options.camera.empty()) overrides.push_back("output.frame_camera=" + options.camera);
-  if (!options.laps_shown.empty()) {
-    std::string list;
-    for (const auto lap : options.laps_shown) list += (list.empty() ? "" : ", ") + std::to_string(lap);
-    overrides.push_back("output.laps_shown=[" + list + "]");
-  }
+  if (!overrides_free_of("run's option", options.overrides, claimed)) return kExitBadInput;
 
   if (!load_plugins(options.plugins)) return kExitBadInput;
   sim::Scenario scenario;
