@@ -19,13 +19,18 @@ protean_target_defaults(protean_scenario)
 add_library(protean_sim
   metrics/adversary.cpp
   metrics/adversary_observer.cpp
+  metrics/ambusher.cpp
   metrics/command_tracker.cpp
   metrics/cross_section.cpp
   metrics/fto_intervals.cpp
+  metrics/filter_sniper.cpp
+  metrics/filter_snipers.cpp
   metrics/fto_response.cpp
   metrics/run_metrics.cpp
   metrics/slip_statistics.cpp
   metrics/statistics.cpp
+  metrics/tracking_filter.cpp
+  metrics/visit_schedule.cpp
   robot/collision_shape.cpp
   robot/diff_drive_robot.cpp
   robot/link_friction.cpp

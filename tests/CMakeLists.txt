@@ -51,6 +51,9 @@ protean_add_test_binary(protean_sim_tests
   sim/range_sensor_test.cpp
   sim/rigid_body_robot_test.cpp
   sim/slip_test.cpp
+  sim/tracking_filter_test.cpp
+  sim/ambusher_test.cpp
+  sim/visit_schedule_test.cpp
   sim/robot_description_test.cpp
   sim/scenery_test.cpp
   sim/shipped_robots_test.cpp

@@ -120,6 +120,38 @@ RunMetrics compute_run_metrics(const Scenario& scenario, const RunRecord& record
     m.straight_p90_s = a.straight_quantile_s(0.9);
     m.straight_mean_s = a.straight_mean_s();
   }
+  if (record.filter_snipers) {
+    for (const auto model : kFilterModels) {
+      const FilterSniper& s = record.filter_snipers->sniper(model);
+      FilterSniperMetrics f;
+      f.model = model;
+      f.firing_fraction = s.firing_fraction();
+      for (std::size_t l = 0; l < scenario.metrics.lead_times_s.size(); ++l) {
+        f.median_m.push_back(s.error_quantile(l, 0.5));
+        f.p90_m.push_back(s.error_quantile(l, 0.9));
+      }
+      if (const auto tuned = record.filter_snipers->tuned(model)) {
+        f.tuned_multiplier = tuned->multiplier;
+        f.tuned_firing_fraction = tuned->second_part_firing;
+      }
+      m.filter_snipers.push_back(std::move(f));
+    }
+  }
+  if (record.ambusher) {
+    std::vector<double> lap_start_s;
+    for (const auto& lap : record.laps) lap_start_s.push_back(lap.start_s);
+    m.ambush = ambush_report(*record.ambusher, lap_start_s);
+  }
+  m.idleness = record.visits.idleness();
+  if (!m.idleness.empty()) {
+    double sum = 0.0;
+    for (const auto& w : m.idleness) {
+      sum += w.mean_s;
+      m.idleness_worst_s = std::max(m.idleness_worst_s.value_or(0.0), w.worst_s);
+    }
+    m.idleness_mean_s = sum / static_cast<double>(m.idleness.size());
+  }
+  m.visit_order_entropy_bits = record.visits.order_entropy_bits();
   m.slip_mean = record.slip.mean();
   m.slip_p95 = record.slip.quantile(0.95);
   m.slip_above_threshold_fraction = record.slip.fraction_above();
@@ -170,6 +202,48 @@ nlohmann::ordered_json to_json(const RunMetrics& m) {
   j["prediction_errors"] = leads;
   j["firing_fraction_cv"] = value(m.firing_fraction_cv);
   j["firing_fraction_ctr"] = value(m.firing_fraction_ctr);
+  for (const auto& f : m.filter_snipers) {
+    const std::string name(to_string(f.model));
+    j["firing_fraction_" + name] = value(f.firing_fraction);
+    j["firing_fraction_" + name + "_tuned"] = value(f.tuned_firing_fraction);
+    j["process_noise_multiplier_" + name + "_tuned"] = value(f.tuned_multiplier);
+  }
+  if (!m.filter_snipers.empty()) {
+    nlohmann::ordered_json filter_leads = nlohmann::ordered_json::array();
+    for (std::size_t l = 0; l < m.lead_errors.size(); ++l) {
+      nlohmann::ordered_json lead{{"lead_s", m.lead_errors[l].lead_s}};
+      for (const auto& f : m.filter_snipers) {
+        const std::string name(to_string(f.model));
+        lead[name + "_median_m"] = value(f.median_m[l]);
+        lead[name + "_p90_m"] = value(f.p90_m[l]);
+      }
+      filter_leads.push_back(lead);
+    }
+    j["filter_prediction_errors"] = filter_leads;
+  }
+  j["ambush_sections"] = m.ambush.sections;
+  for (const auto& [name, score] : {std::pair{"in_sample", &m.ambush.in_sample}, std::pair{"out_of_sample", &m.ambush.out_of_sample}}) {
+    const std::string suffix = name;
+    j["ambush_hit_weakest_" + suffix] = *score ? nlohmann::ordered_json((*score)->weakest_hit) : nlohmann::ordered_json();
+    j["ambush_hit_median_" + suffix] = *score ? nlohmann::ordered_json((*score)->median_hit) : nlohmann::ordered_json();
+    if (*score) {
+      const auto& w = (*score)->weakest;
+      j["ambush_weakest_section_" + suffix] = {
+          {"side", w.side}, {"along_m", w.along_m}, {"x_m", w.point_m.x()}, {"y_m", w.point_m.y()}};
+    }
+  }
+  j["ambush_arrival_sd_median_s"] = value(m.ambush.arrival_sd_median_s);
+  j["ambush_interval_sd_median_s"] = value(m.ambush.interval_sd_median_s);
+  j["ambush_weakest_arrival_sd_s"] = value(m.ambush.weakest_arrival_sd_s);
+  j["ambush_weakest_interval_sd_s"] = value(m.ambush.weakest_interval_sd_s);
+  j["idleness_mean_s"] = value(m.idleness_mean_s);
+  j["idleness_worst_s"] = value(m.idleness_worst_s);
+  nlohmann::ordered_json idleness = nlohmann::ordered_json::array();
+  for (const auto& w : m.idleness) {
+    idleness.push_back({{"waypoint", w.waypoint}, {"intervals", w.intervals}, {"mean_s", w.mean_s}, {"worst_s", w.worst_s}});
+  }
+  j["idleness"] = idleness;
+  j["visit_order_entropy_bits"] = value(m.visit_order_entropy_bits);
   j["straight_segments"] = m.straight_segments;
   j["straight_time_fraction"] = value(m.straight_time_fraction);
   j["straight_median_s"] = value(m.straight_median_s);

@@ -9,8 +9,11 @@
 #include "controllers/fto/fto_filter.hpp"
 #include "controllers/mission/patrol_mission.hpp"
 #include "sim/metrics/adversary_observer.hpp"
+#include "sim/metrics/ambusher.hpp"
+#include "sim/metrics/filter_snipers.hpp"
 #include "sim/metrics/fto_response.hpp"
 #include "sim/metrics/slip_statistics.hpp"
+#include "sim/metrics/visit_schedule.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace protean::sim::metrics {
@@ -19,6 +22,13 @@ namespace protean::sim::metrics {
 struct RunRecord {
   /// The adversary watching the chassis at the sensing rate (constant memory).
   std::optional<AdversaryObserver> adversary;
+  /// The tracking-filter snipers, on the same samples; the run starts their second part
+  /// when half its laps are done (half its duration for a run without a lap target).
+  std::optional<FilterSnipers> filter_snipers;
+  /// The ambusher who learns where the laps pass (at the control rate).
+  std::optional<Ambusher> ambusher;
+  /// Every waypoint reached, for idleness and the order's entropy.
+  VisitSchedule visits;
   /// Distance driven so far (at the sensing rate), marked whenever a waypoint is reached:
   /// (time, distance) pairs, from which each lap's path length follows.
   std::vector<std::pair<double, double>> path_marks{{0.0, 0.0}};
@@ -45,6 +55,15 @@ struct LeadErrors {
   std::optional<double> cv_median_m, cv_p90_m, ctr_median_m, ctr_p90_m;
 };
 
+/// A tracking-filter sniper's figures.
+struct FilterSniperMetrics {
+  FilterModel model = FilterModel::kalman_cv;
+  std::optional<double> firing_fraction;          ///< with the default noises, the whole run
+  std::vector<std::optional<double>> median_m, p90_m;  ///< prediction errors per lead
+  std::optional<double> tuned_multiplier;         ///< self-tuned: the process-noise multiplier chosen on the first part
+  std::optional<double> tuned_firing_fraction;    ///< ...and its firing over the second part
+};
+
 struct RunMetrics {
   std::optional<double> mtbfto_eq6_s;       ///< from the source's ranges: empty without FTOs or for scripted ones
   std::optional<double> mtbfto_expected_s;
@@ -67,6 +86,12 @@ struct RunMetrics {
   std::vector<LeadErrors> lead_errors;
   std::optional<double> firing_fraction_cv;
   std::optional<double> firing_fraction_ctr;
+  std::vector<FilterSniperMetrics> filter_snipers;
+  AmbushReport ambush;
+  std::vector<VisitSchedule::Idleness> idleness;  ///< per waypoint
+  std::optional<double> idleness_mean_s;           ///< mean over the waypoints of their mean idleness
+  std::optional<double> idleness_worst_s;          ///< the longest time any waypoint waited
+  std::optional<double> visit_order_entropy_bits;
   std::int64_t straight_segments = 0;      ///< straight runs of 0.5 s or more
   std::optional<double> straight_time_fraction;  ///< share of the run in straight runs >= aim_s
   std::optional<double> straight_median_s, straight_p90_s, straight_mean_s;

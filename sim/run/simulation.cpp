@@ -153,6 +153,12 @@ struct Simulation::Loop {
         slip_threshold(sim.scenario_.metrics.slip_threshold),
         profile(options.profile) {
     sim.record_.adversary.emplace(metrics::adversary_settings(sim.scenario_));
+    sim.record_.filter_snipers.emplace(metrics::adversary_settings(sim.scenario_), sim.scenario_.metrics.observer_noise_m,
+                                       static_cast<std::uint64_t>(sim.scenario_.seed));
+    sim.record_.ambusher.emplace(metrics::AmbushSettings{sim.scenario_.mission.waypoints_m,
+                                                         sim.scenario_.metrics.ambush_spacing_m,
+                                                         sim.scenario_.metrics.ambush_corner_margin_m,
+                                                         sim.scenario_.metrics.hit_radius_m});
     result.status = RunStatus::completed;
   }
 
@@ -196,6 +202,7 @@ struct Simulation::Loop {
   controllers::DriveCommand command;
   RunResult result;
   bool touching_obstacle = false;
+  bool second_part_started = false;  ///< the filter snipers' second part has begun
   bool avoiding = false;  ///< the avoider was going round an obstacle at the last control tick
   bool fto_was_active = false;  ///< an FTO was active at the last control tick
   // When an FTO was last active, and the avoider's last finding of an unreachable goal.
@@ -233,6 +240,14 @@ bool Simulation::Loop::tick() {
     engine.sense(scan);
     lap(&StepProfile::sense_s);
     record.adversary->observe(pose.position_m());
+    record.filter_snipers->observe(pose.position_m());
+    // The run's second part, for the snipers that tune themselves on the first: from half
+    // the laps wanted (half the duration without a lap target; none for a single lap).
+    if (!second_part_started &&
+        (laps_wanted >= 2 ? 2 * mission.laps_completed() >= laps_wanted : laps_wanted == 0 && 2.0 * t_s >= duration_s)) {
+      record.filter_snipers->start_second_part();
+      second_part_started = true;
+    }
     if (last_sensed_m) driven_m += (pose.position_m() - *last_sensed_m).norm();
     last_sensed_m = pose.position_m();
     for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
@@ -244,7 +259,10 @@ bool Simulation::Loop::tick() {
     tracker.advance(pose, command, k == 0 ? 0.0 : control_dt_s);  // the command in force since the last tick
     sim.cross_section_.observe(pose.position_m());
     const std::int64_t laps_before = mission.laps_completed();
+    record.ambusher->observe(pose.position_m(), t_s, mission.goal_index(), laps_before + 1);
+    const std::size_t goal_before = mission.goal_index();
     if (mission.update(pose.position_m(), t_s)) {
+      record.visits.visit(goal_before, t_s);
       sim.avoider_->reset_goal();
       record.path_marks.emplace_back(t_s, driven_m);
     }

@@ -17,6 +17,9 @@ struct MetricsConfig {
   std::vector<double> lead_times_s{1.0, 2.0, 4.0};  ///< adversary prediction horizons (s)
   double aim_s = 2.0;                          ///< sniper's aim time (s)
   double hit_radius_m = 0.3;                   ///< sniper's hit radius (m)
+  double ambush_spacing_m = 0.5;               ///< the learning ambusher's cross-sections along each side (m)
+  double ambush_corner_margin_m = 1.0;         ///< ...from this far after a side's start to this far before its end (m)
+  double observer_noise_m = 0.0;               ///< the tracking-filter snipers' measurement noise, per coordinate (m)
   double heading_change_threshold_deg = 10.0;  ///< a turn above this ends a straight segment
   bool compare_with_fto_free = true;           ///< also run without FTOs (baseline/) for overheads
 };

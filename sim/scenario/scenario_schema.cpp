@@ -332,6 +332,12 @@ void describe_metrics(FieldVisitor& v, MetricsConfig& m) {
   v.numbers("lead_times_s", m.lead_times_s, 1, 32, positive(), "adversary prediction horizons (s)");
   v.number("aim_s", m.aim_s, positive(), "sniper's aim time (s)");
   v.number("hit_radius_m", m.hit_radius_m, positive(), "sniper's hit radius (m)");
+  v.number("ambush_spacing_m", m.ambush_spacing_m, positive(),
+           "the learning ambusher's cross-sections: one every this far along each side of the contour (m)");
+  v.number("ambush_corner_margin_m", m.ambush_corner_margin_m, non_negative(),
+           "the ambusher's sections start this far after a side's first waypoint and end this far before its next (m)");
+  v.number("observer_noise_m", m.observer_noise_m, non_negative(),
+           "standard deviation of each coordinate the tracking-filter snipers measure (m)");
   v.number("heading_change_threshold_deg", m.heading_change_threshold_deg, {0.0, 180.0, true, false},
            "a heading change above this ends a straight segment (deg)");
   v.boolean("compare_with_fto_free", m.compare_with_fto_free,

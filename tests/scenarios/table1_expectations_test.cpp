@@ -210,3 +210,24 @@ TEST_CASE("Table 1's cases 1 and 8 on the kinematic engine: five seeds agree wit
     }
   }
 }
+
+TEST_CASE("on the FTO-free run the tracking filters fire at least as often as the CV sniper with the same view",
+          "[scenario][expectations][filter]") {
+  // Both see the exact chassis position (metrics.observer_noise_m defaults to 0): a filter
+  // that estimates velocity over all it has seen must not do worse than differencing the
+  // last 0.25 s. The constant-acceleration filter is left out: on this contour its
+  // acceleration estimate after each corner carries into its 2 s forecasts, and it fires
+  // less (0.955 against 0.975, docs/metrics.md).
+  const auto run = test::run_simulation(
+      test::world_file("paper_empty.yaml", with(kQuiet, {"mission.laps=10", "fto.enabled=false"})));
+  REQUIRE(run.result.status == sim::RunStatus::completed);
+  const auto& m = run.summary.at("metrics");
+  const double cv = m.at("firing_fraction_cv").get<double>();
+  for (const std::string model : {"kalman_cv", "ekf_ct", "imm"}) {
+    for (const std::string suffix : {"", "_tuned"}) {
+      const double filter = m.at("firing_fraction_" + model + suffix).get<double>();
+      INFO(model << suffix << ": " << filter << ", CV sniper " << cv);
+      CHECK(filter >= cv);
+    }
+  }
+}

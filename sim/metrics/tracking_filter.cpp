@@ -1,0 +1,408 @@
+#include "sim/metrics/tracking_filter.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace protean::sim::metrics {
+
+namespace {
+
+constexpr double kTinyTurnRadps = 1e-9;  ///< below this an arc is a straight line
+constexpr double kInitialTurnRateSd = 1.0;  ///< IMM: the turn rate's standard deviation at the start (rad/s)
+
+double variance_of(const FilterNoise& noise) { return std::max(noise.measurement_m * noise.measurement_m, 1e-12); }
+
+/// The continuous white-noise acceleration model's Q for one axis pair, PSD q (BLK 6.2.2):
+/// q [[T^3/3, T^2/2], [T^2/2, T]] on (position, velocity).
+Eigen::Matrix2d cv_q_block(double q, double t) {
+  Eigen::Matrix2d block;
+  block << t * t * t / 3.0, t * t / 2.0, t * t / 2.0, t;
+  return q * block;
+}
+
+/// The two-point start (BLK 5.5.3) for one coordinate: position z1, velocity (z1 - z0)/T.
+Eigen::Matrix2d two_point_covariance(double r, double t) {
+  Eigen::Matrix2d block;
+  block << r, r / t, r / t, 2.0 * r / (t * t);
+  return block;
+}
+
+/// A Kalman update with the position measured (P - K S K', kept symmetric). Returns the
+/// innovation's log-likelihood.
+template <int N>
+double update_position(Eigen::Matrix<double, N, 1>& x, Eigen::Matrix<double, N, N>& P, const Eigen::Vector2d& z,
+                       double r) {
+  const Eigen::Vector2d nu = z - x.template head<2>();
+  const Eigen::Matrix2d S = P.template topLeftCorner<2, 2>() + r * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d S_inv = S.inverse();
+  const Eigen::Matrix<double, N, 2> K = P.template leftCols<2>() * S_inv;
+  x += K * nu;
+  P -= K * S * K.transpose();
+  P = 0.5 * (P + P.transpose()).eval();
+  return -0.5 * nu.dot(S_inv * nu) - std::log(2.0 * std::numbers::pi) - 0.5 * std::log(S.determinant());
+}
+
+using State5 = Eigen::Matrix<double, 5, 1>;  // [x, y, vx, vy, omega]
+using Covariance5 = Eigen::Matrix<double, 5, 5>;
+
+/// Q on [x, y, vx, vy, omega]: white-noise acceleration of PSD `q_v` on each axis, and a
+/// turn rate drifting with PSD `q_w`.
+Covariance5 turn_state_q(double q_v, double q_w, double t) {
+  Covariance5 Q = Covariance5::Zero();
+  const Eigen::Matrix2d q = cv_q_block(q_v, t);
+  for (int axis = 0; axis < 2; ++axis) {
+    Q(axis, axis) = q(0, 0);
+    Q(axis, axis + 2) = Q(axis + 2, axis) = q(0, 1);
+    Q(axis + 2, axis + 2) = q(1, 1);
+  }
+  Q(4, 4) = q_w * t;
+  return Q;
+}
+
+/// The two-point start on [x, y, vx, vy, omega]: the turn rate 0, with a standard
+/// deviation of kInitialTurnRateSd.
+void turn_state_start(const Eigen::Vector2d& z0, const Eigen::Vector2d& z1, double r, double t, State5& x,
+                      Covariance5& P) {
+  x << z1, (z1 - z0) / t, 0.0;
+  P.setZero();
+  const Eigen::Matrix2d c = two_point_covariance(r, t);
+  for (int axis = 0; axis < 2; ++axis) {
+    P(axis, axis) = c(0, 0);
+    P(axis, axis + 2) = P(axis + 2, axis) = c(0, 1);
+    P(axis + 2, axis + 2) = c(1, 1);
+  }
+  P(4, 4) = kInitialTurnRateSd * kInitialTurnRateSd;
+}
+
+/// The coordinated turn over `t_s` (BLK 11.7.1), and its Jacobian.
+State5 turn_step(const State5& s, double t, Covariance5* jacobian) {
+  const double w = s(4);
+  const double vx = s(2), vy = s(3);
+  double a, b, da, db;  // sin(wT)/w, (1 - cos(wT))/w, and their derivatives in w
+  const double sn = std::sin(w * t), cs = std::cos(w * t);
+  if (std::abs(w) < kTinyTurnRadps) {
+    a = t;
+    b = 0.5 * w * t * t;
+    da = -w * t * t * t / 3.0;
+    db = 0.5 * t * t;
+  } else {
+    a = sn / w;
+    b = (1.0 - cs) / w;
+    da = (t * cs * w - sn) / (w * w);
+    db = (t * sn * w - (1.0 - cs)) / (w * w);
+  }
+  State5 next;
+  next << s(0) + a * vx - b * vy, s(1) + b * vx + a * vy, cs * vx - sn * vy, sn * vx + cs * vy, w;
+  if (jacobian) {
+    Covariance5& F = *jacobian;
+    F.setZero();
+    F(0, 0) = 1.0;
+    F(0, 2) = a;
+    F(0, 3) = -b;
+    F(0, 4) = da * vx - db * vy;
+    F(1, 1) = 1.0;
+    F(1, 2) = b;
+    F(1, 3) = a;
+    F(1, 4) = db * vx + da * vy;
+    F(2, 2) = cs;
+    F(2, 3) = -sn;
+    F(2, 4) = -t * sn * vx - t * cs * vy;
+    F(3, 2) = sn;
+    F(3, 3) = cs;
+    F(3, 4) = t * cs * vx - t * sn * vy;
+    F(4, 4) = 1.0;
+  }
+  return next;
+}
+
+}  // namespace
+
+std::string_view to_string(FilterModel model) {
+  switch (model) {
+    case FilterModel::kalman_cv: return "kalman_cv";
+    case FilterModel::kalman_ca: return "kalman_ca";
+    case FilterModel::ekf_ct: return "ekf_ct";
+    case FilterModel::imm: return "imm";
+  }
+  return "?";
+}
+
+Eigen::Vector2d Motion::at(double t_s) const {
+  if (turn && std::abs(omega_radps) >= kTinyTurnRadps) {
+    const double sn = std::sin(omega_radps * t_s), cs = std::cos(omega_radps * t_s);
+    return p_m + Eigen::Vector2d(sn * v_mps.x() - (1.0 - cs) * v_mps.y(), (1.0 - cs) * v_mps.x() + sn * v_mps.y()) /
+                     omega_radps;
+  }
+  return p_m + v_mps * t_s + 0.5 * a_mps2 * t_s * t_s;
+}
+
+MotionSteps::MotionSteps(const Motion& motion, double dt_s)
+    : motion_(&motion), dt_s_(dt_s), p_(motion.p_m), v_(motion.v_mps) {
+  const double w = motion.omega_radps;
+  arc_ = motion.turn && std::abs(w) >= kTinyTurnRadps;
+  if (!arc_) return;
+  sn_ = std::sin(w * dt_s);
+  cs_ = std::cos(w * dt_s);
+  a_ = sn_ / w;
+  b_ = (1.0 - cs_) / w;
+}
+
+Eigen::Vector2d MotionSteps::next() {
+  ++j_;
+  if (!arc_) {
+    const double t = j_ * dt_s_;
+    return motion_->p_m + motion_->v_mps * t + 0.5 * motion_->a_mps2 * t * t;
+  }
+  // Each step's chord: (sin(w dt) v + (1 - cos(w dt)) v_left) / w, the velocity turned by
+  // w dt after it.
+  p_ += Eigen::Vector2d(a_ * v_.x() - b_ * v_.y(), b_ * v_.x() + a_ * v_.y());
+  v_ = Eigen::Vector2d(cs_ * v_.x() - sn_ * v_.y(), sn_ * v_.x() + cs_ * v_.y());
+  return p_;
+}
+
+ForecastSteps::ForecastSteps(const Forecast& forecast, double dt_s)
+    : forecast_(&forecast), steps_{MotionSteps(forecast.motion[0], dt_s), MotionSteps(forecast.motion[1], dt_s)} {}
+
+Eigen::Vector2d ForecastSteps::next() {
+  Eigen::Vector2d p = forecast_->weight[0] * steps_[0].next();
+  if (forecast_->models > 1) p += forecast_->weight[1] * steps_[1].next();
+  return p;
+}
+
+Eigen::Vector2d Forecast::at(double t_s) const {
+  Eigen::Vector2d p = weight[0] * motion[0].at(t_s);
+  for (int m = 1; m < models; ++m) p += weight[static_cast<std::size_t>(m)] * motion[static_cast<std::size_t>(m)].at(t_s);
+  return p;
+}
+
+KalmanCv::KalmanCv(const FilterNoise& noise) : noise_(noise) {
+  const double t = noise.dt_s;
+  F_.setIdentity();
+  F_.topRightCorner<2, 2>() = t * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d q = cv_q_block(noise.cv_q, t);
+  Q_.setZero();
+  for (int axis = 0; axis < 2; ++axis) {
+    Q_(axis, axis) = q(0, 0);
+    Q_(axis, axis + 2) = Q_(axis + 2, axis) = q(0, 1);
+    Q_(axis + 2, axis + 2) = q(1, 1);
+  }
+  x_.setZero();
+  P_.setZero();
+}
+
+void KalmanCv::update(const Eigen::Vector2d& z_m) {
+  const double r = variance_of(noise_);
+  const double t = noise_.dt_s;
+  if (seen_ < 2) {
+    if (seen_ == 0) {
+      first_ = z_m;
+    } else {
+      x_ << z_m, (z_m - first_) / t;
+      const Eigen::Matrix2d c = two_point_covariance(r, t);
+      P_.setZero();
+      for (int axis = 0; axis < 2; ++axis) {
+        P_(axis, axis) = c(0, 0);
+        P_(axis, axis + 2) = P_(axis + 2, axis) = c(0, 1);
+        P_(axis + 2, axis + 2) = c(1, 1);
+      }
+    }
+    ++seen_;
+    return;
+  }
+  x_ = F_ * x_;
+  P_ = F_ * P_ * F_.transpose() + Q_;
+  update_position(x_, P_, z_m, r);
+}
+
+Forecast KalmanCv::forecast() const {
+  Forecast f;
+  f.motion[0].p_m = x_.head<2>();
+  f.motion[0].v_mps = x_.tail<2>();
+  return f;
+}
+
+KalmanCa::KalmanCa(const FilterNoise& noise) : noise_(noise) {
+  const double t = noise.dt_s;
+  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+  F_.setIdentity();
+  F_.block<2, 2>(0, 2) = t * I;
+  F_.block<2, 2>(0, 4) = 0.5 * t * t * I;
+  F_.block<2, 2>(2, 4) = t * I;
+  // The continuous Wiener-process acceleration model (BLK 6.2.3).
+  Eigen::Matrix3d q;
+  q << std::pow(t, 5) / 20.0, std::pow(t, 4) / 8.0, std::pow(t, 3) / 6.0,  //
+      std::pow(t, 4) / 8.0, std::pow(t, 3) / 3.0, t * t / 2.0,            //
+      std::pow(t, 3) / 6.0, t * t / 2.0, t;
+  Q_.setZero();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) Q_.block<2, 2>(2 * i, 2 * j) = noise.ca_q * q(i, j) * I;
+  }
+  x_.setZero();
+  P_.setZero();
+}
+
+void KalmanCa::update(const Eigen::Vector2d& z_m) {
+  const double r = variance_of(noise_);
+  const double t = noise_.dt_s;
+  if (seen_ < 3) {
+    if (seen_ < 2) {
+      earlier_[static_cast<std::size_t>(seen_)] = z_m;
+    } else {
+      // Three points: v = (z0 - 4 z1 + 3 z2) / 2T, a = (z0 - 2 z1 + z2) / T^2, and their
+      // covariances from the measurements' (each coefficient vector times R).
+      const Eigen::Vector2d& z0 = earlier_[0];
+      const Eigen::Vector2d& z1 = earlier_[1];
+      x_ << z_m, (z0 - 4.0 * z1 + 3.0 * z_m) / (2.0 * t), (z0 - 2.0 * z1 + z_m) / (t * t);
+      const Eigen::Vector3d cp(0.0, 0.0, 1.0), cv(1.0 / (2 * t), -4.0 / (2 * t), 3.0 / (2 * t)),
+          ca(1.0 / (t * t), -2.0 / (t * t), 1.0 / (t * t));
+      const Eigen::Vector3d c[3] = {cp, cv, ca};
+      P_.setZero();
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) P_.block<2, 2>(2 * i, 2 * j) = r * c[i].dot(c[j]) * Eigen::Matrix2d::Identity();
+      }
+    }
+    ++seen_;
+    return;
+  }
+  x_ = F_ * x_;
+  P_ = F_ * P_ * F_.transpose() + Q_;
+  update_position(x_, P_, z_m, r);
+}
+
+Forecast KalmanCa::forecast() const {
+  Forecast f;
+  f.motion[0].p_m = x_.head<2>();
+  f.motion[0].v_mps = x_.segment<2>(2);
+  f.motion[0].a_mps2 = x_.tail<2>();
+  return f;
+}
+
+EkfCt::EkfCt(const FilterNoise& noise) : noise_(noise) {
+  x_.setZero();
+  P_.setZero();
+}
+
+void EkfCt::update(const Eigen::Vector2d& z_m) {
+  const double r = variance_of(noise_);
+  const double t = noise_.dt_s;
+  if (seen_ < 2) {
+    if (seen_ == 0) first_ = z_m;
+    if (seen_ == 1) turn_state_start(first_, z_m, r, t, x_, P_);
+    ++seen_;
+    return;
+  }
+  Covariance F;
+  x_ = turn_step(x_, t, &F);
+  P_ = F * P_ * F.transpose() + turn_state_q(noise_.ct_q, noise_.turn_rate_q, t);
+  update_position(x_, P_, z_m, r);
+}
+
+Forecast EkfCt::forecast() const {
+  Forecast f;
+  f.motion[0].p_m = x_.head<2>();
+  f.motion[0].v_mps = x_.segment<2>(2);
+  f.motion[0].omega_radps = x_(4);
+  f.motion[0].turn = true;
+  return f;
+}
+
+ImmCvCt::ImmCvCt(const FilterNoise& noise) : noise_(noise) {
+  stay_ = std::clamp(1.0 - noise.dt_s / noise.imm_sojourn_s, 0.0, 1.0);
+  for (auto& x : x_) x.setZero();
+  for (auto& P : P_) P.setZero();
+}
+
+void ImmCvCt::update(const Eigen::Vector2d& z_m) {
+  const double r = variance_of(noise_);
+  const double t = noise_.dt_s;
+  if (seen_ < 2) {
+    if (seen_ == 0) {
+      first_ = z_m;
+    } else {
+      State x;
+      Covariance P;
+      turn_state_start(first_, z_m, r, t, x, P);
+      x_ = {x, x};
+      P_ = {P, P};
+    }
+    ++seen_;
+    return;
+  }
+  // Mixing (the models' estimates blended by the chance of having come from each).
+  const double pi[2][2] = {{stay_, 1.0 - stay_}, {1.0 - stay_, stay_}};
+  std::array<double, 2> c{};
+  for (int j = 0; j < 2; ++j) c[j] = pi[0][j] * mu_[0] + pi[1][j] * mu_[1];
+  std::array<State, 2> x0;
+  std::array<Covariance, 2> P0;
+  for (int j = 0; j < 2; ++j) {
+    const double w0 = c[j] > 0.0 ? pi[0][j] * mu_[0] / c[j] : 0.5;
+    const double w1 = 1.0 - w0;
+    x0[j] = w0 * x_[0] + w1 * x_[1];
+    const State d0 = x_[0] - x0[j], d1 = x_[1] - x0[j];
+    P0[j] = w0 * (P_[0] + d0 * d0.transpose()) + w1 * (P_[1] + d1 * d1.transpose());
+  }
+  // Each model's filter from its mixed start.
+  std::array<double, 2> log_likelihood{};
+  for (int j = 0; j < 2; ++j) {
+    const Covariance Q = turn_state_q(j == 0 ? noise_.imm_cv_q : noise_.ct_q, noise_.turn_rate_q, t);
+    Covariance F;
+    State x;
+    if (j == 0) {
+      F.setIdentity();
+      F(0, 2) = F(1, 3) = t;
+      x = F * x0[j];
+    } else {
+      x = turn_step(x0[j], t, &F);
+    }
+    Covariance P = F * P0[j] * F.transpose() + Q;
+    log_likelihood[j] = update_position(x, P, z_m, r);
+    x_[j] = x;
+    P_[j] = P;
+  }
+  // The models' probabilities, from their likelihoods (in logs: a model far off would
+  // underflow).
+  const double top = std::max(log_likelihood[0], log_likelihood[1]);
+  double total = 0.0;
+  for (int j = 0; j < 2; ++j) {
+    mu_[j] = c[j] * std::exp(log_likelihood[j] - top);
+    total += mu_[j];
+  }
+  for (auto& m : mu_) m = total > 0.0 ? m / total : 0.5;
+}
+
+Forecast ImmCvCt::forecast() const {
+  Forecast f;
+  f.models = 2;
+  for (int j = 0; j < 2; ++j) {
+    Motion& m = f.motion[static_cast<std::size_t>(j)];
+    m.p_m = x_[j].head<2>();
+    m.v_mps = x_[j].segment<2>(2);
+    m.turn = j == 1;
+    m.omega_radps = j == 1 ? x_[j](4) : 0.0;
+    f.weight[static_cast<std::size_t>(j)] = mu_[j];
+  }
+  return f;
+}
+
+TrackingFilter::TrackingFilter(FilterModel model, const FilterNoise& noise)
+    : model_(model),
+      filter_(model == FilterModel::kalman_cv   ? decltype(filter_)(KalmanCv(noise))
+              : model == FilterModel::kalman_ca ? decltype(filter_)(KalmanCa(noise))
+              : model == FilterModel::ekf_ct    ? decltype(filter_)(EkfCt(noise))
+                                                : decltype(filter_)(ImmCvCt(noise))) {}
+
+void TrackingFilter::update(const Eigen::Vector2d& z_m) {
+  std::visit([&](auto& f) { f.update(z_m); }, filter_);
+}
+
+bool TrackingFilter::ready() const {
+  return std::visit([](const auto& f) { return f.ready(); }, filter_);
+}
+
+Forecast TrackingFilter::forecast() const {
+  return std::visit([](const auto& f) { return f.forecast(); }, filter_);
+}
+
+}  // namespace protean::sim::metrics
