@@ -229,6 +229,23 @@ int table1(const Table1Options& options) {
       {"ctr_median_2s_m", "ctr_median_m", 2.0, 3},
       {"firing_fraction_cv", "firing_fraction_cv", 0, 3},
       {"firing_fraction_ctr", "firing_fraction_ctr", 0, 3},
+      {"firing_fraction_kalman_cv", "firing_fraction_kalman_cv", 0, 3},
+      {"firing_fraction_kalman_ca", "firing_fraction_kalman_ca", 0, 3},
+      {"firing_fraction_ekf_ct", "firing_fraction_ekf_ct", 0, 3},
+      {"firing_fraction_imm", "firing_fraction_imm", 0, 3},
+      {"firing_fraction_kalman_cv_tuned", "firing_fraction_kalman_cv_tuned", 0, 3},
+      {"firing_fraction_kalman_ca_tuned", "firing_fraction_kalman_ca_tuned", 0, 3},
+      {"firing_fraction_ekf_ct_tuned", "firing_fraction_ekf_ct_tuned", 0, 3},
+      {"firing_fraction_imm_tuned", "firing_fraction_imm_tuned", 0, 3},
+      {"ambush_hit_weakest_in_sample", "ambush_hit_weakest_in_sample", 0, 3},
+      {"ambush_hit_median_in_sample", "ambush_hit_median_in_sample", 0, 3},
+      {"ambush_hit_weakest_out_of_sample", "ambush_hit_weakest_out_of_sample", 0, 3},
+      {"ambush_hit_median_out_of_sample", "ambush_hit_median_out_of_sample", 0, 3},
+      {"ambush_arrival_sd_median_s", "ambush_arrival_sd_median_s", 0, 2},
+      {"ambush_interval_sd_median_s", "ambush_interval_sd_median_s", 0, 2},
+      {"idleness_mean_s", "idleness_mean_s", 0, 1},
+      {"idleness_worst_s", "idleness_worst_s", 0, 1},
+      {"visit_order_entropy_bits", "visit_order_entropy_bits", 0, 3},
       {"straight_median_s", "straight_median_s", 0, 2},
       {"straight_time_fraction", "straight_time_fraction", 0, 3},
       {"fto_speed_ratio_median", "fto_speed_ratio_median", 0, 2},
@@ -269,6 +286,15 @@ int table1(const Table1Options& options) {
     return std::tuple{worst_lap_pct, no_progress_s, completed};
   };
 
+  // The longest any waypoint of any of the row's runs waited between visits.
+  auto worst_idleness_of = [&](const Row& row) {
+    std::optional<double> worst;
+    for (const auto& s : row.summaries) {
+      if (const auto t = metric(s, "idleness_worst_s")) worst = std::max(worst.value_or(0.0), *t);
+    }
+    return worst;
+  };
+
   std::ostringstream csv;
   std::ostringstream md;
   csv << "case,t_s_min_s,t_s_max_s,t_a_min_s,t_a_max_s,mtbfto_eq6_s,paper_mtbfto_s,mtbfto_expected_s,runs,laps,collisions,"
@@ -283,6 +309,29 @@ int table1(const Table1Options& options) {
         "runs completed | collisions |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   csv << "\n";
+  // The adversaries' success beside the mission's cost, one row per case.
+  std::ostringstream adversaries;
+  adversaries << "\n## Against the tracking-filter snipers\n\n"
+              << "Firing solution of each sniper (the same rule as CV / CTR above), seeing the chassis position with "
+              << sim::scenario::format_number(world.metrics.observer_noise_m)
+              << " m of noise per coordinate; self-tuned: the process noise that fired most on the first half of the "
+                 "laps, scored on the second half (docs/metrics.md).\n\n"
+              << "| case | lap time +% | CV / CTR | Kalman CV | Kalman CA | EKF coordinated turn | IMM (CV + CT) | "
+                 "self-tuned: Kalman CV / CA / CT / IMM |\n"
+              << "|---|---|---|---|---|---|---|---|\n";
+  std::ostringstream ambush;
+  ambush << "\n## Against the ambusher who learns, and the schedule\n\n"
+         << "Per-lap hit probability of a spot of radius " << sim::scenario::format_number(world.metrics.hit_radius_m)
+         << " m aimed where most laps crossed, at sections every "
+         << sim::scenario::format_number(world.metrics.ambush_spacing_m) << " m along each side ("
+         << sim::scenario::format_number(world.metrics.ambush_corner_margin_m)
+         << " m clear of the corners): at the weakest section and the median one; in-sample (learnt on every lap) and "
+            "out-of-sample (learnt on the first half, scored on the second). Arrival spread: the median over the "
+            "sections of the standard deviation of when a lap passes, after its start and after the previous lap's pass. "
+            "Idleness: time between visits of a waypoint (docs/metrics.md).\n\n"
+         << "| case | lap time +% | in-sample weakest / median | out-of-sample weakest / median | arrival spread after "
+            "lap start (s) | after previous pass (s) | idleness mean / worst (s) | visit-order entropy (bits) |\n"
+         << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& row : rows) {
     std::int64_t laps = 0;
     std::int64_t collisions = 0;
@@ -321,7 +370,20 @@ int table1(const Table1Options& options) {
        << cell("straight_time_fraction", 3) << " | " << cell("fto_speed_ratio_median", 2) << " | "
        << cell("fto_dodge_median_m", 3) << " | " << fixed(worst_lap_pct, 1) << " | " << fixed(no_progress_s, 1) << " | "
        << completed << "/" << row.summaries.size() << " | " << collisions << " |\n";
+    adversaries << "| " << row.label << " | " << cell("lap_time_overhead_pct", 1) << " | " << cell("firing_fraction_cv", 3)
+                << " / " << cell("firing_fraction_ctr", 3) << " | " << cell("firing_fraction_kalman_cv", 3) << " | "
+                << cell("firing_fraction_kalman_ca", 3) << " | " << cell("firing_fraction_ekf_ct", 3) << " | "
+                << cell("firing_fraction_imm", 3) << " | " << cell("firing_fraction_kalman_cv_tuned", 3) << " / "
+                << cell("firing_fraction_kalman_ca_tuned", 3) << " / " << cell("firing_fraction_ekf_ct_tuned", 3) << " / "
+                << cell("firing_fraction_imm_tuned", 3) << " |\n";
+    ambush << "| " << row.label << " | " << cell("lap_time_overhead_pct", 1) << " | "
+           << cell("ambush_hit_weakest_in_sample", 3) << " / " << cell("ambush_hit_median_in_sample", 3) << " | "
+           << cell("ambush_hit_weakest_out_of_sample", 3) << " / " << cell("ambush_hit_median_out_of_sample", 3) << " | "
+           << cell("ambush_arrival_sd_median_s", 2) << " | " << cell("ambush_interval_sd_median_s", 2) << " | "
+           << cell("idleness_mean_s", 1) << " / " << fixed(worst_idleness_of(row), 1) << " | "
+           << cell("visit_order_entropy_bits", 3) << " |\n";
   }
+  md << adversaries.str() << ambush.str();
   double simulated_s = 0.0;
   std::int64_t steps = 0;
   for (const auto& row : rows) {
