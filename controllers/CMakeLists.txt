@@ -13,6 +13,7 @@ add_library(protean_controllers
   fto/fto_injector.cpp
   fto/fto_schedule.cpp
   fto/fto_source.cpp
+  fto/keyed_source.cpp
   fto/sensed_obstacles.cpp
   geometry/arc.cpp
   geometry/grid_cells.cpp
@@ -23,5 +24,5 @@ add_library(protean_controllers
   mission/workspace_fence.cpp
 )
 target_include_directories(protean_controllers PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(protean_controllers PUBLIC Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(protean_controllers PUBLIC Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS} PkgConfig::SODIUM)
 protean_target_defaults(protean_controllers)

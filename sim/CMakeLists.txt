@@ -22,10 +22,12 @@ add_library(protean_sim
   metrics/ambusher.cpp
   metrics/command_tracker.cpp
   metrics/cross_section.cpp
+  metrics/dodge_detector.cpp
   metrics/fto_intervals.cpp
   metrics/filter_sniper.cpp
   metrics/filter_snipers.cpp
   metrics/fto_response.cpp
+  metrics/method_aware.cpp
   metrics/run_metrics.cpp
   metrics/slip_statistics.cpp
   metrics/statistics.cpp

@@ -30,6 +30,7 @@ protean_add_test_binary(protean_controllers_tests
   controllers/fto_injector_test.cpp
   controllers/fto_schedule_test.cpp
   controllers/fto_source_test.cpp
+  controllers/keyed_source_test.cpp
   controllers/loop_detector_test.cpp
   controllers/patrol_mission_test.cpp
   controllers/polygon_test.cpp
@@ -54,6 +55,7 @@ protean_add_test_binary(protean_sim_tests
   sim/tracking_filter_test.cpp
   sim/ambusher_test.cpp
   sim/visit_schedule_test.cpp
+  sim/method_aware_test.cpp
   sim/robot_description_test.cpp
   sim/scenery_test.cpp
   sim/shipped_robots_test.cpp

@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config git
   libbullet-dev libeigen3-dev libosmesa6-dev
   catch2 libyaml-cpp-dev liburdfdom-dev
-  libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev libpng-dev fonts-dejavu-core
+  libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev libpng-dev libsodium-dev fonts-dejavu-core
   slurm-wlm munge
   clang libclang-rt-14-dev
   python3 python3-yaml python3-dev python3-numpy python3-pytest python3-matplotlib pybind11-dev

@@ -9,7 +9,7 @@
 
 namespace protean::controllers {
 
-enum class FtoSourceKind { cat_map, cat_map_lattice, mt19937, scripted };
+enum class FtoSourceKind { cat_map, cat_map_lattice, mt19937, keyed, scripted };
 /// centred: the paper's (the segment's centre on the robot's heading); offset: the same
 /// with the tie rule `source` (the placement of earlier versions, kept for old files).
 enum class FtoPlacement { offset, centred };
@@ -39,6 +39,7 @@ struct FtoConfig {
   bool enabled = true;
   FtoSourceKind source = FtoSourceKind::cat_map;
   Eigen::Vector2d seed_xy{0.18, 0.35};       ///< cat-map initial state in (0,1)^2 (paper's seeds)
+  std::string key_hex;                       ///< keyed source: 64 hex digits; empty: the public zero key
   Eigen::Vector2d t_s_range_s{2.0, 20.0};    ///< [t_s,min, t_s,max] (s), paper case 1
   Eigen::Vector2d t_a_range_s{0.3, 2.5};     ///< [t_a,min, t_a,max] (s), paper case 1
   std::optional<double> appear_distance_m;   ///< segment centre ahead of the robot (m); empty: the sensor's range

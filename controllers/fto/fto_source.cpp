@@ -1,6 +1,9 @@
 #include "controllers/fto/fto_source.hpp"
 
 #include <cmath>
+#include <stdexcept>
+
+#include "controllers/fto/keyed_source.hpp"
 
 namespace protean::controllers {
 
@@ -73,6 +76,11 @@ std::unique_ptr<FtoSource> make_fto_source(const FtoConfig& config, std::uint64_
       return std::make_unique<CatMapLatticeSource>(config.seed_xy, config.t_s_range_s, config.t_a_range_s);
     case FtoSourceKind::mt19937:
       return std::make_unique<Mt19937Source>(seed, config.t_s_range_s, config.t_a_range_s);
+    case FtoSourceKind::keyed: {
+      const auto key = parse_fto_key(config.key_hex);
+      if (!key) throw std::invalid_argument("fto.key_hex must be 64 hex digits or empty");
+      return std::make_unique<KeyedSource>(*key, seed, config.t_s_range_s, config.t_a_range_s);
+    }
     case FtoSourceKind::scripted:
       return nullptr;
   }

@@ -137,6 +137,14 @@ RunMetrics compute_run_metrics(const Scenario& scenario, const RunRecord& record
       m.filter_snipers.push_back(std::move(f));
     }
   }
+  if (record.dodges && scenario.fto.enabled && scenario.fto.source != controllers::FtoSourceKind::scripted) {
+    MethodAwareSettings aware;
+    aware.t_s_range_s = scenario.fto.t_s_range_s;
+    aware.t_a_range_s = scenario.fto.t_a_range_s;
+    aware.onset_lag_s = scenario.metrics.aware_onset_lag_s;
+    aware.end_lag_s = scenario.metrics.aware_end_lag_s;
+    m.method_aware = method_aware_report(aware, record.dodges->dodges(), record.ftos);
+  }
   if (record.ambusher) {
     std::vector<double> lap_start_s;
     for (const auto& lap : record.laps) lap_start_s.push_back(lap.start_s);
@@ -236,6 +244,26 @@ nlohmann::ordered_json to_json(const RunMetrics& m) {
   j["ambush_interval_sd_median_s"] = value(m.ambush.interval_sd_median_s);
   j["ambush_weakest_arrival_sd_s"] = value(m.ambush.weakest_arrival_sd_s);
   j["ambush_weakest_interval_sd_s"] = value(m.ambush.weakest_interval_sd_s);
+  if (m.method_aware) {
+    const MethodAwareReport& a = *m.method_aware;
+    j["aware_ftos"] = a.ftos;
+    j["aware_dodges"] = a.dodges;
+    j["aware_recall"] = value(a.recall);
+    j["aware_precision"] = value(a.precision);
+    j["aware_appear_error_median_s"] = value(a.appear_error_median_s);
+    j["aware_vanish_error_median_s"] = value(a.vanish_error_median_s);
+    j["aware_onset_lag_median_s"] = value(a.onset_lag_median_s);
+    j["aware_end_lag_median_s"] = value(a.end_lag_median_s);
+    for (std::size_t k = 0; k < a.inferred_median_s.size(); ++k) {
+      const std::string suffix = "_k" + std::to_string(k + 1);
+      j["aware_next_error_median_s" + suffix] = value(a.inferred_median_s[k]);
+      j["aware_next_error_p90_s" + suffix] = value(a.inferred_p90_s[k]);
+      j["recorded_next_error_median_s" + suffix] = value(a.recorded_median_s[k]);
+      j["recorded_next_error_p90_s" + suffix] = value(a.recorded_p90_s[k]);
+    }
+    j["blind_next_error_median_s"] = value(a.blind_median_s);
+    j["blind_next_error_p90_s"] = value(a.blind_p90_s);
+  }
   j["idleness_mean_s"] = value(m.idleness_mean_s);
   j["idleness_worst_s"] = value(m.idleness_worst_s);
   nlohmann::ordered_json idleness = nlohmann::ordered_json::array();

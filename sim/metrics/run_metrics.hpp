@@ -12,6 +12,7 @@
 #include "sim/metrics/ambusher.hpp"
 #include "sim/metrics/filter_snipers.hpp"
 #include "sim/metrics/fto_response.hpp"
+#include "sim/metrics/method_aware.hpp"
 #include "sim/metrics/slip_statistics.hpp"
 #include "sim/metrics/visit_schedule.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -27,6 +28,8 @@ struct RunRecord {
   std::optional<FilterSnipers> filter_snipers;
   /// The ambusher who learns where the laps pass (at the control rate).
   std::optional<Ambusher> ambusher;
+  /// Dodges seen in the trajectory at the sensing rate, for the method-aware adversary.
+  std::optional<DodgeDetector> dodges;
   /// Every waypoint reached, for idleness and the order's entropy.
   VisitSchedule visits;
   /// Distance driven so far (at the sensing rate), marked whenever a waypoint is reached:
@@ -88,6 +91,7 @@ struct RunMetrics {
   std::optional<double> firing_fraction_ctr;
   std::vector<FilterSniperMetrics> filter_snipers;
   AmbushReport ambush;
+  std::optional<MethodAwareReport> method_aware;  ///< for a run whose FTOs come from a source
   std::vector<VisitSchedule::Idleness> idleness;  ///< per waypoint
   std::optional<double> idleness_mean_s;           ///< mean over the waypoints of their mean idleness
   std::optional<double> idleness_worst_s;          ///< the longest time any waypoint waited

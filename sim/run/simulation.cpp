@@ -155,6 +155,12 @@ struct Simulation::Loop {
     sim.record_.adversary.emplace(metrics::adversary_settings(sim.scenario_));
     sim.record_.filter_snipers.emplace(metrics::adversary_settings(sim.scenario_), sim.scenario_.metrics.observer_noise_m,
                                        static_cast<std::uint64_t>(sim.scenario_.seed));
+    {
+      metrics::DodgeDetectorSettings dodge;
+      dodge.waypoints_m = sim.scenario_.mission.waypoints_m;
+      dodge.dt_s = 1.0 / sim.scenario_.sensor.rate_hz;
+      sim.record_.dodges.emplace(dodge);
+    }
     sim.record_.ambusher.emplace(metrics::AmbushSettings{sim.scenario_.mission.waypoints_m,
                                                          sim.scenario_.metrics.ambush_spacing_m,
                                                          sim.scenario_.metrics.ambush_corner_margin_m,
@@ -241,6 +247,7 @@ bool Simulation::Loop::tick() {
     lap(&StepProfile::sense_s);
     record.adversary->observe(pose.position_m());
     record.filter_snipers->observe(pose.position_m());
+    record.dodges->observe(t_s, pose.position_m(), mission.goal_index());
     // The run's second part, for the snipers that tune themselves on the first: from half
     // the laps wanted (half the duration without a lap target; none for a single lap).
     if (!second_part_started &&

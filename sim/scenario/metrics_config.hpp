@@ -19,6 +19,8 @@ struct MetricsConfig {
   double hit_radius_m = 0.3;                   ///< sniper's hit radius (m)
   double ambush_spacing_m = 0.5;               ///< the learning ambusher's cross-sections along each side (m)
   double ambush_corner_margin_m = 1.0;         ///< ...from this far after a side's start to this far before its end (m)
+  double aware_onset_lag_s = 0.8;              ///< method-aware adversary: a dodge's onset after its FTO appeared (s)
+  double aware_end_lag_s = 1.65;               ///< ...and its end after the FTO vanished (s)
   double observer_noise_m = 0.0;               ///< the tracking-filter snipers' measurement noise, per coordinate (m)
   double heading_change_threshold_deg = 10.0;  ///< a turn above this ends a straight segment
   bool compare_with_fto_free = true;           ///< also run without FTOs (baseline/) for overheads

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "controllers/fto/fto_source.hpp"
+#include "controllers/fto/keyed_source.hpp"
 #include "controllers/geometry/polygon.hpp"
 #include "sim/scenario/number_format.hpp"
 
@@ -223,10 +224,11 @@ void describe_scripted_fto(FieldVisitor& v, ScriptedFtoConfig& f) {
   v.number("active_s", f.active_s, positive(), "how long it stays active (s)");
 }
 
-constexpr std::array<std::pair<FtoSourceKind, std::string_view>, 4> kFtoSources{{
+constexpr std::array<std::pair<FtoSourceKind, std::string_view>, 5> kFtoSources{{
     {FtoSourceKind::cat_map, "cat_map"},
     {FtoSourceKind::cat_map_lattice, "cat_map_lattice"},
     {FtoSourceKind::mt19937, "mt19937"},
+    {FtoSourceKind::keyed, "keyed"},
     {FtoSourceKind::scripted, "scripted"}}};
 
 constexpr std::array<std::pair<FtoPlacement, std::string_view>, 2> kFtoPlacements{{
@@ -250,8 +252,12 @@ void describe_fto(FieldVisitor& v, FtoConfig& f) {
   v.boolean("enabled", f.enabled, "inject fictive-temporary obstacles");
   v.enumeration("source", f.source, kFtoSources,
                 "cat_map (paper, IEEE doubles), cat_map_lattice (exact integer map), mt19937 "
-                "(non-chaotic baseline, uses seed), scripted (fixed FTOs below)");
+                "(non-chaotic baseline, uses seed), keyed (libsodium's ChaCha20 stream under key_hex, uses seed: "
+                "unpredictable without the key), scripted (fixed FTOs below)");
   v.vec2("seed_xy", f.seed_xy, open_unit_interval(), "cat-map initial state [x0, y0] in (0, 1)");
+  v.text("key_hex", f.key_hex,
+         "keyed source: the 32-byte key as 64 hex digits; empty: 32 zero bytes, a public key for studies (a "
+         "deployment sets its own secret one)");
   v.vec2("t_s_range_s", f.t_s_range_s, non_negative(), "[t_s,min, t_s,max]: wait before each FTO (s)");
   v.vec2("t_a_range_s", f.t_a_range_s, positive(), "[t_a,min, t_a,max]: how long each stays (s)");
   v.optional_number("appear_distance_m", f.appear_distance_m, positive(),
@@ -303,6 +309,9 @@ void describe_fto(FieldVisitor& v, FtoConfig& f) {
              pair_text(f.seed_xy) + ", on an orbit of period " + std::to_string(*period));
     }
   }
+  if (!controllers::parse_fto_key(f.key_hex)) {
+    v.fail("key_hex", "64 hex digits (a 32-byte key) or empty", "'" + f.key_hex + "'");
+  }
   if (f.source == FtoSourceKind::scripted && f.scripted.empty() && f.enabled) {
     v.fail("scripted", "at least one scripted FTO when source is scripted", "none");
   }
@@ -336,6 +345,11 @@ void describe_metrics(FieldVisitor& v, MetricsConfig& m) {
            "the learning ambusher's cross-sections: one every this far along each side of the contour (m)");
   v.number("ambush_corner_margin_m", m.ambush_corner_margin_m, non_negative(),
            "the ambusher's sections start this far after a side's first waypoint and end this far before its next (m)");
+  v.number("aware_onset_lag_s", m.aware_onset_lag_s, non_negative(),
+           "the method-aware adversary's calibration: how long after an FTO appears the dodge it causes shows in the "
+           "trajectory (s; each run reports its own as aware_onset_lag_median_s)");
+  v.number("aware_end_lag_s", m.aware_end_lag_s, non_negative(),
+           "...and how long after it vanishes the dodge ends (s; aware_end_lag_median_s)");
   v.number("observer_noise_m", m.observer_noise_m, non_negative(),
            "standard deviation of each coordinate the tracking-filter snipers measure (m)");
   v.number("heading_change_threshold_deg", m.heading_change_threshold_deg, {0.0, 180.0, true, false},

@@ -52,7 +52,7 @@ struct Table1Options {
 
 /// Seed r of a repeat: the paper's seed first, then others off the short orbits.
 std::string seed_override(const std::string& source, int r) {
-  if (source == "mt19937") return "seed=" + std::to_string(r + 1);
+  if (source == "mt19937" || source == "keyed") return "seed=" + std::to_string(r + 1);
   const Eigen::Vector2d xy = sim::scenario::shifted_seed_xy({0.18, 0.35}, r);
   return "fto.seed_xy=[" + sim::scenario::format_number(xy.x()) + ", " + sim::scenario::format_number(xy.y()) + "]";
 }
@@ -120,7 +120,7 @@ int table1(const Table1Options& options) {
       {"fto.enabled", "the table runs an FTO-free row and its cases with FTOs"},
       {"fto.t_s_range_s", "the cases set it (choose them with --cases; other timings: protean sweep)"},
       {"fto.t_a_range_s", "the cases set it (choose them with --cases; other timings: protean sweep)"},
-      {options.source == "mt19937" ? "seed" : "fto.seed_xy", "--repeat sets it, one draw per repeat (other draws: protean sweep)"},
+      {options.source == "mt19937" || options.source == "keyed" ? "seed" : "fto.seed_xy", "--repeat sets it, one draw per repeat (other draws: protean sweep)"},
       {"metrics.compare_with_fto_free", "the table runs its own FTO-free row"},
       {"output.render", "the table draws its own images; draw a run folder with protean render"}};
   if (!options.engine.empty()) claimed.push_back({"physics.engine", "use --engine"});
@@ -246,6 +246,13 @@ int table1(const Table1Options& options) {
       {"idleness_mean_s", "idleness_mean_s", 0, 1},
       {"idleness_worst_s", "idleness_worst_s", 0, 1},
       {"visit_order_entropy_bits", "visit_order_entropy_bits", 0, 3},
+      {"aware_recall", "aware_recall", 0, 3},
+      {"aware_precision", "aware_precision", 0, 3},
+      {"aware_next_error_median_s_k1", "aware_next_error_median_s_k1", 0, 2},
+      {"aware_next_error_median_s_k5", "aware_next_error_median_s_k5", 0, 2},
+      {"recorded_next_error_median_s_k1", "recorded_next_error_median_s_k1", 0, 2},
+      {"recorded_next_error_median_s_k5", "recorded_next_error_median_s_k5", 0, 2},
+      {"blind_next_error_median_s", "blind_next_error_median_s", 0, 2},
       {"straight_median_s", "straight_median_s", 0, 2},
       {"straight_time_fraction", "straight_time_fraction", 0, 3},
       {"fto_speed_ratio_median", "fto_speed_ratio_median", 0, 2},
@@ -319,6 +326,15 @@ int table1(const Table1Options& options) {
               << "| case | lap time +% | CV / CTR | Kalman CV | Kalman CA | EKF coordinated turn | IMM (CV + CT) | "
                  "self-tuned: Kalman CV / CA / CT / IMM |\n"
               << "|---|---|---|---|---|---|---|---|\n";
+  std::ostringstream aware;
+  aware << "\n## Against the adversary who knows the method\n\n"
+        << "It sees FTOs only as dodges in the trajectory (recall: share of the FTOs it saw; precision: share of its "
+           "dodges that were FTOs), inverts eq. 5 through the cat map over the last k it saw, and predicts when the "
+           "next FTO appears: median absolute error. From the record: the same with every FTO seen to the control "
+           "tick. Blind: the previous FTO's vanishing plus the middle of the t_s range (docs/metrics.md).\n\n"
+        << "| case | lap time +% | dodges seen: recall / precision | next FTO from dodges, k = 1 / 5 (s) | "
+           "from the record, k = 1 / 5 (s) | blind (s) |\n"
+        << "|---|---|---|---|---|---|\n";
   std::ostringstream ambush;
   ambush << "\n## Against the ambusher who learns, and the schedule\n\n"
          << "Per-lap hit probability of a spot of radius " << sim::scenario::format_number(world.metrics.hit_radius_m)
@@ -382,8 +398,14 @@ int table1(const Table1Options& options) {
            << cell("ambush_arrival_sd_median_s", 2) << " | " << cell("ambush_interval_sd_median_s", 2) << " | "
            << cell("idleness_mean_s", 1) << " / " << fixed(worst_idleness_of(row), 1) << " | "
            << cell("visit_order_entropy_bits", 3) << " |\n";
+    if (row.paper) {
+      aware << "| " << row.label << " | " << cell("lap_time_overhead_pct", 1) << " | " << cell("aware_recall", 3)
+            << " / " << cell("aware_precision", 3) << " | " << cell("aware_next_error_median_s_k1", 2) << " / "
+            << cell("aware_next_error_median_s_k5", 2) << " | " << cell("recorded_next_error_median_s_k1", 2) << " / "
+            << cell("recorded_next_error_median_s_k5", 2) << " | " << cell("blind_next_error_median_s", 2) << " |\n";
+    }
   }
-  md << adversaries.str() << ambush.str();
+  md << adversaries.str() << ambush.str() << aware.str();
   double simulated_s = 0.0;
   std::int64_t steps = 0;
   for (const auto& row : rows) {
@@ -471,7 +493,7 @@ Command add_table1_command(CLI::App& app) {
   sub->add_option("--laps", options->laps, "laps per run")->check(CLI::PositiveNumber)->capture_default_str();
   sub->add_option("--cases", options->cases, "cases to run, e.g. 1,5")->delimiter(',');
   sub->add_option("--source", options->source, "FTO source")
-      ->check(CLI::IsMember({"cat_map", "cat_map_lattice", "mt19937"}))->capture_default_str();
+      ->check(CLI::IsMember({"cat_map", "cat_map_lattice", "mt19937", "keyed"}))->capture_default_str();
   sub->add_option("--avoider", options->avoider, "avoider")->capture_default_str();
   sub->add_option("--engine", options->engine, "bullet or kinematic (default: the world's physics.engine)")
       ->check(CLI::IsMember({"bullet", "kinematic"}));

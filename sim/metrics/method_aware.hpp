@@ -1,0 +1,71 @@
+#pragma once
+// The adversary who knows the method but not the seed. The paper's source is public: the
+// cat map is linear mod 1 and eq. 5 is affine, so each FTO seen gives the map's state,
+// and the map gives the next FTO. This adversary:
+// 1. sees FTOs as dodges of the trajectory (dodge_detector.hpp), or, as an upper bound,
+//    as the run recorded them (to the control tick);
+// 2. turns each into an observed wait and active time: t_s = appearance - the previous
+//    one's vanishing, t_a = vanishing - appearance, where a dodge's appearance is its
+//    onset minus `onset_lag_s` and its vanishing its end minus `end_lag_s` (lags the
+//    adversary calibrates on runs of its own: it knows the method);
+// 3. inverts eq. 5 to states z = ((t_s - t_s,min) / (t_s,max - t_s,min),
+//    (t_a - t_a,min) / (t_a,max - t_a,min)), fits the state of the latest FTO to the
+//    last k of them by least squares through the map (CatMapFit), steps the map once and
+//    predicts the next FTO's appearance: this one's vanishing plus the predicted t_s.
+// It always assumes the cat map: against another source its predictions are no better
+// than the blind guess, the vanishing plus the middle of the t_s range.
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "controllers/fto/fto_filter.hpp"
+#include "sim/metrics/dodge_detector.hpp"
+
+namespace protean::sim::metrics {
+
+/// The cat map's state after the latest of `states` (oldest first; each the map's step
+/// of the one before, mod 1), by least squares: the state s minimising
+/// sum_m |wrap(A^-m s - z_{latest-m})|^2 over the last states.size() observations,
+/// A = [[1, 1], [1, 2]], wrap into [-1/2, 1/2). Solved by Gauss-Newton from the latest.
+Eigen::Vector2d fit_cat_map_state(const std::vector<Eigen::Vector2d>& states);
+/// The map's step: (x + y, x + 2y) mod 1.
+Eigen::Vector2d cat_map_step(const Eigen::Vector2d& state);
+
+inline constexpr int kMaxObservedFtos = 5;
+
+struct MethodAwareSettings {
+  Eigen::Vector2d t_s_range_s{2.0, 20.0};
+  Eigen::Vector2d t_a_range_s{0.3, 2.5};
+  double onset_lag_s = 0.8;
+  double end_lag_s = 1.65;
+  double match_s = 1.0;  ///< a dodge is an FTO's when its appearance is within this of the FTO's
+};
+
+/// An FTO as the adversary observed it.
+struct ObservedFto {
+  double appear_s = 0.0;
+  double vanish_s = 0.0;
+};
+
+struct MethodAwareReport {
+  std::int64_t ftos = 0;     ///< FTOs that appeared
+  std::int64_t dodges = 0;   ///< dodges the trajectory showed
+  std::optional<double> recall;     ///< share of the FTOs a dodge was matched to
+  std::optional<double> precision;  ///< share of the dodges matched to an FTO
+  std::optional<double> appear_error_median_s, vanish_error_median_s;  ///< |inferred - true|, matched
+  std::optional<double> onset_lag_median_s, end_lag_median_s;  ///< measured in this run, to calibrate with
+  /// Next-FTO prediction error |predicted - true appearance| (s): median and 90th
+  /// percentile after k = 1..5 observed FTOs, on the same observations for every k (from
+  /// the 5th on); from the dodges, from the recorded FTOs, and blind.
+  std::array<std::optional<double>, kMaxObservedFtos> inferred_median_s, inferred_p90_s;
+  std::array<std::optional<double>, kMaxObservedFtos> recorded_median_s, recorded_p90_s;
+  std::optional<double> blind_median_s, blind_p90_s;
+};
+
+/// `ftos`: the run's FTOs (appeared), in order.
+MethodAwareReport method_aware_report(const MethodAwareSettings& settings, const std::vector<Dodge>& dodges,
+                                      const std::vector<controllers::FtoRecord>& ftos);
+
+}  // namespace protean::sim::metrics
