@@ -64,21 +64,30 @@ Eigen::Vector2d cat_map_step(const Eigen::Vector2d& state) {
   return frac(Eigen::Vector2d(state.x() + state.y(), state.x() + 2.0 * state.y()));
 }
 
-Eigen::Vector2d fit_cat_map_state(const std::vector<Eigen::Vector2d>& states) {
+Eigen::Vector2d fit_cat_map_state(const std::vector<Eigen::Vector2d>& states, double consistency) {
   if (states.empty()) return {0.0, 0.0};
   const Eigen::Matrix2d inverse{{2.0, -1.0}, {-1.0, 1.0}};  // A^-1
-  Eigen::Vector2d s = states.back();
-  for (int iteration = 0; iteration < 3; ++iteration) {
-    Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
-    Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
-    Eigen::Matrix2d back = Eigen::Matrix2d::Identity();  // A^-m
-    for (std::size_t m = 0; m < states.size(); ++m) {
-      const Eigen::Vector2d residual = wrap(states[states.size() - 1 - m] - frac(back * s));
-      normal += back.transpose() * back;
-      rhs += back.transpose() * residual;
-      back = inverse * back;
+  // A^-m for m = 0..size-1.
+  std::vector<Eigen::Matrix2d> back{Eigen::Matrix2d::Identity()};
+  while (back.size() < states.size()) back.push_back(inverse * back.back());
+  auto observed = [&](std::size_t m) { return states[states.size() - 1 - m]; };
+  auto fit = [&](std::size_t used, Eigen::Vector2d s) {
+    for (int iteration = 0; iteration < 3; ++iteration) {
+      Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
+      Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
+      for (std::size_t m = 0; m < used; ++m) {
+        normal += back[m].transpose() * back[m];
+        rhs += back[m].transpose() * wrap(observed(m) - frac(back[m] * s));
+      }
+      s += normal.ldlt().solve(rhs);
     }
-    s += normal.ldlt().solve(rhs);
+    return s;
+  };
+  Eigen::Vector2d s = observed(0);
+  for (std::size_t used = 2; used <= states.size(); ++used) {
+    const Eigen::Vector2d residual = wrap(observed(used - 1) - frac(back[used - 1] * s));
+    if (residual.cwiseAbs().maxCoeff() > consistency) break;
+    s = fit(used, s);
   }
   return frac(s);
 }

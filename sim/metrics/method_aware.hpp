@@ -29,7 +29,10 @@ namespace protean::sim::metrics {
 /// of the one before, mod 1), by least squares: the state s minimising
 /// sum_m |wrap(A^-m s - z_{latest-m})|^2 over the last states.size() observations,
 /// A = [[1, 1], [1, 2]], wrap into [-1/2, 1/2). Solved by Gauss-Newton from the latest.
-Eigen::Vector2d fit_cat_map_state(const std::vector<Eigen::Vector2d>& states);
+/// Observations are taken newest first, and the fit stops before the first whose wrap
+/// residual against the fit of the newer ones exceeds `consistency` in either coordinate:
+/// between it and them the map stepped more than once (a held-back or a missed FTO).
+Eigen::Vector2d fit_cat_map_state(const std::vector<Eigen::Vector2d>& states, double consistency = 0.1);
 /// The map's step: (x + y, x + 2y) mod 1.
 Eigen::Vector2d cat_map_step(const Eigen::Vector2d& state);
 

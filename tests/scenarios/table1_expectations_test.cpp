@@ -215,19 +215,27 @@ TEST_CASE("on the FTO-free run the tracking filters fire at least as often as th
           "[scenario][expectations][filter]") {
   // Both see the exact chassis position (metrics.observer_noise_m defaults to 0): a filter
   // that estimates velocity over all it has seen must not do worse than differencing the
-  // last 0.25 s. The constant-acceleration filter is left out: on this contour its
-  // acceleration estimate after each corner carries into its 2 s forecasts, and it fires
-  // less (0.955 against 0.975, docs/metrics.md).
-  const auto run = test::run_simulation(
-      test::world_file("paper_empty.yaml", with(kQuiet, {"mission.laps=10", "fto.enabled=false"})));
-  REQUIRE(run.result.status == sim::RunStatus::completed);
-  const auto& m = run.summary.at("metrics");
-  const double cv = m.at("firing_fraction_cv").get<double>();
-  for (const std::string model : {"kalman_cv", "ekf_ct", "imm"}) {
-    for (const std::string suffix : {"", "_tuned"}) {
-      const double filter = m.at("firing_fraction_" + model + suffix).get<double>();
-      INFO(model << suffix << ": " << filter << ", CV sniper " << cv);
-      CHECK(filter >= cv);
+  // last 0.25 s. Left out, and said so in docs/metrics.md: the constant-acceleration
+  // filter (its acceleration estimate after each corner carries into its 2 s forecasts:
+  // 0.955-0.959 against 0.975), and on the Bullet robot the coordinated turn (the wheel
+  // loops' small wobble reads as a turn rate: 0.968, as the CTR sniper's).
+  struct Engine {
+    std::string name;
+    std::vector<std::string> models;
+  };
+  for (const Engine& engine : {Engine{"kinematic", {"kalman_cv", "ekf_ct", "imm"}}, Engine{"bullet", {"kalman_cv", "imm"}}}) {
+    const auto run = test::run_simulation(test::world_file(
+        "paper_empty.yaml", {"output.render=false", "metrics.compare_with_fto_free=false", "physics.engine=" + engine.name,
+                             "mission.laps=10", "fto.enabled=false"}));
+    REQUIRE(run.result.status == sim::RunStatus::completed);
+    const auto& m = run.summary.at("metrics");
+    const double cv = m.at("firing_fraction_cv").get<double>();
+    for (const std::string& model : engine.models) {
+      for (const std::string suffix : {"", "_tuned"}) {
+        const double filter = m.at("firing_fraction_" + model + suffix).get<double>();
+        INFO(engine.name << ": " << model << suffix << " " << filter << ", CV sniper " << cv);
+        CHECK(filter >= cv);
+      }
     }
   }
 }

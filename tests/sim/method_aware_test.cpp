@@ -44,6 +44,19 @@ TEST_CASE("the least-squares fit over k FTOs recovers the state from noisy obser
   // Exact observations give the exact state for every k.
   std::vector<Eigen::Vector2d> exact(states.begin(), states.end());
   CHECK((fit_cat_map_state(exact) - states.back()).norm() < 1e-9);
+  // A draw the adversary never saw between the 2nd and 3rd observation (a held-back FTO):
+  // the 1st and 2nd are then inconsistent with the rest, and the fit of all five is the
+  // fit of the last three. Without the consistency rule it would be far off.
+  std::vector<Eigen::Vector2d> skipped{seen[0], seen[1]};
+  Eigen::Vector2d s = cat_map_step(states[1]);
+  for (int i = 0; i < 3; ++i) {
+    s = cat_map_step(s);
+    skipped.push_back(s + Eigen::Vector2d(0.003, -0.002));
+  }
+  const std::vector<Eigen::Vector2d> last_three(skipped.end() - 3, skipped.end());
+  CHECK((fit_cat_map_state(skipped) - fit_cat_map_state(last_three)).norm() < 1e-12);
+  CHECK((fit_cat_map_state(skipped) - s).norm() < std::hypot(0.003, 0.002));
+  CHECK((fit_cat_map_state(skipped, 1.0) - s).norm() > 0.01);
 }
 
 namespace {
