@@ -32,6 +32,7 @@ add_library(protean_sim
   metrics/slip_statistics.cpp
   metrics/statistics.cpp
   metrics/tracking_filter.cpp
+  metrics/twin_divergence.cpp
   metrics/visit_schedule.cpp
   robot/collision_shape.cpp
   robot/diff_drive_robot.cpp

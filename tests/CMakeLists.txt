@@ -56,6 +56,7 @@ protean_add_test_binary(protean_sim_tests
   sim/ambusher_test.cpp
   sim/visit_schedule_test.cpp
   sim/method_aware_test.cpp
+  sim/twin_divergence_test.cpp
   sim/robot_description_test.cpp
   sim/scenery_test.cpp
   sim/shipped_robots_test.cpp
@@ -113,6 +114,7 @@ catch_discover_tests(protean_render_tests TEST_PREFIX "render: " PROPERTIES LABE
 
 protean_add_test_binary(protean_cli_tests
   tools/cli_test.cpp
+  tools/sensitivity_cli_test.cpp
   support/run_process.cpp
 )
 target_link_libraries(protean_cli_tests PRIVATE protean_render nlohmann_json::nlohmann_json)

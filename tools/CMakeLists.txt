@@ -13,6 +13,7 @@ add_executable(protean
   protean/render_command.cpp
   protean/run_command.cpp
   protean/schema_command.cpp
+  protean/sensitivity_command.cpp
   protean/sweep_command.cpp
   protean/sweep_plot.cpp
   protean/sweep_table.cpp
