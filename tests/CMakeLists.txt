@@ -115,6 +115,7 @@ catch_discover_tests(protean_render_tests TEST_PREFIX "render: " PROPERTIES LABE
 protean_add_test_binary(protean_cli_tests
   tools/cli_test.cpp
   tools/sensitivity_cli_test.cpp
+  tools/threat_cli_test.cpp
   support/run_process.cpp
 )
 target_link_libraries(protean_cli_tests PRIVATE protean_render nlohmann_json::nlohmann_json)

@@ -18,6 +18,7 @@ add_executable(protean
   protean/sweep_plot.cpp
   protean/sweep_table.cpp
   protean/table1_command.cpp
+  protean/threat_command.cpp
 )
 target_include_directories(protean PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(protean PRIVATE protean_sim protean_render CLI11::CLI11)

@@ -32,5 +32,6 @@ Command add_sweep_command(CLI::App& app);
 Command add_merge_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_sensitivity_command(CLI::App& app);
+Command add_threat_command(CLI::App& app);
 
 }  // namespace protean::tools

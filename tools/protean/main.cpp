@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands{add_run_command(app), add_check_command(app), add_table1_command(app),
                                       add_render_command(app), add_schema_command(app),
                                       add_bench_command(app), add_sweep_command(app), add_merge_command(app),
-                                      add_compare_command(app), add_sensitivity_command(app)};
+                                      add_compare_command(app), add_sensitivity_command(app),
+                                      add_threat_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
