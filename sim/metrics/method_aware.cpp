@@ -29,28 +29,44 @@ double unit(double value, const Eigen::Vector2d& range) {
 
 struct Predictions {
   std::array<std::vector<double>, kMaxObservedFtos> error_s;
+  std::array<std::vector<double>, kMaxObservedFtos> side_right;  ///< 1 or 0 per prediction
   std::vector<double> blind_s;
 };
+
+struct Truth {
+  double appear_s = 0.0;
+  int side = 0;
+};
+
+std::optional<double> mean(const std::vector<double>& values) {
+  if (values.empty()) return std::nullopt;
+  double sum = 0.0;
+  for (const double v : values) sum += v;
+  return sum / static_cast<double>(values.size());
+}
 
 /// For each observed FTO j from the kMaxObservedFtos-th on, the prediction of the next
 /// appearance after the last k observations, against the first true appearance after
 /// the true vanishing of FTO j's match (`truth_after`).
 Predictions predict(const MethodAwareSettings& settings, const std::vector<ObservedFto>& observed,
-                    const std::vector<std::optional<double>>& true_next_s) {
+                    const std::vector<std::optional<Truth>>& true_next) {
   Predictions out;
   std::vector<Eigen::Vector2d> states;
   for (std::size_t j = 1; j < observed.size(); ++j) {
     const double t_s = observed[j].appear_s - observed[j - 1].vanish_s;
     const double t_a = observed[j].vanish_s - observed[j].appear_s;
     states.emplace_back(unit(t_s, settings.t_s_range_s), unit(t_a, settings.t_a_range_s));
-    if (states.size() < static_cast<std::size_t>(kMaxObservedFtos) || !true_next_s[j]) continue;
-    const double truth = *true_next_s[j];
+    if (states.size() < static_cast<std::size_t>(kMaxObservedFtos) || !true_next[j]) continue;
+    const double truth = true_next[j]->appear_s;
     for (int k = 1; k <= kMaxObservedFtos; ++k) {
       const std::vector<Eigen::Vector2d> last(states.end() - k, states.end());
       const Eigen::Vector2d next = cat_map_step(fit_cat_map_state(last));
       const double predicted = observed[j].vanish_s + settings.t_s_range_s.x() +
                                (settings.t_s_range_s.y() - settings.t_s_range_s.x()) * next.x();
       out.error_s[static_cast<std::size_t>(k - 1)].push_back(std::abs(predicted - truth));
+      const double digit = 1024.0 * next.x() - std::floor(1024.0 * next.x());
+      const int side = digit < 0.5 ? 1 : -1;
+      out.side_right[static_cast<std::size_t>(k - 1)].push_back(side == true_next[j]->side ? 1.0 : 0.0);
     }
     const double blind = observed[j].vanish_s + 0.5 * (settings.t_s_range_s.x() + settings.t_s_range_s.y());
     out.blind_s.push_back(std::abs(blind - truth));
@@ -98,7 +114,7 @@ MethodAwareReport method_aware_report(const MethodAwareSettings& settings, const
   report.ftos = static_cast<std::int64_t>(ftos.size());
   report.dodges = static_cast<std::int64_t>(dodges.size());
   std::vector<ObservedFto> truth;
-  for (const auto& f : ftos) truth.push_back({f.placed_s, f.placed_s + f.t_a});
+  for (const auto& f : ftos) truth.push_back({f.placed_s, f.placed_s + f.t_a, f.side_drawn});
   std::vector<ObservedFto> inferred;
   for (const auto& d : dodges) inferred.push_back({d.onset_s - settings.onset_lag_s, d.end_s - settings.end_lag_s});
 
@@ -135,16 +151,16 @@ MethodAwareReport method_aware_report(const MethodAwareSettings& settings, const
 
   // The truth to predict after observation j: the first FTO to appear after the true
   // vanishing of the FTO observed (for a dodge matched to none, after its inferred one).
-  auto next_after = [&](double t_s) -> std::optional<double> {
+  auto next_after = [&](double t_s) -> std::optional<Truth> {
     const auto it = std::upper_bound(truth.begin(), truth.end(), t_s,
                                      [](double t, const ObservedFto& f) { return t < f.appear_s; });
-    return it == truth.end() ? std::nullopt : std::optional(it->appear_s);
+    return it == truth.end() ? std::nullopt : std::optional(Truth{it->appear_s, it->side});
   };
-  std::vector<std::optional<double>> inferred_next(inferred.size());
+  std::vector<std::optional<Truth>> inferred_next(inferred.size());
   for (std::size_t i = 0; i < inferred.size(); ++i) {
     inferred_next[i] = next_after(match[i] ? truth[*match[i]].vanish_s : inferred[i].vanish_s);
   }
-  std::vector<std::optional<double>> recorded_next(truth.size());
+  std::vector<std::optional<Truth>> recorded_next(truth.size());
   for (std::size_t f = 0; f < truth.size(); ++f) recorded_next[f] = next_after(truth[f].vanish_s);
 
   const Predictions from_dodges = predict(settings, inferred, inferred_next);
@@ -154,6 +170,8 @@ MethodAwareReport method_aware_report(const MethodAwareSettings& settings, const
     report.inferred_p90_s[k] = quantile(from_dodges.error_s[k], 0.9);
     report.recorded_median_s[k] = quantile(from_records.error_s[k], 0.5);
     report.recorded_p90_s[k] = quantile(from_records.error_s[k], 0.9);
+    report.inferred_side_right[k] = mean(from_dodges.side_right[k]);
+    report.recorded_side_right[k] = mean(from_records.side_right[k]);
   }
   report.blind_median_s = quantile(from_records.blind_s, 0.5);
   report.blind_p90_s = quantile(from_records.blind_s, 0.9);

@@ -50,6 +50,7 @@ struct MethodAwareSettings {
 struct ObservedFto {
   double appear_s = 0.0;
   double vanish_s = 0.0;
+  int side = 0;  ///< the side the source drew (+1 left, -1 right), for the truth only
 };
 
 struct MethodAwareReport {
@@ -64,6 +65,10 @@ struct MethodAwareReport {
   /// the 5th on); from the dodges, from the recorded FTOs, and blind.
   std::array<std::optional<double>, kMaxObservedFtos> inferred_median_s, inferred_p90_s;
   std::array<std::optional<double>, kMaxObservedFtos> recorded_median_s, recorded_p90_s;
+  /// The share of those predictions that also got the next FTO's dodge side right (the
+  /// side the source drew, left when frac(1024 x') < 1/2 of the predicted state x'):
+  /// 1/2 is a coin's.
+  std::array<std::optional<double>, kMaxObservedFtos> inferred_side_right, recorded_side_right;
   std::optional<double> blind_median_s, blind_p90_s;
 };
 

@@ -260,6 +260,8 @@ nlohmann::ordered_json to_json(const RunMetrics& m) {
       j["aware_next_error_p90_s" + suffix] = value(a.inferred_p90_s[k]);
       j["recorded_next_error_median_s" + suffix] = value(a.recorded_median_s[k]);
       j["recorded_next_error_p90_s" + suffix] = value(a.recorded_p90_s[k]);
+      j["aware_next_side_right" + suffix] = value(a.inferred_side_right[k]);
+      j["recorded_next_side_right" + suffix] = value(a.recorded_side_right[k]);
     }
     j["blind_next_error_median_s"] = value(a.blind_median_s);
     j["blind_next_error_p90_s"] = value(a.blind_p90_s);

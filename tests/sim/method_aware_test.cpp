@@ -73,6 +73,7 @@ std::vector<controllers::FtoRecord> records_from(controllers::FtoSource& source,
     t += next.t_s;
     r.tau_s = t;
     r.placed_s = t;
+    r.side = r.side_drawn = static_cast<int>(next.side);
     t += next.t_a;
     out.push_back(r);
   }
@@ -95,6 +96,7 @@ TEST_CASE("an adversary who sees the cat map's FTOs exactly predicts the next ex
   for (int k = 0; k < kMaxObservedFtos; ++k) {
     CHECK(*report.inferred_median_s[k] < 1e-6);
     CHECK(*report.recorded_p90_s[k] < 1e-6);
+    CHECK(*report.recorded_side_right[k] > 0.95);  // exact states give the side digit too (but at a knife-edge state)
   }
   CHECK(*report.blind_median_s > 1.0);
 
