@@ -28,7 +28,7 @@ void DodgeDetector::observe(double t_s, const Eigen::Vector2d& position_m, std::
   }
   if (onset_s_) {
     if (deviation_deg && *deviation_deg < settings_.end_deg) {
-      dodges_.push_back({*onset_s_, t_s});
+      dodges_.push_back({*onset_s_, t_s, position_m, goal_index});
       onset_s_.reset();
       steady_since_s_ = t_s;
     }

@@ -34,6 +34,8 @@ struct DodgeDetectorSettings {
 struct Dodge {
   double onset_s = 0.0;
   double end_s = 0.0;
+  Eigen::Vector2d end_position_m{0.0, 0.0};  ///< where the robot was when it ended
+  std::size_t end_goal = 0;                  ///< and the waypoint it was heading for
 };
 
 class DodgeDetector {

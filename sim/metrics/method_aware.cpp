@@ -29,6 +29,7 @@ double unit(double value, const Eigen::Vector2d& range) {
 
 struct Predictions {
   std::array<std::vector<double>, kMaxObservedFtos> error_s;
+  std::array<std::vector<double>, kMaxObservedFtos> place_error_m;  ///< where the start is known
   std::array<std::vector<double>, kMaxObservedFtos> side_right;  ///< 1 or 0 per prediction
   std::vector<double> blind_s;
 };
@@ -36,6 +37,7 @@ struct Predictions {
 struct Truth {
   double appear_s = 0.0;
   int side = 0;
+  Eigen::Vector2d centre_m{0.0, 0.0};
 };
 
 std::optional<double> mean(const std::vector<double>& values) {
@@ -49,7 +51,7 @@ std::optional<double> mean(const std::vector<double>& values) {
 /// appearance after the last k observations, against the first true appearance after
 /// the true vanishing of FTO j's match (`truth_after`).
 Predictions predict(const MethodAwareSettings& settings, const std::vector<ObservedFto>& observed,
-                    const std::vector<std::optional<Truth>>& true_next) {
+                    const std::vector<std::optional<Truth>>& true_next, const std::vector<Dodge>* dodges = nullptr) {
   Predictions out;
   std::vector<Eigen::Vector2d> states;
   for (std::size_t j = 1; j < observed.size(); ++j) {
@@ -67,6 +69,13 @@ Predictions predict(const MethodAwareSettings& settings, const std::vector<Obser
       const double digit = 1024.0 * next.x() - std::floor(1024.0 * next.x());
       const int side = digit < 0.5 ? 1 : -1;
       out.side_right[static_cast<std::size_t>(k - 1)].push_back(side == true_next[j]->side ? 1.0 : 0.0);
+      if (dodges && settings.waypoints_m.size() >= 2) {
+        const Dodge& d = (*dodges)[j];
+        const auto [at, heading] = along_patrol(settings.waypoints_m, d.end_position_m, d.end_goal,
+                                                settings.cruise_speed_mps, std::max(0.0, predicted - d.end_s));
+        const Eigen::Vector2d place = at + settings.appear_distance_m * heading;
+        out.place_error_m[static_cast<std::size_t>(k - 1)].push_back((place - true_next[j]->centre_m).norm());
+      }
     }
     const double blind = observed[j].vanish_s + 0.5 * (settings.t_s_range_s.x() + settings.t_s_range_s.y());
     out.blind_s.push_back(std::abs(blind - truth));
@@ -75,6 +84,24 @@ Predictions predict(const MethodAwareSettings& settings, const std::vector<Obser
 }
 
 }  // namespace
+
+std::pair<Eigen::Vector2d, Eigen::Vector2d> along_patrol(const std::vector<Eigen::Vector2d>& waypoints_m,
+                                                         const Eigen::Vector2d& position_m, std::size_t goal,
+                                                         double speed_mps, double duration_s) {
+  Eigen::Vector2d at = position_m;
+  double left_m = speed_mps * duration_s;
+  const std::size_t n = waypoints_m.size();
+  Eigen::Vector2d heading(1.0, 0.0);
+  for (std::size_t legs = 0; legs < 4 * n + 4 && n >= 2; ++legs, goal = (goal + 1) % n) {
+    const Eigen::Vector2d leg = waypoints_m[goal % n] - at;
+    const double length = leg.norm();
+    if (length > 1e-12) heading = leg / length;
+    if (left_m <= length) return {at + heading * left_m, heading};
+    left_m -= length;
+    at = waypoints_m[goal % n];
+  }
+  return {at, heading};
+}
 
 Eigen::Vector2d cat_map_step(const Eigen::Vector2d& state) {
   return frac(Eigen::Vector2d(state.x() + state.y(), state.x() + 2.0 * state.y()));
@@ -115,6 +142,8 @@ MethodAwareReport method_aware_report(const MethodAwareSettings& settings, const
   report.dodges = static_cast<std::int64_t>(dodges.size());
   std::vector<ObservedFto> truth;
   for (const auto& f : ftos) truth.push_back({f.placed_s, f.placed_s + f.t_a, f.side_drawn});
+  std::vector<Eigen::Vector2d> centres;
+  for (const auto& f : ftos) centres.push_back(0.5 * (f.a_m + f.b_m));
   std::vector<ObservedFto> inferred;
   for (const auto& d : dodges) inferred.push_back({d.onset_s - settings.onset_lag_s, d.end_s - settings.end_lag_s});
 
@@ -154,7 +183,8 @@ MethodAwareReport method_aware_report(const MethodAwareSettings& settings, const
   auto next_after = [&](double t_s) -> std::optional<Truth> {
     const auto it = std::upper_bound(truth.begin(), truth.end(), t_s,
                                      [](double t, const ObservedFto& f) { return t < f.appear_s; });
-    return it == truth.end() ? std::nullopt : std::optional(Truth{it->appear_s, it->side});
+    return it == truth.end() ? std::nullopt
+                             : std::optional(Truth{it->appear_s, it->side, centres[static_cast<std::size_t>(it - truth.begin())]});
   };
   std::vector<std::optional<Truth>> inferred_next(inferred.size());
   for (std::size_t i = 0; i < inferred.size(); ++i) {
@@ -163,7 +193,7 @@ MethodAwareReport method_aware_report(const MethodAwareSettings& settings, const
   std::vector<std::optional<Truth>> recorded_next(truth.size());
   for (std::size_t f = 0; f < truth.size(); ++f) recorded_next[f] = next_after(truth[f].vanish_s);
 
-  const Predictions from_dodges = predict(settings, inferred, inferred_next);
+  const Predictions from_dodges = predict(settings, inferred, inferred_next, &dodges);
   const Predictions from_records = predict(settings, truth, recorded_next);
   for (std::size_t k = 0; k < static_cast<std::size_t>(kMaxObservedFtos); ++k) {
     report.inferred_median_s[k] = quantile(from_dodges.error_s[k], 0.5);
@@ -171,6 +201,7 @@ MethodAwareReport method_aware_report(const MethodAwareSettings& settings, const
     report.recorded_median_s[k] = quantile(from_records.error_s[k], 0.5);
     report.recorded_p90_s[k] = quantile(from_records.error_s[k], 0.9);
     report.inferred_side_right[k] = mean(from_dodges.side_right[k]);
+    report.inferred_place_median_m[k] = quantile(from_dodges.place_error_m[k], 0.5);
     report.recorded_side_right[k] = mean(from_records.side_right[k]);
   }
   report.blind_median_s = quantile(from_records.blind_s, 0.5);

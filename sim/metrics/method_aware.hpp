@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "controllers/fto/fto_filter.hpp"
@@ -38,12 +39,24 @@ Eigen::Vector2d cat_map_step(const Eigen::Vector2d& state);
 
 inline constexpr int kMaxObservedFtos = 5;
 
+/// Where a robot that drives straight to its goal at `speed_mps`, then on along the
+/// closed contour `waypoints_m`, is `duration_s` after being at `position_m` heading for
+/// waypoint `goal`; and its direction of travel there.
+std::pair<Eigen::Vector2d, Eigen::Vector2d> along_patrol(const std::vector<Eigen::Vector2d>& waypoints_m,
+                                                         const Eigen::Vector2d& position_m, std::size_t goal,
+                                                         double speed_mps, double duration_s);
+
 struct MethodAwareSettings {
   Eigen::Vector2d t_s_range_s{2.0, 20.0};
   Eigen::Vector2d t_a_range_s{0.3, 2.5};
   double onset_lag_s = 0.8;
   double end_lag_s = 1.65;
   double match_s = 1.0;  ///< a dodge is an FTO's when its appearance is within this of the FTO's
+  /// For the place of the next FTO: the patrol, the cruise speed, and how far ahead of the
+  /// robot an FTO appears (its segment's centre on the heading).
+  std::vector<Eigen::Vector2d> waypoints_m;
+  double cruise_speed_mps = 0.25;
+  double appear_distance_m = 0.5;
 };
 
 /// An FTO as the adversary observed it.
@@ -69,6 +82,10 @@ struct MethodAwareReport {
   /// side the source drew, left when frac(1024 x') < 1/2 of the predicted state x'):
   /// 1/2 is a coin's.
   std::array<std::optional<double>, kMaxObservedFtos> inferred_side_right, recorded_side_right;
+  /// From the dodges: the median distance (m) between the next FTO's predicted place (the
+  /// robot driven on along the patrol at cruise speed from where the last dodge ended to
+  /// the predicted time, plus the appear distance ahead) and its true segment centre.
+  std::array<std::optional<double>, kMaxObservedFtos> inferred_place_median_m;
   std::optional<double> blind_median_s, blind_p90_s;
 };
 

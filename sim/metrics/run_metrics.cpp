@@ -143,6 +143,9 @@ RunMetrics compute_run_metrics(const Scenario& scenario, const RunRecord& record
     aware.t_a_range_s = scenario.fto.t_a_range_s;
     aware.onset_lag_s = scenario.metrics.aware_onset_lag_s;
     aware.end_lag_s = scenario.metrics.aware_end_lag_s;
+    aware.waypoints_m = scenario.mission.waypoints_m;
+    aware.cruise_speed_mps = scenario.controller.cruise_speed_mps;
+    aware.appear_distance_m = scenario.fto.appear_distance_m.value_or(scenario.sensor.max_range_m);
     m.method_aware = method_aware_report(aware, record.dodges->dodges(), record.ftos);
   }
   if (record.ambusher) {
@@ -262,6 +265,7 @@ nlohmann::ordered_json to_json(const RunMetrics& m) {
       j["recorded_next_error_p90_s" + suffix] = value(a.recorded_p90_s[k]);
       j["aware_next_side_right" + suffix] = value(a.inferred_side_right[k]);
       j["recorded_next_side_right" + suffix] = value(a.recorded_side_right[k]);
+      j["aware_next_place_error_median_m" + suffix] = value(a.inferred_place_median_m[k]);
     }
     j["blind_next_error_median_s"] = value(a.blind_median_s);
     j["blind_next_error_p90_s"] = value(a.blind_p90_s);

@@ -133,3 +133,19 @@ TEST_CASE("a dodge shows in the trajectory when the direction of motion leaves t
   CHECK_THAT(detector.dodges()[0].onset_s, WithinAbs(10.15, 1e-9));
   CHECK_THAT(detector.dodges()[0].end_s, WithinAbs(12.20, 1e-9));
 }
+
+TEST_CASE("the next FTO's place: the robot driven on along the patrol, worked by hand", "[metrics][adversary][aware]") {
+  // A 4 m square; from (0, 3) heading for (0, 4) at 1 m/s for 2 s: 1 m to the corner, then
+  // 1 m along the top side, to (1, 4) heading east. For 0.5 s: (0, 3.5) heading north.
+  const std::vector<Eigen::Vector2d> square{{0, 0}, {0, 4}, {4, 4}, {4, 0}};
+  const auto [at, heading] = along_patrol(square, {0.0, 3.0}, 1, 1.0, 2.0);
+  CHECK((at - Eigen::Vector2d(1.0, 4.0)).norm() < 1e-12);
+  CHECK((heading - Eigen::Vector2d(1.0, 0.0)).norm() < 1e-12);
+  const auto [near, north] = along_patrol(square, {0.0, 3.0}, 1, 1.0, 0.5);
+  CHECK((near - Eigen::Vector2d(0.0, 3.5)).norm() < 1e-12);
+  CHECK((north - Eigen::Vector2d(0.0, 1.0)).norm() < 1e-12);
+  // A whole lap more: 1 m to (0, 4), 4 + 4 + 4 + 4 round to (0, 4) again (17 m), then 1 m
+  // along the top side.
+  const auto [lap, east] = along_patrol(square, {0.0, 3.0}, 1, 1.0, 18.0);
+  CHECK((lap - Eigen::Vector2d(1.0, 4.0)).norm() < 1e-9);
+}
