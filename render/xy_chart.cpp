@@ -27,6 +27,18 @@ double nice_step(double span) {
 }
 }  // namespace
 
+ChartSeries sorted_by_x(const ChartSeries& series) {
+  std::vector<std::size_t> order(series.points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return series.points[a].x() < series.points[b].x(); });
+  ChartSeries sorted{series.name, {}, {}};
+  for (const auto k : order) {
+    sorted.points.push_back(series.points[k]);
+    if (k < series.labels.size()) sorted.labels.push_back(series.labels[k]);
+  }
+  return sorted;
+}
+
 Image plot_chart(const ChartSpec& spec) {
   Canvas2D canvas(spec.width_px, spec.height_px, 2);
   canvas.clear(palette::kBackground);

@@ -27,4 +27,8 @@ struct ChartSpec {
 
 Image plot_chart(const ChartSpec& spec);
 
+/// The series with its points (and their labels) in order of x, so the joined points
+/// read left to right.
+ChartSeries sorted_by_x(const ChartSeries& series);
+
 }  // namespace protean::render

@@ -3,27 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/metrics/statistics.hpp"
+
 namespace protean::sim::metrics {
 
 namespace {
-
-/// The sample standard deviation; empty below two values.
-std::optional<double> standard_deviation(const std::vector<double>& values) {
-  if (values.size() < 2) return std::nullopt;
-  double mean = 0.0;
-  for (const double v : values) mean += v;
-  mean /= static_cast<double>(values.size());
-  double squares = 0.0;
-  for (const double v : values) squares += (v - mean) * (v - mean);
-  return std::sqrt(squares / static_cast<double>(values.size() - 1));
-}
-
-std::optional<double> median(std::vector<double> values) {
-  if (values.empty()) return std::nullopt;
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
 
 /// Hit probabilities per section: the aim learnt on laps [learn_from, learn_to], scored
 /// on laps [score_from, score_to] (a lap without a crossing is a miss).
@@ -138,8 +122,8 @@ AmbushReport ambush_report(const Ambusher& ambusher, const std::vector<double>& 
       if (previous && previous->lap == p.lap - 1) intervals.push_back(p.t_s - previous->t_s);
       previous = &p;
     }
-    const auto a = standard_deviation(arrivals);
-    const auto i = standard_deviation(intervals);
+    const auto a = sample_standard_deviation(arrivals);
+    const auto i = sample_standard_deviation(intervals);
     if (a) arrival_sd.push_back(*a);
     if (i) interval_sd.push_back(*i);
     const auto& w = report.in_sample->weakest;

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/metrics/statistics.hpp"
+
 namespace protean::sim::metrics {
 
 namespace {
@@ -12,16 +14,6 @@ double frac(double v) { return v - std::floor(v); }
 Eigen::Vector2d frac(const Eigen::Vector2d& v) { return {frac(v.x()), frac(v.y())}; }
 /// Into [-1/2, 1/2).
 Eigen::Vector2d wrap(const Eigen::Vector2d& v) { return v - (v.array() + 0.5).floor().matrix(); }
-
-std::optional<double> quantile(std::vector<double> values, double q) {
-  if (values.empty()) return std::nullopt;
-  std::sort(values.begin(), values.end());
-  // Linear between order statistics (as numpy's default).
-  const double pos = q * static_cast<double>(values.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, values.size() - 1);
-  return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
-}
 
 double unit(double value, const Eigen::Vector2d& range) {
   return std::clamp((value - range.x()) / (range.y() - range.x()), 0.0, 1.0);
@@ -39,13 +31,6 @@ struct Truth {
   int side = 0;
   Eigen::Vector2d centre_m{0.0, 0.0};
 };
-
-std::optional<double> mean(const std::vector<double>& values) {
-  if (values.empty()) return std::nullopt;
-  double sum = 0.0;
-  for (const double v : values) sum += v;
-  return sum / static_cast<double>(values.size());
-}
 
 /// For each observed FTO j from the kMaxObservedFtos-th on, the prediction of the next
 /// appearance after the last k observations, against the first true appearance after

@@ -158,7 +158,7 @@ struct Simulation::Loop {
     {
       metrics::DodgeDetectorSettings dodge;
       dodge.waypoints_m = sim.scenario_.mission.waypoints_m;
-      dodge.dt_s = 1.0 / sim.scenario_.sensor.rate_hz;
+      dodge.dt_s = 1.0 / static_cast<double>(sim.scenario_.sensor.rate_hz);
       sim.record_.dodges.emplace(dodge);
     }
     sim.record_.ambusher.emplace(metrics::AmbushSettings{sim.scenario_.mission.waypoints_m,

@@ -458,16 +458,8 @@ int table1(const Table1Options& options) {
         series.points.emplace_back(row.paper->paper_mtbfto_s, *rmsd);
         series.labels.push_back("case " + row.label);
       }
-      for (auto* series : {&short_active, &long_active}) {
-        std::vector<std::size_t> order(series->points.size());
-        std::iota(order.begin(), order.end(), 0);
-        std::sort(order.begin(), order.end(), [&](auto a, auto b) { return series->points[a].x() < series->points[b].x(); });
-        render::ChartSeries sorted{series->name, {}, {}};
-        for (const auto k : order) {
-          sorted.points.push_back(series->points[k]);
-          sorted.labels.push_back(series->labels[k]);
-        }
-        if (!sorted.points.empty()) chart.series.push_back(sorted);
+      for (const auto* series : {&short_active, &long_active}) {
+        if (!series->points.empty()) chart.series.push_back(render::sorted_by_x(*series));
       }
       render::write_png(out / "rmsd_vs_mtbfto.png", render::plot_chart(chart));
     } catch (const std::exception& e) {

@@ -220,16 +220,7 @@ int threat(const ThreatOptions& options) {
   chart.x_label = "lap time overhead (%)";
   chart.y_label = "adversary success (share)";
   for (auto* series : {&sniper, &filter, &ambush, &aware}) {
-    // Sorted by cost, so that the joined points read left to right.
-    std::vector<std::size_t> order(series->points.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return series->points[a].x() < series->points[b].x(); });
-    render::ChartSeries sorted{series->name, {}, {}};
-    for (const auto k : order) {
-      sorted.points.push_back(series->points[k]);
-      sorted.labels.push_back(series->labels[k]);
-    }
-    if (!sorted.points.empty()) chart.series.push_back(sorted);
+    if (!series->points.empty()) chart.series.push_back(render::sorted_by_x(*series));
   }
   bool drawn = false;
   if (!chart.series.empty()) {
