@@ -1,9 +1,16 @@
+# protean_text: the error of bad input and numbers as text, beneath every folder that
+# reads input (the world's meshes, the robot's URDF, the scenario format).
+add_library(protean_text
+  text/number_format.cpp
+  text/scenario_error.cpp
+)
+target_include_directories(protean_text PUBLIC ${PROJECT_SOURCE_DIR})
+protean_target_defaults(protean_text)
+
 # protean_scenario: the scenario format (the only code that reads YAML).
 add_library(protean_scenario
   scenario/doc_writer.cpp
   scenario/field_visitor.cpp
-  scenario/number_format.cpp
-  scenario/scenario_error.cpp
   scenario/scenario_loader.cpp
   scenario/scenario_schema.cpp
   scenario/sweep_spec.cpp
@@ -11,7 +18,7 @@ add_library(protean_scenario
   scenario/yaml_writer.cpp
 )
 target_include_directories(protean_scenario PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(protean_scenario PUBLIC protean_controllers Eigen3::Eigen yaml-cpp)
+target_link_libraries(protean_scenario PUBLIC protean_text protean_controllers Eigen3::Eigen yaml-cpp)
 target_compile_definitions(protean_scenario PRIVATE PROTEAN_WORLDS_DIR="${PROTEAN_WORLDS_DIR}")
 protean_target_defaults(protean_scenario)
 
@@ -68,7 +75,7 @@ add_library(protean_sim
 )
 target_include_directories(protean_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(protean_sim
-  PUBLIC protean_scenario protean_controllers PkgConfig::BULLET
+  PUBLIC protean_text protean_scenario protean_controllers PkgConfig::BULLET
   PRIVATE PkgConfig::URDFDOM tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
 target_compile_definitions(protean_sim PRIVATE PROTEAN_VERSION="${PROJECT_VERSION}")
 protean_target_defaults(protean_sim)

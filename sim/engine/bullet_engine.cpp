@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 
 namespace protean::sim {
 
@@ -29,7 +29,7 @@ std::optional<EngineFault> BulletEngine::fault() const {
   const double t_s = static_cast<double>(world_.physics().steps()) / physics_hz_;
   std::string what;
   if (robot.state_is_invalid(max_speed_mps_, &what)) {
-    return EngineFault{EngineFaultKind::physics_blow_up, "physics blow-up at t = " + scenario::format_number(t_s) + " s: " + what};
+    return EngineFault{EngineFaultKind::physics_blow_up, "physics blow-up at t = " + sim::format_number(t_s) + " s: " + what};
   }
   if (const auto runaway = robot.runaway_wheel(runaway_window_s_)) {
     const WheelState& wheel = robot.wheel(*runaway);
@@ -38,13 +38,13 @@ std::optional<EngineFault> BulletEngine::fault() const {
     return EngineFault{
         EngineFaultKind::runaway_motor,
         std::string(*runaway == WheelSide::left ? "left" : "right") + " wheel ('" + link.joint_name +
-            "') ran away at t = " + scenario::format_number(std::round(t_s * 100) / 100) + " s: " +
-            scenario::format_number(std::round(wheel.speed_radps * 100) / 100) + " rad/s against a target of " +
-            scenario::format_number(std::round(wheel.target_radps * 100) / 100) + " rad/s, torque saturated at " +
-            scenario::format_number(description.torque_limit_nm) + " N m for " +
-            scenario::format_number(runaway_window_s_) + " s: the speed loop (kp " +
-            scenario::format_number(round_to(robot.motor_gains().kp_nm_per_radps, 3)) + ", ki " +
-            scenario::format_number(round_to(robot.motor_gains().ki_nm_per_rad, 3)) +
+            "') ran away at t = " + sim::format_number(std::round(t_s * 100) / 100) + " s: " +
+            sim::format_number(std::round(wheel.speed_radps * 100) / 100) + " rad/s against a target of " +
+            sim::format_number(std::round(wheel.target_radps * 100) / 100) + " rad/s, torque saturated at " +
+            sim::format_number(description.torque_limit_nm) + " N m for " +
+            sim::format_number(runaway_window_s_) + " s: the speed loop (kp " +
+            sim::format_number(round_to(robot.motor_gains().kp_nm_per_radps, 3)) + ", ki " +
+            sim::format_number(round_to(robot.motor_gains().ki_nm_per_rad, 3)) +
             ") cannot hold it: gains too stiff for the wheel (lower robot.motor.bandwidth_hz or the "
             "explicit gains) or too little torque for the robot (robot.motor.torque_limit_nm)"};
   }

@@ -29,10 +29,7 @@ class BulletEngine final : public Engine {
   std::optional<EngineFault> fault() const override;
   std::optional<double> joint_offset_error_m() const override { return world_.robot().joint_offset_error_m(); }
   const RobotDescription& description() const override { return world_.robot().description(); }
-
-  /// The Bullet side itself, for what only it has (torques, the bare-physics benchmark).
-  RobotWorld& world() { return world_; }
-  const RobotWorld& world() const { return world_; }
+  std::optional<MotorGains> motor_gains() const override { return world_.robot().motor_gains(); }
 
  private:
   RobotWorld world_;

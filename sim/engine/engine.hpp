@@ -17,6 +17,7 @@
 
 #include "controllers/core/diff_drive_kinematics.hpp"
 #include "controllers/core/types.hpp"
+#include "sim/robot/motor_design.hpp"
 #include "sim/robot/robot_description.hpp"
 #include "sim/robot/robot_state.hpp"
 
@@ -63,6 +64,9 @@ class Engine {
   virtual std::optional<double> joint_offset_error_m() const = 0;
 
   virtual const RobotDescription& description() const = 0;
+  /// The wheels' speed-loop gains as designed for this robot, or none for an engine
+  /// without motors.
+  virtual std::optional<MotorGains> motor_gains() const = 0;
   virtual controllers::DiffDriveGeometry drive_geometry() const {
     return {description().wheel_radius_m, description().track_width_m};
   }

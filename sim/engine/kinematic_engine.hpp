@@ -43,6 +43,7 @@ class KinematicEngine final : public Engine {
   std::optional<EngineFault> fault() const override { return std::nullopt; }
   std::optional<double> joint_offset_error_m() const override { return std::nullopt; }
   const RobotDescription& description() const override { return description_; }
+  std::optional<MotorGains> motor_gains() const override { return std::nullopt; }
 
  private:
   std::vector<Eigen::Vector2d> body_outline() const;

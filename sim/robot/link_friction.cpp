@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sim/scenario/scenario_error.hpp"
+#include "sim/text/scenario_error.hpp"
 #include "sim/world/bullet_convert.hpp"
 
 namespace protean::sim {
@@ -37,7 +37,7 @@ void set_link_friction(btCollisionObject& collider, const LinkDescription& link,
         } else if (std::abs(axle_B[k]) < 1e-3) {
           factors[k] = config.contact.wheel_longitudinal_friction;
         } else {
-          throw scenario::ScenarioError({config.urdf_file, 0, 0}, "robot.urdf",
+          throw sim::ScenarioError({config.urdf_file, 0, 0}, "robot.urdf",
                                         "wheel axles along a principal axis of the wheel's inertia",
                                         "link '" + link.name + "'");
         }

@@ -16,7 +16,7 @@
 
 #include "sim/robot/mass_properties.hpp"
 #include "sim/robot/mesh_uri.hpp"
-#include "sim/scenario/scenario_error.hpp"
+#include "sim/text/scenario_error.hpp"
 #include "sim/world/mesh_loader.hpp"
 
 namespace protean::sim {
@@ -34,7 +34,7 @@ constexpr double kAxleAlignment = 0.99;
 constexpr double kMasslessCasterKg = 1e-3;
 
 [[noreturn]] void fail(const std::string& origin, std::string expected, std::string found) {
-  throw scenario::ScenarioError({origin, 0, 0}, "robot.urdf", std::move(expected), std::move(found));
+  throw sim::ScenarioError({origin, 0, 0}, "robot.urdf", std::move(expected), std::move(found));
 }
 
 /// Collects urdfdom's console messages while it parses, instead of printing them.

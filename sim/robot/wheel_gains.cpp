@@ -3,14 +3,14 @@
 #include <cmath>
 #include <string>
 
-#include "sim/scenario/number_format.hpp"
-#include "sim/scenario/scenario_error.hpp"
+#include "sim/text/number_format.hpp"
+#include "sim/text/scenario_error.hpp"
 
 namespace protean::sim {
 
 namespace {
 
-std::string three_digits(double value) { return scenario::format_significant(value, 3); }
+std::string three_digits(double value) { return sim::format_significant(value, 3); }
 
 }  // namespace
 
@@ -27,7 +27,7 @@ MotorGains design_wheel_gains(const RobotDescription& robot, const RobotConfig& 
       const bool kp_given = motor.kp_nm_per_radps.has_value();
       const double limit = max_stable_kp(side.ki_nm_per_rad, inertia.axle_kgm2, dt_s);
       const std::string hint = limit > 0.0 ? "; with this ki, kp below " + three_digits(limit) : "";
-      throw scenario::ScenarioError(
+      throw sim::ScenarioError(
           {config.urdf_file, 0, 0}, kp_given ? "robot.motor.kp_nm_per_radps" : "robot.motor.ki_nm_per_rad",
           "wheel-loop gains stable when wheel '" + wheel.name + "' slips: kp dt / J < 2 - ki dt^2 / (2 J) with J = " +
               three_digits(inertia.axle_kgm2) + " kg m^2 (its axle inertia) and dt = 1/" +

@@ -9,14 +9,13 @@
 #include "controllers/plugins/plugin_registry.hpp"
 #include "controllers/mission/workspace_fence.hpp"
 #include "controllers/strategy/fto_strategy.hpp"
-#include "sim/engine/bullet_engine.hpp"
 #include "sim/engine/make_engine.hpp"
 #include "sim/metrics/command_tracker.hpp"
 #include "sim/metrics/fto_response.hpp"
 #include "sim/run/atomic_file.hpp"
 #include "sim/run/trajectory_recorder.hpp"
-#include "sim/scenario/number_format.hpp"
-#include "sim/scenario/scenario_error.hpp"
+#include "sim/text/number_format.hpp"
+#include "sim/text/scenario_error.hpp"
 
 namespace protean::sim {
 
@@ -45,9 +44,9 @@ void write_laps(const std::filesystem::path& dir, const std::vector<controllers:
   std::string text = "lap,start_s,end_s,duration_s,crossing_m\n";
   for (std::size_t i = 0; i < laps.size(); ++i) {
     const auto& lap = laps[i];
-    text += std::to_string(lap.index) + "," + scenario::format_number(lap.start_s) + "," +
-            scenario::format_number(lap.end_s) + "," + scenario::format_number(lap.end_s - lap.start_s) + "," +
-            (i < crossings.size() && crossings[i] ? scenario::format_number(*crossings[i]) : "") + "\n";
+    text += std::to_string(lap.index) + "," + sim::format_number(lap.start_s) + "," +
+            sim::format_number(lap.end_s) + "," + sim::format_number(lap.end_s - lap.start_s) + "," +
+            (i < crossings.size() && crossings[i] ? sim::format_number(*crossings[i]) : "") + "\n";
   }
   write_file_atomic(dir / "laps.csv", text);
 }
@@ -57,15 +56,15 @@ void write_ftos(const std::filesystem::path& dir, const std::vector<controllers:
   std::string text = "index,t_s,t_a,tau_s,placed_s,side,x1_m,y1_m,x2_m,y2_m,in_way,avoided,"
                      "mean_speed_mps,sideways_m,max_heading_change_deg,draw,side_drawn\n";
   for (const auto& r : records) {
-    text += std::to_string(r.index) + "," + scenario::format_number(r.t_s) + "," + scenario::format_number(r.t_a) +
-            "," + scenario::format_number(r.tau_s) + "," + scenario::format_number(r.placed_s) + "," +
-            std::to_string(r.side) + "," + scenario::format_number(r.a_m.x()) + "," +
-            scenario::format_number(r.a_m.y()) + "," + scenario::format_number(r.b_m.x()) + "," +
-            scenario::format_number(r.b_m.y()) + "," + (r.in_way ? "1," : "0,") + (r.avoided ? "1," : "0,");
+    text += std::to_string(r.index) + "," + sim::format_number(r.t_s) + "," + sim::format_number(r.t_a) +
+            "," + sim::format_number(r.tau_s) + "," + sim::format_number(r.placed_s) + "," +
+            std::to_string(r.side) + "," + sim::format_number(r.a_m.x()) + "," +
+            sim::format_number(r.a_m.y()) + "," + sim::format_number(r.b_m.x()) + "," +
+            sim::format_number(r.b_m.y()) + "," + (r.in_way ? "1," : "0,") + (r.avoided ? "1," : "0,");
     const auto it = std::find_if(responses.begin(), responses.end(), [&](const auto& x) { return x.index == r.index; });
     if (it != responses.end()) {
-      text += scenario::format_number(it->mean_forward_mps) + "," + scenario::format_number(it->sideways_m) + "," +
-              scenario::format_number(it->max_heading_change_rad * 180.0 / std::numbers::pi);
+      text += sim::format_number(it->mean_forward_mps) + "," + sim::format_number(it->sideways_m) + "," +
+              sim::format_number(it->max_heading_change_rad * 180.0 / std::numbers::pi);
     } else {
       text += ",,";  // never seen active (it appeared on the run's last tick)
     }
@@ -75,7 +74,7 @@ void write_ftos(const std::filesystem::path& dir, const std::vector<controllers:
 }
 
 [[noreturn]] void unknown_plugin(const std::string& key, const std::string& name, const std::string& choices) {
-  throw scenario::ScenarioError({"scenario", 0, 0}, key, choices + " (or a plugin's, loaded with --plugin)",
+  throw sim::ScenarioError({"scenario", 0, 0}, key, choices + " (or a plugin's, loaded with --plugin)",
                                 "'" + name + "'");
 }
 
@@ -101,9 +100,9 @@ Simulation::Simulation(const Scenario& scenario)
                                  scenario_.robot.start_yaw_deg * kDegToRad};
   if (const double inside_m = controllers::footprint_inside_distance_m(workspace_, engine_->description().footprint(), start);
       inside_m < 0.0) {
-    throw scenario::ScenarioError({"scenario", 0, 0}, "robot.start.position_m",
+    throw sim::ScenarioError({"scenario", 0, 0}, "robot.start.position_m",
                                   "a start whose footprint lies inside the workspace",
-                                  "the robot's body " + scenario::format_number(std::round(-inside_m * 1000) / 1000) +
+                                  "the robot's body " + sim::format_number(std::round(-inside_m * 1000) / 1000) +
                                       " m across its border");
   }
   const auto seed = static_cast<std::uint64_t>(scenario_.seed);
@@ -147,16 +146,6 @@ Simulation::Simulation(const Scenario& scenario)
 }
 
 Simulation::~Simulation() = default;
-
-RobotWorld* Simulation::bullet_world() {
-  auto* bullet = dynamic_cast<BulletEngine*>(engine_.get());
-  return bullet ? &bullet->world() : nullptr;
-}
-
-const RobotWorld* Simulation::bullet_world() const {
-  const auto* bullet = dynamic_cast<const BulletEngine*>(engine_.get());
-  return bullet ? &bullet->world() : nullptr;
-}
 
 /// The run loop's state between calls of `advance` (everything `run` once kept in locals).
 struct Simulation::Loop {
@@ -309,10 +298,10 @@ bool Simulation::Loop::tick() {
     if (const double inside_m = controllers::footprint_inside_distance_m(sim.workspace_, footprint, pose); inside_m < 0.0) {
       result.status = RunStatus::left_workspace;
       result.message = "the robot's footprint left the workspace by " +
-                       scenario::format_number(std::round(-inside_m * 1000) / 1000) + " m with the robot at (" +
-                       scenario::format_number(std::round(pose.x_m * 100) / 100) + ", " +
-                       scenario::format_number(std::round(pose.y_m * 100) / 100) + ") at t = " +
-                       scenario::format_number(std::round(t_s * 10) / 10) + " s";
+                       sim::format_number(std::round(-inside_m * 1000) / 1000) + " m with the robot at (" +
+                       sim::format_number(std::round(pose.x_m * 100) / 100) + ", " +
+                       sim::format_number(std::round(pose.y_m * 100) / 100) + ") at t = " +
+                       sim::format_number(std::round(t_s * 10) / 10) + " s";
       return false;
     }
     const double no_progress_s = mission.time_without_progress_s(t_s);
@@ -323,7 +312,7 @@ bool Simulation::Loop::tick() {
     if (mission.time_stalled_s(t_s) > scenario.mission.stuck_timeout_s) {
       result.status = RunStatus::stuck;
       result.message = "no progress toward waypoint " + std::to_string(mission.goal_index()) +
-                       " and no new ground for " + scenario::format_number(scenario.mission.stuck_timeout_s) + " s";
+                       " and no new ground for " + sim::format_number(scenario.mission.stuck_timeout_s) + " s";
       return false;
     }
     // The interface block: the avoider sees min(real, fictive) and nothing else.
@@ -348,7 +337,7 @@ bool Simulation::Loop::tick() {
     if (auto failure = sim.avoider_->failure()) {
       // The avoider itself failed (a Python avoider raised): the run ends at this tick.
       result.status = RunStatus::avoider_error;
-      result.message = "the avoider failed at t = " + scenario::format_number(t_s) + " s: " + *failure;
+      result.message = "the avoider failed at t = " + sim::format_number(t_s) + " s: " + *failure;
       return false;
     }
     avoiding = sim.avoider_->avoiding();
@@ -361,11 +350,11 @@ bool Simulation::Loop::tick() {
         const Eigen::Vector2d& goal = mission.goal_m();
         result.status = RunStatus::unreachable;
         result.message = "waypoint " + std::to_string(mission.goal_index()) + " at (" +
-                         scenario::format_number(goal.x()) + ", " + scenario::format_number(goal.y()) +
+                         sim::format_number(goal.x()) + ", " + sim::format_number(goal.y()) +
                          ") is unreachable: following the obstacle in the way, the robot went all the way round (" +
-                         scenario::format_number(std::round(verdict->loop_m * 10.0) / 10.0) + " m, from t = " +
-                         scenario::format_number(std::round(verdict->since_s * 10.0) / 10.0) + " s to " +
-                         scenario::format_number(std::round(t_s * 10.0) / 10.0) +
+                         sim::format_number(std::round(verdict->loop_m * 10.0) / 10.0) + " m, from t = " +
+                         sim::format_number(std::round(verdict->since_s * 10.0) / 10.0) + " s to " +
+                         sim::format_number(std::round(t_s * 10.0) / 10.0) +
                          " s) without finding a way nearer to it";
         return false;
       }
@@ -411,7 +400,7 @@ bool Simulation::Loop::tick() {
     lap(&StepProfile::record_s);
     if (!recorder.ok()) {
       result.status = RunStatus::output_error;
-      result.message = "writing trajectory.csv failed at t = " + scenario::format_number(result.sim_time_s) +
+      result.message = "writing trajectory.csv failed at t = " + sim::format_number(result.sim_time_s) +
                        " s (disk full, a file size limit, or the folder gone)";
       return false;
     }
@@ -471,7 +460,7 @@ RunResult Simulation::finish() {
     // Ended by hand before the mission did: the run stops where it is.
     loop.ended = true;
     loop.result.status = RunStatus::interrupted;
-    loop.result.message = "stopped by hand at t = " + scenario::format_number(time_s()) + " s";
+    loop.result.message = "stopped by hand at t = " + sim::format_number(time_s()) + " s";
   }
   RunResult result = loop.result;
   StepProfile* const profile = loop.profile;

@@ -33,7 +33,6 @@
 #include "sim/metrics/cross_section.hpp"
 #include "sim/metrics/run_metrics.hpp"
 #include "sim/engine/engine.hpp"
-#include "sim/engine/robot_world.hpp"
 #include "sim/run/run_folder.hpp"
 #include "sim/run/run_result.hpp"
 
@@ -69,9 +68,6 @@ class Simulation {
   /// The engine the scenario asked for (physics.engine).
   Engine& engine() { return *engine_; }
   const Engine& engine() const { return *engine_; }
-  /// The Bullet world when the engine is Bullet, else null (for what only it has).
-  RobotWorld* bullet_world();
-  const RobotWorld* bullet_world() const;
   const controllers::RangeScan& real_scan() const { return scan_; }
   const controllers::RangeScan& sensed_scan() const { return sensed_; }
   const Scenario& scenario() const { return scenario_; }

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 
 namespace protean::sim {
 
@@ -40,7 +40,7 @@ void TrajectoryRecorder::number(double value) {
   if (!std::isfinite(value)) {
     line_ += value != value ? "nan," : (value > 0 ? "inf," : "-inf,");
   } else {
-    scenario::append_number(line_, value);
+    sim::append_number(line_, value);
     line_ += ',';
   }
   if (table_ != nullptr) table_->numbers[column_].push_back(value);

@@ -1,6 +1,6 @@
 #include "sim/scenario/doc_writer.hpp"
 
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 
 namespace protean::sim::scenario {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 
 namespace protean::sim::scenario {
 

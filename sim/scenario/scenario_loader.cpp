@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "sim/scenario/doc_writer.hpp"
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 #include "sim/scenario/scenario_schema.hpp"
 #include "sim/scenario/yaml_reader.hpp"
 #include "sim/scenario/yaml_writer.hpp"

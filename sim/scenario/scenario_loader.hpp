@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "sim/scenario/scenario.hpp"
-#include "sim/scenario/scenario_error.hpp"
+#include "sim/text/scenario_error.hpp"
 
 namespace protean::sim::scenario {
 

@@ -7,7 +7,7 @@
 #include "controllers/fto/fto_source.hpp"
 #include "controllers/fto/keyed_source.hpp"
 #include "controllers/geometry/polygon.hpp"
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 
 namespace protean::sim::scenario {
 

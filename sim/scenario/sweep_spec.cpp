@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "sim/scenario/yaml_reader.hpp"
 

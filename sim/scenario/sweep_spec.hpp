@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "sim/scenario/scenario.hpp"
-#include "sim/scenario/scenario_error.hpp"
+#include "sim/text/scenario_error.hpp"
 
 namespace protean::sim::scenario {
 

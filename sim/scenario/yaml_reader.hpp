@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "sim/scenario/field_visitor.hpp"
-#include "sim/scenario/scenario_error.hpp"
+#include "sim/text/scenario_error.hpp"
 
 namespace protean::sim::scenario {
 

@@ -18,14 +18,14 @@
 #include <cstring>
 #include <iterator>
 
-#include "sim/scenario/scenario_error.hpp"
+#include "sim/text/scenario_error.hpp"
 
 namespace protean::sim {
 
 namespace {
 [[noreturn]] void fail(const std::filesystem::path& file, const std::string& key_path, std::string expected,
                        std::string found) {
-  throw scenario::ScenarioError({file.string(), 0, 0}, key_path, std::move(expected), std::move(found));
+  throw sim::ScenarioError({file.string(), 0, 0}, key_path, std::move(expected), std::move(found));
 }
 
 std::string first_line(const std::string& text) {
@@ -60,7 +60,7 @@ TriangleMesh load_obj_mesh(const std::filesystem::path& file, double scale, cons
         double value = 0.0;
         const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
         if (error != std::errc() || end != token.data() + token.size() || !std::isfinite(value)) {
-          throw scenario::ScenarioError({file.string(), number, 0}, key_path, "finite vertex coordinates",
+          throw sim::ScenarioError({file.string(), number, 0}, key_path, "finite vertex coordinates",
                                         "'" + token + "'");
         }
       }
@@ -161,11 +161,11 @@ TriangleMesh read_ascii_stl(const std::string& text, const std::filesystem::path
     std::string token;
     for (int k = 0; k < 3; ++k) {
       if (!(fields >> token)) {
-        throw scenario::ScenarioError({file.string(), number, 0}, key_path, "'vertex x y z'", "a short vertex line");
+        throw sim::ScenarioError({file.string(), number, 0}, key_path, "'vertex x y z'", "a short vertex line");
       }
       const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), v[k]);
       if (error != std::errc() || end != token.data() + token.size() || !std::isfinite(v[k])) {
-        throw scenario::ScenarioError({file.string(), number, 0}, key_path, "finite vertex coordinates", "'" + token + "'");
+        throw sim::ScenarioError({file.string(), number, 0}, key_path, "finite vertex coordinates", "'" + token + "'");
       }
     }
     mesh.vertices_m.push_back(scale * v);

@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "controllers/geometry/polygon.hpp"
-#include "sim/scenario/scenario_error.hpp"
+#include "sim/text/scenario_error.hpp"
 #include "sim/world/mesh_loader.hpp"
 
 namespace protean::sim {
@@ -47,7 +47,7 @@ ObstacleShape build_obstacle_shape(const ObstacleConfig& config, std::size_t ind
     case ObstacleType::prism: {
       namespace geometry = controllers::geometry;
       if (!geometry::is_simple(config.polygon_m)) {
-        throw scenario::ScenarioError({"scenario", 0, 0}, key + ".polygon_m",
+        throw sim::ScenarioError({"scenario", 0, 0}, key + ".polygon_m",
                                       "a simple polygon (no repeated vertex, no crossing edges)",
                                       std::to_string(config.polygon_m.size()) + " vertices that are not");
       }

@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     protean::sim::scenario::load_scenario_text(yaml, "fuzz.yaml", protean::sim::scenario::worlds_dir(), overrides);
-  } catch (const protean::sim::scenario::ScenarioError&) {
+  } catch (const protean::sim::ScenarioError&) {
     // The one way bad input may end.
   }
   return 0;

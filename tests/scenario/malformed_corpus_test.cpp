@@ -9,6 +9,7 @@
 #include "sim/scenario/scenario_loader.hpp"
 
 using namespace protean::sim::scenario;
+using protean::sim::ScenarioError;
 
 namespace {
 

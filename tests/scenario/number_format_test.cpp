@@ -1,11 +1,11 @@
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
 #include <random>
 
-using namespace protean::sim::scenario;
+using namespace protean::sim;
 
 TEST_CASE("format_number writes the shortest text that reads back exactly", "[scenario]") {
   CHECK(format_number(0.25) == "0.25");

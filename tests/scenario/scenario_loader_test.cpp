@@ -9,6 +9,7 @@
 
 using namespace protean::sim;
 using namespace protean::sim::scenario;
+using protean::sim::ScenarioError;
 
 namespace {
 

@@ -10,6 +10,7 @@
 
 using namespace protean::sim;
 using namespace protean::sim::scenario;
+using protean::sim::ScenarioError;
 namespace fs = std::filesystem;
 
 namespace {

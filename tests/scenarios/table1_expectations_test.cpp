@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "sim/metrics/paper_table1.hpp"
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 #include "sim/scenario/sweep_spec.hpp"
 #include "tests/support/run_simulation.hpp"
 
@@ -184,12 +184,12 @@ TEST_CASE("Table 1's cases 1 and 8 on the kinematic engine: five seeds agree wit
       const Eigen::Vector2d xy = sim::scenario::shifted_seed_xy({0.18, 0.35}, r);
       const auto run = test::run_simulation(test::world_file(
           "paper_empty.yaml",
-          with(common, {"fto.t_s_range_s=[" + sim::scenario::format_number(c.t_s_min_s) + ", " +
-                            sim::scenario::format_number(c.t_s_max_s) + "]",
-                        "fto.t_a_range_s=[" + sim::scenario::format_number(c.t_a_min_s) + ", " +
-                            sim::scenario::format_number(c.t_a_max_s) + "]",
-                        "fto.seed_xy=[" + sim::scenario::format_number(xy.x()) + ", " +
-                            sim::scenario::format_number(xy.y()) + "]"})));
+          with(common, {"fto.t_s_range_s=[" + sim::format_number(c.t_s_min_s) + ", " +
+                            sim::format_number(c.t_s_max_s) + "]",
+                        "fto.t_a_range_s=[" + sim::format_number(c.t_a_min_s) + ", " +
+                            sim::format_number(c.t_a_max_s) + "]",
+                        "fto.seed_xy=[" + sim::format_number(xy.x()) + ", " +
+                            sim::format_number(xy.y()) + "]"})));
       REQUIRE(run.result.status == sim::RunStatus::completed);
       CHECK(run.result.collisions == 0);
       const auto& metrics = run.summary["metrics"];

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <optional>
 
-#include "sim/scenario/scenario_error.hpp"
+#include "sim/text/scenario_error.hpp"
 #include "tests/support/tiny_world.hpp"
 
 using namespace protean;
@@ -245,7 +245,7 @@ TEST_CASE("wheel-loop gains that a slipping wheel would make unstable are refuse
   const auto refusal = [](const std::string& motor) -> std::string {
     try {
       sim::RobotWorld world(test::scenario_from("robot: {motor: " + motor + "}"));
-    } catch (const sim::scenario::ScenarioError& e) {
+    } catch (const sim::ScenarioError& e) {
       return e.what();
     }
     return "accepted";

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <fstream>
 
-#include "sim/scenario/scenario_error.hpp"
+#include "sim/text/scenario_error.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tests/support/run_process.hpp"
 
@@ -20,7 +20,7 @@ std::string write(const test::TempDir& dir, const std::string& name, const std::
 std::string error_of(const std::string& path) {
   try {
     sim::load_obj_mesh(path, 1.0, "obstacles[0].file");
-  } catch (const sim::scenario::ScenarioError& e) {
+  } catch (const sim::ScenarioError& e) {
     return e.what();
   }
   return "no error";
@@ -46,7 +46,7 @@ namespace {
 std::string mesh_error(const std::string& path) {
   try {
     sim::load_mesh_file(path, 1.0, "robot.urdf");
-  } catch (const sim::scenario::ScenarioError& e) {
+  } catch (const sim::ScenarioError& e) {
     return e.what();
   }
   return "no error";

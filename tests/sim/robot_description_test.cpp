@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/scenario/scenario_error.hpp"
+#include "sim/text/scenario_error.hpp"
 #include "tests/support/tiny_world.hpp"
 
 using namespace protean;
@@ -19,7 +19,7 @@ sim::RobotConfig default_robot() { return test::scenario_from("").robot; }
 std::string error_of(const std::string& urdf) {
   try {
     sim::parse_robot_description(urdf, "bad.urdf", default_robot());
-  } catch (const sim::scenario::ScenarioError& e) {
+  } catch (const sim::ScenarioError& e) {
     return e.what();
   }
   return "no error";
@@ -139,7 +139,7 @@ sim::RobotConfig with_limits() {
 std::string error_with(const std::string& urdf, const sim::RobotConfig& config) {
   try {
     sim::parse_robot_description(urdf, "ros.urdf", config);
-  } catch (const sim::scenario::ScenarioError& e) {
+  } catch (const sim::ScenarioError& e) {
     return e.what();
   }
   return "no error";

@@ -17,6 +17,7 @@
 #include "render/image.hpp"
 #include "sim/bench/bare_loop.hpp"
 #include "sim/bench/rigid_body_robot.hpp"
+#include "sim/engine/robot_world.hpp"
 #include "sim/metrics/statistics.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/sensor/range_sensor.hpp"
@@ -67,9 +68,8 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
     torques.reserve(frames);
     targets.reserve(frames);
     run.on_frame = [&torques, &targets](const sim::Simulation& s, double) {
-      const auto& robot = s.bullet_world()->robot();
-      const auto& left = robot.wheel(sim::WheelSide::left);
-      const auto& right = robot.wheel(sim::WheelSide::right);
+      const auto left = s.engine().wheel(sim::WheelSide::left).value();
+      const auto right = s.engine().wheel(sim::WheelSide::right).value();
       torques.push_back({left.torque_nm, right.torque_nm});
       targets.push_back({left.target_radps, right.target_radps});
     };
@@ -338,7 +338,7 @@ int bench_command(const BenchOptions& options) {
     bench_processes(options, out_dir);
     if (options.out_dir.empty()) fs::remove_all(out_dir);
     return kExitOk;
-  } catch (const sim::scenario::ScenarioError& e) {
+  } catch (const sim::ScenarioError& e) {
     std::fprintf(stderr, "protean: %s\n", e.what());
     return kExitBadInput;
   }

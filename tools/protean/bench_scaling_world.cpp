@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sim/bench/scenery.hpp"
+#include "sim/engine/robot_world.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/sensor/range_sensor.hpp"
 #include "sim/world/obstacle_shapes.hpp"

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "sim/run/simulation.hpp"
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/plugin_options.hpp"
@@ -19,12 +19,10 @@ struct CheckOptions {
   bool print = false;
 };
 /// What the URDF became: the robot as built, its motor gains, and the loader's notes.
-void print_robot(const sim::DiffDriveRobot& robot) {
-  const auto& d = robot.description();
+void print_robot(const sim::RobotDescription& d, const sim::MotorGains& gains) {
   int casters = 0;
   for (const auto& link : d.links) casters += link.role == sim::LinkRole::caster;
-  const auto fmt = [](double value) { return sim::scenario::format_significant(value, 4); };
-  const auto& gains = robot.motor_gains();
+  const auto fmt = [](double value) { return sim::format_significant(value, 4); };
   std::printf("robot '%s': %s kg, wheels r = %s m, track %s m ('%s', '%s'), %d caster%s; wheel loops kp %s N m s/rad, "
               "ki %s N m/rad, crossover %s Hz%s\n",
               d.name.c_str(), fmt(d.total_mass_kg()).c_str(), fmt(d.wheel_radius_m).c_str(),
@@ -40,7 +38,7 @@ void print_robot(const sim::DiffDriveRobot& robot) {
 void print_kinematic_robot(const sim::Engine& engine) {
   const auto& d = engine.description();
   const auto fp = d.footprint();
-  const auto fmt = [](double value) { return sim::scenario::format_significant(value, 4); };
+  const auto fmt = [](double value) { return sim::format_significant(value, 4); };
   std::printf("robot '%s' on the kinematic engine: a unicycle turning about the axle (%s m ahead of the chassis "
               "frame), wheels r = %s m, track %s m, top wheel speed %s rad/s; body %s m long, %s m wide "
               "(no masses, motors or slip)\n",
@@ -72,14 +70,14 @@ Command add_check_command(CLI::App& app) {
                             options->file.c_str(), scenario.name.c_str(), scenario.obstacles.size(),
                             scenario.mission.waypoints_m.size(),
                             scenario.fto.enabled ? "FTOs on" : "FTOs off");
-                if (const auto* bullet = simulation.bullet_world()) {
-                  print_robot(bullet->robot());
+                if (const auto gains = simulation.engine().motor_gains()) {
+                  print_robot(simulation.engine().description(), *gains);
                 } else {
                   print_kinematic_robot(simulation.engine());
                 }
               }
               return static_cast<int>(kExitOk);
-            } catch (const sim::scenario::ScenarioError& e) {
+            } catch (const sim::ScenarioError& e) {
               std::fprintf(stderr, "protean: %s\n", e.what());
               return static_cast<int>(kExitBadInput);
             }

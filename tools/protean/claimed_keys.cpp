@@ -12,7 +12,7 @@ std::optional<std::string> claimed_override_error(const std::string& command, st
     std::string key;
     try {
       key = sim::scenario::override_key_path(option);
-    } catch (const sim::scenario::ScenarioError&) {
+    } catch (const sim::ScenarioError&) {
       continue;
     }
     for (const auto& c : claimed) {

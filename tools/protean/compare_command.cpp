@@ -97,7 +97,7 @@ int compare(const CompareOptions& options) {
         const sim::Scenario scenario = sim::scenario::load_scenario_file(file, sets);
         if (avoider == options.avoiders.front()) names.push_back(scenario.name);
         cells.push_back({scenario.name, avoider, fs::path(options.out_dir) / folder / avoider});
-      } catch (const sim::scenario::ScenarioError& e) {
+      } catch (const sim::ScenarioError& e) {
         std::fprintf(stderr, "protean: %s\n", e.what());
         return kExitBadInput;
       }

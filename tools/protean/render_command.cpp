@@ -40,7 +40,7 @@ int render_command(const RenderOptions& options) {
     render::render_run_folder(dir, png, output);
     std::printf("wrote %s\n", png.string().c_str());
     return kExitOk;
-  } catch (const sim::scenario::ScenarioError& e) {
+  } catch (const sim::ScenarioError& e) {
     std::fprintf(stderr, "protean: %s\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {

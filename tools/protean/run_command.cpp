@@ -14,7 +14,7 @@
 #include "sim/run/folder_lock.hpp"
 #include "sim/run/run_folder.hpp"
 #include "sim/run/run_scenario.hpp"
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/protean/claimed_keys.hpp"
 #include "tools/protean/commands.hpp"
@@ -137,7 +137,7 @@ int run(const RunCommandOptions& options) {
     for (const auto v : values) list += (list.empty() ? "" : ", ") + std::to_string(v);
     return "[" + list + "]";
   };
-  option_sets(options.duration_s >= 0.0, "--duration", "duration_s", sim::scenario::format_number(options.duration_s));
+  option_sets(options.duration_s >= 0.0, "--duration", "duration_s", sim::format_number(options.duration_s));
   option_sets(options.laps >= 0, "--laps", "mission.laps", std::to_string(options.laps));
   option_sets(options.no_render, "--no-render", "output.render", "false");
   option_sets(options.frames, "--frames", "output.frames", "true");
@@ -159,7 +159,7 @@ int run(const RunCommandOptions& options) {
   sim::Scenario scenario;
   try {
     scenario = sim::scenario::load_scenario_file(options.file, overrides);
-  } catch (const sim::scenario::ScenarioError& e) {
+  } catch (const sim::ScenarioError& e) {
     std::fprintf(stderr, "protean: %s\n", e.what());
     return kExitBadInput;
   }
@@ -168,7 +168,7 @@ int run(const RunCommandOptions& options) {
   std::unique_ptr<sim::Simulation> simulation;
   try {
     simulation = std::make_unique<sim::Simulation>(scenario);
-  } catch (const sim::scenario::ScenarioError& e) {
+  } catch (const sim::ScenarioError& e) {
     std::fprintf(stderr, "protean: %s\n", e.what());
     return kExitBadInput;
   }

@@ -20,7 +20,7 @@
 #include "render/xy_chart.hpp"
 #include "sim/metrics/twin_divergence.hpp"
 #include "sim/run/atomic_file.hpp"
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/protean/claimed_keys.hpp"
 #include "tools/protean/commands.hpp"
@@ -115,7 +115,7 @@ int sensitivity(const SensitivityOptions& options) {
   sim::Scenario scenario;
   try {
     scenario = sim::scenario::load_scenario_file(options.scenario, common);
-  } catch (const sim::scenario::ScenarioError& e) {
+  } catch (const sim::ScenarioError& e) {
     std::fprintf(stderr, "protean: %s\n", e.what());
     return kExitBadInput;
   }
@@ -144,7 +144,7 @@ int sensitivity(const SensitivityOptions& options) {
     sets.push_back(seed_set(e));
     try {
       sim::scenario::load_scenario_file(options.scenario, sets);
-    } catch (const sim::scenario::ScenarioError& error) {
+    } catch (const sim::ScenarioError& error) {
       std::fprintf(stderr, "protean: the twin with seed error %s: %s\n", exact(e).c_str(), error.what());
       return kExitBadInput;
     }
@@ -214,7 +214,7 @@ int sensitivity(const SensitivityOptions& options) {
         << text(d.first_fto_diverged) << "," << (expected ? fixed(*expected, 2) : "") << ","
         << (d.separated_s ? fixed(*d.separated_s, 2) : "") << "," << text(d.ftos_before_separation) << "," << dir.string()
         << "\n";
-    md << "| " << (errors[i] == 0.0 ? "0" : sim::scenario::format_number(errors[i])) << " | " << (identical ? "yes" : "**no**")
+    md << "| " << (errors[i] == 0.0 ? "0" : sim::format_number(errors[i])) << " | " << (identical ? "yes" : "**no**")
        << " | " << (d.first_fto_differs ? std::to_string(*d.first_fto_differs) : "none") << " | "
        << (d.first_fto_diverged ? std::to_string(*d.first_fto_diverged) : "none") << " | "
        << (expected ? fixed(*expected, 1) : "") << " | " << (d.separated_s ? fixed(*d.separated_s, 1) : "never") << " | "
@@ -238,8 +238,8 @@ int sensitivity(const SensitivityOptions& options) {
          << "Twin runs of " << options.laps << " laps whose cat-map seed differs from (" << exact(seed.x()) << ", "
          << exact(seed.y()) << ") by epsilon in x, beside a twin with epsilon = 0; " << jobs.size() << " runs in "
          << fixed(wall_s, 1) << " s wall on " << parallel << " parallel jobs. Predicted: the FTOs an error epsilon takes "
-         << "to grow past one control tick of t_s (delta = " << sim::scenario::format_number(tick_s) << " s / "
-         << sim::scenario::format_number(scenario.fto.t_s_range_s.y() - scenario.fto.t_s_range_s.x())
+         << "to grow past one control tick of t_s (delta = " << sim::format_number(tick_s) << " s / "
+         << sim::format_number(scenario.fto.t_s_range_s.y() - scenario.fto.t_s_range_s.x())
          << " s) at the cat map's Lyapunov exponent ln 2.618 = 0.962 per FTO, " << fixed(per_decade, 2)
          << " FTOs more per decade of epsilon (docs/metrics.md).\n\n";
   std::ostringstream footer;

@@ -71,7 +71,7 @@ int run_sweep(const SweepOptions& options) {
       sim::scenario::resolve_sweep_run(spec, run);
       runs.push_back(std::move(run));
     }
-  } catch (const sim::scenario::ScenarioError& e) {
+  } catch (const sim::ScenarioError& e) {
     std::fprintf(stderr, "protean: %s\n", e.what());
     return kExitBadInput;
   }

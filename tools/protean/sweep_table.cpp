@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <fstream>
 
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 
 namespace protean::tools {
 
@@ -77,7 +77,7 @@ std::string cell_of(const nlohmann::ordered_json& value) {
   if (value.is_null()) return "";
   if (value.is_boolean()) return value.get<bool>() ? "true" : "false";
   if (value.is_number_integer()) return std::to_string(value.get<long long>());
-  if (value.is_number()) return sim::scenario::format_number(value.get<double>());
+  if (value.is_number()) return sim::format_number(value.get<double>());
   if (value.is_string()) return value.get<std::string>();
   return value.dump();
 }
@@ -209,7 +209,7 @@ std::pair<std::optional<double>, std::optional<double>> mean_and_std(const Setti
   return {mean, std::sqrt(sum / static_cast<double>(values.size() - 1))};
 }
 
-std::string number_cell(const std::optional<double>& v) { return v ? sim::scenario::format_number(*v) : ""; }
+std::string number_cell(const std::optional<double>& v) { return v ? sim::format_number(*v) : ""; }
 
 /// A mean for people: 3 significant digits.
 std::string rounded(double v) {

@@ -20,7 +20,7 @@
 #include "sim/metrics/paper_table1.hpp"
 #include "sim/metrics/statistics.hpp"
 #include "sim/run/atomic_file.hpp"
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "sim/scenario/sweep_spec.hpp"
 #include "tools/protean/claimed_keys.hpp"
@@ -54,7 +54,7 @@ struct Table1Options {
 std::string seed_override(const std::string& source, int r) {
   if (source == "mt19937" || source == "keyed") return "seed=" + std::to_string(r + 1);
   const Eigen::Vector2d xy = sim::scenario::shifted_seed_xy({0.18, 0.35}, r);
-  return "fto.seed_xy=[" + sim::scenario::format_number(xy.x()) + ", " + sim::scenario::format_number(xy.y()) + "]";
+  return "fto.seed_xy=[" + sim::format_number(xy.x()) + ", " + sim::format_number(xy.y()) + "]";
 }
 
 struct Row {
@@ -135,7 +135,7 @@ int table1(const Table1Options& options) {
   sim::Scenario world;
   try {
     world = sim::scenario::load_scenario_file(options.world, common);
-  } catch (const sim::scenario::ScenarioError& e) {
+  } catch (const sim::ScenarioError& e) {
     std::fprintf(stderr, "protean: %s\n", e.what());
     return kExitBadInput;
   }
@@ -168,10 +168,10 @@ int table1(const Table1Options& options) {
     rows.push_back({std::to_string(c), &paper, {}});
     for (int r = 0; r < options.repeat; ++r) {
       add_job(rows.size() - 1, "case" + std::to_string(c) + (options.repeat > 1 ? "-r" + std::to_string(r + 1) : ""),
-              {"fto.t_s_range_s=[" + sim::scenario::format_number(paper.t_s_min_s) + ", " +
-                   sim::scenario::format_number(paper.t_s_max_s) + "]",
-               "fto.t_a_range_s=[" + sim::scenario::format_number(paper.t_a_min_s) + ", " +
-                   sim::scenario::format_number(paper.t_a_max_s) + "]",
+              {"fto.t_s_range_s=[" + sim::format_number(paper.t_s_min_s) + ", " +
+                   sim::format_number(paper.t_s_max_s) + "]",
+               "fto.t_a_range_s=[" + sim::format_number(paper.t_a_min_s) + ", " +
+                   sim::format_number(paper.t_a_max_s) + "]",
                seed_override(options.source, r)},
               0.5 * (paper.t_a_min_s + paper.t_a_max_s) / paper.paper_mtbfto_s);
     }
@@ -320,7 +320,7 @@ int table1(const Table1Options& options) {
   std::ostringstream adversaries;
   adversaries << "\n## Against the tracking-filter snipers\n\n"
               << "Firing solution of each sniper (the same rule as CV / CTR above), seeing the chassis position with "
-              << sim::scenario::format_number(world.metrics.observer_noise_m)
+              << sim::format_number(world.metrics.observer_noise_m)
               << " m of noise per coordinate; self-tuned: the process noise that fired most on the first half of the "
                  "laps, scored on the second half (docs/metrics.md).\n\n"
               << "| case | lap time +% | CV / CTR | Kalman CV | Kalman CA | EKF coordinated turn | IMM (CV + CT) | "
@@ -337,10 +337,10 @@ int table1(const Table1Options& options) {
         << "|---|---|---|---|---|---|\n";
   std::ostringstream ambush;
   ambush << "\n## Against the ambusher who learns, and the schedule\n\n"
-         << "Per-lap hit probability of a spot of radius " << sim::scenario::format_number(world.metrics.hit_radius_m)
+         << "Per-lap hit probability of a spot of radius " << sim::format_number(world.metrics.hit_radius_m)
          << " m aimed where most laps crossed, at sections every "
-         << sim::scenario::format_number(world.metrics.ambush_spacing_m) << " m along each side ("
-         << sim::scenario::format_number(world.metrics.ambush_corner_margin_m)
+         << sim::format_number(world.metrics.ambush_spacing_m) << " m along each side ("
+         << sim::format_number(world.metrics.ambush_corner_margin_m)
          << " m clear of the corners): at the weakest section and the median one; in-sample (learnt on every lap) and "
             "out-of-sample (learnt on the first half, scored on the second). Arrival spread: the median over the "
             "sections of the standard deviation of when a lap passes, after its start and after the previous lap's pass. "
@@ -421,13 +421,13 @@ int table1(const Table1Options& options) {
          << options.repeat << " seed(s) per case" << (options.repeat > 1 ? " (mean ± standard deviation)" : "")
          << "; " << jobs.size() << " runs (" << fixed(simulated_s, 0) << " simulated s, " << steps
          << " physics steps) in " << fixed(wall_s, 1) << " s wall on " << parallel << " parallel jobs.\n"
-         << "RMSD at P(" << sim::scenario::format_number(world.metrics.cross_section_point_m.x()) << ", "
-         << sim::scenario::format_number(world.metrics.cross_section_point_m.y()) << ") over the laps' crossings of the "
+         << "RMSD at P(" << sim::format_number(world.metrics.cross_section_point_m.x()) << ", "
+         << sim::format_number(world.metrics.cross_section_point_m.y()) << ") over the laps' crossings of the "
          << "cross-section; prediction errors of an observer seeing the robot at " << world.sensor.rate_hz
-         << " Hz; firing solution: prediction within " << sim::scenario::format_number(world.metrics.hit_radius_m)
-         << " m over a whole " << sim::scenario::format_number(world.metrics.aim_s)
+         << " Hz; firing solution: prediction within " << sim::format_number(world.metrics.hit_radius_m)
+         << " m over a whole " << sim::format_number(world.metrics.aim_s)
          << " s aim window (constant-velocity / constant-turn-rate predictor); straight runs: no heading change over "
-         << sim::scenario::format_number(world.metrics.heading_change_threshold_deg) << " deg, 0.5 s or longer; aimable: "
+         << sim::format_number(world.metrics.heading_change_threshold_deg) << " deg, 0.5 s or longer; aimable: "
          << "at least the aim time; speed during FTOs and sideways dodge: medians over the FTOs of the robot's mean "
          << "forward speed while each was active and of its sideways displacement when it vanished (ftos.csv); "
          << "worst lap and longest without progress: the longest single lap of any of the row's runs against the "

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 
 namespace protean::python {
 
@@ -48,7 +48,7 @@ std::optional<double> cell_number(const std::string& cell) {
   if (cell == "nan") return std::numeric_limits<double>::quiet_NaN();
   if (cell == "inf") return std::numeric_limits<double>::infinity();
   if (cell == "-inf") return -std::numeric_limits<double>::infinity();
-  return sim::scenario::parse_number(cell);
+  return sim::parse_number(cell);
 }
 
 }  // namespace

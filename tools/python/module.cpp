@@ -19,7 +19,7 @@
 #include "sim/run/folder_lock.hpp"
 #include "sim/run/run_scenario.hpp"
 #include "sim/run/simulation.hpp"
-#include "sim/scenario/scenario_error.hpp"
+#include "sim/text/scenario_error.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/python/csv_columns.hpp"
 #include "tools/python/python_avoider.hpp"
@@ -214,7 +214,7 @@ PYBIND11_MODULE(_core, m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const sim::scenario::ScenarioError& e) {
+    } catch (const sim::ScenarioError& e) {
       const py::object error = py::module_::import("protean").attr("ScenarioError");
       const auto& where = e.where();
       const py::object value = error(e.what(), where.origin, where.line, where.column, e.key_path());

@@ -1,4 +1,4 @@
-#include "sim/scenario/number_format.hpp"
+#include "sim/text/number_format.hpp"
 
 #include <cstdio>
 
@@ -6,7 +6,7 @@
 #include <charconv>
 #include <limits>
 
-namespace protean::sim::scenario {
+namespace protean::sim {
 
 std::string format_number(double value) {
   if (value != value) return ".nan";
@@ -56,4 +56,4 @@ std::string format_significant(double value, int digits) {
   return text;
 }
 
-}  // namespace protean::sim::scenario
+}  // namespace protean::sim

@@ -1,6 +1,6 @@
-#include "sim/scenario/scenario_error.hpp"
+#include "sim/text/scenario_error.hpp"
 
-namespace protean::sim::scenario {
+namespace protean::sim {
 
 std::string SourceLocation::to_string() const {
   std::string text = origin;
@@ -30,4 +30,4 @@ ScenarioError::ScenarioError(SourceLocation where, std::string key_path, std::st
       expected_(std::move(expected)),
       found_(std::move(found)) {}
 
-}  // namespace protean::sim::scenario
+}  // namespace protean::sim

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace protean::sim::scenario {
+namespace protean::sim {
 
 /// Shortest decimal text that parses back to exactly `value` ("0.25", "1e-05").
 std::string format_number(double value);
@@ -25,4 +25,4 @@ std::optional<double> parse_number(std::string_view text);
 /// A decimal integer with an optional sign; nothing else.
 std::optional<std::int64_t> parse_integer(std::string_view text);
 
-}  // namespace protean::sim::scenario
+}  // namespace protean::sim

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace protean::sim::scenario {
+namespace protean::sim {
 
 struct SourceLocation {
   std::string origin;  ///< a file path, or "--set key=value"
@@ -31,4 +31,4 @@ class ScenarioError : public std::runtime_error {
   std::string found_;
 };
 
-}  // namespace protean::sim::scenario
+}  // namespace protean::sim
