@@ -98,6 +98,15 @@ add_test(NAME "scenarios: generated patrol worlds keep their mission with FTOs o
   COMMAND bash ${PROJECT_SOURCE_DIR}/tools/traps/patrol_check.sh 6 1000 ${CMAKE_CURRENT_BINARY_DIR}/patrol_worlds $<TARGET_FILE:protean>)
 set_tests_properties("scenarios: generated patrol worlds keep their mission with FTOs on" PROPERTIES LABELS "scenario" TIMEOUT 600)
 
+# The results pages and docs images are written by tools/reproduce_docs.sh; its reduced
+# set (--quick) must write every one of them from this build, and the docs may hold no
+# page or image it does not write.
+add_test(NAME "docs: tools/reproduce_docs.sh --quick writes every results page and image"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/reproduce_docs_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/docs_quick)
+set_tests_properties("docs: tools/reproduce_docs.sh --quick writes every results page and image" PROPERTIES
+  LABELS "docs;slow" TIMEOUT 900)
+
 # A plugin built the way a user builds one: headers only, symbols from the executable.
 add_library(protean_test_circle_plugin MODULE plugins/circle_avoider.cpp)
 target_include_directories(protean_test_circle_plugin PRIVATE ${PROJECT_SOURCE_DIR})
