@@ -158,8 +158,8 @@ double Canvas2D::text_width(const std::string& text, double scale) const {
 }
 
 Image Canvas2D::finish() {
-  // Strips of the supersampled image at most kStripPixels large (2 MB: as fast as larger
-  // ones, measured, and less memory), each rasterising only the triangles that reach
+  // Strips of the supersampled image at most kStripPixels large (2 MB: no slower than
+  // larger ones, and less memory), each rasterising only the triangles that reach
   // into it, in drawing order (blending is order-dependent).
   constexpr long long kStripPixels = 1LL << 19;
   const int ss = supersample_;

@@ -5,8 +5,8 @@
 //
 // Drawing calls only record coloured triangles; finish() rasterises them with OpenGL
 // (OSMesa) in horizontal strips of the supersampled image, so a large image never needs
-// a full-size supersampled buffer: first touching tens of megabytes of fresh memory is
-// what a big image used to spend most of its time on.
+// a full-size supersampled buffer (first touching that much fresh memory would cost more
+// than drawing it).
 
 #include <Eigen/Core>
 #include <string>

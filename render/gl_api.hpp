@@ -1,7 +1,7 @@
 #pragma once
 // The OpenGL and OSMesa entry points the renderer uses, loaded from libOSMesa on first
 // use. The program does not link OSMesa: a run that draws nothing never loads it (nor
-// the LLVM it brings, about 45 MB resident and a tenth of a second of start-up), and a
+// the LLVM it brings, tens of megabytes and a noticeable start-up), and a
 // machine without OSMesa still runs simulations with --no-render.
 
 #include <GL/gl.h>

@@ -11,7 +11,7 @@ namespace protean::controllers {
 
 enum class FtoSourceKind { cat_map, cat_map_lattice, mt19937, keyed, scripted };
 /// centred: the paper's (the segment's centre on the robot's heading); offset: the same
-/// with the tie rule `source` (the placement of earlier versions, kept for old files).
+/// with the tie rule `source` (kept so that files that name it run as they did).
 enum class FtoPlacement { offset, centred };
 /// Which of a centred segment's two tied ends the avoider is led to: the side the source
 /// draws with the times, always left or right, or alternately.

@@ -5,10 +5,9 @@
 //
 // The torques are the ones a pipeline run applied, step by step: nothing but the torques
 // moves the robot, so the bare loop then retraces that run's motion exactly and costs
-// Bullet what the run cost it. Truly constant torques are no floor for this robot: open
-// loop it speeds up, slews and spins on its caster, and Bullet then costs 17-19 us a
-// step instead of 11 (measured); torques held over 1/20 s make it rock on more contact
-// points (4.3 instead of 3.5 a step).
+// Bullet what the run cost it. Constant torques are no floor for this robot: open loop
+// it speeds up, slews and spins on its caster, which costs Bullet more a step than the
+// run did; torques held over a control period make it rock on more contact points.
 
 #include <cstdint>
 #include <vector>

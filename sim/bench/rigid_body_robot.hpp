@@ -13,9 +13,9 @@
 // Its wheels follow the wheel-speed targets a pipeline run set, step by step, through
 // the same PI motors, so it drives that run's manoeuvres. It is another model and does
 // not retrace the run's path: it measures what a step of such a robot costs Bullet, not
-// how it moves. It drives patrol_bot and cargo_bot within a few per cent of the speed
-// asked; burger_bot's 28 g wheels under a 0.9 kg chassis lag far behind (1.3 m of 2 m,
-// measured), as chains of very unequal masses do in maximal coordinates.
+// how it moves. Light wheels under a heavy chassis (burger_bot's) lag behind their
+// targets, as chains of very unequal masses do in maximal coordinates; the bench prints
+// how far it drove beside the run's path.
 
 #include <cstdint>
 #include <vector>

@@ -90,7 +90,7 @@ std::uint64_t estimated_output_bytes(const Scenario& scenario) {
     const double laps_s = static_cast<double>(scenario.mission.laps) * lap_s;
     seconds = seconds > 0.0 ? std::min(seconds, laps_s) : laps_s;
   }
-  constexpr double kBytesPerRow = 420.0;  // measured: 388 on paper_empty
+  constexpr double kBytesPerRow = 420.0;  // above a row of trajectory.csv at its widest
   double bytes = seconds * static_cast<double>(scenario.output.trajectory_rate_hz) * kBytesPerRow + 1e5;
   if (controllers::perturbs(scenario.strategy, scenario.fto) && scenario.metrics.compare_with_fto_free) bytes *= 2.0;
   return static_cast<std::uint64_t>(bytes);

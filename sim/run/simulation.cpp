@@ -197,8 +197,23 @@ struct Simulation::Loop {
     profile->*slot += std::chrono::duration<double>(now - phase_start).count();
     phase_start = now;
   }
-  /// One physics step k of the tick order; false when the run ends instead.
+  /// One physics step k of the tick order (simulation.hpp); false when the run ends.
   bool tick();
+  // The tick's stages, in order. sense, decide, observe and record return false when the
+  // run ends in them; the checks (run_ends_before_step, left_workspace, stalled,
+  // avoider_failed, goal_found_unreachable) return true when it ends there. Either way
+  // result.status says why.
+  bool run_ends_before_step(double t_s);                     ///< mission done, duration, stop
+  void sense(const controllers::Pose2& pose, double t_s);    ///< 1. scan; what sight feeds
+  bool decide(const controllers::Pose2& pose, double t_s);   ///< 2. mission, filters, avoider
+  bool advance_mission(const controllers::Pose2& pose, double t_s);  ///< true at a new goal
+  bool left_workspace(const controllers::Pose2& pose, double t_s);
+  bool stalled(double t_s);
+  bool avoider_failed(double t_s);
+  bool goal_found_unreachable(double t_s, const Eigen::Vector2d& steer_m);
+  bool observe();                                             ///< 5. faults, slip, contacts
+  bool record();                                              ///< 6. frames, trajectory rows
+  void report_progress();
 
   Simulation& sim;
   RunOptions options;
@@ -236,138 +251,177 @@ struct Simulation::Loop {
 };
 
 bool Simulation::Loop::tick() {
-  Engine& engine = *sim.engine_;
-  controllers::PatrolMission& mission = sim.mission_;
-  controllers::RangeScan& scan = sim.scan_;
-  controllers::RangeScan& sensed = sim.sensed_;
-  metrics::RunRecord& record = sim.record_;
-  const Scenario& scenario = sim.scenario_;
   const double t_s = static_cast<double>(k) / static_cast<double>(physics_hz);
-  if (mission.finished()) return false;
+  if (run_ends_before_step(t_s)) return false;
+  // The pose is read where it is used: on sensing and control ticks only.
+  const bool sensing = k % sensor_every == 0;
+  const bool deciding = k % control_every == 0;
+  const controllers::Pose2 pose = sensing || deciding ? sim.engine_->pose() : controllers::Pose2{};
+  lap(&StepProfile::observe_s);
+  if (sensing) sense(pose, t_s);
+  if (deciding && !decide(pose, t_s)) return false;
+  sim.engine_->step();
+  lap(&StepProfile::physics_s);
+  ++result.physics_steps;
+  result.sim_time_s = static_cast<double>(k + 1) / static_cast<double>(physics_hz);
+  if (!observe()) return false;
+  lap(&StepProfile::observe_s);
+  if (!record()) return false;
+  report_progress();
+  ++k;
+  return true;
+}
+
+bool Simulation::Loop::run_ends_before_step(double t_s) {
+  if (sim.mission_.finished()) return true;
   if (duration_s > 0.0 && t_s >= duration_s) {
     result.status = RunStatus::duration_reached;
-    return false;
+    return true;
   }
   if (sim.stop_requested_.load()) {
     result.status = RunStatus::interrupted;
     result.message = "stopped on request";
-    return false;
+    return true;
   }
-  // The pose is read where it is used: on sensing and control ticks only.
-  const bool sensing = k % sensor_every == 0;
-  const bool deciding = k % control_every == 0;
-  const controllers::Pose2 pose = sensing || deciding ? engine.pose() : controllers::Pose2{};
-  lap(&StepProfile::observe_s);
-  if (sensing) {
-    engine.sense(scan);
-    lap(&StepProfile::sense_s);
-    record.adversary->observe(pose.position_m());
-    record.filter_snipers->observe(pose.position_m());
-    record.dodges->observe(t_s, pose.position_m(), mission.goal_index());
-    // The run's second part, for the snipers that tune themselves on the first: from half
-    // the laps wanted (half the duration without a lap target; none for a single lap).
-    if (!second_part_started &&
-        (laps_wanted >= 2 ? 2 * mission.laps_completed() >= laps_wanted : laps_wanted == 0 && 2.0 * t_s >= duration_s)) {
-      record.filter_snipers->start_second_part();
-      second_part_started = true;
-    }
-    if (last_sensed_m) driven_m += (pose.position_m() - *last_sensed_m).norm();
-    last_sensed_m = pose.position_m();
-    for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
-      if (scan.hit(i)) record.min_clearance_m = std::min(record.min_clearance_m.value_or(scan.range_m[i]), scan.range_m[i]);
-    }
-    lap(&StepProfile::record_s);
-  }
-  if (deciding) {
-    tracker.advance(pose, command, k == 0 ? 0.0 : control_dt_s);  // the command in force since the last tick
-    sim.cross_section_.observe(pose.position_m());
-    const std::int64_t laps_before = mission.laps_completed();
-    record.ambusher->observe(pose.position_m(), t_s, mission.goal_index(), laps_before + 1);
-    const std::size_t goal_before = mission.goal_index();
-    const bool new_goal = mission.update(pose.position_m(), t_s);
-    if (new_goal) {
-      record.visits.visit(goal_before, t_s);
-      sim.avoider_->reset_goal();
-      record.path_marks.emplace_back(t_s, driven_m);
-      sim.strategy_->on_goal(mission.goal_index(), mission.goal_m(), pose.position_m(), t_s);
-    }
-    if (mission.laps_completed() > laps_before) record.crossings.push_back(sim.cross_section_.take_lap_crossing());
-    if (mission.finished()) return false;
-    // The safety net: the footprint crossed the border (the mechanisms that keep it inside
-    // are the fence and the FTOs' border rule; a run should never end here).
-    if (const double inside_m = controllers::footprint_inside_distance_m(sim.workspace_, footprint, pose); inside_m < 0.0) {
-      result.status = RunStatus::left_workspace;
-      result.message = "the robot's footprint left the workspace by " +
-                       sim::format_number(std::round(-inside_m * 1000) / 1000) + " m with the robot at (" +
-                       sim::format_number(std::round(pose.x_m * 100) / 100) + ", " +
-                       sim::format_number(std::round(pose.y_m * 100) / 100) + ") at t = " +
-                       sim::format_number(std::round(t_s * 10) / 10) + " s";
-      return false;
-    }
-    const double no_progress_s = mission.time_without_progress_s(t_s);
-    record.longest_no_progress_s = std::max(record.longest_no_progress_s, no_progress_s);
-    // Stuck: neither nearer the goal nor on new ground (a square not entered, or not
-    // crossed in this direction) for the timeout: a long way round an obstacle is not
-    // stuck, however long it keeps away from the goal, nor is that way retraced.
-    if (mission.time_stalled_s(t_s) > scenario.mission.stuck_timeout_s) {
-      result.status = RunStatus::stuck;
-      result.message = "no progress toward waypoint " + std::to_string(mission.goal_index()) +
-                       " and no new ground for " + sim::format_number(scenario.mission.stuck_timeout_s) + " s";
-      return false;
-    }
-    // The interface block: the avoider sees min(real, fictive) and nothing else.
-    sensed = scan;
-    const controllers::FilterContext context{t_s, pose, mission.goal_m(), avoiding, no_progress_s};
-    for (auto& filter : sim.filters_) filter->apply(context, sensed);
-    sim.strategy_->filter(context, sensed);
-    // Where the avoider steers: the goal, or the strategy's point on the way to it (a
-    // change of it is a new goal to the avoider, as a waypoint is).
-    const Eigen::Vector2d steer_m = sim.strategy_->steer_goal(context);
-    if (!new_goal && steer_m != steer_goal_m) sim.avoider_->reset_goal();
-    steer_goal_m = steer_m;
-    const bool fto_active = sim.injector_->active_index().has_value();
-    // An FTO passed, the robot rejoins the straight line toward the waypoint from where it
-    // is (the paper's algorithm): the avoider starts afresh toward its goal, with nothing
-    // of what it chose facing a fictive obstacle (as at a new waypoint).
-    if (fto_was_active && !fto_active) sim.avoider_->reset_goal();
-    fto_was_active = fto_active;
-    if (fto_active) fto_active_at_s = t_s;
-    responses.observe(sim.injector_->active_index().value_or(0), pose, engine.body_velocity().forward_mps);
-    const controllers::DriveCommand request = sim.strategy_->shape(context, sim.avoider_->step(pose, sensed, steer_m, t_s));
-    if (auto failure = sim.avoider_->failure()) {
-      // The avoider itself failed (a Python avoider raised): the run ends at this tick.
-      result.status = RunStatus::avoider_error;
-      result.message = "the avoider failed at t = " + sim::format_number(t_s) + " s: " + *failure;
-      return false;
-    }
-    avoiding = sim.avoider_->avoiding();
-    if (sim.avoider_->mode() != "to_goal") sim.injector_->mark_active_avoided();
-    // (Only the patrol's own waypoints can be found unreachable: a strategy's are dropped.)
-    if (const auto verdict = sim.avoider_->unreachable(); verdict && verdict->at_s > verdict_at_s && steer_m == mission.goal_m()) {
-      verdict_at_s = verdict->at_s;
-      // A loop round an obstacle that was partly fictive proves nothing about the world.
-      if (fto_active_at_s < verdict->since_s) {
-        const Eigen::Vector2d& goal = mission.goal_m();
-        result.status = RunStatus::unreachable;
-        result.message = "waypoint " + std::to_string(mission.goal_index()) + " at (" +
-                         sim::format_number(goal.x()) + ", " + sim::format_number(goal.y()) +
-                         ") is unreachable: following the obstacle in the way, the robot went all the way round (" +
-                         sim::format_number(std::round(verdict->loop_m * 10.0) / 10.0) + " m, from t = " +
-                         sim::format_number(std::round(verdict->since_s * 10.0) / 10.0) + " s to " +
-                         sim::format_number(std::round(t_s * 10.0) / 10.0) +
-                         " s) without finding a way nearer to it";
-        return false;
-      }
-    }
-    command = sim.limiter_.limit(request, control_dt_s);
-    engine.set_wheel_targets(controllers::wheel_speeds_for(command, geometry));
-    lap(&StepProfile::decide_s);
-  }
-  engine.step();
-  lap(&StepProfile::physics_s);
-  ++result.physics_steps;
-  result.sim_time_s = static_cast<double>(k + 1) / static_cast<double>(physics_hz);
+  return false;
+}
 
+void Simulation::Loop::sense(const controllers::Pose2& pose, double t_s) {
+  controllers::RangeScan& scan = sim.scan_;
+  metrics::RunRecord& record = sim.record_;
+  sim.engine_->sense(scan);
+  lap(&StepProfile::sense_s);
+  record.adversary->observe(pose.position_m());
+  record.filter_snipers->observe(pose.position_m());
+  record.dodges->observe(t_s, pose.position_m(), sim.mission_.goal_index());
+  // The run's second part, for the snipers that tune themselves on the first: from half
+  // the laps wanted (half the duration without a lap target; none for a single lap).
+  if (!second_part_started && (laps_wanted >= 2 ? 2 * sim.mission_.laps_completed() >= laps_wanted
+                                                : laps_wanted == 0 && 2.0 * t_s >= duration_s)) {
+    record.filter_snipers->start_second_part();
+    second_part_started = true;
+  }
+  if (last_sensed_m) driven_m += (pose.position_m() - *last_sensed_m).norm();
+  last_sensed_m = pose.position_m();
+  for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
+    if (scan.hit(i)) record.min_clearance_m = std::min(record.min_clearance_m.value_or(scan.range_m[i]), scan.range_m[i]);
+  }
+  lap(&StepProfile::record_s);
+}
+
+bool Simulation::Loop::decide(const controllers::Pose2& pose, double t_s) {
+  controllers::PatrolMission& mission = sim.mission_;
+  metrics::RunRecord& record = sim.record_;
+  tracker.advance(pose, command, k == 0 ? 0.0 : control_dt_s);  // the command in force since the last tick
+  sim.cross_section_.observe(pose.position_m());
+  const bool new_goal = advance_mission(pose, t_s);
+  if (mission.finished()) return false;
+  if (left_workspace(pose, t_s)) return false;
+  const double no_progress_s = mission.time_without_progress_s(t_s);
+  record.longest_no_progress_s = std::max(record.longest_no_progress_s, no_progress_s);
+  if (stalled(t_s)) return false;
+  // The interface block: the avoider sees min(real, fictive) and nothing else.
+  controllers::RangeScan& sensed = sim.sensed_;
+  sensed = sim.scan_;
+  const controllers::FilterContext context{t_s, pose, mission.goal_m(), avoiding, no_progress_s};
+  for (auto& filter : sim.filters_) filter->apply(context, sensed);
+  sim.strategy_->filter(context, sensed);
+  // Where the avoider steers: the goal, or the strategy's point on the way to it (a
+  // change of it is a new goal to the avoider, as a waypoint is).
+  const Eigen::Vector2d steer_m = sim.strategy_->steer_goal(context);
+  if (!new_goal && steer_m != steer_goal_m) sim.avoider_->reset_goal();
+  steer_goal_m = steer_m;
+  const bool fto_active = sim.injector_->active_index().has_value();
+  // An FTO passed, the robot rejoins the straight line toward the waypoint from where it
+  // is (the paper's algorithm): the avoider starts afresh toward its goal, with nothing
+  // of what it chose facing a fictive obstacle (as at a new waypoint).
+  if (fto_was_active && !fto_active) sim.avoider_->reset_goal();
+  fto_was_active = fto_active;
+  if (fto_active) fto_active_at_s = t_s;
+  responses.observe(sim.injector_->active_index().value_or(0), pose, sim.engine_->body_velocity().forward_mps);
+  const controllers::DriveCommand request = sim.strategy_->shape(context, sim.avoider_->step(pose, sensed, steer_m, t_s));
+  if (avoider_failed(t_s)) return false;
+  avoiding = sim.avoider_->avoiding();
+  if (sim.avoider_->mode() != "to_goal") sim.injector_->mark_active_avoided();
+  if (goal_found_unreachable(t_s, steer_m)) return false;
+  command = sim.limiter_.limit(request, control_dt_s);
+  sim.engine_->set_wheel_targets(controllers::wheel_speeds_for(command, geometry));
+  lap(&StepProfile::decide_s);
+  return true;
+}
+
+bool Simulation::Loop::advance_mission(const controllers::Pose2& pose, double t_s) {
+  controllers::PatrolMission& mission = sim.mission_;
+  metrics::RunRecord& record = sim.record_;
+  const std::int64_t laps_before = mission.laps_completed();
+  record.ambusher->observe(pose.position_m(), t_s, mission.goal_index(), laps_before + 1);
+  const std::size_t goal_before = mission.goal_index();
+  const bool new_goal = mission.update(pose.position_m(), t_s);
+  if (new_goal) {
+    record.visits.visit(goal_before, t_s);
+    sim.avoider_->reset_goal();
+    record.path_marks.emplace_back(t_s, driven_m);
+    sim.strategy_->on_goal(mission.goal_index(), mission.goal_m(), pose.position_m(), t_s);
+  }
+  if (mission.laps_completed() > laps_before) record.crossings.push_back(sim.cross_section_.take_lap_crossing());
+  return new_goal;
+}
+
+bool Simulation::Loop::left_workspace(const controllers::Pose2& pose, double t_s) {
+  // The safety net: the footprint crossed the border (the mechanisms that keep it inside
+  // are the fence and the FTOs' border rule; a run should never end here).
+  const double inside_m = controllers::footprint_inside_distance_m(sim.workspace_, footprint, pose);
+  if (inside_m >= 0.0) return false;
+  result.status = RunStatus::left_workspace;
+  result.message = "the robot's footprint left the workspace by " +
+                   sim::format_number(std::round(-inside_m * 1000) / 1000) + " m with the robot at (" +
+                   sim::format_number(std::round(pose.x_m * 100) / 100) + ", " +
+                   sim::format_number(std::round(pose.y_m * 100) / 100) + ") at t = " +
+                   sim::format_number(std::round(t_s * 10) / 10) + " s";
+  return true;
+}
+
+bool Simulation::Loop::stalled(double t_s) {
+  // Stuck: neither nearer the goal nor on new ground (a square not entered, or not
+  // crossed in this direction) for the timeout: a long way round an obstacle is not
+  // stuck, however long it keeps away from the goal, nor is that way retraced.
+  const double timeout_s = sim.scenario_.mission.stuck_timeout_s;
+  if (sim.mission_.time_stalled_s(t_s) <= timeout_s) return false;
+  result.status = RunStatus::stuck;
+  result.message = "no progress toward waypoint " + std::to_string(sim.mission_.goal_index()) +
+                   " and no new ground for " + sim::format_number(timeout_s) + " s";
+  return true;
+}
+
+bool Simulation::Loop::avoider_failed(double t_s) {
+  const auto failure = sim.avoider_->failure();
+  if (!failure) return false;
+  // The avoider itself failed (a Python avoider raised): the run ends at this tick.
+  result.status = RunStatus::avoider_error;
+  result.message = "the avoider failed at t = " + sim::format_number(t_s) + " s: " + *failure;
+  return true;
+}
+
+bool Simulation::Loop::goal_found_unreachable(double t_s, const Eigen::Vector2d& steer_m) {
+  // (Only the patrol's own waypoints can be found unreachable: a strategy's are dropped.)
+  const auto verdict = sim.avoider_->unreachable();
+  if (!verdict || verdict->at_s <= verdict_at_s || steer_m != sim.mission_.goal_m()) return false;
+  verdict_at_s = verdict->at_s;
+  // A loop round an obstacle that was partly fictive proves nothing about the world.
+  if (fto_active_at_s >= verdict->since_s) return false;
+  const Eigen::Vector2d& goal = sim.mission_.goal_m();
+  result.status = RunStatus::unreachable;
+  result.message = "waypoint " + std::to_string(sim.mission_.goal_index()) + " at (" + sim::format_number(goal.x()) +
+                   ", " + sim::format_number(goal.y()) +
+                   ") is unreachable: following the obstacle in the way, the robot went all the way round (" +
+                   sim::format_number(std::round(verdict->loop_m * 10.0) / 10.0) + " m, from t = " +
+                   sim::format_number(std::round(verdict->since_s * 10.0) / 10.0) + " s to " +
+                   sim::format_number(std::round(t_s * 10.0) / 10.0) + " s) without finding a way nearer to it";
+  return true;
+}
+
+bool Simulation::Loop::observe() {
+  const Engine& engine = *sim.engine_;
   if (const auto fault = engine.fault()) {
     // The state that ended the run is the last row: it is what a person debugging needs.
     recorder.record(sample());
@@ -378,7 +432,7 @@ bool Simulation::Loop::tick() {
   }
   for (const WheelSide side : {WheelSide::left, WheelSide::right}) {
     const std::optional<WheelState> wheel = engine.wheel(side);
-    if (wheel && wheel->in_contact) record.slip.add(std::abs(wheel->slip_ratio), slip_threshold);
+    if (wheel && wheel->in_contact) sim.record_.slip.add(std::abs(wheel->slip_ratio), slip_threshold);
   }
   const bool touching = engine.touches_obstacle();
   if (touching && !touching_obstacle) {
@@ -392,32 +446,32 @@ bool Simulation::Loop::tick() {
   if (const auto offset = engine.joint_offset_error_m()) {
     result.max_joint_offset_error_m = std::max(result.max_joint_offset_error_m.value_or(0.0), *offset);
   }
-
-  lap(&StepProfile::observe_s);
-  if (options.on_frame && (k + 1) % frame_every == 0) options.on_frame(sim, result.sim_time_s);
-  if ((k + 1) % record_every == 0) {
-    recorder.record(sample());
-    lap(&StepProfile::record_s);
-    if (!recorder.ok()) {
-      result.status = RunStatus::output_error;
-      result.message = "writing trajectory.csv failed at t = " + sim::format_number(result.sim_time_s) +
-                       " s (disk full, a file size limit, or the folder gone)";
-      return false;
-    }
-  }
-  if (options.on_progress && k % kProgressEverySteps == 0) {
-    RunProgress progress;
-    progress.sim_time_s = result.sim_time_s;
-    progress.laps_completed = mission.laps_completed();
-    double fraction = duration_s > 0.0 ? result.sim_time_s / duration_s : 0.0;
-    if (laps_wanted > 0) {
-      fraction = std::max(fraction, static_cast<double>(mission.laps_completed()) / static_cast<double>(laps_wanted));
-    }
-    progress.fraction = fraction;
-    options.on_progress(progress);
-  }
-  ++k;
   return true;
+}
+
+bool Simulation::Loop::record() {
+  if (options.on_frame && (k + 1) % frame_every == 0) options.on_frame(sim, result.sim_time_s);
+  if ((k + 1) % record_every != 0) return true;
+  recorder.record(sample());
+  lap(&StepProfile::record_s);
+  if (recorder.ok()) return true;
+  result.status = RunStatus::output_error;
+  result.message = "writing trajectory.csv failed at t = " + sim::format_number(result.sim_time_s) +
+                   " s (disk full, a file size limit, or the folder gone)";
+  return false;
+}
+
+void Simulation::Loop::report_progress() {
+  if (!options.on_progress || k % kProgressEverySteps != 0) return;
+  RunProgress progress;
+  progress.sim_time_s = result.sim_time_s;
+  progress.laps_completed = sim.mission_.laps_completed();
+  double fraction = duration_s > 0.0 ? result.sim_time_s / duration_s : 0.0;
+  if (laps_wanted > 0) {
+    fraction = std::max(fraction, static_cast<double>(sim.mission_.laps_completed()) / static_cast<double>(laps_wanted));
+  }
+  progress.fraction = fraction;
+  options.on_progress(progress);
 }
 
 RunResult Simulation::run(const RunOptions& options) {

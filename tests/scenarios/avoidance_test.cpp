@@ -71,9 +71,8 @@ TEST_CASE("TangentBug finds the gap in a wall", "[scenario][avoider]") {
 TEST_CASE("beside the L's arm, where Table 1 runs rocked on the spot, the robot creeps clear and goes on",
           "[scenario][avoider]") {
   // 0.2 m above the arm of paper_obstacles' L, heading east a little toward it: too close
-  // to turn, both ways open. The reflex used to choose its way by room every tick, and
-  // as the L's far corner came and went at the corridor's edge it rocked there for ever
-  // (Table 1 runs on this world ended `stuck` so).
+  // to turn, both ways open. A reflex that chose its way by room every tick would rock
+  // here for ever, as the L's far corner comes and goes at the corridor's edge.
   require_clean_arrival(from_by_hand_in_paper_obstacles("[6.2, 11.5]", "-3.7", "[11, 11]"));
 }
 

@@ -1,4 +1,4 @@
-// The zig-zag the method exists for (issue 14): while an FTO is active the robot keeps
+// The zig-zag the method exists for: while an FTO is active the robot keeps
 // moving near its cruise speed and dodges sideways off the line it was driving along,
 // measured from trajectory.csv (not from the run's own summary), on one lap of each
 // paper world.

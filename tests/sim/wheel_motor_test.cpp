@@ -101,7 +101,7 @@ TEST_CASE("a wheel far above its target with the torque saturated is counted as 
   constexpr double kDt = 1.0 / 240.0;
   WheelMotor motor({0.05, 0.2, 0.1, 20.0});
   motor.set_target(0.44);
-  for (int i = 0; i < 120; ++i) motor.torque(32.0, kDt);  // the issue's runaway: 32 rad/s against 0.44
+  for (int i = 0; i < 120; ++i) motor.torque(32.0, kDt);  // a runaway: 32 rad/s against 0.44
   CHECK(motor.runaway_s() == Approx(0.5));
   motor.torque(0.44, kDt);  // back at its target: the count starts again
   CHECK(motor.runaway_s() == 0.0);

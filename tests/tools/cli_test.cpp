@@ -774,7 +774,7 @@ TEST_CASE("a --set of a key the command sets itself is refused with status 2, na
     std::string command;
     std::string names;  // what the message must name
   };
-  // table1 used to run these with its own values and exit 0: the cat map, t_s in [2, 20].
+  // table1 must refuse these, not run them with its own values (the cat map, t_s in [2, 20]).
   const std::vector<Refusal> refusals{
       {"table1 --cases 1 --laps 1 --set fto.source=mt19937", "use --source"},
       {"table1 --cases 1 --laps 1 --set fto.source=keyed", "use --source"},

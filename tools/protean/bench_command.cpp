@@ -40,8 +40,7 @@ struct PipelineFigures {
 };
 
 /// The rate of the plain rigid-body robot the multibody model is measured against: the
-/// rate such a robot runs at (its light wheels on hinges want it), and the one issue 16's
-/// measurement of 7.6 us a step was made at.
+/// rate such a robot needs (its light wheels on hinges converge slowly below it).
 constexpr std::int64_t kRigidBodyRobotHz = 240;
 
 void bench_world(const BenchOptions& options, const std::string& world, const fs::path& out_dir) {

@@ -177,8 +177,7 @@ int table1(const Table1Options& options) {
     }
   }
   // Longest first, so that no long run starts last and leaves the other cores idle: a
-  // case's laps grow with the share of time spent dodging, mean t_a / MTBFTO (measured:
-  // case 8 takes 2.5x the FTO-free run, case 1 1.3x).
+  // case's laps grow with the share of time spent dodging, mean t_a / MTBFTO.
   std::vector<std::size_t> start_order(jobs.size());
   std::iota(start_order.begin(), start_order.end(), std::size_t{0});
   std::stable_sort(start_order.begin(), start_order.end(),
