@@ -10,7 +10,6 @@
 #include <numeric>
 #include <sstream>
 #include <thread>
-#include <tuple>
 #include <string>
 #include <vector>
 
@@ -105,115 +104,9 @@ struct Column {
   int digits = 3;
 };
 
-int table1(const Table1Options& options) {
-  for (const int c : options.cases) {
-    if (c < 1 || c > 8) {
-      std::fprintf(stderr, "protean: --cases: expected case numbers 1 to 8, found %d\n", c);
-      return kExitBadInput;
-    }
-  }
-  // What the table sets in its runs itself: a --set of it would be dropped.
-  std::vector<ClaimedKey> claimed{
-      {"mission.laps", "use --laps"},
-      {"fto.source", "use --source"},
-      {"controller.avoider", "use --avoider"},
-      {"fto.enabled", "the table runs an FTO-free row and its cases with FTOs"},
-      {"fto.t_s_range_s", "the cases set it (choose them with --cases; other timings: protean sweep)"},
-      {"fto.t_a_range_s", "the cases set it (choose them with --cases; other timings: protean sweep)"},
-      {options.source == "mt19937" || options.source == "keyed" ? "seed" : "fto.seed_xy", "--repeat sets it, one draw per repeat (other draws: protean sweep)"},
-      {"metrics.compare_with_fto_free", "the table runs its own FTO-free row"},
-      {"output.render", "the table draws its own images; draw a run folder with protean render"}};
-  if (!options.engine.empty()) claimed.push_back({"physics.engine", "use --engine"});
-  if (!overrides_free_of("table1", options.overrides, claimed)) return kExitBadInput;
-  const std::string world_name = fs::path(options.world).stem().string();
-  const fs::path out = options.out_dir.empty() ? fs::path("runs") / ("table1-" + world_name) : fs::path(options.out_dir);
-  // Validate the world and every case's settings before starting anything.
-  std::vector<std::string> common = options.overrides;
-  common.insert(common.end(), {"mission.laps=" + std::to_string(options.laps), "fto.source=" + options.source,
-                               "controller.avoider=" + options.avoider, "metrics.compare_with_fto_free=false"});
-  if (!options.engine.empty()) common.push_back("physics.engine=" + options.engine);
-  sim::Scenario world;
-  try {
-    world = sim::scenario::load_scenario_file(options.world, common);
-  } catch (const sim::ScenarioError& e) {
-    std::fprintf(stderr, "protean: %s\n", e.what());
-    return kExitBadInput;
-  }
-  const auto lock = lock_output_folder(out);
-  if (!lock) return kExitBadInput;
-  std::error_code ec;
-
-  std::vector<Row> rows;
-  std::vector<Job> jobs;
-  std::vector<std::pair<std::size_t, std::string>> job_dirs;  // row, run folder
-  std::vector<double> expected_load;  // per job, for the order the jobs start in
-  auto add_job = [&](std::size_t row, const std::string& name, const std::vector<std::string>& sets, double load) {
-    expected_load.push_back(load);
-    const fs::path dir = out / name;
-    Job job;
-    // Runs draw nothing: the table draws each case's first laps itself at the end.
-    job.arguments = {"run", options.world, "--quiet", "--no-render", "--overwrite", "--out", dir.string(), "--progress-file",
-                     (out / (name + ".progress")).string()};
-    for (const auto& s : common) job.arguments.insert(job.arguments.end(), {"--set", s});
-    for (const auto& s : sets) job.arguments.insert(job.arguments.end(), {"--set", s});
-    job.progress_file = (out / (name + ".progress")).string();
-    job.log_file = (out / (name + ".log")).string();
-    jobs.push_back(job);
-    job_dirs.emplace_back(row, dir.string());
-  };
-  rows.push_back({"FTO-free", nullptr, {}});
-  add_job(0, "baseline", {"fto.enabled=false"}, 0.0);
-  for (const int c : options.cases) {
-    const PaperCase& paper = kPaperTable1[static_cast<std::size_t>(c - 1)];
-    rows.push_back({std::to_string(c), &paper, {}});
-    for (int r = 0; r < options.repeat; ++r) {
-      add_job(rows.size() - 1, "case" + std::to_string(c) + (options.repeat > 1 ? "-r" + std::to_string(r + 1) : ""),
-              {"fto.t_s_range_s=[" + sim::format_number(paper.t_s_min_s) + ", " +
-                   sim::format_number(paper.t_s_max_s) + "]",
-               "fto.t_a_range_s=[" + sim::format_number(paper.t_a_min_s) + ", " +
-                   sim::format_number(paper.t_a_max_s) + "]",
-               seed_override(options.source, r)},
-              0.5 * (paper.t_a_min_s + paper.t_a_max_s) / paper.paper_mtbfto_s);
-    }
-  }
-  // Longest first, so that no long run starts last and leaves the other cores idle: a
-  // case's laps grow with the share of time spent dodging, mean t_a / MTBFTO.
-  std::vector<std::size_t> start_order(jobs.size());
-  std::iota(start_order.begin(), start_order.end(), std::size_t{0});
-  std::stable_sort(start_order.begin(), start_order.end(),
-                   [&](std::size_t a, std::size_t b) { return expected_load[a] > expected_load[b]; });
-  {
-    std::vector<Job> sorted_jobs;
-    std::vector<std::pair<std::size_t, std::string>> sorted_dirs;
-    for (const std::size_t i : start_order) {
-      sorted_jobs.push_back(jobs[i]);
-      sorted_dirs.push_back(job_dirs[i]);
-    }
-    jobs = std::move(sorted_jobs);
-    job_dirs = std::move(sorted_dirs);
-  }
-
-  const int parallel = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
-  const auto start = std::chrono::steady_clock::now();
-  run_jobs(jobs, parallel, "table1 " + world_name, !options.quiet);
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  int failures = 0;
-  for (const auto& job : jobs) fs::remove(job.progress_file, ec);
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    std::ifstream in(fs::path(job_dirs[i].second) / "summary.json");
-    if (jobs[i].exit_status != 0 || !in) {
-      ++failures;
-      std::fprintf(stderr, "protean: run %s ended with status %d (see %s)\n", job_dirs[i].second.c_str(),
-                   jobs[i].exit_status, jobs[i].log_file.c_str());
-      if (!in) continue;
-    }
-    rows[job_dirs[i].first].summaries.push_back(nlohmann::json::parse(in));
-  }
-
-  const double baseline_lap = rows[0].summaries.empty() ? 0.0 : metric(rows[0].summaries[0], "mean_lap_s").value_or(0.0);
-  const double baseline_path = rows[0].summaries.empty() ? 0.0 : metric(rows[0].summaries[0], "mean_lap_path_m").value_or(0.0);
-  const std::vector<Column> columns{
+/// Every per-run figure the table aggregates, in table1.csv's order.
+const std::vector<Column>& table1_columns() {
+  static const std::vector<Column> columns{
       {"rmsd_m", "rmsd_m", 0, 3},
       {"mtbfto_measured_s", "mtbfto_measured_s", 0, 2},
       {"mtbfto_avoided_s", "mtbfto_avoided_s", 0, 2},
@@ -257,50 +150,176 @@ int table1(const Table1Options& options) {
       {"fto_speed_ratio_median", "fto_speed_ratio_median", 0, 2},
       {"fto_dodge_median_m", "fto_dodge_median_m", 0, 3},
   };
-  auto values_of = [&](const Row& row, const Column& column) {
-    std::vector<std::optional<double>> values;
-    for (const auto& s : row.summaries) {
-      if (column.name == "lap_time_overhead_pct") {
-        const auto lap = metric(s, "mean_lap_s");
-        values.push_back(lap && baseline_lap > 0 ? std::optional(100.0 * (*lap / baseline_lap - 1.0)) : std::nullopt);
-      } else if (column.name == "path_length_overhead_pct") {
-        const auto path = metric(s, "mean_lap_path_m");
-        values.push_back(path && baseline_path > 0 ? std::optional(100.0 * (*path / baseline_path - 1.0)) : std::nullopt);
-      } else if (column.lead_s > 0) {
-        values.push_back(lead_metric(s, column.lead_s, column.key));
-      } else {
-        values.push_back(metric(s, column.key));
-      }
-    }
-    return values;
-  };
+  return columns;
+}
 
-  // The mission's cost at its worst: over all the row's runs, the longest single lap
-  // against the FTO-free run's mean lap, and the longest time without coming nearer the
-  // waypoint; and how many runs completed their laps.
-  auto worst_of = [&](const Row& row) {
-    std::optional<double> worst_lap_pct;
-    std::optional<double> no_progress_s;
-    int completed = 0;
-    for (const auto& s : row.summaries) {
-      if (const auto lap = metric(s, "worst_lap_s"); lap && baseline_lap > 0) {
-        worst_lap_pct = std::max(worst_lap_pct.value_or(-100.0), 100.0 * (*lap / baseline_lap - 1.0));
-      }
-      if (const auto t = metric(s, "longest_no_progress_s")) no_progress_s = std::max(no_progress_s.value_or(0.0), *t);
-      completed += s.value("status", "") == "completed" ? 1 : 0;
+/// Refuses cases outside 1-8 and a --set of a key the table sets itself (it would be dropped).
+bool options_valid(const Table1Options& options) {
+  for (const int c : options.cases) {
+    if (c < 1 || c > 8) {
+      std::fprintf(stderr, "protean: --cases: expected case numbers 1 to 8, found %d\n", c);
+      return false;
     }
-    return std::tuple{worst_lap_pct, no_progress_s, completed};
-  };
+  }
+  std::vector<ClaimedKey> claimed{
+      {"mission.laps", "use --laps"},
+      {"fto.source", "use --source"},
+      {"controller.avoider", "use --avoider"},
+      {"fto.enabled", "the table runs an FTO-free row and its cases with FTOs"},
+      {"fto.t_s_range_s", "the cases set it (choose them with --cases; other timings: protean sweep)"},
+      {"fto.t_a_range_s", "the cases set it (choose them with --cases; other timings: protean sweep)"},
+      {options.source == "mt19937" || options.source == "keyed" ? "seed" : "fto.seed_xy", "--repeat sets it, one draw per repeat (other draws: protean sweep)"},
+      {"metrics.compare_with_fto_free", "the table runs its own FTO-free row"},
+      {"output.render", "the table draws its own images; draw a run folder with protean render"}};
+  if (!options.engine.empty()) claimed.push_back({"physics.engine", "use --engine"});
+  return overrides_free_of("table1", options.overrides, claimed);
+}
 
-  // The longest any waypoint of any of the row's runs waited between visits.
-  auto worst_idleness_of = [&](const Row& row) {
-    std::optional<double> worst;
-    for (const auto& s : row.summaries) {
-      if (const auto t = metric(s, "idleness_worst_s")) worst = std::max(worst.value_or(0.0), *t);
+/// The table's runs: a row per case (the FTO-free row first), a job per run, in the order
+/// the jobs start in, and which row and folder each job's run belongs to.
+struct Table1Plan {
+  std::vector<Row> rows;
+  std::vector<Job> jobs;
+  std::vector<std::pair<std::size_t, std::string>> job_dirs;  // row, run folder
+};
+
+Table1Plan plan_runs(const Table1Options& options, const std::vector<std::string>& common, const fs::path& out) {
+  Table1Plan plan;
+  std::vector<double> expected_load;  // per job, for the order the jobs start in
+  auto add_job = [&](std::size_t row, const std::string& name, const std::vector<std::string>& sets, double load) {
+    expected_load.push_back(load);
+    const fs::path dir = out / name;
+    Job job;
+    // Runs draw nothing: the table draws each case's first laps itself at the end.
+    job.arguments = {"run", options.world, "--quiet", "--no-render", "--overwrite", "--out", dir.string(), "--progress-file",
+                     (out / (name + ".progress")).string()};
+    for (const auto& s : common) job.arguments.insert(job.arguments.end(), {"--set", s});
+    for (const auto& s : sets) job.arguments.insert(job.arguments.end(), {"--set", s});
+    job.progress_file = (out / (name + ".progress")).string();
+    job.log_file = (out / (name + ".log")).string();
+    plan.jobs.push_back(job);
+    plan.job_dirs.emplace_back(row, dir.string());
+  };
+  plan.rows.push_back({"FTO-free", nullptr, {}});
+  add_job(0, "baseline", {"fto.enabled=false"}, 0.0);
+  for (const int c : options.cases) {
+    const PaperCase& paper = kPaperTable1[static_cast<std::size_t>(c - 1)];
+    plan.rows.push_back({std::to_string(c), &paper, {}});
+    for (int r = 0; r < options.repeat; ++r) {
+      add_job(plan.rows.size() - 1, "case" + std::to_string(c) + (options.repeat > 1 ? "-r" + std::to_string(r + 1) : ""),
+              {"fto.t_s_range_s=[" + sim::format_number(paper.t_s_min_s) + ", " +
+                   sim::format_number(paper.t_s_max_s) + "]",
+               "fto.t_a_range_s=[" + sim::format_number(paper.t_a_min_s) + ", " +
+                   sim::format_number(paper.t_a_max_s) + "]",
+               seed_override(options.source, r)},
+              0.5 * (paper.t_a_min_s + paper.t_a_max_s) / paper.paper_mtbfto_s);
     }
-    return worst;
-  };
+  }
+  // Longest first, so that no long run starts last and leaves the other cores idle: a
+  // case's laps grow with the share of time spent dodging, mean t_a / MTBFTO.
+  std::vector<std::size_t> start_order(plan.jobs.size());
+  std::iota(start_order.begin(), start_order.end(), std::size_t{0});
+  std::stable_sort(start_order.begin(), start_order.end(),
+                   [&](std::size_t a, std::size_t b) { return expected_load[a] > expected_load[b]; });
+  std::vector<Job> sorted_jobs;
+  std::vector<std::pair<std::size_t, std::string>> sorted_dirs;
+  for (const std::size_t i : start_order) {
+    sorted_jobs.push_back(plan.jobs[i]);
+    sorted_dirs.push_back(plan.job_dirs[i]);
+  }
+  plan.jobs = std::move(sorted_jobs);
+  plan.job_dirs = std::move(sorted_dirs);
+  return plan;
+}
 
+/// Reads each finished run's summary.json into its row; returns how many runs failed.
+int collect_summaries(Table1Plan& plan) {
+  int failures = 0;
+  std::error_code ec;
+  for (const auto& job : plan.jobs) fs::remove(job.progress_file, ec);
+  for (std::size_t i = 0; i < plan.jobs.size(); ++i) {
+    std::ifstream in(fs::path(plan.job_dirs[i].second) / "summary.json");
+    if (plan.jobs[i].exit_status != 0 || !in) {
+      ++failures;
+      std::fprintf(stderr, "protean: run %s ended with status %d (see %s)\n", plan.job_dirs[i].second.c_str(),
+                   plan.jobs[i].exit_status, plan.jobs[i].log_file.c_str());
+      if (!in) continue;
+    }
+    plan.rows[plan.job_dirs[i].first].summaries.push_back(nlohmann::json::parse(in));
+  }
+  return failures;
+}
+
+/// The FTO-free run's mean lap, what the overheads are measured against.
+struct Baseline {
+  double lap_s = 0.0;
+  double path_m = 0.0;
+};
+
+Baseline baseline_of(const std::vector<Row>& rows) {
+  if (rows[0].summaries.empty()) return {};
+  return {metric(rows[0].summaries[0], "mean_lap_s").value_or(0.0),
+          metric(rows[0].summaries[0], "mean_lap_path_m").value_or(0.0)};
+}
+
+/// A column's value in each of the row's runs.
+std::vector<std::optional<double>> values_of(const Row& row, const Column& column, const Baseline& baseline) {
+  std::vector<std::optional<double>> values;
+  for (const auto& s : row.summaries) {
+    if (column.name == "lap_time_overhead_pct") {
+      const auto lap = metric(s, "mean_lap_s");
+      values.push_back(lap && baseline.lap_s > 0 ? std::optional(100.0 * (*lap / baseline.lap_s - 1.0)) : std::nullopt);
+    } else if (column.name == "path_length_overhead_pct") {
+      const auto path = metric(s, "mean_lap_path_m");
+      values.push_back(path && baseline.path_m > 0 ? std::optional(100.0 * (*path / baseline.path_m - 1.0)) : std::nullopt);
+    } else if (column.lead_s > 0) {
+      values.push_back(lead_metric(s, column.lead_s, column.key));
+    } else {
+      values.push_back(metric(s, column.key));
+    }
+  }
+  return values;
+}
+
+/// The mission's cost at its worst: over all the row's runs, the longest single lap
+/// against the FTO-free run's mean lap, and the longest time without coming nearer the
+/// waypoint; and how many runs completed their laps.
+struct Worst {
+  std::optional<double> lap_pct;
+  std::optional<double> no_progress_s;
+  int completed = 0;
+};
+
+Worst worst_of(const Row& row, const Baseline& baseline) {
+  Worst worst;
+  for (const auto& s : row.summaries) {
+    if (const auto lap = metric(s, "worst_lap_s"); lap && baseline.lap_s > 0) {
+      worst.lap_pct = std::max(worst.lap_pct.value_or(-100.0), 100.0 * (*lap / baseline.lap_s - 1.0));
+    }
+    if (const auto t = metric(s, "longest_no_progress_s")) worst.no_progress_s = std::max(worst.no_progress_s.value_or(0.0), *t);
+    worst.completed += s.value("status", "") == "completed" ? 1 : 0;
+  }
+  return worst;
+}
+
+/// The longest any waypoint of any of the row's runs waited between visits.
+std::optional<double> worst_idleness_of(const Row& row) {
+  std::optional<double> worst;
+  for (const auto& s : row.summaries) {
+    if (const auto t = metric(s, "idleness_worst_s")) worst = std::max(worst.value_or(0.0), *t);
+  }
+  return worst;
+}
+
+/// table1.csv and the Markdown tables (the paper's, then the three adversaries').
+struct Table1Text {
+  std::string csv;
+  std::string md;
+};
+
+Table1Text write_tables(const std::vector<Row>& rows, const sim::Scenario& world, const Table1Options& options) {
+  const std::vector<Column>& columns = table1_columns();
+  const Baseline baseline = baseline_of(rows);
   std::ostringstream csv;
   std::ostringstream md;
   csv << "case,t_s_min_s,t_s_max_s,t_a_min_s,t_a_max_s,mtbfto_eq6_s,paper_mtbfto_s,mtbfto_expected_s,runs,laps,collisions,"
@@ -362,11 +381,11 @@ int table1(const Table1Options& options) {
     csv << row.label << "," << (has_fto ? fixed(ts.x(), 1) + "," + fixed(ts.y(), 1) + "," + fixed(ta.x(), 1) + "," + fixed(ta.y(), 1) : ",,,")
         << "," << fixed(eq6, 2) << "," << (has_fto ? fixed(row.paper->paper_mtbfto_s, 2) : "") << "," << fixed(expected, 2)
         << "," << row.summaries.size() << "," << laps << "," << collisions;
-    const auto [worst_lap_pct, no_progress_s, completed] = worst_of(row);
-    csv << "," << completed << "," << fixed(worst_lap_pct, 2) << "," << fixed(no_progress_s, 2);
+    const Worst worst = worst_of(row, baseline);
+    csv << "," << worst.completed << "," << fixed(worst.lap_pct, 2) << "," << fixed(worst.no_progress_s, 2);
     std::map<std::string, std::pair<std::optional<double>, std::optional<double>>> agg;
     for (const auto& c : columns) {
-      agg[c.name] = spread(values_of(row, c));
+      agg[c.name] = spread(values_of(row, c, baseline));
       csv << "," << fixed(agg[c.name].first, c.digits + 2);
       if (options.repeat > 1) csv << "," << fixed(agg[c.name].second, c.digits + 2);
     }
@@ -383,8 +402,8 @@ int table1(const Table1Options& options) {
        << cell("cv_median_4s_m", 3) << " / " << cell("cv_p90_4s_m", 3) << " | " << cell("firing_fraction_cv", 3)
        << " / " << cell("firing_fraction_ctr", 3) << " | " << cell("straight_median_s", 1) << " | "
        << cell("straight_time_fraction", 3) << " | " << cell("fto_speed_ratio_median", 2) << " | "
-       << cell("fto_dodge_median_m", 3) << " | " << fixed(worst_lap_pct, 1) << " | " << fixed(no_progress_s, 1) << " | "
-       << completed << "/" << row.summaries.size() << " | " << collisions << " |\n";
+       << cell("fto_dodge_median_m", 3) << " | " << fixed(worst.lap_pct, 1) << " | " << fixed(worst.no_progress_s, 1) << " | "
+       << worst.completed << "/" << row.summaries.size() << " | " << collisions << " |\n";
     adversaries << "| " << row.label << " | " << cell("lap_time_overhead_pct", 1) << " | " << cell("firing_fraction_cv", 3)
                 << " / " << cell("firing_fraction_ctr", 3) << " | " << cell("firing_fraction_kalman_cv", 3) << " | "
                 << cell("firing_fraction_kalman_ca", 3) << " | " << cell("firing_fraction_ekf_ct", 3) << " | "
@@ -405,9 +424,15 @@ int table1(const Table1Options& options) {
     }
   }
   md << adversaries.str() << ambush.str() << aware.str();
+  return {csv.str(), md.str()};
+}
+
+/// table1.md's first lines: what ran, how much of it, in how long, and what the columns mean.
+std::string table_header(const Table1Plan& plan, const sim::Scenario& world, const Table1Options& options,
+                         const std::string& world_name, double wall_s, int parallel) {
   double simulated_s = 0.0;
   std::int64_t steps = 0;
-  for (const auto& row : rows) {
+  for (const auto& row : plan.rows) {
     for (const auto& s : row.summaries) {
       simulated_s += s.value("sim_time_s", 0.0);
       steps += s.value("physics_steps", std::int64_t{0});
@@ -418,7 +443,7 @@ int table1(const Table1Options& options) {
          << options.laps << " laps per run, engine " << (world.physics.engine == sim::EngineKind::kinematic ? "kinematic" : "bullet")
          << ", source " << options.source << ", avoider " << options.avoider << ", "
          << options.repeat << " seed(s) per case" << (options.repeat > 1 ? " (mean ± standard deviation)" : "")
-         << "; " << jobs.size() << " runs (" << fixed(simulated_s, 0) << " simulated s, " << steps
+         << "; " << plan.jobs.size() << " runs (" << fixed(simulated_s, 0) << " simulated s, " << steps
          << " physics steps) in " << fixed(wall_s, 1) << " s wall on " << parallel << " parallel jobs.\n"
          << "RMSD at P(" << sim::format_number(world.metrics.cross_section_point_m.x()) << ", "
          << sim::format_number(world.metrics.cross_section_point_m.y()) << ") over the laps' crossings of the "
@@ -432,43 +457,77 @@ int table1(const Table1Options& options) {
          << "worst lap and longest without progress: the longest single lap of any of the row's runs against the "
          << "FTO-free run's mean lap, and the longest time any of them went without coming 5 cm nearer its waypoint; "
          << "collisions: over all the row's runs.\n\n";
-  // Pictures: each case's first three laps (the paper's figures 7, 8, 10), and RMSD
-  // against MTBFTO for the cases run.
-  if (world.output.render) {
-    try {
-      sim::OutputConfig image = world.output;
-      image.laps_shown = {1, 2, 3};
-      for (std::size_t i = 0; i < jobs.size(); ++i) {
-        if (jobs[i].exit_status != 0) continue;
-        const fs::path dir(job_dirs[i].second);
-        render::render_run_folder(dir, out / (dir.filename().string() + ".png"), image);
-      }
-      render::ChartSpec chart;
-      chart.title = "RMSD at P against MTBFTO (eq. 6), " + world_name;
-      chart.x_label = "MTBFTO by eq. 6 (s)";
-      chart.y_label = "RMSD (m)";
-      render::ChartSeries short_active{"t_a <= 2.5 s", {}, {}};
-      render::ChartSeries long_active{"t_a <= 5 s", {}, {}};
-      for (const auto& row : rows) {
-        if (!row.paper) continue;
-        const auto rmsd = spread(values_of(row, columns[0])).first;
-        if (!rmsd) continue;
-        auto& series = row.paper->t_a_max_s > 2.5 ? long_active : short_active;
-        series.points.emplace_back(row.paper->paper_mtbfto_s, *rmsd);
-        series.labels.push_back("case " + row.label);
-      }
-      for (const auto* series : {&short_active, &long_active}) {
-        if (!series->points.empty()) chart.series.push_back(render::sorted_by_x(*series));
-      }
-      render::write_png(out / "rmsd_vs_mtbfto.png", render::plot_chart(chart));
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "protean: the table is written, but its images are not: %s\n", e.what());
+  return header.str();
+}
+
+/// Pictures: each run's first three laps (the paper's figures 7, 8, 10), and RMSD against
+/// MTBFTO for the cases run. A failure to draw leaves the tables written.
+void draw_images(const Table1Plan& plan, const sim::Scenario& world, const std::string& world_name, const fs::path& out) {
+  try {
+    sim::OutputConfig image = world.output;
+    image.laps_shown = {1, 2, 3};
+    for (std::size_t i = 0; i < plan.jobs.size(); ++i) {
+      if (plan.jobs[i].exit_status != 0) continue;
+      const fs::path dir(plan.job_dirs[i].second);
+      render::render_run_folder(dir, out / (dir.filename().string() + ".png"), image);
     }
+    render::ChartSpec chart;
+    chart.title = "RMSD at P against MTBFTO (eq. 6), " + world_name;
+    chart.x_label = "MTBFTO by eq. 6 (s)";
+    chart.y_label = "RMSD (m)";
+    render::ChartSeries short_active{"t_a <= 2.5 s", {}, {}};
+    render::ChartSeries long_active{"t_a <= 5 s", {}, {}};
+    const Baseline baseline = baseline_of(plan.rows);
+    for (const auto& row : plan.rows) {
+      if (!row.paper) continue;
+      const auto rmsd = spread(values_of(row, table1_columns()[0], baseline)).first;
+      if (!rmsd) continue;
+      auto& series = row.paper->t_a_max_s > 2.5 ? long_active : short_active;
+      series.points.emplace_back(row.paper->paper_mtbfto_s, *rmsd);
+      series.labels.push_back("case " + row.label);
+    }
+    for (const auto* series : {&short_active, &long_active}) {
+      if (!series->points.empty()) chart.series.push_back(render::sorted_by_x(*series));
+    }
+    render::write_png(out / "rmsd_vs_mtbfto.png", render::plot_chart(chart));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "protean: the table is written, but its images are not: %s\n", e.what());
   }
-  sim::write_file_atomic(out / "table1.csv", csv.str());
-  sim::write_file_atomic(out / "table1.md", header.str() + md.str());
+}
+
+int table1(const Table1Options& options) {
+  if (!options_valid(options)) return kExitBadInput;
+  const std::string world_name = fs::path(options.world).stem().string();
+  const fs::path out = options.out_dir.empty() ? fs::path("runs") / ("table1-" + world_name) : fs::path(options.out_dir);
+  // Validate the world and every case's settings before starting anything.
+  std::vector<std::string> common = options.overrides;
+  common.insert(common.end(), {"mission.laps=" + std::to_string(options.laps), "fto.source=" + options.source,
+                               "controller.avoider=" + options.avoider, "metrics.compare_with_fto_free=false"});
+  if (!options.engine.empty()) common.push_back("physics.engine=" + options.engine);
+  sim::Scenario world;
+  try {
+    world = sim::scenario::load_scenario_file(options.world, common);
+  } catch (const sim::ScenarioError& e) {
+    std::fprintf(stderr, "protean: %s\n", e.what());
+    return kExitBadInput;
+  }
+  const auto lock = lock_output_folder(out);
+  if (!lock) return kExitBadInput;
+
+  Table1Plan plan = plan_runs(options, common, out);
+  const int parallel = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const auto start = std::chrono::steady_clock::now();
+  run_jobs(plan.jobs, parallel, "table1 " + world_name, !options.quiet);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const int failures = collect_summaries(plan);
+
+  const Table1Text text = write_tables(plan.rows, world, options);
+  const std::string header = table_header(plan, world, options, world_name, wall_s, parallel);
+  if (world.output.render) draw_images(plan, world, world_name, out);
+  sim::write_file_atomic(out / "table1.csv", text.csv);
+  sim::write_file_atomic(out / "table1.md", header + text.md);
   if (!options.quiet) {
-    std::fputs((header.str() + md.str()).c_str(), stdout);
+    std::fputs((header + text.md).c_str(), stdout);
     std::printf("\nwrote %s and %s\n", (out / "table1.md").string().c_str(), (out / "table1.csv").string().c_str());
   }
   return failures == 0 ? kExitOk : kExitRunFailed;
