@@ -322,25 +322,20 @@ int bench_command(const BenchOptions& options) {
                                         {"metrics.compare_with_fto_free", "the benchmarks time one run at a time"},
                                         {"output.render", "the benchmarks choose when to draw"}};
   if (!overrides_free_of("bench", options.overrides, claimed)) return kExitBadInput;
-  try {
-    const fs::path out_dir = options.out_dir.empty() ? fs::temp_directory_path() / ("protean-bench-" + std::to_string(getpid()))
-                                                     : fs::path(options.out_dir);
-    fs::create_directories(out_dir);
-    std::printf("protean bench on %u cores\n", std::thread::hardware_concurrency());
-    if (options.wants("pipeline")) {
-      for (const auto& world : options.worlds) bench_world(options, world, out_dir);
-    }
-    if (options.wants("sensor")) {
-      for (const auto& world : options.worlds) bench_sensor(options, world, out_dir);
-    }
-    if (options.wants("scaling-world")) bench_scaling_world(options, options.worlds.front(), out_dir);
-    bench_processes(options, out_dir);
-    if (options.out_dir.empty()) fs::remove_all(out_dir);
-    return kExitOk;
-  } catch (const sim::ScenarioError& e) {
-    std::fprintf(stderr, "protean: %s\n", e.what());
-    return kExitBadInput;
+  const fs::path out_dir = options.out_dir.empty() ? fs::temp_directory_path() / ("protean-bench-" + std::to_string(getpid()))
+                                                   : fs::path(options.out_dir);
+  fs::create_directories(out_dir);
+  std::printf("protean bench on %u cores\n", std::thread::hardware_concurrency());
+  if (options.wants("pipeline")) {
+    for (const auto& world : options.worlds) bench_world(options, world, out_dir);
   }
+  if (options.wants("sensor")) {
+    for (const auto& world : options.worlds) bench_sensor(options, world, out_dir);
+  }
+  if (options.wants("scaling-world")) bench_scaling_world(options, options.worlds.front(), out_dir);
+  bench_processes(options, out_dir);
+  if (options.out_dir.empty()) fs::remove_all(out_dir);
+  return kExitOk;
 }
 
 }  // namespace

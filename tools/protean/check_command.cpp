@@ -58,29 +58,24 @@ Command add_check_command(CLI::App& app) {
   sub->add_flag("--print", options->print, "print the resolved scenario (all defaults filled in)");
   return {sub, [options]() {
             if (!load_plugins(options->plugins)) return static_cast<int>(kExitBadInput);
-            try {
-              const auto scenario = sim::scenario::load_scenario_file(options->file, options->overrides);
-              // The robot's URDF, the obstacle meshes and the controllers' names too:
-              // building the simulation reads and resolves them (it runs nothing).
-              const sim::Simulation simulation(scenario);
-              if (options->print) {
-                std::fputs(sim::scenario::scenario_to_yaml(scenario).c_str(), stdout);
+            const auto scenario = sim::scenario::load_scenario_file(options->file, options->overrides);
+            // The robot's URDF, the obstacle meshes and the controllers' names too:
+            // building the simulation reads and resolves them (it runs nothing).
+            const sim::Simulation simulation(scenario);
+            if (options->print) {
+              std::fputs(sim::scenario::scenario_to_yaml(scenario).c_str(), stdout);
+            } else {
+              std::printf("%s: ok (scenario '%s': %zu obstacles, %zu waypoints, %s)\n",
+                          options->file.c_str(), scenario.name.c_str(), scenario.obstacles.size(),
+                          scenario.mission.waypoints_m.size(),
+                          scenario.fto.enabled ? "FTOs on" : "FTOs off");
+              if (const auto gains = simulation.engine().motor_gains()) {
+                print_robot(simulation.engine().description(), *gains);
               } else {
-                std::printf("%s: ok (scenario '%s': %zu obstacles, %zu waypoints, %s)\n",
-                            options->file.c_str(), scenario.name.c_str(), scenario.obstacles.size(),
-                            scenario.mission.waypoints_m.size(),
-                            scenario.fto.enabled ? "FTOs on" : "FTOs off");
-                if (const auto gains = simulation.engine().motor_gains()) {
-                  print_robot(simulation.engine().description(), *gains);
-                } else {
-                  print_kinematic_robot(simulation.engine());
-                }
+                print_kinematic_robot(simulation.engine());
               }
-              return static_cast<int>(kExitOk);
-            } catch (const sim::ScenarioError& e) {
-              std::fprintf(stderr, "protean: %s\n", e.what());
-              return static_cast<int>(kExitBadInput);
             }
+            return static_cast<int>(kExitOk);
           }};
 }
 

@@ -93,14 +93,9 @@ int compare(const CompareOptions& options) {
     for (const auto& avoider : options.avoiders) {
       std::vector<std::string> sets = options.overrides;
       sets.push_back("controller.avoider=" + avoider);
-      try {
-        const sim::Scenario scenario = sim::scenario::load_scenario_file(file, sets);
-        if (avoider == options.avoiders.front()) names.push_back(scenario.name);
-        cells.push_back({scenario.name, avoider, fs::path(options.out_dir) / folder / avoider});
-      } catch (const sim::ScenarioError& e) {
-        std::fprintf(stderr, "protean: %s\n", e.what());
-        return kExitBadInput;
-      }
+      const sim::Scenario scenario = sim::scenario::load_scenario_file(file, sets);
+      if (avoider == options.avoiders.front()) names.push_back(scenario.name);
+      cells.push_back({scenario.name, avoider, fs::path(options.out_dir) / folder / avoider});
     }
   }
   const auto lock = lock_output_folder(options.out_dir);

@@ -6,6 +6,7 @@
 #include <exception>
 #include <vector>
 
+#include "sim/text/scenario_error.hpp"
 #include "tools/protean/commands.hpp"
 
 int main(int argc, char** argv) {
@@ -31,6 +32,11 @@ int main(int argc, char** argv) {
     for (const Command& command : commands) {
       if (command.app->parsed()) return command.action();
     }
+  } catch (const protean::sim::ScenarioError& e) {
+    // Bad input found by any command (a scenario, a sweep file, a URDF or mesh it names)
+    // before it wrote anything: said once here for every command.
+    std::fprintf(stderr, "protean: %s\n", e.what());
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "protean: internal error: %s\n", e.what());
     return kExitInternalError;

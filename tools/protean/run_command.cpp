@@ -156,22 +156,10 @@ int run(const RunCommandOptions& options) {
   if (!overrides_free_of("run's option", options.overrides, claimed)) return kExitBadInput;
 
   if (!load_plugins(options.plugins)) return kExitBadInput;
-  sim::Scenario scenario;
-  try {
-    scenario = sim::scenario::load_scenario_file(options.file, overrides);
-  } catch (const sim::ScenarioError& e) {
-    std::fprintf(stderr, "protean: %s\n", e.what());
-    return kExitBadInput;
-  }
+  const sim::Scenario scenario = sim::scenario::load_scenario_file(options.file, overrides);
 
   // Build the world first: a bad URDF or mesh is bad input, and leaves no run folder.
-  std::unique_ptr<sim::Simulation> simulation;
-  try {
-    simulation = std::make_unique<sim::Simulation>(scenario);
-  } catch (const sim::ScenarioError& e) {
-    std::fprintf(stderr, "protean: %s\n", e.what());
-    return kExitBadInput;
-  }
+  auto simulation = std::make_unique<sim::Simulation>(scenario);
 
   // The folder is taken (locked, checked) before anything is written into it.
   auto folder = take_output_folder(options.out_dir.empty() ? default_out_dir(scenario.name) : options.out_dir,

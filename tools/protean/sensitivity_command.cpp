@@ -112,13 +112,7 @@ int sensitivity(const SensitivityOptions& options) {
   if (!overrides_free_of("sensitivity", options.overrides, claimed)) return kExitBadInput;
   std::vector<std::string> common = options.overrides;
   common.insert(common.end(), {"mission.laps=" + std::to_string(options.laps), "metrics.compare_with_fto_free=false"});
-  sim::Scenario scenario;
-  try {
-    scenario = sim::scenario::load_scenario_file(options.scenario, common);
-  } catch (const sim::ScenarioError& e) {
-    std::fprintf(stderr, "protean: %s\n", e.what());
-    return kExitBadInput;
-  }
+  const sim::Scenario scenario = sim::scenario::load_scenario_file(options.scenario, common);
   using controllers::FtoSourceKind;
   if (!scenario.fto.enabled ||
       (scenario.fto.source != FtoSourceKind::cat_map && scenario.fto.source != FtoSourceKind::cat_map_lattice)) {

@@ -54,26 +54,20 @@ int run_sweep(const SweepOptions& options) {
     std::fprintf(stderr, "protean: --shard: expected k/N with 1 <= k <= N, found '%s'\n", options.shard.c_str());
     return kExitBadInput;
   }
-  sim::scenario::SweepSpec spec;
+  const sim::scenario::SweepSpec spec = sim::scenario::load_sweep_file(options.sweep_file);
   std::vector<SweepRun> runs;
-  try {
-    spec = sim::scenario::load_sweep_file(options.sweep_file);
-    // The runs draw no images (--no-render): a sweep that sets output.render would be
-    // refused by every run.
-    std::vector<std::string> keys;
-    for (const auto& f : spec.fixed) keys.push_back(f.yaml);
-    for (const auto& p : spec.parameters) keys.push_back(p.key + "=" + p.values.front().yaml);
-    const ClaimedKey render{"output.render", "draw a run folder's images with protean render"};
-    if (!overrides_free_of("sweep", keys, {&render, 1})) return kExitBadInput;
-    for (auto& run : sim::scenario::expand_sweep(spec)) {
-      if (!sim::scenario::in_shard(run, shard_k, shard_n)) continue;
-      // Every run is checked before any starts: a bad value costs a message, not a night.
-      sim::scenario::resolve_sweep_run(spec, run);
-      runs.push_back(std::move(run));
-    }
-  } catch (const sim::ScenarioError& e) {
-    std::fprintf(stderr, "protean: %s\n", e.what());
-    return kExitBadInput;
+  // The runs draw no images (--no-render): a sweep that sets output.render would be
+  // refused by every run.
+  std::vector<std::string> keys;
+  for (const auto& f : spec.fixed) keys.push_back(f.yaml);
+  for (const auto& p : spec.parameters) keys.push_back(p.key + "=" + p.values.front().yaml);
+  const ClaimedKey render{"output.render", "draw a run folder's images with protean render"};
+  if (!overrides_free_of("sweep", keys, {&render, 1})) return kExitBadInput;
+  for (auto& run : sim::scenario::expand_sweep(spec)) {
+    if (!sim::scenario::in_shard(run, shard_k, shard_n)) continue;
+    // Every run is checked before any starts: a bad value costs a message, not a night.
+    sim::scenario::resolve_sweep_run(spec, run);
+    runs.push_back(std::move(run));
   }
   const fs::path out = options.out_dir.empty() ? fs::path("runs") / fs::path(options.sweep_file).stem()
                                                : fs::path(options.out_dir);

@@ -504,13 +504,7 @@ int table1(const Table1Options& options) {
   common.insert(common.end(), {"mission.laps=" + std::to_string(options.laps), "fto.source=" + options.source,
                                "controller.avoider=" + options.avoider, "metrics.compare_with_fto_free=false"});
   if (!options.engine.empty()) common.push_back("physics.engine=" + options.engine);
-  sim::Scenario world;
-  try {
-    world = sim::scenario::load_scenario_file(options.world, common);
-  } catch (const sim::ScenarioError& e) {
-    std::fprintf(stderr, "protean: %s\n", e.what());
-    return kExitBadInput;
-  }
+  const sim::Scenario world = sim::scenario::load_scenario_file(options.world, common);
   const auto lock = lock_output_folder(out);
   if (!lock) return kExitBadInput;
 
