@@ -1,8 +1,5 @@
 #include "render/canvas_2d.hpp"
 
-#include "render/gl_api.hpp"
-
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -12,6 +9,7 @@
 
 #include "controllers/geometry/polygon.hpp"
 #include "render/font.hpp"
+#include "render/gl_api.hpp"
 #include "render/offscreen_context.hpp"
 
 namespace protean::render {
@@ -122,7 +120,8 @@ void Canvas2D::dashed(const std::vector<Eigen::Vector2d>& points, Rgba c, double
       for (auto k = static_cast<long long>(std::floor(s0 / period)); static_cast<double>(k) * period < s1; ++k) {
         const double from = std::max(s0, static_cast<double>(k) * period);
         const double to = std::min(s1, static_cast<double>(k) * period + dash_px);
-        if (to > from) polyline({a + (b - a) * ((from - s0) / length), a + (b - a) * ((to - s0) / length)}, c, width_px);
+        if (to > from)
+          polyline({a + (b - a) * ((from - s0) / length), a + (b - a) * ((to - s0) / length)}, c, width_px);
       }
     }
     s0 = s1;
@@ -131,7 +130,8 @@ void Canvas2D::dashed(const std::vector<Eigen::Vector2d>& points, Rgba c, double
 
 void Canvas2D::polygon(const std::vector<Eigen::Vector2d>& points, Rgba c) {
   if (points.size() < 3) return;
-  for (const auto& t : controllers::geometry::triangulate(points)) triangle(points[t[0]], points[t[1]], points[t[2]], c);
+  for (const auto& t : controllers::geometry::triangulate(points))
+    triangle(points[t[0]], points[t[1]], points[t[2]], c);
 }
 
 void Canvas2D::rectangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Rgba c) {

@@ -8,9 +8,10 @@
 // a full-size supersampled buffer (first touching that much fresh memory would cost more
 // than drawing it).
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "render/image.hpp"
 

@@ -38,7 +38,9 @@ std::vector<int> code_points(std::string_view text) {
 const Font& Font::sans() {
   static const Font font([] {
     std::ifstream in(PROTEAN_FONT_FILE, std::ios::binary);
-    if (!in) throw std::runtime_error(std::string("cannot read the font ") + PROTEAN_FONT_FILE + " (Debian: fonts-dejavu-core)");
+    if (!in)
+      throw std::runtime_error(std::string("cannot read the font ") + PROTEAN_FONT_FILE +
+                               " (Debian: fonts-dejavu-core)");
     return std::vector<unsigned char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }());
   return font;
@@ -95,7 +97,8 @@ void Font::draw(Image& image, double x_px, double baseline_px, std::string_view 
           const double a = coverage[static_cast<std::size_t>(y * w + x)] / 255.0 * colour.a / 255.0;
           if (a <= 0.0) continue;
           std::uint8_t* p = &image.rgba[(static_cast<std::size_t>(py) * static_cast<std::size_t>(image.width) +
-                                         static_cast<std::size_t>(px)) * 4];
+                                         static_cast<std::size_t>(px)) *
+                                        4];
           p[0] = static_cast<std::uint8_t>(std::lround(p[0] + a * (colour.r - p[0])));
           p[1] = static_cast<std::uint8_t>(std::lround(p[1] + a * (colour.g - p[1])));
           p[2] = static_cast<std::uint8_t>(std::lround(p[2] + a * (colour.b - p[2])));

@@ -17,8 +17,8 @@ bool ffmpeg_available() {
   return false;
 }
 
-FrameWriter::FrameWriter(const sim::Scenario& scenario, const std::filesystem::path& run_dir, CameraMode mode, bool pngs,
-                         bool video)
+FrameWriter::FrameWriter(const sim::Scenario& scenario, const std::filesystem::path& run_dir, CameraMode mode,
+                         bool pngs, bool video)
     : renderer_(scenario, static_cast<int>(scenario.output.frame_size_px.at(0)),
                 static_cast<int>(scenario.output.frame_size_px.at(1)), mode),
       frames_dir_(run_dir / "frames"),

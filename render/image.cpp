@@ -26,7 +26,8 @@ void downsample_gl_rows(const std::uint8_t* gl_rgba, int width, int rows, int fa
   if (factor == 1) {
     // No averaging: only the flip from OpenGL's bottom-up rows.
     const std::size_t row = static_cast<std::size_t>(width) * 4;
-    for (int y = 0; y < rows; ++y) std::memcpy(out + y * row, gl_rgba + static_cast<std::size_t>(rows - 1 - y) * row, row);
+    for (int y = 0; y < rows; ++y)
+      std::memcpy(out + y * row, gl_rgba + static_cast<std::size_t>(rows - 1 - y) * row, row);
     return;
   }
   if (factor == 2) {
@@ -146,7 +147,9 @@ Image tile_images(const std::vector<Image>& images, int columns) {
     const int x0 = static_cast<int>(i) % columns * cell_w, y0 = static_cast<int>(i) / columns * cell_h;
     for (int y = 0; y < image.height; ++y) {
       const auto* from = image.rgba.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) * 4;
-      auto* to = out.rgba.data() + (static_cast<std::size_t>(y0 + y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x0)) * 4;
+      auto* to =
+          out.rgba.data() +
+          (static_cast<std::size_t>(y0 + y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x0)) * 4;
       std::copy(from, from + static_cast<std::size_t>(image.width) * 4, to);
     }
   }
@@ -154,4 +157,3 @@ Image tile_images(const std::vector<Image>& images, int columns) {
 }
 
 }  // namespace protean::render
-

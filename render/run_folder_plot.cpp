@@ -1,20 +1,19 @@
 #include "render/run_folder_plot.hpp"
 
-#include "sim/world/obstacle_footprint.hpp"
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <iterator>
-#include <string_view>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "controllers/geometry/ray_cast.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "sim/world/mesh_loader.hpp"
+#include "sim/world/obstacle_footprint.hpp"
 
 namespace protean::render {
 
@@ -44,7 +43,6 @@ std::size_t column(const std::vector<std::string>& header, const std::string& na
   return static_cast<std::size_t>(it - header.begin());
 }
 
-
 }  // namespace
 
 TrajectoryPlotData load_run_plot(const std::filesystem::path& dir, const std::vector<std::int64_t>& laps_shown) {
@@ -52,14 +50,18 @@ TrajectoryPlotData load_run_plot(const std::filesystem::path& dir, const std::ve
   TrajectoryPlotData data;
   const std::string& strategy = scenario.strategy.name;
   data.title = scenario.name +
-               (strategy != "fto" ? " (" + strategy + ")" : scenario.fto.enabled ? "" : " (no FTOs)") +
+               (strategy != "fto"      ? " (" + strategy + ")"
+                : scenario.fto.enabled ? ""
+                                       : " (no FTOs)") +
                (scenario.physics.engine == sim::EngineKind::kinematic ? " (kinematic engine)" : "");
   data.workspace_min_m = scenario.workspace.min_m;
   data.workspace_max_m = scenario.workspace.max_m;
   data.workspace_walls = scenario.workspace.walls;
-  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) data.obstacles_m.push_back(sim::obstacle_footprint(scenario.obstacles[i], i));
+  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i)
+    data.obstacles_m.push_back(sim::obstacle_footprint(scenario.obstacles[i], i));
   for (const auto& patch : scenario.ground.patches) {
-    data.patches_m.push_back({patch.min_m, {patch.max_m.x(), patch.min_m.y()}, patch.max_m, {patch.min_m.x(), patch.max_m.y()}});
+    data.patches_m.push_back(
+        {patch.min_m, {patch.max_m.x(), patch.min_m.y()}, patch.max_m, {patch.min_m.x(), patch.max_m.y()}});
     data.patch_friction.push_back(patch.friction);
   }
   data.waypoints_m = scenario.mission.waypoints_m;
@@ -117,7 +119,8 @@ TrajectoryPlotData load_run_plot(const std::filesystem::path& dir, const std::ve
     if (column_index <= last_col) continue;  // a short row
     const double t = cells[t_col];
     while (lap_cursor < lap_times.size() && t > lap_times[lap_cursor].second) ++lap_cursor;
-    const int lap = lap_cursor < lap_times.size() && t > lap_times[lap_cursor].first ? static_cast<int>(lap_cursor + 1) : 0;
+    const int lap =
+        lap_cursor < lap_times.size() && t > lap_times[lap_cursor].first ? static_cast<int>(lap_cursor + 1) : 0;
     if (!shown(lap) || (lap == 0 && !laps_shown.empty())) {
       current = -1;
       continue;
@@ -150,7 +153,8 @@ TrajectoryPlotData load_run_plot(const std::filesystem::path& dir, const std::ve
   const auto ftos_file = dir / "ftos.csv";
   const auto ftos = read_csv(ftos_file, header);
   auto scripted = scenario.fto.scripted;
-  std::stable_sort(scripted.begin(), scripted.end(), [](const auto& a, const auto& b) { return a.start_s < b.start_s; });
+  std::stable_sort(scripted.begin(), scripted.end(),
+                   [](const auto& a, const auto& b) { return a.start_s < b.start_s; });
   for (const auto& row : ftos) {
     const int index = std::stoi(row.at(0));
     const double tau = std::stod(row.at(3));
@@ -165,16 +169,17 @@ TrajectoryPlotData load_run_plot(const std::filesystem::path& dir, const std::ve
     if (std::stoi(row.at(5)) == 0 && index >= 1 && static_cast<std::size_t>(index) <= scripted.size()) {
       fto.polygon_m = scripted[static_cast<std::size_t>(index - 1)].polygon_m;
     } else {
-      fto.polygon_m = controllers::geometry::thin_rectangle({std::stod(row.at(6)), std::stod(row.at(7))},
-                                                            {std::stod(row.at(8)), std::stod(row.at(9))},
-                                                            scenario.fto.thickness_m);
+      fto.polygon_m =
+          controllers::geometry::thin_rectangle({std::stod(row.at(6)), std::stod(row.at(7))},
+                                                {std::stod(row.at(8)), std::stod(row.at(9))}, scenario.fto.thickness_m);
     }
     data.ftos.push_back(std::move(fto));
   }
   return data;
 }
 
-void render_run_folder(const std::filesystem::path& run_dir, const std::filesystem::path& png, const sim::OutputConfig& output) {
+void render_run_folder(const std::filesystem::path& run_dir, const std::filesystem::path& png,
+                       const sim::OutputConfig& output) {
   TrajectoryPlotOptions options;
   options.width_px = static_cast<int>(output.image_size_px.at(0));
   options.height_px = static_cast<int>(output.image_size_px.at(1));

@@ -1,16 +1,14 @@
 #include "render/scene_renderer.hpp"
 
-#include "render/font.hpp"
-#include "render/gl_api.hpp"
-
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <string>
 #include <numbers>
+#include <string>
 
 #include "controllers/geometry/polygon.hpp"
+#include "render/font.hpp"
+#include "render/gl_api.hpp"
 #include "render/run_folder_plot.hpp"
 #include "sim/world/mesh_loader.hpp"
 #include "sim/world/obstacle_footprint.hpp"
@@ -61,7 +59,8 @@ void extruded(const std::vector<Eigen::Vector2d>& footprint, double z0, double z
 void box(const Eigen::Isometry3d& X, const Eigen::Vector3d& size) {
   const Eigen::Vector3d h = 0.5 * size;
   Eigen::Vector3d c[8];
-  for (int i = 0; i < 8; ++i) c[i] = X * Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
+  for (int i = 0; i < 8; ++i)
+    c[i] = X * Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
   const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   gl::api().Begin(GL_TRIANGLES);
   for (const auto& f : faces) {
@@ -168,7 +167,8 @@ Camera SceneRenderer::camera_for(const sim::Simulation& simulation) const {
   const auto pose = simulation.engine().pose();
   const Eigen::Vector3d robot(pose.x_m, pose.y_m, 0.1);
   const Eigen::Vector3d heading(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad), 0.0);
-  if (mode_ == CameraMode::chase) return {robot - 1.3 * heading + Eigen::Vector3d(0, 0, 0.9), robot + 0.5 * heading, 50.0};
+  if (mode_ == CameraMode::chase)
+    return {robot - 1.3 * heading + Eigen::Vector3d(0, 0, 0.9), robot + 0.5 * heading, 50.0};
   const Eigen::Vector2d lo = scenario_.workspace.min_m;
   const Eigen::Vector2d hi = scenario_.workspace.max_m;
   const Eigen::Vector3d centre(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.0);
@@ -254,7 +254,8 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
       gl::api().Vertex3d(centre.x(), centre.y(), 0.004);
       for (std::size_t k = 0; k <= outline.size(); ++k) {
         const Eigen::Vector2d p = outline[k % outline.size()];
-        const Eigen::Vector2d away = (p - centre).norm() > 1e-9 ? Eigen::Vector2d((p - centre).normalized()) : Eigen::Vector2d::Zero();
+        const Eigen::Vector2d away =
+            (p - centre).norm() > 1e-9 ? Eigen::Vector2d((p - centre).normalized()) : Eigen::Vector2d::Zero();
         const Eigen::Vector2d q = p + grow_m * away;
         gl::api().Vertex3d(q.x(), q.y(), 0.004);
       }
@@ -365,7 +366,8 @@ void SceneRenderer::draw_overlay(Image& image, const sim::Simulation& simulation
   for (int y = 0; y < static_cast<int>(std::ceil(h)) && y + 4 < image.height; ++y) {
     for (int x = 0; x < static_cast<int>(std::ceil(w)) && x + 4 < image.width; ++x) {
       std::uint8_t* p = &image.rgba[(static_cast<std::size_t>(y + 4) * static_cast<std::size_t>(image.width) +
-                                     static_cast<std::size_t>(x + 4)) * 4];
+                                     static_cast<std::size_t>(x + 4)) *
+                                    4];
       for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>((p[k] + 3 * 255) / 4);
     }
   }

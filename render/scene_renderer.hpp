@@ -7,9 +7,10 @@
 // scale and contact; drawn 2x supersampled (antialiased), with an overlay naming the
 // simulated time, the lap and the FTO state.
 
-#include <Eigen/Geometry>
 #include <memory>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "render/image.hpp"
 #include "render/offscreen_context.hpp"
@@ -52,8 +53,8 @@ class SceneRenderer {
   int height_;
   CameraMode mode_;
   sim::Scenario scenario_;
-  std::vector<sim::ObstacleConfig> solids_;  ///< the obstacles and the workspace's walls
-  std::vector<StaticMesh> obstacles_;  ///< world-frame triangles of mesh solids
+  std::vector<sim::ObstacleConfig> solids_;               ///< the obstacles and the workspace's walls
+  std::vector<StaticMesh> obstacles_;                     ///< world-frame triangles of mesh solids
   std::vector<std::vector<Eigen::Vector2d>> footprints_;  ///< each solid's outline on the ground
 
   void draw_overlay(Image& image, const sim::Simulation& simulation) const;

@@ -11,10 +11,9 @@ namespace protean::render {
 namespace palette {
 
 Rgba lap(int index) {
-  static constexpr Rgba kColours[] = {{31, 119, 180, 255}, {44, 160, 44, 255},  {255, 127, 14, 255},
-                                      {148, 103, 189, 255}, {23, 190, 207, 255}, {140, 86, 75, 255},
-                                      {227, 119, 194, 255}, {188, 189, 34, 255}, {0, 0, 128, 255},
-                                      {0, 128, 128, 255}};
+  static constexpr Rgba kColours[] = {
+      {31, 119, 180, 255}, {44, 160, 44, 255},   {255, 127, 14, 255}, {148, 103, 189, 255}, {23, 190, 207, 255},
+      {140, 86, 75, 255},  {227, 119, 194, 255}, {188, 189, 34, 255}, {0, 0, 128, 255},     {0, 128, 128, 255}};
   if (index <= 0) return {170, 170, 170, 255};
   return kColours[(index - 1) % 10];
 }
@@ -96,16 +95,18 @@ Image plot_trajectory(const TrajectoryPlotData& data, const TrajectoryPlotOption
     canvas.text({p.x() - canvas.text_width(label, text_scale) - 4 * text_scale, p.y() - 3 * text_scale}, label, kText,
                 text_scale);
   }
-  const std::vector<Eigen::Vector2d> frame{data.workspace_min_m, {data.workspace_max_m.x(), data.workspace_min_m.y()},
-                                           data.workspace_max_m, {data.workspace_min_m.x(), data.workspace_max_m.y()}};
+  const std::vector<Eigen::Vector2d> frame{data.workspace_min_m,
+                                           {data.workspace_max_m.x(), data.workspace_min_m.y()},
+                                           data.workspace_max_m,
+                                           {data.workspace_min_m.x(), data.workspace_max_m.y()}};
   canvas.polyline(view.path_px(frame), data.workspace_walls ? palette::kObstacle : kFrame,
                   data.workspace_walls ? 4 * line_px : line_px, true);
 
   for (std::size_t i = 0; i < data.patches_m.size(); ++i) {
     canvas.polygon(view.path_px(data.patches_m[i]), {120, 180, 255, 70});
     const auto p = view.to_px(data.patches_m[i].front());
-    canvas.text({p.x() + 3, p.y() - 12 * text_scale}, "mu " + format(data.patch_friction[i], "%.2f"), {40, 90, 170, 255},
-                text_scale);
+    canvas.text({p.x() + 3, p.y() - 12 * text_scale}, "mu " + format(data.patch_friction[i], "%.2f"),
+                {40, 90, 170, 255}, text_scale);
   }
   for (const auto& obstacle : data.obstacles_m) canvas.polygon(view.path_px(obstacle), palette::kObstacle);
 
@@ -116,7 +117,8 @@ Image plot_trajectory(const TrajectoryPlotData& data, const TrajectoryPlotOption
   // Cross-section through P.
   const double span = 0.08 * std::max(size.x(), size.y());
   const Eigen::Vector2d along = data.cross_axis == 0 ? Eigen::Vector2d(0, 1) : Eigen::Vector2d(1, 0);
-  canvas.polyline(view.path_px({data.cross_point_m - span * along, data.cross_point_m + span * along}), kCross, 1.5 * line_px);
+  canvas.polyline(view.path_px({data.cross_point_m - span * along, data.cross_point_m + span * along}), kCross,
+                  1.5 * line_px);
 
   // Laps (or slip).
   for (const auto& lap : data.laps) {
@@ -160,7 +162,8 @@ Image plot_trajectory(const TrajectoryPlotData& data, const TrajectoryPlotOption
   double ly = margin;
   const double row = 12 * text_scale;
   bool has_slip = false;
-  for (const auto& lap : data.laps) has_slip = has_slip || (!lap.slip.empty() && lap.slip.size() == lap.points_m.size());
+  for (const auto& lap : data.laps)
+    has_slip = has_slip || (!lap.slip.empty() && lap.slip.size() == lap.points_m.size());
   if (options.slip_overlay && has_slip) {
     canvas.text({lx, ly}, "|slip ratio|", kText, text_scale);
     ly += row * 1.3;
@@ -181,7 +184,8 @@ Image plot_trajectory(const TrajectoryPlotData& data, const TrajectoryPlotOption
         ly += row;
         break;
       }
-      canvas.polyline({{lx, ly + 0.4 * row}, {lx + 0.25 * legend_width, ly + 0.4 * row}}, palette::lap(lap.index), 2 * line_px);
+      canvas.polyline({{lx, ly + 0.4 * row}, {lx + 0.25 * legend_width, ly + 0.4 * row}}, palette::lap(lap.index),
+                      2 * line_px);
       canvas.text({lx + 0.3 * legend_width, ly}, "lap " + std::to_string(lap.index), kText, text_scale);
       ly += row;
     }
@@ -192,10 +196,12 @@ Image plot_trajectory(const TrajectoryPlotData& data, const TrajectoryPlotOption
     canvas.rectangle({lx, ly}, {lx + 0.25 * legend_width, ly + 0.8 * row}, palette::kObstacle);
     canvas.text({lx + 0.3 * legend_width, ly}, "obstacle", kText, text_scale);
     ly += row;
-    canvas.dashed({{lx, ly + 0.4 * row}, {lx + 0.25 * legend_width, ly + 0.4 * row}}, kContour, line_px, 3 * line_px, 4 * line_px);
+    canvas.dashed({{lx, ly + 0.4 * row}, {lx + 0.25 * legend_width, ly + 0.4 * row}}, kContour, line_px, 3 * line_px,
+                  4 * line_px);
     canvas.text({lx + 0.3 * legend_width, ly}, "contour", kText, text_scale);
     ly += row;
-    canvas.polyline({{lx + 0.12 * legend_width, ly}, {lx + 0.12 * legend_width, ly + 0.8 * row}}, kCross, 1.5 * line_px);
+    canvas.polyline({{lx + 0.12 * legend_width, ly}, {lx + 0.12 * legend_width, ly + 0.8 * row}}, kCross,
+                    1.5 * line_px);
     canvas.text({lx + 0.3 * legend_width, ly}, "cross-section", kText, text_scale);
   }
   return canvas.finish();

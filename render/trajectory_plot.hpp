@@ -5,9 +5,10 @@
 // appeared, and the laps as polylines in distinct colours with a legend; or the path
 // coloured by wheel slip with a colour bar.
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "render/canvas_2d.hpp"
 #include "render/image.hpp"
@@ -15,9 +16,9 @@
 namespace protean::render {
 
 struct PlotLap {
-  int index = 0;                        ///< 1-based lap number; 0 for the part outside any lap
+  int index = 0;  ///< 1-based lap number; 0 for the part outside any lap
   std::vector<Eigen::Vector2d> points_m;
-  std::vector<double> slip;             ///< per point, |slip ratio| (for the slip overlay)
+  std::vector<double> slip;  ///< per point, |slip ratio| (for the slip overlay)
 };
 
 struct PlotFto {
@@ -60,7 +61,7 @@ namespace palette {
 inline constexpr Rgba kBackground{255, 255, 255, 255};
 inline constexpr Rgba kObstacle{90, 90, 96, 255};
 inline constexpr Rgba kFto{220, 30, 30, 255};
-Rgba lap(int index);  ///< distinct colours for laps 1, 2, ...
+Rgba lap(int index);         ///< distinct colours for laps 1, 2, ...
 Rgba slip(double fraction);  ///< 0 blue ... 1 red
 }  // namespace palette
 

@@ -80,11 +80,13 @@ Image plot_chart(const ChartSpec& spec) {
   const double ys = nice_step(hi.y() - lo.y());
   for (double y = std::ceil(lo.y() / ys) * ys; y <= hi.y(); y += ys) {
     canvas.polyline({px({lo.x(), y}), px({hi.x(), y})}, grid, s);
-    canvas.text(px({lo.x(), y}) + Eigen::Vector2d(-canvas.text_width(format(y), s) - 6 * s, -3 * s), format(y), text, s);
+    canvas.text(px({lo.x(), y}) + Eigen::Vector2d(-canvas.text_width(format(y), s) - 6 * s, -3 * s), format(y), text,
+                s);
   }
   canvas.polyline({{left, top}, {left, bottom}, {right, bottom}}, axis, 1.5 * s);
   canvas.text({left, 0.03 * h}, spec.title, text, 1.3 * s);
-  canvas.text({0.5 * (left + right) - 0.5 * canvas.text_width(spec.x_label, s), bottom + 20 * s}, spec.x_label, text, s);
+  canvas.text({0.5 * (left + right) - 0.5 * canvas.text_width(spec.x_label, s), bottom + 20 * s}, spec.x_label, text,
+              s);
   canvas.text({0.01 * w, top - 14 * s}, spec.y_label, text, s);
   double ly = top;
   for (std::size_t k = 0; k < spec.series.size(); ++k) {

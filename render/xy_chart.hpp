@@ -2,9 +2,10 @@
 // A small XY chart (axes, ticks, labelled points joined per series), for study plots
 // such as RMSD against MTBFTO over the paper's cases.
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "render/image.hpp"
 

@@ -107,6 +107,10 @@ add_test(NAME "docs: tools/reproduce_docs.sh --quick writes every results page a
 set_tests_properties("docs: tools/reproduce_docs.sh --quick writes every results page and image" PROPERTIES
   LABELS "docs;slow" TIMEOUT 900)
 
+add_test(NAME "style: the code follows .clang-format"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/style/clang_format_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties("style: the code follows .clang-format" PROPERTIES LABELS "unit" SKIP_RETURN_CODE 77)
+
 # A plugin built the way a user builds one: headers only, symbols from the executable.
 add_library(protean_test_circle_plugin MODULE plugins/circle_avoider.cpp)
 target_include_directories(protean_test_circle_plugin PRIVATE ${PROJECT_SOURCE_DIR})

@@ -10,7 +10,7 @@ packages=(
   catch2 libyaml-cpp-dev liburdfdom-dev
   libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libstb-dev libpng-dev libsodium-dev fonts-dejavu-core
   slurm-wlm munge
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
   python3 python3-yaml python3-dev python3-numpy python3-pytest python3-matplotlib pybind11-dev
   python3-venv python3-pip python3-setuptools python3-wheel python3-pandas python3-nbclient python3-nbformat python3-ipykernel mypy
   ffmpeg

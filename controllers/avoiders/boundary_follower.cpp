@@ -1,17 +1,17 @@
 #include "controllers/avoiders/boundary_follower.hpp"
 
-#include "controllers/avoiders/speed_guard.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
+#include "controllers/avoiders/speed_guard.hpp"
+
 namespace protean::controllers {
 
 namespace {
-constexpr double kNearPointM = 0.06;        ///< a hit this near the remembered point: the boundary is still there
-constexpr double kAheadM = 0.03;            ///< boundary further ahead than this: the wall goes on
+constexpr double kNearPointM = 0.06;  ///< a hit this near the remembered point: the boundary is still there
+constexpr double kAheadM = 0.03;      ///< boundary further ahead than this: the wall goes on
 constexpr double kMaxCorrectionRad = std::numbers::pi / 3;
 constexpr double kArcLookaheadM = 0.4;      ///< how far along each candidate arc is checked (m)
 constexpr double kMinFreeM = 0.15;          ///< an arc must be free this far: room to stop or turn next tick (m)
@@ -177,8 +177,8 @@ std::optional<FollowStep> BoundaryFollower::step(const Pose2& pose, const ScanPo
   const Eigen::Vector2d r = result.boundary_m - x;
   const double d = std::max(r.norm(), 1e-6);
   const Eigen::Vector2d toward = r / d;
-  const Eigen::Vector2d travel = obstacle_side > 0 ? Eigen::Vector2d(toward.y(), -toward.x())
-                                                   : Eigen::Vector2d(-toward.y(), toward.x());
+  const Eigen::Vector2d travel =
+      obstacle_side > 0 ? Eigen::Vector2d(toward.y(), -toward.x()) : Eigen::Vector2d(-toward.y(), toward.x());
   // The boundary's radius of curvature ahead, from the hit furthest ahead on the same
   // obstacle (a circle tangent at the followed point through it); none ahead: a corner
   // or a wall's end, radius 0.
@@ -232,7 +232,8 @@ std::optional<FollowStep> BoundaryFollower::step(const Pose2& pose, const ScanPo
     }
     // Slower the more the heading is off (a boundary is hugged, not swept past); on the
     // spot when far off with no clear arc (a wall just ahead, a concave corner).
-    if (std::abs(error) < kTurnInPlaceRad) command.v_mps = steering.cruise_speed_mps * std::cos(error) * std::cos(error);
+    if (std::abs(error) < kTurnInPlaceRad)
+      command.v_mps = steering.cruise_speed_mps * std::cos(error) * std::cos(error);
     command.omega_radps = std::clamp(feed_forward_per_m * command.v_mps + steering.heading_gain * error,
                                      -steering.max_yaw_rate_radps, steering.max_yaw_rate_radps);
     return command;

@@ -21,9 +21,9 @@
 namespace protean::controllers {
 
 struct BoundaryFollowerConfig {
-  double clearance_m = 0.3;   ///< distance kept from the boundary (from the robot's centre)
-  double follow_gain = 2.0;   ///< heading correction per metre of distance error (rad/m)
-  GoToGoalConfig steering;    ///< speed and yaw-rate law
+  double clearance_m = 0.3;  ///< distance kept from the boundary (from the robot's centre)
+  double follow_gain = 2.0;  ///< heading correction per metre of distance error (rad/m)
+  GoToGoalConfig steering;   ///< speed and yaw-rate law
   /// The workspace's border, never followed: hits on it keep the robot's paths clear but
   /// are not the boundary followed (the border is not gone round). Empty: no border known.
   std::optional<Workspace> border;

@@ -7,8 +7,8 @@
 namespace protean::controllers {
 
 namespace {
-constexpr int kBugSide = 1;                 ///< Bug0/Bug2 keep the obstacle on the left
-constexpr double kOnLineM = 0.1;            ///< Bug2: "on the m-line" within this
+constexpr int kBugSide = 1;       ///< Bug0/Bug2 keep the obstacle on the left
+constexpr double kOnLineM = 0.1;  ///< Bug2: "on the m-line" within this
 
 double distance_to_line(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d d = b - a;
@@ -20,7 +20,10 @@ double distance_to_line(const Eigen::Vector2d& p, const Eigen::Vector2d& a, cons
 
 BugAvoider::BugAvoider(Variant variant, const BugConfig& config, const GoToGoalConfig& steering,
                        const BodyFootprint& body)
-    : variant_(variant), config_(config), steering_(steering), follower_({config.clearance_m, config.follow_gain, steering}),
+    : variant_(variant),
+      config_(config),
+      steering_(steering),
+      follower_({config.clearance_m, config.follow_gain, steering}),
       guard_(speed_guard_for(config.clearance_m, steering.max_accel_mps2, body)) {}
 
 void BugAvoider::reset_goal() {

@@ -6,8 +6,9 @@
 //         blocked, follow the boundary until back on the m-line closer to the goal
 //         than where following began, with the way clear.
 
-#include <Eigen/Core>
 #include <optional>
+
+#include <Eigen/Core>
 
 #include "controllers/avoiders/boundary_follower.hpp"
 #include "controllers/avoiders/speed_guard.hpp"

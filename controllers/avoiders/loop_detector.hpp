@@ -7,22 +7,23 @@
 // goes all the way round an obstacle closes a loop where it started; an avoider that
 // repeats itself anywhere else closes one too.
 
-#include <Eigen/Core>
 #include <optional>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace protean::controllers {
 
 struct LoopDetectorConfig {
-  double return_radius_m = 0.2;   ///< back on an earlier breadcrumb within this (m)
-  double leave_radius_m = 0.6;    ///< having first got this far from it (m)
-  double min_path_m = 1.5;        ///< and driven at least this far since it (m)
+  double return_radius_m = 0.2;         ///< back on an earlier breadcrumb within this (m)
+  double leave_radius_m = 0.6;          ///< having first got this far from it (m)
+  double min_path_m = 1.5;              ///< and driven at least this far since it (m)
   double max_heading_change_rad = 1.0;  ///< heading within this of the breadcrumb's
   /// and the path since it goes round this much area (shoelace, m^2): going to and fro
   /// over the same ground encloses none, going round the smallest obstacle at a 0.3 m
   /// clearance encloses 0.28 m^2.
   double min_area_m2 = 0.2;
-  double spacing_m = 0.1;         ///< path between breadcrumbs (m)
+  double spacing_m = 0.1;               ///< path between breadcrumbs (m)
   std::size_t max_breadcrumbs = 20000;  ///< older ones are dropped (2 km of path)
 };
 
@@ -55,7 +56,7 @@ class LoopDetector {
 
   struct Breadcrumb {
     Eigen::Vector2d position_m;
-    double yaw_rad;     ///< direction of travel there
+    double yaw_rad;  ///< direction of travel there
     double t_s;
     double path_m;      ///< path length when it was laid
     double farthest_m;  ///< farthest the robot has been from it since

@@ -1,7 +1,6 @@
 #include "controllers/avoiders/scan_geometry.hpp"
 
 #include <algorithm>
-
 #include <cmath>
 #include <limits>
 
@@ -55,7 +54,8 @@ void obstacle_ends(const ScanPoints& points, double clearance_m, double jump_m, 
   auto add = [&](std::size_t edge, int free_turn) {
     // free_turn +1: the free side is counter-clockwise of the edge ray.
     const Eigen::Vector2d& dir = points.dir_W[edge];
-    const Eigen::Vector2d perpendicular = free_turn > 0 ? Eigen::Vector2d(-dir.y(), dir.x()) : Eigen::Vector2d(dir.y(), -dir.x());
+    const Eigen::Vector2d perpendicular =
+        free_turn > 0 ? Eigen::Vector2d(-dir.y(), dir.x()) : Eigen::Vector2d(dir.y(), -dir.x());
     ends.push_back({points.point_W[edge], points.point_W[edge] + clearance_m * perpendicular, -free_turn, edge});
   };
   for (std::size_t i = 0; i < pairs; ++i) {
@@ -108,7 +108,8 @@ double free_arc_length(const ScanPoints& points, const geometry::Arc& arc, doubl
   std::vector<Eigen::Vector2d> near;
   near.reserve(points.point_W.size());
   for (std::size_t i = 0; i < points.point_W.size(); ++i) {
-    if (points.hit[i] && (points.point_W[i] - arc.start_m).norm() < arc.length_m + clearance_m) near.push_back(points.point_W[i]);
+    if (points.hit[i] && (points.point_W[i] - arc.start_m).norm() < arc.length_m + clearance_m)
+      near.push_back(points.point_W[i]);
   }
   const double clearance2 = clearance_m * clearance_m;
   for (double s = 0.0; s < arc.length_m + 0.5 * kStepM; s += kStepM) {

@@ -2,8 +2,9 @@
 // A range scan as points in the world, and the questions avoiders ask of it: is the
 // corridor to a point free, where are the ends of the visible obstacles.
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "controllers/core/types.hpp"
 #include "controllers/geometry/arc.hpp"
@@ -15,13 +16,13 @@ namespace protean::controllers {
 inline constexpr double kCorridorShare = 0.8;
 
 struct ScanPoints {
-  Eigen::Vector2d origin_W{0, 0};         ///< sensor origin
-  std::vector<Eigen::Vector2d> point_W;   ///< ray end: the hit, or the max-range point
-  std::vector<Eigen::Vector2d> dir_W;     ///< unit ray directions
+  Eigen::Vector2d origin_W{0, 0};        ///< sensor origin
+  std::vector<Eigen::Vector2d> point_W;  ///< ray end: the hit, or the max-range point
+  std::vector<Eigen::Vector2d> dir_W;    ///< unit ray directions
   std::vector<double> range_m;
   std::vector<bool> hit;
   double max_range_m = 0.5;
-  bool full_circle = true;                ///< the last ray neighbours the first
+  bool full_circle = true;  ///< the last ray neighbours the first
   /// The scan's ray angles in the robot frame and their cosines and sines, kept while
   /// the scans' angles stay the same (a sensor's do): a ray's world direction is then
   /// its robot-frame one turned by the heading, without two trigonometric calls a ray.

@@ -9,27 +9,28 @@
 namespace protean::controllers {
 
 namespace {
-constexpr double kCreepRoomM = 0.02;    ///< room beyond the reflex distance a creep needs (m)
-constexpr double kTurnProbeRad = 0.1;   ///< how far a turn is tried ahead of time (rad)
-constexpr double kStandingProbeRad = 0.04;  ///< standing, turned to the margin in finer steps: about two ticks' turn (rad)
-constexpr double kTurnMarginM = 0.03;   ///< a turn may bring the footprint this near a hit, no nearer (m)
-constexpr double kCreepProbeM = 0.05;   ///< how far a creep is tried ahead of time (m)
-constexpr double kCreepFloorM = 0.02;   ///< a creep may bring the footprint this near a hit, no nearer (m)
-constexpr int kAskedTicks = 10;         ///< ticks in a row the avoider must drive the other way to turn a creep round
-constexpr double kStillM = 0.03;        ///< a robot within this of one spot is standing still (m)
-constexpr int kStillTicksKept = 10;     ///< commands given this long still are kept; later ones not
-constexpr int kStandingTicks = 100;     ///< still (5 s at 20 Hz) in the reflex: a usable way is crept regardless
-constexpr int kWedgedTicks = 200;       ///< still beside an obstacle 10 s: unwinding
-constexpr double kConfinedM = 0.15;     ///< a robot within this of one spot is confined there (m)...
-constexpr int kConfinedTicks = 600;     ///< ...and 30 s of it beside an obstacle: a way out is planned
+constexpr double kCreepRoomM = 0.02;   ///< room beyond the reflex distance a creep needs (m)
+constexpr double kTurnProbeRad = 0.1;  ///< how far a turn is tried ahead of time (rad)
+constexpr double kStandingProbeRad =
+    0.04;                              ///< standing, turned to the margin in finer steps: about two ticks' turn (rad)
+constexpr double kTurnMarginM = 0.03;  ///< a turn may bring the footprint this near a hit, no nearer (m)
+constexpr double kCreepProbeM = 0.05;  ///< how far a creep is tried ahead of time (m)
+constexpr double kCreepFloorM = 0.02;  ///< a creep may bring the footprint this near a hit, no nearer (m)
+constexpr int kAskedTicks = 10;        ///< ticks in a row the avoider must drive the other way to turn a creep round
+constexpr double kStillM = 0.03;       ///< a robot within this of one spot is standing still (m)
+constexpr int kStillTicksKept = 10;    ///< commands given this long still are kept; later ones not
+constexpr int kStandingTicks = 100;    ///< still (5 s at 20 Hz) in the reflex: a usable way is crept regardless
+constexpr int kWedgedTicks = 200;      ///< still beside an obstacle 10 s: unwinding
+constexpr double kConfinedM = 0.15;    ///< a robot within this of one spot is confined there (m)...
+constexpr int kConfinedTicks = 600;    ///< ...and 30 s of it beside an obstacle: a way out is planned
 constexpr std::size_t kHistoryTicks = 200;   ///< commands remembered for an unwind (10 s at 20 Hz)
 constexpr std::size_t kMinUnwindTicks = 20;  ///< an unwind goes back at least this many commands
-constexpr double kStepS = 0.05;         ///< an unwind step is checked a control tick ahead (s)
-constexpr double kUnwindFloorM = 0.005; ///< ...and may bring the footprint this near a hit, no nearer (m)
-constexpr double kUnwindClearM = 0.05;  ///< ...and until the nearest hit is this beyond the reflex distance (m)
-constexpr double kArcProbeS = 1.0;      ///< a creep's arc is tried this far ahead of time (s)
-constexpr int kArcProbeSteps = 8;       ///< ...in this many steps
-constexpr int kArcTries = 5;            ///< arcs tried: the asked turn rate, then halved, four times
+constexpr double kStepS = 0.05;              ///< an unwind step is checked a control tick ahead (s)
+constexpr double kUnwindFloorM = 0.005;      ///< ...and may bring the footprint this near a hit, no nearer (m)
+constexpr double kUnwindClearM = 0.05;       ///< ...and until the nearest hit is this beyond the reflex distance (m)
+constexpr double kArcProbeS = 1.0;           ///< a creep's arc is tried this far ahead of time (s)
+constexpr int kArcProbeSteps = 8;            ///< ...in this many steps
+constexpr int kArcTries = 5;                 ///< arcs tried: the asked turn rate, then halved, four times
 constexpr double kEscapeTurnStepRad = 0.02;  ///< a way out's turn is tried in steps this fine (rad)
 constexpr double kEscapeShiftStepM = 0.01;   ///< ...and its creep in steps this fine (m)
 constexpr double kEscapeShiftMaxM = 0.6;     ///< ...no longer than this (m)
@@ -76,9 +77,8 @@ ArcProbe probe_arc(const Pose2& pose, const ScanPoints& points, const SpeedGuard
   for (int k = 0; k < steps; ++k) {
     // Exact on the circle: the chord, along the mid-step heading.
     const double mid = yaw + 0.5 * omega_radps * dt;
-    const double chord = std::abs(omega_radps * dt) > 1e-9
-                             ? 2.0 * v_mps / omega_radps * std::sin(0.5 * omega_radps * dt)
-                             : v_mps * dt;
+    const double chord =
+        std::abs(omega_radps * dt) > 1e-9 ? 2.0 * v_mps / omega_radps * std::sin(0.5 * omega_radps * dt) : v_mps * dt;
     axle += chord * Eigen::Vector2d(std::cos(mid), std::sin(mid));
     yaw += omega_radps * dt;
     probe.end = pose;
@@ -101,7 +101,8 @@ std::optional<CreepArcProbe> gentlest_creep_arc(const Pose2& pose, const ScanPoi
                                                 const SpeedGuardConfig& config, int sign, double omega_radps,
                                                 double keep_m) {
   for (int k = 0; k < kArcTries; ++k, omega_radps *= 0.5) {
-    const ArcProbe probe = probe_arc(pose, points, config, sign * config.creep_mps, omega_radps, kArcProbeS, kArcProbeSteps);
+    const ArcProbe probe =
+        probe_arc(pose, points, config, sign * config.creep_mps, omega_radps, kArcProbeS, kArcProbeSteps);
     if (probe.clearance_m >= keep_m) return CreepArcProbe{omega_radps, probe.end};
   }
   return std::nullopt;
@@ -142,7 +143,8 @@ std::optional<DriveCommand> SpeedGuard::reflex(const DriveCommand& command, cons
   const Eigen::Vector2d x = pose.position_m();
   std::optional<Eigen::Vector2d> nearest;
   for (std::size_t i = 0; i < points.point_W.size(); ++i) {
-    if (points.hit[i] && (!nearest || (points.point_W[i] - x).norm() < (*nearest - x).norm())) nearest = points.point_W[i];
+    if (points.hit[i] && (!nearest || (points.point_W[i] - x).norm() < (*nearest - x).norm()))
+      nearest = points.point_W[i];
   }
   if (!nearest || (*nearest - x).norm() >= config.too_close_m) {
     reset();
@@ -174,7 +176,8 @@ std::optional<DriveCommand> SpeedGuard::reflex(const DriveCommand& command, cons
     return nearest_hit_distance(points, x + sign * kCreepProbeM * pose.heading());
   };
   const int wanted = command.v_mps > 0.0 ? 1 : (command.v_mps < 0.0 ? -1 : 0);
-  const double omega_wanted = std::clamp(command.omega_radps, -config.creep_yaw_rate_radps, config.creep_yaw_rate_radps);
+  const double omega_wanted =
+      std::clamp(command.omega_radps, -config.creep_yaw_rate_radps, config.creep_yaw_rate_radps);
   // Turning swings the corners about the axle: a turn is taken while the footprint keeps
   // a margin from every hit (a corner may come nearer, down to the margin: turning away
   // from a wall beside the robot swings the rear toward it, and without that turn a
@@ -226,11 +229,14 @@ std::optional<DriveCommand> SpeedGuard::reflex(const DriveCommand& command, cons
     } else {
       // Standing too long (turning as asked one way and then the other, on the spot), a
       // usable way is crept whatever the avoider asks.
-      if (still_ticks_ < kStandingTicks && turns(omega_wanted, kStandingProbeRad)) return DriveCommand{0.0, omega_wanted};
+      if (still_ticks_ < kStandingTicks && turns(omega_wanted, kStandingProbeRad))
+        return DriveCommand{0.0, omega_wanted};
       const bool forward = usable(1);
       const bool back = usable(-1);
-      if (forward && back) creep_sign_ = distance_after(1) >= distance_after(-1) ? 1 : -1;
-      else creep_sign_ = forward ? 1 : (back ? -1 : 0);
+      if (forward && back)
+        creep_sign_ = distance_after(1) >= distance_after(-1) ? 1 : -1;
+      else
+        creep_sign_ = forward ? 1 : (back ? -1 : 0);
     }
   }
   // The avoider asks for a turn on the spot that cannot be made: creeping the way whose

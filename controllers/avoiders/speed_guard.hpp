@@ -42,15 +42,15 @@
 namespace protean::controllers {
 
 struct SpeedGuardConfig {
-  double half_width_m = 0.2;  ///< body half-width plus margin (m)
-  double stop_m = 0.2;        ///< free distance (from the centre) at which v drops to 0 (m)
-  double slow_m = 0.35;       ///< free distance below which v is scaled down (m)
-  double brake_mps2 = 0.5;    ///< on an arc: the deceleration counted on (the acceleration limit) (m/s^2)
-  double arc_room_m = 0.3;    ///< on an arc only with no hit nearer than this (m)
-  double too_close_m = 0.23;  ///< any hit nearer than this (from the centre) triggers the reflex (m)
-  double creep_mps = 0.05;    ///< the reflex's speed away from the obstacle (m/s)
+  double half_width_m = 0.2;          ///< body half-width plus margin (m)
+  double stop_m = 0.2;                ///< free distance (from the centre) at which v drops to 0 (m)
+  double slow_m = 0.35;               ///< free distance below which v is scaled down (m)
+  double brake_mps2 = 0.5;            ///< on an arc: the deceleration counted on (the acceleration limit) (m/s^2)
+  double arc_room_m = 0.3;            ///< on an arc only with no hit nearer than this (m)
+  double too_close_m = 0.23;          ///< any hit nearer than this (from the centre) triggers the reflex (m)
+  double creep_mps = 0.05;            ///< the reflex's speed away from the obstacle (m/s)
   double creep_yaw_rate_radps = 0.4;  ///< the reflex's yaw-rate limit (rad/s)
-  BodyFootprint body;  ///< the robot's footprint, and the point it turns about on the spot
+  BodyFootprint body;                 ///< the robot's footprint, and the point it turns about on the spot
 };
 
 /// The guard of an avoider that keeps `clearance_m`: a body-wide corridor (0.7 x the
@@ -114,14 +114,14 @@ class SpeedGuard {
 
   SpeedGuardConfig config_;
   int creep_sign_ = 0;
-  int asked_sign_ = 0;   ///< the way the avoider's command drove on the last reflex tick
-  int asked_ticks_ = 0;  ///< reflex ticks in a row it has driven that way
-  Eigen::Vector2d still_at_m_{0.0, 0.0};  ///< where the robot has stood still since
-  int still_ticks_ = 0;                   ///< guard calls in a row within kStillM of it
+  int asked_sign_ = 0;                       ///< the way the avoider's command drove on the last reflex tick
+  int asked_ticks_ = 0;                      ///< reflex ticks in a row it has driven that way
+  Eigen::Vector2d still_at_m_{0.0, 0.0};     ///< where the robot has stood still since
+  int still_ticks_ = 0;                      ///< guard calls in a row within kStillM of it
   Eigen::Vector2d confined_at_m_{0.0, 0.0};  ///< where the robot has been confined since
   int confined_ticks_ = 0;                   ///< guard calls in a row within kConfinedM of it
-  std::vector<DriveCommand> history_;      ///< the commands given, the latest last
-  std::optional<std::size_t> unwinding_;   ///< the next command to undo, while unwinding
+  std::vector<DriveCommand> history_;        ///< the commands given, the latest last
+  std::optional<std::size_t> unwinding_;     ///< the next command to undo, while unwinding
   std::size_t unwound_ticks_ = 0;
   double unwind_done_ = 0.0;  ///< the share of the command being undone that is undone
   bool unwound_ = false;

@@ -17,9 +17,9 @@ constexpr double kTurnBackAgainM = 0.5;     ///< following turns back at the bor
 // the clearance), more than the speed guard's body-wide one (0.7), or an end it would
 // stop short of is kept for ever.
 constexpr double kKeepShare = 0.9;
-constexpr int kLocalMinimumTicks = 5;       ///< the heuristic must stay up this many control ticks
-constexpr double kBesideM = 0.1;            ///< a hit within the clearance and this of the robot: it is at the boundary (m)
-constexpr double kDetourM = 0.5;            ///< an open end worse than a closed one by this is a detour (m)
+constexpr int kLocalMinimumTicks = 5;  ///< the heuristic must stay up this many control ticks
+constexpr double kBesideM = 0.1;       ///< a hit within the clearance and this of the robot: it is at the boundary (m)
+constexpr double kDetourM = 0.5;       ///< an open end worse than a closed one by this is a detour (m)
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 }  // namespace
 
@@ -45,9 +45,12 @@ void TangentBug::reset_goal() {
 
 std::string_view TangentBug::mode() const {
   switch (mode_) {
-    case Mode::to_goal: return "to_goal";
-    case Mode::to_end: return "to_end";
-    case Mode::follow: return "follow";
+    case Mode::to_goal:
+      return "to_goal";
+    case Mode::to_end:
+      return "to_end";
+    case Mode::follow:
+      return "follow";
   }
   return "to_goal";
 }
@@ -94,7 +97,8 @@ std::optional<DriveCommand> TangentBug::start_following(int side, const Pose2& p
     mode_ = Mode::follow;
     swept_ = step->swept;
     side_ = candidate;
-    if (step->ray) d_followed_m_ = std::min(d_followed_m_, obstacle_closest_distance(points_, *step->ray, kJumpM, goal_m));
+    if (step->ray)
+      d_followed_m_ = std::min(d_followed_m_, obstacle_closest_distance(points_, *step->ray, kJumpM, goal_m));
     // The loop is watched from the first following on: leaving for a point that turns out
     // to lead nowhere and following again is part of the same loop.
     if (!loop_.running()) {
@@ -157,7 +161,8 @@ std::optional<DriveCommand> TangentBug::keep_following(const Pose2& pose, const 
     stop_following(0, true);
     return std::nullopt;
   }
-  if (step->ray) d_followed_m_ = std::min(d_followed_m_, obstacle_closest_distance(points_, *step->ray, kJumpM, goal_m));
+  if (step->ray)
+    d_followed_m_ = std::min(d_followed_m_, obstacle_closest_distance(points_, *step->ray, kJumpM, goal_m));
   if (d_followed_m_ < d_followed_at_anchor_m_ - kImprovementM) {
     // Progress: a nearer part of the boundary. The loop is watched from here.
     loop_.start(pose.position_m(), pose.yaw_rad, t_s);

@@ -87,8 +87,8 @@ class TangentBug final : public Avoider {
   int side_ = 1;
   bool swept_ = false;  ///< the follower's last command was a swept turn checked clear on its arc
   std::optional<Eigen::Vector2d> turned_back_at_m_;  ///< where following last turned back at the border
-  int turned_back_ = 0;                ///< times following turned back at the border in this encounter
-  double first_turned_back_s_ = 0.0;   ///< when it first did (s)
+  int turned_back_ = 0;                              ///< times following turned back at the border in this encounter
+  double first_turned_back_s_ = 0.0;                 ///< when it first did (s)
   double d_followed_at_turn_m_ = std::numeric_limits<double>::infinity();  ///< d_followed then
   int committed_side_ = 0;  ///< 0: free to choose; else only ends with this obstacle side
   double best_heuristic_m_ = std::numeric_limits<double>::infinity();

@@ -10,8 +10,8 @@ Eigen::Vector2d Pose2::heading() const { return {std::cos(yaw_rad), std::sin(yaw
 Eigen::Vector2d sensor_origin_W(const Pose2& pose, const RangeScan& scan) {
   const double c = std::cos(pose.yaw_rad);
   const double s = std::sin(pose.yaw_rad);
-  return pose.position_m() + Eigen::Vector2d(c * scan.origin_R.x() - s * scan.origin_R.y(),
-                                             s * scan.origin_R.x() + c * scan.origin_R.y());
+  return pose.position_m() +
+         Eigen::Vector2d(c * scan.origin_R.x() - s * scan.origin_R.y(), s * scan.origin_R.x() + c * scan.origin_R.y());
 }
 
 double wrap_angle(double angle_rad) {

@@ -2,9 +2,10 @@
 // What a controller sees and says: a pose, a range scan, a drive command. Plain data in
 // SI units; the simulator fills them, the controllers never see the physics engine.
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace protean::controllers {
 

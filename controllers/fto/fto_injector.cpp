@@ -45,18 +45,22 @@ FtoInjector::FtoInjector(const FtoConfig& config, double speed_mps, double corri
 int FtoInjector::dodge_side(const ScheduledFto& fto) const {
   if (config_.placement == FtoPlacement::offset) return static_cast<int>(fto.times.side);
   switch (config_.tie_rule) {
-    case FtoTieRule::source: return static_cast<int>(fto.times.side);
-    case FtoTieRule::left: return 1;
-    case FtoTieRule::right: return -1;
-    case FtoTieRule::alternate: return fto.index % 2 == 1 ? 1 : -1;
+    case FtoTieRule::source:
+      return static_cast<int>(fto.times.side);
+    case FtoTieRule::left:
+      return 1;
+    case FtoTieRule::right:
+      return -1;
+    case FtoTieRule::alternate:
+      return fto.index % 2 == 1 ? 1 : -1;
   }
   return 1;
 }
 
 namespace {
 
-constexpr double kRunOutM = 0.5;    ///< past the end, the path is kept clear this far on (m)
-constexpr int kLengthSteps = 8;     ///< shorter dodges tried in this many steps
+constexpr double kRunOutM = 0.5;  ///< past the end, the path is kept clear this far on (m)
+constexpr int kLengthSteps = 8;   ///< shorter dodges tried in this many steps
 
 /// The segment of an FTO dodged on `side` (+1 left): its centre and its direction a -> b.
 struct SegmentFrame {

@@ -22,10 +22,11 @@
 // while the avoider is going round a real obstacle, or after the mission has stalled
 // (`hold_*`): its time passes unused and the schedule (eq. 2) goes on unchanged.
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "controllers/fto/fto_config.hpp"
 #include "controllers/fto/fto_filter.hpp"

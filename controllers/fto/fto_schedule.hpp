@@ -14,7 +14,7 @@ namespace protean::controllers {
 struct ScheduledFto {
   std::int64_t index = 0;  ///< 1-based
   FtoTimes times;
-  double tau_s = 0.0;      ///< absolute appearance time, eq. 2 (s)
+  double tau_s = 0.0;  ///< absolute appearance time, eq. 2 (s)
   double end_s() const { return tau_s + times.t_a; }
 };
 

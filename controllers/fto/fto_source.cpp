@@ -110,8 +110,9 @@ std::optional<std::uint64_t> cat_map_cycle_length(const Eigen::Vector2d& seed_xy
   if (lattice) {
     CatMapLatticeSource source(seed_xy, {0, 1}, {0, 1});
     using State = std::pair<std::uint64_t, std::uint64_t>;
-    return run(State{source.x(), source.y()},
-               [](const State& s) { return State{s.first + s.second, s.first + 2 * s.second}; });
+    return run(State{source.x(), source.y()}, [](const State& s) {
+      return State{s.first + s.second, s.first + 2 * s.second};
+    });
   }
   using State = std::pair<double, double>;
   return run(State{seed_xy.x(), seed_xy.y()}, [](const State& s) {

@@ -2,12 +2,13 @@
 // Where FTO timings come from: one (t_s, t_a, side) per FTO, from a chaotic map or a
 // baseline generator, scaled into the configured ranges (the paper's eq. 5).
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <random>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "controllers/fto/fto_config.hpp"
 

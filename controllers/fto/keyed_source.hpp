@@ -14,11 +14,12 @@
 // The default key (key_hex empty) is 32 zero bytes: public, so that studies reproduce.
 // A deployment sets its own secret key.
 
-#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <optional>
 #include <string_view>
+
+#include <Eigen/Core>
 
 #include "controllers/fto/fto_source.hpp"
 

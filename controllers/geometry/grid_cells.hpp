@@ -3,9 +3,10 @@
 // [i c, (i + 1) c) x [j c, (j + 1) c)): what a robot has sensed or where it has been,
 // bounded by the area, not by the run's length.
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <unordered_set>
+
+#include <Eigen/Core>
 
 namespace protean::controllers::geometry {
 

@@ -1,9 +1,10 @@
 #pragma once
 // Pure 2D polygon helpers used by obstacle building and FTO geometry.
 
-#include <Eigen/Core>
 #include <array>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace protean::controllers::geometry {
 

@@ -1,8 +1,9 @@
 #pragma once
 // Rays against 2D polygons: the fictive obstacles' half of the sensor.
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace protean::controllers::geometry {
 

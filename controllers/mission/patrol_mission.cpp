@@ -7,8 +7,7 @@ namespace protean::controllers {
 
 PatrolMission::PatrolMission(MissionConfig config, const Eigen::Vector2d& start_m)
     : config_(std::move(config)), visited_in_lap_(config_.waypoints_m.size(), false) {
-  if ((start_m - config_.waypoints_m.front()).norm() <= config_.reach_tolerance_m &&
-      config_.waypoints_m.size() > 1) {
+  if ((start_m - config_.waypoints_m.front()).norm() <= config_.reach_tolerance_m && config_.waypoints_m.size() > 1) {
     lap_start_s_ = 0.0;
     target_ = 1;
   }
@@ -37,8 +36,8 @@ bool PatrolMission::update(const Eigen::Vector2d& position_m, double t_s) {
   const Eigen::Vector2d moved_m = position_m - heading_from_m_;
   if (moved_m.norm() >= heading_step_m) {
     // The quarter of the compass the motion is in: 0 east, 1 north, 2 west, 3 south.
-    const int quarter = std::abs(moved_m.x()) >= std::abs(moved_m.y()) ? (moved_m.x() >= 0.0 ? 0 : 2)
-                                                                       : (moved_m.y() >= 0.0 ? 1 : 3);
+    const int quarter =
+        std::abs(moved_m.x()) >= std::abs(moved_m.y()) ? (moved_m.x() >= 0.0 ? 0 : 2) : (moved_m.y() >= 0.0 ? 1 : 3);
     if (ground_crossed_[static_cast<std::size_t>(quarter)].insert(position_m)) last_headway_s_ = t_s;
     heading_from_m_ = position_m;
   }

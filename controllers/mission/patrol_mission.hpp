@@ -2,11 +2,12 @@
 // The patrol: which waypoint is the goal, when it counts as reached, laps, and whether
 // the robot is still making progress.
 
-#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "controllers/geometry/grid_cells.hpp"
 #include "controllers/mission/mission_config.hpp"
@@ -73,8 +74,9 @@ class PatrolMission {
   geometry::GridCells ground_covered_{ground_cell_m};  ///< cells entered on the way to this goal
   /// ...and those crossed moving within each quarter of the compass (east, north, west,
   /// south, each +-45 deg)
-  std::array<geometry::GridCells, 4> ground_crossed_{geometry::GridCells{ground_cell_m}, geometry::GridCells{ground_cell_m},
-                                                     geometry::GridCells{ground_cell_m}, geometry::GridCells{ground_cell_m}};
+  std::array<geometry::GridCells, 4> ground_crossed_{
+      geometry::GridCells{ground_cell_m}, geometry::GridCells{ground_cell_m}, geometry::GridCells{ground_cell_m},
+      geometry::GridCells{ground_cell_m}};
   Eigen::Vector2d heading_from_m_{0.0, 0.0};  ///< where the current direction of motion is read from
 };
 

@@ -2,13 +2,12 @@
 
 #include <dlfcn.h>
 
+#include <numbers>
 #include <stdexcept>
 
 #include "controllers/avoiders/bug.hpp"
 #include "controllers/avoiders/scan_geometry.hpp"
 #include "controllers/avoiders/tangent_bug.hpp"
-#include <numbers>
-
 #include "controllers/fto/fto_injector.hpp"
 #include "controllers/strategy/additional_waypoints.hpp"
 #include "controllers/strategy/fto_strategy.hpp"
@@ -21,9 +20,8 @@ namespace protean::controllers {
 namespace {
 
 void register_builtins(PluginRegistry& registry) {
-  registry.add_avoider("go_to_goal", "straight at the waypoint, no avoidance", [](const PluginContext& c) {
-    return std::make_unique<GoToGoal>(c.steering);
-  });
+  registry.add_avoider("go_to_goal", "straight at the waypoint, no avoidance",
+                       [](const PluginContext& c) { return std::make_unique<GoToGoal>(c.steering); });
   registry.add_avoider("tangent_bug", "TangentBug (Kamon, Rimon, Rivlin 1998), the paper's avoider",
                        [](const PluginContext& c) {
                          return std::make_unique<TangentBug>(c.controller.tangent_bug, c.steering, c.body,
@@ -32,20 +30,23 @@ void register_builtins(PluginRegistry& registry) {
   registry.add_avoider("bug0", "Bug0: to the goal, follow the boundary while blocked", [](const PluginContext& c) {
     return std::make_unique<BugAvoider>(BugAvoider::Variant::bug0, c.controller.bug, c.steering, c.body);
   });
-  registry.add_avoider("bug2", "Bug2: leave the boundary on the m-line, closer to the goal", [](const PluginContext& c) {
-    return std::make_unique<BugAvoider>(BugAvoider::Variant::bug2, c.controller.bug, c.steering, c.body);
-  });
+  registry.add_avoider(
+      "bug2", "Bug2: leave the boundary on the m-line, closer to the goal", [](const PluginContext& c) {
+        return std::make_unique<BugAvoider>(BugAvoider::Variant::bug2, c.controller.bug, c.steering, c.body);
+      });
   // v in l = 2 v t_a; "in the way" within the avoider's corridor; the dodges inside the
   // workspace, passing ends at the avoider's clearance.
   const auto make_injector = [](const PluginContext& c) {
     const double speed = c.fto.length_speed_mps.value_or(c.controller.cruise_speed_mps);
     const double clearance = c.controller.tangent_bug.clearance_m;
-    return std::make_unique<FtoInjector>(c.fto, speed, kCorridorShare * clearance, c.seed, DodgeRoom{c.workspace, clearance});
+    return std::make_unique<FtoInjector>(c.fto, speed, kCorridorShare * clearance, c.seed,
+                                         DodgeRoom{c.workspace, clearance});
   };
   registry.add_filter("fto_injector", "the paper's fictive-temporary obstacles, per ray min(real, fictive)",
                       make_injector);
-  registry.add_strategy("fto", "the paper's fictive-temporary obstacles (Curiac & Volosencu 2015)",
-                        [make_injector](const PluginContext& c) { return std::make_unique<FtoStrategy>(make_injector(c)); });
+  registry.add_strategy(
+      "fto", "the paper's fictive-temporary obstacles (Curiac & Volosencu 2015)",
+      [make_injector](const PluginContext& c) { return std::make_unique<FtoStrategy>(make_injector(c)); });
   registry.add_strategy("additional_waypoints", "cat-map extra waypoints along each side (Curiac et al. 2018)",
                         [](const PluginContext& c) {
                           const auto& s = c.strategy;
@@ -53,22 +54,21 @@ void register_builtins(PluginRegistry& registry) {
                                                c.workspace, c.controller.tangent_bug.clearance_m + 0.2};
                           return std::make_unique<AdditionalWaypoints>(settings, c.fto.seed_xy, s.awg_reach_m);
                         });
-  registry.add_strategy("random_turnback", "turn back at a waypoint with probability p (Agmon et al. 2008)",
-                        [](const PluginContext& c) {
-                          return std::make_unique<RandomTurnback>(std::min(1.0, c.strategy.intensity * c.strategy.turnback_p),
-                                                                  c.seed);
-                        });
-  registry.add_strategy("speed_modulation", "cruise speed varied by the cat map within bounds", [](const PluginContext& c) {
-    const auto& s = c.strategy;
-    return std::make_unique<SpeedModulation>(s.intensity * s.speed_depth, s.speed_hold_range_s, c.fto.seed_xy);
-  });
-  registry.add_strategy("heading_jitter", "random heading offsets for random times (a control baseline)",
-                        [](const PluginContext& c) {
-                          const auto& s = c.strategy;
-                          return std::make_unique<HeadingJitter>(s.intensity * s.jitter_angle_deg * std::numbers::pi / 180.0,
-                                                                 s.jitter_gap_range_s, s.jitter_hold_range_s, c.seed,
-                                                                 c.workspace);
-                        });
+  registry.add_strategy(
+      "random_turnback", "turn back at a waypoint with probability p (Agmon et al. 2008)", [](const PluginContext& c) {
+        return std::make_unique<RandomTurnback>(std::min(1.0, c.strategy.intensity * c.strategy.turnback_p), c.seed);
+      });
+  registry.add_strategy(
+      "speed_modulation", "cruise speed varied by the cat map within bounds", [](const PluginContext& c) {
+        const auto& s = c.strategy;
+        return std::make_unique<SpeedModulation>(s.intensity * s.speed_depth, s.speed_hold_range_s, c.fto.seed_xy);
+      });
+  registry.add_strategy(
+      "heading_jitter", "random heading offsets for random times (a control baseline)", [](const PluginContext& c) {
+        const auto& s = c.strategy;
+        return std::make_unique<HeadingJitter>(s.intensity * s.jitter_angle_deg * std::numbers::pi / 180.0,
+                                               s.jitter_gap_range_s, s.jitter_hold_range_s, c.seed, c.workspace);
+      });
   registry.add_strategy("none", "the fixed patrol, unperturbed",
                         [](const PluginContext&) { return std::make_unique<Strategy>(); });
 }
@@ -99,7 +99,7 @@ void PluginRegistry::add_filter(const std::string& name, const std::string& desc
 
 template <class Map>
 typename Map::mapped_type::FactoryType PluginRegistry::factory_of(const Map& entries, const std::string& name,
-                                                                 const char* when_none) const {
+                                                                  const char* when_none) const {
   const std::lock_guard lock(mutex_);
   const auto it = entries.find(name);
   if (it == entries.end()) {

@@ -38,9 +38,9 @@ struct PluginContext {
   const StrategyConfig& strategy;
   GoToGoalConfig steering;  ///< the speed and turn limits in force
   std::uint64_t seed = 1;
-  BodyFootprint body;       ///< the robot's plan view (from its collision shapes)
-  Workspace workspace;      ///< the border the robot's footprint never crosses
-  bool fence = true;        ///< the avoider knows the border (workspace.fence)
+  BodyFootprint body;   ///< the robot's plan view (from its collision shapes)
+  Workspace workspace;  ///< the border the robot's footprint never crosses
+  bool fence = true;    ///< the avoider knows the border (workspace.fence)
 };
 
 using AvoiderFactory = std::function<std::unique_ptr<Avoider>(const PluginContext&)>;
@@ -99,28 +99,28 @@ void load_plugin_library(const std::string& path);
 #define PROTEAN_PLUGIN_CONCAT(a, b) PROTEAN_PLUGIN_CONCAT_(a, b)
 
 /// Registers avoider class `Type` (constructible from a PluginContext) as `name`.
-#define PROTEAN_REGISTER_AVOIDER(Type, name, description)                                                   \
-  static const bool PROTEAN_PLUGIN_CONCAT(protean_registered_avoider_, __LINE__) =                          \
-      (::protean::controllers::plugin_registry().add_avoider(                                                \
-           name, description,                                                                                \
-           [](const ::protean::controllers::PluginContext& context)                                          \
+#define PROTEAN_REGISTER_AVOIDER(Type, name, description)                                                        \
+  static const bool PROTEAN_PLUGIN_CONCAT(protean_registered_avoider_, __LINE__) =                               \
+      (::protean::controllers::plugin_registry().add_avoider(                                                    \
+           name, description,                                                                                    \
+           [](const ::protean::controllers::PluginContext& context)                                              \
                -> std::unique_ptr<::protean::controllers::Avoider> { return std::make_unique<Type>(context); }), \
        true)
 
 /// Registers sensor-filter class `Type` (constructible from a PluginContext) as `name`.
-#define PROTEAN_REGISTER_FILTER(Type, name, description)                                                         \
-  static const bool PROTEAN_PLUGIN_CONCAT(protean_registered_filter_, __LINE__) =                                \
-      (::protean::controllers::plugin_registry().add_filter(                                                      \
-           name, description,                                                                                     \
-           [](const ::protean::controllers::PluginContext& context)                                               \
+#define PROTEAN_REGISTER_FILTER(Type, name, description)                                                              \
+  static const bool PROTEAN_PLUGIN_CONCAT(protean_registered_filter_, __LINE__) =                                     \
+      (::protean::controllers::plugin_registry().add_filter(                                                          \
+           name, description,                                                                                         \
+           [](const ::protean::controllers::PluginContext& context)                                                   \
                -> std::unique_ptr<::protean::controllers::SensorFilter> { return std::make_unique<Type>(context); }), \
        true)
 
 /// Registers strategy class `Type` (constructible from a PluginContext) as `name`.
 #define PROTEAN_REGISTER_STRATEGY(Type, name, description)                                                        \
   static const bool PROTEAN_PLUGIN_CONCAT(protean_registered_strategy_, __LINE__) =                               \
-      (::protean::controllers::plugin_registry().add_strategy(                                                     \
-           name, description,                                                                                      \
-           [](const ::protean::controllers::PluginContext& context)                                                \
+      (::protean::controllers::plugin_registry().add_strategy(                                                    \
+           name, description,                                                                                     \
+           [](const ::protean::controllers::PluginContext& context)                                               \
                -> std::unique_ptr<::protean::controllers::Strategy> { return std::make_unique<Type>(context); }), \
        true)

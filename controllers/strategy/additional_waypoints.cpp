@@ -9,7 +9,8 @@ namespace protean::controllers {
 
 namespace {
 
-double path_length_m(const Eigen::Vector2d& from_m, const std::vector<Eigen::Vector2d>& via, const Eigen::Vector2d& to_m) {
+double path_length_m(const Eigen::Vector2d& from_m, const std::vector<Eigen::Vector2d>& via,
+                     const Eigen::Vector2d& to_m) {
   double length = 0.0;
   Eigen::Vector2d at = from_m;
   for (const auto& q : via) {
@@ -65,7 +66,8 @@ std::vector<Eigen::Vector2d> additional_waypoints(const Eigen::Vector2d& from_m,
 AdditionalWaypoints::AdditionalWaypoints(const AwgSettings& settings, const Eigen::Vector2d& seed_xy, double reach_m)
     : settings_(settings), state_(seed_xy), reach_m_(reach_m) {}
 
-void AdditionalWaypoints::on_goal(std::size_t, const Eigen::Vector2d& goal_m, const Eigen::Vector2d& position_m, double) {
+void AdditionalWaypoints::on_goal(std::size_t, const Eigen::Vector2d& goal_m, const Eigen::Vector2d& position_m,
+                                  double) {
   // The side runs from where the robot reached the last waypoint (the start at first).
   side_from_m_ = position_m;
   const Eigen::Vector2d side = goal_m - position_m;

@@ -13,8 +13,9 @@
 // that makes it exactly that long (the lap-time budget). Each Q_j is then kept
 // `margin_m` inside the workspace.
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "controllers/core/types.hpp"
 #include "controllers/mission/workspace.hpp"
@@ -28,7 +29,7 @@ struct AwgSettings {
   double lambda_m = 2.0;     ///< the largest sideways offset (m)
   double budget_pct = 25.0;  ///< the longest altered side, over the side (%)
   Workspace workspace;
-  double margin_m = 0.5;     ///< extra waypoints keep this far inside the border (m)
+  double margin_m = 0.5;  ///< extra waypoints keep this far inside the border (m)
 };
 
 /// The extra waypoints of the side from `from_m` to `to_m`; `state` is the cat map's
@@ -49,7 +50,7 @@ class AdditionalWaypoints final : public Strategy {
   Eigen::Vector2d state_;
   double reach_m_;
   Eigen::Vector2d side_from_m_{0, 0};
-  Eigen::Vector2d side_u_{1, 0};  ///< unit vector along the current side
+  Eigen::Vector2d side_u_{1, 0};          ///< unit vector along the current side
   std::vector<Eigen::Vector2d> pending_;  ///< in order; the front is the steering target
   std::vector<double> along_m_;           ///< each pending waypoint's distance along the side
   bool dropped_while_avoiding_ = false;   ///< one was dropped since the avoider began going round

@@ -6,10 +6,11 @@
 // by +-intensity * jitter_angle_deg (kept inside the workspace). An offset whose time comes
 // while the avoider is going round a real obstacle is skipped; a new goal ends one.
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <random>
+
+#include <Eigen/Core>
 
 #include "controllers/mission/workspace.hpp"
 #include "controllers/strategy/strategy.hpp"

@@ -27,8 +27,8 @@ class TurnbackRoute final : public RoutePolicy {
  private:
   double p_;
   std::mt19937_64 rng_;
-  int direction_ = 1;                     ///< +1 along the contour's order, -1 against it
-  std::vector<std::size_t> unvisited_;    ///< arrivals since each waypoint's last visit
+  int direction_ = 1;                   ///< +1 along the contour's order, -1 against it
+  std::vector<std::size_t> unvisited_;  ///< arrivals since each waypoint's last visit
   std::int64_t turnbacks_ = 0;
 };
 

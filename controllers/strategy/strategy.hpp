@@ -5,8 +5,9 @@
 // offsets), the command it gives (speed), or the order of the waypoints (turning back).
 // Strategies are registered by name like avoiders (PluginRegistry::add_strategy).
 
-#include <Eigen/Core>
 #include <cstddef>
+
+#include <Eigen/Core>
 
 #include "controllers/core/sensor_filter.hpp"
 #include "controllers/core/types.hpp"

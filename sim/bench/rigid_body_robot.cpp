@@ -122,7 +122,8 @@ RigidBodyRobotResult run_rigid_body_robot(const Scenario& scenario, const std::v
         compound->addChildShape(to_bt(X_LB[i].inverse() * shape.X_LS), w.shapes.back().get());
       }
     }
-    btRigidBody::btRigidBodyConstructionInfo body_info(link.mass_kg, nullptr, compound.get(), to_bt(frame.inertia_diagonal));
+    btRigidBody::btRigidBodyConstructionInfo body_info(link.mass_kg, nullptr, compound.get(),
+                                                       to_bt(frame.inertia_diagonal));
     w.shapes.push_back(std::move(compound));
     auto body = std::make_unique<btRigidBody>(body_info);
     const Eigen::Isometry3d X_C_L = i == 0 ? Eigen::Isometry3d::Identity() : link.X_CJ;
@@ -146,27 +147,31 @@ RigidBodyRobotResult run_rigid_body_robot(const Scenario& scenario, const std::v
     if (link.revolute) {
       joint = std::make_unique<btHingeConstraint>(
           chassis, body, to_bt(Eigen::Vector3d(X_B0_C * link.X_CJ.translation())),
-          to_bt(Eigen::Vector3d(X_Bi_L.translation())), to_bt(Eigen::Vector3d(X_B0_C.linear() * link.X_CJ.linear() * link.axis_L)),
+          to_bt(Eigen::Vector3d(X_Bi_L.translation())),
+          to_bt(Eigen::Vector3d(X_B0_C.linear() * link.X_CJ.linear() * link.axis_L)),
           to_bt(Eigen::Vector3d(X_Bi_L.linear() * link.axis_L)));
     } else if (link.role == LinkRole::caster && !link.shapes.empty()) {
       const Eigen::Vector3d ball_L = caster_ball(link).centre_L;
-      joint = std::make_unique<btPoint2PointConstraint>(chassis, body, to_bt(Eigen::Vector3d(X_B0_C * link.X_CJ * ball_L)),
-                                                        to_bt(Eigen::Vector3d(X_Bi_L * ball_L)));
+      joint = std::make_unique<btPoint2PointConstraint>(
+          chassis, body, to_bt(Eigen::Vector3d(X_B0_C * link.X_CJ * ball_L)), to_bt(Eigen::Vector3d(X_Bi_L * ball_L)));
     } else {
-      joint = std::make_unique<btFixedConstraint>(chassis, body, to_bt(X_B0_C * link.X_CJ * X_LB[i]), btTransform::getIdentity());
+      joint = std::make_unique<btFixedConstraint>(chassis, body, to_bt(X_B0_C * link.X_CJ * X_LB[i]),
+                                                  btTransform::getIdentity());
     }
     w.world.addConstraint(joint.get(), true);
     w.joints.push_back(std::move(joint));
   }
 
   const MotorGains gains = design_wheel_gains(robot, config, dt_s);
-  std::array<WheelMotor, 2> motors{WheelMotor(wheel_motor_config(robot, gains)), WheelMotor(wheel_motor_config(robot, gains))};
+  std::array<WheelMotor, 2> motors{WheelMotor(wheel_motor_config(robot, gains)),
+                                   WheelMotor(wheel_motor_config(robot, gains))};
   const std::array<int, 2> wheel_index{robot.left_wheel, robot.right_wheel};
   std::array<btVector3, 2> forward_axle_B0;  // the wheel's axis that turns it forward, in the chassis body frame
   for (int side = 0; side < 2; ++side) {
     const LinkDescription& link = robot.links[wheel_index[side]];
     const Eigen::Vector3d axis_C = link.X_CJ.linear() * link.axis_L;
-    forward_axle_B0[side] = to_bt(Eigen::Vector3d(X_B0_C.linear() * (axis_C.y() >= 0 ? axis_C : Eigen::Vector3d(-axis_C))));
+    forward_axle_B0[side] =
+        to_bt(Eigen::Vector3d(X_B0_C.linear() * (axis_C.y() >= 0 ? axis_C : Eigen::Vector3d(-axis_C))));
   }
 
   RigidBodyRobotResult result;

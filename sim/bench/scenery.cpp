@@ -90,13 +90,13 @@ std::int64_t write_building_obj(const std::filesystem::path& file, const Eigen::
         const std::int64_t a = first + j * (nu + 1) + i, b = a + 1, c = a + (nu + 1), d = c + 1;
         // Outward normals: counter-clockwise seen from outside.
         if (high) {
-          std::fprintf(out, "f %lld %lld %lld\nf %lld %lld %lld\n", static_cast<long long>(a), static_cast<long long>(b),
-                       static_cast<long long>(d), static_cast<long long>(a), static_cast<long long>(d),
-                       static_cast<long long>(c));
+          std::fprintf(out, "f %lld %lld %lld\nf %lld %lld %lld\n", static_cast<long long>(a),
+                       static_cast<long long>(b), static_cast<long long>(d), static_cast<long long>(a),
+                       static_cast<long long>(d), static_cast<long long>(c));
         } else {
-          std::fprintf(out, "f %lld %lld %lld\nf %lld %lld %lld\n", static_cast<long long>(a), static_cast<long long>(d),
-                       static_cast<long long>(b), static_cast<long long>(a), static_cast<long long>(c),
-                       static_cast<long long>(d));
+          std::fprintf(out, "f %lld %lld %lld\nf %lld %lld %lld\n", static_cast<long long>(a),
+                       static_cast<long long>(d), static_cast<long long>(b), static_cast<long long>(a),
+                       static_cast<long long>(c), static_cast<long long>(d));
         }
         triangles += 2;
       }

@@ -3,10 +3,11 @@
 // scattered off a patrol contour, and a building written as a finely triangulated mesh.
 // Used by the world-scaling benchmark and by tests; nothing here is shipped as a world.
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "sim/world/world_config.hpp"
 
@@ -18,10 +19,10 @@ double distance_to_contour(const std::vector<Eigen::Vector2d>& waypoints_m, bool
 
 struct ScatteredBoxes {
   std::int64_t count = 0;
-  double size_m = 0.2;        ///< edge of each cube-like box on the ground
+  double size_m = 0.2;  ///< edge of each cube-like box on the ground
   double height_m = 0.3;
-  double clearance_m = 2.0;   ///< no box centre nearer the contour than this
-  double spread_m = 15.0;     ///< boxes fill the contour's bounding box grown by this
+  double clearance_m = 2.0;  ///< no box centre nearer the contour than this
+  double spread_m = 15.0;    ///< boxes fill the contour's bounding box grown by this
   std::uint64_t seed = 1;
 };
 

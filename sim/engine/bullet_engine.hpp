@@ -15,7 +15,9 @@ class BulletEngine final : public Engine {
   explicit BulletEngine(const Scenario& scenario);
 
   const char* name() const override { return "bullet"; }
-  void set_wheel_targets(const controllers::WheelSpeeds& targets) override { world_.robot().set_wheel_targets(targets); }
+  void set_wheel_targets(const controllers::WheelSpeeds& targets) override {
+    world_.robot().set_wheel_targets(targets);
+  }
   void step() override { world_.step(); }
   void sense(controllers::RangeScan& scan) override { world_.sense(scan); }
   double time_s() const override { return world_.time_s(); }

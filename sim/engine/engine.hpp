@@ -11,9 +11,10 @@
 // Controllers, the FTO injector, the mission and the metrics only see what this
 // interface gives: they never learn which engine runs.
 
-#include <Eigen/Geometry>
 #include <optional>
 #include <string>
+
+#include <Eigen/Geometry>
 
 #include "controllers/core/diff_drive_kinematics.hpp"
 #include "controllers/core/types.hpp"

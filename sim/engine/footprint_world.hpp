@@ -7,8 +7,9 @@
 // (a concave building is drawn and sensed as its hull). A ray sees an obstacle when the
 // ray's height lies within the obstacle's heights, as Bullet's horizontal rays do.
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "sim/world/world_config.hpp"
 

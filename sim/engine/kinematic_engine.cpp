@@ -59,8 +59,8 @@ void KinematicEngine::sense(controllers::RangeScan& scan) {
   for (std::size_t i = 0; i < ray_angles_rad_.size(); ++i) {
     const double angle_R = mount_yaw_rad + ray_angles_rad_[i];
     const double angle_W = yaw_rad_ + angle_R;
-    double range = world_.cast(origin_W.head<2>(), {std::cos(angle_W), std::sin(angle_W)}, origin_W.z(),
-                               sensor_.max_range_m);
+    double range =
+        world_.cast(origin_W.head<2>(), {std::cos(angle_W), std::sin(angle_W)}, origin_W.z(), sensor_.max_range_m);
     if (range < sensor_.max_range_m) range = std::max(range, sensor_.min_range_m);
     scan.angle_rad[i] = angle_R;
     scan.range_m[i] = noise_.apply(range);

@@ -7,7 +7,7 @@ namespace protean::sim {
 
 RobotWorld::RobotWorld(const Scenario& scenario)
     : physics_(std::make_unique<PhysicsWorld>(scenario.physics, scenario.ground,
-                                            solid_obstacles(scenario.workspace, scenario.obstacles))),
+                                              solid_obstacles(scenario.workspace, scenario.obstacles))),
       robot_(std::make_unique<DiffDriveRobot>(*physics_, load_robot_description(scenario.robot), scenario.robot)),
       sensor_(std::make_unique<RangeSensor>(scenario.sensor,
                                             static_cast<std::uint64_t>(scenario.seed) ^ kSensorNoiseStream)) {}

@@ -5,10 +5,11 @@
 // functions are the definitions; runs measure with adversary_observer.hpp, which streams
 // the same computation in constant memory and is tested against them.
 
-#include <Eigen/Core>
 #include <optional>
 #include <string_view>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace protean::sim::metrics {
 

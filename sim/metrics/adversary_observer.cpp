@@ -8,9 +8,9 @@
 namespace protean::sim::metrics {
 
 namespace {
-constexpr std::size_t kFine = 10000;   // 0.1 mm bins below 1 m
-constexpr std::size_t kMedium = 9000;  // 1 mm bins from 1 to 10 m
-constexpr std::size_t kCoarse = 9000;  // 1 cm bins from 10 to 100 m
+constexpr std::size_t kFine = 10000;                          // 0.1 mm bins below 1 m
+constexpr std::size_t kMedium = 9000;                         // 1 mm bins from 1 to 10 m
+constexpr std::size_t kCoarse = 9000;                         // 1 cm bins from 10 to 100 m
 constexpr std::size_t kBins = kFine + kMedium + kCoarse + 1;  // and one for beyond
 
 /// statistics.hpp's quantile (interpolating between order statistics) over `count`
@@ -90,7 +90,8 @@ void AdversaryObserver::observe(const Eigen::Vector2d& position_m) {
     const std::int64_t k = n - settings_.lead_steps[l];
     if (k < 2 * w) continue;
     for (int p = 0; p < 2; ++p) {
-      const Eigen::Vector2d guess = predict_from(at(k), at(k - w), at(k - 2 * w), dt, settings_.lead_steps[l], predictors[p]);
+      const Eigen::Vector2d guess =
+          predict_from(at(k), at(k - w), at(k - 2 * w), dt, settings_.lead_steps[l], predictors[p]);
       errors_[2 * l + static_cast<std::size_t>(p)].add((guess - position_m).norm());
     }
   }

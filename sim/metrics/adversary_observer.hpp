@@ -5,11 +5,12 @@
 // solutions and of straight-run lengths. The firing fractions and straight runs equal
 // the whole-track functions exactly; error quantiles to a bin (a test checks both).
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "sim/metrics/adversary.hpp"
 
@@ -66,7 +67,7 @@ class AdversaryObserver {
   Settings settings_;
   std::int64_t ring_size_;
   std::vector<Eigen::Vector2d> ring_;
-  std::int64_t n_ = 0;  ///< samples seen
+  std::int64_t n_ = 0;                  ///< samples seen
   std::vector<ErrorHistogram> errors_;  ///< [lead][predictor]
   std::int64_t tries_[2] = {0, 0};
   std::int64_t solutions_[2] = {0, 0};

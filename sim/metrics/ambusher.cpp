@@ -109,7 +109,8 @@ AmbushReport ambush_report(const Ambusher& ambusher, const std::vector<double>& 
   const auto laps = static_cast<std::int64_t>(lap_start_s.size());
   if (report.sections == 0 || laps == 0) return report;
   report.in_sample = score_of(ambusher, hit_probabilities(ambusher, 1, laps, 1, laps));
-  if (laps >= 2) report.out_of_sample = score_of(ambusher, hit_probabilities(ambusher, 1, laps / 2, laps / 2 + 1, laps));
+  if (laps >= 2)
+    report.out_of_sample = score_of(ambusher, hit_probabilities(ambusher, 1, laps / 2, laps / 2 + 1, laps));
 
   std::vector<double> arrival_sd, interval_sd;
   std::optional<double> weakest_arrival, weakest_interval;

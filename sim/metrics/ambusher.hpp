@@ -12,10 +12,11 @@
 // distance from the side's line, positive to the left. A lap with no such crossing is not
 // hit there. Exact definitions in docs/metrics.md.
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace protean::sim::metrics {
 
@@ -28,8 +29,8 @@ struct AmbushSettings {
 
 /// A section's place on the contour.
 struct AmbushSection {
-  std::size_t side = 0;         ///< from waypoint `side` to the next
-  double along_m = 0.0;         ///< from the side's start
+  std::size_t side = 0;  ///< from waypoint `side` to the next
+  double along_m = 0.0;  ///< from the side's start
   Eigen::Vector2d point_m{0.0, 0.0};
 };
 
@@ -78,9 +79,9 @@ struct AmbushReport {
   /// In-sample: it learns on every lap and is scored on the same laps (an upper bound).
   /// Out-of-sample: it learns on laps 1..laps/2 and is scored on the rest.
   struct Score {
-    double weakest_hit = 0.0;       ///< the highest per-lap hit probability of any section
-    double median_hit = 0.0;        ///< the median over the sections
-    AmbushSection weakest;          ///< the first section with the highest
+    double weakest_hit = 0.0;  ///< the highest per-lap hit probability of any section
+    double median_hit = 0.0;   ///< the median over the sections
+    AmbushSection weakest;     ///< the first section with the highest
   };
   std::optional<Score> in_sample, out_of_sample;
   /// Arrival times: per section, the standard deviation over the laps of the crossing

@@ -5,8 +5,9 @@
 // zig-zag back and forth, or the far side of the contour) keeps the crossing nearest
 // to P.
 
-#include <Eigen/Core>
 #include <optional>
+
+#include <Eigen/Core>
 
 #include "sim/scenario/metrics_config.hpp"
 

@@ -12,10 +12,11 @@
 // Samples slower than `min_speed_mps` (turning in place) or within `clear_m` of the goal
 // count as neither steady nor deviating.
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace protean::sim::metrics {
 

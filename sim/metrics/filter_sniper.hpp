@@ -7,10 +7,11 @@
 // radius of where the robot really is at every one of the next aim_steps samples.
 // Prediction errors at each lead go into histograms, as adversary_observer.hpp's.
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "sim/metrics/adversary_observer.hpp"
 #include "sim/metrics/tracking_filter.hpp"

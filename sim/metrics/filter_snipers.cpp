@@ -15,8 +15,12 @@ constexpr std::uint64_t kNoiseStream = 0x6f627365727665ULL;  // the observer's o
 FilterNoise scaled_noise(FilterModel model, const FilterNoise& noise, double multiplier) {
   FilterNoise scaled = noise;
   switch (model) {
-    case FilterModel::kalman_cv: scaled.cv_q *= multiplier; break;
-    case FilterModel::kalman_ca: scaled.ca_q *= multiplier; break;
+    case FilterModel::kalman_cv:
+      scaled.cv_q *= multiplier;
+      break;
+    case FilterModel::kalman_ca:
+      scaled.ca_q *= multiplier;
+      break;
     case FilterModel::ekf_ct:
       scaled.ct_q *= multiplier;
       scaled.turn_rate_q *= multiplier;
@@ -37,7 +41,8 @@ FilterSnipers::FilterSnipers(const AdversaryObserver::Settings& settings, double
   noise.measurement_m = observer_noise_m;
   for (const auto model : kFilterModels) {
     std::vector<FilterSniper>& row = snipers_.emplace_back();
-    for (const double m : kTuningMultipliers) row.emplace_back(model, scaled_noise(model, noise, m), settings, m == 1.0);
+    for (const double m : kTuningMultipliers)
+      row.emplace_back(model, scaled_noise(model, noise, m), settings, m == 1.0);
   }
 }
 

@@ -5,15 +5,16 @@
 // of the model scaled alike), takes the one that fired most over the run's first part and
 // is scored by that one's firing over the second part: it tunes itself on what it has
 // seen. The choice is made when the second part starts, and the multipliers not chosen
-// stop there (they are never scored on the second part). All see the same measurements: the chassis position plus Gaussian noise of
-// `observer_noise_m` per coordinate, from a stream seeded by the run's seed.
+// stop there (they are never scored on the second part). All see the same measurements: the chassis position plus
+// Gaussian noise of `observer_noise_m` per coordinate, from a stream seeded by the run's seed.
 
-#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <optional>
 #include <random>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "sim/metrics/filter_sniper.hpp"
 
@@ -38,8 +39,8 @@ class FilterSnipers {
   /// The sniper with the default noises.
   const FilterSniper& sniper(FilterModel model) const;
   struct Tuned {
-    double multiplier = 1.0;            ///< the process-noise multiplier it chose
-    double first_part_firing = 0.0;     ///< that one's firing over the first part
+    double multiplier = 1.0;                   ///< the process-noise multiplier it chose
+    double first_part_firing = 0.0;            ///< that one's firing over the first part
     std::optional<double> second_part_firing;  ///< ...and over the second (its score)
   };
   /// The self-tuned sniper; empty until both parts have aim windows.

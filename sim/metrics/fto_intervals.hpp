@@ -2,9 +2,10 @@
 // Mean time between FTOs: the paper's eq. 6, the true expectation for uniform t_s and
 // t_a, and what a run measured.
 
-#include <Eigen/Core>
 #include <optional>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace protean::sim::metrics {
 

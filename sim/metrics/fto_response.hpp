@@ -12,10 +12,10 @@
 namespace protean::sim::metrics {
 
 struct FtoResponse {
-  std::int64_t index = 0;              ///< the FTO's 1-based index
-  double mean_forward_mps = 0.0;       ///< mean forward speed while active (m/s)
-  double sideways_m = 0.0;             ///< off the line driven at its appearance, when it vanished; + left (m)
-  double max_heading_change_rad = 0.0; ///< largest |heading - heading at appearance| while active
+  std::int64_t index = 0;               ///< the FTO's 1-based index
+  double mean_forward_mps = 0.0;        ///< mean forward speed while active (m/s)
+  double sideways_m = 0.0;              ///< off the line driven at its appearance, when it vanished; + left (m)
+  double max_heading_change_rad = 0.0;  ///< largest |heading - heading at appearance| while active
 };
 
 class FtoResponseTracker {

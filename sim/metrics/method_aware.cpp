@@ -1,8 +1,9 @@
 #include "sim/metrics/method_aware.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+
+#include <Eigen/Dense>
 
 #include "sim/metrics/statistics.hpp"
 
@@ -22,7 +23,7 @@ double unit(double value, const Eigen::Vector2d& range) {
 struct Predictions {
   std::array<std::vector<double>, kMaxObservedFtos> error_s;
   std::array<std::vector<double>, kMaxObservedFtos> place_error_m;  ///< where the start is known
-  std::array<std::vector<double>, kMaxObservedFtos> side_right;  ///< 1 or 0 per prediction
+  std::array<std::vector<double>, kMaxObservedFtos> side_right;     ///< 1 or 0 per prediction
   std::vector<double> blind_s;
 };
 
@@ -141,7 +142,8 @@ MethodAwareReport method_aware_report(const MethodAwareSettings& settings, const
     while (first < truth.size() && truth[first].appear_s < inferred[i].appear_s - settings.match_s) ++first;
     std::optional<std::size_t> best;
     for (std::size_t f = first; f < truth.size() && truth[f].appear_s <= inferred[i].appear_s + settings.match_s; ++f) {
-      if (!best || std::abs(truth[f].appear_s - inferred[i].appear_s) < std::abs(truth[*best].appear_s - inferred[i].appear_s)) {
+      if (!best ||
+          std::abs(truth[f].appear_s - inferred[i].appear_s) < std::abs(truth[*best].appear_s - inferred[i].appear_s)) {
         best = f;
       }
     }
@@ -157,7 +159,8 @@ MethodAwareReport method_aware_report(const MethodAwareSettings& settings, const
     report.recall = static_cast<double>(std::count(matched_fto.begin(), matched_fto.end(), true)) /
                     static_cast<double>(truth.size());
   }
-  if (!inferred.empty()) report.precision = static_cast<double>(appear_errors.size()) / static_cast<double>(inferred.size());
+  if (!inferred.empty())
+    report.precision = static_cast<double>(appear_errors.size()) / static_cast<double>(inferred.size());
   report.appear_error_median_s = quantile(appear_errors, 0.5);
   report.vanish_error_median_s = quantile(vanish_errors, 0.5);
   report.onset_lag_median_s = quantile(onset_lags, 0.5);
@@ -168,8 +171,9 @@ MethodAwareReport method_aware_report(const MethodAwareSettings& settings, const
   auto next_after = [&](double t_s) -> std::optional<Truth> {
     const auto it = std::upper_bound(truth.begin(), truth.end(), t_s,
                                      [](double t, const ObservedFto& f) { return t < f.appear_s; });
-    return it == truth.end() ? std::nullopt
-                             : std::optional(Truth{it->appear_s, it->side, centres[static_cast<std::size_t>(it - truth.begin())]});
+    return it == truth.end()
+               ? std::nullopt
+               : std::optional(Truth{it->appear_s, it->side, centres[static_cast<std::size_t>(it - truth.begin())]});
   };
   std::vector<std::optional<Truth>> inferred_next(inferred.size());
   for (std::size_t i = 0; i < inferred.size(); ++i) {

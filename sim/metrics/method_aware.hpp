@@ -15,11 +15,12 @@
 // It always assumes the cat map: against another source its predictions are no better
 // than the blind guess, the vanishing plus the middle of the t_s range.
 
-#include <Eigen/Core>
 #include <array>
 #include <optional>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "controllers/fto/fto_filter.hpp"
 #include "sim/metrics/dodge_detector.hpp"
@@ -67,12 +68,12 @@ struct ObservedFto {
 };
 
 struct MethodAwareReport {
-  std::int64_t ftos = 0;     ///< FTOs that appeared
-  std::int64_t dodges = 0;   ///< dodges the trajectory showed
-  std::optional<double> recall;     ///< share of the FTOs a dodge was matched to
-  std::optional<double> precision;  ///< share of the dodges matched to an FTO
+  std::int64_t ftos = 0;                                               ///< FTOs that appeared
+  std::int64_t dodges = 0;                                             ///< dodges the trajectory showed
+  std::optional<double> recall;                                        ///< share of the FTOs a dodge was matched to
+  std::optional<double> precision;                                     ///< share of the dodges matched to an FTO
   std::optional<double> appear_error_median_s, vanish_error_median_s;  ///< |inferred - true|, matched
-  std::optional<double> onset_lag_median_s, end_lag_median_s;  ///< measured in this run, to calibrate with
+  std::optional<double> onset_lag_median_s, end_lag_median_s;          ///< measured in this run, to calibrate with
   /// Next-FTO prediction error |predicted - true appearance| (s): median and 90th
   /// percentile after k = 1..5 observed FTOs, on the same observations for every k (from
   /// the 5th on); from the dodges, from the recorded FTOs, and blind.

@@ -233,9 +233,11 @@ nlohmann::ordered_json to_json(const RunMetrics& m) {
     j["filter_prediction_errors"] = filter_leads;
   }
   j["ambush_sections"] = m.ambush.sections;
-  for (const auto& [name, score] : {std::pair{"in_sample", &m.ambush.in_sample}, std::pair{"out_of_sample", &m.ambush.out_of_sample}}) {
+  for (const auto& [name, score] :
+       {std::pair{"in_sample", &m.ambush.in_sample}, std::pair{"out_of_sample", &m.ambush.out_of_sample}}) {
     const std::string suffix = name;
-    j["ambush_hit_weakest_" + suffix] = *score ? nlohmann::ordered_json((*score)->weakest_hit) : nlohmann::ordered_json();
+    j["ambush_hit_weakest_" + suffix] =
+        *score ? nlohmann::ordered_json((*score)->weakest_hit) : nlohmann::ordered_json();
     j["ambush_hit_median_" + suffix] = *score ? nlohmann::ordered_json((*score)->median_hit) : nlohmann::ordered_json();
     if (*score) {
       const auto& w = (*score)->weakest;
@@ -274,7 +276,8 @@ nlohmann::ordered_json to_json(const RunMetrics& m) {
   j["idleness_worst_s"] = value(m.idleness_worst_s);
   nlohmann::ordered_json idleness = nlohmann::ordered_json::array();
   for (const auto& w : m.idleness) {
-    idleness.push_back({{"waypoint", w.waypoint}, {"intervals", w.intervals}, {"mean_s", w.mean_s}, {"worst_s", w.worst_s}});
+    idleness.push_back(
+        {{"waypoint", w.waypoint}, {"intervals", w.intervals}, {"mean_s", w.mean_s}, {"worst_s", w.worst_s}});
   }
   j["idleness"] = idleness;
   j["visit_order_entropy_bits"] = value(m.visit_order_entropy_bits);

@@ -2,9 +2,10 @@
 // Every metric of one run, from what the run recorded: the paper's two numbers (MTBFTO,
 // RMSD at the cross-section), the mission's cost, and the adversary's view.
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "controllers/fto/fto_filter.hpp"
 #include "controllers/mission/patrol_mission.hpp"
@@ -38,13 +39,13 @@ struct RunRecord {
   std::vector<controllers::LapRecord> laps;
   std::vector<std::optional<double>> crossings;  ///< per lap, at the cross-section
   std::vector<controllers::FtoRecord> ftos;
-  std::vector<double> reach_errors_m;          ///< distance to each waypoint when reached
-  std::optional<double> min_clearance_m;       ///< least real range seen by the sensor
-  SlipStatistics slip;                         ///< |slip ratio| of wheels on the ground, every step
-  std::vector<double> tracking_errors_m;       ///< commanded vs real path, per window
-  std::vector<FtoResponse> fto_responses;      ///< how the robot answered each FTO
-  double longest_no_progress_s = 0.0;          ///< longest time the mission did not come nearer its waypoint (s)
-  controllers::FtoHolds fto_holds;             ///< FTOs held back, by why
+  std::vector<double> reach_errors_m;      ///< distance to each waypoint when reached
+  std::optional<double> min_clearance_m;   ///< least real range seen by the sensor
+  SlipStatistics slip;                     ///< |slip ratio| of wheels on the ground, every step
+  std::vector<double> tracking_errors_m;   ///< commanded vs real path, per window
+  std::vector<FtoResponse> fto_responses;  ///< how the robot answered each FTO
+  double longest_no_progress_s = 0.0;      ///< longest time the mission did not come nearer its waypoint (s)
+  controllers::FtoHolds fto_holds;         ///< FTOs held back, by why
 };
 
 /// The FTO-free run of the same scenario, for the mission's overheads.
@@ -61,14 +62,14 @@ struct LeadErrors {
 /// A tracking-filter sniper's figures.
 struct FilterSniperMetrics {
   FilterModel model = FilterModel::kalman_cv;
-  std::optional<double> firing_fraction;          ///< with the default noises, the whole run
+  std::optional<double> firing_fraction;               ///< with the default noises, the whole run
   std::vector<std::optional<double>> median_m, p90_m;  ///< prediction errors per lead
-  std::optional<double> tuned_multiplier;         ///< self-tuned: the process-noise multiplier chosen on the first part
-  std::optional<double> tuned_firing_fraction;    ///< ...and its firing over the second part
+  std::optional<double> tuned_multiplier;       ///< self-tuned: the process-noise multiplier chosen on the first part
+  std::optional<double> tuned_firing_fraction;  ///< ...and its firing over the second part
 };
 
 struct RunMetrics {
-  std::optional<double> mtbfto_eq6_s;       ///< from the source's ranges: empty without FTOs or for scripted ones
+  std::optional<double> mtbfto_eq6_s;  ///< from the source's ranges: empty without FTOs or for scripted ones
   std::optional<double> mtbfto_expected_s;
   std::optional<double> mtbfto_measured_s;
   std::optional<double> mtbfto_avoided_s;  ///< between FTOs that were in the robot's way
@@ -80,10 +81,10 @@ struct RunMetrics {
   std::optional<double> mean_lap_path_m;
   std::optional<double> lap_time_overhead_pct;
   std::optional<double> path_length_overhead_pct;
-  std::optional<double> worst_lap_s;                 ///< the longest single lap (s)
-  std::optional<double> worst_lap_overhead_pct;      ///< it against the FTO-free run's mean lap (%)
-  double longest_no_progress_s = 0.0;                ///< longest time without coming nearer the waypoint (s)
-  controllers::FtoHolds fto_holds;                   ///< FTOs held back, by why
+  std::optional<double> worst_lap_s;             ///< the longest single lap (s)
+  std::optional<double> worst_lap_overhead_pct;  ///< it against the FTO-free run's mean lap (%)
+  double longest_no_progress_s = 0.0;            ///< longest time without coming nearer the waypoint (s)
+  controllers::FtoHolds fto_holds;               ///< FTOs held back, by why
   std::optional<double> max_reach_error_m;
   std::optional<double> min_clearance_m;
   std::vector<LeadErrors> lead_errors;
@@ -93,10 +94,10 @@ struct RunMetrics {
   AmbushReport ambush;
   std::optional<MethodAwareReport> method_aware;  ///< for a run whose FTOs come from a source
   std::vector<VisitSchedule::Idleness> idleness;  ///< per waypoint
-  std::optional<double> idleness_mean_s;           ///< mean over the waypoints of their mean idleness
-  std::optional<double> idleness_worst_s;          ///< the longest time any waypoint waited
+  std::optional<double> idleness_mean_s;          ///< mean over the waypoints of their mean idleness
+  std::optional<double> idleness_worst_s;         ///< the longest time any waypoint waited
   std::optional<double> visit_order_entropy_bits;
-  std::int64_t straight_segments = 0;      ///< straight runs of 0.5 s or more
+  std::int64_t straight_segments = 0;            ///< straight runs of 0.5 s or more
   std::optional<double> straight_time_fraction;  ///< share of the run in straight runs >= aim_s
   std::optional<double> straight_median_s, straight_p90_s, straight_mean_s;
   std::optional<double> slip_mean, slip_p95, slip_above_threshold_fraction;

@@ -1,15 +1,16 @@
 #include "sim/metrics/tracking_filter.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include <Eigen/Dense>
 
 namespace protean::sim::metrics {
 
 namespace {
 
-constexpr double kTinyTurnRadps = 1e-9;  ///< below this an arc is a straight line
+constexpr double kTinyTurnRadps = 1e-9;     ///< below this an arc is a straight line
 constexpr double kInitialTurnRateSd = 1.0;  ///< IMM: the turn rate's standard deviation at the start (rad/s)
 
 double variance_of(const FilterNoise& noise) { return std::max(noise.measurement_m * noise.measurement_m, 1e-12); }
@@ -121,10 +122,14 @@ State5 turn_step(const State5& s, double t, Covariance5* jacobian) {
 
 std::string_view to_string(FilterModel model) {
   switch (model) {
-    case FilterModel::kalman_cv: return "kalman_cv";
-    case FilterModel::kalman_ca: return "kalman_ca";
-    case FilterModel::ekf_ct: return "ekf_ct";
-    case FilterModel::imm: return "imm";
+    case FilterModel::kalman_cv:
+      return "kalman_cv";
+    case FilterModel::kalman_ca:
+      return "kalman_ca";
+    case FilterModel::ekf_ct:
+      return "ekf_ct";
+    case FilterModel::imm:
+      return "imm";
   }
   return "?";
 }
@@ -173,7 +178,8 @@ Eigen::Vector2d ForecastSteps::next() {
 
 Eigen::Vector2d Forecast::at(double t_s) const {
   Eigen::Vector2d p = weight[0] * motion[0].at(t_s);
-  for (int m = 1; m < models; ++m) p += weight[static_cast<std::size_t>(m)] * motion[static_cast<std::size_t>(m)].at(t_s);
+  for (int m = 1; m < models; ++m)
+    p += weight[static_cast<std::size_t>(m)] * motion[static_cast<std::size_t>(m)].at(t_s);
   return p;
 }
 
@@ -233,7 +239,7 @@ KalmanCa::KalmanCa(const FilterNoise& noise) : noise_(noise) {
   // The continuous Wiener-process acceleration model (BLK 6.2.3).
   Eigen::Matrix3d q;
   q << std::pow(t, 5) / 20.0, std::pow(t, 4) / 8.0, std::pow(t, 3) / 6.0,  //
-      std::pow(t, 4) / 8.0, std::pow(t, 3) / 3.0, t * t / 2.0,            //
+      std::pow(t, 4) / 8.0, std::pow(t, 3) / 3.0, t * t / 2.0,             //
       std::pow(t, 3) / 6.0, t * t / 2.0, t;
   Q_.setZero();
   for (int i = 0; i < 3; ++i) {

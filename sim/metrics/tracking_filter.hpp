@@ -17,10 +17,11 @@
 // three for constant acceleration) and forecasts the position at any lead from its
 // estimate now, with no further measurement. Exact formulas in docs/metrics.md.
 
-#include <Eigen/Core>
 #include <array>
 #include <string_view>
 #include <variant>
+
+#include <Eigen/Core>
 
 namespace protean::sim::metrics {
 
@@ -34,14 +35,14 @@ std::string_view to_string(FilterModel model);
 
 /// The noises a filter assumes.
 struct FilterNoise {
-  double dt_s = 0.05;                ///< time between measurements (s)
-  double measurement_m = 0.05;       ///< standard deviation of each measured coordinate (m)
-  double cv_q = 0.001;                ///< kalman_cv: the white-noise acceleration's PSD (m^2/s^3)
-  double ca_q = 0.0001;               ///< kalman_ca: the Wiener-process acceleration's PSD (m^2/s^5)
-  double ct_q = 0.0001;               ///< ekf_ct and the IMM's turn: PSD on the velocity (m^2/s^3)
-  double turn_rate_q = 0.001;         ///< ekf_ct and the IMM's turn: PSD on the turn rate (rad^2/s^3)
-  double imm_cv_q = 0.0001;           ///< IMM: the constant-velocity model's PSD (m^2/s^3)
-  double imm_sojourn_s = 2.0;        ///< IMM: mean time in a model before switching (s)
+  double dt_s = 0.05;           ///< time between measurements (s)
+  double measurement_m = 0.05;  ///< standard deviation of each measured coordinate (m)
+  double cv_q = 0.001;          ///< kalman_cv: the white-noise acceleration's PSD (m^2/s^3)
+  double ca_q = 0.0001;         ///< kalman_ca: the Wiener-process acceleration's PSD (m^2/s^5)
+  double ct_q = 0.0001;         ///< ekf_ct and the IMM's turn: PSD on the velocity (m^2/s^3)
+  double turn_rate_q = 0.001;   ///< ekf_ct and the IMM's turn: PSD on the turn rate (rad^2/s^3)
+  double imm_cv_q = 0.0001;     ///< IMM: the constant-velocity model's PSD (m^2/s^3)
+  double imm_sojourn_s = 2.0;   ///< IMM: mean time in a model before switching (s)
 };
 
 /// A motion forecast from one estimate: position, velocity, acceleration, and a turn rate

@@ -13,7 +13,8 @@ TwinDivergence twin_divergence(const std::vector<double>& times_s, const std::ve
   for (std::size_t k = 0; k < ftos; ++k) {
     const DrawnFto& a = ftos_a[k];
     const DrawnFto& b = ftos_b[k];
-    if (!out.first_fto_differs && (a.t_s != b.t_s || a.t_a != b.t_a)) out.first_fto_differs = static_cast<std::int64_t>(k + 1);
+    if (!out.first_fto_differs && (a.t_s != b.t_s || a.t_a != b.t_a))
+      out.first_fto_differs = static_cast<std::int64_t>(k + 1);
     if (std::abs(a.t_s - b.t_s) > tick_s || std::abs(a.t_a - b.t_a) > tick_s) {
       out.first_fto_diverged = static_cast<std::int64_t>(k + 1);
       break;
@@ -31,6 +32,8 @@ TwinDivergence twin_divergence(const std::vector<double>& times_s, const std::ve
   return out;
 }
 
-double ftos_until_divergence(double epsilon, double delta) { return std::log(delta / epsilon) / std::log(kCatMapStretch); }
+double ftos_until_divergence(double epsilon, double delta) {
+  return std::log(delta / epsilon) / std::log(kCatMapStretch);
+}
 
 }  // namespace protean::sim::metrics

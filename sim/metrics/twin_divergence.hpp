@@ -6,10 +6,11 @@
 // more per decade of epsilon. Twins with epsilon = 0 must stay identical: allies
 // recompute the path from the seed.
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace protean::sim::metrics {
 

@@ -1,7 +1,5 @@
 #include "sim/robot/diff_drive_robot.hpp"
 
-#include "sim/robot/wheel_slip.hpp"
-
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
 
 #include <cmath>
@@ -12,6 +10,7 @@
 #include "sim/robot/link_friction.hpp"
 #include "sim/robot/mass_properties.hpp"
 #include "sim/robot/wheel_gains.hpp"
+#include "sim/robot/wheel_slip.hpp"
 #include "sim/world/bullet_convert.hpp"
 #include "sim/world/collision_groups.hpp"
 
@@ -27,7 +26,8 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
     : world_(world),
       description_(std::move(description)),
       gains_(design_wheel_gains(description_, config, world.dt_s())),
-      motors_{WheelMotor(wheel_motor_config(description_, gains_)), WheelMotor(wheel_motor_config(description_, gains_))} {
+      motors_{WheelMotor(wheel_motor_config(description_, gains_)),
+              WheelMotor(wheel_motor_config(description_, gains_))} {
   const auto& links = description_.links;
   // The multibody: its base is the chassis with every link fixed to it (the casters)
   // merged in, one rigid body (a fixed joint is rigid anyway, and each link of the
@@ -40,7 +40,8 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
     if (i != 0 && links[i].revolute) continue;
     const Eigen::Isometry3d X_CL = i == 0 ? Eigen::Isometry3d::Identity() : links[i].X_CJ;
     const Eigen::Matrix3d R_CI = X_CL.linear() * links[i].X_LI.linear();
-    base_parts.push_back({links[i].mass_kg, X_CL * links[i].X_LI.translation(), R_CI * links[i].inertia_I * R_CI.transpose()});
+    base_parts.push_back(
+        {links[i].mass_kg, X_CL * links[i].X_LI.translation(), R_CI * links[i].inertia_I * R_CI.transpose()});
   }
   const MassPart base = combine_mass(base_parts);
   const PrincipalFrame base_frame = principal_frame(Eigen::Isometry3d(Eigen::Translation3d(base.com_m)), base.inertia);
@@ -67,8 +68,8 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
   // is 0.5 mm above the ground.
   const double yaw_rad = config.start_yaw_deg * M_PI / 180.0;
   Eigen::Isometry3d X_W_C = Eigen::Isometry3d::Identity();
-  X_W_C.translation() = Eigen::Vector3d(config.start_position_m.x(), config.start_position_m.y(),
-                                        -lowest_point_z(description_) + 0.0005);
+  X_W_C.translation() =
+      Eigen::Vector3d(config.start_position_m.x(), config.start_position_m.y(), -lowest_point_z(description_) + 0.0005);
   X_W_C.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Isometry3d X_W_B0 = X_W_C * X_C_B0;
 
@@ -120,8 +121,8 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
       case LinkRole::caster:
         part.ground_coefficient = config.contact.caster_friction;
         // The robot's lateral axis (y of the chassis frame) in the collider's frame.
-        centre.axis_B = (f.X_LB.linear().transpose() * link.X_CJ.linear().transpose() * Eigen::Vector3d::UnitY())
-                            .normalized();
+        centre.axis_B =
+            (f.X_LB.linear().transpose() * link.X_CJ.linear().transpose() * Eigen::Vector3d::UnitY()).normalized();
         part.caster = centre;
         break;
       case LinkRole::chassis:
@@ -301,7 +302,8 @@ bool DiffDriveRobot::state_is_invalid(double max_speed_mps, std::string* what) c
     }
   }
   if (w.norm() > kMaxBodyRateRadps) return report("chassis spinning at " + std::to_string(w.norm()) + " rad/s");
-  if (v.norm() > max_speed_mps) return report("chassis speed " + std::to_string(v.norm()) + " m/s above physics.max_speed_mps");
+  if (v.norm() > max_speed_mps)
+    return report("chassis speed " + std::to_string(v.norm()) + " m/s above physics.max_speed_mps");
   if (p.z() < -0.1) return report("chassis below the ground (z = " + std::to_string(p.z()) + " m)");
   if (p.z() > 2.0) return report("chassis thrown into the air (z = " + std::to_string(p.z()) + " m)");
   return false;

@@ -7,16 +7,17 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
-#include <Eigen/Geometry>
 #include <array>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "controllers/core/diff_drive_kinematics.hpp"
 #include "controllers/core/types.hpp"
-#include "sim/robot/robot_config.hpp"
 #include "sim/robot/motor_design.hpp"
+#include "sim/robot/robot_config.hpp"
 #include "sim/robot/robot_description.hpp"
 #include "sim/robot/robot_state.hpp"
 #include "sim/robot/wheel_motor.hpp"
@@ -41,8 +42,8 @@ class DiffDriveRobot {
   /// Updates the wheel states from the new physics state; call once after each step.
   void update_after_step();
 
-  controllers::Pose2 pose() const;             ///< chassis link frame, projected to the plane
-  Eigen::Isometry3d chassis_transform() const; ///< X_W_chassis (URDF base_link frame)
+  controllers::Pose2 pose() const;                         ///< chassis link frame, projected to the plane
+  Eigen::Isometry3d chassis_transform() const;             ///< X_W_chassis (URDF base_link frame)
   Eigen::Isometry3d link_transform(int link_index) const;  ///< X_W_link, description order
   BodyVelocity body_velocity() const;
   const WheelState& wheel(WheelSide side) const { return wheels_[static_cast<int>(side)]; }
@@ -71,10 +72,10 @@ class DiffDriveRobot {
   struct LinkFrames {
     Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();  ///< its Bullet body's (COM, principal) frame in link frame
     Eigen::Isometry3d X_BL = Eigen::Isometry3d::Identity();  ///< its inverse
-    int collider = 0;     ///< index into colliders_ (0: the base's)
-    int bullet_link = -1; ///< Bullet link index; -1: part of the base
-    btVector3 pivot_in_parent_B{0, 0, 0};  ///< jointed links only
-    btVector3 pivot_to_com_B{0, 0, 0};     ///< jointed links only
+    int collider = 0;                                        ///< index into colliders_ (0: the base's)
+    int bullet_link = -1;                                    ///< Bullet link index; -1: part of the base
+    btVector3 pivot_in_parent_B{0, 0, 0};                    ///< jointed links only
+    btVector3 pivot_to_com_B{0, 0, 0};                       ///< jointed links only
   };
 
   double joint_speed(int link_index) const;

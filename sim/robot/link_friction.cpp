@@ -38,8 +38,8 @@ void set_link_friction(btCollisionObject& collider, const LinkDescription& link,
           factors[k] = config.contact.wheel_longitudinal_friction;
         } else {
           throw sim::ScenarioError({config.urdf_file, 0, 0}, "robot.urdf",
-                                        "wheel axles along a principal axis of the wheel's inertia",
-                                        "link '" + link.name + "'");
+                                   "wheel axles along a principal axis of the wheel's inertia",
+                                   "link '" + link.name + "'");
         }
       }
       collider.setFriction(link_friction(link, config));

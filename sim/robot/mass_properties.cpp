@@ -1,8 +1,9 @@
 #include "sim/robot/mass_properties.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <array>
 #include <cmath>
+
+#include <Eigen/Eigenvalues>
 
 namespace protean::sim {
 

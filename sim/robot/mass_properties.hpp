@@ -1,10 +1,11 @@
 #pragma once
 // The mass properties of a rigid body made of parts, all in one frame.
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace protean::sim {
 

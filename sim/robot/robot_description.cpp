@@ -3,7 +3,6 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -13,6 +12,8 @@
 #include <mutex>
 #include <optional>
 #include <sstream>
+
+#include <Eigen/Eigenvalues>
 
 #include "sim/robot/mass_properties.hpp"
 #include "sim/robot/mesh_uri.hpp"
@@ -57,13 +58,20 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
 
 std::string joint_type_name(int type) {
   switch (type) {
-    case urdf::Joint::REVOLUTE: return "revolute";
-    case urdf::Joint::CONTINUOUS: return "continuous";
-    case urdf::Joint::PRISMATIC: return "prismatic";
-    case urdf::Joint::FLOATING: return "floating";
-    case urdf::Joint::PLANAR: return "planar";
-    case urdf::Joint::FIXED: return "fixed";
-    default: return "unknown";
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
+    case urdf::Joint::FIXED:
+      return "fixed";
+    default:
+      return "unknown";
   }
 }
 
@@ -97,7 +105,8 @@ std::vector<ShapeDescription> read_shapes(const urdf::Link& link, ParseContext& 
         const auto& box = dynamic_cast<const urdf::Box&>(*collision->geometry);
         shape.kind = ShapeDescription::Kind::box;
         shape.box_size_m = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
-        if (!(shape.box_size_m.minCoeff() > 0.0)) fail(origin, "positive box sizes on link '" + link.name + "'", "a size <= 0");
+        if (!(shape.box_size_m.minCoeff() > 0.0))
+          fail(origin, "positive box sizes on link '" + link.name + "'", "a size <= 0");
         break;
       }
       case urdf::Geometry::CYLINDER: {
@@ -114,7 +123,8 @@ std::vector<ShapeDescription> read_shapes(const urdf::Link& link, ParseContext& 
         const auto& sphere = dynamic_cast<const urdf::Sphere&>(*collision->geometry);
         shape.kind = ShapeDescription::Kind::sphere;
         shape.radius_m = sphere.radius;
-        if (!(shape.radius_m > 0.0)) fail(origin, "a positive sphere radius on link '" + link.name + "'", "a radius <= 0");
+        if (!(shape.radius_m > 0.0))
+          fail(origin, "a positive sphere radius on link '" + link.name + "'", "a radius <= 0");
         break;
       }
       case urdf::Geometry::MESH: {
@@ -127,14 +137,16 @@ std::vector<ShapeDescription> read_shapes(const urdf::Link& link, ParseContext& 
         }
         const TriangleMesh loaded = load_mesh_file(*file, 1.0, "robot.urdf: link '" + link.name + "' collision mesh");
         const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
-        if (!(scale.minCoeff() > 0.0)) fail(origin, "a positive mesh scale on link '" + link.name + "'", "a scale <= 0");
+        if (!(scale.minCoeff() > 0.0))
+          fail(origin, "a positive mesh scale on link '" + link.name + "'", "a scale <= 0");
         shape.kind = ShapeDescription::Kind::mesh;
         for (const auto& v : loaded.vertices_m) shape.vertices_m.push_back(v.cwiseProduct(scale));
         shape.triangles = loaded.triangles;
         break;
       }
       default:
-        fail(origin, "box, cylinder, sphere or mesh collision geometry on link '" + link.name + "'", "another geometry");
+        fail(origin, "box, cylinder, sphere or mesh collision geometry on link '" + link.name + "'",
+             "another geometry");
     }
     shapes.push_back(std::move(shape));
   }
@@ -163,7 +175,7 @@ std::optional<MassPart> read_mass(const urdf::Link& link, const Eigen::Isometry3
 
 /// A rigid group of URDF links: one link of the multibody.
 struct Group {
-  const urdf::Link* link = nullptr;                         ///< the group's own link (its frame)
+  const urdf::Link* link = nullptr;                                      ///< the group's own link (its frame)
   std::vector<std::pair<const urdf::Link*, Eigen::Isometry3d>> members;  ///< with X_group_member
 };
 
@@ -271,13 +283,14 @@ struct TreeWalk {
   std::map<const urdf::Joint*, bool> on_rigid_part;  ///< its parent link has only fixed joints above it
 };
 
-void walk(const urdf::Link& link, const Eigen::Isometry3d& X_CL, bool rigid, TreeWalk& tree, const std::string& origin) {
+void walk(const urdf::Link& link, const Eigen::Isometry3d& X_CL, bool rigid, TreeWalk& tree,
+          const std::string& origin) {
   tree.X_CL[&link] = X_CL;
   for (const auto& child : link.child_links) {
     const urdf::Joint& joint = *child->parent_joint;
     if (joint.type == urdf::Joint::FLOATING || joint.type == urdf::Joint::PLANAR) {
-      fail(origin, "fixed, continuous, revolute or prismatic joints", "joint '" + joint.name + "' of type " +
-                                                                          joint_type_name(joint.type));
+      fail(origin, "fixed, continuous, revolute or prismatic joints",
+           "joint '" + joint.name + "' of type " + joint_type_name(joint.type));
     }
     const bool fixed = joint.type == urdf::Joint::FIXED;
     if (!fixed) {
@@ -300,7 +313,8 @@ Eigen::Vector3d axis_in_chassis(const urdf::Joint& joint, const TreeWalk& tree, 
 std::array<const urdf::Joint*, 2> find_wheels(const urdf::ModelInterface& model, const TreeWalk& tree,
                                               const RobotConfig& config, const std::string& origin) {
   std::vector<std::string> all_joints;
-  for (const auto& [name, joint] : model.joints_) all_joints.push_back(name + " (" + joint_type_name(joint->type) + ")");
+  for (const auto& [name, joint] : model.joints_)
+    all_joints.push_back(name + " (" + joint_type_name(joint->type) + ")");
   if (config.left_wheel_joint.empty() != config.right_wheel_joint.empty()) {
     fail(origin, "both robot.left_wheel_joint and robot.right_wheel_joint, or neither", "only one");
   }
@@ -312,10 +326,12 @@ std::array<const urdf::Joint*, 2> find_wheels(const urdf::ModelInterface& model,
       const std::string key = side == 0 ? "robot.left_wheel_joint" : "robot.right_wheel_joint";
       if (!joint) fail(origin, "a joint named '" + names[side] + "' (" + key + ")", "joints " + join(all_joints));
       if (!turns(*joint)) {
-        fail(origin, "a continuous or revolute joint for " + key, "'" + names[side] + "' is " + joint_type_name(joint->type));
+        fail(origin, "a continuous or revolute joint for " + key,
+             "'" + names[side] + "' is " + joint_type_name(joint->type));
       }
       if (!tree.on_rigid_part.at(joint.get())) {
-        fail(origin, "a wheel joint on the chassis (" + key + ")", "'" + names[side] + "' hangs below another moving joint");
+        fail(origin, "a wheel joint on the chassis (" + key + ")",
+             "'" + names[side] + "' hangs below another moving joint");
       }
       named[side] = joint.get();
     }
@@ -335,7 +351,8 @@ std::array<const urdf::Joint*, 2> find_wheels(const urdf::ModelInterface& model,
     for (const urdf::Joint* joint : candidates) {
       const auto link = model.getLink(joint->child_link_name);
       for (const auto& c : link->collision_array) {
-        if (c && c->geometry && (c->geometry->type == urdf::Geometry::CYLINDER || c->geometry->type == urdf::Geometry::SPHERE)) {
+        if (c && c->geometry &&
+            (c->geometry->type == urdf::Geometry::CYLINDER || c->geometry->type == urdf::Geometry::SPHERE)) {
           rolling.push_back(joint);
           break;
         }
@@ -379,7 +396,8 @@ double group_lowest_z(const LinkDescription& link, const Eigen::Isometry3d& X_CL
 double lowest_point_z(const ShapeDescription& shape, const Eigen::Isometry3d& X_CS) {
   double z = X_CS.translation().z();
   switch (shape.kind) {
-    case ShapeDescription::Kind::sphere: return z - shape.radius_m;
+    case ShapeDescription::Kind::sphere:
+      return z - shape.radius_m;
     case ShapeDescription::Kind::cylinder: {
       // Lowest point of a cylinder: its axis tilt decides between rim and end cap.
       const Eigen::Vector3d axis = X_CS.linear().col(2);
@@ -436,7 +454,8 @@ controllers::BodyFootprint RobotDescription::footprint() const {
                                          ? Eigen::Vector3d(0.5 * shape.box_size_m)
                                          : Eigen::Vector3d(shape.radius_m, shape.radius_m, 0.5 * shape.length_m);
         for (int k = 0; k < 8; ++k) {
-          extend(X * Eigen::Vector3d((k & 1 ? 1 : -1) * half.x(), (k & 2 ? 1 : -1) * half.y(), (k & 4 ? 1 : -1) * half.z()),
+          extend(X * Eigen::Vector3d((k & 1 ? 1 : -1) * half.x(), (k & 2 ? 1 : -1) * half.y(),
+                                     (k & 4 ? 1 : -1) * half.z()),
                  0.0);
         }
       }
@@ -462,7 +481,9 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
     console_bridge::useOutputHandler(&handler);
     model = urdf::parseURDF(urdf_xml);
     console_bridge::restorePreviousOutputHandler();
-    if (!model) fail(origin, "a valid URDF robot", "a parse error (" + (handler.messages.empty() ? "unknown" : handler.messages) + ")");
+    if (!model)
+      fail(origin, "a valid URDF robot",
+           "a parse error (" + (handler.messages.empty() ? "unknown" : handler.messages) + ")");
   }
   const urdf::LinkConstSharedPtr root = model->getRoot();
   if (!root) fail(origin, "a URDF with a root link", "none");
@@ -504,7 +525,8 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
     if (joint.limits) {
       const double effort = joint.limits->effort;
       const double velocity = joint.limits->velocity;
-      if (effort > 0.0) robot.torque_limit_nm = robot.torque_limit_nm > 0.0 ? std::min(robot.torque_limit_nm, effort) : effort;
+      if (effort > 0.0)
+        robot.torque_limit_nm = robot.torque_limit_nm > 0.0 ? std::min(robot.torque_limit_nm, effort) : effort;
       if (velocity > 0.0) {
         robot.max_wheel_speed_radps =
             robot.max_wheel_speed_radps > 0.0 ? std::min(robot.max_wheel_speed_radps, velocity) : velocity;
@@ -525,7 +547,8 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
   robot.wheel_radius_m = rolling_shape(wheels[0])->radius_m;
   const double right_radius = rolling_shape(wheels[1])->radius_m;
   if (std::abs(robot.wheel_radius_m - right_radius) > 1e-9) {
-    fail(origin, "two wheels of the same radius", std::to_string(robot.wheel_radius_m) + " and " + std::to_string(right_radius));
+    fail(origin, "two wheels of the same radius",
+         std::to_string(robot.wheel_radius_m) + " and " + std::to_string(right_radius));
   }
   robot.track_width_m = std::abs(wheels[0].X_CJ.translation().y() - wheels[1].X_CJ.translation().y());
   double ground_z = std::numeric_limits<double>::infinity();
@@ -538,7 +561,8 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
   std::vector<std::string> locked;
   for (const urdf::Joint* joint : tree.moving) {
     if (joint != wheel_joints[0] && joint != wheel_joints[1] &&
-        std::find(in_wheels.begin(), in_wheels.end(), model->getLink(joint->child_link_name).get()) == in_wheels.end()) {
+        std::find(in_wheels.begin(), in_wheels.end(), model->getLink(joint->child_link_name).get()) ==
+            in_wheels.end()) {
       locked.push_back("'" + joint->name + "' (" + joint_type_name(joint->type) + ")");
     }
   }
@@ -594,7 +618,8 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
     }
   }
   if (visual_meshes > 0) {
-    robot.notes.push_back(std::to_string(visual_meshes) + " visual mesh(es) not read: images draw the collision shapes");
+    robot.notes.push_back(std::to_string(visual_meshes) +
+                          " visual mesh(es) not read: images draw the collision shapes");
   }
 
   // Description order: chassis, then the links in URDF child order (patrol_bot: wheels,

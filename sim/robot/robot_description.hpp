@@ -6,11 +6,12 @@
 // reach down to the ground beside the wheels stay separate as casters (their own
 // friction). Plain data; the Bullet multibody is built from it.
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <array>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "controllers/core/body_footprint.hpp"
 #include "sim/robot/robot_config.hpp"
@@ -20,11 +21,11 @@ namespace protean::sim {
 struct ShapeDescription {
   enum class Kind { box, cylinder, sphere, mesh };
   Kind kind = Kind::box;
-  Eigen::Vector3d box_size_m{0, 0, 0};  ///< full extents (box)
-  double radius_m = 0.0;                ///< cylinder, sphere
-  double length_m = 0.0;                ///< cylinder, along its z axis
-  std::vector<Eigen::Vector3d> vertices_m;        ///< mesh, in the shape frame, scaled (its convex hull collides)
-  std::vector<std::array<int, 3>> triangles;      ///< mesh, for drawing
+  Eigen::Vector3d box_size_m{0, 0, 0};        ///< full extents (box)
+  double radius_m = 0.0;                      ///< cylinder, sphere
+  double length_m = 0.0;                      ///< cylinder, along its z axis
+  std::vector<Eigen::Vector3d> vertices_m;    ///< mesh, in the shape frame, scaled (its convex hull collides)
+  std::vector<std::array<int, 3>> triangles;  ///< mesh, for drawing
   Eigen::Isometry3d X_LS = Eigen::Isometry3d::Identity();  ///< shape frame in the link frame
 };
 

@@ -8,12 +8,12 @@ enum class WheelSide { left = 0, right = 1 };
 
 /// A driven wheel's state after a physics step.
 struct WheelState {
-  double speed_radps = 0.0;       ///< forward-positive spin relative to the chassis
-  double target_radps = 0.0;      ///< the motor's speed target
-  double torque_nm = 0.0;         ///< torque applied this step (forward-positive)
-  double slip_ratio = 0.0;        ///< (omega r - v) / max(|omega r|, |v|, eps)
-  double lateral_slip_mps = 0.0;  ///< wheel-centre velocity along the axle
-  double contact_speed_mps = 0.0; ///< wheel-centre velocity along the rolling direction
+  double speed_radps = 0.0;        ///< forward-positive spin relative to the chassis
+  double target_radps = 0.0;       ///< the motor's speed target
+  double torque_nm = 0.0;          ///< torque applied this step (forward-positive)
+  double slip_ratio = 0.0;         ///< (omega r - v) / max(|omega r|, |v|, eps)
+  double lateral_slip_mps = 0.0;   ///< wheel-centre velocity along the axle
+  double contact_speed_mps = 0.0;  ///< wheel-centre velocity along the rolling direction
   bool in_contact = false;
 };
 

@@ -22,7 +22,8 @@ MotorGains design_wheel_gains(const RobotDescription& robot, const RobotConfig& 
     WheelInertia inertia;
     inertia.axle_kgm2 = wheel.axle_inertia_kgm2();
     inertia.loaded_kgm2 = inertia.axle_kgm2 + 0.5 * robot.total_mass_kg() * robot.wheel_radius_m * robot.wheel_radius_m;
-    const MotorGains side = design_motor_gains(motor.bandwidth_hz, motor.kp_nm_per_radps, motor.ki_nm_per_rad, inertia, dt_s);
+    const MotorGains side =
+        design_motor_gains(motor.bandwidth_hz, motor.kp_nm_per_radps, motor.ki_nm_per_rad, inertia, dt_s);
     if (!speed_loop_stable(side.kp_nm_per_radps, side.ki_nm_per_rad, inertia.axle_kgm2, dt_s)) {
       const bool kp_given = motor.kp_nm_per_radps.has_value();
       const double limit = max_stable_kp(side.ki_nm_per_rad, inertia.axle_kgm2, dt_s);

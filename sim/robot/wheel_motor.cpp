@@ -21,8 +21,8 @@ double WheelMotor::torque(double measured_radps, double dt_s) {
     integral_nm_ = std::clamp(candidate_integral, -limit, limit);
   }
   last_torque_nm_ = torque;
-  const bool far_above = std::abs(measured_radps) - std::abs(target_radps_) >
-                         std::max(kRunawayExcessRadps, std::abs(target_radps_));
+  const bool far_above =
+      std::abs(measured_radps) - std::abs(target_radps_) > std::max(kRunawayExcessRadps, std::abs(target_radps_));
   runaway_s_ = far_above && std::abs(torque) >= limit ? runaway_s_ + dt_s : 0.0;
   return torque;
 }

@@ -23,7 +23,8 @@ std::optional<FolderLock> FolderLock::try_lock(const std::filesystem::path& dir,
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) {
     if (holder_pid) *holder_pid = 0;
-    throw std::filesystem::filesystem_error("cannot open the lock file", path, std::error_code(errno, std::generic_category()));
+    throw std::filesystem::filesystem_error("cannot open the lock file", path,
+                                            std::error_code(errno, std::generic_category()));
   }
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     if (holder_pid) *holder_pid = read_pid(fd);

@@ -1,16 +1,14 @@
 #include "sim/run/run_folder.hpp"
 
-#include "controllers/strategy/fto_strategy.hpp"
-
 #include <algorithm>
-
-#include <yaml-cpp/yaml.h>
-
-#include <Eigen/Core>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "controllers/strategy/fto_strategy.hpp"
 #include "sim/run/atomic_file.hpp"
 #include "sim/run/versions.hpp"
 #include "sim/scenario/scenario_loader.hpp"
@@ -28,8 +26,8 @@ void prepare_run_folder(const std::filesystem::path& dir) {
 
 FolderContents inspect_output_folder(const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
-  static const char* kRunFiles[] = {"summary.json", "scenario.yaml", "trajectory.csv", "trajectory.csv.part", "laps.csv",
-                                    "ftos.csv"};
+  static const char* kRunFiles[] = {"summary.json",        "scenario.yaml", "trajectory.csv",
+                                    "trajectory.csv.part", "laps.csv",      "ftos.csv"};
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return {};
   FolderContents contents;

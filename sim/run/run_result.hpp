@@ -38,17 +38,17 @@ struct CollisionEvent {
 
 struct RunResult {
   RunStatus status = RunStatus::completed;
-  std::string message;          ///< what happened, for people (empty when all went well)
-  double sim_time_s = 0.0;      ///< simulated time reached (s)
-  double wall_time_s = 0.0;     ///< wall-clock time of the simulation loop (s)
+  std::string message;       ///< what happened, for people (empty when all went well)
+  double sim_time_s = 0.0;   ///< simulated time reached (s)
+  double wall_time_s = 0.0;  ///< wall-clock time of the simulation loop (s)
   std::int64_t physics_steps = 0;
   std::int64_t laps_completed = 0;
-  double path_length_m = 0.0;   ///< distance the chassis drove (sampled at the sensing rate) (m)
-  std::int64_t collisions = 0;  ///< contacts of a robot body with a real obstacle
-  std::int64_t ftos = 0;        ///< FTOs that appeared
+  double path_length_m = 0.0;                    ///< distance the chassis drove (sampled at the sensing rate) (m)
+  std::int64_t collisions = 0;                   ///< contacts of a robot body with a real obstacle
+  std::int64_t ftos = 0;                         ///< FTOs that appeared
   std::vector<CollisionEvent> collision_events;  ///< the first kMaxCollisionEvents
   static constexpr std::size_t kMaxCollisionEvents = 100;
-  double error_time_s = 0.0;    ///< when a physics_error happened (s)
+  double error_time_s = 0.0;                       ///< when a physics_error happened (s)
   std::optional<double> max_joint_offset_error_m;  ///< worst joint pivot mismatch seen; none without joints (m)
 
   double real_time_factor() const { return wall_time_s > 0.0 ? sim_time_s / wall_time_s : 0.0; }

@@ -6,8 +6,8 @@
 #include <limits>
 #include <numbers>
 
-#include "controllers/plugins/plugin_registry.hpp"
 #include "controllers/mission/workspace_fence.hpp"
+#include "controllers/plugins/plugin_registry.hpp"
 #include "controllers/strategy/fto_strategy.hpp"
 #include "sim/engine/make_engine.hpp"
 #include "sim/metrics/command_tracker.hpp"
@@ -26,8 +26,7 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr std::int64_t kProgressEverySteps = 2400;
 
 controllers::CommandLimits limits_of(const controllers::ControllerConfig& c) {
-  return {c.cruise_speed_mps, c.max_yaw_rate_degps * kDegToRad, c.max_accel_mps2,
-          c.max_yaw_accel_degps2 * kDegToRad};
+  return {c.cruise_speed_mps, c.max_yaw_rate_degps * kDegToRad, c.max_accel_mps2, c.max_yaw_accel_degps2 * kDegToRad};
 }
 
 controllers::GoToGoalConfig go_to_goal_of(const controllers::ControllerConfig& c) {
@@ -44,8 +43,8 @@ void write_laps(const std::filesystem::path& dir, const std::vector<controllers:
   std::string text = "lap,start_s,end_s,duration_s,crossing_m\n";
   for (std::size_t i = 0; i < laps.size(); ++i) {
     const auto& lap = laps[i];
-    text += std::to_string(lap.index) + "," + sim::format_number(lap.start_s) + "," +
-            sim::format_number(lap.end_s) + "," + sim::format_number(lap.end_s - lap.start_s) + "," +
+    text += std::to_string(lap.index) + "," + sim::format_number(lap.start_s) + "," + sim::format_number(lap.end_s) +
+            "," + sim::format_number(lap.end_s - lap.start_s) + "," +
             (i < crossings.size() && crossings[i] ? sim::format_number(*crossings[i]) : "") + "\n";
   }
   write_file_atomic(dir / "laps.csv", text);
@@ -53,14 +52,14 @@ void write_laps(const std::filesystem::path& dir, const std::vector<controllers:
 
 void write_ftos(const std::filesystem::path& dir, const std::vector<controllers::FtoRecord>& records,
                 const std::vector<metrics::FtoResponse>& responses) {
-  std::string text = "index,t_s,t_a,tau_s,placed_s,side,x1_m,y1_m,x2_m,y2_m,in_way,avoided,"
-                     "mean_speed_mps,sideways_m,max_heading_change_deg,draw,side_drawn\n";
+  std::string text =
+      "index,t_s,t_a,tau_s,placed_s,side,x1_m,y1_m,x2_m,y2_m,in_way,avoided,"
+      "mean_speed_mps,sideways_m,max_heading_change_deg,draw,side_drawn\n";
   for (const auto& r : records) {
-    text += std::to_string(r.index) + "," + sim::format_number(r.t_s) + "," + sim::format_number(r.t_a) +
-            "," + sim::format_number(r.tau_s) + "," + sim::format_number(r.placed_s) + "," +
-            std::to_string(r.side) + "," + sim::format_number(r.a_m.x()) + "," +
-            sim::format_number(r.a_m.y()) + "," + sim::format_number(r.b_m.x()) + "," +
-            sim::format_number(r.b_m.y()) + "," + (r.in_way ? "1," : "0,") + (r.avoided ? "1," : "0,");
+    text += std::to_string(r.index) + "," + sim::format_number(r.t_s) + "," + sim::format_number(r.t_a) + "," +
+            sim::format_number(r.tau_s) + "," + sim::format_number(r.placed_s) + "," + std::to_string(r.side) + "," +
+            sim::format_number(r.a_m.x()) + "," + sim::format_number(r.a_m.y()) + "," + sim::format_number(r.b_m.x()) +
+            "," + sim::format_number(r.b_m.y()) + "," + (r.in_way ? "1," : "0,") + (r.avoided ? "1," : "0,");
     const auto it = std::find_if(responses.begin(), responses.end(), [&](const auto& x) { return x.index == r.index; });
     if (it != responses.end()) {
       text += sim::format_number(it->mean_forward_mps) + "," + sim::format_number(it->sideways_m) + "," +
@@ -75,7 +74,7 @@ void write_ftos(const std::filesystem::path& dir, const std::vector<controllers:
 
 [[noreturn]] void unknown_plugin(const std::string& key, const std::string& name, const std::string& choices) {
   throw sim::ScenarioError({"scenario", 0, 0}, key, choices + " (or a plugin's, loaded with --plugin)",
-                                "'" + name + "'");
+                           "'" + name + "'");
 }
 
 /// The scenario as the run uses it: the FTO settings under the strategy's intensity.
@@ -98,16 +97,22 @@ Simulation::Simulation(const Scenario& scenario)
   // left_workspace before it began.
   const controllers::Pose2 start{scenario_.robot.start_position_m.x(), scenario_.robot.start_position_m.y(),
                                  scenario_.robot.start_yaw_deg * kDegToRad};
-  if (const double inside_m = controllers::footprint_inside_distance_m(workspace_, engine_->description().footprint(), start);
+  if (const double inside_m =
+          controllers::footprint_inside_distance_m(workspace_, engine_->description().footprint(), start);
       inside_m < 0.0) {
-    throw sim::ScenarioError({"scenario", 0, 0}, "robot.start.position_m",
-                                  "a start whose footprint lies inside the workspace",
-                                  "the robot's body " + sim::format_number(std::round(-inside_m * 1000) / 1000) +
-                                      " m across its border");
+    throw sim::ScenarioError(
+        {"scenario", 0, 0}, "robot.start.position_m", "a start whose footprint lies inside the workspace",
+        "the robot's body " + sim::format_number(std::round(-inside_m * 1000) / 1000) + " m across its border");
   }
   const auto seed = static_cast<std::uint64_t>(scenario_.seed);
-  const controllers::PluginContext context{controller, scenario_.fto, scenario_.strategy, go_to_goal_of(controller), seed,
-                                           engine_->description().footprint(), workspace_, scenario_.workspace.fence};
+  const controllers::PluginContext context{controller,
+                                           scenario_.fto,
+                                           scenario_.strategy,
+                                           go_to_goal_of(controller),
+                                           seed,
+                                           engine_->description().footprint(),
+                                           workspace_,
+                                           scenario_.workspace.fence};
   auto& registry = controllers::plugin_registry();
   try {
     avoider_ = registry.make_avoider(controller.avoider, context);
@@ -130,7 +135,8 @@ Simulation::Simulation(const Scenario& scenario)
   // before strategies had it) is where the fto strategy's FTOs come from: the strategy then
   // adds none of its own.
   const bool chain_has_ftos = injector_ != nullptr;
-  const std::string strategy = chain_has_ftos && scenario_.strategy.name == "fto" ? std::string("none") : scenario_.strategy.name;
+  const std::string strategy =
+      chain_has_ftos && scenario_.strategy.name == "fto" ? std::string("none") : scenario_.strategy.name;
   try {
     strategy_ = registry.make_strategy(strategy, context);
   } catch (const std::out_of_range& e) {
@@ -167,7 +173,8 @@ struct Simulation::Loop {
         slip_threshold(sim.scenario_.metrics.slip_threshold),
         profile(options.profile) {
     sim.record_.adversary.emplace(metrics::adversary_settings(sim.scenario_));
-    sim.record_.filter_snipers.emplace(metrics::adversary_settings(sim.scenario_), sim.scenario_.metrics.observer_noise_m,
+    sim.record_.filter_snipers.emplace(metrics::adversary_settings(sim.scenario_),
+                                       sim.scenario_.metrics.observer_noise_m,
                                        static_cast<std::uint64_t>(sim.scenario_.seed));
     {
       metrics::DodgeDetectorSettings dodge;
@@ -175,10 +182,9 @@ struct Simulation::Loop {
       dodge.dt_s = 1.0 / static_cast<double>(sim.scenario_.sensor.rate_hz);
       sim.record_.dodges.emplace(dodge);
     }
-    sim.record_.ambusher.emplace(metrics::AmbushSettings{sim.scenario_.mission.waypoints_m,
-                                                         sim.scenario_.metrics.ambush_spacing_m,
-                                                         sim.scenario_.metrics.ambush_corner_margin_m,
-                                                         sim.scenario_.metrics.hit_radius_m});
+    sim.record_.ambusher.emplace(
+        metrics::AmbushSettings{sim.scenario_.mission.waypoints_m, sim.scenario_.metrics.ambush_spacing_m,
+                                sim.scenario_.metrics.ambush_corner_margin_m, sim.scenario_.metrics.hit_radius_m});
     result.status = RunStatus::completed;
     steer_goal_m = sim.mission_.goal_m();
   }
@@ -186,9 +192,17 @@ struct Simulation::Loop {
   /// One trajectory row: the state after the step just taken.
   TrajectorySample sample() const {
     const Engine& engine = *sim.engine_;
-    return {result.sim_time_s, engine.pose(), engine.body_velocity(), engine.wheel(WheelSide::left),
-            engine.wheel(WheelSide::right), command, sim.mission_.goal_index(), sim.avoider_->mode(),
-            sim.injector_->active_index().value_or(0), tracker.kinematic_pose(), tracker.current_error_m()};
+    return {result.sim_time_s,
+            engine.pose(),
+            engine.body_velocity(),
+            engine.wheel(WheelSide::left),
+            engine.wheel(WheelSide::right),
+            command,
+            sim.mission_.goal_index(),
+            sim.avoider_->mode(),
+            sim.injector_->active_index().value_or(0),
+            tracker.kinematic_pose(),
+            tracker.current_error_m()};
   }
   /// Phase timing for benchmarks only: charges the time since the last lap to `slot`.
   void lap(double StepProfile::*slot) {
@@ -203,16 +217,16 @@ struct Simulation::Loop {
   // run ends in them; the checks (run_ends_before_step, left_workspace, stalled,
   // avoider_failed, goal_found_unreachable) return true when it ends there. Either way
   // result.status says why.
-  bool run_ends_before_step(double t_s);                     ///< mission done, duration, stop
-  void sense(const controllers::Pose2& pose, double t_s);    ///< 1. scan; what sight feeds
-  bool decide(const controllers::Pose2& pose, double t_s);   ///< 2. mission, filters, avoider
+  bool run_ends_before_step(double t_s);                             ///< mission done, duration, stop
+  void sense(const controllers::Pose2& pose, double t_s);            ///< 1. scan; what sight feeds
+  bool decide(const controllers::Pose2& pose, double t_s);           ///< 2. mission, filters, avoider
   bool advance_mission(const controllers::Pose2& pose, double t_s);  ///< true at a new goal
   bool left_workspace(const controllers::Pose2& pose, double t_s);
   bool stalled(double t_s);
   bool avoider_failed(double t_s);
   bool goal_found_unreachable(double t_s, const Eigen::Vector2d& steer_m);
-  bool observe();                                             ///< 5. faults, slip, contacts
-  bool record();                                              ///< 6. frames, trajectory rows
+  bool observe();  ///< 5. faults, slip, contacts
+  bool record();   ///< 6. frames, trajectory rows
   void report_progress();
 
   Simulation& sim;
@@ -238,9 +252,9 @@ struct Simulation::Loop {
   controllers::DriveCommand command;
   RunResult result;
   bool touching_obstacle = false;
-  bool second_part_started = false;  ///< the filter snipers' second part has begun
-  bool avoiding = false;  ///< the avoider was going round an obstacle at the last control tick
-  bool fto_was_active = false;  ///< an FTO was active at the last control tick
+  bool second_part_started = false;        ///< the filter snipers' second part has begun
+  bool avoiding = false;                   ///< the avoider was going round an obstacle at the last control tick
+  bool fto_was_active = false;             ///< an FTO was active at the last control tick
   Eigen::Vector2d steer_goal_m{0.0, 0.0};  ///< where the avoider steered at the last control tick
   // When an FTO was last active, and the avoider's last finding of an unreachable goal.
   double fto_active_at_s = -std::numeric_limits<double>::infinity();
@@ -304,7 +318,8 @@ void Simulation::Loop::sense(const controllers::Pose2& pose, double t_s) {
   if (last_sensed_m) driven_m += (pose.position_m() - *last_sensed_m).norm();
   last_sensed_m = pose.position_m();
   for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
-    if (scan.hit(i)) record.min_clearance_m = std::min(record.min_clearance_m.value_or(scan.range_m[i]), scan.range_m[i]);
+    if (scan.hit(i))
+      record.min_clearance_m = std::min(record.min_clearance_m.value_or(scan.range_m[i]), scan.range_m[i]);
   }
   lap(&StepProfile::record_s);
 }
@@ -339,7 +354,8 @@ bool Simulation::Loop::decide(const controllers::Pose2& pose, double t_s) {
   fto_was_active = fto_active;
   if (fto_active) fto_active_at_s = t_s;
   responses.observe(sim.injector_->active_index().value_or(0), pose, sim.engine_->body_velocity().forward_mps);
-  const controllers::DriveCommand request = sim.strategy_->shape(context, sim.avoider_->step(pose, sensed, steer_m, t_s));
+  const controllers::DriveCommand request =
+      sim.strategy_->shape(context, sim.avoider_->step(pose, sensed, steer_m, t_s));
   if (avoider_failed(t_s)) return false;
   avoiding = sim.avoider_->avoiding();
   if (sim.avoider_->mode() != "to_goal") sim.injector_->mark_active_avoided();
@@ -376,8 +392,8 @@ bool Simulation::Loop::left_workspace(const controllers::Pose2& pose, double t_s
   result.message = "the robot's footprint left the workspace by " +
                    sim::format_number(std::round(-inside_m * 1000) / 1000) + " m with the robot at (" +
                    sim::format_number(std::round(pose.x_m * 100) / 100) + ", " +
-                   sim::format_number(std::round(pose.y_m * 100) / 100) + ") at t = " +
-                   sim::format_number(std::round(t_s * 10) / 10) + " s";
+                   sim::format_number(std::round(pose.y_m * 100) / 100) +
+                   ") at t = " + sim::format_number(std::round(t_s * 10) / 10) + " s";
   return true;
 }
 
@@ -414,8 +430,8 @@ bool Simulation::Loop::goal_found_unreachable(double t_s, const Eigen::Vector2d&
   result.message = "waypoint " + std::to_string(sim.mission_.goal_index()) + " at (" + sim::format_number(goal.x()) +
                    ", " + sim::format_number(goal.y()) +
                    ") is unreachable: following the obstacle in the way, the robot went all the way round (" +
-                   sim::format_number(std::round(verdict->loop_m * 10.0) / 10.0) + " m, from t = " +
-                   sim::format_number(std::round(verdict->since_s * 10.0) / 10.0) + " s to " +
+                   sim::format_number(std::round(verdict->loop_m * 10.0) / 10.0) +
+                   " m, from t = " + sim::format_number(std::round(verdict->since_s * 10.0) / 10.0) + " s to " +
                    sim::format_number(std::round(t_s * 10.0) / 10.0) + " s) without finding a way nearer to it";
   return true;
 }
@@ -468,7 +484,8 @@ void Simulation::Loop::report_progress() {
   progress.laps_completed = sim.mission_.laps_completed();
   double fraction = duration_s > 0.0 ? result.sim_time_s / duration_s : 0.0;
   if (laps_wanted > 0) {
-    fraction = std::max(fraction, static_cast<double>(sim.mission_.laps_completed()) / static_cast<double>(laps_wanted));
+    fraction =
+        std::max(fraction, static_cast<double>(sim.mission_.laps_completed()) / static_cast<double>(laps_wanted));
   }
   progress.fraction = fraction;
   options.on_progress(progress);

@@ -19,8 +19,8 @@
 // Nothing moves the robot but the wheel torques and contact forces.
 
 #include <atomic>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "controllers/core/avoider.hpp"
@@ -30,9 +30,9 @@
 #include "controllers/mission/patrol_mission.hpp"
 #include "controllers/mission/workspace.hpp"
 #include "controllers/strategy/strategy.hpp"
+#include "sim/engine/engine.hpp"
 #include "sim/metrics/cross_section.hpp"
 #include "sim/metrics/run_metrics.hpp"
-#include "sim/engine/engine.hpp"
 #include "sim/run/run_folder.hpp"
 #include "sim/run/run_result.hpp"
 
@@ -84,7 +84,7 @@ class Simulation {
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<controllers::Avoider> avoider_;
   std::vector<std::unique_ptr<controllers::SensorFilter>> filters_;  ///< the chain, in order
-  std::unique_ptr<controllers::Strategy> strategy_;  ///< how the patrol is made unpredictable
+  std::unique_ptr<controllers::Strategy> strategy_;                  ///< how the patrol is made unpredictable
   controllers::FtoFilter* injector_ = nullptr;  ///< the chain's FTO filter, the strategy's, or no_ftos_
   controllers::NoFtos no_ftos_;
   controllers::PatrolMission mission_;

@@ -17,13 +17,13 @@ struct TrajectorySample {
   double t_s = 0.0;
   controllers::Pose2 pose;
   BodyVelocity velocity;
-  std::optional<WheelState> left;   ///< none for an engine without wheels: empty cells
+  std::optional<WheelState> left;  ///< none for an engine without wheels: empty cells
   std::optional<WheelState> right;
   controllers::DriveCommand command;  ///< the limited command in force
   std::size_t goal_index = 0;
   std::string_view mode;
-  std::int64_t fto_index = 0;  ///< the active FTO (1-based), 0 when none
-  controllers::Pose2 kinematic;  ///< where the commands alone would have taken the robot
+  std::int64_t fto_index = 0;     ///< the active FTO (1-based), 0 when none
+  controllers::Pose2 kinematic;   ///< where the commands alone would have taken the robot
   double tracking_error_m = 0.0;  ///< its distance to the real pose
 };
 

@@ -8,8 +8,8 @@
 namespace protean::sim {
 
 struct TrajectoryTable {
-  std::vector<std::string> names;            ///< the header's columns, in order
-  std::vector<std::vector<double>> numbers;  ///< per column; NaN for empty cells; empty for text columns
+  std::vector<std::string> names;              ///< the header's columns, in order
+  std::vector<std::vector<double>> numbers;    ///< per column; NaN for empty cells; empty for text columns
   std::vector<std::vector<std::string>> text;  ///< per column; filled for text columns only
 };
 

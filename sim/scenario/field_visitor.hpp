@@ -4,7 +4,6 @@
 // reference-doc writer are FieldVisitors, so reading, writing and documenting can never
 // disagree about a key, a default or a range.
 
-#include <Eigen/Core>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -17,6 +16,8 @@
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace protean::sim::scenario {
 
@@ -74,47 +75,39 @@ class FieldVisitor {
   /// ("a.b" for nested keys). Only the reader acts on it (it throws).
   virtual void fail(std::string_view relative_key, std::string expected, std::string found);
 
-  virtual void number(std::string_view key, double& value, const NumberRange& range,
-                      std::string_view doc) = 0;
-  virtual void optional_number(std::string_view key, std::optional<double>& value,
-                               const NumberRange& range, std::string_view doc) = 0;
-  virtual void integer(std::string_view key, std::int64_t& value, std::int64_t min,
-                       std::int64_t max, std::string_view doc) = 0;
+  virtual void number(std::string_view key, double& value, const NumberRange& range, std::string_view doc) = 0;
+  virtual void optional_number(std::string_view key, std::optional<double>& value, const NumberRange& range,
+                               std::string_view doc) = 0;
+  virtual void integer(std::string_view key, std::int64_t& value, std::int64_t min, std::int64_t max,
+                       std::string_view doc) = 0;
   virtual void boolean(std::string_view key, bool& value, std::string_view doc) = 0;
   virtual void text(std::string_view key, std::string& value, std::string_view doc) = 0;
-  virtual void choice(std::string_view key, std::string& value,
-                      std::span<const std::string_view> choices, std::string_view doc) = 0;
+  virtual void choice(std::string_view key, std::string& value, std::span<const std::string_view> choices,
+                      std::string_view doc) = 0;
   /// A file path: relative paths are taken from the scenario file's folder, and the
   /// reader turns them absolute and checks that the file exists.
   virtual void file(std::string_view key, std::string& path, std::string_view doc) = 0;
-  virtual void numbers(std::string_view key, std::vector<double>& values, std::size_t min_count,
-                       std::size_t max_count, const NumberRange& range, std::string_view doc) = 0;
-  virtual void integers(std::string_view key, std::vector<std::int64_t>& values,
-                        std::size_t min_count, std::size_t max_count, std::int64_t min,
-                        std::int64_t max, std::string_view doc) = 0;
-  virtual void texts(std::string_view key, std::vector<std::string>& values,
-                     std::string_view doc) = 0;
+  virtual void numbers(std::string_view key, std::vector<double>& values, std::size_t min_count, std::size_t max_count,
+                       const NumberRange& range, std::string_view doc) = 0;
+  virtual void integers(std::string_view key, std::vector<std::int64_t>& values, std::size_t min_count,
+                        std::size_t max_count, std::int64_t min, std::int64_t max, std::string_view doc) = 0;
+  virtual void texts(std::string_view key, std::vector<std::string>& values, std::string_view doc) = 0;
   /// Folder paths, relative ones taken from the scenario file's folder; the reader turns
   /// them absolute and checks that each is a folder.
-  virtual void directories(std::string_view key, std::vector<std::string>& paths,
-                           std::string_view doc) = 0;
-  virtual void points(std::string_view key, std::vector<Eigen::Vector2d>& values,
-                      std::size_t min_count, std::size_t max_count, std::string_view doc) = 0;
-  virtual void number_map(std::string_view key, std::map<std::string, double>& values,
-                          std::string_view doc) = 0;
+  virtual void directories(std::string_view key, std::vector<std::string>& paths, std::string_view doc) = 0;
+  virtual void points(std::string_view key, std::vector<Eigen::Vector2d>& values, std::size_t min_count,
+                      std::size_t max_count, std::string_view doc) = 0;
+  virtual void number_map(std::string_view key, std::map<std::string, double>& values, std::string_view doc) = 0;
   virtual void section(std::string_view key, std::string_view doc, const Body& body) = 0;
-  virtual void list(std::string_view key, std::string_view doc, ListAccess& items,
-                    std::size_t min_count, std::size_t max_count) = 0;
+  virtual void list(std::string_view key, std::string_view doc, ListAccess& items, std::size_t min_count,
+                    std::size_t max_count) = 0;
 
   // Conveniences built on the primitives above.
-  void vec2(std::string_view key, Eigen::Vector2d& value, const NumberRange& range,
-            std::string_view doc);
-  void vec3(std::string_view key, Eigen::Vector3d& value, const NumberRange& range,
-            std::string_view doc);
+  void vec2(std::string_view key, Eigen::Vector2d& value, const NumberRange& range, std::string_view doc);
+  void vec3(std::string_view key, Eigen::Vector3d& value, const NumberRange& range, std::string_view doc);
 
   template <class E, std::size_t N>
-  void enumeration(std::string_view key, E& value,
-                   const std::array<std::pair<E, std::string_view>, N>& table,
+  void enumeration(std::string_view key, E& value, const std::array<std::pair<E, std::string_view>, N>& table,
                    std::string_view doc) {
     std::array<std::string_view, N> names{};
     std::string current;
@@ -129,9 +122,8 @@ class FieldVisitor {
   }
 
   template <class T, class Describe>
-  void list_of(std::string_view key, std::string_view doc, std::vector<T>& items,
-               Describe describe, std::size_t min_count = 0,
-               std::size_t max_count = 100000) {
+  void list_of(std::string_view key, std::string_view doc, std::vector<T>& items, Describe describe,
+               std::size_t min_count = 0, std::size_t max_count = 100000) {
     VectorListAccess<T, Describe> access(items, describe);
     list(key, doc, access, min_count, max_count);
   }

@@ -19,11 +19,11 @@
 namespace protean::sim {
 
 struct Scenario {
-  std::int64_t version = 1;   ///< scenario format version
+  std::int64_t version = 1;  ///< scenario format version
   std::string name = "unnamed";
   std::string description;
-  std::int64_t seed = 1;       ///< master seed: sensor noise, non-chaotic FTO sources
-  double duration_s = 0.0;     ///< simulated-time cap (s); 0: until the mission ends
+  std::int64_t seed = 1;    ///< master seed: sensor noise, non-chaotic FTO sources
+  double duration_s = 0.0;  ///< simulated-time cap (s); 0: until the mission ends
   WorkspaceConfig workspace;
   GroundConfig ground;
   std::vector<ObstacleConfig> obstacles;

@@ -1,15 +1,15 @@
 #include "sim/scenario/scenario_loader.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "sim/scenario/doc_writer.hpp"
-#include "sim/text/number_format.hpp"
 #include "sim/scenario/scenario_schema.hpp"
 #include "sim/scenario/yaml_reader.hpp"
 #include "sim/scenario/yaml_writer.hpp"
+#include "sim/text/number_format.hpp"
 
 namespace protean::sim::scenario {
 
@@ -28,8 +28,8 @@ OverridePath parse_override_path(const std::string& option, std::string_view pat
   std::string part;
   auto flush = [&]() {
     if (part.empty()) {
-      throw ScenarioError({option, 0, 0}, std::string(path),
-                          "a key path like sensor.rate_hz or obstacles.0.size_m", "an empty key");
+      throw ScenarioError({option, 0, 0}, std::string(path), "a key path like sensor.rate_hz or obstacles.0.size_m",
+                          "an empty key");
     }
     const bool index = part.find_first_not_of("0123456789") == std::string::npos;
     if (index) {
@@ -71,7 +71,8 @@ void apply_override(YAML::Node& root, const std::string& option, OverrideOrigins
   try {
     value = YAML::Load(value_text);
   } catch (const YAML::Exception& e) {
-    throw ScenarioError({label, 0, 0}, path.normalized, "a value in YAML syntax", "'" + value_text + "' (" + e.msg + ")");
+    throw ScenarioError({label, 0, 0}, path.normalized, "a value in YAML syntax",
+                        "'" + value_text + "' (" + e.msg + ")");
   }
   if (!value.IsDefined() || value_text.empty()) {
     throw ScenarioError({label, 0, 0}, path.normalized, "a value after '='", "nothing");
@@ -85,8 +86,8 @@ void apply_override(YAML::Node& root, const std::string& option, OverrideOrigins
     if (node.IsSequence()) {
       const auto index = parse_integer(part);
       if (!index || *index < 0 || static_cast<std::size_t>(*index) >= node.size()) {
-        throw ScenarioError({label, 0, 0}, path.normalized,
-                            "a list index below " + std::to_string(node.size()), "'" + part + "'");
+        throw ScenarioError({label, 0, 0}, path.normalized, "a list index below " + std::to_string(node.size()),
+                            "'" + part + "'");
       }
       if (last) {
         node[static_cast<std::size_t>(*index)] = value;
@@ -117,8 +118,8 @@ void apply_override(YAML::Node& root, const std::string& option, OverrideOrigins
   origins[path.normalized] = label;
 }
 
-Scenario read_scenario(YAML::Node root, const std::string& origin,
-                       const std::filesystem::path& base_dir, std::span<const std::string> overrides) {
+Scenario read_scenario(YAML::Node root, const std::string& origin, const std::filesystem::path& base_dir,
+                       std::span<const std::string> overrides) {
   OverrideOrigins origins;
   // A truncated or emptied file must never run as if it were a scenario: the built-in
   // defaults are the paper's case study, which would run without a word.
@@ -127,8 +128,8 @@ Scenario read_scenario(YAML::Node root, const std::string& origin,
                         "an empty scenario (no keys: blank, or comments only)");
   }
   if (root.IsMap() && !root["version"].IsDefined()) {
-    throw ScenarioError({origin, 1, 1}, "version", "'version: 1' (the scenario format version; every scenario states it)",
-                        "no version key");
+    throw ScenarioError({origin, 1, 1}, "version",
+                        "'version: 1' (the scenario format version; every scenario states it)", "no version key");
   }
   for (const auto& option : overrides) apply_override(root, option, origins);
   Scenario scenario = default_scenario();
@@ -158,8 +159,7 @@ Scenario default_scenario() {
   return scenario;
 }
 
-Scenario load_scenario_text(std::string_view yaml, const std::string& origin,
-                            const std::filesystem::path& base_dir,
+Scenario load_scenario_text(std::string_view yaml, const std::string& origin, const std::filesystem::path& base_dir,
                             std::span<const std::string> overrides) {
   YAML::Node root;
   try {
@@ -199,8 +199,7 @@ std::string scenario_to_yaml(const Scenario& scenario) {
   YamlWriter writer(out);
   describe(writer, copy);
   out << YAML::EndMap;
-  return std::string("# protean scenario, resolved: every key with its value in force\n") +
-         out.c_str() + "\n";
+  return std::string("# protean scenario, resolved: every key with its value in force\n") + out.c_str() + "\n";
 }
 
 std::string scenario_reference_markdown() {

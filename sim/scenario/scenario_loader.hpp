@@ -14,12 +14,10 @@ namespace protean::sim::scenario {
 /// Loads and validates a scenario file, after applying `overrides` ("key.path=value",
 /// the value in YAML syntax, list items by index: "obstacles.0.size_m=[1, 1, 1]").
 /// Relative file paths resolve against the scenario's folder. Throws ScenarioError.
-Scenario load_scenario_file(const std::filesystem::path& file,
-                            std::span<const std::string> overrides = {});
+Scenario load_scenario_file(const std::filesystem::path& file, std::span<const std::string> overrides = {});
 
 /// Same, from text; `origin` names it in errors, `base_dir` resolves relative paths.
-Scenario load_scenario_text(std::string_view yaml, const std::string& origin,
-                            const std::filesystem::path& base_dir,
+Scenario load_scenario_text(std::string_view yaml, const std::string& origin, const std::filesystem::path& base_dir,
                             std::span<const std::string> overrides = {});
 
 /// The key path an override sets, as errors name it ("obstacles[0].size_m" for

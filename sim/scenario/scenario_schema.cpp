@@ -35,8 +35,7 @@ void check_range_pair(FieldVisitor& v, std::string_view key, const Eigen::Vector
 }
 
 bool inside(const WorkspaceConfig& w, const Eigen::Vector2d& p) {
-  return p.x() >= w.min_m.x() && p.x() <= w.max_m.x() && p.y() >= w.min_m.y() &&
-         p.y() <= w.max_m.y();
+  return p.x() >= w.min_m.x() && p.x() <= w.max_m.x() && p.y() >= w.min_m.y() && p.y() <= w.max_m.y();
 }
 
 std::string workspace_text(const WorkspaceConfig& w) {
@@ -75,12 +74,12 @@ void describe_ground(FieldVisitor& v, GroundConfig& g) {
   v.number("friction", g.friction, between(0.0, 10.0), "Coulomb coefficient of the ground");
   v.number("rolling_friction", g.rolling_friction, between(0.0, 1.0),
            "Bullet rolling-friction coefficient of the ground");
-  v.list_of("patches", "rectangles of the ground with their own friction; later ones win",
-            g.patches, describe_patch, 0, 1000);
+  v.list_of("patches", "rectangles of the ground with their own friction; later ones win", g.patches, describe_patch, 0,
+            1000);
 }
 
-constexpr std::array<std::pair<ObstacleType, std::string_view>, 3> kObstacleTypes{{
-    {ObstacleType::box, "box"}, {ObstacleType::prism, "prism"}, {ObstacleType::mesh, "mesh"}}};
+constexpr std::array<std::pair<ObstacleType, std::string_view>, 3> kObstacleTypes{
+    {{ObstacleType::box, "box"}, {ObstacleType::prism, "prism"}, {ObstacleType::mesh, "mesh"}}};
 
 void describe_obstacle(FieldVisitor& v, ObstacleConfig& o) {
   v.require_next();
@@ -111,8 +110,8 @@ void describe_obstacle(FieldVisitor& v, ObstacleConfig& o) {
   }
 }
 
-constexpr std::array<std::pair<EngineKind, std::string_view>, 2> kEngines{{
-    {EngineKind::bullet, "bullet"}, {EngineKind::kinematic, "kinematic"}}};
+constexpr std::array<std::pair<EngineKind, std::string_view>, 2> kEngines{
+    {{EngineKind::bullet, "bullet"}, {EngineKind::kinematic, "kinematic"}}};
 
 void describe_physics(FieldVisitor& v, PhysicsConfig& p) {
   v.enumeration("engine", p.engine, kEngines,
@@ -122,8 +121,7 @@ void describe_physics(FieldVisitor& v, PhysicsConfig& p) {
             "fixed physics step rate (Hz); 240 or more for the small wheels");
   v.integer("solver_iterations", p.solver_iterations, 1, 1000, "Bullet constraint-solver iterations");
   v.number("gravity_mps2", p.gravity_mps2, positive(), "gravity, pointing down (m/s^2)");
-  v.number("max_speed_mps", p.max_speed_mps, positive(),
-           "a robot body faster than this is a physics blow-up (m/s)");
+  v.number("max_speed_mps", p.max_speed_mps, positive(), "a robot body faster than this is a physics blow-up (m/s)");
 }
 
 void describe_motor(FieldVisitor& v, MotorConfig& m) {
@@ -147,8 +145,7 @@ void describe_contact(FieldVisitor& v, RobotContactConfig& c) {
            "wheel coefficient along the rolling direction (times the ground's)");
   v.number("wheel_lateral_friction", c.wheel_lateral_friction, between(0.0, 10.0),
            "wheel coefficient along the axle (times the ground's): how a turn slides");
-  v.number("wheel_rolling_friction", c.wheel_rolling_friction, between(0.0, 1.0),
-           "wheel rolling-friction coefficient");
+  v.number("wheel_rolling_friction", c.wheel_rolling_friction, between(0.0, 1.0), "wheel rolling-friction coefficient");
   v.number("caster_friction", c.caster_friction, between(0.0, 10.0),
            "caster coefficient (times the ground's); near zero for a passive caster");
 }
@@ -185,21 +182,22 @@ void describe_sensor(FieldVisitor& v, RangeSensorConfig& s) {
   v.number("mount_yaw_deg", s.mount_yaw_deg, between(-360.0, 360.0), "in the chassis frame (deg)");
   v.number("noise_stddev_m", s.noise_stddev_m, non_negative(), "seeded Gaussian range noise (m)");
   if (s.min_range_m >= s.max_range_m) {
-    v.fail("min_range_m", "less than max_range_m (" + format_number(s.max_range_m) + ")",
-           format_number(s.min_range_m));
+    v.fail("min_range_m", "less than max_range_m (" + format_number(s.max_range_m) + ")", format_number(s.min_range_m));
   }
 }
 
 void describe_tangent_bug(FieldVisitor& v, TangentBugConfig& t) {
   v.number("clearance_m", t.clearance_m, positive(), "distance kept from obstacles: robot radius + margin (m)");
-  v.number("follow_gain", t.follow_gain, positive(), "heading correction per metre of following-distance error (rad/m)");
+  v.number("follow_gain", t.follow_gain, positive(),
+           "heading correction per metre of following-distance error (rad/m)");
   v.number("leave_margin_m", t.leave_margin_m, non_negative(),
            "leave boundary following when d_reach < d_followed - margin (m)");
 }
 
 void describe_bug(FieldVisitor& v, BugConfig& b) {
   v.number("clearance_m", b.clearance_m, positive(), "distance kept while following (m)");
-  v.number("follow_gain", b.follow_gain, positive(), "heading correction per metre of following-distance error (rad/m)");
+  v.number("follow_gain", b.follow_gain, positive(),
+           "heading correction per metre of following-distance error (rad/m)");
 }
 
 void describe_controller(FieldVisitor& v, ControllerConfig& c) {
@@ -225,29 +223,29 @@ void describe_scripted_fto(FieldVisitor& v, ScriptedFtoConfig& f) {
   v.number("active_s", f.active_s, positive(), "how long it stays active (s)");
 }
 
-constexpr std::array<std::pair<FtoSourceKind, std::string_view>, 5> kFtoSources{{
-    {FtoSourceKind::cat_map, "cat_map"},
-    {FtoSourceKind::cat_map_lattice, "cat_map_lattice"},
-    {FtoSourceKind::mt19937, "mt19937"},
-    {FtoSourceKind::keyed, "keyed"},
-    {FtoSourceKind::scripted, "scripted"}}};
+constexpr std::array<std::pair<FtoSourceKind, std::string_view>, 5> kFtoSources{
+    {{FtoSourceKind::cat_map, "cat_map"},
+     {FtoSourceKind::cat_map_lattice, "cat_map_lattice"},
+     {FtoSourceKind::mt19937, "mt19937"},
+     {FtoSourceKind::keyed, "keyed"},
+     {FtoSourceKind::scripted, "scripted"}}};
 
-constexpr std::array<std::pair<FtoPlacement, std::string_view>, 2> kFtoPlacements{{
-    {FtoPlacement::offset, "offset"}, {FtoPlacement::centred, "centred"}}};
-constexpr std::array<std::pair<controllers::FtoTieRule, std::string_view>, 4> kFtoTieRules{{
-    {controllers::FtoTieRule::source, "source"},
-    {controllers::FtoTieRule::left, "left"},
-    {controllers::FtoTieRule::right, "right"},
-    {controllers::FtoTieRule::alternate, "alternate"}}};
-constexpr std::array<std::pair<controllers::FtoFrame, std::string_view>, 2> kFtoFrames{{
-    {controllers::FtoFrame::world, "world"}, {controllers::FtoFrame::robot, "robot"}}};
-constexpr std::array<std::pair<controllers::FtoDodgeFit, std::string_view>, 3> kFtoDodgeFits{{
-    {controllers::FtoDodgeFit::other_side, "other_side"},
-    {controllers::FtoDodgeFit::shorten, "shorten"},
-    {controllers::FtoDodgeFit::ignore, "ignore"}}};
-constexpr std::array<std::pair<controllers::FtoDodgeRoom, std::string_view>, 2> kFtoDodgeRooms{{
-    {controllers::FtoDodgeRoom::border_and_sensed, "border_and_sensed"},
-    {controllers::FtoDodgeRoom::border, "border"}}};
+constexpr std::array<std::pair<FtoPlacement, std::string_view>, 2> kFtoPlacements{
+    {{FtoPlacement::offset, "offset"}, {FtoPlacement::centred, "centred"}}};
+constexpr std::array<std::pair<controllers::FtoTieRule, std::string_view>, 4> kFtoTieRules{
+    {{controllers::FtoTieRule::source, "source"},
+     {controllers::FtoTieRule::left, "left"},
+     {controllers::FtoTieRule::right, "right"},
+     {controllers::FtoTieRule::alternate, "alternate"}}};
+constexpr std::array<std::pair<controllers::FtoFrame, std::string_view>, 2> kFtoFrames{
+    {{controllers::FtoFrame::world, "world"}, {controllers::FtoFrame::robot, "robot"}}};
+constexpr std::array<std::pair<controllers::FtoDodgeFit, std::string_view>, 3> kFtoDodgeFits{
+    {{controllers::FtoDodgeFit::other_side, "other_side"},
+     {controllers::FtoDodgeFit::shorten, "shorten"},
+     {controllers::FtoDodgeFit::ignore, "ignore"}}};
+constexpr std::array<std::pair<controllers::FtoDodgeRoom, std::string_view>, 2> kFtoDodgeRooms{
+    {{controllers::FtoDodgeRoom::border_and_sensed, "border_and_sensed"},
+     {controllers::FtoDodgeRoom::border, "border"}}};
 
 void describe_fto(FieldVisitor& v, FtoConfig& f) {
   v.boolean("enabled", f.enabled, "inject fictive-temporary obstacles");
@@ -290,15 +288,13 @@ void describe_fto(FieldVisitor& v, FtoConfig& f) {
   v.enumeration("dodge_room", f.dodge_room, kFtoDodgeRooms,
                 "what a dodge keeps clear of: border_and_sensed (the workspace's border and every real obstacle the "
                 "robot has sensed so far, remembered on a 0.1 m grid) or border");
-  v.number("dodge_margin_m", f.dodge_margin_m, non_negative(),
-           "room a dodge keeps beyond the avoider's clearance (m)");
+  v.number("dodge_margin_m", f.dodge_margin_m, non_negative(), "room a dodge keeps beyond the avoider's clearance (m)");
   v.boolean("hold_while_avoiding", f.hold_while_avoiding,
             "no FTO appears while the avoider is going round a real obstacle (it says so, as the built-in ones do "
             "when not in motion to goal, with no FTO active then): its time passes unused");
   v.optional_number("hold_after_no_progress_s", f.hold_after_no_progress_s, positive(),
                     "nor once the mission has not come nearer its waypoint for this long (s); null: never");
-  v.list_of("scripted", "fixed FTOs, used when source is scripted", f.scripted,
-            describe_scripted_fto, 0, 10000);
+  v.list_of("scripted", "fixed FTOs, used when source is scripted", f.scripted, describe_scripted_fto, 0, 10000);
   check_range_pair(v, "t_s_range_s", f.t_s_range_s);
   check_range_pair(v, "t_a_range_s", f.t_a_range_s);
   const bool cat_map = f.source == FtoSourceKind::cat_map || f.source == FtoSourceKind::cat_map_lattice;
@@ -325,18 +321,21 @@ void describe_strategy(FieldVisitor& v, StrategyConfig& t) {
   v.number("intensity", t.intensity, between(0.0, 10.0),
            "the strategy's one knob: 0 none, 1 its reference strength (fto: the fto section as written; the wait "
            "range t_s is divided by it)");
-  v.number("awg_spacing_m", t.awg_spacing_m, positive(), "additional_waypoints: one extra waypoint per this much of a side (m)");
+  v.number("awg_spacing_m", t.awg_spacing_m, positive(),
+           "additional_waypoints: one extra waypoint per this much of a side (m)");
   v.number("awg_offset_m", t.awg_offset_m, non_negative(),
            "additional_waypoints: the largest sideways offset lambda at intensity 1 (m)");
   v.number("awg_budget_pct", t.awg_budget_pct, non_negative(),
            "additional_waypoints: a side's altered path is at most this much longer than the side (%)");
-  v.number("awg_reach_m", t.awg_reach_m, positive(), "additional_waypoints: an extra waypoint is reached inside this radius (m)");
+  v.number("awg_reach_m", t.awg_reach_m, positive(),
+           "additional_waypoints: an extra waypoint is reached inside this radius (m)");
   v.number("turnback_p", t.turnback_p, between(0.0, 1.0),
            "random_turnback: probability of turning back at a waypoint at intensity 1 (at most 1 at any intensity)");
   v.number("speed_depth", t.speed_depth, between(0.0, 0.9),
            "speed_modulation: at intensity 1 each held speed is the cruise speed times a factor in [1 - depth, 1]");
   v.vec2("speed_hold_range_s", t.speed_hold_range_s, positive(), "speed_modulation: how long each speed is held (s)");
-  v.number("jitter_angle_deg", t.jitter_angle_deg, between(0.0, 90.0), "heading_jitter: heading offset at intensity 1 (deg)");
+  v.number("jitter_angle_deg", t.jitter_angle_deg, between(0.0, 90.0),
+           "heading_jitter: heading offset at intensity 1 (deg)");
   v.vec2("jitter_gap_range_s", t.jitter_gap_range_s, positive(), "heading_jitter: wait between offsets (s)");
   v.vec2("jitter_hold_range_s", t.jitter_hold_range_s, positive(), "heading_jitter: how long each offset lasts (s)");
   check_range_pair(v, "speed_hold_range_s", t.speed_hold_range_s);
@@ -353,8 +352,8 @@ void describe_mission(FieldVisitor& v, MissionConfig& m) {
            "neither nearer the waypoint nor on new ground this long ends the run as stuck (s)");
 }
 
-constexpr std::array<std::pair<CrossSectionAxis, std::string_view>, 2> kAxes{{
-    {CrossSectionAxis::x, "x"}, {CrossSectionAxis::y, "y"}}};
+constexpr std::array<std::pair<CrossSectionAxis, std::string_view>, 2> kAxes{
+    {{CrossSectionAxis::x, "x"}, {CrossSectionAxis::y, "y"}}};
 
 void describe_metrics(FieldVisitor& v, MetricsConfig& m) {
   v.vec2("cross_section_point_m", m.cross_section_point_m, any_number(),
@@ -401,8 +400,7 @@ void describe_output(FieldVisitor& v, OutputConfig& o) {
   v.boolean("video", o.video, "assemble video.mp4 from the frames with ffmpeg");
 }
 
-void check_rate_divides(FieldVisitor& v, std::string_view key, std::int64_t rate_hz,
-                        std::int64_t physics_hz) {
+void check_rate_divides(FieldVisitor& v, std::string_view key, std::int64_t rate_hz, std::int64_t physics_hz) {
   if (physics_hz % rate_hz != 0) {
     v.fail(key, "a rate that divides physics.physics_hz (" + std::to_string(physics_hz) + " Hz)",
            std::to_string(rate_hz));
@@ -418,7 +416,8 @@ void describe(FieldVisitor& v, Scenario& s) {
   v.integer("seed", s.seed, 0, kMaxInt, "master seed: sensor noise and non-chaotic FTO sources");
   v.number("duration_s", s.duration_s, between(0.0, kMaxDurationS),
            "simulated-time cap (s); 0: until the mission's laps are done");
-  v.section("workspace", "the rectangle the mission happens in: the robot's footprint never leaves it", [&](FieldVisitor& w) { describe_workspace(w, s.workspace); });
+  v.section("workspace", "the rectangle the mission happens in: the robot's footprint never leaves it",
+            [&](FieldVisitor& w) { describe_workspace(w, s.workspace); });
   v.section("ground", "ground plane friction", [&](FieldVisitor& w) { describe_ground(w, s.ground); });
   v.list_of("obstacles", "static obstacles", s.obstacles, describe_obstacle, 0, 10000);
   v.section("physics", "the fixed-step physics", [&](FieldVisitor& w) { describe_physics(w, s.physics); });
@@ -426,7 +425,8 @@ void describe(FieldVisitor& v, Scenario& s) {
   v.section("sensor", "the ray-cast range sensor", [&](FieldVisitor& w) { describe_sensor(w, s.sensor); });
   v.section("controller", "the avoider and its limits", [&](FieldVisitor& w) { describe_controller(w, s.controller); });
   v.section("fto", "fictive-temporary obstacles", [&](FieldVisitor& w) { describe_fto(w, s.fto); });
-  v.section("strategy", "how the patrol is made unpredictable", [&](FieldVisitor& w) { describe_strategy(w, s.strategy); });
+  v.section("strategy", "how the patrol is made unpredictable",
+            [&](FieldVisitor& w) { describe_strategy(w, s.strategy); });
   v.section("mission", "the patrol", [&](FieldVisitor& w) { describe_mission(w, s.mission); });
   v.section("metrics", "what is measured", [&](FieldVisitor& w) { describe_metrics(w, s.metrics); });
   v.section("output", "what a run writes", [&](FieldVisitor& w) { describe_output(w, s.output); });
@@ -438,9 +438,10 @@ void describe(FieldVisitor& v, Scenario& s) {
   check_rate_divides(v, "output.trajectory_rate_hz", s.output.trajectory_rate_hz, physics_hz);
   check_rate_divides(v, "output.frame_rate_hz", s.output.frame_rate_hz, physics_hz);
   if (s.fto.appear_distance_m && *s.fto.appear_distance_m > s.sensor.max_range_m) {
-    v.fail("fto.appear_distance_m",
-           "at most sensor.max_range_m (" + format_number(s.sensor.max_range_m) + " m), or the robot never sees the FTO",
-           format_number(*s.fto.appear_distance_m));
+    v.fail(
+        "fto.appear_distance_m",
+        "at most sensor.max_range_m (" + format_number(s.sensor.max_range_m) + " m), or the robot never sees the FTO",
+        format_number(*s.fto.appear_distance_m));
   }
   if (!inside(s.workspace, s.robot.start_position_m)) {
     v.fail("robot.start.position_m", workspace_text(s.workspace), pair_text(s.robot.start_position_m));

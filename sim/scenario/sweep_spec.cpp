@@ -1,15 +1,15 @@
 #include "sim/scenario/sweep_spec.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
-#include "sim/text/number_format.hpp"
+#include <yaml-cpp/yaml.h>
+
 #include "sim/scenario/scenario_loader.hpp"
 #include "sim/scenario/yaml_reader.hpp"
+#include "sim/text/number_format.hpp"
 
 namespace protean::sim::scenario {
 
@@ -62,14 +62,17 @@ SweepSpec load_sweep_file(const std::filesystem::path& file_in) {
   } catch (const YAML::ParserException& e) {
     throw ScenarioError({origin, e.mark.line + 1, e.mark.column + 1}, "", "valid YAML", e.msg);
   }
-  if (!root.IsMap()) throw ScenarioError({origin, 1, 1}, "", "a map of sweep keys (version, scenario, parameters)", "something else");
+  if (!root.IsMap())
+    throw ScenarioError({origin, 1, 1}, "", "a map of sweep keys (version, scenario, parameters)", "something else");
   static const std::vector<std::string> kKeys{"version", "scenario", "seeds", "set", "parameters"};
   for (const auto& entry : root) {
     const std::string key = entry.first.as<std::string>();
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
       const std::string hint = closest_match(key, kKeys);
-      throw ScenarioError(at(file, entry.first), key, "one of version, scenario, seeds, set, parameters" +
-                          (hint.empty() ? std::string() : " (did you mean '" + hint + "'?)"), "'" + key + "'");
+      throw ScenarioError(at(file, entry.first), key,
+                          "one of version, scenario, seeds, set, parameters" +
+                              (hint.empty() ? std::string() : " (did you mean '" + hint + "'?)"),
+                          "'" + key + "'");
     }
   }
   SweepSpec spec;
@@ -81,7 +84,8 @@ SweepSpec load_sweep_file(const std::filesystem::path& file_in) {
     return node;
   };
   const YAML::Node version = scalar("version");
-  if (version.as<std::string>() != "1") throw ScenarioError(at(file, version), "version", "1", version.as<std::string>());
+  if (version.as<std::string>() != "1")
+    throw ScenarioError(at(file, version), "version", "1", version.as<std::string>());
   const YAML::Node scenario = scalar("scenario");
   spec.scenario_file = std::filesystem::absolute(file.parent_path() / scenario.as<std::string>()).lexically_normal();
   if (!std::filesystem::is_regular_file(spec.scenario_file)) {

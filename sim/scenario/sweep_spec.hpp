@@ -39,18 +39,18 @@ struct SweepSpec {
   std::filesystem::path file;           ///< the sweep file (absolute)
   std::filesystem::path scenario_file;  ///< absolute
   std::int64_t seeds = 1;
-  std::vector<SweepValue> fixed;        ///< "key=value" overrides for every run
+  std::vector<SweepValue> fixed;  ///< "key=value" overrides for every run
   std::vector<SweepParameter> parameters;
-  std::string fingerprint;              ///< identifies the expansion (for resume and merge)
+  std::string fingerprint;  ///< identifies the expansion (for resume and merge)
 };
 
 /// One run of a sweep.
 struct SweepRun {
-  std::int64_t index = 0;                ///< position in the expansion, from 0
-  std::vector<std::string> values;       ///< one YAML text per parameter
-  std::int64_t seed_index = 0;           ///< r, from 0
-  std::vector<std::string> overrides;    ///< everything to --set, in order
-  std::string name() const;              ///< "run-000017"
+  std::int64_t index = 0;              ///< position in the expansion, from 0
+  std::vector<std::string> values;     ///< one YAML text per parameter
+  std::int64_t seed_index = 0;         ///< r, from 0
+  std::vector<std::string> overrides;  ///< everything to --set, in order
+  std::string name() const;            ///< "run-000017"
 };
 
 /// Reads and checks a sweep file (not yet the scenarios it makes). Throws ScenarioError

@@ -40,11 +40,16 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 std::string describe_node(const YAML::Node& node) {
   if (!node.IsDefined()) return "nothing";
   switch (node.Type()) {
-    case YAML::NodeType::Null: return "nothing (null)";
-    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
-    case YAML::NodeType::Sequence: return "a list of " + std::to_string(node.size()) + " items";
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Undefined: return "nothing";
+    case YAML::NodeType::Null:
+      return "nothing (null)";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list of " + std::to_string(node.size()) + " items";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Undefined:
+      return "nothing";
   }
   return "nothing";
 }
@@ -62,8 +67,7 @@ std::string closest_match(std::string_view word, std::span<const std::string> ca
   return best;
 }
 
-YamlReader::YamlReader(YAML::Node root, std::string origin, std::filesystem::path base_dir,
-                       OverrideOrigins overrides)
+YamlReader::YamlReader(YAML::Node root, std::string origin, std::filesystem::path base_dir, OverrideOrigins overrides)
     : root_(std::move(root)),
       origin_(std::move(origin)),
       base_dir_(std::move(base_dir)),
@@ -97,8 +101,7 @@ YAML::Node YamlReader::lookup(std::string_view key) {
     }
   }
   if (required && !value.IsDefined()) {
-    error(frame.node, path_of(key), "the key '" + std::string(key) + "' (it is required here)",
-          "no such key");
+    error(frame.node, path_of(key), "the key '" + std::string(key) + "' (it is required here)", "no such key");
   }
   return value;
 }
@@ -138,10 +141,10 @@ void YamlReader::leave() {
 
 SourceLocation YamlReader::location(const YAML::Node& at, const std::string& path) const {
   for (const auto& [override_path, option] : overrides_) {
-    const bool inside = path == override_path ||
-                        (path.size() > override_path.size() &&
-                         path.compare(0, override_path.size(), override_path) == 0 &&
-                         (path[override_path.size()] == '.' || path[override_path.size()] == '['));
+    const bool inside =
+        path == override_path ||
+        (path.size() > override_path.size() && path.compare(0, override_path.size(), override_path) == 0 &&
+         (path[override_path.size()] == '.' || path[override_path.size()] == '['));
     if (inside) return SourceLocation{option, 0, 0};
   }
   SourceLocation where{origin_, 0, 0};
@@ -155,8 +158,7 @@ SourceLocation YamlReader::location(const YAML::Node& at, const std::string& pat
   return where;
 }
 
-void YamlReader::error(const YAML::Node& at, const std::string& path, std::string expected,
-                       std::string found) const {
+void YamlReader::error(const YAML::Node& at, const std::string& path, std::string expected, std::string found) const {
   throw ScenarioError(location(at, path), path, std::move(expected), std::move(found));
 }
 
@@ -179,45 +181,38 @@ void YamlReader::fail(std::string_view relative_key, std::string expected, std::
   error(at, path_of(relative_key), std::move(expected), std::move(found));
 }
 
-double YamlReader::read_number(const YAML::Node& node, const std::string& path,
-                               const NumberRange& range) const {
-  const std::optional<double> value =
-      is_plain_scalar(node) ? parse_number(node.Scalar()) : std::nullopt;
+double YamlReader::read_number(const YAML::Node& node, const std::string& path, const NumberRange& range) const {
+  const std::optional<double> value = is_plain_scalar(node) ? parse_number(node.Scalar()) : std::nullopt;
   if (!value || !range.contains(*value)) error(node, path, range.describe(), describe_node(node));
   return *value;
 }
 
-std::int64_t YamlReader::read_integer(const YAML::Node& node, const std::string& path,
-                                      std::int64_t min, std::int64_t max) const {
-  const std::optional<std::int64_t> value =
-      is_plain_scalar(node) ? parse_integer(node.Scalar()) : std::nullopt;
+std::int64_t YamlReader::read_integer(const YAML::Node& node, const std::string& path, std::int64_t min,
+                                      std::int64_t max) const {
+  const std::optional<std::int64_t> value = is_plain_scalar(node) ? parse_integer(node.Scalar()) : std::nullopt;
   if (!value || *value < min || *value > max) {
-    error(node, path, "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]",
-          describe_node(node));
+    error(node, path, "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]", describe_node(node));
   }
   return *value;
 }
 
-std::size_t YamlReader::check_sequence(const YAML::Node& node, const std::string& path,
-                                       std::size_t min_count, std::size_t max_count,
-                                       const std::string& what) const {
-  const std::string count = min_count == max_count
-                                ? std::to_string(min_count)
-                                : std::to_string(min_count) + " to " + std::to_string(max_count);
+std::size_t YamlReader::check_sequence(const YAML::Node& node, const std::string& path, std::size_t min_count,
+                                       std::size_t max_count, const std::string& what) const {
+  const std::string count = min_count == max_count ? std::to_string(min_count)
+                                                   : std::to_string(min_count) + " to " + std::to_string(max_count);
   if (!node.IsSequence() || node.size() < min_count || node.size() > max_count) {
     error(node, path, "a list of " + count + " " + what, describe_node(node));
   }
   return node.size();
 }
 
-void YamlReader::number(std::string_view key, double& value, const NumberRange& range,
-                        std::string_view) {
+void YamlReader::number(std::string_view key, double& value, const NumberRange& range, std::string_view) {
   const YAML::Node node = lookup(key);
   if (node.IsDefined()) value = read_number(node, path_of(key), range);
 }
 
-void YamlReader::optional_number(std::string_view key, std::optional<double>& value,
-                                 const NumberRange& range, std::string_view) {
+void YamlReader::optional_number(std::string_view key, std::optional<double>& value, const NumberRange& range,
+                                 std::string_view) {
   const YAML::Node node = lookup(key);
   if (!node.IsDefined()) return;
   if (node.IsNull()) {
@@ -227,8 +222,8 @@ void YamlReader::optional_number(std::string_view key, std::optional<double>& va
   }
 }
 
-void YamlReader::integer(std::string_view key, std::int64_t& value, std::int64_t min,
-                         std::int64_t max, std::string_view) {
+void YamlReader::integer(std::string_view key, std::int64_t& value, std::int64_t min, std::int64_t max,
+                         std::string_view) {
   const YAML::Node node = lookup(key);
   if (node.IsDefined()) value = read_integer(node, path_of(key), min, max);
 }
@@ -253,12 +248,11 @@ void YamlReader::text(std::string_view key, std::string& value, std::string_view
   value = node.Scalar();
 }
 
-void YamlReader::choice(std::string_view key, std::string& value,
-                        std::span<const std::string_view> choices, std::string_view) {
+void YamlReader::choice(std::string_view key, std::string& value, std::span<const std::string_view> choices,
+                        std::string_view) {
   const YAML::Node node = lookup(key);
   if (!node.IsDefined()) return;
-  const bool ok = node.IsScalar() &&
-                  std::find(choices.begin(), choices.end(), node.Scalar()) != choices.end();
+  const bool ok = node.IsScalar() && std::find(choices.begin(), choices.end(), node.Scalar()) != choices.end();
   if (!ok) {
     std::string found = describe_node(node);
     if (node.IsScalar()) {
@@ -303,9 +297,8 @@ void YamlReader::numbers(std::string_view key, std::vector<double>& values, std:
   values = std::move(read);
 }
 
-void YamlReader::integers(std::string_view key, std::vector<std::int64_t>& values,
-                          std::size_t min_count, std::size_t max_count, std::int64_t min,
-                          std::int64_t max, std::string_view) {
+void YamlReader::integers(std::string_view key, std::vector<std::int64_t>& values, std::size_t min_count,
+                          std::size_t max_count, std::int64_t min, std::int64_t max, std::string_view) {
   const YAML::Node node = lookup(key);
   if (!node.IsDefined()) return;
   const std::string path = path_of(key);
@@ -352,8 +345,8 @@ void YamlReader::directories(std::string_view key, std::vector<std::string>& pat
   paths = std::move(read);
 }
 
-void YamlReader::points(std::string_view key, std::vector<Eigen::Vector2d>& values,
-                        std::size_t min_count, std::size_t max_count, std::string_view) {
+void YamlReader::points(std::string_view key, std::vector<Eigen::Vector2d>& values, std::size_t min_count,
+                        std::size_t max_count, std::string_view) {
   const YAML::Node node = lookup(key);
   if (!node.IsDefined()) return;
   const std::string path = path_of(key);
@@ -368,8 +361,7 @@ void YamlReader::points(std::string_view key, std::vector<Eigen::Vector2d>& valu
   values = std::move(read);
 }
 
-void YamlReader::number_map(std::string_view key, std::map<std::string, double>& values,
-                            std::string_view) {
+void YamlReader::number_map(std::string_view key, std::map<std::string, double>& values, std::string_view) {
   const YAML::Node node = lookup(key);
   if (!node.IsDefined() || node.IsNull()) return;
   const std::string path = path_of(key);
@@ -395,8 +387,8 @@ void YamlReader::section(std::string_view key, std::string_view, const Body& bod
   leave();
 }
 
-void YamlReader::list(std::string_view key, std::string_view, ListAccess& items,
-                      std::size_t min_count, std::size_t max_count) {
+void YamlReader::list(std::string_view key, std::string_view, ListAccess& items, std::size_t min_count,
+                      std::size_t max_count) {
   const YAML::Node node = lookup(key);
   if (!node.IsDefined()) return;
   const std::string path = path_of(key);

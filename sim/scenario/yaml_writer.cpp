@@ -10,15 +10,14 @@ void YamlWriter::comment(std::string_view doc) {
   if (!doc.empty()) out_ << YAML::Comment(std::string(doc));
 }
 
-void YamlWriter::number(std::string_view name, double& value, const NumberRange&,
-                        std::string_view doc) {
+void YamlWriter::number(std::string_view name, double& value, const NumberRange&, std::string_view doc) {
   key(name);
   out_ << format_number(value);
   comment(doc);
 }
 
-void YamlWriter::optional_number(std::string_view name, std::optional<double>& value,
-                                 const NumberRange&, std::string_view doc) {
+void YamlWriter::optional_number(std::string_view name, std::optional<double>& value, const NumberRange&,
+                                 std::string_view doc) {
   key(name);
   if (value) {
     out_ << format_number(*value);
@@ -28,8 +27,7 @@ void YamlWriter::optional_number(std::string_view name, std::optional<double>& v
   comment(doc);
 }
 
-void YamlWriter::integer(std::string_view name, std::int64_t& value, std::int64_t, std::int64_t,
-                         std::string_view doc) {
+void YamlWriter::integer(std::string_view name, std::int64_t& value, std::int64_t, std::int64_t, std::string_view doc) {
   key(name);
   out_ << std::to_string(value);
   comment(doc);
@@ -47,8 +45,8 @@ void YamlWriter::text(std::string_view name, std::string& value, std::string_vie
   comment(doc);
 }
 
-void YamlWriter::choice(std::string_view name, std::string& value,
-                        std::span<const std::string_view>, std::string_view doc) {
+void YamlWriter::choice(std::string_view name, std::string& value, std::span<const std::string_view>,
+                        std::string_view doc) {
   key(name);
   out_ << value;
   comment(doc);
@@ -60,8 +58,8 @@ void YamlWriter::file(std::string_view name, std::string& path, std::string_view
   comment(doc);
 }
 
-void YamlWriter::numbers(std::string_view name, std::vector<double>& values, std::size_t,
-                         std::size_t, const NumberRange&, std::string_view doc) {
+void YamlWriter::numbers(std::string_view name, std::vector<double>& values, std::size_t, std::size_t,
+                         const NumberRange&, std::string_view doc) {
   key(name);
   out_ << YAML::Flow << YAML::BeginSeq;
   for (const double v : values) out_ << format_number(v);
@@ -69,8 +67,8 @@ void YamlWriter::numbers(std::string_view name, std::vector<double>& values, std
   comment(doc);
 }
 
-void YamlWriter::integers(std::string_view name, std::vector<std::int64_t>& values, std::size_t,
-                          std::size_t, std::int64_t, std::int64_t, std::string_view doc) {
+void YamlWriter::integers(std::string_view name, std::vector<std::int64_t>& values, std::size_t, std::size_t,
+                          std::int64_t, std::int64_t, std::string_view doc) {
   key(name);
   out_ << YAML::Flow << YAML::BeginSeq;
   for (const auto v : values) out_ << std::to_string(v);
@@ -78,8 +76,7 @@ void YamlWriter::integers(std::string_view name, std::vector<std::int64_t>& valu
   comment(doc);
 }
 
-void YamlWriter::texts(std::string_view name, std::vector<std::string>& values,
-                       std::string_view doc) {
+void YamlWriter::texts(std::string_view name, std::vector<std::string>& values, std::string_view doc) {
   key(name);
   out_ << YAML::Flow << YAML::BeginSeq;
   for (const auto& v : values) out_ << YAML::DoubleQuoted << v;
@@ -87,25 +84,22 @@ void YamlWriter::texts(std::string_view name, std::vector<std::string>& values,
   comment(doc);
 }
 
-void YamlWriter::directories(std::string_view name, std::vector<std::string>& paths,
-                             std::string_view doc) {
+void YamlWriter::directories(std::string_view name, std::vector<std::string>& paths, std::string_view doc) {
   texts(name, paths, doc);
 }
 
-void YamlWriter::points(std::string_view name, std::vector<Eigen::Vector2d>& values, std::size_t,
-                        std::size_t, std::string_view doc) {
+void YamlWriter::points(std::string_view name, std::vector<Eigen::Vector2d>& values, std::size_t, std::size_t,
+                        std::string_view doc) {
   key(name);
   out_ << YAML::Flow << YAML::BeginSeq;
   for (const auto& p : values) {
-    out_ << YAML::Flow << YAML::BeginSeq << format_number(p.x()) << format_number(p.y())
-         << YAML::EndSeq;
+    out_ << YAML::Flow << YAML::BeginSeq << format_number(p.x()) << format_number(p.y()) << YAML::EndSeq;
   }
   out_ << YAML::EndSeq;
   comment(doc);
 }
 
-void YamlWriter::number_map(std::string_view name, std::map<std::string, double>& values,
-                            std::string_view doc) {
+void YamlWriter::number_map(std::string_view name, std::map<std::string, double>& values, std::string_view doc) {
   key(name);
   out_ << YAML::Flow << YAML::BeginMap;
   for (const auto& [k, v] : values) out_ << YAML::Key << k << YAML::Value << format_number(v);
@@ -121,8 +115,7 @@ void YamlWriter::section(std::string_view name, std::string_view doc, const Body
   out_ << YAML::EndMap;
 }
 
-void YamlWriter::list(std::string_view name, std::string_view doc, ListAccess& items, std::size_t,
-                      std::size_t) {
+void YamlWriter::list(std::string_view name, std::string_view doc, ListAccess& items, std::size_t, std::size_t) {
   key(name);
   comment(doc);
   if (items.size() == 0) {

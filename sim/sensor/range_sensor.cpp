@@ -1,11 +1,11 @@
 #include "sim/sensor/range_sensor.hpp"
 
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
-
-#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 
 #include "sim/world/collision_groups.hpp"
 

@@ -12,10 +12,11 @@
 
 #include <btBulletDynamicsCommon.h>
 
-#include <Eigen/Geometry>
 #include <cstdint>
 #include <random>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "controllers/core/types.hpp"
 #include "sim/sensor/range_sensor_config.hpp"

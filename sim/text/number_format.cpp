@@ -1,9 +1,8 @@
 #include "sim/text/number_format.hpp"
 
-#include <cstdio>
-
 #include <array>
 #include <charconv>
+#include <cstdio>
 #include <limits>
 
 namespace protean::sim {

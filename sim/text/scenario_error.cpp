@@ -12,8 +12,8 @@ std::string SourceLocation::to_string() const {
 }
 
 namespace {
-std::string compose(const SourceLocation& where, const std::string& key_path,
-                    const std::string& expected, const std::string& found) {
+std::string compose(const SourceLocation& where, const std::string& key_path, const std::string& expected,
+                    const std::string& found) {
   std::string text = where.to_string() + ": ";
   if (!key_path.empty()) text += key_path + ": ";
   text += "expected " + expected;
@@ -22,8 +22,7 @@ std::string compose(const SourceLocation& where, const std::string& key_path,
 }
 }  // namespace
 
-ScenarioError::ScenarioError(SourceLocation where, std::string key_path, std::string expected,
-                             std::string found)
+ScenarioError::ScenarioError(SourceLocation where, std::string key_path, std::string expected, std::string found)
     : std::runtime_error(compose(where, key_path, expected, found)),
       where_(std::move(where)),
       key_path_(std::move(key_path)),

@@ -8,16 +8,15 @@
 namespace protean::sim {
 
 struct SourceLocation {
-  std::string origin;  ///< a file path, or "--set key=value"
-  int line = 0;        ///< 1-based; 0 when unknown
-  int column = 0;      ///< 1-based; 0 when unknown
+  std::string origin;             ///< a file path, or "--set key=value"
+  int line = 0;                   ///< 1-based; 0 when unknown
+  int column = 0;                 ///< 1-based; 0 when unknown
   std::string to_string() const;  ///< "file:12:5", "file", "--set a=b"
 };
 
 class ScenarioError : public std::runtime_error {
  public:
-  ScenarioError(SourceLocation where, std::string key_path, std::string expected,
-                std::string found);
+  ScenarioError(SourceLocation where, std::string key_path, std::string expected, std::string found);
 
   const SourceLocation& where() const { return where_; }
   const std::string& key_path() const { return key_path_; }

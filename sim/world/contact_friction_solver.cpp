@@ -33,8 +33,8 @@ btManifoldPoint& keep_deepest_point(btPersistentManifold& manifold) {
 
 /// Sets a point's world positions (on the part and on the ground) and the local ones
 /// Bullet refreshes them from in the next step.
-void place_point(btPersistentManifold& manifold, btManifoldPoint& point, bool part_is_a, const Eigen::Vector3d& on_part_W,
-                 const Eigen::Vector3d& on_ground_W) {
+void place_point(btPersistentManifold& manifold, btManifoldPoint& point, bool part_is_a,
+                 const Eigen::Vector3d& on_part_W, const Eigen::Vector3d& on_ground_W) {
   point.m_positionWorldOnA = to_bt(part_is_a ? on_part_W : on_ground_W);
   point.m_positionWorldOnB = to_bt(part_is_a ? on_ground_W : on_part_W);
   point.m_localPointA = manifold.getBody0()->getWorldTransform().invXform(point.m_positionWorldOnA);
@@ -205,7 +205,8 @@ void ContactFrictionSolver::convertContacts(btPersistentManifold** manifolds, in
       if (body_b != nullptr) row.m_linkB = fb->m_link;
       row.m_originalContactPoint = &point;
       btScalar relaxation = 0;
-      setupMultiBodyContactConstraint(row, point.m_normalWorldOnB, point.m_appliedImpulse, point, info, relaxation, false);
+      setupMultiBodyContactConstraint(row, point.m_normalWorldOnB, point.m_appliedImpulse, point, info, relaxation,
+                                      false);
       // Only that write-back reads it: it copies the first pair's impulses into this
       // point's lateral impulses, which nothing uses.
       row.m_frictionIndex = 0;

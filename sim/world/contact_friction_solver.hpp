@@ -11,13 +11,14 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <btBulletCollisionCommon.h>
 
-#include <Eigen/Core>
 #include <map>
 #include <optional>
-#include <utility>
-#include <vector>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "sim/world/friction_map.hpp"
 
@@ -84,9 +85,8 @@ class ContactFrictionSolver final : public btMultiBodyConstraintSolver {
   /// sliding velocity of the caster's contact point, viscous below kCasterSlideMps.
   void apply_caster_friction(btDispatcher& dispatcher, double dt_s);
 
-  btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies,
-                                        btPersistentManifold** manifolds, int numManifolds,
-                                        btTypedConstraint** constraints, int numConstraints,
+  btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
+                                        int numManifolds, btTypedConstraint** constraints, int numConstraints,
                                         const btContactSolverInfo& info, btIDebugDraw* debugDrawer) override;
 
  protected:

@@ -1,22 +1,18 @@
 #include "sim/world/mesh_loader.hpp"
 
-#include <Eigen/Geometry>
-
-#include <sstream>
-
-#include <fstream>
-
-#include <charconv>
-
-#include <algorithm>
-
 #include <tiny_obj_loader.h>
 
-#include <cmath>
+#include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
 #include <iterator>
+#include <sstream>
+
+#include <Eigen/Geometry>
 
 #include "sim/text/scenario_error.hpp"
 
@@ -61,7 +57,7 @@ TriangleMesh load_obj_mesh(const std::filesystem::path& file, double scale, cons
         const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
         if (error != std::errc() || end != token.data() + token.size() || !std::isfinite(value)) {
           throw sim::ScenarioError({file.string(), number, 0}, key_path, "finite vertex coordinates",
-                                        "'" + token + "'");
+                                   "'" + token + "'");
         }
       }
     }
@@ -82,7 +78,8 @@ TriangleMesh load_obj_mesh(const std::filesystem::path& file, double scale, cons
   mesh.vertices_m.reserve(attrib.vertices.size() / 3);
   for (std::size_t i = 0; i + 2 < attrib.vertices.size(); i += 3) {
     const Eigen::Vector3d v(attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]);
-    if (!v.allFinite()) fail(file, key_path, "finite vertex coordinates", "vertex " + std::to_string(i / 3 + 1) + " is not finite");
+    if (!v.allFinite())
+      fail(file, key_path, "finite vertex coordinates", "vertex " + std::to_string(i / 3 + 1) + " is not finite");
     mesh.vertices_m.push_back(v * scale);
   }
   const int vertex_count = static_cast<int>(mesh.vertices_m.size());
@@ -106,7 +103,8 @@ TriangleMesh load_obj_mesh(const std::filesystem::path& file, double scale, cons
   // A mesh of zero-area triangles has no surface: nothing would collide with it or see it.
   const bool has_area = std::any_of(mesh.triangles.begin(), mesh.triangles.end(), [&](const std::array<int, 3>& t) {
     const Eigen::Vector3d& a = mesh.vertices_m[static_cast<std::size_t>(t[0])];
-    return (mesh.vertices_m[static_cast<std::size_t>(t[1])] - a).cross(mesh.vertices_m[static_cast<std::size_t>(t[2])] - a)
+    return (mesh.vertices_m[static_cast<std::size_t>(t[1])] - a)
+               .cross(mesh.vertices_m[static_cast<std::size_t>(t[2])] - a)
                .squaredNorm() > 1e-24;
   });
   if (!has_area) fail(file, key_path, "at least one triangle of non-zero area", "only degenerate triangles");
@@ -118,7 +116,8 @@ namespace {
 void check_surface(const TriangleMesh& mesh, const std::filesystem::path& file, const std::string& key_path) {
   if (mesh.triangles.empty()) fail(file, key_path, "an STL file with facets", "none");
   if (mesh.triangles.size() > kMaxMeshTriangles) {
-    fail(file, key_path, "at most " + std::to_string(kMaxMeshTriangles) + " triangles", std::to_string(mesh.triangles.size()));
+    fail(file, key_path, "at most " + std::to_string(kMaxMeshTriangles) + " triangles",
+         std::to_string(mesh.triangles.size()));
   }
   for (const auto& v : mesh.vertices_m) {
     if (!v.allFinite()) fail(file, key_path, "finite vertex coordinates", "a vertex that is not finite");
@@ -130,7 +129,8 @@ TriangleMesh read_binary_stl(const std::string& bytes, const std::filesystem::pa
   std::uint32_t count = 0;
   std::memcpy(&count, bytes.data() + 80, 4);
   if (bytes.size() != 84 + 50 * static_cast<std::size_t>(count)) {
-    fail(file, key_path, "a binary STL of 84 + 50 x " + std::to_string(count) + " bytes", std::to_string(bytes.size()) + " bytes");
+    fail(file, key_path, "a binary STL of 84 + 50 x " + std::to_string(count) + " bytes",
+         std::to_string(bytes.size()) + " bytes");
   }
   TriangleMesh mesh;
   mesh.vertices_m.reserve(3 * static_cast<std::size_t>(count));
@@ -201,7 +201,8 @@ TriangleMesh load_stl_mesh(const std::filesystem::path& file, double scale, cons
 
 TriangleMesh load_mesh_file(const std::filesystem::path& file, double scale, const std::string& key_path) {
   std::string extension = file.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (extension == ".obj") return load_obj_mesh(file, scale, key_path);
   if (extension == ".stl") return load_stl_mesh(file, scale, key_path);
   fail(file, key_path, "a mesh file in OBJ or STL format (.obj, .stl)",

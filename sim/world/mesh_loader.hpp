@@ -2,11 +2,12 @@
 // Triangle meshes from Wavefront OBJ and STL (binary or ASCII) files, checked: bad files
 // are ScenarioErrors naming the file (and line where the parser gives one).
 
-#include <Eigen/Core>
 #include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace protean::sim {
 

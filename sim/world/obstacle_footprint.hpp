@@ -2,9 +2,10 @@
 // An obstacle seen from above: its outline on the ground, in the world frame. Images
 // draw it, and the kinematic engine's rays and collisions use it.
 
-#include <Eigen/Core>
 #include <cstddef>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "sim/world/world_config.hpp"
 

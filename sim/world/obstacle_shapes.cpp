@@ -48,8 +48,8 @@ ObstacleShape build_obstacle_shape(const ObstacleConfig& config, std::size_t ind
       namespace geometry = controllers::geometry;
       if (!geometry::is_simple(config.polygon_m)) {
         throw sim::ScenarioError({"scenario", 0, 0}, key + ".polygon_m",
-                                      "a simple polygon (no repeated vertex, no crossing edges)",
-                                      std::to_string(config.polygon_m.size()) + " vertices that are not");
+                                 "a simple polygon (no repeated vertex, no crossing edges)",
+                                 std::to_string(config.polygon_m.size()) + " vertices that are not");
       }
       if (geometry::is_convex(config.polygon_m)) {
         result.shape = extruded_hull(config.polygon_m, config.height_m);
@@ -77,7 +77,8 @@ ObstacleShape build_obstacle_shape(const ObstacleConfig& config, std::size_t ind
       for (const auto& t : mesh.triangles) result.mesh_indices.insert(result.mesh_indices.end(), {t[0], t[1], t[2]});
       result.mesh_interface = std::make_unique<btTriangleIndexVertexArray>(
           static_cast<int>(mesh.triangles.size()), result.mesh_indices.data(), 3 * static_cast<int>(sizeof(int)),
-          static_cast<int>(mesh.vertices_m.size()), result.mesh_vertices.data(), 3 * static_cast<int>(sizeof(btScalar)));
+          static_cast<int>(mesh.vertices_m.size()), result.mesh_vertices.data(),
+          3 * static_cast<int>(sizeof(btScalar)));
       auto shape = std::make_unique<btBvhTriangleMeshShape>(result.mesh_interface.get(), true, true);
       shape->setMargin(kObstacleMarginM);
       result.shape = std::move(shape);

@@ -12,7 +12,7 @@ PhysicsWorld::PhysicsWorld(const PhysicsConfig& physics, const GroundConfig& gro
       broadphase_(std::make_unique<btDbvtBroadphase>()),
       solver_(std::make_unique<ContactFrictionSolver>(FrictionMap(ground))),
       world_(std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
-                                                         collision_config_.get())),
+                                                        collision_config_.get())),
       scenery_in_object_list_(physics.scenery_in_object_list) {
   world_->setGravity(btVector3(0, 0, -physics.gravity_mps2));
   btContactSolverInfo& info = world_->getSolverInfo();
@@ -63,8 +63,8 @@ void PhysicsWorld::add_scenery(btCollisionObject& object, int group, int mask) {
   const btVector3 threshold(gContactBreakingThreshold, gContactBreakingThreshold, gContactBreakingThreshold);
   min_W -= threshold;
   max_W += threshold;
-  object.setBroadphaseHandle(broadphase_->createProxy(min_W, max_W, object.getCollisionShape()->getShapeType(),
-                                                      &object, group, mask, dispatcher_.get()));
+  object.setBroadphaseHandle(broadphase_->createProxy(min_W, max_W, object.getCollisionShape()->getShapeType(), &object,
+                                                      group, mask, dispatcher_.get()));
   object.setIslandTag(-1);
   object.setCompanionId(-2);
 }

@@ -25,8 +25,7 @@ namespace protean::sim {
 
 class PhysicsWorld {
  public:
-  PhysicsWorld(const PhysicsConfig& physics, const GroundConfig& ground,
-               const std::vector<ObstacleConfig>& obstacles);
+  PhysicsWorld(const PhysicsConfig& physics, const GroundConfig& ground, const std::vector<ObstacleConfig>& obstacles);
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;

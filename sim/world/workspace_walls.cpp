@@ -24,7 +24,8 @@ std::vector<ObstacleConfig> workspace_walls(const WorkspaceConfig& workspace) {
           wall("workspace wall east", {hi.x() + 0.5 * t, centre.y()}, t, height)};
 }
 
-std::vector<ObstacleConfig> solid_obstacles(const WorkspaceConfig& workspace, const std::vector<ObstacleConfig>& obstacles) {
+std::vector<ObstacleConfig> solid_obstacles(const WorkspaceConfig& workspace,
+                                            const std::vector<ObstacleConfig>& obstacles) {
   std::vector<ObstacleConfig> all = obstacles;
   for (auto& wall : workspace_walls(workspace)) all.push_back(std::move(wall));
   return all;

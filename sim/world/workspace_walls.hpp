@@ -15,6 +15,7 @@ inline constexpr double kWorkspaceWallHeightM = 0.5;
 std::vector<ObstacleConfig> workspace_walls(const WorkspaceConfig& workspace);
 
 /// The scenario's obstacles followed by the workspace's walls: everything solid.
-std::vector<ObstacleConfig> solid_obstacles(const WorkspaceConfig& workspace, const std::vector<ObstacleConfig>& obstacles);
+std::vector<ObstacleConfig> solid_obstacles(const WorkspaceConfig& workspace,
+                                            const std::vector<ObstacleConfig>& obstacles);
 
 }  // namespace protean::sim

@@ -2,10 +2,11 @@
 // What the static world is made of: workspace, ground, obstacles, physics settings.
 // Filled by the scenario loader; the world builder turns it into Bullet objects.
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace protean::sim {
 
@@ -27,8 +28,8 @@ struct FrictionPatchConfig {
 };
 
 struct GroundConfig {
-  double friction = 0.8;          ///< Coulomb coefficient of the ground
-  double rolling_friction = 0.0;  ///< Bullet rolling-friction coefficient of the ground
+  double friction = 0.8;                     ///< Coulomb coefficient of the ground
+  double rolling_friction = 0.0;             ///< Bullet rolling-friction coefficient of the ground
   std::vector<FrictionPatchConfig> patches;  ///< later patches win where they overlap
 };
 
@@ -38,13 +39,13 @@ enum class ObstacleType { box, prism, mesh };
 struct ObstacleConfig {
   ObstacleType type = ObstacleType::box;
   std::string name;
-  Eigen::Vector2d position_m{0.0, 0.0};  ///< reference point in the world (m)
-  double yaw_deg = 0.0;                  ///< rotation about z (deg, as a person writes it)
-  Eigen::Vector3d size_m{1.0, 1.0, 0.5};            ///< box: full extents (m)
-  std::vector<Eigen::Vector2d> polygon_m;           ///< prism: outline in its own frame (m)
-  double height_m = 0.5;                            ///< prism: extrusion height (m)
-  std::string mesh_file;                            ///< mesh: OBJ file (absolute once resolved)
-  double mesh_scale = 1.0;                          ///< mesh: uniform scale of the OBJ
+  Eigen::Vector2d position_m{0.0, 0.0};    ///< reference point in the world (m)
+  double yaw_deg = 0.0;                    ///< rotation about z (deg, as a person writes it)
+  Eigen::Vector3d size_m{1.0, 1.0, 0.5};   ///< box: full extents (m)
+  std::vector<Eigen::Vector2d> polygon_m;  ///< prism: outline in its own frame (m)
+  double height_m = 0.5;                   ///< prism: extrusion height (m)
+  std::string mesh_file;                   ///< mesh: OBJ file (absolute once resolved)
+  double mesh_scale = 1.0;                 ///< mesh: uniform scale of the OBJ
 };
 
 /// What moves the robot: Bullet's multibody on wheel torques, or the paper's idealised
@@ -53,10 +54,10 @@ enum class EngineKind { bullet, kinematic };
 
 struct PhysicsConfig {
   EngineKind engine = EngineKind::bullet;
-  std::int64_t physics_hz = 240;     ///< fixed physics step rate (Hz)
+  std::int64_t physics_hz = 240;  ///< fixed physics step rate (Hz)
   std::int64_t solver_iterations = 10;
-  double gravity_mps2 = 9.81;        ///< magnitude, pointing -z (m/s^2)
-  double max_speed_mps = 5.0;        ///< a robot body faster than this is a blow-up (m/s)
+  double gravity_mps2 = 9.81;  ///< magnitude, pointing -z (m/s^2)
+  double max_speed_mps = 5.0;  ///< a robot body faster than this is a blow-up (m/s)
   /// Not a scenario key: true puts the ground and obstacles in Bullet's object list as
   /// Bullet's examples do, so every step visits each of them (see PhysicsWorld). The
   /// reference that a test and `protean bench --what scaling-world` compare against.

@@ -1,8 +1,9 @@
 #include "controllers/geometry/arc.hpp"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
+
+#include <catch2/catch.hpp>
 
 using namespace protean::controllers::geometry;
 using Catch::Matchers::WithinAbs;
@@ -18,5 +19,6 @@ TEST_CASE("an arc's points: straight, and a quarter circle left and right", "[co
   const Arc right{{0, 0}, 0.0, -2.0, std::numbers::pi / 4};
   CHECK_THAT(right.point_at(right.length_m).y(), WithinAbs(-0.5, 1e-12));
   // Every point of a circle is at its radius from the centre.
-  for (double s = 0.0; s < 3.0; s += 0.1) CHECK_THAT((left.point_at(s) - Eigen::Vector2d(0, 0.5)).norm(), WithinAbs(0.5, 1e-12));
+  for (double s = 0.0; s < 3.0; s += 0.1)
+    CHECK_THAT((left.point_at(s) - Eigen::Vector2d(0, 0.5)).norm(), WithinAbs(0.5, 1e-12));
 }

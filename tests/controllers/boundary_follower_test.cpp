@@ -1,7 +1,8 @@
 #include "controllers/avoiders/boundary_follower.hpp"
 
-#include <catch2/catch.hpp>
 #include <numbers>
+
+#include <catch2/catch.hpp>
 
 #include "tests/support/kinematic_world.hpp"
 

@@ -1,10 +1,11 @@
 #include "controllers/fto/fto_injector.hpp"
 
 #include <algorithm>
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 using namespace protean::controllers;
 using Catch::Matchers::WithinAbs;
@@ -36,8 +37,9 @@ TEST_CASE("an inactive FTO changes nothing", "[controllers][fto]") {
   CHECK_FALSE(injector.active_index());
 }
 
-TEST_CASE("an active FTO is a thin perpendicular segment of length 2 v t_a at the sensor's range", "[controllers][fto]") {
-  FtoConfig config;  // centred, tie rule source: the first cat-map FTO dodges right
+TEST_CASE("an active FTO is a thin perpendicular segment of length 2 v t_a at the sensor's range",
+          "[controllers][fto]") {
+  FtoConfig config;           // centred, tie rule source: the first cat-map FTO dodges right
   config.tie_tilt_deg = 0.0;  // perpendicular (the tilt has its own test)
   FtoInjector injector(config, 0.25, 0.24, 1);
   RangeScan scan = empty_scan();
@@ -52,8 +54,8 @@ TEST_CASE("an active FTO is a thin perpendicular segment of length 2 v t_a at th
   CHECK_THAT(0.5 * (fto.a_m.y() + fto.b_m.y()), WithinAbs(1.0 + config.side_offset_m, 1e-12));
   CHECK_THAT(scan.range_m[ahead(scan)], WithinAbs(0.5 - 0.5 * config.thickness_m, 1e-9));
   CHECK(scan.range_m[0] == 0.5);  // behind: untouched
-  CHECK(fto.in_way);               // it blocks the straight way to the goal
-  CHECK_FALSE(fto.avoided);        // only the run knows whether the avoider reacted
+  CHECK(fto.in_way);              // it blocks the straight way to the goal
+  CHECK_FALSE(fto.avoided);       // only the run knows whether the avoider reacted
   // Each ray reads min(real, fictive): a real obstacle nearer than the FTO stays.
   RangeScan compound = empty_scan();
   compound.range_m[ahead(compound)] = 0.2;
@@ -90,8 +92,8 @@ TEST_CASE("the tie tilt puts the chosen end farther ahead", "[controllers][fto]"
     CHECK(fto.side == (rule == FtoTieRule::left ? 1 : -1));
     const double half_length = 0.25 * 2.236;
     CHECK_THAT(chosen.x() - other.x(), WithinAbs(2 * half_length * std::sin(10.0 * std::numbers::pi / 180), 1e-9));
-    CHECK_THAT((fto.b_m - fto.a_m).norm(), WithinAbs(2 * half_length, 1e-9));          // still 2 v t_a long
-    CHECK_THAT(0.5 * (fto.a_m.x() + fto.b_m.x()), WithinAbs(1.5, 1e-12));             // centred at the range
+    CHECK_THAT((fto.b_m - fto.a_m).norm(), WithinAbs(2 * half_length, 1e-9));  // still 2 v t_a long
+    CHECK_THAT(0.5 * (fto.a_m.x() + fto.b_m.x()), WithinAbs(1.5, 1e-12));      // centred at the range
   }
 }
 

@@ -1,14 +1,15 @@
 #include "controllers/fto/fto_schedule.hpp"
 
-#include <catch2/catch.hpp>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 using namespace protean::controllers;
 using Catch::Matchers::WithinAbs;
 
 TEST_CASE("FTOs follow the paper's schedule: eq. 2, one at a time", "[controllers][fto]") {
-  FtoSchedule schedule(std::make_unique<CatMapSource>(Eigen::Vector2d(0.18, 0.35), Eigen::Vector2d(0, 7),
-                                                      Eigen::Vector2d(0.3, 5)));
+  FtoSchedule schedule(
+      std::make_unique<CatMapSource>(Eigen::Vector2d(0.18, 0.35), Eigen::Vector2d(0, 7), Eigen::Vector2d(0.3, 5)));
   std::vector<ScheduledFto> appeared;
   int active_ticks = 0;
   for (int k = 0; k <= 20 * 3600; ++k) {  // an hour at 20 Hz

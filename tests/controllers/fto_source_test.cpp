@@ -53,8 +53,8 @@ TEST_CASE("seeds on short periodic orbits are found; the paper's seed is not on 
 
 TEST_CASE("every source stays in its ranges and is reproducible", "[controllers][fto]") {
   FtoConfig config;
-  for (const auto kind : {FtoSourceKind::cat_map, FtoSourceKind::cat_map_lattice, FtoSourceKind::mt19937,
-                          FtoSourceKind::keyed}) {
+  for (const auto kind :
+       {FtoSourceKind::cat_map, FtoSourceKind::cat_map_lattice, FtoSourceKind::mt19937, FtoSourceKind::keyed}) {
     config.source = kind;
     auto a = make_fto_source(config, 7);
     auto b = make_fto_source(config, 7);

@@ -1,8 +1,9 @@
 #include "controllers/fto/keyed_source.hpp"
 
-#include <catch2/catch.hpp>
 #include <cstdio>
 #include <string>
+
+#include <catch2/catch.hpp>
 
 using namespace protean::controllers;
 
@@ -18,7 +19,8 @@ std::string hex_of(const std::array<unsigned char, 24>& bytes) {
 }
 }  // namespace
 
-TEST_CASE("the keyed source's stream matches an independent implementation of its definition", "[controllers][fto][keyed]") {
+TEST_CASE("the keyed source's stream matches an independent implementation of its definition",
+          "[controllers][fto][keyed]") {
   // Known answers computed outside libsodium, from keyed_source.hpp's definition, with
   // Python's hashlib.blake2b and the cryptography package's ChaCha20:
   //   s = blake2b(b"protean.fto" + struct.pack("<QQ", seed, k), digest_size=32, key=key)

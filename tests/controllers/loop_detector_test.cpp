@@ -1,8 +1,9 @@
 #include "controllers/avoiders/loop_detector.hpp"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
+
+#include <catch2/catch.hpp>
 
 #include "controllers/core/types.hpp"
 
@@ -49,7 +50,8 @@ TEST_CASE("no loop: a straight path, a path that comes back the other way, a sma
   back.start({0, 0}, 0, 0);
   bool closed = false;
   for (int i = 1; i <= 300; ++i) closed = closed || back.update({0.01 * i, 0}, 0, i).has_value();
-  for (int i = 300; i >= 0; --i) closed = closed || back.update({0.01 * i, 0.15}, std::numbers::pi, 600 - i).has_value();
+  for (int i = 300; i >= 0; --i)
+    closed = closed || back.update({0.01 * i, 0.15}, std::numbers::pi, 600 - i).has_value();
   CHECK_FALSE(closed);
 
   // Turning on the spot or circling within 0.3 m never left the start's neighbourhood.

@@ -1,8 +1,9 @@
 #include "controllers/mission/patrol_mission.hpp"
 
 #include <algorithm>
-#include <catch2/catch.hpp>
 #include <cmath>
+
+#include <catch2/catch.hpp>
 
 using namespace protean::controllers;
 
@@ -38,7 +39,8 @@ TEST_CASE("progress toward the waypoint is tracked for stuck detection", "[contr
   CHECK(mission.time_without_progress_s(20.0) == 15.0);
 }
 
-TEST_CASE("a way round away from the goal covers new ground and is not stalled; circling is", "[controllers][mission]") {
+TEST_CASE("a way round away from the goal covers new ground and is not stalled; circling is",
+          "[controllers][mission]") {
   MissionConfig config;
   config.waypoints_m = {{0, 0}, {0, -1}};
   PatrolMission mission(config, {0, 0});  // goal: (0, -1)

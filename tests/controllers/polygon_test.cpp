@@ -1,7 +1,8 @@
 #include "controllers/geometry/polygon.hpp"
 
-#include <catch2/catch.hpp>
 #include <cmath>
+
+#include <catch2/catch.hpp>
 
 using namespace protean::controllers::geometry;
 

@@ -6,8 +6,8 @@
 #include "tests/support/kinematic_world.hpp"
 
 using namespace protean;
-using controllers::Pose2;
 using Catch::Matchers::WithinAbs;
+using controllers::Pose2;
 using test::box;
 
 TEST_CASE("seen through: a place where a boundary was is seen through once it is gone", "[controllers][scan]") {
@@ -15,7 +15,7 @@ TEST_CASE("seen through: a place where a boundary was is seen through once it is
   const std::vector<test::Polygon> wall{box(0.3, 0, 0.05, 2)};
   const Eigen::Vector2d on_wall(0.275, 0.05);
   CHECK_FALSE(controllers::seen_through(test::scan_points(pose, wall), on_wall));  // still there
-  CHECK(controllers::seen_through(test::scan_points(pose, {}), on_wall));           // vanished
+  CHECK(controllers::seen_through(test::scan_points(pose, {}), on_wall));          // vanished
   // Out of range, or behind another obstacle: cannot tell, so not seen through.
   CHECK_FALSE(controllers::seen_through(test::scan_points(pose, {}), {0.48, 0.0}));
   CHECK_FALSE(controllers::seen_through(test::scan_points(pose, {box(0.15, 0, 0.05, 0.4)}), on_wall));
@@ -30,7 +30,8 @@ TEST_CASE("d_reach counts a way only through a gap the robot's corridor fits", "
   const Eigen::Vector2d goal(5, 0);
   const double half_width = 0.24;
   // Through a 1 m gap the free space reaches the range: d_reach = 5 - 0.5.
-  CHECK_THAT(controllers::reach_distance(test::scan_points(pose, wall_with_gap(1.0)), goal, half_width), WithinAbs(4.5, 1e-6));
+  CHECK_THAT(controllers::reach_distance(test::scan_points(pose, wall_with_gap(1.0)), goal, half_width),
+             WithinAbs(4.5, 1e-6));
   // A 0.3 m gap: rays pass, the robot does not; the way stops short of the wall (x = 0.275).
   const double narrow = controllers::reach_distance(test::scan_points(pose, wall_with_gap(0.3)), goal, half_width);
   CHECK(narrow > 5.0 - 0.275);
@@ -58,6 +59,6 @@ TEST_CASE("the closest point of one obstacle to the goal, not of everything sens
   REQUIRE(points.hit[left]);
   const Eigen::Vector2d goal(0.3, -3);
   const double wall = controllers::obstacle_closest_distance(points, left, 0.15, goal);
-  CHECK(wall > 3.2);  // the wall is at y = 0.33
+  CHECK(wall > 3.2);                                             // the wall is at y = 0.33
   CHECK(controllers::closest_hit_distance(points, goal) < 2.8);  // the post is at y = -0.3
 }

@@ -1,8 +1,9 @@
 #include "controllers/avoiders/speed_guard.hpp"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
+
+#include <catch2/catch.hpp>
 
 #include "tests/support/kinematic_world.hpp"
 
@@ -57,7 +58,8 @@ TEST_CASE("the reflex keeps the way it creeps while that way stays usable", "[co
   CHECK(g.creep_sign() == 0);
 }
 
-TEST_CASE("creeping, a turn that would swing a corner into a hit is made gently or dropped, not reversed", "[controllers][guard]") {
+TEST_CASE("creeping, a turn that would swing a corner into a hit is made gently or dropped, not reversed",
+          "[controllers][guard]") {
   // A wall 0.2 m to the right that ends beside the robot: a left turn about the axle
   // swings the rear right corner within the margin of it; a right turn would be free
   // (the front is past the wall's end) but is against what the avoider asks.
@@ -94,7 +96,8 @@ TEST_CASE("hemmed in ahead and behind, the reflex turns as asked while the footp
   // Walls 0.24 m ahead and 0.24 m behind the pose point, with the sides open: no room to
   // creep either way, room to turn.
   const Pose2 pose{0, 0, 0};
-  const auto points = test::scan_points(pose, {box(0.29, 0, 0.1, 1.0), box(-0.29, 0, 0.1, 1.0), box(0, 0.22, 0.1, 0.02)});
+  const auto points =
+      test::scan_points(pose, {box(0.29, 0, 0.1, 1.0), box(-0.29, 0, 0.1, 1.0), box(0, 0.22, 0.1, 0.02)});
   auto g = guard();
   const DriveCommand c = g.straight({0.0, 1.5}, pose, points);
   CHECK(c.v_mps == 0.0);
@@ -139,8 +142,9 @@ TEST_CASE("parallel to a wall and too near it to turn, the creep drives off it o
   }
 }
 
-TEST_CASE("a turn on the spot beside a wall, outside the reflex, does not swing a rear corner into it, and is still made",
-          "[controllers][guard]") {
+TEST_CASE(
+    "a turn on the spot beside a wall, outside the reflex, does not swing a rear corner into it, and is still made",
+    "[controllers][guard]") {
   // The wall's face 0.24 m to the right, parallel to the heading: beyond the reflex's
   // 0.23 m, 8.5 cm from the body's side. Turning left on the spot about the axle (6 cm
   // ahead of the centre) swings the rear right corner, 0.261 m from the axle, down to

@@ -1,9 +1,9 @@
 // The strategies other than the paper's FTOs: additional waypoints worked by hand from the
 // formulas, the turnback rule's visit bound, speed modulation and heading jitter.
-#include <catch2/catch.hpp>
-
 #include <cmath>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "controllers/mission/patrol_mission.hpp"
 #include "controllers/strategy/additional_waypoints.hpp"

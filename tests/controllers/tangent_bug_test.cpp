@@ -22,7 +22,9 @@ controllers::TangentBug tangent_bug() { return controllers::TangentBug({}, steer
 
 // The workspace [0, 12]^2 walled, and an avoider that knows it or not.
 const controllers::Workspace kRoom{{0, 0}, {12, 12}};
-std::vector<Polygon> room_walls() { return {box(6, -0.1, 12.4, 0.2), box(6, 12.1, 12.4, 0.2), box(-0.1, 6, 0.2, 12), box(12.1, 6, 0.2, 12)}; }
+std::vector<Polygon> room_walls() {
+  return {box(6, -0.1, 12.4, 0.2), box(6, 12.1, 12.4, 0.2), box(-0.1, 6, 0.2, 12), box(12.1, 6, 0.2, 12)};
+}
 controllers::TangentBug tangent_bug_in(const std::optional<controllers::Workspace>& workspace) {
   return controllers::TangentBug({}, steering(), {}, workspace);
 }
@@ -43,7 +45,8 @@ TEST_CASE("TangentBug gets out of a U facing it and reaches the goal behind it",
   CHECK(outcome.t_s < 90.0);
 }
 
-TEST_CASE("Bug0 is trapped by the same U: it is the local avoider that TangentBug improves on", "[controllers][avoider]") {
+TEST_CASE("Bug0 is trapped by the same U: it is the local avoider that TangentBug improves on",
+          "[controllers][avoider]") {
   controllers::BugAvoider bug0(controllers::BugAvoider::Variant::bug0, {}, steering());
   const auto outcome = test::drive_kinematic(bug0, {1, 6, 0}, {8.3, 6}, 200.0, kU);
   CHECK_FALSE(outcome.reached);
@@ -71,23 +74,25 @@ TEST_CASE("a goal inside a closed ring is found unreachable after one loop", "[c
 TEST_CASE("a gap narrower than the robot's clearance does not open a ring", "[controllers][avoider]") {
   // The east wall has a 0.35 m gap: rays see through it, the robot cannot pass.
   auto avoider = tangent_bug();
-  const std::vector<Polygon> ring{box(5, 6, 0.2, 2.2), box(7, 5.3625, 0.2, 0.925), box(7, 6.6375, 0.2, 0.925), box(6, 5, 2.2, 0.2),
-                                  box(6, 7, 2.2, 0.2)};
+  const std::vector<Polygon> ring{box(5, 6, 0.2, 2.2), box(7, 5.3625, 0.2, 0.925), box(7, 6.6375, 0.2, 0.925),
+                                  box(6, 5, 2.2, 0.2), box(6, 7, 2.2, 0.2)};
   const auto outcome = test::drive_kinematic(avoider, {1, 6, 0}, {6, 6}, 300.0, ring);
   CHECK_FALSE(outcome.reached);
   CHECK(outcome.unreachable);
 }
 
-TEST_CASE("an obstacle that vanishes while followed ends the following; the goal is reached", "[controllers][avoider]") {
+TEST_CASE("an obstacle that vanishes while followed ends the following; the goal is reached",
+          "[controllers][avoider]") {
   // A long wall across the way that exists for 20 s only (a long-lived FTO).
   auto avoider = tangent_bug();
   const std::vector<Polygon> wall{box(4, 6, 0.05, 7.0)};
   const std::vector<Polygon> none;
   bool followed_while_there = false;
-  const auto outcome = test::drive_kinematic(avoider, {1, 6, 0}, {7, 6}, 200.0, [&](double t) -> const std::vector<Polygon>& {
-    followed_while_there = followed_while_there || (t < 20.0 && avoider.mode() == "follow");
-    return t < 20.0 ? wall : none;
-  });
+  const auto outcome =
+      test::drive_kinematic(avoider, {1, 6, 0}, {7, 6}, 200.0, [&](double t) -> const std::vector<Polygon>& {
+        followed_while_there = followed_while_there || (t < 20.0 && avoider.mode() == "follow");
+        return t < 20.0 ? wall : none;
+      });
   CHECK(followed_while_there);
   CHECK(outcome.reached);
   // Straight on once it vanished: the goal is 6 m from the start, the detour short.
@@ -144,7 +149,8 @@ TEST_CASE("a goal shut off by an obstacle and the border is found unreachable", 
   // one side, then on the other, and back at the first with no nearer point found.
   const std::vector<Polygon> world = [] {
     auto w = room_walls();
-    for (const auto& b : {box(10.2, 6, 0.2, 1.8), box(11.8, 6, 0.2, 1.8), box(11, 5.2, 1.8, 0.2), box(11, 6.8, 1.8, 0.2)}) {
+    for (const auto& b :
+         {box(10.2, 6, 0.2, 1.8), box(11.8, 6, 0.2, 1.8), box(11, 5.2, 1.8, 0.2), box(11, 6.8, 1.8, 0.2)}) {
       w.push_back(b);
     }
     return w;
@@ -167,11 +173,10 @@ TEST_CASE("put by a dodge between a wall's end and a block, TangentBug goes roun
   // the block's top, the long way round the block (about 128 s from each of these starts
   // without the rule). It follows round the wall's end. Nine starts a few centimetres and
   // degrees apart, as the rays sample the corner differently from each.
-  const std::vector<Polygon> world{box(3.905, 7.994, 2.602, 11.706), box(0.905, 12.294, 0.2, 3.615),
-                                   box(2.319, 12.294, 0.2, 3.615),   box(2.918, 12.832, 1.054, 0.2),
-                                   box(2.918, 11.43, 1.054, 0.2),    box(4, -0.1, 8.4, 0.2),
-                                   box(4, 16.1, 8.4, 0.2),           box(-0.1, 8, 0.2, 16),
-                                   box(8.1, 8, 0.2, 16)};
+  const std::vector<Polygon> world{
+      box(3.905, 7.994, 2.602, 11.706), box(0.905, 12.294, 0.2, 3.615), box(2.319, 12.294, 0.2, 3.615),
+      box(2.918, 12.832, 1.054, 0.2),   box(2.918, 11.43, 1.054, 0.2),  box(4, -0.1, 8.4, 0.2),
+      box(4, 16.1, 8.4, 0.2),           box(-0.1, 8, 0.2, 16),          box(8.1, 8, 0.2, 16)};
   for (const double x : {2.70, 2.74, 2.78}) {
     for (const double yaw : {-2.7, -2.8, -2.9}) {
       INFO("start (" << x << ", 14.22), yaw " << yaw << " rad");
@@ -198,17 +203,17 @@ TEST_CASE("rocking to and fro in a pocket it cannot turn in, the robot plans its
   // the 60 s; in the run, 120 s and `stuck`). Confined within 0.15 m for 30 s it plans a
   // way out, with the margin it has where it stands (with the full 3 cm there is none),
   // and reaches the goal behind it. Driven about the axle as the robot turns.
-  const std::vector<Polygon> world{box(7.55, 5.865, 9.739, 7.352), box(8.001, 8.648, 2.0, 0.2),
-                                   box(7.102, 9.155, 0.2, 1.014),  box(8.901, 9.155, 0.2, 1.014),
-                                   box(9.184, 10.655, 0.2, 2.309), box(9.697, 9.601, 1.026, 0.2),
-                                   box(9.697, 11.71, 1.026, 0.2),  box(7, -0.1, 14.4, 0.2),
-                                   box(7, 12.1, 14.4, 0.2),        box(-0.1, 6, 0.2, 12),
-                                   box(14.1, 6, 0.2, 12)};
+  const std::vector<Polygon> world{
+      box(7.55, 5.865, 9.739, 7.352), box(8.001, 8.648, 2.0, 0.2),    box(7.102, 9.155, 0.2, 1.014),
+      box(8.901, 9.155, 0.2, 1.014),  box(9.184, 10.655, 0.2, 2.309), box(9.697, 9.601, 1.026, 0.2),
+      box(9.697, 11.71, 1.026, 0.2),  box(7, -0.1, 14.4, 0.2),        box(7, 12.1, 14.4, 0.2),
+      box(-0.1, 6, 0.2, 12),          box(14.1, 6, 0.2, 12)};
   for (const double x : {8.75, 8.78}) {
     for (const double yaw : {0.6, 0.7}) {
       INFO("start (" << x << ", 9.85), yaw " << yaw << " rad");
       auto avoider = tangent_bug_in(controllers::Workspace{{0, 0}, {14, 12}});
-      const auto outcome = test::drive_kinematic(avoider, {x, 9.85, yaw}, {7.5, 10.5}, 60.0, world, controllers::BodyFootprint{}.turn_centre_x_m);
+      const auto outcome = test::drive_kinematic(avoider, {x, 9.85, yaw}, {7.5, 10.5}, 60.0, world,
+                                                 controllers::BodyFootprint{}.turn_centre_x_m);
       CHECK(outcome.reached);
       CHECK(outcome.min_distance_m > 0.17);
     }

@@ -1,8 +1,9 @@
 #include "controllers/mission/workspace.hpp"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
+
+#include <catch2/catch.hpp>
 
 #include "controllers/mission/workspace_fence.hpp"
 
@@ -36,7 +37,8 @@ TEST_CASE("reach_inside_m: how far a point may move and keep a margin inside", "
   // From (11, 5) along +x with a 0.5 m margin: to x = 11.5.
   CHECK_THAT(reach_inside_m(kW, {11.0, 5.0}, {1.0, 0.0}, 0.5), WithinAbs(0.5, 1e-12));
   // Diagonally from (11, 9) along (1, 1)/sqrt 2: the north side's margin comes first (at y = 9.5).
-  CHECK_THAT(reach_inside_m(kW, {11.0, 9.0}, {std::sqrt(0.5), std::sqrt(0.5)}, 0.5), WithinAbs(0.5 * std::sqrt(2.0), 1e-12));
+  CHECK_THAT(reach_inside_m(kW, {11.0, 9.0}, {std::sqrt(0.5), std::sqrt(0.5)}, 0.5),
+             WithinAbs(0.5 * std::sqrt(2.0), 1e-12));
   // Along a side for ever.
   CHECK(std::isinf(reach_inside_m(kW, {6.0, 5.0}, {0.0, 0.0}, 0.5)));
   // A start already within the margin cannot move at all.
@@ -45,7 +47,8 @@ TEST_CASE("reach_inside_m: how far a point may move and keep a margin inside", "
 
 TEST_CASE("the border along a ray from inside", "[controllers][workspace]") {
   CHECK_THAT(distance_to_border_m(kW, {11.0, 5.0}, {1.0, 0.0}), WithinAbs(1.0, 1e-12));
-  CHECK_THAT(distance_to_border_m(kW, {11.0, 9.5}, {std::sqrt(0.5), std::sqrt(0.5)}), WithinAbs(0.5 * std::sqrt(2.0), 1e-12));
+  CHECK_THAT(distance_to_border_m(kW, {11.0, 9.5}, {std::sqrt(0.5), std::sqrt(0.5)}),
+             WithinAbs(0.5 * std::sqrt(2.0), 1e-12));
   CHECK(distance_to_border_m(kW, {12.5, 5.0}, {-1.0, 0.0}) == 0.0);
 }
 

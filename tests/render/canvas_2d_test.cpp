@@ -1,8 +1,9 @@
 #include "render/canvas_2d.hpp"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
+
+#include <catch2/catch.hpp>
 
 using namespace protean::render;
 

@@ -1,8 +1,8 @@
 #include "render/scene_renderer.hpp"
 
-#include <catch2/catch.hpp>
-
 #include <set>
+
+#include <catch2/catch.hpp>
 
 #include "tests/support/tiny_world.hpp"
 
@@ -41,8 +41,8 @@ TEST_CASE("a 3D frame shows the robot where the camera model puts it", "[render]
 }
 
 TEST_CASE("a 3D frame is antialiased and carries the time, lap and FTO state over a grid", "[render][3d]") {
-  const sim::Scenario scenario = test::scenario_from(
-      "robot: {start: {position_m: [6, 6], yaw_deg: 30}}\nfto: {enabled: false}\n");
+  const sim::Scenario scenario =
+      test::scenario_from("robot: {start: {position_m: [6, 6], yaw_deg: 30}}\nfto: {enabled: false}\n");
   sim::Simulation simulation(scenario);
   for (int i = 0; i < 60; ++i) simulation.engine().step();
   SceneRenderer renderer(scenario, 640, 480, CameraMode::chase);

@@ -1,9 +1,10 @@
 #include "render/trajectory_plot.hpp"
 
-#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <fstream>
 #include <string>
+
+#include <catch2/catch.hpp>
 
 #include "render/offscreen_context.hpp"
 

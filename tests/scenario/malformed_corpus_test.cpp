@@ -1,10 +1,11 @@
 // Every file in tests/data/bad/ is a malformed scenario whose first line lists, after
 // "# expect:", fragments separated by " | " that the error message must contain.
-#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "sim/scenario/scenario_loader.hpp"
 
@@ -30,8 +31,7 @@ std::vector<std::string> expected_fragments(const std::filesystem::path& file) {
 
 }  // namespace
 
-TEST_CASE("every malformed scenario is refused with file, line, key path and expectation",
-          "[scenario][corpus]") {
+TEST_CASE("every malformed scenario is refused with file, line, key path and expectation", "[scenario][corpus]") {
   const std::filesystem::path dir = std::filesystem::path(PROTEAN_TEST_DATA_DIR) / "bad";
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) files.push_back(entry.path());

@@ -1,9 +1,10 @@
 #include "sim/text/number_format.hpp"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
 #include <random>
+
+#include <catch2/catch.hpp>
 
 using namespace protean::sim;
 

@@ -1,11 +1,12 @@
 #include "sim/scenario/scenario_loader.hpp"
 
-#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 using namespace protean::sim;
 using namespace protean::sim::scenario;
@@ -83,25 +84,25 @@ TEST_CASE("a resolved scenario reads back to the same resolved scenario", "[scen
     CHECK(second.mission.waypoints_m == first.mission.waypoints_m);
   }
   // Values that do not print exactly in few digits survive too.
-  const Scenario odd = load_text("", {"controller.cruise_speed_mps=0.1234567890123456789",
-                                      "fto.seed_xy=[0.3333333333333333, 0.1]"});
+  const Scenario odd =
+      load_text("", {"controller.cruise_speed_mps=0.1234567890123456789", "fto.seed_xy=[0.3333333333333333, 0.1]"});
   const Scenario back = load_text(scenario_to_yaml(odd));
   CHECK(back.controller.cruise_speed_mps == odd.controller.cruise_speed_mps);
   CHECK(back.fto.seed_xy == odd.fto.seed_xy);
 }
 
 TEST_CASE("command-line overrides set values, list items and absent sections", "[scenario]") {
-  const Scenario s = load_text("obstacles:\n  - type: box\n    size_m: [1, 1, 1]\n",
-                               {"sensor.ray_count=36", "obstacles.0.size_m=[2, 3, 4]",
-                                "ground.patches=[{min_m: [0, 0], max_m: [2, 2], friction: 0.05}]",
-                                "robot.motor.torque_limit_nm=0.3"});
+  const Scenario s =
+      load_text("obstacles:\n  - type: box\n    size_m: [1, 1, 1]\n",
+                {"sensor.ray_count=36", "obstacles.0.size_m=[2, 3, 4]",
+                 "ground.patches=[{min_m: [0, 0], max_m: [2, 2], friction: 0.05}]", "robot.motor.torque_limit_nm=0.3"});
   CHECK(s.sensor.ray_count == 36);
   CHECK(s.obstacles.at(0).size_m == Eigen::Vector3d(2, 3, 4));
   REQUIRE(s.ground.patches.size() == 1);
   CHECK(s.ground.patches[0].friction == 0.05);
   CHECK(s.robot.motor.torque_limit_nm == 0.3);
-  CHECK(load_text("", {"obstacles=[{type: box, size_m: [1,1,1]}]", "obstacles[0].size_m=[2,2,2]"})
-            .obstacles.size() == 1);
+  CHECK(load_text("", {"obstacles=[{type: box, size_m: [1,1,1]}]", "obstacles[0].size_m=[2,2,2]"}).obstacles.size() ==
+        1);
 }
 
 TEST_CASE("errors from --set name the option, not the file", "[scenario]") {

@@ -1,10 +1,12 @@
 #include "sim/scenario/sweep_spec.hpp"
 
-#include <catch2/catch.hpp>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <unistd.h>
+
+#include <catch2/catch.hpp>
 
 #include "sim/scenario/scenario_loader.hpp"
 
@@ -81,9 +83,10 @@ TEST_CASE("bad sweep files name the file, line and key", "[unit][sweep]") {
     }
     return std::string("no error");
   };
-  CHECK_THAT(message("parameters: {ground.friction: []}\n"), Catch::Contains("parameters.ground.friction") &&
-                                                                  Catch::Contains("a list of one or more values"));
-  CHECK_THAT(message("paramters: {ground.friction: [1]}\n"), Catch::Contains(":3:1") && Catch::Contains("did you mean 'parameters'"));
+  CHECK_THAT(message("parameters: {ground.friction: []}\n"),
+             Catch::Contains("parameters.ground.friction") && Catch::Contains("a list of one or more values"));
+  CHECK_THAT(message("paramters: {ground.friction: [1]}\n"),
+             Catch::Contains(":3:1") && Catch::Contains("did you mean 'parameters'"));
   CHECK_THAT(message("seeds: 0\nparameters: {ground.friction: [1]}\n"), Catch::Contains("seeds"));
   // A value the scenario refuses points at its place in the sweep file.
   CHECK_THAT(message("parameters:\n  ground.friction: [0.8, -1]\n"),

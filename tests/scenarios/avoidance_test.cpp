@@ -1,8 +1,9 @@
 // TangentBug and friends on the real physics: the goal is reached, real obstacles are
 // never touched, and FTOs make the robot behave as the paper's figures 1-3 describe.
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
+
+#include <catch2/catch.hpp>
 
 #include "tests/support/run_simulation.hpp"
 
@@ -12,11 +13,15 @@ using test::inside_box;
 namespace {
 
 sim::Scenario to_goal(const std::string& obstacles, const std::string& avoider = "tangent_bug") {
-  return test::scenario_from("robot: {start: {position_m: [1, 6], yaw_deg: 0}}\n"
-                             "fto: {enabled: false}\n"
-                             "controller: {avoider: " + avoider + "}\n"
-                             "mission: {waypoints_m: [[6, 6]], loop: false, laps: 1, stuck_timeout_s: 60}\n"
-                             "obstacles: " + obstacles + "\n");
+  return test::scenario_from(
+      "robot: {start: {position_m: [1, 6], yaw_deg: 0}}\n"
+      "fto: {enabled: false}\n"
+      "controller: {avoider: " +
+      avoider +
+      "}\n"
+      "mission: {waypoints_m: [[6, 6]], loop: false, laps: 1, stuck_timeout_s: 60}\n"
+      "obstacles: " +
+      obstacles + "\n");
 }
 
 /// paper_obstacles with the robot put by hand at `start` (x, y, yaw_deg), FTOs off, one
@@ -41,7 +46,8 @@ TEST_CASE("TangentBug reaches the goal around a box", "[scenario][avoider]") {
   const auto run = test::run_simulation(to_goal("[{type: box, position_m: [3.5, 6.05], size_m: [0.8, 1.2, 0.5]}]"));
   require_clean_arrival(run);
   bool went_round = false;
-  for (const auto& r : run.rows) went_round = went_round || (r.x_m > 3.1 && r.x_m < 3.9 && std::abs(r.y_m - 6.05) > 0.6);
+  for (const auto& r : run.rows)
+    went_round = went_round || (r.x_m > 3.1 && r.x_m < 3.9 && std::abs(r.y_m - 6.05) > 0.6);
   CHECK(went_round);
 }
 
@@ -58,13 +64,15 @@ TEST_CASE("TangentBug finds the gap in a wall", "[scenario][avoider]") {
   // little above the robot's line so that the wall's upper end is the nearer way round.
   // (With the goal level with the robot the two ends the sensor sees tie exactly, and
   // the side was decided by the robot's sub-millimetre drift.)
-  sim::Scenario scenario = to_goal("[{type: box, position_m: [3.5, 4.9], size_m: [0.2, 3.8, 0.5]},"
-                                   " {type: box, position_m: [3.5, 8.5], size_m: [0.2, 1.0, 0.5]}]");
+  sim::Scenario scenario = to_goal(
+      "[{type: box, position_m: [3.5, 4.9], size_m: [0.2, 3.8, 0.5]},"
+      " {type: box, position_m: [3.5, 8.5], size_m: [0.2, 1.0, 0.5]}]");
   scenario.mission.waypoints_m = {Eigen::Vector2d(6.0, 6.3)};
   const auto run = test::run_simulation(scenario);
   require_clean_arrival(run);
   bool through_gap = false;
-  for (const auto& r : run.rows) through_gap = through_gap || (std::abs(r.x_m - 3.5) < 0.1 && r.y_m > 6.8 && r.y_m < 8.0);
+  for (const auto& r : run.rows)
+    through_gap = through_gap || (std::abs(r.x_m - 3.5) < 0.1 && r.y_m > 6.8 && r.y_m < 8.0);
   CHECK(through_gap);
 }
 
@@ -121,8 +129,8 @@ TEST_CASE("figure 2: with the goal covered the robot circles until the FTO vanis
     if (!std::isnan(previous)) swept += std::abs(controllers::wrap_angle(angle - previous));
     previous = angle;
   }
-  CHECK(swept > std::numbers::pi);           // went a good way round the square
-  CHECK(run.result.sim_time_s > 60.0);      // and reached the goal only after it vanished
+  CHECK(swept > std::numbers::pi);      // went a good way round the square
+  CHECK(run.result.sim_time_s > 60.0);  // and reached the goal only after it vanished
 }
 
 TEST_CASE("figure 3: an FTO overlapping a real obstacle is passed as one compound obstacle", "[scenario][figures]") {
@@ -147,20 +155,23 @@ TEST_CASE("a 3-lap patrol with FTOs: laps done, every FTO logged, no collision, 
   REQUIRE(with.laps.size() == 3);
   for (const auto& lap : with.laps) CHECK_FALSE(lap[4].empty());  // a crossing at x = 4 per lap
 
-  const auto without = test::run_simulation(test::world_file("paper_empty.yaml", {"mission.laps=3", "fto.enabled=false"}));
+  const auto without =
+      test::run_simulation(test::world_file("paper_empty.yaml", {"mission.laps=3", "fto.enabled=false"}));
   require_clean_arrival(without);
   CHECK(without.ftos.empty());
   // Without FTOs the robot keeps to the contour; with them it leaves it.
   auto max_offset = [](const test::FinishedRun& run) {
     double worst = 0.0;
     for (const auto& r : run.rows) {
-      const double off = std::min({std::abs(r.x_m - 1), std::abs(r.x_m - 11), std::abs(r.y_m - 1), std::abs(r.y_m - 11)});
+      const double off =
+          std::min({std::abs(r.x_m - 1), std::abs(r.x_m - 11), std::abs(r.y_m - 1), std::abs(r.y_m - 11)});
       worst = std::max(worst, off);
     }
     return worst;
   };
   // Without FTOs the only offsets are the corners, cut by turning while driving.
-  WARN("largest offset from the contour: " << max_offset(with) << " m with FTOs, " << max_offset(without) << " m without");
+  WARN("largest offset from the contour: " << max_offset(with) << " m with FTOs, " << max_offset(without)
+                                           << " m without");
   CHECK(max_offset(without) < 0.15);
   CHECK(max_offset(with) > 0.3);
   CHECK(max_offset(with) > 2.0 * max_offset(without));

@@ -1,8 +1,9 @@
 // Every shipped robot, in its own world (the paper's case study 5.1 with the robot
 // swapped in), patrols a lap with FTOs: completed, no collision, every FTO in its way avoided. The
 // robots' wheel loops run on the gains designed for them.
-#include <catch2/catch.hpp>
 #include <string>
+
+#include <catch2/catch.hpp>
 
 #include "tests/support/run_simulation.hpp"
 

@@ -1,9 +1,9 @@
 // Every strategy keeps the mission (every waypoint, every lap, inside the workspace, no
 // collision) on the paper's worlds and on trap worlds with obstacles on the contour, and
 // gives the same output for the same seed.
-#include <catch2/catch.hpp>
-
 #include <set>
+
+#include <catch2/catch.hpp>
 
 #include "tests/support/run_simulation.hpp"
 
@@ -11,11 +11,11 @@ using namespace protean;
 
 namespace {
 
-const std::vector<std::string> kStrategies{"fto", "additional_waypoints", "random_turnback", "speed_modulation",
-                                           "heading_jitter", "none"};
+const std::vector<std::string> kStrategies{
+    "fto", "additional_waypoints", "random_turnback", "speed_modulation", "heading_jitter", "none"};
 
-sim::Scenario strategy_world(const std::string& world, const std::string& strategy, const std::string& engine,
-                             int laps, double intensity = 1.0) {
+sim::Scenario strategy_world(const std::string& world, const std::string& strategy, const std::string& engine, int laps,
+                             double intensity = 1.0) {
   return test::world_file(world, {"strategy.name=" + strategy, "strategy.intensity=" + std::to_string(intensity),
                                   "physics.engine=" + engine, "mission.laps=" + std::to_string(laps),
                                   "metrics.compare_with_fto_free=false"});
@@ -34,7 +34,8 @@ void check_mission_kept(const test::FinishedRun& run, std::size_t waypoints, int
 
 }  // namespace
 
-TEST_CASE("every strategy keeps the mission on the paper's worlds and trap worlds (kinematic)", "[scenario][strategies]") {
+TEST_CASE("every strategy keeps the mission on the paper's worlds and trap worlds (kinematic)",
+          "[scenario][strategies]") {
   for (const std::string world : {"paper_empty.yaml", "paper_obstacles.yaml", "traps/u_on_contour.yaml",
                                   "traps/pillar_field.yaml", "traps/bounded_pillars.yaml"}) {
     for (const auto& strategy : kStrategies) {
@@ -63,7 +64,8 @@ TEST_CASE("every strategy gives the same output for the same seed, and another f
     REQUIRE(a.rows.size() == b.rows.size());
     bool same = true;
     for (std::size_t i = 0; i < a.rows.size(); ++i) {
-      same = same && a.rows[i].x_m == b.rows[i].x_m && a.rows[i].y_m == b.rows[i].y_m && a.rows[i].yaw_rad == b.rows[i].yaw_rad;
+      same = same && a.rows[i].x_m == b.rows[i].x_m && a.rows[i].y_m == b.rows[i].y_m &&
+             a.rows[i].yaw_rad == b.rows[i].yaw_rad;
     }
     CHECK(same);
     CHECK(a.summary["metrics"] == b.summary["metrics"]);

@@ -3,15 +3,16 @@
 // FTO-free lap and its crossing at P against the geometry of the contour and the robot's
 // limits. The kinematic engine makes a 40-lap run cost about a second.
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include <catch2/catch.hpp>
+
 #include "sim/metrics/paper_table1.hpp"
-#include "sim/text/number_format.hpp"
 #include "sim/scenario/sweep_spec.hpp"
+#include "sim/text/number_format.hpp"
 #include "tests/support/run_simulation.hpp"
 
 using namespace protean;
@@ -102,7 +103,8 @@ TEST_CASE("the FTO-free lap: the contour at cruise speed plus the start and the 
   const auto sets = with(kQuiet, {"fto.enabled=false"});
   for (const std::string engine : {"kinematic", "bullet"}) {
     DYNAMIC_SECTION(engine) {
-      const auto run = test::run_simulation(test::world_file("paper_empty.yaml", with(sets, {"physics.engine=" + engine})));
+      const auto run =
+          test::run_simulation(test::world_file("paper_empty.yaml", with(sets, {"physics.engine=" + engine})));
       REQUIRE(run.result.status == sim::RunStatus::completed);
       const double lap_s = std::stod(run.laps.at(0).at(3));
       const double crossing_m = std::stod(run.laps.at(0).at(4));
@@ -153,11 +155,10 @@ TEST_CASE("Table 1's cases 1 and 8 on the kinematic engine: five seeds agree wit
           "[scenario][expectations][reference]") {
   // The references: `protean table1 --engine kinematic --repeat 20` on paper_empty (seeds
   // as table1 draws them, r = 0 ... 19), mean and standard deviation between the seeds,
-  // measured at 8790ac9 (the turn's swing checked outside the reflex). Five of those seeds (r = 0 ... 4) must give a mean within three
-  // standard errors of the seed spread, 3 sd / sqrt(5), of each reference. That holds
-  // while a change moves results by rounding, and fails when it moves a statistic by
-  // more than the seeds do. A change that must move these says so in its commit subject
-  // and measures the table again. The five seeds gave, case 1: RMSD 0.377 m, MTBFTO
+  // measured at 8790ac9 (the turn's swing checked outside the reflex). Five of those seeds (r = 0 ... 4) must give a
+  // mean within three standard errors of the seed spread, 3 sd / sqrt(5), of each reference. That holds while a change
+  // moves results by rounding, and fails when it moves a statistic by more than the seeds do. A change that must move
+  // these says so in its commit subject and measures the table again. The five seeds gave, case 1: RMSD 0.377 m, MTBFTO
   // 12.31 s, lap overhead 9.56 %, CV firing fraction 0.8449; case 8: 1.128 m, 6.169 s,
   // 54.12 %, 0.6688 (the test prints them when one fails).
   const std::vector<CaseReference> references{
@@ -184,12 +185,10 @@ TEST_CASE("Table 1's cases 1 and 8 on the kinematic engine: five seeds agree wit
       const Eigen::Vector2d xy = sim::scenario::shifted_seed_xy({0.18, 0.35}, r);
       const auto run = test::run_simulation(test::world_file(
           "paper_empty.yaml",
-          with(common, {"fto.t_s_range_s=[" + sim::format_number(c.t_s_min_s) + ", " +
-                            sim::format_number(c.t_s_max_s) + "]",
-                        "fto.t_a_range_s=[" + sim::format_number(c.t_a_min_s) + ", " +
-                            sim::format_number(c.t_a_max_s) + "]",
-                        "fto.seed_xy=[" + sim::format_number(xy.x()) + ", " +
-                            sim::format_number(xy.y()) + "]"})));
+          with(common,
+               {"fto.t_s_range_s=[" + sim::format_number(c.t_s_min_s) + ", " + sim::format_number(c.t_s_max_s) + "]",
+                "fto.t_a_range_s=[" + sim::format_number(c.t_a_min_s) + ", " + sim::format_number(c.t_a_max_s) + "]",
+                "fto.seed_xy=[" + sim::format_number(xy.x()) + ", " + sim::format_number(xy.y()) + "]"})));
       REQUIRE(run.result.status == sim::RunStatus::completed);
       CHECK(run.result.collisions == 0);
       const auto& metrics = run.summary["metrics"];
@@ -223,10 +222,11 @@ TEST_CASE("on the FTO-free run the tracking filters fire at least as often as th
     std::string name;
     std::vector<std::string> models;
   };
-  for (const Engine& engine : {Engine{"kinematic", {"kalman_cv", "ekf_ct", "imm"}}, Engine{"bullet", {"kalman_cv", "imm"}}}) {
+  for (const Engine& engine :
+       {Engine{"kinematic", {"kalman_cv", "ekf_ct", "imm"}}, Engine{"bullet", {"kalman_cv", "imm"}}}) {
     const auto run = test::run_simulation(test::world_file(
-        "paper_empty.yaml", {"output.render=false", "metrics.compare_with_fto_free=false", "physics.engine=" + engine.name,
-                             "mission.laps=10", "fto.enabled=false"}));
+        "paper_empty.yaml", {"output.render=false", "metrics.compare_with_fto_free=false",
+                             "physics.engine=" + engine.name, "mission.laps=10", "fto.enabled=false"}));
     REQUIRE(run.result.status == sim::RunStatus::completed);
     const auto& m = run.summary.at("metrics");
     const double cv = m.at("firing_fraction_cv").get<double>();

@@ -15,9 +15,9 @@ test::FinishedRun run_trap(const std::string& file, const std::string& avoider =
 }  // namespace
 
 TEST_CASE("TangentBug reaches the goal of every reachable trap world with no collision", "[scenario][traps]") {
-  for (const std::string file : {"u_facing.yaml", "long_wall.yaml", "door_wall.yaml", "room_door_away.yaml",
-                                 "pillar_field.yaml", "u_on_contour.yaml", "spiral.yaml", "nested_u.yaml",
-                                 "zigzag.yaml"}) {
+  for (const std::string file :
+       {"u_facing.yaml", "long_wall.yaml", "door_wall.yaml", "room_door_away.yaml", "pillar_field.yaml",
+        "u_on_contour.yaml", "spiral.yaml", "nested_u.yaml", "zigzag.yaml"}) {
     INFO(file);
     const auto run = run_trap(file);
     INFO(run.result.message);
@@ -46,13 +46,13 @@ TEST_CASE("the long way round a block, twice the no-progress limit away from the
   // wall: the goal, 3.45 m straight ahead, is 21 m round the block. The robot keeps away
   // from the goal for about a minute, on new ground all the way; the run ended `stuck`
   // at 35 s while the stuck test counted only the distance to the goal.
-  const auto run = test::run_simulation(test::scenario_from(
-      "workspace: {min_m: [0, 0], max_m: [10, 5], walls: true}\n"
-      "robot: {start: {position_m: [0.75, 4.2], yaw_deg: -90}}\n"
-      "fto: {enabled: false}\n"
-      "mission: {waypoints_m: [[0.75, 0.75]], loop: false, laps: 1, stuck_timeout_s: 30}\n"
-      "obstacles: [{type: box, position_m: [5, 2.5], size_m: [7, 2, 0.5]},"
-      " {type: box, position_m: [0.75, 2.5], size_m: [1.5, 0.2, 0.5]}]\n"));
+  const auto run = test::run_simulation(
+      test::scenario_from("workspace: {min_m: [0, 0], max_m: [10, 5], walls: true}\n"
+                          "robot: {start: {position_m: [0.75, 4.2], yaw_deg: -90}}\n"
+                          "fto: {enabled: false}\n"
+                          "mission: {waypoints_m: [[0.75, 0.75]], loop: false, laps: 1, stuck_timeout_s: 30}\n"
+                          "obstacles: [{type: box, position_m: [5, 2.5], size_m: [7, 2, 0.5]},"
+                          " {type: box, position_m: [0.75, 2.5], size_m: [1.5, 0.2, 0.5]}]\n"));
   INFO(run.result.message);
   REQUIRE(run.result.status == sim::RunStatus::completed);
   CHECK(run.result.collisions == 0);
@@ -83,18 +83,19 @@ TEST_CASE("creeping off the border on an arc, the robot's footprint stays inside
   // creeps off it. An arc that only kept the footprint as near the sampled border as it
   // already was swung a rear corner between two rays' hits and over the border (the run
   // ended left_workspace at t = 417 s); the arc must keep the whole 3 cm margin.
-  const auto run = test::run_simulation(test::world_file(
-      "traps/u_facing_open.yaml", {"fto.t_s_range_s=[0, 10]", "fto.t_a_range_s=[0.3, 5]"}));
+  const auto run = test::run_simulation(
+      test::world_file("traps/u_facing_open.yaml", {"fto.t_s_range_s=[0, 10]", "fto.t_a_range_s=[0.3, 5]"}));
   INFO(run.result.message);
   CHECK(run.result.status == sim::RunStatus::completed);
   CHECK(run.result.collisions == 0);
 }
 
-TEST_CASE("without the mission's rules the FTOs push the robot out of an open workspace", "[scenario][traps][workspace]") {
+TEST_CASE("without the mission's rules the FTOs push the robot out of an open workspace",
+          "[scenario][traps][workspace]") {
   // The avoider not knowing the border, the dodges not kept inside it: the first long
   // dodge toward the border 1 m away takes the footprint across it.
-  const auto run = test::run_simulation(test::world_file(
-      "traps/bounded_pillars.yaml", {"workspace.fence=false", "fto.dodge_fit=ignore"}));
+  const auto run = test::run_simulation(
+      test::world_file("traps/bounded_pillars.yaml", {"workspace.fence=false", "fto.dodge_fit=ignore"}));
   INFO(run.result.message);
   CHECK(run.result.status == sim::RunStatus::left_workspace);
 }
@@ -106,9 +107,9 @@ TEST_CASE("a robot wedged in the L's inner corner backs out the way it came and 
   // creep nor a turn keeps the footprint's margins. Still there for 10 s, the speed guard
   // unwinds its last commands and TangentBug goes round the other way.
   const auto run = test::run_simulation(test::world_file(
-      "paper_obstacles.yaml", {"physics.engine=kinematic", "mission.laps=40", "metrics.compare_with_fto_free=false",
-                               "fto.t_s_range_s=[0, 7]", "fto.t_a_range_s=[0.3, 5]",
-                               "fto.seed_xy=[0.6738271564, 0.7450617284]"}));
+      "paper_obstacles.yaml",
+      {"physics.engine=kinematic", "mission.laps=40", "metrics.compare_with_fto_free=false", "fto.t_s_range_s=[0, 7]",
+       "fto.t_a_range_s=[0.3, 5]", "fto.seed_xy=[0.6738271564, 0.7450617284]"}));
   INFO(run.result.message);
   CHECK(run.result.status == sim::RunStatus::completed);
   CHECK(run.result.laps_completed == 40);

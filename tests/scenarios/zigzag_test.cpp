@@ -2,11 +2,12 @@
 // moving near its cruise speed and dodges sideways off the line it was driving along,
 // measured from trajectory.csv (not from the run's own summary), on one lap of each
 // paper world.
-#include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "tests/support/run_simulation.hpp"
 

@@ -1,13 +1,15 @@
 #include "sim/metrics/ambusher.hpp"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 using namespace protean::sim::metrics;
 using Catch::Matchers::WithinAbs;
 
-TEST_CASE("the ambusher's spot covers the most crossings, nearest the line among equals", "[metrics][adversary][ambush]") {
+TEST_CASE("the ambusher's spot covers the most crossings, nearest the line among equals",
+          "[metrics][adversary][ambush]") {
   // Radius 0.3: [-0.5, 0.1] covers -0.5, -0.1, 0 (centre -0.25); [-0.1, 0.5] covers -0.1,
   // 0, 0.2 (centre 0.05); no spot covers four. The second is nearer the line.
   const auto aim = best_aim({0.9, 0.2, -0.1, 0.0, -0.5}, 0.3);
@@ -62,8 +64,9 @@ TEST_CASE("an ambusher on a scripted square patrol, worked by hand", "[metrics][
   CHECK_THAT(*report.weakest_interval_sd_s, WithinAbs(2.886751, 1e-6));
 }
 
-TEST_CASE("an ambusher counts a lap's first forward crossing of a section and scores the miss of a lap that never crosses",
-          "[metrics][adversary][ambush]") {
+TEST_CASE(
+    "an ambusher counts a lap's first forward crossing of a section and scores the miss of a lap that never crosses",
+    "[metrics][adversary][ambush]") {
   // One side from (0,0) to (0,4) with a section at 2 m (margin 2, so only that one). Lap 1
   // crosses at x = -0.1, backs over it and crosses again at x = -0.9: the first counts.
   // Lap 2 never reaches the section. In-sample the aim holds lap 1 only: 1/2.

@@ -1,13 +1,13 @@
 // The contact solver's rules belong to the child shapes of a robot collider's compound:
 // a link fixed to the chassis (a caster) is part of the chassis's collider, yet keeps
 // its own friction against obstacles and has its ground contact seen under its own link.
-#include <catch2/catch.hpp>
-
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <map>
+
+#include <catch2/catch.hpp>
 
 #include "sim/world/collision_groups.hpp"
 #include "sim/world/obstacle_shapes.hpp"
@@ -27,7 +27,10 @@ struct TwoBallBody {
   static constexpr double kOwnFriction = 0.02;
 
   TwoBallBody(sim::PhysicsWorld& world, const btVector3& at_xy, double floor_z_m, double sink_m)
-      : world_(world), body_(0, 1.0, btVector3(0.01, 0.01, 0.01), false, false), ball_(kBallRadiusM), collider_(&body_, -1) {
+      : world_(world),
+        body_(0, 1.0, btVector3(0.01, 0.01, 0.01), false, false),
+        ball_(kBallRadiusM),
+        collider_(&body_, -1) {
     body_.setBaseWorldTransform(
         btTransform(btQuaternion::getIdentity(), btVector3(at_xy.x(), at_xy.y(), floor_z_m + kBallRadiusM - sink_m)));
     compound_.addChildShape(btTransform(btQuaternion::getIdentity(), btVector3(-0.2, 0, 0)), &ball_);

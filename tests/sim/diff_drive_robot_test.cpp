@@ -2,9 +2,10 @@
 // tests drive it through the motors (or raw torques) and measure what Bullet does.
 #include "sim/robot/diff_drive_robot.hpp"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <optional>
+
+#include <catch2/catch.hpp>
 
 #include "sim/text/scenario_error.hpp"
 #include "tests/support/tiny_world.hpp"
@@ -82,13 +83,14 @@ TEST_CASE("the wheel speed loop on the ground has its designed bandwidth", "[sim
   }
   const double ideal_rise_s = lo / a;
   CHECK(ideal_rise_s == Approx(0.0498).margin(0.0001));
-  INFO("63 % after " << *rise_s << " s (ideal wheel " << ideal_rise_s << " s); peak " << peak_mps / step_mps << " of the step");
+  INFO("63 % after " << *rise_s << " s (ideal wheel " << ideal_rise_s << " s); peak " << peak_mps / step_mps
+                     << " of the step");
   CHECK(*rise_s > 0.9 * ideal_rise_s);
   CHECK(*rise_s < 1.3 * ideal_rise_s);
   CHECK_THAT(peak_mps / step_mps, WithinAbs(1.0 + std::exp(-M_PI / 2.0), 0.03));
   WARN("wheel loop: 63 % of a 0.1 m/s step after " << *rise_s << " s (ideal wheel " << ideal_rise_s << " s), peak "
-                                                  << peak_mps / step_mps << " of the step (ideal " << 1.0 + std::exp(-M_PI / 2.0)
-                                                  << ")");
+                                                   << peak_mps / step_mps << " of the step (ideal "
+                                                   << 1.0 + std::exp(-M_PI / 2.0) << ")");
 }
 
 TEST_CASE("the caster drags with Coulomb friction: its coefficient times the load it carries", "[sim][robot]") {
@@ -96,13 +98,15 @@ TEST_CASE("the caster drags with Coulomb friction: its coefficient times the loa
   // friction (rolling resistance is off), and with every force at ground level the
   // caster carries the share of the weight the lever rule gives it.
   auto traction_n = [](double caster_friction) {
-    sim::RobotWorld world(test::scenario_from("robot: {start: {position_m: [0.5, 1], yaw_deg: 0}, contact: {caster_friction: " +
-                                              std::to_string(caster_friction) + "}}"));
+    sim::RobotWorld world(
+        test::scenario_from("robot: {start: {position_m: [0.5, 1], yaw_deg: 0}, contact: {caster_friction: " +
+                            std::to_string(caster_friction) + "}}"));
     drive_limited(world, {0.25, 0.0}, 3.0);
     double sum_nm = 0.0;
     int n = 0;
     test::drive(world, {0.25, 0.0}, 2.0, [&] {
-      sum_nm += world.robot().wheel(sim::WheelSide::left).torque_nm + world.robot().wheel(sim::WheelSide::right).torque_nm;
+      sum_nm +=
+          world.robot().wheel(sim::WheelSide::left).torque_nm + world.robot().wheel(sim::WheelSide::right).torque_nm;
       ++n;
     });
     return sum_nm / n / world.robot().description().wheel_radius_m;
@@ -194,8 +198,10 @@ TEST_CASE("a friction patch changes slip when the robot crosses it", "[sim][robo
 
 TEST_CASE("lateral wheel friction decides how a fast turn slides", "[sim][robot][slip]") {
   auto mean_lateral_slip = [](double lateral) {
-    sim::RobotWorld world(test::scenario_from("robot: {start: {position_m: [6, 6], yaw_deg: 0}, contact: "
-                                              "{wheel_lateral_friction: " + std::to_string(lateral) + "}}"));
+    sim::RobotWorld world(
+        test::scenario_from("robot: {start: {position_m: [6, 6], yaw_deg: 0}, contact: "
+                            "{wheel_lateral_friction: " +
+                            std::to_string(lateral) + "}}"));
     test::drive(world, {0.5, 2.0}, 3.0);
     double sum = 0.0;
     int n = 0;
@@ -272,11 +278,12 @@ TEST_CASE("an absurd wheel torque is caught as a physics blow-up", "[sim][robot]
 }
 
 TEST_CASE("obstacles are solid: the robot is stopped by a box and the contact is seen", "[sim][robot]") {
-  sim::RobotWorld world(test::scenario_from(
-      "robot: {start: {position_m: [1, 6], yaw_deg: 0}}\n"
-      "obstacles: [{type: box, position_m: [2, 6], size_m: [0.4, 2, 0.5]}]"));
+  sim::RobotWorld world(
+      test::scenario_from("robot: {start: {position_m: [1, 6], yaw_deg: 0}}\n"
+                          "obstacles: [{type: box, position_m: [2, 6], size_m: [0.4, 2, 0.5]}]"));
   bool touched = false;
-  test::drive(world, {0.25, 0.0}, 8.0, [&] { touched = touched || world.physics().contacts().robot_touches_obstacle(); });
+  test::drive(world, {0.25, 0.0}, 8.0,
+              [&] { touched = touched || world.physics().contacts().robot_touches_obstacle(); });
   CHECK(touched);
   // The chassis front (0.15 m ahead of its centre) stops at the box face x = 1.8.
   CHECK(world.robot().pose().x_m < 1.8 - 0.15 + 0.01);

@@ -1,13 +1,14 @@
 // The kinematic engine: the paper's idealised robot behind the same interface as the
 // Bullet robot. Its own motion and rays, and how closely it agrees with Bullet.
-#include <catch2/catch.hpp>
+#include "sim/engine/kinematic_engine.hpp"
 
 #include <cmath>
 #include <numbers>
 
+#include <catch2/catch.hpp>
+
 #include "sim/engine/bullet_engine.hpp"
 #include "sim/engine/footprint_world.hpp"
-#include "sim/engine/kinematic_engine.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/world/obstacle_footprint.hpp"
 #include "sim/world/workspace_walls.hpp"
@@ -26,14 +27,16 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 void drive_limited(sim::Engine& engine, const sim::Scenario& scenario, const controllers::DriveCommand& request,
                    double duration_s) {
   const auto& c = scenario.controller;
-  controllers::CommandLimiter limiter({c.cruise_speed_mps, c.max_yaw_rate_degps * kDegToRad, c.max_accel_mps2,
-                                       c.max_yaw_accel_degps2 * kDegToRad});
+  controllers::CommandLimiter limiter(
+      {c.cruise_speed_mps, c.max_yaw_rate_degps * kDegToRad, c.max_accel_mps2, c.max_yaw_accel_degps2 * kDegToRad});
   const std::int64_t control_every = scenario.physics.physics_hz / c.rate_hz;
   const double control_dt = 1.0 / static_cast<double>(c.rate_hz);
-  const auto steps = static_cast<std::int64_t>(std::llround(duration_s * static_cast<double>(scenario.physics.physics_hz)));
+  const auto steps =
+      static_cast<std::int64_t>(std::llround(duration_s * static_cast<double>(scenario.physics.physics_hz)));
   for (std::int64_t k = 0; k < steps; ++k) {
     if (k % control_every == 0) {
-      engine.set_wheel_targets(controllers::wheel_speeds_for(limiter.limit(request, control_dt), engine.drive_geometry()));
+      engine.set_wheel_targets(
+          controllers::wheel_speeds_for(limiter.limit(request, control_dt), engine.drive_geometry()));
     }
     engine.step();
   }
@@ -84,10 +87,13 @@ TEST_CASE("the kinematic robot drives exact straight lines and circles about its
   for (int k = 0; k < 1200; ++k) engine.step();
   // Half a turn: the axle is a diameter (2 v / w) across, the heading reversed.
   const auto half = engine.pose();
-  const Eigen::Vector2d axle_start = line.position_m() + d * Eigen::Vector2d(std::cos(line.yaw_rad), std::sin(line.yaw_rad));
-  const Eigen::Vector2d axle_half = half.position_m() + d * Eigen::Vector2d(std::cos(half.yaw_rad), std::sin(half.yaw_rad));
+  const Eigen::Vector2d axle_start =
+      line.position_m() + d * Eigen::Vector2d(std::cos(line.yaw_rad), std::sin(line.yaw_rad));
+  const Eigen::Vector2d axle_half =
+      half.position_m() + d * Eigen::Vector2d(std::cos(half.yaw_rad), std::sin(half.yaw_rad));
   CHECK_THAT((axle_half - axle_start).norm(), WithinAbs(2.0 * 0.25 / w, 1e-9));
-  CHECK_THAT(std::abs(std::remainder(half.yaw_rad - line.yaw_rad, 2 * std::numbers::pi)), WithinAbs(std::numbers::pi, 1e-9));
+  CHECK_THAT(std::abs(std::remainder(half.yaw_rad - line.yaw_rad, 2 * std::numbers::pi)),
+             WithinAbs(std::numbers::pi, 1e-9));
   CHECK_THAT(engine.body_velocity().lateral_mps, WithinAbs(-d * w, 1e-12));
   for (int k = 0; k < 1200; ++k) engine.step();
   const auto full = engine.pose();
@@ -106,11 +112,12 @@ TEST_CASE("the kinematic robot drives exact straight lines and circles about its
 TEST_CASE("the kinematic robot's body touches an obstacle when its footprint overlaps the obstacle's", "[kinematic]") {
   // patrol_bot reaches 0.15 m ahead of its chassis frame.
   auto at = [](double x) {
-    return test::scenario_from("robot: {start: {position_m: [" + std::to_string(x) +
-                               ", 0], yaw_deg: 0}}\nobstacles:\n  - {type: box, position_m: [1.0, 0], size_m: [0.2, 0.2, 0.3]}\n");
+    return test::scenario_from(
+        "robot: {start: {position_m: [" + std::to_string(x) +
+        ", 0], yaw_deg: 0}}\nobstacles:\n  - {type: box, position_m: [1.0, 0], size_m: [0.2, 0.2, 0.3]}\n");
   };
-  CHECK(sim::KinematicEngine(at(0.75)).touches_obstacle());   // front at 0.90 = the box's face
-  CHECK(sim::KinematicEngine(at(1.0)).touches_obstacle());    // inside
+  CHECK(sim::KinematicEngine(at(0.75)).touches_obstacle());  // front at 0.90 = the box's face
+  CHECK(sim::KinematicEngine(at(1.0)).touches_obstacle());   // inside
   CHECK_FALSE(sim::KinematicEngine(at(0.70)).touches_obstacle());
   // Driving into it: touching from the step the front reaches the face, and on through it.
   sim::KinematicEngine engine(at(0.5));
@@ -201,8 +208,8 @@ TEST_CASE("kinematic rays read what Bullet's rays read against boxes, prisms, me
     }
   }
   INFO("worst reading outside the bounds " << worst << " m over " << hits - near_edges << " hits; " << worst_near_edges
-                           << " m over " << near_edges - grazing << " hits near a box edge, and " << grazing
-                           << " that graze one and read max range");
+                                           << " m over " << near_edges - grazing << " hits near a box edge, and "
+                                           << grazing << " that graze one and read max range");
   CHECK(hits > 1000);
   CHECK(hits - near_edges > 1000);  // enough readings away from box edges for the check below
   // Elsewhere Bullet reads between the outline and the outline grown by 2 mm (to 0.1 mm).
@@ -221,7 +228,8 @@ TEST_CASE("on a straight line and on arcs at the default limits the kinematic an
     controllers::DriveCommand request;
     double duration_s;
   };
-  for (const Case c : {Case{{0.25, 0.0}, 20.0}, Case{{0.25, 0.25}, 20.0}, Case{{0.25, -0.5}, 10.0}, Case{{0.1, 0.5}, 10.0}}) {
+  for (const Case c :
+       {Case{{0.25, 0.0}, 20.0}, Case{{0.25, 0.25}, 20.0}, Case{{0.25, -0.5}, 10.0}, Case{{0.1, 0.5}, 10.0}}) {
     INFO("v " << c.request.v_mps << " m/s, omega " << c.request.omega_radps << " rad/s");
     sim::BulletEngine bullet(scenario);
     sim::KinematicEngine kinematic(scenario);
@@ -239,14 +247,14 @@ TEST_CASE("on a straight line and on arcs at the default limits the kinematic an
     // speeds 6e-4 m/s (10x).
     const bool straight = c.request.omega_radps == 0.0;
     CHECK((a.position_m() - b.position_m()).norm() < (straight ? 0.005 : 0.03));
-    CHECK(std::abs(std::remainder(a.yaw_rad - b.yaw_rad, 2 * std::numbers::pi)) <
-          (straight ? 0.001 : 1.5) * kDegToRad);
+    CHECK(std::abs(std::remainder(a.yaw_rad - b.yaw_rad, 2 * std::numbers::pi)) < (straight ? 0.001 : 1.5) * kDegToRad);
     CHECK_THAT(bullet.body_velocity().forward_mps, WithinAbs(kinematic.body_velocity().forward_mps, 6e-4));
   }
 }
 
 TEST_CASE("without FTOs the kinematic and Bullet robots drive paper_empty's lap alike", "[kinematic]") {
-  const std::vector<std::string> sets{"fto.enabled=false", "metrics.compare_with_fto_free=false", "output.render=false"};
+  const std::vector<std::string> sets{"fto.enabled=false", "metrics.compare_with_fto_free=false",
+                                      "output.render=false"};
   const auto bullet = test::run_simulation(test::world_file("paper_empty.yaml", sets));
   auto kinematic_sets = sets;
   kinematic_sets.push_back("physics.engine=kinematic");
@@ -264,7 +272,8 @@ TEST_CASE("without FTOs the kinematic and Bullet robots drive paper_empty's lap 
   double worst = 0.0;
   const std::size_t n = std::min(bullet.rows.size(), kinematic.rows.size());
   for (std::size_t i = 0; i < n; ++i) {
-    worst = std::max(worst, std::hypot(bullet.rows[i].x_m - kinematic.rows[i].x_m, bullet.rows[i].y_m - kinematic.rows[i].y_m));
+    worst = std::max(
+        worst, std::hypot(bullet.rows[i].x_m - kinematic.rows[i].x_m, bullet.rows[i].y_m - kinematic.rows[i].y_m));
   }
   INFO("worst distance between the two at equal times " << worst << " m");
   CHECK(worst < 0.02);
@@ -275,8 +284,8 @@ TEST_CASE("without FTOs the kinematic and Bullet robots drive paper_empty's lap 
 
 TEST_CASE("a kinematic run writes the same files with the wheel columns empty", "[kinematic]") {
   test::TempDir dir;
-  const sim::Scenario scenario =
-      test::world_file("paper_obstacles.yaml", {"physics.engine=kinematic", "duration_s=30", "metrics.compare_with_fto_free=false"});
+  const sim::Scenario scenario = test::world_file(
+      "paper_obstacles.yaml", {"physics.engine=kinematic", "duration_s=30", "metrics.compare_with_fto_free=false"});
   sim::Simulation simulation(scenario);
   sim::RunOptions options;
   options.out_dir = dir.path();

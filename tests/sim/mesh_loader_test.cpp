@@ -1,11 +1,12 @@
 #include "sim/world/mesh_loader.hpp"
 
-#include <catch2/catch.hpp>
 #include <cstdint>
 #include <fstream>
 
-#include "sim/text/scenario_error.hpp"
+#include <catch2/catch.hpp>
+
 #include "sim/scenario/scenario_loader.hpp"
+#include "sim/text/scenario_error.hpp"
 #include "tests/support/run_process.hpp"
 
 using namespace protean;
@@ -36,7 +37,8 @@ TEST_CASE("an OBJ mesh loads scaled", "[sim][mesh]") {
 
 TEST_CASE("malformed OBJ files are refused with the file and the problem", "[sim][mesh]") {
   test::TempDir dir;
-  CHECK_THAT(error_of(write(dir, "empty.obj", "# nothing\n")), Catch::Contains("empty.obj: obstacles[0].file: expected"));
+  CHECK_THAT(error_of(write(dir, "empty.obj", "# nothing\n")),
+             Catch::Contains("empty.obj: obstacles[0].file: expected"));
   CHECK_THAT(error_of(write(dir, "faceless.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n")), Catch::Contains("faces"));
   CHECK_THAT(error_of(write(dir, "range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n")), Catch::Contains("expected"));
   CHECK_THAT(error_of(dir.path() + "/missing.obj"), Catch::Contains("no such file"));
@@ -66,9 +68,10 @@ TEST_CASE("STL meshes load, binary and ASCII; other formats are refused by name"
   const auto b = sim::load_mesh_file(write(dir, "tri.STL", binary), 0.5, "k");
   REQUIRE(b.triangles.size() == 1);
   CHECK(b.vertices_m[1] == Eigen::Vector3d(1, 0, 0));
-  const auto a = sim::load_mesh_file(
-      write(dir, "tri.stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 2 0 0\nvertex 0 2 0\nendloop\nendfacet\nendsolid t\n"),
-      1.0, "k");
+  const auto a = sim::load_mesh_file(write(dir, "tri.stl",
+                                           "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 2 0 "
+                                           "0\nvertex 0 2 0\nendloop\nendfacet\nendsolid t\n"),
+                                     1.0, "k");
   REQUIRE(a.triangles.size() == 1);
   CHECK(a.vertices_m[2] == Eigen::Vector3d(0, 2, 0));
   CHECK_THAT(mesh_error(write(dir, "short.stl", "solid t\nfacet\nouter loop\nvertex 0 0 0\nvertex 1 0\n")),

@@ -1,8 +1,9 @@
 #include "sim/metrics/method_aware.hpp"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "controllers/fto/fto_source.hpp"
 #include "sim/metrics/dodge_detector.hpp"
@@ -28,8 +29,9 @@ TEST_CASE("inverting eq. 5 and stepping the cat map once, worked by hand", "[met
   CHECK_THAT(source.next().t_s, WithinAbs(9.38, 1e-9));
 }
 
-TEST_CASE("the least-squares fit over k FTOs recovers the state from noisy observations better along the stable direction",
-          "[metrics][adversary][aware]") {
+TEST_CASE(
+    "the least-squares fit over k FTOs recovers the state from noisy observations better along the stable direction",
+    "[metrics][adversary][aware]") {
   // Five consecutive states, each observed with an error of 0.003 in x and -0.002 in y.
   // The latest alone is off by that error; the fit of all five keeps only the error along
   // the map's unstable direction (older observations pin the stable one), so it is nearer.
@@ -87,7 +89,8 @@ TEST_CASE("an adversary who sees the cat map's FTOs exactly predicts the next ex
   controllers::CatMapSource cat({0.18, 0.35}, settings.t_s_range_s, settings.t_a_range_s);
   const auto ftos = records_from(cat, 60);
   std::vector<Dodge> dodges;
-  for (const auto& f : ftos) dodges.push_back({f.placed_s + settings.onset_lag_s, f.placed_s + f.t_a + settings.end_lag_s});
+  for (const auto& f : ftos)
+    dodges.push_back({f.placed_s + settings.onset_lag_s, f.placed_s + f.t_a + settings.end_lag_s});
   const auto report = method_aware_report(settings, dodges, ftos);
   CHECK(*report.recall == 1.0);
   CHECK(*report.precision == 1.0);
@@ -103,7 +106,8 @@ TEST_CASE("an adversary who sees the cat map's FTOs exactly predicts the next ex
   controllers::Mt19937Source mt(7, settings.t_s_range_s, settings.t_a_range_s);
   const auto random = records_from(mt, 400);
   std::vector<Dodge> seen;
-  for (const auto& f : random) seen.push_back({f.placed_s + settings.onset_lag_s, f.placed_s + f.t_a + settings.end_lag_s});
+  for (const auto& f : random)
+    seen.push_back({f.placed_s + settings.onset_lag_s, f.placed_s + f.t_a + settings.end_lag_s});
   const auto blind = method_aware_report(settings, seen, random);
   INFO("mt19937: after 1 FTO " << *blind.inferred_median_s[0] << " s, blind " << *blind.blind_median_s << " s");
   // The inversion's guess is a uniform draw against a uniform truth: median |U - V| of

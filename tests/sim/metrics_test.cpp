@@ -1,6 +1,7 @@
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
+
+#include <catch2/catch.hpp>
 
 #include "sim/metrics/adversary.hpp"
 #include "sim/metrics/adversary_observer.hpp"
@@ -49,7 +50,8 @@ TEST_CASE("cross-section crossings are interpolated, also at a sample boundary",
   CHECK_THAT(*on_line.take_lap_crossing(), WithinAbs(0.9, 1e-12));
 
   CrossSectionTracker twice(config);  // the far side of the contour crosses too: nearest to P wins
-  for (const Eigen::Vector2d& p : {Eigen::Vector2d(3, 1.3), Eigen::Vector2d(5, 1.3), Eigen::Vector2d(5, 11), Eigen::Vector2d(3, 11)}) {
+  for (const Eigen::Vector2d& p :
+       {Eigen::Vector2d(3, 1.3), Eigen::Vector2d(5, 1.3), Eigen::Vector2d(5, 11), Eigen::Vector2d(3, 11)}) {
     twice.observe(p);
   }
   CHECK_THAT(*twice.take_lap_crossing(), WithinAbs(1.3, 1e-12));
@@ -122,7 +124,8 @@ TEST_CASE("the firing fraction of a zig-zag worked by hand", "[metrics][adversar
 }
 
 TEST_CASE("the constant-turn-rate predictor follows an arc that defeats constant velocity", "[metrics][adversary]") {
-  const Track arc = make_track([](double t) { return Eigen::Vector2d(2.0 * std::cos(0.125 * t), 2.0 * std::sin(0.125 * t)); }, 40.0);
+  const Track arc =
+      make_track([](double t) { return Eigen::Vector2d(2.0 * std::cos(0.125 * t), 2.0 * std::sin(0.125 * t)); }, 40.0);
   const double cv = *quantile(prediction_errors(arc, 40, Predictor::constant_velocity), 0.5);
   const double ctr = *quantile(prediction_errors(arc, 40, Predictor::constant_turn_rate), 0.5);
   CHECK(ctr < 0.01);
@@ -143,12 +146,13 @@ TEST_CASE("the firing fraction on a circle worked by hand: all or nothing, eithe
   // / x) too tight, and its prediction 2 s ahead off by that times |e^{i w T} - 1| =
   // 2 sin(w T / 2): 2 x 4.069e-5 x 0.24935 = 20.29 um. Every aim hits within 21 um,
   // none within 19.5 um.
-  const Track circle = make_track(
-      [](double t) { return Eigen::Vector2d(2.0 * std::cos(0.125 * t), 2.0 * std::sin(0.125 * t)); }, 60.0);
+  const Track circle =
+      make_track([](double t) { return Eigen::Vector2d(2.0 * std::cos(0.125 * t), 2.0 * std::sin(0.125 * t)); }, 60.0);
   CHECK(*quantile(prediction_errors(circle, 40, Predictor::constant_velocity), 1.0) == Approx(0.070174).margin(1e-6));
   CHECK(*firing_solution_fraction(circle, 40, 0.0712, Predictor::constant_velocity) == 1.0);
   CHECK(*firing_solution_fraction(circle, 40, 0.0692, Predictor::constant_velocity) == 0.0);
-  CHECK(*quantile(prediction_errors(circle, 40, Predictor::constant_turn_rate), 1.0) == Approx(20.29e-6).margin(0.01e-6));
+  CHECK(*quantile(prediction_errors(circle, 40, Predictor::constant_turn_rate), 1.0) ==
+        Approx(20.29e-6).margin(0.01e-6));
   CHECK(*firing_solution_fraction(circle, 40, 21e-6, Predictor::constant_turn_rate) == 1.0);
   CHECK(*firing_solution_fraction(circle, 40, 19.5e-6, Predictor::constant_turn_rate) == 0.0);
 }
@@ -160,7 +164,10 @@ TEST_CASE("straight runs: a run counts once it ends; leg-long runs on a zig-zag"
   CHECK(straight_segment_durations(straight, threshold).empty());
   // 20 s on a line, then a right-angle turn: one run of about 20 s.
   const Track line_then_turn = make_track(
-      [](double t) { return t <= 20.0 ? Eigen::Vector2d(0.25 * t, 1.0) : Eigen::Vector2d(5.0, 1.0 + 0.25 * (t - 20.0)); }, 30.0);
+      [](double t) {
+        return t <= 20.0 ? Eigen::Vector2d(0.25 * t, 1.0) : Eigen::Vector2d(5.0, 1.0 + 0.25 * (t - 20.0));
+      },
+      30.0);
   const auto one = straight_segment_durations(line_then_turn, threshold);
   REQUIRE(one.size() == 1);
   CHECK_THAT(one[0], WithinAbs(20.0, 0.5));
@@ -173,10 +180,13 @@ TEST_CASE("straight runs: a run counts once it ends; leg-long runs on a zig-zag"
 TEST_CASE("the streaming adversary equals the whole-track one: exact fractions and runs, errors to a bin",
           "[metrics][adversary]") {
   // A zig-zag with pauses and a turn on the spot: every branch of both.
-  const Track track = make_track([](double t) -> Eigen::Vector2d {
-    if (t > 40.0 && t < 45.0) return zigzag(40.0, 2.0);  // stopped
-    return zigzag(t < 45.0 ? t : t - 5.0, t < 45.0 ? 2.0 : 1.3) + Eigen::Vector2d(0.0, t > 60.0 ? 0.002 * t * t : 0.0);
-  }, 120.0);
+  const Track track = make_track(
+      [](double t) -> Eigen::Vector2d {
+        if (t > 40.0 && t < 45.0) return zigzag(40.0, 2.0);  // stopped
+        return zigzag(t < 45.0 ? t : t - 5.0, t < 45.0 ? 2.0 : 1.3) +
+               Eigen::Vector2d(0.0, t > 60.0 ? 0.002 * t * t : 0.0);
+      },
+      120.0);
   AdversaryObserver::Settings s;
   s.dt_s = track.dt_s;
   s.lead_steps = {20, 40, 80};

@@ -1,10 +1,11 @@
 #include "sim/sensor/range_sensor.hpp"
 
-#include <catch2/catch.hpp>
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <random>
+
+#include <catch2/catch.hpp>
 
 #include "sim/run/simulation.hpp"
 #include "tests/support/run_simulation.hpp"
@@ -43,10 +44,10 @@ TEST_CASE("ray angles spread evenly over the field of view", "[sim][sensor]") {
 
 TEST_CASE("a ray against a box at a known distance reads it within 1 mm", "[sim][sensor]") {
   // Robot at (1, 1) facing +x; the box's near face is at x = 1.3, its left face at y = 1.25.
-  sim::RobotWorld world(test::scenario_from(
-      "robot: {start: {position_m: [1, 1], yaw_deg: 0}}\n"
-      "obstacles: [{type: box, position_m: [1.4, 1], size_m: [0.2, 0.2, 0.5]},\n"
-      "            {type: box, position_m: [1, 1.35], yaw_deg: 90, size_m: [0.1, 2, 0.5]}]"));
+  sim::RobotWorld world(
+      test::scenario_from("robot: {start: {position_m: [1, 1], yaw_deg: 0}}\n"
+                          "obstacles: [{type: box, position_m: [1.4, 1], size_m: [0.2, 0.2, 0.5]},\n"
+                          "            {type: box, position_m: [1, 1.35], yaw_deg: 90, size_m: [0.1, 2, 0.5]}]"));
   test::push(world, 0, 0, 0.2);
   controllers::RangeScan scan;
   world.sense(scan);
@@ -108,10 +109,10 @@ TEST_CASE("prisms (convex and concave) and meshes are seen by the rays", "[sim][
 
 TEST_CASE("sensor noise is seeded: same seed same scan, another seed another", "[sim][sensor]") {
   auto scan_with_seed = [](int seed) {
-    sim::RobotWorld world(test::scenario_from(
-        "seed: " + std::to_string(seed) +
-        "\nsensor: {noise_stddev_m: 0.01}\nrobot: {start: {position_m: [1, 1], yaw_deg: 0}}\n"
-        "obstacles: [{type: box, position_m: [1.4, 1], size_m: [0.2, 2, 0.5]}]"));
+    sim::RobotWorld world(
+        test::scenario_from("seed: " + std::to_string(seed) +
+                            "\nsensor: {noise_stddev_m: 0.01}\nrobot: {start: {position_m: [1, 1], yaw_deg: 0}}\n"
+                            "obstacles: [{type: box, position_m: [1.4, 1], size_m: [0.2, 2, 0.5]}]"));
     controllers::RangeScan scan;
     world.sense(scan);
     return scan.range_m;
@@ -166,7 +167,8 @@ TEST_CASE("the culling sensor reads exactly what casting every ray reads", "[sim
       ++differing;
       for (std::size_t i = 0; i < a.range_m.size(); ++i) {
         if (a.range_m[i] != b.range_m[i]) {
-          UNSCOPED_INFO("pose " << X.translation().transpose() << " ray " << i << ": " << a.range_m[i] << " vs " << b.range_m[i]);
+          UNSCOPED_INFO("pose " << X.translation().transpose() << " ray " << i << ": " << a.range_m[i] << " vs "
+                                << b.range_m[i]);
         }
       }
     }

@@ -4,11 +4,13 @@
 // wheels on hinges under a 0.9 kg chassis drive 1.3 m where 2 m are asked (Gauss-Seidel
 // over a chain of very unequal masses converges slowly at 10 iterations), which is what
 // a multibody with joint coordinates avoids.
-#include <catch2/catch.hpp>
+#include "sim/bench/rigid_body_robot.hpp"
+
 #include <cmath>
 #include <string>
 
-#include "sim/bench/rigid_body_robot.hpp"
+#include <catch2/catch.hpp>
+
 #include "sim/robot/robot_description.hpp"
 #include "tests/support/tiny_world.hpp"
 

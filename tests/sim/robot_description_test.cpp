@@ -1,10 +1,11 @@
 #include "sim/robot/robot_description.hpp"
 
-#include <catch2/catch.hpp>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+
+#include <catch2/catch.hpp>
 
 #include "sim/text/scenario_error.hpp"
 #include "tests/support/tiny_world.hpp"
@@ -38,7 +39,8 @@ std::string wheel(const std::string& name, const std::string& y) {
   return text;
 }
 
-const std::string kBase = R"(<link name="base"><inertial><mass value="2"/><inertia ixx="0.01" iyy="0.01" izz="0.02" ixy="0" ixz="0" iyz="0"/></inertial>
+const std::string kBase =
+    R"(<link name="base"><inertial><mass value="2"/><inertia ixx="0.01" iyy="0.01" izz="0.02" ixy="0" ixz="0" iyz="0"/></inertial>
   <collision><geometry><box size="0.3 0.2 0.1"/></geometry></collision></link>)";
 
 }  // namespace
@@ -74,14 +76,16 @@ TEST_CASE("scenario overrides change mass, wheel radius and motor limits", "[sim
 }
 
 TEST_CASE("malformed robots are refused with the file and what is wrong", "[sim][urdf]") {
-  CHECK_THAT(error_of("<robot name='x'><link name='a'>"), Catch::Contains("bad.urdf: robot.urdf: expected a valid URDF"));
+  CHECK_THAT(error_of("<robot name='x'><link name='a'>"),
+             Catch::Contains("bad.urdf: robot.urdf: expected a valid URDF"));
   CHECK_THAT(error_of("not xml at all"), Catch::Contains("parse error"));
   CHECK_THAT(error_of("<robot name='r'>" + kBase + wheel("left", "0.1") + "</robot>"),
              Catch::Contains("exactly two driven wheels"));
   std::string no_mass = "<robot name='r'>" + kBase + wheel("left", "0.1") + wheel("right", "-0.1") + "</robot>";
   no_mass.replace(no_mass.find("<mass value=\"0.2\"/>"), 19, "<mass value=\"0\"/>");
   CHECK_THAT(error_of(no_mass), Catch::Contains("positive mass"));
-  CHECK(error_of("<robot name='r'>" + kBase + wheel("left", "0.1") + wheel("right", "-0.1") + "</robot>") == "no error");
+  CHECK(error_of("<robot name='r'>" + kBase + wheel("left", "0.1") + wheel("right", "-0.1") + "</robot>") ==
+        "no error");
 }
 
 namespace {
@@ -160,7 +164,8 @@ TEST_CASE("a URDF as ROS ships it loads: massless root and frames merged, the sk
   // Parallel axes: ixx about the combined COM.
   const double d_base = 0.08 - chassis.X_LI.translation().z();
   const double d_scan = 0.182 - chassis.X_LI.translation().z();
-  CHECK_THAT(chassis.inertia_I(0, 0), WithinAbs(0.0027 + 0.001 + 0.8 * d_base * d_base + 0.114 * d_scan * d_scan, 1e-12));
+  CHECK_THAT(chassis.inertia_I(0, 0),
+             WithinAbs(0.0027 + 0.001 + 0.8 * d_base * d_base + 0.114 * d_scan * d_scan, 1e-12));
   CHECK(robot.links[robot.left_wheel].name == "wheel_left_link");
   CHECK(robot.links[robot.right_wheel].name == "wheel_right_link");
   CHECK_THAT(robot.wheel_radius_m, WithinAbs(0.033, 1e-12));
@@ -192,8 +197,9 @@ TEST_CASE("patrol_bot's footprint is the controllers' default one", "[sim][urdf]
 
 TEST_CASE("wheels are found by joint and axle, or named; what cannot drive is refused", "[sim][urdf]") {
   // A wheel that cannot roll.
-  CHECK_THAT(error_with(ros_robot(R"(<box size="0.14 0.14 0.143"/>)", R"(<box size="0.06 0.06 0.018"/>)"), with_limits()),
-             Catch::Contains("a cylinder or sphere collision on wheel link 'wheel_left_link'"));
+  CHECK_THAT(
+      error_with(ros_robot(R"(<box size="0.14 0.14 0.143"/>)", R"(<box size="0.06 0.06 0.018"/>)"), with_limits()),
+      Catch::Contains("a cylinder or sphere collision on wheel link 'wheel_left_link'"));
   // Four wheels on axles along y: the two cannot be told apart without names.
   std::string four = ros_robot();
   const std::string extra = R"(
@@ -246,8 +252,9 @@ TEST_CASE("collision meshes load from package:// URIs in robot.package_paths", "
     stl << "endsolid base\n";
   }
   const std::string mesh = R"(<mesh filename="package://ros_style_description/meshes/base.stl"/>)";
-  CHECK_THAT(error_with(ros_robot(mesh), with_limits()),
-             Catch::Contains("package://ros_style_description/meshes/base.stl") && Catch::Contains("robot.package_paths"));
+  CHECK_THAT(
+      error_with(ros_robot(mesh), with_limits()),
+      Catch::Contains("package://ros_style_description/meshes/base.stl") && Catch::Contains("robot.package_paths"));
   for (const fs::path& folder : {root, root / "ros_style_description"}) {
     auto config = with_limits();
     config.package_paths = {folder.string()};

@@ -1,7 +1,7 @@
 // The scenery (ground and obstacles) lives in Bullet's broadphase only, out of the
 // world's object list (sim/world/physics_world.hpp): a run must be exactly the run of a
 // world holding it in the list, and obstacles nobody comes near must change nothing.
-#include <catch2/catch.hpp>
+#include "sim/bench/scenery.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -10,7 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/bench/scenery.hpp"
+#include <catch2/catch.hpp>
+
 #include "sim/run/simulation.hpp"
 #include "sim/world/mesh_loader.hpp"
 #include "tests/support/run_process.hpp"
@@ -56,8 +57,7 @@ const std::vector<std::string> kShortRun{"duration_s=60", "output.render=false",
 
 }  // namespace
 
-TEST_CASE("every shipped world runs byte-identically with its scenery in or out of Bullet's object list",
-          "[scenery]") {
+TEST_CASE("every shipped world runs byte-identically with its scenery in or out of Bullet's object list", "[scenery]") {
   const std::vector<fs::path> worlds = shipped_worlds();
   REQUIRE(worlds.size() >= 15);
   for (const auto& world : worlds) {
@@ -100,7 +100,8 @@ obstacles:
 }
 
 TEST_CASE("thousands of boxes off the robot's way change nothing in its run", "[scenery]") {
-  sim::Scenario scenario = sim::scenario::load_scenario_file(sim::scenario::worlds_dir() / "paper_empty.yaml", kShortRun);
+  sim::Scenario scenario =
+      sim::scenario::load_scenario_file(sim::scenario::worlds_dir() / "paper_empty.yaml", kShortRun);
   const RunFiles empty = run_files(scenario);
   sim::bench::ScatteredBoxes spec;
   spec.count = 2000;

@@ -2,9 +2,10 @@
 // straight at its cruise speed within 2 % after 2 s with under 1 mm of drift per metre,
 // and on an arc at the commanded yaw rate. Each drives with the wheel-loop gains designed
 // for it (none of them sets gains), so this is also the test of that design.
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
+
+#include <catch2/catch.hpp>
 
 #include "tests/support/tiny_world.hpp"
 
@@ -50,7 +51,8 @@ TEST_CASE("every shipped robot drives straight within the physics tolerances", "
     INFO(robot.urdf << " at " << robot.physics_hz << " Hz");
     sim::RobotWorld world(test::scenario_from(robot_at(robot, 0.5, 1.0)));
     controllers::CommandLimiter limiter({1.0, 3.0, 0.5, 6.0});
-    for (double t = 0.0; t < 2.0 - 1e-9; t += 0.05) test::drive(world, limiter.limit({robot.cruise_mps, 0.0}, 0.05), 0.05);
+    for (double t = 0.0; t < 2.0 - 1e-9; t += 0.05)
+      test::drive(world, limiter.limit({robot.cruise_mps, 0.0}, 0.05), 0.05);
     const double speed_mps = world.robot().body_velocity().forward_mps;
     CHECK_THAT(speed_mps, WithinRel(robot.cruise_mps, robot.speed_rel));
     const controllers::Pose2 start = world.robot().pose();
@@ -58,9 +60,9 @@ TEST_CASE("every shipped robot drives straight within the physics tolerances", "
     const controllers::Pose2 end = world.robot().pose();
     CHECK_THAT(end.x_m - start.x_m, WithinAbs(10.0, robot.distance_m));
     CHECK(std::abs(end.y_m - start.y_m) < robot.drift_m);
-    WARN(robot.urdf << " at " << robot.physics_hz << " Hz: speed after 2 s " << speed_mps << " m/s; lateral drift over 10 m "
-                    << 1000.0 * std::abs(end.y_m - start.y_m) << " mm; wheel-loop kp "
-                    << world.robot().motor_gains().kp_nm_per_radps << ", crossover "
+    WARN(robot.urdf << " at " << robot.physics_hz << " Hz: speed after 2 s " << speed_mps
+                    << " m/s; lateral drift over 10 m " << 1000.0 * std::abs(end.y_m - start.y_m)
+                    << " mm; wheel-loop kp " << world.robot().motor_gains().kp_nm_per_radps << ", crossover "
                     << world.robot().motor_gains().crossover_hz << " Hz");
   }
 }
@@ -87,8 +89,9 @@ TEST_CASE("every shipped robot follows the commanded yaw rate on an arc", "[sim]
     });
     CHECK_THAT(sum / n, WithinRel(arc.omega_radps, robot.yaw_rel));
     CHECK_THAT(forward_sum / n, WithinRel(arc.v_mps, robot.forward_rel));
-    WARN(robot.urdf << " at " << robot.physics_hz << " Hz: yaw rate over a quarter turn " << sum / n << " rad/s (commanded " << arc.omega_radps
-                    << "), forward speed " << forward_sum / n << " m/s (commanded " << arc.v_mps << ")");
+    WARN(robot.urdf << " at " << robot.physics_hz << " Hz: yaw rate over a quarter turn " << sum / n
+                    << " rad/s (commanded " << arc.omega_radps << "), forward speed " << forward_sum / n
+                    << " m/s (commanded " << arc.v_mps << ")");
   }
 }
 
@@ -118,7 +121,8 @@ TEST_CASE("every shipped robot touches the ground at one point per wheel and cas
         if (wheel) {
           const Eigen::Vector3d axle_W = (X_W_L.linear() * link.axis_L).normalized();
           worst_wheel_m = std::max(worst_wheel_m, std::abs(axle_W.dot(offset_W)));
-          worst_radius_m = std::max(worst_radius_m, std::abs(offset_W.norm() - world.robot().description().wheel_radius_m));
+          worst_radius_m =
+              std::max(worst_radius_m, std::abs(offset_W.norm() - world.robot().description().wheel_radius_m));
           ++wheels_seen;
         } else {
           worst_caster_m = std::max(worst_caster_m, std::abs((R_W_C * Eigen::Vector3d::UnitY()).dot(offset_W)));
@@ -131,9 +135,9 @@ TEST_CASE("every shipped robot touches the ground at one point per wheel and cas
     // 120 Hz), a caster slides sideways on the arc (under 0.3 mm). The rim edges Bullet
     // reported are half a tread width off (9-20 mm), burger_bot's skid corners 10 mm.
     CHECK(wheels_seen > 0);
-    CHECK(worst_wheel_m < 1e-5);    // in the tread's middle plane
-    CHECK(worst_radius_m < 2e-3);   // under the axle: the disc's lowest point or the ground below it
-    CHECK(worst_caster_m < 1e-3);   // on the caster's centre line
+    CHECK(worst_wheel_m < 1e-5);   // in the tread's middle plane
+    CHECK(worst_radius_m < 2e-3);  // under the axle: the disc's lowest point or the ground below it
+    CHECK(worst_caster_m < 1e-3);  // on the caster's centre line
     WARN(robot.urdf << " at " << robot.physics_hz << " Hz: wheel contacts off the middle plane by at most "
                     << worst_wheel_m << " m, off the radius by " << worst_radius_m << " m; " << casters_seen
                     << " caster contacts, off the centre line by " << worst_caster_m << " m");

@@ -11,9 +11,9 @@ using namespace protean;
 using Catch::Matchers::WithinAbs;
 
 TEST_CASE("slip ratio on synthetic contact states", "[sim][slip]") {
-  CHECK(sim::longitudinal_slip_ratio(0.25, 0.25) == 0.0);                      // rolling
-  CHECK(sim::longitudinal_slip_ratio(0.5, 0.0) == 1.0);                        // spinning on the spot
-  CHECK(sim::longitudinal_slip_ratio(0.0, 0.4) == -1.0);                       // locked, sliding
+  CHECK(sim::longitudinal_slip_ratio(0.25, 0.25) == 0.0);                           // rolling
+  CHECK(sim::longitudinal_slip_ratio(0.5, 0.0) == 1.0);                             // spinning on the spot
+  CHECK(sim::longitudinal_slip_ratio(0.0, 0.4) == -1.0);                            // locked, sliding
   CHECK_THAT(sim::longitudinal_slip_ratio(0.3, 0.2), WithinAbs(1.0 / 3.0, 1e-12));  // driving slip
   CHECK_THAT(sim::longitudinal_slip_ratio(-0.3, -0.2), WithinAbs(-1.0 / 3.0, 1e-12));
   CHECK_THAT(sim::longitudinal_slip_ratio(0.2, 0.3), WithinAbs(-1.0 / 3.0, 1e-12));  // braking slip
@@ -53,12 +53,15 @@ TEST_CASE("the command tracker integrates arcs exactly and restarts each window"
 
 TEST_CASE("commanded against real path: near zero on grip at low speed, larger on ice", "[sim][slip][physics]") {
   auto tracking = [](double friction, double speed_mps) {
-    const sim::Scenario scenario = test::scenario_from(
-        "duration_s: 40\nground: {friction: " + std::to_string(friction) + "}\n"
-        "fto: {enabled: false}\nmetrics: {compare_with_fto_free: false}\n"
-        "controller: {cruise_speed_mps: " + std::to_string(speed_mps) + "}\n"
-        "robot: {start: {position_m: [1, 1], yaw_deg: 0}}\n"
-        "mission: {waypoints_m: [[1, 1], [3, 1], [3, 3], [1, 3]], loop: true, laps: 0}\n");
+    const sim::Scenario scenario =
+        test::scenario_from("duration_s: 40\nground: {friction: " + std::to_string(friction) +
+                            "}\n"
+                            "fto: {enabled: false}\nmetrics: {compare_with_fto_free: false}\n"
+                            "controller: {cruise_speed_mps: " +
+                            std::to_string(speed_mps) +
+                            "}\n"
+                            "robot: {start: {position_m: [1, 1], yaw_deg: 0}}\n"
+                            "mission: {waypoints_m: [[1, 1], [3, 1], [3, 3], [1, 3]], loop: true, laps: 0}\n");
     test::TempDir dir;
     sim::Simulation simulation(scenario);
     sim::RunOptions options;

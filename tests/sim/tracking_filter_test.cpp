@@ -1,10 +1,11 @@
 #include "sim/metrics/tracking_filter.hpp"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
 #include <numbers>
 #include <random>
+
+#include <catch2/catch.hpp>
 
 #include "sim/metrics/filter_sniper.hpp"
 #include "sim/metrics/filter_snipers.hpp"
@@ -69,7 +70,8 @@ TEST_CASE("a constant-velocity Kalman step worked by hand", "[metrics][adversary
   CHECK_THAT(filter.forecast().at(2.0).x(), WithinAbs(2.0 + 8.0 / 19.0 + 2.0 * (1.0 + 21.0 / 76.0), 1e-12));
 }
 
-TEST_CASE("the constant-acceleration filter's three-point start reads a parabola exactly", "[metrics][adversary][filter]") {
+TEST_CASE("the constant-acceleration filter's three-point start reads a parabola exactly",
+          "[metrics][adversary][filter]") {
   // x = 1 + 2 t + 1.5 t^2 at T = 0.5 s: z = 1, 2.375, 4.5. Velocity at the third point
   // 2 + 3 (1) = 5, acceleration 3; a measured point on the parabola moves neither.
   FilterNoise noise;
@@ -86,7 +88,9 @@ TEST_CASE("the constant-acceleration filter's three-point start reads a parabola
 }
 
 TEST_CASE("on a straight line at constant speed every filter always fires", "[metrics][adversary][filter]") {
-  const auto line = [](double t) { return Eigen::Vector2d(1.0 + 0.25 * std::cos(0.5) * t, 2.0 + 0.25 * std::sin(0.5) * t); };
+  const auto line = [](double t) {
+    return Eigen::Vector2d(1.0 + 0.25 * std::cos(0.5) * t, 2.0 + 0.25 * std::sin(0.5) * t);
+  };
   for (const double f : firing(line, 120.0, 0.0)) CHECK(f == 1.0);
   // Measured with 2 cm of noise, nearly every aim: the noise moves the velocity estimate.
   for (const double f : firing(line, 120.0, 0.02)) CHECK(f >= 0.99);
@@ -97,7 +101,9 @@ TEST_CASE("on a steady circle the coordinated turn and the IMM fire where the co
   // R = 0.3 m at 0.25 m/s (0.833 rad/s): over the 2 s aim the robot turns 1.667 rad, and a
   // straight-on forecast from the exact state is off by R |e^{i 1.667} - 1 - 1.667 i| =
   // 0.3 x 1.285 = 0.385 m at the end (worked by hand), beyond the 0.3 m hit radius.
-  const auto circle = [](double t) { return Eigen::Vector2d(0.3 * std::cos(0.25 / 0.3 * t), 0.3 * std::sin(0.25 / 0.3 * t)); };
+  const auto circle = [](double t) {
+    return Eigen::Vector2d(0.3 * std::cos(0.25 / 0.3 * t), 0.3 * std::sin(0.25 / 0.3 * t));
+  };
   const auto exact = firing(circle, 120.0, 0.0);
   INFO("noise-free: cv " << exact[0] << ", ca " << exact[1] << ", ct " << exact[2] << ", imm " << exact[3]);
   CHECK(exact[0] == 0.0);
@@ -132,8 +138,9 @@ TEST_CASE("a sniper's firing splits into the run's two parts", "[metrics][advers
   for (int k = 0; k <= 2400; ++k) {
     const double t = k * 0.05;
     if (k == 1200) sniper.start_second_part();
-    const Eigen::Vector2d p = t < 60.0 ? Eigen::Vector2d(0.25 * t - 15.0, -0.4)
-                                       : Eigen::Vector2d(0.4 * std::sin(0.625 * (t - 60.0)), -0.4 * std::cos(0.625 * (t - 60.0)));
+    const Eigen::Vector2d p =
+        t < 60.0 ? Eigen::Vector2d(0.25 * t - 15.0, -0.4)
+                 : Eigen::Vector2d(0.4 * std::sin(0.625 * (t - 60.0)), -0.4 * std::cos(0.625 * (t - 60.0)));
     sniper.observe(p, p);
   }
   CHECK(*sniper.part_firing_fraction(0) > 0.95);
@@ -141,7 +148,8 @@ TEST_CASE("a sniper's firing splits into the run's two parts", "[metrics][advers
   CHECK(sniper.firing_fraction().has_value());
 }
 
-TEST_CASE("a forecast's path stepped along the arc is its position formula at each step", "[metrics][adversary][filter]") {
+TEST_CASE("a forecast's path stepped along the arc is its position formula at each step",
+          "[metrics][adversary][filter]") {
   Forecast f;
   f.models = 2;
   f.weight = {0.3, 0.7};
@@ -152,7 +160,8 @@ TEST_CASE("a forecast's path stepped along the arc is its position formula at ea
   // The arc by hand: a quarter turn at 1.3 rad/s from heading -0.4636 rad (v = (0.2, -0.1)),
   // radius |v| / w = 0.17200 m, ends 2 R sin(pi/4) = 0.24324 m from the start.
   const Eigen::Vector2d quarter = f.motion[1].at(std::numbers::pi / 2 / 1.3);
-  CHECK_THAT((quarter - Eigen::Vector2d(1.0, 2.0)).norm(), WithinAbs(2.0 * std::hypot(0.2, 0.1) / 1.3 * std::sin(std::numbers::pi / 4), 1e-12));
+  CHECK_THAT((quarter - Eigen::Vector2d(1.0, 2.0)).norm(),
+             WithinAbs(2.0 * std::hypot(0.2, 0.1) / 1.3 * std::sin(std::numbers::pi / 4), 1e-12));
 }
 
 TEST_CASE("a self-tuned sniper keeps the multiplier that fired most on the first part and is scored on the second",
@@ -172,8 +181,9 @@ TEST_CASE("a self-tuned sniper keeps the multiplier that fired most on the first
       snipers.start_second_part();
       lone.start_second_part();
     }
-    const Eigen::Vector2d p = t < 60.0 ? Eigen::Vector2d(0.25 * t - 15.0, -0.4)
-                                       : Eigen::Vector2d(0.4 * std::sin(0.625 * (t - 60.0)), -0.4 * std::cos(0.625 * (t - 60.0)));
+    const Eigen::Vector2d p =
+        t < 60.0 ? Eigen::Vector2d(0.25 * t - 15.0, -0.4)
+                 : Eigen::Vector2d(0.4 * std::sin(0.625 * (t - 60.0)), -0.4 * std::cos(0.625 * (t - 60.0)));
     snipers.observe(p);
     lone.observe(p, p);
   }

@@ -1,7 +1,8 @@
 #include "sim/metrics/twin_divergence.hpp"
 
-#include <catch2/catch.hpp>
 #include <cmath>
+
+#include <catch2/catch.hpp>
 
 using namespace protean::sim::metrics;
 using Catch::Matchers::WithinAbs;
@@ -22,13 +23,14 @@ TEST_CASE("twins part where their FTOs and paths first differ, worked by hand", 
   CHECK(*d.first_fto_differs == 2);
   CHECK(*d.first_fto_diverged == 3);
   CHECK_THAT(*d.separated_s, WithinAbs(22.30, 1e-9));  // the first sample past 0.3 m (22.25: 0.2975 m)
-  CHECK(*d.ftos_before_separation == 3);                // FTOs placed at 5, 13 and 19 s
+  CHECK(*d.ftos_before_separation == 3);               // FTOs placed at 5, 13 and 19 s
   const auto same = twin_divergence(t, pa, pa, a, a, 0.3, 0.05);
   CHECK_FALSE(same.first_fto_differs);
   CHECK_FALSE(same.separated_s);
 }
 
-TEST_CASE("an error in the seed takes ln(delta / epsilon) / ln 2.618 FTOs to grow past delta", "[metrics][sensitivity]") {
+TEST_CASE("an error in the seed takes ln(delta / epsilon) / ln 2.618 FTOs to grow past delta",
+          "[metrics][sensitivity]") {
   // 2.618^k: one decade takes ln 10 / ln 2.618 = 2.3925 FTOs.
   CHECK_THAT(ftos_until_divergence(1e-9, 1e-3) - ftos_until_divergence(1e-8, 1e-3), WithinAbs(2.3925, 1e-4));
   CHECK_THAT(ftos_until_divergence(1e-3, 1e-3), WithinAbs(0.0, 1e-12));

@@ -1,7 +1,8 @@
 #include "sim/metrics/visit_schedule.hpp"
 
-#include <catch2/catch.hpp>
 #include <cmath>
+
+#include <catch2/catch.hpp>
 
 using namespace protean::sim::metrics;
 using Catch::Matchers::WithinAbs;

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/robot/motor_design.hpp"
-
 #include <catch2/catch.hpp>
+
+#include "sim/robot/motor_design.hpp"
 
 using namespace protean::sim;
 

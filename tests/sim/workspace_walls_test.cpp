@@ -1,7 +1,8 @@
 #include "sim/world/workspace_walls.hpp"
 
-#include <catch2/catch.hpp>
 #include <cmath>
+
+#include <catch2/catch.hpp>
 
 #include "tests/support/tiny_world.hpp"
 
@@ -31,19 +32,19 @@ TEST_CASE("workspace walls are four boxes just outside the rectangle, none when 
     // The inner face of each wall lies on the border.
     const double hx = 0.5 * wall.size_m.x();
     const double hy = 0.5 * wall.size_m.y();
-    const bool on_border = std::abs(wall.position_m.y() + hy - 0.0) < 1e-12 || std::abs(wall.position_m.y() - hy - 12.0) < 1e-12 ||
-                           std::abs(wall.position_m.x() + hx - 0.0) < 1e-12 || std::abs(wall.position_m.x() - hx - 12.0) < 1e-12;
+    const bool on_border =
+        std::abs(wall.position_m.y() + hy - 0.0) < 1e-12 || std::abs(wall.position_m.y() - hy - 12.0) < 1e-12 ||
+        std::abs(wall.position_m.x() + hx - 0.0) < 1e-12 || std::abs(wall.position_m.x() - hx - 12.0) < 1e-12;
     CHECK(on_border);
   }
   CHECK(sim::solid_obstacles(workspace, {sim::ObstacleConfig{}}).size() == 5);
 }
 
-TEST_CASE("workspace walls are seen by the sensor and stop the robot; an open border does neither",
-          "[sim][world]") {
+TEST_CASE("workspace walls are seen by the sensor and stop the robot; an open border does neither", "[sim][world]") {
   for (const bool walls : {true, false}) {
     INFO("walls " << walls);
-    sim::RobotWorld world(test::scenario_from(std::string(kNearWestBorder) +
-                                              "workspace: {walls: " + (walls ? "true" : "false") + "}\n"));
+    sim::RobotWorld world(
+        test::scenario_from(std::string(kNearWestBorder) + "workspace: {walls: " + (walls ? "true" : "false") + "}\n"));
     test::push(world, 0, 0, 0.2);
     controllers::RangeScan scan;
     world.sense(scan);
@@ -54,7 +55,8 @@ TEST_CASE("workspace walls are seen by the sensor and stop the robot; an open bo
       CHECK(range_ahead(scan) == scan.max_range_m);
     }
     bool touched = false;
-    test::drive(world, {0.25, 0.0}, 3.0, [&] { touched = touched || world.physics().contacts().robot_touches_obstacle(); });
+    test::drive(world, {0.25, 0.0}, 3.0,
+                [&] { touched = touched || world.physics().contacts().robot_touches_obstacle(); });
     const double x = world.robot().pose().x_m;
     if (walls) {
       CHECK(touched);

@@ -3,7 +3,6 @@
 // sensor (the default's: 360 deg, 0.5 m) and a unicycle that drives the limited command
 // exactly. Fast and deterministic, for testing decisions; the physics tests are elsewhere.
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,6 +10,8 @@
 #include <optional>
 #include <utility>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "controllers/avoiders/scan_geometry.hpp"
 #include "controllers/core/avoider.hpp"
@@ -23,7 +24,8 @@ using Polygon = std::vector<Eigen::Vector2d>;
 
 /// An axis-aligned box centred at (cx, cy) of size sx x sy.
 inline Polygon box(double cx, double cy, double sx, double sy) {
-  return {{cx - sx / 2, cy - sy / 2}, {cx + sx / 2, cy - sy / 2}, {cx + sx / 2, cy + sy / 2}, {cx - sx / 2, cy + sy / 2}};
+  return {
+      {cx - sx / 2, cy - sy / 2}, {cx + sx / 2, cy - sy / 2}, {cx + sx / 2, cy + sy / 2}, {cx - sx / 2, cy + sy / 2}};
 }
 
 /// A box centred at (cx, cy) of size sx x sy, turned `yaw_rad` about its centre.
@@ -48,7 +50,8 @@ inline controllers::RangeScan synthetic_scan(const controllers::Pose2& pose, con
     const Eigen::Vector2d direction(std::cos(pose.yaw_rad + angle), std::sin(pose.yaw_rad + angle));
     double range = max_range_m;
     for (const auto& polygon : polygons) {
-      range = std::min(range, controllers::geometry::ray_polygon_distance(pose.position_m(), direction, polygon, max_range_m));
+      range = std::min(range,
+                       controllers::geometry::ray_polygon_distance(pose.position_m(), direction, polygon, max_range_m));
     }
     scan.angle_rad.push_back(angle);
     scan.range_m.push_back(range);
@@ -83,7 +86,7 @@ struct KinematicOutcome {
   std::optional<controllers::UnreachableGoal> unreachable;
   double t_s = 0.0;
   double min_distance_m = std::numeric_limits<double>::infinity();  ///< robot centre to the polygons
-  std::vector<controllers::Pose2> path;  ///< a pose per control tick
+  std::vector<controllers::Pose2> path;                             ///< a pose per control tick
 };
 
 /// Drives `avoider` from `start` to `goal_m` among `polygons` at 20 Hz, through the
@@ -120,8 +123,8 @@ KinematicOutcome drive_kinematic(controllers::Avoider& avoider, controllers::Pos
 }
 
 inline KinematicOutcome drive_kinematic(controllers::Avoider& avoider, controllers::Pose2 start,
-                                        const Eigen::Vector2d& goal_m, double max_s, const std::vector<Polygon>& polygons,
-                                        double turn_centre_x_m = 0.0) {
+                                        const Eigen::Vector2d& goal_m, double max_s,
+                                        const std::vector<Polygon>& polygons, double turn_centre_x_m = 0.0) {
   return drive_kinematic(
       avoider, start, goal_m, max_s, [&](double) -> const std::vector<Polygon>& { return polygons; }, turn_centre_x_m);
 }

@@ -1,8 +1,5 @@
 #include "tests/support/run_process.hpp"
 
-#include <fstream>
-#include <sstream>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,6 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace protean::test {

@@ -1,13 +1,15 @@
 // The protean program as a user meets it: exit statuses, messages and run folders.
-#include <catch2/catch.hpp>
-#include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
-#include <sys/resource.h>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include "render/image.hpp"
 #include "render/trajectory_plot.hpp"
@@ -75,8 +77,8 @@ TEST_CASE("bad command lines exit with status 2", "[cli]") {
 TEST_CASE("a bad --set leaves no run folder behind", "[cli]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "run";
-  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --out '" +
-                                  out.string() + "' --set sensor.ray_count=0");
+  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --out '" + out.string() +
+                                  "' --set sensor.ray_count=0");
   CHECK(result.exit_status == 2);
   CHECK_THAT(result.output, Catch::Contains("--set sensor.ray_count=0: sensor.ray_count"));
   CHECK_FALSE(fs::exists(out));
@@ -135,7 +137,8 @@ TEST_CASE("the same scenario twice gives byte-identical trajectories", "[cli][de
 TEST_CASE("a lap of the paper's contour completes and is logged", "[cli]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "run";
-  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --laps 1 --out '" + out.string() + "'");
+  const auto result =
+      run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --laps 1 --out '" + out.string() + "'");
   INFO(result.output);
   REQUIRE(result.exit_status == 0);
   const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
@@ -178,11 +181,12 @@ TEST_CASE("a wheel motor that cannot hold its wheel ends the run as motor_error,
   const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
   CHECK(summary["status"] == "motor_error");
   CHECK(summary.contains("error_time_s"));
-  CHECK_THAT(summary["message"].get<std::string>(), Catch::Contains("wheel_joint') ran away") &&
-                                                        Catch::Contains("robot.motor.torque_limit_nm"));
+  CHECK_THAT(summary["message"].get<std::string>(),
+             Catch::Contains("wheel_joint') ran away") && Catch::Contains("robot.motor.torque_limit_nm"));
 }
 
-TEST_CASE("wheel-loop gains a slipping wheel would make unstable are bad input: status 2, nothing written", "[cli][motor]") {
+TEST_CASE("wheel-loop gains a slipping wheel would make unstable are bad input: status 2, nothing written",
+          "[cli][motor]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "run";
   // The gains patrol_bot used before they were designed, on burger_bot's 16x lighter wheels.
@@ -203,8 +207,9 @@ TEST_CASE("a malformed robot or mesh file is bad input: status 2, no run folder"
   std::ofstream(scenario_a) << "version: 1\nrobot: {urdf: bad.urdf}\n";
   const std::string scenario_b = dir.path() + "/b.yaml";
   std::ofstream(scenario_b) << "version: 1\nobstacles: [{type: mesh, file: bad.obj}]\n";
-  for (const auto& [scenario, fragment] : {std::pair{scenario_a, std::string("bad.urdf: robot.urdf: expected a valid URDF")},
-                                           std::pair{scenario_b, std::string("bad.obj: obstacles[0].file: expected")}}) {
+  for (const auto& [scenario, fragment] :
+       {std::pair{scenario_a, std::string("bad.urdf: robot.urdf: expected a valid URDF")},
+        std::pair{scenario_b, std::string("bad.obj: obstacles[0].file: expected")}}) {
     const fs::path out = fs::path(dir.path()) / "out";
     const auto result = run_protean("run '" + scenario + "' --quiet --out '" + out.string() + "'");
     INFO(result.output);
@@ -226,8 +231,9 @@ TEST_CASE("an avoider from a plugin library drives the robot", "[cli][plugin]") 
   CHECK_THAT(trajectory, Catch::Contains(",circle,"));
   CHECK_THAT(trajectory, !Catch::Contains(",to_goal,"));
 
-  const auto unknown = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --set controller.avoider=test_circle --out '" +
-                                   (fs::path(dir.path()) / "x").string() + "'");
+  const auto unknown =
+      run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --set controller.avoider=test_circle --out '" +
+                  (fs::path(dir.path()) / "x").string() + "'");
   CHECK(unknown.exit_status == 2);
   CHECK_THAT(unknown.output, Catch::Contains("controller.avoider"));
   CHECK_THAT(unknown.output, Catch::Contains("tangent_bug"));
@@ -239,24 +245,28 @@ TEST_CASE("an avoider from a plugin library drives the robot", "[cli][plugin]") 
 TEST_CASE("the filter chain comes from the registry: a plugin filter changes what the avoider sees", "[cli][plugin]") {
   // A box straight across the way to the waypoint, FTOs off.
   TempDir dir;
-  const std::string common = "--quiet --no-render --set fto.enabled=false --set robot.start.position_m=[1,6] "
-                             "--set robot.start.yaw_deg=0 --set mission.waypoints_m=[[4,6]] --set mission.loop=false "
-                             "--set mission.stuck_timeout_s=20 --set duration_s=40 "
-                             "--set 'obstacles=[{type: box, position_m: [2.5, 6], size_m: [0.3, 1.0, 0.5]}]' ";
-  const auto seeing = run_protean("run '" + kWorlds + "/paper_empty.yaml' " + common + "--out '" + dir.path() + "/seeing'");
+  const std::string common =
+      "--quiet --no-render --set fto.enabled=false --set robot.start.position_m=[1,6] "
+      "--set robot.start.yaw_deg=0 --set mission.waypoints_m=[[4,6]] --set mission.loop=false "
+      "--set mission.stuck_timeout_s=20 --set duration_s=40 "
+      "--set 'obstacles=[{type: box, position_m: [2.5, 6], size_m: [0.3, 1.0, 0.5]}]' ";
+  const auto seeing =
+      run_protean("run '" + kWorlds + "/paper_empty.yaml' " + common + "--out '" + dir.path() + "/seeing'");
   INFO(seeing.output);
   REQUIRE(seeing.exit_status == 0);
   CHECK(nlohmann::json::parse(read_file(fs::path(dir.path()) / "seeing" / "summary.json"))["collisions"] == 0);
   // Blind ahead, the robot drives into the box it cannot see.
-  const auto blind = run_protean("run '" + kWorlds + "/paper_empty.yaml' " + common + "--plugin '" +
-                                 std::string(PROTEAN_TEST_FILTER_PLUGIN) +
-                                 "' --set 'controller.filters=[fto_injector, test_blind_sector]' --out '" + dir.path() + "/blind'");
+  const auto blind = run_protean(
+      "run '" + kWorlds + "/paper_empty.yaml' " + common + "--plugin '" + std::string(PROTEAN_TEST_FILTER_PLUGIN) +
+      "' --set 'controller.filters=[fto_injector, test_blind_sector]' --out '" + dir.path() + "/blind'");
   INFO(blind.output);
   CHECK(nlohmann::json::parse(read_file(fs::path(dir.path()) / "blind" / "summary.json"))["collisions"].get<int>() > 0);
   // Under strategy none there are no FTOs, whatever fto.enabled says (unless the chain
   // names an FTO filter itself, as above).
-  const auto none = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --no-render --duration 30 "
-                                "--set strategy.name=none --out '" + dir.path() + "/none'");
+  const auto none = run_protean("run '" + kWorlds +
+                                "/paper_empty.yaml' --quiet --no-render --duration 30 "
+                                "--set strategy.name=none --out '" +
+                                dir.path() + "/none'");
   REQUIRE(none.exit_status == 0);
   CHECK(nlohmann::json::parse(read_file(fs::path(dir.path()) / "none" / "summary.json"))["ftos"] == 0);
   const auto with = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --no-render --duration 30 --out '" +
@@ -306,8 +316,8 @@ TEST_CASE("table1 runs end to end and every number it writes is finite", "[cli][
 TEST_CASE("run draws trajectory.png and render redraws it from the files", "[cli][render]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "run";
-  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --duration 30 --out '" + out.string() +
-                                  "' --set output.image_size_px=[400,300]");
+  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --duration 30 --out '" +
+                                  out.string() + "' --set output.image_size_px=[400,300]");
   INFO(result.output);
   REQUIRE(result.exit_status == 0);
   REQUIRE(fs::exists(out / "trajectory.png"));
@@ -321,7 +331,8 @@ TEST_CASE("run draws trajectory.png and render redraws it from the files", "[cli
   CHECK(big_endian(16) == 400u);  // IHDR width and height
   CHECK(big_endian(20) == 300u);
 
-  const auto redraw = run_protean("render '" + out.string() + "' --size 640x480 --slip --out '" + (out / "slip.png").string() + "'");
+  const auto redraw =
+      run_protean("render '" + out.string() + "' --size 640x480 --slip --out '" + (out / "slip.png").string() + "'");
   INFO(redraw.output);
   CHECK(redraw.exit_status == 0);
   // The slip image: a colour bar from the low-slip blue to red in the legend, and the
@@ -340,10 +351,10 @@ TEST_CASE("run draws trajectory.png and render redraws it from the files", "[cli
   };
   const int legend_x = static_cast<int>(640 - 0.07 * 480 - 0.12 * 640);  // trajectory_plot's legend column
   using protean::render::palette::slip;
-  CHECK(count(slip(0.0), legend_x, 640) > 20);   // the bar's bottom
-  CHECK(count(slip(0.5), legend_x, 640) > 20);   // its middle
-  CHECK(count(slip(1.0), legend_x, 640) > 20);   // its top
-  CHECK(count(slip(0.0), 0, legend_x) > 100);    // the path, at low slip
+  CHECK(count(slip(0.0), legend_x, 640) > 20);                       // the bar's bottom
+  CHECK(count(slip(0.5), legend_x, 640) > 20);                       // its middle
+  CHECK(count(slip(1.0), legend_x, 640) > 20);                       // its top
+  CHECK(count(slip(0.0), 0, legend_x) > 100);                        // the path, at low slip
   CHECK(count(protean::render::palette::lap(1), 0, legend_x) == 0);  // no lap colours
   CHECK(run_protean("render /nonexistent").exit_status == 2);
   const auto bad = run_protean("render '" + dir.path() + "'");  // a folder that is no run
@@ -361,8 +372,9 @@ TEST_CASE("drawing frames does not change the run", "[cli][render][3d]") {
   std::string trajectories[2];
   for (int i = 0; i < 2; ++i) {
     const fs::path out = fs::path(dir.path()) / ("run" + std::to_string(i));
-    const auto result = run_protean("run '" + kWorlds + "/paper_obstacles.yaml' --quiet --no-render --duration 20 --out '" +
-                                    out.string() + "'" + (i == 1 ? " --frames --fps 2 --size 160x120" : ""));
+    const auto result =
+        run_protean("run '" + kWorlds + "/paper_obstacles.yaml' --quiet --no-render --duration 20 --out '" +
+                    out.string() + "'" + (i == 1 ? " --frames --fps 2 --size 160x120" : ""));
     INFO(result.output);
     REQUIRE(result.exit_status == 0);
     trajectories[i] = read_file(out / "trajectory.csv");
@@ -378,8 +390,10 @@ TEST_CASE("drawing frames does not change the run", "[cli][render][3d]") {
 TEST_CASE("video through ffmpeg: video.mp4, or a clear message when ffmpeg is missing", "[cli][render][3d]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "run";
-  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --no-render --duration 5 --video --fps 4 "
-                                  "--size 160x120 --quiet --out '" + out.string() + "'");
+  const auto result = run_protean("run '" + kWorlds +
+                                  "/paper_empty.yaml' --no-render --duration 5 --video --fps 4 "
+                                  "--size 160x120 --quiet --out '" +
+                                  out.string() + "'");
   INFO(result.output);
   CHECK(result.exit_status == 0);
   const bool have_ffmpeg = protean::test::run_process("command -v ffmpeg").exit_status == 0;
@@ -390,7 +404,8 @@ TEST_CASE("video through ffmpeg: video.mp4, or a clear message when ffmpeg is mi
     // 5 simulated seconds at 4 frames a second: 20 frames of 160 x 120, a 5 s video.
     const auto probe = protean::test::run_process(
         "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=width,height,nb_read_frames "
-        "-show_entries format=duration -of default=noprint_wrappers=1 '" + (out / "video.mp4").string() + "'");
+        "-show_entries format=duration -of default=noprint_wrappers=1 '" +
+        (out / "video.mp4").string() + "'");
     INFO(probe.output);
     REQUIRE(probe.exit_status == 0);
     CHECK_THAT(probe.output, Catch::Contains("width=160"));
@@ -406,9 +421,9 @@ TEST_CASE("video through ffmpeg: video.mp4, or a clear message when ffmpeg is mi
 TEST_CASE("SIGINT ends a run as interrupted with every file valid", "[cli][signal]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "run";
-  const auto result = protean::test::run_process("timeout --preserve-status -s INT 1.5 '" + std::string(PROTEAN_EXE) +
-                                                 "' run '" + kWorlds + "/paper_empty.yaml' --quiet --no-render --laps 50 --out '" +
-                                                 out.string() + "'");
+  const auto result = protean::test::run_process(
+      "timeout --preserve-status -s INT 1.5 '" + std::string(PROTEAN_EXE) + "' run '" + kWorlds +
+      "/paper_empty.yaml' --quiet --no-render --laps 50 --out '" + out.string() + "'");
   INFO(result.output);
   CHECK(result.exit_status == 3);
   const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
@@ -421,8 +436,10 @@ TEST_CASE("SIGINT ends a run as interrupted with every file valid", "[cli][signa
 TEST_CASE("table1 repeats cases over seeds and takes another source and avoider", "[cli][table1]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "t1";
-  const auto result = run_protean("table1 --laps 1 --cases 1 --repeat 2 --source mt19937 --avoider bug0 --quiet "
-                                  "--out '" + out.string() + "'");
+  const auto result = run_protean(
+      "table1 --laps 1 --cases 1 --repeat 2 --source mt19937 --avoider bug0 --quiet "
+      "--out '" +
+      out.string() + "'");
   INFO(result.output);
   REQUIRE(result.exit_status == 0);
   CHECK(fs::exists(out / "case1-r1" / "summary.json"));
@@ -433,7 +450,8 @@ TEST_CASE("table1 repeats cases over seeds and takes another source and avoider"
   CHECK_THAT(read_file(out / "case1-r1" / "scenario.yaml"), Catch::Contains("avoider: \"bug0\""));
   CHECK(read_file(out / "case1-r1" / "ftos.csv") != read_file(out / "case1-r2" / "ftos.csv"));  // different seeds
   CHECK_THAT(read_file(out / "table1.csv"), Catch::Contains("rmsd_m_std"));
-  CHECK(run_protean("table1 --cases 9 --quiet --out '" + (fs::path(dir.path()) / "bad").string() + "'").exit_status == 2);
+  CHECK(run_protean("table1 --cases 9 --quiet --out '" + (fs::path(dir.path()) / "bad").string() + "'").exit_status ==
+        2);
 }
 
 TEST_CASE("the kinematic engine is taken by check, run, render and table1", "[cli][kinematic]") {
@@ -443,8 +461,8 @@ TEST_CASE("the kinematic engine is taken by check, run, render and table1", "[cl
   CHECK(check.exit_status == 0);
   CHECK_THAT(check.output, Catch::Contains("on the kinematic engine"));
   const fs::path run = fs::path(dir.path()) / "run";
-  const auto ran = run_protean("run '" + kWorlds + "/paper_obstacles.yaml' --set physics.engine=kinematic --quiet --out '" +
-                               run.string() + "'");
+  const auto ran = run_protean(
+      "run '" + kWorlds + "/paper_obstacles.yaml' --set physics.engine=kinematic --quiet --out '" + run.string() + "'");
   INFO(ran.output);
   REQUIRE(ran.exit_status == 0);
   CHECK(fs::exists(run / "trajectory.png"));
@@ -471,11 +489,13 @@ TEST_CASE("a robot whose footprint leaves an open workspace ends the run as left
   // fence off, the avoider does not know the border: the safety net ends the run.
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "run";
-  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --no-render --set fto.source=scripted "
+  const auto result = run_protean("run '" + kWorlds +
+                                  "/paper_empty.yaml' --quiet --no-render --set fto.source=scripted "
                                   "--set 'fto.scripted=[{polygon_m: [[0.4, 3], [1.6, 3], [1.6, 3.1], [0.4, 3.1]], "
                                   "start_s: 0, active_s: 100}]' --set 'workspace.min_m=[0.6, 0]' --set "
                                   "'workspace.max_m=[1.4, 12]' --set workspace.fence=false --set "
-                                  "'mission.waypoints_m=[[1, 1], [1, 11]]' --out '" + out.string() + "'");
+                                  "'mission.waypoints_m=[[1, 1], [1, 11]]' --out '" +
+                                  out.string() + "'");
   INFO(result.output);
   CHECK(result.exit_status == 3);
   const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
@@ -493,8 +513,10 @@ TEST_CASE("a robot whose footprint leaves an open workspace ends the run as left
 TEST_CASE("a start whose footprint crosses the border is refused before anything runs", "[cli][run]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "run";
-  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --set 'robot.start.position_m=[0.1, 5]' "
-                                  "--out '" + out.string() + "'");
+  const auto result = run_protean("run '" + kWorlds +
+                                  "/paper_empty.yaml' --quiet --set 'robot.start.position_m=[0.1, 5]' "
+                                  "--out '" +
+                                  out.string() + "'");
   INFO(result.output);
   CHECK(result.exit_status == 2);
   CHECK_THAT(result.output, Catch::Contains("robot.start.position_m"));
@@ -505,9 +527,11 @@ TEST_CASE("a start whose footprint crosses the border is refused before anything
 TEST_CASE("compare runs every scenario with every avoider into one table", "[cli][compare]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "cmp";
-  const auto result = run_protean("compare '" + kWorlds + "/traps/u_facing.yaml' '" + kWorlds +
-                                  "/traps/closed_ring.yaml' --avoiders tangent_bug,bug0 --set mission.stuck_timeout_s=60 "
-                                  "--quiet --out '" + out.string() + "'");
+  const auto result =
+      run_protean("compare '" + kWorlds + "/traps/u_facing.yaml' '" + kWorlds +
+                  "/traps/closed_ring.yaml' --avoiders tangent_bug,bug0 --set mission.stuck_timeout_s=60 "
+                  "--quiet --out '" +
+                  out.string() + "'");
   INFO(result.output);
   REQUIRE(result.exit_status == 0);  // runs that end early are results, not failures
   const std::string csv = read_file(out / "compare.csv");
@@ -525,7 +549,8 @@ TEST_CASE("compare runs every scenario with every avoider into one table", "[cli
 
 TEST_CASE("an unreachable goal ends the run with status 3 and a message naming the waypoint", "[cli]") {
   TempDir dir;
-  const auto result = run_protean("run '" + kWorlds + "/traps/closed_ring.yaml' --no-render --out '" + dir.path() + "/r'");
+  const auto result =
+      run_protean("run '" + kWorlds + "/traps/closed_ring.yaml' --no-render --out '" + dir.path() + "/r'");
   CHECK(result.exit_status == 3);
   CHECK_THAT(result.output, Catch::Contains("unreachable"));
   const auto summary = nlohmann::json::parse(read_file(fs::path(dir.path()) / "r" / "summary.json"));
@@ -534,11 +559,13 @@ TEST_CASE("an unreachable goal ends the run with status 3 and a message naming t
   CHECK(summary["path_length_m"].get<double>() > 8.0);
 }
 
-TEST_CASE("a folder that holds a run is not written over, unless --overwrite, which replaces it whole", "[cli][folders]") {
+TEST_CASE("a folder that holds a run is not written over, unless --overwrite, which replaces it whole",
+          "[cli][folders]") {
   TempDir dir;
   const std::string out = dir.path() + "/x";
   // fig2 with frames, then fig3 into the same folder.
-  REQUIRE(run_protean("run '" + kWorlds + "/fig2.yaml' --quiet --no-render --duration 5 --frames --fps 2 --out '" + out + "'")
+  REQUIRE(run_protean("run '" + kWorlds + "/fig2.yaml' --quiet --no-render --duration 5 --frames --fps 2 --out '" +
+                      out + "'")
               .exit_status == 0);
   const std::string summary_before = read_file(out + "/summary.json");
   const auto refused = run_protean("run '" + kWorlds + "/fig3.yaml' --quiet --out '" + out + "'");
@@ -548,7 +575,8 @@ TEST_CASE("a folder that holds a run is not written over, unless --overwrite, wh
   CHECK(read_file(out + "/summary.json") == summary_before);
   CHECK(fs::exists(out + "/frames"));
 
-  const auto replaced = run_protean("run '" + kWorlds + "/fig3.yaml' --quiet --no-render --overwrite --out '" + out + "'");
+  const auto replaced =
+      run_protean("run '" + kWorlds + "/fig3.yaml' --quiet --no-render --overwrite --out '" + out + "'");
   INFO(replaced.output);
   REQUIRE(replaced.exit_status == 0);
   CHECK(nlohmann::json::parse(read_file(out + "/summary.json"))["scenario"] == "fig3");
@@ -568,18 +596,21 @@ TEST_CASE("a folder that holds a run is not written over, unless --overwrite, wh
 TEST_CASE("an overwrite killed mid-run leaves the old run whole", "[cli][folders]") {
   TempDir dir;
   const std::string out = dir.path() + "/x";
-  REQUIRE(run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --duration 20 --out '" + out + "'").exit_status == 0);
+  REQUIRE(run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --duration 20 --out '" + out + "'").exit_status ==
+          0);
   const std::string summary = read_file(out + "/summary.json");
   const std::string trajectory = read_file(out + "/trajectory.csv");
-  const auto killed = protean::test::run_process("timeout -s KILL 1.5 '" + std::string(PROTEAN_EXE) + "' run '" + kWorlds +
-                                                 "/paper_empty.yaml' --quiet --no-render --laps 50 --overwrite --out '" +
-                                                 out + "'");
+  const auto killed =
+      protean::test::run_process("timeout -s KILL 1.5 '" + std::string(PROTEAN_EXE) + "' run '" + kWorlds +
+                                 "/paper_empty.yaml' --quiet --no-render --laps 50 --overwrite --out '" + out + "'");
   CHECK(killed.exit_status != 0);
   CHECK(read_file(out + "/summary.json") == summary);
   CHECK(read_file(out + "/trajectory.csv") == trajectory);
   CHECK(run_protean("render '" + out + "' --size 200x200 --out '" + dir.path() + "/x.png'").exit_status == 0);
   // The half-written run beside it is cleared by the next overwrite.
-  REQUIRE(run_protean("run '" + kWorlds + "/fig2.yaml' --quiet --no-render --overwrite --out '" + out + "'").exit_status == 0);
+  REQUIRE(
+      run_protean("run '" + kWorlds + "/fig2.yaml' --quiet --no-render --overwrite --out '" + out + "'").exit_status ==
+      0);
   for (const auto& entry : fs::directory_iterator(dir.path())) {
     CHECK(entry.path().filename().string().find("overwrite") == std::string::npos);
   }
@@ -660,13 +691,16 @@ TEST_CASE("a sweep, its shards merged, and a resumed sweep give the same sweep.c
   CHECK(std::count(means.begin(), means.end(), '\n') == 5);
   CHECK_THAT(means, Catch::Contains("\n0.8,\"[0, 2]\",2,6,0,"));  // 2 seeds, both ran 6 s: mean 6, spread 0
   CHECK(read_file(dir.path() + "/merged/sweep_means.csv") == means);
-  const auto with_table = run_protean("sweep " + sweep + " --out " + dir.path() + "/whole --table metrics.ftos,collisions");
+  const auto with_table =
+      run_protean("sweep " + sweep + " --out " + dir.path() + "/whole --table metrics.ftos,collisions");
   INFO(with_table.output);
   CHECK(with_table.exit_status == 0);
-  CHECK_THAT(read_file(dir.path() + "/whole/sweep_means.md"), Catch::Contains("| ground.friction | fto.t_s_range_s | runs | metrics.ftos | collisions |"));
+  CHECK_THAT(read_file(dir.path() + "/whole/sweep_means.md"),
+             Catch::Contains("| ground.friction | fto.t_s_range_s | runs | metrics.ftos | collisions |"));
   CHECK(run_protean("sweep " + sweep + " --out " + dir.path() + "/whole --table metrics.nosuch").exit_status == 2);
   // Two shards of three: the merge says what is missing, with status 3.
-  const auto partial = run_protean("merge " + dir.path() + "/shard1 " + dir.path() + "/shard2 --out " + dir.path() + "/partial");
+  const auto partial =
+      run_protean("merge " + dir.path() + "/shard1 " + dir.path() + "/shard2 --out " + dir.path() + "/partial");
   CHECK(partial.exit_status == 3);
   CHECK_THAT(partial.output, Catch::Contains("missing"));
 
@@ -805,8 +839,9 @@ TEST_CASE("a --set of a key the command sets itself is refused with status 2, na
   CHECK_THAT(swept.output, Catch::Contains("protean render"));
   CHECK_FALSE(fs::exists(out));
   // Keys the commands leave alone still pass.
-  const auto table = run_protean("table1 --cases 1 --laps 1 --engine kinematic --quiet --jobs 2 --set fto.hold_after_no_progress_s=5 --out '" +
-                                 out.string() + "'");
+  const auto table = run_protean(
+      "table1 --cases 1 --laps 1 --engine kinematic --quiet --jobs 2 --set fto.hold_after_no_progress_s=5 --out '" +
+      out.string() + "'");
   CHECK(table.exit_status == 0);
 }
 
@@ -814,7 +849,8 @@ TEST_CASE("a full disk or an unwritable folder: a clear error, never a silent pa
   TempDir dir;
   // Not enough room for what the run would write: refused before it starts, nothing left.
   const fs::path big = fs::path(dir.path()) / "big";
-  const auto refused = run_protean("run " + kWorlds + "/paper_empty.yaml --laps 1000000 --quiet --out '" + big.string() + "'");
+  const auto refused =
+      run_protean("run " + kWorlds + "/paper_empty.yaml --laps 1000000 --quiet --out '" + big.string() + "'");
   CHECK(refused.exit_status == 2);
   CHECK_THAT(refused.output, Catch::Contains("needs about") && Catch::Contains("MB free"));
   CHECK_FALSE(fs::exists(big));
@@ -858,7 +894,8 @@ TEST_CASE("soak: 200 laps with FTOs complete without a collision, twice identica
     CHECK(summary["collisions"] == 0);
     CHECK(summary["ftos"].get<int>() > 2500);
   }
-  CHECK(read_file(fs::path(dir.path()) / "a" / "trajectory.csv") == read_file(fs::path(dir.path()) / "b" / "trajectory.csv"));
+  CHECK(read_file(fs::path(dir.path()) / "a" / "trajectory.csv") ==
+        read_file(fs::path(dir.path()) / "b" / "trajectory.csv"));
   CHECK(read_file(fs::path(dir.path()) / "a" / "ftos.csv") == read_file(fs::path(dir.path()) / "b" / "ftos.csv"));
   // Memory is flat after the first lap: the metrics are streamed (the adversary in
   // constant memory); what grows is a few records per lap and FTO.
@@ -868,7 +905,8 @@ TEST_CASE("soak: 200 laps with FTOs complete without a collision, twice identica
   CHECK(per_lap_kib < 50.0);
 }
 
-TEST_CASE("SIGINT stops a sweep with its finished runs kept, and the sweep resumes to the same table", "[cli][signal][sweep]") {
+TEST_CASE("SIGINT stops a sweep with its finished runs kept, and the sweep resumes to the same table",
+          "[cli][signal][sweep]") {
   TempDir dir;
   const std::string sweep = dir.path() + "/long.yaml";
   // Runs of about 2 s each (1200 simulated s at paper_empty's 120 Hz), so that a signal

@@ -1,10 +1,11 @@
 // protean sensitivity: twin runs whose cat-map seeds differ by epsilon.
-#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include "tests/support/run_process.hpp"
 
@@ -33,8 +34,10 @@ std::vector<std::vector<std::string>> csv_rows(const fs::path& path) {
 TEST_CASE("sensitivity: the epsilon = 0 twin is identical, and smaller seed errors part later", "[cli][sensitivity]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "sens";
-  const auto result = run_protean("sensitivity '" + kWorlds + "/paper_empty.yaml' --seed-errors 1e-3,1e-9 --laps 4 "
-                                  "--set physics.engine=kinematic --quiet --out '" + out.string() + "'");
+  const auto result = run_protean("sensitivity '" + kWorlds +
+                                  "/paper_empty.yaml' --seed-errors 1e-3,1e-9 --laps 4 "
+                                  "--set physics.engine=kinematic --quiet --out '" +
+                                  out.string() + "'");
   INFO(result.output);
   REQUIRE(result.exit_status == 0);
   // seed_error, identical, first_fto_differs, first_fto_diverged, ftos_predicted, ...
@@ -56,11 +59,13 @@ TEST_CASE("sensitivity: the epsilon = 0 twin is identical, and smaller seed erro
   CHECK(fs::exists(out / "sensitivity.png"));
   CHECK(fs::exists(out / "sensitivity.md"));
   // A source it cannot perturb, and a claimed key, are refused.
-  const auto keyed = run_protean("sensitivity '" + kWorlds + "/paper_empty.yaml' --set fto.source=keyed --quiet --out '" +
-                                 (fs::path(dir.path()) / "k").string() + "'");
+  const auto keyed =
+      run_protean("sensitivity '" + kWorlds + "/paper_empty.yaml' --set fto.source=keyed --quiet --out '" +
+                  (fs::path(dir.path()) / "k").string() + "'");
   CHECK(keyed.exit_status == 2);
   CHECK_THAT(keyed.output, Catch::Contains("cat_map or cat_map_lattice"));
-  const auto claimed = run_protean("sensitivity '" + kWorlds + "/paper_empty.yaml' --set fto.seed_xy=[0.2,0.3] --quiet --out '" +
-                                   (fs::path(dir.path()) / "c").string() + "'");
+  const auto claimed =
+      run_protean("sensitivity '" + kWorlds + "/paper_empty.yaml' --set fto.seed_xy=[0.2,0.3] --quiet --out '" +
+                  (fs::path(dir.path()) / "c").string() + "'");
   CHECK(claimed.exit_status == 2);
 }

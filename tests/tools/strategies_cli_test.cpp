@@ -1,9 +1,9 @@
 // protean strategies: the study's figures worked by hand, and the study resumed after a
 // kill and run in shards writes the same strategies.csv as in one piece.
-#include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <string>
+
+#include <catch2/catch.hpp>
 
 #include "tests/support/run_process.hpp"
 #include "tools/protean/strategy_study.hpp"
@@ -38,10 +38,11 @@ TEST_CASE("the study's overheads, fronts and budgets, worked by hand", "[cli][st
   // c 1: +20 %, ambusher 0.75: dominated by a 1 (cheaper and less successful).
   // d 1: +12 %, ambusher 0.7, as good as a 1 but dearer: off the front, and not the best.
   // A failed run of b 1 is counted, not scored.
-  const std::vector<StudyRun> runs{made_run("none", 0.0, 100.0, 1.0, 110.0), made_run("a", 1.0, 105.0, 0.6, 110.0),
-                                   made_run("a", 1.0, 115.0, 0.8, 132.0),    made_run("b", 1.0, 108.0, 0.9, 121.0),
-                                   made_run("b", 1.0, 500.0, 0.0, 900.0, "stuck"), made_run("b", 2.0, 130.0, 0.2, 143.0),
-                                   made_run("c", 1.0, 120.0, 0.75, 110.0),   made_run("d", 1.0, 112.0, 0.7, 110.0)};
+  const std::vector<StudyRun> runs{
+      made_run("none", 0.0, 100.0, 1.0, 110.0),       made_run("a", 1.0, 105.0, 0.6, 110.0),
+      made_run("a", 1.0, 115.0, 0.8, 132.0),          made_run("b", 1.0, 108.0, 0.9, 121.0),
+      made_run("b", 1.0, 500.0, 0.0, 900.0, "stuck"), made_run("b", 2.0, 130.0, 0.2, 143.0),
+      made_run("c", 1.0, 120.0, 0.75, 110.0),         made_run("d", 1.0, 112.0, 0.7, 110.0)};
   const auto points = study_points(runs, 4);
   REQUIRE(points.size() == 6);
   CHECK(points[1].label() == "a 1");
@@ -64,7 +65,8 @@ TEST_CASE("the study's overheads, fronts and budgets, worked by hand", "[cli][st
   CHECK_THROWS_AS(study_points({made_run("a", 1.0, 100.0, 0.5, 1.0)}, 4), std::invalid_argument);
 }
 
-TEST_CASE("a strategies study killed and resumed, or run in shards, writes the same strategies.csv", "[cli][strategies]") {
+TEST_CASE("a strategies study killed and resumed, or run in shards, writes the same strategies.csv",
+          "[cli][strategies]") {
   TempDir dir;
   const std::string world = kWorlds + "/paper_empty.yaml";
   const std::string study = "--strategies none,fto,speed_modulation --intensities 1 --repeat 2 --laps 12 --jobs 2";
@@ -80,10 +82,11 @@ TEST_CASE("a strategies study killed and resumed, or run in shards, writes the s
 
   // Killed once the first run has finished, then the same command again.
   const std::string out = dir.path() + "/killed";
-  const std::string command = "{ '" + std::string(PROTEAN_EXE) + "' strategies '" + world + "' " + study +
-                              " --quiet --out '" + out + "' & pid=$!; i=0; until ls '" + out +
-                              "'/runs/*/summary.json >/dev/null 2>&1 || [ $i -ge 1200 ]; do i=$((i+1)); sleep 0.05; done;"
-                              " kill -KILL $pid; wait $pid; }";
+  const std::string command =
+      "{ '" + std::string(PROTEAN_EXE) + "' strategies '" + world + "' " + study + " --quiet --out '" + out +
+      "' & pid=$!; i=0; until ls '" + out +
+      "'/runs/*/summary.json >/dev/null 2>&1 || [ $i -ge 1200 ]; do i=$((i+1)); sleep 0.05; done;"
+      " kill -KILL $pid; wait $pid; }";
   protean::test::run_process(command);
   CHECK_FALSE(fs::exists(fs::path(out) / "strategies.csv"));
   const auto resumed = run_protean("strategies '" + world + "' " + study + " --out '" + out + "'");
@@ -104,7 +107,8 @@ TEST_CASE("a strategies study killed and resumed, or run in shards, writes the s
   REQUIRE(reported.exit_status == 0);
   CHECK(read_file(fs::path(dir.path()) / "merged" / "strategies.csv") == csv);
 
-  const auto bad = run_protean("strategies '" + world + "' --strategies fto,nosuch --quiet --out '" + dir.path() + "/bad'");
+  const auto bad =
+      run_protean("strategies '" + world + "' --strategies fto,nosuch --quiet --out '" + dir.path() + "/bad'");
   CHECK(bad.exit_status == 2);
   CHECK_THAT(bad.output, Catch::Contains("unknown strategy 'nosuch'") && Catch::Contains("heading_jitter"));
 }

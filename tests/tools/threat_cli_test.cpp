@@ -1,7 +1,8 @@
 // protean threat: one report of every adversary beside the mission's cost.
-#include <catch2/catch.hpp>
 #include <filesystem>
 #include <string>
+
+#include <catch2/catch.hpp>
 
 #include "tests/support/run_process.hpp"
 
@@ -18,7 +19,8 @@ std::string read_file(const fs::path& path) { return protean::test::read_text_fi
 TEST_CASE("threat reports a table1 folder's cases against its FTO-free run, and a single run", "[cli][threat]") {
   TempDir dir;
   const fs::path table = fs::path(dir.path()) / "t1";
-  const auto made = run_protean("table1 --cases 8 --repeat 2 --laps 4 --engine kinematic --quiet --out '" + table.string() + "'");
+  const auto made =
+      run_protean("table1 --cases 8 --repeat 2 --laps 4 --engine kinematic --quiet --out '" + table.string() + "'");
   INFO(made.output);
   REQUIRE(made.exit_status == 0);
   const auto result = run_protean("threat '" + table.string() + "' --quiet");

@@ -20,8 +20,8 @@
 #include "sim/engine/robot_world.hpp"
 #include "sim/metrics/statistics.hpp"
 #include "sim/run/simulation.hpp"
-#include "sim/sensor/range_sensor.hpp"
 #include "sim/scenario/scenario_loader.hpp"
+#include "sim/sensor/range_sensor.hpp"
 #include "tools/protean/bench_options.hpp"
 #include "tools/protean/bench_scaling_world.hpp"
 #include "tools/protean/claimed_keys.hpp"
@@ -48,8 +48,8 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
   overrides.push_back("mission.laps=0");
   overrides.push_back("duration_s=" + std::to_string(options.duration_s));
   // The frame hook, called every step, collects the wheel torques for the bare loop.
-  overrides.push_back("output.frame_rate_hz=" + std::to_string(
-      sim::scenario::load_scenario_file(world, options.overrides).physics.physics_hz));
+  overrides.push_back("output.frame_rate_hz=" +
+                      std::to_string(sim::scenario::load_scenario_file(world, options.overrides).physics.physics_hz));
   sim::Scenario scenario = sim::scenario::load_scenario_file(world, overrides);
   scenario.physics.engine = sim::EngineKind::bullet;  // the bare loop is Bullet's
   PipelineFigures f;
@@ -63,7 +63,8 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
     run.profile = &profile;
     std::vector<sim::bench::WheelTorques> torques;
     std::vector<sim::bench::WheelTargets> targets;
-    const auto frames = static_cast<std::size_t>(options.duration_s * static_cast<double>(scenario.physics.physics_hz)) + 1;
+    const auto frames =
+        static_cast<std::size_t>(options.duration_s * static_cast<double>(scenario.physics.physics_hz)) + 1;
     torques.reserve(frames);
     targets.reserve(frames);
     run.on_frame = [&torques, &targets](const sim::Simulation& s, double) {
@@ -74,7 +75,8 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
     };
     const sim::RunResult result = simulation.run(run);
     const auto bare = sim::bench::run_bare_loop(scenario, torques);
-    const auto rigid = sim::bench::run_rigid_body_robot(scenario, targets, scenario.physics.physics_hz, kRigidBodyRobotHz);
+    const auto rigid =
+        sim::bench::run_rigid_body_robot(scenario, targets, scenario.physics.physics_hz, kRigidBodyRobotHz);
     f.bare_ms_per_sim_s.push_back(bare.wall_time_s / bare.sim_time_s * 1e3);
     f.rigid_ms_per_sim_s.push_back(rigid.ms_per_sim_s());
     f.rigid_us_per_step.push_back(rigid.us_per_step());
@@ -102,7 +104,8 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
   // least disturbed, so the ratio of the best times is printed beside the median ratio.
   const double best_ratio = *std::max_element(f.bare_rtf.begin(), f.bare_rtf.end()) /
                             *std::max_element(f.pipeline_rtf.begin(), f.pipeline_rtf.end());
-  std::printf("  ratio b/a                %8.3f median of pairs, %.3f of the best times\n", median(f.ratio), best_ratio);
+  std::printf("  ratio b/a                %8.3f median of pairs, %.3f of the best times\n", median(f.ratio),
+              best_ratio);
   std::printf("  (a) retraced (b)'s path exactly: %s\n", retraced ? "yes" : "NO (the comparison is off)");
   // The model's own cost against the same robot in plain Bullet rigid bodies, per
   // simulated second (the two step at different rates), measured in the same runs.
@@ -116,7 +119,8 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
   std::printf("    %-32s %7.3f  (%.2f us a step; drove %.1f m where (b) drove %.1f m)\n", theirs.c_str(), rigid_ms,
               median(f.rigid_us_per_step), median(f.rigid_path_m), median(f.run_path_m));
   // Like for like, per step; and per simulated second, each at the rate it needs.
-  std::printf("    %-32s %7.3f  (below 1: ours costs less)\n", "ratio a/r per step", ours_step_us / median(f.rigid_us_per_step));
+  std::printf("    %-32s %7.3f  (below 1: ours costs less)\n", "ratio a/r per step",
+              ours_step_us / median(f.rigid_us_per_step));
   std::printf("    %-32s %7.3f  (each at its own rate)\n", "ratio a/r per simulated second", ours_ms / rigid_ms);
   std::printf("  where (b) goes, microseconds per physics step:\n");
   std::printf("    physics (PI + Bullet)  %8.2f\n", per_step_us(&sim::StepProfile::physics_s));
@@ -141,10 +145,11 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
     step_us.push_back(result.wall_time_s / static_cast<double>(result.physics_steps) * 1e6);
     engine_us.push_back((profile.physics_s + profile.sense_s) / static_cast<double>(profile.steps) * 1e6);
   }
-  std::printf("  kinematic engine         %8.0f x real time, %.2f us a step (%.2f of it moving and sensing;\n"
-              "                           Bullet's physics and sensing above: %.2f)\n",
-              median(rtf), median(step_us), median(engine_us),
-              per_step_us(&sim::StepProfile::physics_s) + per_step_us(&sim::StepProfile::sense_s));
+  std::printf(
+      "  kinematic engine         %8.0f x real time, %.2f us a step (%.2f of it moving and sensing;\n"
+      "                           Bullet's physics and sensing above: %.2f)\n",
+      median(rtf), median(step_us), median(engine_us),
+      per_step_us(&sim::StepProfile::physics_s) + per_step_us(&sim::StepProfile::sense_s));
 }
 
 /// A child protean process (this very binary): its wall time and peak resident memory.
@@ -231,29 +236,40 @@ void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
   };
   const fs::path laps40 = out_dir / "laps40";
   if (options.wants("memory") || options.wants("render")) {
-    const ChildRun one = run_child(with_sets({"run", world, "--laps", "1", "--no-render", "--quiet", "--overwrite", "--out",
-                                              (out_dir / "laps1").string(), "--set", "metrics.compare_with_fto_free=false"}),
-                                   out_dir / "laps1.log");
-    const ChildRun forty = run_child(with_sets({"run", world, "--laps", "40", "--no-render", "--quiet", "--overwrite", "--out",
-                                                laps40.string(), "--set", "metrics.compare_with_fto_free=false"}),
-                                     out_dir / "laps40.log");
+    const ChildRun one =
+        run_child(with_sets({"run", world, "--laps", "1", "--no-render", "--quiet", "--overwrite", "--out",
+                             (out_dir / "laps1").string(), "--set", "metrics.compare_with_fto_free=false"}),
+                  out_dir / "laps1.log");
+    const ChildRun forty =
+        run_child(with_sets({"run", world, "--laps", "40", "--no-render", "--quiet", "--overwrite", "--out",
+                             laps40.string(), "--set", "metrics.compare_with_fto_free=false"}),
+                  out_dir / "laps40.log");
     std::printf("%s memory: peak resident %.1f MB for 1 lap, %.1f MB for 40 laps (%.1f s wall), no images\n",
-                name.c_str(), static_cast<double>(one.peak_kib) / 1024.0, static_cast<double>(forty.peak_kib) / 1024.0, forty.wall_s);
+                name.c_str(), static_cast<double>(one.peak_kib) / 1024.0, static_cast<double>(forty.peak_kib) / 1024.0,
+                forty.wall_s);
   }
   if (options.wants("render")) {
     std::vector<double> walls;
     long peak = 0;
     for (int r = 0; r < options.repeat; ++r) {
-      const ChildRun drawn = run_child({"render", laps40.string(), "--size", "1600x1600", "--out",
-                                        (out_dir / "laps40.png").string()},
-                                       out_dir / "render.log");
+      const ChildRun drawn =
+          run_child({"render", laps40.string(), "--size", "1600x1600", "--out", (out_dir / "laps40.png").string()},
+                    out_dir / "render.log");
       walls.push_back(drawn.wall_s);
       peak = std::max(peak, drawn.peak_kib);
     }
     std::printf("%s image: 1600 x 1600 of the 40-lap run in %.3f s (whole process, median of %d), peak %.1f MB\n",
                 name.c_str(), median(walls), options.repeat, static_cast<double>(peak) / 1024.0);
-    const std::vector<std::string> frames_run{"run", world, "--duration", "20", "--no-render", "--quiet", "--overwrite",
-                                              "--set", "metrics.compare_with_fto_free=false", "--set",
+    const std::vector<std::string> frames_run{"run",
+                                              world,
+                                              "--duration",
+                                              "20",
+                                              "--no-render",
+                                              "--quiet",
+                                              "--overwrite",
+                                              "--set",
+                                              "metrics.compare_with_fto_free=false",
+                                              "--set",
                                               "output.frame_rate_hz=20"};
     auto with_frames = frames_run;
     with_frames.insert(with_frames.end(), {"--frames", "--out", (out_dir / "frames").string()});
@@ -268,9 +284,11 @@ void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
       // What the run wrote: its frames, and their size.
       frames = 0;
       std::error_code ec;
-      for (const auto& entry : fs::directory_iterator(out_dir / "frames" / "frames", ec)) frames += entry.path().extension() == ".png";
+      for (const auto& entry : fs::directory_iterator(out_dir / "frames" / "frames", ec))
+        frames += entry.path().extension() == ".png";
       if (frames == 0) {
-        std::printf("%s 3D frames: the run wrote no frames (see %s)\n", name.c_str(), (out_dir / "frames.log").string().c_str());
+        std::printf("%s 3D frames: the run wrote no frames (see %s)\n", name.c_str(),
+                    (out_dir / "frames.log").string().c_str());
         break;
       }
       first = render::read_png(out_dir / "frames" / "frames" / "000000.png");
@@ -282,8 +300,9 @@ void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
     }
   }
   if (options.wants("table1")) {
-    const ChildRun table = run_child(with_sets({"table1", "--world", world, "--quiet", "--out", (out_dir / "table1").string()}),
-                                     out_dir / "table1.log");
+    const ChildRun table =
+        run_child(with_sets({"table1", "--world", world, "--quiet", "--out", (out_dir / "table1").string()}),
+                  out_dir / "table1.log");
     std::printf("%s table1: 8 cases + FTO-free x 40 laps in %.1f s wall on all cores (status %d)\n", name.c_str(),
                 table.wall_s, table.status);
   }
@@ -304,26 +323,31 @@ void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
     for (int r = 0; r < std::min(options.repeat, 3); ++r) {
       fs::remove_all(out_dir / "jobs1");
       fs::remove_all(out_dir / "jobs2");
-      const ChildRun one = run_child({"sweep", sweep.string(), "--jobs", "1", "--quiet", "--out", (out_dir / "jobs1").string()},
-                                     out_dir / "jobs1.log");
-      const ChildRun two = run_child({"sweep", sweep.string(), "--jobs", "2", "--quiet", "--out", (out_dir / "jobs2").string()},
-                                     out_dir / "jobs2.log");
+      const ChildRun one =
+          run_child({"sweep", sweep.string(), "--jobs", "1", "--quiet", "--out", (out_dir / "jobs1").string()},
+                    out_dir / "jobs1.log");
+      const ChildRun two =
+          run_child({"sweep", sweep.string(), "--jobs", "2", "--quiet", "--out", (out_dir / "jobs2").string()},
+                    out_dir / "jobs2.log");
       ratios.push_back(one.wall_s / two.wall_s);
     }
-    std::printf("%s scaling: a sweep on --jobs 2 has %.2fx the throughput of --jobs 1 (12 one-lap runs, median of %zu)\n",
-                name.c_str(), median(ratios), ratios.size());
+    std::printf(
+        "%s scaling: a sweep on --jobs 2 has %.2fx the throughput of --jobs 1 (12 one-lap runs, median of %zu)\n",
+        name.c_str(), median(ratios), ratios.size());
   }
 }
 
 int bench_command(const BenchOptions& options) {
-  const std::vector<ClaimedKey> claimed{{"mission.laps", "the benchmarks run for a fixed time or lap count of their own"},
-                                        {"duration_s", "use --duration"},
-                                        {"output.frame_rate_hz", "the pipeline benchmark draws a frame every physics step"},
-                                        {"metrics.compare_with_fto_free", "the benchmarks time one run at a time"},
-                                        {"output.render", "the benchmarks choose when to draw"}};
+  const std::vector<ClaimedKey> claimed{
+      {"mission.laps", "the benchmarks run for a fixed time or lap count of their own"},
+      {"duration_s", "use --duration"},
+      {"output.frame_rate_hz", "the pipeline benchmark draws a frame every physics step"},
+      {"metrics.compare_with_fto_free", "the benchmarks time one run at a time"},
+      {"output.render", "the benchmarks choose when to draw"}};
   if (!overrides_free_of("bench", options.overrides, claimed)) return kExitBadInput;
-  const fs::path out_dir = options.out_dir.empty() ? fs::temp_directory_path() / ("protean-bench-" + std::to_string(getpid()))
-                                                   : fs::path(options.out_dir);
+  const fs::path out_dir = options.out_dir.empty()
+                               ? fs::temp_directory_path() / ("protean-bench-" + std::to_string(getpid()))
+                               : fs::path(options.out_dir);
   fs::create_directories(out_dir);
   std::printf("protean bench on %u cores\n", std::thread::hardware_concurrency());
   if (options.wants("pipeline")) {
@@ -349,8 +373,10 @@ Command add_bench_command(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::IsMember({"pipeline", "sensor", "memory", "render", "table1", "scaling", "scaling-world"}));
   sub->add_option("--world", options->worlds, "scenarios to measure (default paper_empty and paper_obstacles)");
-  sub->add_option("--duration", options->duration_s, "simulated seconds per measurement")->check(CLI::Range(1.0, 36000.0));
-  sub->add_option("--repeat", options->repeat, "measurements per figure (the median is printed)")->check(CLI::Range(1, 1000));
+  sub->add_option("--duration", options->duration_s, "simulated seconds per measurement")
+      ->check(CLI::Range(1.0, 36000.0));
+  sub->add_option("--repeat", options->repeat, "measurements per figure (the median is printed)")
+      ->check(CLI::Range(1, 1000));
   sub->add_option("--out", options->out_dir, "folder for the runs' files (default: a temporary one, removed)");
   sub->add_option("--set", options->overrides, "scenario override key.path=value (repeatable)");
   return {sub, [options]() { return bench_command(*options); }};

@@ -138,7 +138,8 @@ void bench_scaling_world(const BenchOptions& options, const std::string& world, 
     sim::Scenario scenario = base;
     sim::bench::ScatteredBoxes spec;
     spec.count = count;
-    for (auto& box : sim::bench::scattered_boxes(contour, base.mission.loop, spec)) scenario.obstacles.push_back(std::move(box));
+    for (auto& box : sim::bench::scattered_boxes(contour, base.mission.loop, spec))
+      scenario.obstacles.push_back(std::move(box));
     // The workspace holds them all (it only bounds the robot; walls would move with it).
     if (!scenario.workspace.walls) {
       for (const auto& o : scenario.obstacles) {

@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "sim/run/simulation.hpp"
-#include "sim/text/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
+#include "sim/text/number_format.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/plugin_options.hpp"
 
@@ -23,14 +23,13 @@ void print_robot(const sim::RobotDescription& d, const sim::MotorGains& gains) {
   int casters = 0;
   for (const auto& link : d.links) casters += link.role == sim::LinkRole::caster;
   const auto fmt = [](double value) { return sim::format_significant(value, 4); };
-  std::printf("robot '%s': %s kg, wheels r = %s m, track %s m ('%s', '%s'), %d caster%s; wheel loops kp %s N m s/rad, "
-              "ki %s N m/rad, crossover %s Hz%s\n",
-              d.name.c_str(), fmt(d.total_mass_kg()).c_str(), fmt(d.wheel_radius_m).c_str(),
-              fmt(d.track_width_m).c_str(), d.links[d.left_wheel].joint_name.c_str(),
-              d.links[d.right_wheel].joint_name.c_str(), casters, casters == 1 ? "" : "s",
-              fmt(gains.kp_nm_per_radps).c_str(), fmt(gains.ki_nm_per_rad).c_str(),
-              fmt(gains.crossover_hz).c_str(),
-              gains.lowered ? " (lowered to what a slipping wheel allows)" : "");
+  std::printf(
+      "robot '%s': %s kg, wheels r = %s m, track %s m ('%s', '%s'), %d caster%s; wheel loops kp %s N m s/rad, "
+      "ki %s N m/rad, crossover %s Hz%s\n",
+      d.name.c_str(), fmt(d.total_mass_kg()).c_str(), fmt(d.wheel_radius_m).c_str(), fmt(d.track_width_m).c_str(),
+      d.links[d.left_wheel].joint_name.c_str(), d.links[d.right_wheel].joint_name.c_str(), casters,
+      casters == 1 ? "" : "s", fmt(gains.kp_nm_per_radps).c_str(), fmt(gains.ki_nm_per_rad).c_str(),
+      fmt(gains.crossover_hz).c_str(), gains.lowered ? " (lowered to what a slipping wheel allows)" : "");
   for (const auto& note : d.notes) std::printf("note: %s\n", note.c_str());
 }
 
@@ -39,11 +38,12 @@ void print_kinematic_robot(const sim::Engine& engine) {
   const auto& d = engine.description();
   const auto fp = d.footprint();
   const auto fmt = [](double value) { return sim::format_significant(value, 4); };
-  std::printf("robot '%s' on the kinematic engine: a unicycle turning about the axle (%s m ahead of the chassis "
-              "frame), wheels r = %s m, track %s m, top wheel speed %s rad/s; body %s m long, %s m wide "
-              "(no masses, motors or slip)\n",
-              d.name.c_str(), fmt(fp.turn_centre_x_m).c_str(), fmt(d.wheel_radius_m).c_str(), fmt(d.track_width_m).c_str(),
-              fmt(d.max_wheel_speed_radps).c_str(), fmt(fp.front_m + fp.back_m).c_str(), fmt(2.0 * fp.half_width_m).c_str());
+  std::printf(
+      "robot '%s' on the kinematic engine: a unicycle turning about the axle (%s m ahead of the chassis "
+      "frame), wheels r = %s m, track %s m, top wheel speed %s rad/s; body %s m long, %s m wide "
+      "(no masses, motors or slip)\n",
+      d.name.c_str(), fmt(fp.turn_centre_x_m).c_str(), fmt(d.wheel_radius_m).c_str(), fmt(d.track_width_m).c_str(),
+      fmt(d.max_wheel_speed_radps).c_str(), fmt(fp.front_m + fp.back_m).c_str(), fmt(2.0 * fp.half_width_m).c_str());
   for (const auto& note : d.notes) std::printf("note: %s\n", note.c_str());
 }
 
@@ -65,9 +65,8 @@ Command add_check_command(CLI::App& app) {
             if (options->print) {
               std::fputs(sim::scenario::scenario_to_yaml(scenario).c_str(), stdout);
             } else {
-              std::printf("%s: ok (scenario '%s': %zu obstacles, %zu waypoints, %s)\n",
-                          options->file.c_str(), scenario.name.c_str(), scenario.obstacles.size(),
-                          scenario.mission.waypoints_m.size(),
+              std::printf("%s: ok (scenario '%s': %zu obstacles, %zu waypoints, %s)\n", options->file.c_str(),
+                          scenario.name.c_str(), scenario.obstacles.size(), scenario.mission.waypoints_m.size(),
                           scenario.fto.enabled ? "FTOs on" : "FTOs off");
               if (const auto gains = simulation.engine().motor_gains()) {
                 print_robot(simulation.engine().description(), *gains);

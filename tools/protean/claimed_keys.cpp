@@ -17,7 +17,8 @@ std::optional<std::string> claimed_override_error(const std::string& command, st
     }
     for (const auto& c : claimed) {
       if (sim::scenario::key_path_within(key, c.key) || sim::scenario::key_path_within(c.key, key)) {
-        return "--set " + option + ": " + command + " sets " + c.key + " itself, so the --set would be dropped; " + c.instead;
+        return "--set " + option + ": " + command + " sets " + c.key + " itself, so the --set would be dropped; " +
+               c.instead;
       }
     }
   }

@@ -2,9 +2,9 @@
 // The subcommands of the protean program. Each adds itself to the CLI11 app and returns
 // the action to run after parsing; actions return the process exit status.
 
-#include <CLI/CLI.hpp>
-
 #include <functional>
+
+#include <CLI/CLI.hpp>
 
 namespace protean::tools {
 
@@ -12,8 +12,8 @@ namespace protean::tools {
 enum ExitStatus : int {
   kExitOk = 0,
   kExitInternalError = 1,
-  kExitBadInput = 2,     ///< the scenario, a file it names or an argument is invalid
-  kExitRunFailed = 3,    ///< the run ended early: physics_error, stuck, unreachable, interrupted, output_error
+  kExitBadInput = 2,   ///< the scenario, a file it names or an argument is invalid
+  kExitRunFailed = 3,  ///< the run ended early: physics_error, stuck, unreachable, interrupted, output_error
 };
 
 /// A subcommand and what to do when it was chosen on the command line.

@@ -6,20 +6,21 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "controllers/plugins/plugin_registry.hpp"
 #include "sim/run/atomic_file.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/protean/claimed_keys.hpp"
 #include "tools/protean/commands.hpp"
-#include "tools/protean/plugin_options.hpp"
 #include "tools/protean/job_pool.hpp"
 #include "tools/protean/output_lock.hpp"
+#include "tools/protean/plugin_options.hpp"
 
 namespace protean::tools {
 
@@ -108,8 +109,16 @@ int compare(const CompareOptions& options) {
     const std::string& file = options.scenarios[i / options.avoiders.size()];
     Job job;
     // The command owns its folder (locked): a run of an earlier compare there is replaced.
-    job.arguments = {"run", file, "--quiet", "--overwrite", "--out", cell.dir.string(), "--progress-file", cell.dir.string() + ".progress",
-                     "--set", "controller.avoider=" + cell.avoider};
+    job.arguments = {"run",
+                     file,
+                     "--quiet",
+                     "--overwrite",
+                     "--out",
+                     cell.dir.string(),
+                     "--progress-file",
+                     cell.dir.string() + ".progress",
+                     "--set",
+                     "controller.avoider=" + cell.avoider};
     for (const auto& s : options.overrides) job.arguments.insert(job.arguments.end(), {"--set", s});
     for (const auto& p : options.plugins) job.arguments.insert(job.arguments.end(), {"--plugin", p});
     job.progress_file = cell.dir.string() + ".progress";
@@ -158,8 +167,8 @@ int compare(const CompareOptions& options) {
   }
   std::ostringstream header;
   header << "# " << options.scenarios.size() << " scenarios x " << options.avoiders.size() << " avoiders\n\n"
-         << "Each cell: how the run ended, the simulated time, the path driven, and collisions if any; "
-         << cells.size() << " runs in " << fixed(wall_s, 1) << " s wall on " << parallel << " parallel jobs. "
+         << "Each cell: how the run ended, the simulated time, the path driven, and collisions if any; " << cells.size()
+         << " runs in " << fixed(wall_s, 1) << " s wall on " << parallel << " parallel jobs. "
          << "Each run folder holds its trajectory.png.\n\n";
   sim::write_file_atomic(fs::path(options.out_dir) / "compare.md", header.str() + md.str());
   sim::write_file_atomic(fs::path(options.out_dir) / "compare.csv", csv.str());
@@ -180,7 +189,8 @@ Command add_compare_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("compare", "Run every scenario with every avoider and tabulate how each ended");
   sub->add_option("scenarios", options->scenarios, "scenario YAML files")->required();
   sub->add_option("--avoiders", options->avoiders, "avoiders to compare, e.g. tangent_bug,bug2")
-      ->delimiter(',')->capture_default_str();
+      ->delimiter(',')
+      ->capture_default_str();
   sub->add_option("--out", options->out_dir, "output folder")->capture_default_str();
   sub->add_option("--set", options->overrides, "override a key in every run: key.path=value");
   sub->add_option("--plugin", options->plugins, "load avoiders from a shared library (repeatable)");

@@ -92,9 +92,9 @@ void run_jobs(std::vector<Job>& jobs, int max_parallel, const std::string& label
     if (g_stop.load() && running.empty()) break;
     double progress = static_cast<double>(done);
     for (const auto& [p, index] : running) progress += std::min(1.0, read_fraction(jobs[index].progress_file));
-    bar.update(progress / static_cast<double>(jobs.size()),
-               std::to_string(done) + "/" + std::to_string(jobs.size()) + " runs, " +
-                   std::to_string(running.size()) + " running");
+    bar.update(progress / static_cast<double>(jobs.size()), std::to_string(done) + "/" + std::to_string(jobs.size()) +
+                                                                " runs, " + std::to_string(running.size()) +
+                                                                " running");
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   bar.finish();

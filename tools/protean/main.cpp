@@ -1,10 +1,10 @@
 // protean: headless patrol-robot simulations with fictive-temporary obstacles.
-#include <CLI/CLI.hpp>
-
 #include <csignal>
 #include <cstdio>
 #include <exception>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "sim/text/scenario_error.hpp"
 #include "tools/protean/commands.hpp"
@@ -15,11 +15,10 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"protean: a patrol robot made unpredictable by fictive-temporary obstacles"};
   app.require_subcommand(1, 1);
-  const std::vector<Command> commands{add_run_command(app), add_check_command(app), add_table1_command(app),
-                                      add_render_command(app), add_schema_command(app),
-                                      add_bench_command(app), add_sweep_command(app), add_merge_command(app),
-                                      add_compare_command(app), add_sensitivity_command(app),
-                                      add_threat_command(app), add_strategies_command(app)};
+  const std::vector<Command> commands{
+      add_run_command(app),     add_check_command(app),       add_table1_command(app), add_render_command(app),
+      add_schema_command(app),  add_bench_command(app),       add_sweep_command(app),  add_merge_command(app),
+      add_compare_command(app), add_sensitivity_command(app), add_threat_command(app), add_strategies_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

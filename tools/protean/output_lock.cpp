@@ -25,7 +25,8 @@ std::optional<sim::FolderLock> lock_output_folder(const std::filesystem::path& d
     return std::nullopt;
   }
   if (!lock) {
-    std::fprintf(stderr, "protean: %s is being written by process %ld; wait for it to finish, or choose another --out\n",
+    std::fprintf(stderr,
+                 "protean: %s is being written by process %ld; wait for it to finish, or choose another --out\n",
                  dir.string().c_str(), holder);
   }
   return lock;

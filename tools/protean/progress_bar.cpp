@@ -35,8 +35,8 @@ void ProgressBar::update(double fraction, const std::string& detail) {
   }
   std::fprintf(stderr, "\r\033[K%s [%s%s] %3.0f%% ETA %s %s", label_.c_str(),
                std::string(static_cast<std::size_t>(filled), '#').c_str(),
-               std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(), fraction * 100.0,
-               eta.c_str(), detail.c_str());
+               std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(), fraction * 100.0, eta.c_str(),
+               detail.c_str());
   std::fflush(stderr);
 }
 

@@ -53,10 +53,14 @@ int render_command(const RenderOptions& options) {
 Command add_render_command(CLI::App& app) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* sub = app.add_subcommand("render", "Redraw a run folder's trajectory image from its files");
-  sub->add_option("run_dir", options->run_dir, "run folder (from protean run)")->required()->check(CLI::ExistingDirectory);
+  sub->add_option("run_dir", options->run_dir, "run folder (from protean run)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   sub->add_option("--out", options->out, "PNG to write (default RUN_DIR/trajectory.png, or slip.png with --slip)");
   sub->add_option("--laps-shown", options->laps_shown, "laps to draw, e.g. 1,2,3")->delimiter(',');
-  sub->add_option("--size", options->size_px, "image size WxH in pixels")->delimiter('x')->expected(2)
+  sub->add_option("--size", options->size_px, "image size WxH in pixels")
+      ->delimiter('x')
+      ->expected(2)
       ->check(CLI::Range(64, 8192));
   sub->add_flag("--labels", options->labels, "print each FTO's index");
   sub->add_flag("--slip", options->slip, "colour the path by wheel slip ratio, with a colour bar");

@@ -1,10 +1,11 @@
 // protean run SCENARIO: simulate headless and write a run folder.
+#include <unistd.h>
+
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <optional>
-#include <unistd.h>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,8 +15,8 @@
 #include "sim/run/folder_lock.hpp"
 #include "sim/run/run_folder.hpp"
 #include "sim/run/run_scenario.hpp"
-#include "sim/text/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
+#include "sim/text/number_format.hpp"
 #include "tools/protean/claimed_keys.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/output_lock.hpp"
@@ -150,7 +151,8 @@ int run(const RunCommandOptions& options) {
   std::vector<ClaimedKey> claimed;
   std::vector<std::string> overrides = options.overrides;
   for (const auto& [option, set] : set_by_option) {
-    claimed.push_back({sim::scenario::override_key_path(set), std::string("give either ") + option + " or the --set, not both"});
+    claimed.push_back(
+        {sim::scenario::override_key_path(set), std::string("give either ") + option + " or the --set, not both"});
     overrides.push_back(set);
   }
   if (!overrides_free_of("run's option", options.overrides, claimed)) return kExitBadInput;
@@ -162,8 +164,8 @@ int run(const RunCommandOptions& options) {
   auto simulation = std::make_unique<sim::Simulation>(scenario);
 
   // The folder is taken (locked, checked) before anything is written into it.
-  auto folder = take_output_folder(options.out_dir.empty() ? default_out_dir(scenario.name) : options.out_dir,
-                                   options.overwrite);
+  auto folder =
+      take_output_folder(options.out_dir.empty() ? default_out_dir(scenario.name) : options.out_dir, options.overwrite);
   if (!folder) return kExitBadInput;
   sim::RunOptions run_options;
   run_options.out_dir = folder->write_dir;
@@ -178,8 +180,8 @@ int run(const RunCommandOptions& options) {
 
   ProgressBar bar("run " + scenario.name, !options.quiet);
   run_options.on_progress = [&bar, &options](const sim::RunProgress& p) {
-    bar.update(p.fraction, "t=" + std::to_string(static_cast<long>(p.sim_time_s)) + " s, laps " +
-                               std::to_string(p.laps_completed));
+    bar.update(p.fraction,
+               "t=" + std::to_string(static_cast<long>(p.sim_time_s)) + " s, laps " + std::to_string(p.laps_completed));
     if (!options.progress_file.empty()) {
       std::FILE* file = std::fopen(options.progress_file.c_str(), "w");  // a parent polls it
       if (file) {
@@ -235,8 +237,10 @@ int run(const RunCommandOptions& options) {
     try {
       render::render_run_images(run_options.out_dir, scenario);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "protean: the run's files are written, but its image is not: %s (use --no-render "
-                           "to skip images)\n", e.what());
+      std::fprintf(stderr,
+                   "protean: the run's files are written, but its image is not: %s (use --no-render "
+                   "to skip images)\n",
+                   e.what());
     }
   }
   if (folder->replacing()) {
@@ -257,11 +261,10 @@ int run(const RunCommandOptions& options) {
     }
   }
   if (!options.quiet) {
-    std::printf("%s: %s, %.1f s simulated in %.2f s (%.0fx real time), %lld %s -> %s\n",
-                scenario.name.c_str(), std::string(sim::to_string(result.status)).c_str(),
-                result.sim_time_s, result.wall_time_s, result.real_time_factor(),
-                static_cast<long long>(result.laps_completed), result.laps_completed == 1 ? "lap" : "laps",
-                folder->out.string().c_str());
+    std::printf("%s: %s, %.1f s simulated in %.2f s (%.0fx real time), %lld %s -> %s\n", scenario.name.c_str(),
+                std::string(sim::to_string(result.status)).c_str(), result.sim_time_s, result.wall_time_s,
+                result.real_time_factor(), static_cast<long long>(result.laps_completed),
+                result.laps_completed == 1 ? "lap" : "laps", folder->out.string().c_str());
     if (!result.message.empty()) std::printf("  %s\n", result.message.c_str());
   }
   if (result.status == sim::RunStatus::output_error && !folder->replacing()) {
@@ -280,8 +283,7 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("--out", options->out_dir, "run folder (default: runs/NAME-DATE-TIME)");
   sub->add_option("--duration", options->duration_s, "simulated-time cap (s); sets duration_s")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--laps", options->laps, "laps to complete; sets mission.laps")
-      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--laps", options->laps, "laps to complete; sets mission.laps")->check(CLI::NonNegativeNumber);
   sub->add_option("--set", options->overrides, "override a key: key.path=value (repeatable)");
   sub->add_option("--plugin", options->plugins, "load avoiders or sensor filters from a shared library (repeatable)");
   sub->add_flag("--quiet,-q", options->quiet, "no progress bar, no summary line");
@@ -290,11 +292,15 @@ Command add_run_command(CLI::App& app) {
                 "replace a run already in --out: the new one is written beside it and takes its place when it ends");
   sub->add_flag("--frames", options->frames, "write 3D frames/000000.png ... (sets output.frames)");
   sub->add_flag("--video", options->video, "assemble video.mp4 with ffmpeg (sets output.video)");
-  sub->add_option("--fps", options->fps, "frames per simulated second (sets output.frame_rate_hz)")->check(CLI::Range(1, 1000));
+  sub->add_option("--fps", options->fps, "frames per simulated second (sets output.frame_rate_hz)")
+      ->check(CLI::Range(1, 1000));
   sub->add_option("--size", options->frame_size_px, "frame size WxH in pixels (sets output.frame_size_px)")
-      ->delimiter('x')->expected(2)->check(CLI::Range(16, 8192));
+      ->delimiter('x')
+      ->expected(2)
+      ->check(CLI::Range(16, 8192));
   sub->add_option("--camera", options->camera, "chase or overview (sets output.frame_camera)");
-  sub->add_option("--laps-shown", options->laps_shown, "laps drawn in trajectory.png, e.g. 1,2,3 (sets output.laps_shown)")
+  sub->add_option("--laps-shown", options->laps_shown,
+                  "laps drawn in trajectory.png, e.g. 1,2,3 (sets output.laps_shown)")
       ->delimiter(',');
   sub->add_option("--progress-file", options->progress_file, "write the fraction done to this file now and then")
       ->group("");  // for parents such as table1 and sweep

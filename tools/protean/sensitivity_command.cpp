@@ -20,8 +20,8 @@
 #include "render/xy_chart.hpp"
 #include "sim/metrics/twin_divergence.hpp"
 #include "sim/run/atomic_file.hpp"
-#include "sim/text/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
+#include "sim/text/number_format.hpp"
 #include "tools/protean/claimed_keys.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/job_pool.hpp"
@@ -84,7 +84,8 @@ std::vector<std::vector<double>> csv_columns(const fs::path& path, const std::ve
     bool complete = true;
     for (const int i : index) complete = complete && i >= 0 && static_cast<std::size_t>(i) < cells.size();
     if (!complete) continue;
-    for (std::size_t n = 0; n < names.size(); ++n) columns[n].push_back(std::stod(cells[static_cast<std::size_t>(index[n])]));
+    for (std::size_t n = 0; n < names.size(); ++n)
+      columns[n].push_back(std::stod(cells[static_cast<std::size_t>(index[n])]));
   }
   return columns;
 }
@@ -99,7 +100,8 @@ RunFiles read_run(const fs::path& dir) {
   RunFiles run;
   const auto trajectory = csv_columns(dir / "trajectory.csv", {"t_s", "x_m", "y_m"});
   run.times_s = trajectory[0];
-  for (std::size_t i = 0; i < trajectory[0].size(); ++i) run.positions_m.emplace_back(trajectory[1][i], trajectory[2][i]);
+  for (std::size_t i = 0; i < trajectory[0].size(); ++i)
+    run.positions_m.emplace_back(trajectory[1][i], trajectory[2][i]);
   const auto ftos = csv_columns(dir / "ftos.csv", {"t_s", "t_a", "placed_s"});
   for (std::size_t i = 0; i < ftos[0].size(); ++i) run.ftos.push_back({ftos[0][i], ftos[1][i], ftos[2][i]});
   return run;
@@ -143,8 +145,9 @@ int sensitivity(const SensitivityOptions& options) {
       return kExitBadInput;
     }
   }
-  const fs::path out = options.out_dir.empty() ? fs::path("runs") / ("sensitivity-" + fs::path(options.scenario).stem().string())
-                                               : fs::path(options.out_dir);
+  const fs::path out = options.out_dir.empty()
+                           ? fs::path("runs") / ("sensitivity-" + fs::path(options.scenario).stem().string())
+                           : fs::path(options.out_dir);
   const auto lock = lock_output_folder(out);
   if (!lock) return kExitBadInput;
 
@@ -153,8 +156,9 @@ int sensitivity(const SensitivityOptions& options) {
   auto add_job = [&](const std::string& name, double e) {
     const fs::path dir = out / name;
     Job job;
-    job.arguments = {"run", options.scenario, "--quiet", "--no-render", "--overwrite", "--out", dir.string(),
-                     "--progress-file", (out / (name + ".progress")).string()};
+    job.arguments = {"run",         options.scenario,  "--quiet",
+                     "--no-render", "--overwrite",     "--out",
+                     dir.string(),  "--progress-file", (out / (name + ".progress")).string()};
     for (const auto& s : common) job.arguments.insert(job.arguments.end(), {"--set", s});
     job.arguments.insert(job.arguments.end(), {"--set", seed_set(e)});
     job.progress_file = (out / (name + ".progress")).string();
@@ -184,7 +188,8 @@ int sensitivity(const SensitivityOptions& options) {
   const double separation_m = scenario.metrics.hit_radius_m;
   const double per_decade = std::log(10.0) / std::log(sim::metrics::kCatMapStretch);
   std::ostringstream csv, md;
-  csv << "seed_error,identical,first_fto_differs,first_fto_diverged,ftos_predicted,separated_s,ftos_before_separation,run\n";
+  csv << "seed_error,identical,first_fto_differs,first_fto_diverged,ftos_predicted,separated_s,ftos_before_separation,"
+         "run\n";
   md << "| seed error | identical to the base | first FTO that differs | first FTO off by more than a tick | "
         "predicted | twins part by the hit radius at (s) | FTOs by then |\n|---|---|---|---|---|---|---|\n";
   render::ChartSeries measured{"first FTO off by a tick", {}, {}};
@@ -206,13 +211,13 @@ int sensitivity(const SensitivityOptions& options) {
     auto text = [](const auto& v) { return v ? std::to_string(*v) : std::string(); };
     csv << exact(errors[i]) << "," << (identical ? 1 : 0) << "," << text(d.first_fto_differs) << ","
         << text(d.first_fto_diverged) << "," << (expected ? fixed(*expected, 2) : "") << ","
-        << (d.separated_s ? fixed(*d.separated_s, 2) : "") << "," << text(d.ftos_before_separation) << "," << dir.string()
-        << "\n";
+        << (d.separated_s ? fixed(*d.separated_s, 2) : "") << "," << text(d.ftos_before_separation) << ","
+        << dir.string() << "\n";
     md << "| " << (errors[i] == 0.0 ? "0" : sim::format_number(errors[i])) << " | " << (identical ? "yes" : "**no**")
        << " | " << (d.first_fto_differs ? std::to_string(*d.first_fto_differs) : "none") << " | "
        << (d.first_fto_diverged ? std::to_string(*d.first_fto_diverged) : "none") << " | "
-       << (expected ? fixed(*expected, 1) : "") << " | " << (d.separated_s ? fixed(*d.separated_s, 1) : "never") << " | "
-       << (d.ftos_before_separation ? std::to_string(*d.ftos_before_separation) : "") << " |\n";
+       << (expected ? fixed(*expected, 1) : "") << " | " << (d.separated_s ? fixed(*d.separated_s, 1) : "never")
+       << " | " << (d.ftos_before_separation ? std::to_string(*d.ftos_before_separation) : "") << " |\n";
     if (errors[i] > 0.0) {
       const double decades = -std::log10(errors[i]);
       predicted.points.emplace_back(decades, *expected);
@@ -231,7 +236,8 @@ int sensitivity(const SensitivityOptions& options) {
   header << "# Seed sensitivity of " << scenario.name << "\n\n"
          << "Twin runs of " << options.laps << " laps whose cat-map seed differs from (" << exact(seed.x()) << ", "
          << exact(seed.y()) << ") by epsilon in x, beside a twin with epsilon = 0; " << jobs.size() << " runs in "
-         << fixed(wall_s, 1) << " s wall on " << parallel << " parallel jobs. Predicted: the FTOs an error epsilon takes "
+         << fixed(wall_s, 1) << " s wall on " << parallel
+         << " parallel jobs. Predicted: the FTOs an error epsilon takes "
          << "to grow past one control tick of t_s (delta = " << sim::format_number(tick_s) << " s / "
          << sim::format_number(scenario.fto.t_s_range_s.y() - scenario.fto.t_s_range_s.x())
          << " s) at the cat map's Lyapunov exponent ln 2.618 = 0.962 per FTO, " << fixed(per_decade, 2)
@@ -242,8 +248,9 @@ int sensitivity(const SensitivityOptions& options) {
     footer << "\nMeasured: " << fixed(slope, 2) << " FTOs more per decade of epsilon (least squares over " << fitted
            << " twins), against " << fixed(per_decade, 2) << " predicted.\n";
   }
-  footer << "\nThe twin with epsilon = 0 is " << (zero_identical ? "identical to the base run, file for file."
-                                                                 : "**not identical** to the base run: the run is not deterministic.")
+  footer << "\nThe twin with epsilon = 0 is "
+         << (zero_identical ? "identical to the base run, file for file."
+                            : "**not identical** to the base run: the run is not deterministic.")
          << "\n";
   render::ChartSpec chart;
   chart.title = "Seed sensitivity: FTOs until twins part, " + scenario.name;
@@ -275,10 +282,13 @@ int sensitivity(const SensitivityOptions& options) {
 
 Command add_sensitivity_command(CLI::App& app) {
   auto options = std::make_shared<SensitivityOptions>();
-  CLI::App* sub = app.add_subcommand("sensitivity", "Twin runs whose cat-map seeds differ by epsilon: when their paths part");
-  sub->add_option("scenario", options->scenario, "scenario YAML file (fto.source cat_map or cat_map_lattice)")->required();
+  CLI::App* sub =
+      app.add_subcommand("sensitivity", "Twin runs whose cat-map seeds differ by epsilon: when their paths part");
+  sub->add_option("scenario", options->scenario, "scenario YAML file (fto.source cat_map or cat_map_lattice)")
+      ->required();
   sub->add_option("--seed-errors", options->seed_errors, "seed errors epsilon added to the seed's x, e.g. 1e-3,1e-6")
-      ->delimiter(',')->capture_default_str();
+      ->delimiter(',')
+      ->capture_default_str();
   sub->add_option("--laps", options->laps, "laps per run")->check(CLI::PositiveNumber)->capture_default_str();
   sub->add_option("--out", options->out_dir, "output folder (default runs/sensitivity-NAME)");
   sub->add_option("--set", options->overrides, "override a key in every run: key.path=value");

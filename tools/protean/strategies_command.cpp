@@ -2,8 +2,6 @@
 // each adversary's success against the lap-time overhead, its Pareto front, and the best
 // strategy within a lap-time budget. The runs are a sweep (strategies_sweep.yaml in the
 // folder), so the study resumes, shards and runs as a Slurm array like a sweep.
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,6 +11,8 @@
 #include <set>
 #include <sstream>
 #include <thread>
+
+#include <yaml-cpp/yaml.h>
 
 #include "controllers/plugins/plugin_registry.hpp"
 #include "render/image.hpp"
@@ -32,8 +32,8 @@ namespace fs = std::filesystem;
 
 struct StrategiesOptions {
   std::string world;
-  std::vector<std::string> strategies{"none", "fto", "additional_waypoints", "random_turnback", "speed_modulation",
-                                      "heading_jitter"};
+  std::vector<std::string> strategies{
+      "none", "fto", "additional_waypoints", "random_turnback", "speed_modulation", "heading_jitter"};
   std::vector<double> intensities{0.25, 0.5, 1.0, 1.5, 2.0};
   std::vector<std::string> points;  ///< "name:intensity" instead of the grid
   std::int64_t repeat = 20;
@@ -119,8 +119,7 @@ std::string sweep_file_text(const StrategiesOptions& options, const std::vector<
     const auto eq = set.find('=');
     yaml << "  " << set.substr(0, eq) << ": " << (eq == std::string::npos ? "" : set.substr(eq + 1)) << "\n";
   }
-  yaml
-       << "parameters:\n"
+  yaml << "parameters:\n"
        << "  strategy:\n";
   for (const auto& v : values) yaml << "    - " << v << "\n";
   return yaml.str();
@@ -179,7 +178,8 @@ std::vector<StudyRun> collect_runs(const std::vector<fs::path>& dirs, std::int64
       if (!summary) continue;
       seen.insert(run.index);
       const YAML::Node value = YAML::Load(run.values.front());
-      runs.push_back({value["name"].as<std::string>(), value["intensity"] ? value["intensity"].as<double>() : 1.0, *summary});
+      runs.push_back(
+          {value["name"].as<std::string>(), value["intensity"] ? value["intensity"].as<double>() : 1.0, *summary});
     }
   }
   if (runs.size() < expected) {
@@ -211,7 +211,8 @@ void write_pareto_png(const std::vector<StudyPoint>& points, const fs::path& fil
     for (const auto& name : order) {
       render::ChartSeries series{name, {}, {}};
       for (const auto& p : points) {
-        if (p.strategy != name || !p.overhead_pct || *p.overhead_pct > kMaxPlottedOverheadPct || !p.success.count(a)) continue;
+        if (p.strategy != name || !p.overhead_pct || *p.overhead_pct > kMaxPlottedOverheadPct || !p.success.count(a))
+          continue;
         series.points.emplace_back(*p.overhead_pct, p.success.at(a));
         series.labels.push_back(name == "none" ? "" : number(p.intensity));
       }
@@ -246,8 +247,7 @@ int report(const std::vector<fs::path>& dirs, const fs::path& out, double wall_s
     return kExitBadInput;
   }
   std::ostringstream heading;
-  heading << "# Strategies on " << world << "\n\n"
-          << runs.size() << " runs of " << laps << " laps (" << info << ")";
+  heading << "# Strategies on " << world << "\n\n" << runs.size() << " runs of " << laps << " laps (" << info << ")";
   if (wall_s > 0.0) {
     heading << ", " << std::thread::hardware_concurrency() << " cores, " << number(std::round(wall_s)) << " s wall";
   }
@@ -282,7 +282,8 @@ int strategies(const StrategiesOptions& options) {
     return kExitBadInput;
   }
   if (options.engine != "kinematic" && options.engine != "bullet") {
-    std::fprintf(stderr, "protean: strategies: --engine: expected kinematic or bullet, found '%s'\n", options.engine.c_str());
+    std::fprintf(stderr, "protean: strategies: --engine: expected kinematic or bullet, found '%s'\n",
+                 options.engine.c_str());
     return kExitBadInput;
   }
   for (const auto& set : options.sets) {
@@ -343,7 +344,8 @@ int strategies(const StrategiesOptions& options) {
   if (status != kExitOk || options.no_report) return status;
   if (options.shard != "1/1") {
     if (!options.quiet) {
-      std::printf("shard %s done; report on every shard with: protean strategies --report DIR...\n", options.shard.c_str());
+      std::printf("shard %s done; report on every shard with: protean strategies --report DIR...\n",
+                  options.shard.c_str());
     }
     return status;
   }
@@ -355,12 +357,14 @@ int strategies(const StrategiesOptions& options) {
 Command add_strategies_command(CLI::App& app) {
   auto options = std::make_shared<StrategiesOptions>();
   CLI::App* sub = app.add_subcommand(
-      "strategies", "Every strategy at every intensity on one world: each adversary's success against the lap-time cost");
+      "strategies",
+      "Every strategy at every intensity on one world: each adversary's success against the lap-time cost");
   sub->add_option("world", options->world, "scenario file (a world)");
   sub->add_option("--strategies", options->strategies, "strategies to run (none is always run: the reference)")
       ->delimiter(',');
   sub->add_option("--intensities", options->intensities, "intensities for every strategy but none")->delimiter(',');
-  sub->add_option("--points", options->points, "name:intensity points instead of the grid (a spot-check)")->delimiter(',');
+  sub->add_option("--points", options->points, "name:intensity points instead of the grid (a spot-check)")
+      ->delimiter(',');
   sub->add_option("--repeat", options->repeat, "seeds per point")->check(CLI::PositiveNumber);
   sub->add_option("--laps", options->laps, "laps per run")->check(CLI::PositiveNumber);
   sub->add_option("--engine", options->engine, "kinematic or bullet");
@@ -368,8 +372,10 @@ Command add_strategies_command(CLI::App& app) {
                   "key.path=value for every run (e.g. fto.source=keyed); not the keys the study sets itself");
   sub->add_option("--jobs", options->jobs, "parallel runs (default: all cores)")->check(CLI::NonNegativeNumber);
   sub->add_option("--shard", options->shard, "run only share k of N: k/N (then --report the shard folders)");
-  sub->add_option("--out", options->out_dir, "study folder (default runs/strategies-<world>-<engine>); run again to resume");
-  sub->add_option("--report", options->report, "write the report from these study folders (one per shard), running nothing")
+  sub->add_option("--out", options->out_dir,
+                  "study folder (default runs/strategies-<world>-<engine>); run again to resume");
+  sub->add_option("--report", options->report,
+                  "write the report from these study folders (one per shard), running nothing")
       ->check(CLI::ExistingDirectory);
   sub->add_flag("--no-report", options->no_report, "run only (a shard of a cluster job)");
   sub->add_flag("--quiet", options->quiet, "no progress and no report");

@@ -35,35 +35,46 @@ std::string number(double value) {
 
 std::string adversary_name(Adversary adversary) {
   switch (adversary) {
-    case Adversary::ambusher: return "ambusher";
-    case Adversary::imm_sniper: return "imm_sniper";
-    case Adversary::method_aware: return "method_aware";
-    case Adversary::idleness: return "idleness";
+    case Adversary::ambusher:
+      return "ambusher";
+    case Adversary::imm_sniper:
+      return "imm_sniper";
+    case Adversary::method_aware:
+      return "method_aware";
+    case Adversary::idleness:
+      return "idleness";
   }
   return "";
 }
 
 std::string adversary_label(Adversary adversary) {
   switch (adversary) {
-    case Adversary::ambusher: return "learning ambusher: hit probability, weakest section, out-of-sample";
-    case Adversary::imm_sniper: return "IMM tracking-filter sniper: firing share";
-    case Adversary::method_aware: return "method-aware adversary: skill predicting the next FTO";
-    case Adversary::idleness: return "penetrator: worst idleness / the fixed patrol's";
+    case Adversary::ambusher:
+      return "learning ambusher: hit probability, weakest section, out-of-sample";
+    case Adversary::imm_sniper:
+      return "IMM tracking-filter sniper: firing share";
+    case Adversary::method_aware:
+      return "method-aware adversary: skill predicting the next FTO";
+    case Adversary::idleness:
+      return "penetrator: worst idleness / the fixed patrol's";
   }
   return "";
 }
 
 std::optional<double> run_success(const nlohmann::ordered_json& summary, Adversary adversary) {
   switch (adversary) {
-    case Adversary::ambusher: return metric(summary, "ambush_hit_weakest_out_of_sample");
-    case Adversary::imm_sniper: return metric(summary, "firing_fraction_imm");
+    case Adversary::ambusher:
+      return metric(summary, "ambush_hit_weakest_out_of_sample");
+    case Adversary::imm_sniper:
+      return metric(summary, "firing_fraction_imm");
     case Adversary::method_aware: {
       const auto error = metric(summary, "aware_next_error_median_s_k5");
       const auto blind = metric(summary, "blind_next_error_median_s");
       if (!error || !blind || *blind <= 0.0) return std::nullopt;
       return std::max(0.0, 1.0 - *error / *blind);
     }
-    case Adversary::idleness: return metric(summary, "idleness_worst_s");
+    case Adversary::idleness:
+      return metric(summary, "idleness_worst_s");
   }
   return std::nullopt;
 }
@@ -118,9 +129,11 @@ std::vector<StudyPoint> study_points(const std::vector<StudyRun>& runs, std::int
     const auto ib = std::find(order.begin(), order.end(), b.strategy) - order.begin();
     return ia != ib ? ia < ib : a.intensity < b.intensity;
   });
-  const auto none = std::find_if(points.begin(), points.end(), [](const StudyPoint& p) { return p.strategy == "none"; });
+  const auto none =
+      std::find_if(points.begin(), points.end(), [](const StudyPoint& p) { return p.strategy == "none"; });
   if (none == points.end() || !none->mean_lap_s || !none->success.count(Adversary::idleness)) {
-    throw std::invalid_argument("the study needs finished runs of strategy none: they are the reference for the overheads");
+    throw std::invalid_argument(
+        "the study needs finished runs of strategy none: they are the reference for the overheads");
   }
   const double none_lap_s = *none->mean_lap_s;
   const double none_idle_s = none->success.at(Adversary::idleness);
@@ -143,7 +156,8 @@ std::vector<StudyPoint> study_points(const std::vector<StudyRun>& runs, std::int
   return points;
 }
 
-std::optional<StudyPoint> best_within(const std::vector<StudyPoint>& points, Adversary adversary, double max_overhead_pct) {
+std::optional<StudyPoint> best_within(const std::vector<StudyPoint>& points, Adversary adversary,
+                                      double max_overhead_pct) {
   std::optional<StudyPoint> best;
   for (const auto& p : points) {
     // (1e-9: an overhead of exactly the budget, as printed, is within it despite rounding)
@@ -179,8 +193,10 @@ std::string strategies_markdown(const std::vector<StudyPoint>& points, const std
      << "Each row is one strategy at one intensity, the mean over its runs that completed every lap. Lap time +%: "
         "against strategy none. Success to each adversary (lower is better for the patrol): the learning ambusher's "
         "out-of-sample hit probability at its weakest section; the IMM sniper's firing share; the method-aware "
-        "adversary's skill predicting the next FTO's time from the last 5 dodges, 1 - error / blind (strategies without "
-        "FTOs: no entry, docs/metrics.md); the worst idleness of any waypoint over the fixed patrol's. * marks a point on "
+        "adversary's skill predicting the next FTO's time from the last 5 dodges, 1 - error / blind (strategies "
+        "without "
+        "FTOs: no entry, docs/metrics.md); the worst idleness of any waypoint over the fixed patrol's. * marks a point "
+        "on "
         "that adversary's Pareto front (no point is both cheaper and less successful for it).\n\n"
      << "| strategy | intensity | runs (completed) | lap time +% | ambusher | IMM sniper | method-aware | idleness |\n"
      << "|---|---|---|---|---|---|---|---|\n";
@@ -200,11 +216,14 @@ std::string strategies_markdown(const std::vector<StudyPoint>& points, const std
     md << "| " << adversary_label(a);
     for (const double budget : {10.0, 25.0}) {
       const auto best = best_within(points, a, budget);
-      md << " | " << (best ? best->label() + " (" + fixed(best->success.at(a), 3) + ", +" + fixed(best->overhead_pct, 1) + " %)" : "none within");
+      md << " | "
+         << (best ? best->label() + " (" + fixed(best->success.at(a), 3) + ", +" + fixed(best->overhead_pct, 1) + " %)"
+                  : "none within");
     }
     std::string on;
     for (const auto& p : points) {
-      if (p.strategy == "fto" && p.on_front.count(a) && p.on_front.at(a)) on += (on.empty() ? "" : ", ") + number(p.intensity);
+      if (p.strategy == "fto" && p.on_front.count(a) && p.on_front.at(a))
+        on += (on.empty() ? "" : ", ") + number(p.intensity);
     }
     md << " | " << (on.empty() ? "no" : "yes (" + on + ")") << " |\n";
   }

@@ -38,12 +38,12 @@ struct StudyPoint {
   std::string strategy;
   double intensity = 1.0;
   int runs = 0;
-  int completed = 0;                         ///< status completed with every lap done
-  std::optional<double> mean_lap_s;          ///< over the completed runs
-  std::optional<double> overhead_pct;        ///< mean lap time against strategy none's
-  std::map<Adversary, double> success;       ///< mean over the runs that have it
+  int completed = 0;                    ///< status completed with every lap done
+  std::optional<double> mean_lap_s;     ///< over the completed runs
+  std::optional<double> overhead_pct;   ///< mean lap time against strategy none's
+  std::map<Adversary, double> success;  ///< mean over the runs that have it
   std::map<Adversary, bool> on_front;
-  std::string label() const;                 ///< "fto 0.6", "none"
+  std::string label() const;  ///< "fto 0.6", "none"
 };
 
 /// Groups runs into points (each strategy's together, in order of intensity), scores them and marks each adversary's
@@ -54,7 +54,8 @@ std::vector<StudyPoint> study_points(const std::vector<StudyRun>& runs, std::int
 
 /// The point with the least success for `adversary` at no more than `max_overhead_pct`
 /// (of equal ones, the cheapest).
-std::optional<StudyPoint> best_within(const std::vector<StudyPoint>& points, Adversary adversary, double max_overhead_pct);
+std::optional<StudyPoint> best_within(const std::vector<StudyPoint>& points, Adversary adversary,
+                                      double max_overhead_pct);
 
 std::string strategies_csv(const std::vector<StudyPoint>& points);
 /// `heading`: what was run (world, engine, laps, repeats, machine, commit, wall time).

@@ -69,8 +69,8 @@ int run_sweep(const SweepOptions& options) {
     sim::scenario::resolve_sweep_run(spec, run);
     runs.push_back(std::move(run));
   }
-  const fs::path out = options.out_dir.empty() ? fs::path("runs") / fs::path(options.sweep_file).stem()
-                                               : fs::path(options.out_dir);
+  const fs::path out =
+      options.out_dir.empty() ? fs::path("runs") / fs::path(options.sweep_file).stem() : fs::path(options.out_dir);
   // One sweep at a time in a folder (its runs are written by its own children).
   const auto lock = lock_output_folder(out);
   if (!lock) return kExitBadInput;
@@ -85,7 +85,8 @@ int run_sweep(const SweepOptions& options) {
         return kExitBadInput;
       }
     } catch (const nlohmann::json::exception& e) {
-      std::fprintf(stderr, "protean: %s is not a sweep record (%s); use another --out\n", record_file.string().c_str(), e.what());
+      std::fprintf(stderr, "protean: %s is not a sweep record (%s); use another --out\n", record_file.string().c_str(),
+                   e.what());
       return kExitBadInput;
     }
   }
@@ -108,8 +109,15 @@ int run_sweep(const SweepOptions& options) {
     }
     Job job;
     // Only unfinished runs run again: an interrupted one is replaced whole.
-    job.arguments = {"run", spec.scenario_file.string(), "--quiet", "--no-render", "--overwrite", "--out", dir.string(),
-                     "--progress-file", (out / "runs" / (run.name() + ".progress")).string()};
+    job.arguments = {"run",
+                     spec.scenario_file.string(),
+                     "--quiet",
+                     "--no-render",
+                     "--overwrite",
+                     "--out",
+                     dir.string(),
+                     "--progress-file",
+                     (out / "runs" / (run.name() + ".progress")).string()};
     for (const auto& o : run.overrides) job.arguments.insert(job.arguments.end(), {"--set", o});
     job.progress_file = (out / "runs" / (run.name() + ".progress")).string();
     job.log_file = (out / "runs" / (run.name() + ".log")).string();
@@ -174,7 +182,8 @@ int run_sweep(const SweepOptions& options) {
     }
   }
   if (!options.quiet) {
-    std::printf("%zu of %zu runs in sweep.csv (%zu ended early: physics_error, stuck or unreachable)\n", finished, runs.size(), failed);
+    std::printf("%zu of %zu runs in sweep.csv (%zu ended early: physics_error, stuck or unreachable)\n", finished,
+                runs.size(), failed);
   }
   if (unfinished > 0) {
     std::fprintf(stderr, "protean: %zu runs did not finish%s; run the same command again to resume\n", unfinished,

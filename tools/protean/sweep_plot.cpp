@@ -27,7 +27,8 @@ std::string file_part(std::string text) {
 }  // namespace
 
 std::vector<std::filesystem::path> plot_sweep(const std::vector<sim::scenario::SweepParameter>& parameters,
-                                              const std::vector<SweepRow>& rows, const std::vector<std::string>& metrics,
+                                              const std::vector<SweepRow>& rows,
+                                              const std::vector<std::string>& metrics,
                                               const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> written;
   for (std::size_t p = 0; p < parameters.size(); ++p) {

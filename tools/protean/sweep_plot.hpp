@@ -13,7 +13,8 @@ namespace protean::tools {
 /// Writes DIR/plot-<metric>-vs-<parameter>.png for every metric and numeric parameter;
 /// returns the files written.
 std::vector<std::filesystem::path> plot_sweep(const std::vector<sim::scenario::SweepParameter>& parameters,
-                                              const std::vector<SweepRow>& rows, const std::vector<std::string>& metrics,
+                                              const std::vector<SweepRow>& rows,
+                                              const std::vector<std::string>& metrics,
                                               const std::filesystem::path& dir);
 
 }  // namespace protean::tools

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
 #include <fstream>
+#include <stdexcept>
 
 #include "sim/text/number_format.hpp"
 
@@ -161,7 +161,8 @@ std::vector<Setting> settings_of(std::vector<SweepRow>& rows) {
   std::sort(rows.begin(), rows.end(), [](const SweepRow& a, const SweepRow& b) { return a.run.index < b.run.index; });
   std::vector<Setting> settings;
   for (const auto& row : rows) {
-    auto it = std::find_if(settings.begin(), settings.end(), [&](const Setting& s) { return s.values == row.run.values; });
+    auto it =
+        std::find_if(settings.begin(), settings.end(), [&](const Setting& s) { return s.values == row.run.values; });
     if (it == settings.end()) {
       settings.push_back({row.run.values, {}});
       it = settings.end() - 1;
@@ -175,8 +176,8 @@ std::vector<Setting> settings_of(std::vector<SweepRow>& rows) {
 /// The result columns of the runs' summaries: those holding a number in some run, or
 /// (`with_empty`) also those every run leaves empty (null: a kinematic run's slip).
 std::vector<std::string> result_columns(const std::vector<SweepRow>& rows, bool with_empty) {
-  static const std::vector<std::string> kNotResults{"wall_time_s", "real_time_factor", "versions", "collision_events",
-                                                    "scenario", "seed"};
+  static const std::vector<std::string> kNotResults{"wall_time_s",      "real_time_factor", "versions",
+                                                    "collision_events", "scenario",         "seed"};
   std::vector<std::string> columns;
   for (const auto& row : rows) {
     std::vector<std::pair<std::string, std::string>> cells;
@@ -194,7 +195,8 @@ std::vector<std::string> result_columns(const std::vector<SweepRow>& rows, bool 
 std::vector<std::string> numeric_columns(const std::vector<SweepRow>& rows) { return result_columns(rows, false); }
 
 /// Mean and sample standard deviation of a column over a setting's runs.
-std::pair<std::optional<double>, std::optional<double>> mean_and_std(const Setting& setting, const std::string& column) {
+std::pair<std::optional<double>, std::optional<double>> mean_and_std(const Setting& setting,
+                                                                     const std::string& column) {
   std::vector<double> values;
   for (const auto* run : setting.runs) {
     if (const auto v = summary_number(run->summary, column)) values.push_back(*v);

@@ -43,7 +43,7 @@ std::string sweep_means_csv(const std::vector<sim::scenario::SweepParameter>& pa
 
 /// The same as a Markdown table of the chosen columns (mean, "± std" over several seeds).
 /// Throws std::invalid_argument naming a column that no run has.
-std::string sweep_means_markdown(const std::vector<sim::scenario::SweepParameter>& parameters, std::vector<SweepRow> rows,
-                                 const std::vector<std::string>& columns);
+std::string sweep_means_markdown(const std::vector<sim::scenario::SweepParameter>& parameters,
+                                 std::vector<SweepRow> rows, const std::vector<std::string>& columns);
 
 }  // namespace protean::tools

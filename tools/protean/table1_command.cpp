@@ -1,17 +1,18 @@
 // protean table1: the paper's Table 1 reproduced on our physics, with the adversary's
 // view and the mission's cost, in parallel runs.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
-#include <chrono>
 #include <map>
 #include <numeric>
 #include <sstream>
-#include <thread>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "render/run_folder_plot.hpp"
 #include "render/xy_chart.hpp"
@@ -19,9 +20,9 @@
 #include "sim/metrics/paper_table1.hpp"
 #include "sim/metrics/statistics.hpp"
 #include "sim/run/atomic_file.hpp"
-#include "sim/text/number_format.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "sim/scenario/sweep_spec.hpp"
+#include "sim/text/number_format.hpp"
 #include "tools/protean/claimed_keys.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/job_pool.hpp"
@@ -99,8 +100,8 @@ std::string fixed(const std::optional<double>& v, int digits) {
 
 struct Column {
   std::string name;
-  std::string key;     // summary metric, or "" for derived ones below
-  double lead_s = 0.0; // for prediction-error columns
+  std::string key;      // summary metric, or "" for derived ones below
+  double lead_s = 0.0;  // for prediction-error columns
   int digits = 3;
 };
 
@@ -168,7 +169,8 @@ bool options_valid(const Table1Options& options) {
       {"fto.enabled", "the table runs an FTO-free row and its cases with FTOs"},
       {"fto.t_s_range_s", "the cases set it (choose them with --cases; other timings: protean sweep)"},
       {"fto.t_a_range_s", "the cases set it (choose them with --cases; other timings: protean sweep)"},
-      {options.source == "mt19937" || options.source == "keyed" ? "seed" : "fto.seed_xy", "--repeat sets it, one draw per repeat (other draws: protean sweep)"},
+      {options.source == "mt19937" || options.source == "keyed" ? "seed" : "fto.seed_xy",
+       "--repeat sets it, one draw per repeat (other draws: protean sweep)"},
       {"metrics.compare_with_fto_free", "the table runs its own FTO-free row"},
       {"output.render", "the table draws its own images; draw a run folder with protean render"}};
   if (!options.engine.empty()) claimed.push_back({"physics.engine", "use --engine"});
@@ -191,8 +193,9 @@ Table1Plan plan_runs(const Table1Options& options, const std::vector<std::string
     const fs::path dir = out / name;
     Job job;
     // Runs draw nothing: the table draws each case's first laps itself at the end.
-    job.arguments = {"run", options.world, "--quiet", "--no-render", "--overwrite", "--out", dir.string(), "--progress-file",
-                     (out / (name + ".progress")).string()};
+    job.arguments = {"run",         options.world,     "--quiet",
+                     "--no-render", "--overwrite",     "--out",
+                     dir.string(),  "--progress-file", (out / (name + ".progress")).string()};
     for (const auto& s : common) job.arguments.insert(job.arguments.end(), {"--set", s});
     for (const auto& s : sets) job.arguments.insert(job.arguments.end(), {"--set", s});
     job.progress_file = (out / (name + ".progress")).string();
@@ -206,13 +209,12 @@ Table1Plan plan_runs(const Table1Options& options, const std::vector<std::string
     const PaperCase& paper = kPaperTable1[static_cast<std::size_t>(c - 1)];
     plan.rows.push_back({std::to_string(c), &paper, {}});
     for (int r = 0; r < options.repeat; ++r) {
-      add_job(plan.rows.size() - 1, "case" + std::to_string(c) + (options.repeat > 1 ? "-r" + std::to_string(r + 1) : ""),
-              {"fto.t_s_range_s=[" + sim::format_number(paper.t_s_min_s) + ", " +
-                   sim::format_number(paper.t_s_max_s) + "]",
-               "fto.t_a_range_s=[" + sim::format_number(paper.t_a_min_s) + ", " +
-                   sim::format_number(paper.t_a_max_s) + "]",
-               seed_override(options.source, r)},
-              0.5 * (paper.t_a_min_s + paper.t_a_max_s) / paper.paper_mtbfto_s);
+      add_job(
+          plan.rows.size() - 1, "case" + std::to_string(c) + (options.repeat > 1 ? "-r" + std::to_string(r + 1) : ""),
+          {"fto.t_s_range_s=[" + sim::format_number(paper.t_s_min_s) + ", " + sim::format_number(paper.t_s_max_s) + "]",
+           "fto.t_a_range_s=[" + sim::format_number(paper.t_a_min_s) + ", " + sim::format_number(paper.t_a_max_s) + "]",
+           seed_override(options.source, r)},
+          0.5 * (paper.t_a_min_s + paper.t_a_max_s) / paper.paper_mtbfto_s);
     }
   }
   // Longest first, so that no long run starts last and leaves the other cores idle: a
@@ -271,7 +273,8 @@ std::vector<std::optional<double>> values_of(const Row& row, const Column& colum
       values.push_back(lap && baseline.lap_s > 0 ? std::optional(100.0 * (*lap / baseline.lap_s - 1.0)) : std::nullopt);
     } else if (column.name == "path_length_overhead_pct") {
       const auto path = metric(s, "mean_lap_path_m");
-      values.push_back(path && baseline.path_m > 0 ? std::optional(100.0 * (*path / baseline.path_m - 1.0)) : std::nullopt);
+      values.push_back(path && baseline.path_m > 0 ? std::optional(100.0 * (*path / baseline.path_m - 1.0))
+                                                   : std::nullopt);
     } else if (column.lead_s > 0) {
       values.push_back(lead_metric(s, column.lead_s, column.key));
     } else {
@@ -296,7 +299,8 @@ Worst worst_of(const Row& row, const Baseline& baseline) {
     if (const auto lap = metric(s, "worst_lap_s"); lap && baseline.lap_s > 0) {
       worst.lap_pct = std::max(worst.lap_pct.value_or(-100.0), 100.0 * (*lap / baseline.lap_s - 1.0));
     }
-    if (const auto t = metric(s, "longest_no_progress_s")) worst.no_progress_s = std::max(worst.no_progress_s.value_or(0.0), *t);
+    if (const auto t = metric(s, "longest_no_progress_s"))
+      worst.no_progress_s = std::max(worst.no_progress_s.value_or(0.0), *t);
     worst.completed += s.value("status", "") == "completed" ? 1 : 0;
   }
   return worst;
@@ -322,7 +326,8 @@ Table1Text write_tables(const std::vector<Row>& rows, const sim::Scenario& world
   const Baseline baseline = baseline_of(rows);
   std::ostringstream csv;
   std::ostringstream md;
-  csv << "case,t_s_min_s,t_s_max_s,t_a_min_s,t_a_max_s,mtbfto_eq6_s,paper_mtbfto_s,mtbfto_expected_s,runs,laps,collisions,"
+  csv << "case,t_s_min_s,t_s_max_s,t_a_min_s,t_a_max_s,mtbfto_eq6_s,paper_mtbfto_s,mtbfto_expected_s,runs,laps,"
+         "collisions,"
          "completed,worst_lap_overhead_pct,longest_no_progress_s";
   md << "| case | t_s (s) | t_a (s) | MTBFTO eq. 6 (s) | MTBFTO expected (s) | RMSD at P (m)";
   for (const auto& c : columns) {
@@ -354,18 +359,18 @@ Table1Text write_tables(const std::vector<Row>& rows, const sim::Scenario& world
            "from the record, k = 1 / 5 (s) | blind (s) |\n"
         << "|---|---|---|---|---|---|\n";
   std::ostringstream ambush;
-  ambush << "\n## Against the ambusher who learns, and the schedule\n\n"
-         << "Per-lap hit probability of a spot of radius " << sim::format_number(world.metrics.hit_radius_m)
-         << " m aimed where most laps crossed, at sections every "
-         << sim::format_number(world.metrics.ambush_spacing_m) << " m along each side ("
-         << sim::format_number(world.metrics.ambush_corner_margin_m)
-         << " m clear of the corners): at the weakest section and the median one; in-sample (learnt on every lap) and "
-            "out-of-sample (learnt on the first half, scored on the second). Arrival spread: the median over the "
-            "sections of the standard deviation of when a lap passes, after its start and after the previous lap's pass. "
-            "Idleness: time between visits of a waypoint (docs/metrics.md).\n\n"
-         << "| case | lap time +% | in-sample weakest / median | out-of-sample weakest / median | arrival spread after "
-            "lap start (s) | after previous pass (s) | idleness mean / worst (s) | visit-order entropy (bits) |\n"
-         << "|---|---|---|---|---|---|---|---|\n";
+  ambush
+      << "\n## Against the ambusher who learns, and the schedule\n\n"
+      << "Per-lap hit probability of a spot of radius " << sim::format_number(world.metrics.hit_radius_m)
+      << " m aimed where most laps crossed, at sections every " << sim::format_number(world.metrics.ambush_spacing_m)
+      << " m along each side (" << sim::format_number(world.metrics.ambush_corner_margin_m)
+      << " m clear of the corners): at the weakest section and the median one; in-sample (learnt on every lap) and "
+         "out-of-sample (learnt on the first half, scored on the second). Arrival spread: the median over the "
+         "sections of the standard deviation of when a lap passes, after its start and after the previous lap's pass. "
+         "Idleness: time between visits of a waypoint (docs/metrics.md).\n\n"
+      << "| case | lap time +% | in-sample weakest / median | out-of-sample weakest / median | arrival spread after "
+         "lap start (s) | after previous pass (s) | idleness mean / worst (s) | visit-order entropy (bits) |\n"
+      << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& row : rows) {
     std::int64_t laps = 0;
     std::int64_t collisions = 0;
@@ -374,13 +379,18 @@ Table1Text write_tables(const std::vector<Row>& rows, const sim::Scenario& world
       collisions += s.value("collisions", 0);
     }
     const bool has_fto = row.paper != nullptr;
-    const Eigen::Vector2d ts = has_fto ? Eigen::Vector2d(row.paper->t_s_min_s, row.paper->t_s_max_s) : Eigen::Vector2d::Zero();
-    const Eigen::Vector2d ta = has_fto ? Eigen::Vector2d(row.paper->t_a_min_s, row.paper->t_a_max_s) : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d ts =
+        has_fto ? Eigen::Vector2d(row.paper->t_s_min_s, row.paper->t_s_max_s) : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d ta =
+        has_fto ? Eigen::Vector2d(row.paper->t_a_min_s, row.paper->t_a_max_s) : Eigen::Vector2d::Zero();
     const std::optional<double> eq6 = has_fto ? std::optional(sim::metrics::mtbfto_eq6_s(ts, ta)) : std::nullopt;
-    const std::optional<double> expected = has_fto ? std::optional(sim::metrics::mtbfto_expected_s(ts, ta)) : std::nullopt;
-    csv << row.label << "," << (has_fto ? fixed(ts.x(), 1) + "," + fixed(ts.y(), 1) + "," + fixed(ta.x(), 1) + "," + fixed(ta.y(), 1) : ",,,")
-        << "," << fixed(eq6, 2) << "," << (has_fto ? fixed(row.paper->paper_mtbfto_s, 2) : "") << "," << fixed(expected, 2)
-        << "," << row.summaries.size() << "," << laps << "," << collisions;
+    const std::optional<double> expected =
+        has_fto ? std::optional(sim::metrics::mtbfto_expected_s(ts, ta)) : std::nullopt;
+    csv << row.label << ","
+        << (has_fto ? fixed(ts.x(), 1) + "," + fixed(ts.y(), 1) + "," + fixed(ta.x(), 1) + "," + fixed(ta.y(), 1)
+                    : ",,,")
+        << "," << fixed(eq6, 2) << "," << (has_fto ? fixed(row.paper->paper_mtbfto_s, 2) : "") << ","
+        << fixed(expected, 2) << "," << row.summaries.size() << "," << laps << "," << collisions;
     const Worst worst = worst_of(row, baseline);
     csv << "," << worst.completed << "," << fixed(worst.lap_pct, 2) << "," << fixed(worst.no_progress_s, 2);
     std::map<std::string, std::pair<std::optional<double>, std::optional<double>>> agg;
@@ -395,25 +405,27 @@ Table1Text write_tables(const std::vector<Row>& rows, const sim::Scenario& world
       return fixed(m, digits) + (s ? " ± " + fixed(s, digits) : "");
     };
     md << "| " << row.label << " | " << (has_fto ? fixed(ts.x(), 0) + "-" + fixed(ts.y(), 0) : "") << " | "
-       << (has_fto ? fixed(ta.x(), 1) + "-" + fixed(ta.y(), 1) : "") << " | " << fixed(eq6, 2) << " | " << fixed(expected, 2)
-       << " | " << cell("rmsd_m", 3) << " | " << cell("mtbfto_measured_s", 2) << " | " << cell("lap_time_overhead_pct", 1)
-       << " | " << cell("path_length_overhead_pct", 1) << " | " << cell("cv_median_1s_m", 3) << " / "
-       << cell("cv_p90_1s_m", 3) << " | " << cell("cv_median_2s_m", 3) << " / " << cell("cv_p90_2s_m", 3) << " | "
-       << cell("cv_median_4s_m", 3) << " / " << cell("cv_p90_4s_m", 3) << " | " << cell("firing_fraction_cv", 3)
-       << " / " << cell("firing_fraction_ctr", 3) << " | " << cell("straight_median_s", 1) << " | "
-       << cell("straight_time_fraction", 3) << " | " << cell("fto_speed_ratio_median", 2) << " | "
-       << cell("fto_dodge_median_m", 3) << " | " << fixed(worst.lap_pct, 1) << " | " << fixed(worst.no_progress_s, 1) << " | "
-       << worst.completed << "/" << row.summaries.size() << " | " << collisions << " |\n";
-    adversaries << "| " << row.label << " | " << cell("lap_time_overhead_pct", 1) << " | " << cell("firing_fraction_cv", 3)
-                << " / " << cell("firing_fraction_ctr", 3) << " | " << cell("firing_fraction_kalman_cv", 3) << " | "
-                << cell("firing_fraction_kalman_ca", 3) << " | " << cell("firing_fraction_ekf_ct", 3) << " | "
-                << cell("firing_fraction_imm", 3) << " | " << cell("firing_fraction_kalman_cv_tuned", 3) << " / "
-                << cell("firing_fraction_kalman_ca_tuned", 3) << " / " << cell("firing_fraction_ekf_ct_tuned", 3) << " / "
-                << cell("firing_fraction_imm_tuned", 3) << " |\n";
+       << (has_fto ? fixed(ta.x(), 1) + "-" + fixed(ta.y(), 1) : "") << " | " << fixed(eq6, 2) << " | "
+       << fixed(expected, 2) << " | " << cell("rmsd_m", 3) << " | " << cell("mtbfto_measured_s", 2) << " | "
+       << cell("lap_time_overhead_pct", 1) << " | " << cell("path_length_overhead_pct", 1) << " | "
+       << cell("cv_median_1s_m", 3) << " / " << cell("cv_p90_1s_m", 3) << " | " << cell("cv_median_2s_m", 3) << " / "
+       << cell("cv_p90_2s_m", 3) << " | " << cell("cv_median_4s_m", 3) << " / " << cell("cv_p90_4s_m", 3) << " | "
+       << cell("firing_fraction_cv", 3) << " / " << cell("firing_fraction_ctr", 3) << " | "
+       << cell("straight_median_s", 1) << " | " << cell("straight_time_fraction", 3) << " | "
+       << cell("fto_speed_ratio_median", 2) << " | " << cell("fto_dodge_median_m", 3) << " | "
+       << fixed(worst.lap_pct, 1) << " | " << fixed(worst.no_progress_s, 1) << " | " << worst.completed << "/"
+       << row.summaries.size() << " | " << collisions << " |\n";
+    adversaries << "| " << row.label << " | " << cell("lap_time_overhead_pct", 1) << " | "
+                << cell("firing_fraction_cv", 3) << " / " << cell("firing_fraction_ctr", 3) << " | "
+                << cell("firing_fraction_kalman_cv", 3) << " | " << cell("firing_fraction_kalman_ca", 3) << " | "
+                << cell("firing_fraction_ekf_ct", 3) << " | " << cell("firing_fraction_imm", 3) << " | "
+                << cell("firing_fraction_kalman_cv_tuned", 3) << " / " << cell("firing_fraction_kalman_ca_tuned", 3)
+                << " / " << cell("firing_fraction_ekf_ct_tuned", 3) << " / " << cell("firing_fraction_imm_tuned", 3)
+                << " |\n";
     ambush << "| " << row.label << " | " << cell("lap_time_overhead_pct", 1) << " | "
            << cell("ambush_hit_weakest_in_sample", 3) << " / " << cell("ambush_hit_median_in_sample", 3) << " | "
-           << cell("ambush_hit_weakest_out_of_sample", 3) << " / " << cell("ambush_hit_median_out_of_sample", 3) << " | "
-           << cell("ambush_arrival_sd_median_s", 2) << " | " << cell("ambush_interval_sd_median_s", 2) << " | "
+           << cell("ambush_hit_weakest_out_of_sample", 3) << " / " << cell("ambush_hit_median_out_of_sample", 3)
+           << " | " << cell("ambush_arrival_sd_median_s", 2) << " | " << cell("ambush_interval_sd_median_s", 2) << " | "
            << cell("idleness_mean_s", 1) << " / " << fixed(worst_idleness_of(row), 1) << " | "
            << cell("visit_order_entropy_bits", 3) << " |\n";
     if (row.paper) {
@@ -440,11 +452,12 @@ std::string table_header(const Table1Plan& plan, const sim::Scenario& world, con
   }
   std::ostringstream header;
   header << "# Table 1 on " << world_name << "\n\n"
-         << options.laps << " laps per run, engine " << (world.physics.engine == sim::EngineKind::kinematic ? "kinematic" : "bullet")
-         << ", source " << options.source << ", avoider " << options.avoider << ", "
-         << options.repeat << " seed(s) per case" << (options.repeat > 1 ? " (mean ± standard deviation)" : "")
-         << "; " << plan.jobs.size() << " runs (" << fixed(simulated_s, 0) << " simulated s, " << steps
-         << " physics steps) in " << fixed(wall_s, 1) << " s wall on " << parallel << " parallel jobs.\n"
+         << options.laps << " laps per run, engine "
+         << (world.physics.engine == sim::EngineKind::kinematic ? "kinematic" : "bullet") << ", source "
+         << options.source << ", avoider " << options.avoider << ", " << options.repeat << " seed(s) per case"
+         << (options.repeat > 1 ? " (mean ± standard deviation)" : "") << "; " << plan.jobs.size() << " runs ("
+         << fixed(simulated_s, 0) << " simulated s, " << steps << " physics steps) in " << fixed(wall_s, 1)
+         << " s wall on " << parallel << " parallel jobs.\n"
          << "RMSD at P(" << sim::format_number(world.metrics.cross_section_point_m.x()) << ", "
          << sim::format_number(world.metrics.cross_section_point_m.y()) << ") over the laps' crossings of the "
          << "cross-section; prediction errors of an observer seeing the robot at " << world.sensor.rate_hz
@@ -462,7 +475,8 @@ std::string table_header(const Table1Plan& plan, const sim::Scenario& world, con
 
 /// Pictures: each run's first three laps (the paper's figures 7, 8, 10), and RMSD against
 /// MTBFTO for the cases run. A failure to draw leaves the tables written.
-void draw_images(const Table1Plan& plan, const sim::Scenario& world, const std::string& world_name, const fs::path& out) {
+void draw_images(const Table1Plan& plan, const sim::Scenario& world, const std::string& world_name,
+                 const fs::path& out) {
   try {
     sim::OutputConfig image = world.output;
     image.laps_shown = {1, 2, 3};
@@ -498,7 +512,8 @@ void draw_images(const Table1Plan& plan, const sim::Scenario& world, const std::
 int table1(const Table1Options& options) {
   if (!options_valid(options)) return kExitBadInput;
   const std::string world_name = fs::path(options.world).stem().string();
-  const fs::path out = options.out_dir.empty() ? fs::path("runs") / ("table1-" + world_name) : fs::path(options.out_dir);
+  const fs::path out =
+      options.out_dir.empty() ? fs::path("runs") / ("table1-" + world_name) : fs::path(options.out_dir);
   // Validate the world and every case's settings before starting anything.
   std::vector<std::string> common = options.overrides;
   common.insert(common.end(), {"mission.laps=" + std::to_string(options.laps), "fto.source=" + options.source,
@@ -537,7 +552,8 @@ Command add_table1_command(CLI::App& app) {
   sub->add_option("--laps", options->laps, "laps per run")->check(CLI::PositiveNumber)->capture_default_str();
   sub->add_option("--cases", options->cases, "cases to run, e.g. 1,5")->delimiter(',');
   sub->add_option("--source", options->source, "FTO source")
-      ->check(CLI::IsMember({"cat_map", "cat_map_lattice", "mt19937", "keyed"}))->capture_default_str();
+      ->check(CLI::IsMember({"cat_map", "cat_map_lattice", "mt19937", "keyed"}))
+      ->capture_default_str();
   sub->add_option("--avoider", options->avoider, "avoider")->capture_default_str();
   sub->add_option("--engine", options->engine, "bullet or kinematic (default: the world's physics.engine)")
       ->check(CLI::IsMember({"bullet", "kinematic"}));

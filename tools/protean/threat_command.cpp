@@ -32,12 +32,21 @@ struct ThreatOptions {
 };
 
 /// The figures a row shows, each a metric key of summary.json's "metrics".
-const std::vector<std::string> kKeys{
-    "lap_time_overhead_pct",           "firing_fraction_cv",        "firing_fraction_kalman_cv",
-    "firing_fraction_kalman_ca",       "firing_fraction_ekf_ct",    "firing_fraction_imm",
-    "ambush_hit_weakest_out_of_sample", "ambush_hit_median_out_of_sample", "ambush_arrival_sd_median_s",
-    "aware_recall",                    "aware_next_error_median_s_k5", "blind_next_error_median_s",
-    "idleness_worst_s",                "visit_order_entropy_bits",  "mean_lap_s"};
+const std::vector<std::string> kKeys{"lap_time_overhead_pct",
+                                     "firing_fraction_cv",
+                                     "firing_fraction_kalman_cv",
+                                     "firing_fraction_kalman_ca",
+                                     "firing_fraction_ekf_ct",
+                                     "firing_fraction_imm",
+                                     "ambush_hit_weakest_out_of_sample",
+                                     "ambush_hit_median_out_of_sample",
+                                     "ambush_arrival_sd_median_s",
+                                     "aware_recall",
+                                     "aware_next_error_median_s_k5",
+                                     "blind_next_error_median_s",
+                                     "idleness_worst_s",
+                                     "visit_order_entropy_bits",
+                                     "mean_lap_s"};
 
 struct Row {
   std::string label;
@@ -134,7 +143,8 @@ std::vector<Row> rows_from_sweep(const fs::path& csv_file) {
     std::stringstream s(line);
     for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
     std::string label;
-    for (const auto p : parameters) label += (label.empty() ? "" : ", ") + header[p] + "=" + (p < cells.size() ? cells[p] : "");
+    for (const auto p : parameters)
+      label += (label.empty() ? "" : ", ") + header[p] + "=" + (p < cells.size() ? cells[p] : "");
     Row& row = row_of(rows, label.empty() ? "all runs" : label);
     ++row.runs;
     for (const auto& key : kKeys) {
@@ -152,7 +162,8 @@ std::vector<Row> rows_from_sweep(const fs::path& csv_file) {
 int threat(const ThreatOptions& options) {
   const fs::path dir(options.dir);
   if (!fs::is_directory(dir)) {
-    std::fprintf(stderr, "protean: threat: expected a run, table1, compare or sweep folder, found '%s'\n", options.dir.c_str());
+    std::fprintf(stderr, "protean: threat: expected a run, table1, compare or sweep folder, found '%s'\n",
+                 options.dir.c_str());
     return kExitBadInput;
   }
   std::vector<Row> rows = fs::exists(dir / "sweep.csv") ? rows_from_sweep(dir / "sweep.csv") : rows_from_runs(dir);
@@ -167,17 +178,20 @@ int threat(const ThreatOptions& options) {
     const double lap_s = *baseline->mean("mean_lap_s");
     for (Row& row : rows) {
       if (!row.values["lap_time_overhead_pct"].empty()) continue;
-      for (const double lap : row.values["mean_lap_s"]) row.values["lap_time_overhead_pct"].push_back(100.0 * (lap / lap_s - 1.0));
+      for (const double lap : row.values["mean_lap_s"])
+        row.values["lap_time_overhead_pct"].push_back(100.0 * (lap / lap_s - 1.0));
     }
   }
   std::ostringstream md;
   md << "# Threat report: " << dir.filename().string() << "\n\n"
      << "Each adversary's success beside the mission's cost (docs/metrics.md), the mean over each row's runs. Firing: "
-        "share of the time a sniper has a firing solution; best filter: the tracking filter (default noises) that fired "
+        "share of the time a sniper has a firing solution; best filter: the tracking filter (default noises) that "
+        "fired "
         "most. Ambusher: per-lap hit probability out-of-sample, at the weakest and the median section. Method-aware: "
         "median error predicting the next FTO's appearance from the last 5 dodges seen, against the blind guess; its "
         "skill is 1 - error / blind. Lap time +%: against the run's own FTO-free baseline (empty without one).\n\n"
-     << "| row | runs | lap time +% | CV sniper firing | best filter firing | ambusher weakest / median | arrival spread (s) "
+     << "| row | runs | lap time +% | CV sniper firing | best filter firing | ambusher weakest / median | arrival "
+        "spread (s) "
         "| method-aware error / blind (s) | skill | worst idleness (s) | visit-order entropy (bits) |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   render::ChartSeries sniper{"CV sniper firing", {}, {}}, filter{"best tracking filter firing", {}, {}},
@@ -199,9 +213,10 @@ int threat(const ThreatOptions& options) {
     md << "| " << row.label << " | " << row.runs << " | " << fixed(row.mean("lap_time_overhead_pct"), 1) << " | "
        << fixed(row.mean("firing_fraction_cv"), 3) << " | " << fixed(best, 3) << (best ? " (" + best_name + ")" : "")
        << " | " << fixed(row.mean("ambush_hit_weakest_out_of_sample"), 3) << " / "
-       << fixed(row.mean("ambush_hit_median_out_of_sample"), 3) << " | " << fixed(row.mean("ambush_arrival_sd_median_s"), 2)
-       << " | " << fixed(error, 2) << " / " << fixed(blind, 2) << " | " << fixed(skill, 2) << " | "
-       << fixed(row.mean("idleness_worst_s"), 1) << " | " << fixed(row.mean("visit_order_entropy_bits"), 3) << " |\n";
+       << fixed(row.mean("ambush_hit_median_out_of_sample"), 3) << " | "
+       << fixed(row.mean("ambush_arrival_sd_median_s"), 2) << " | " << fixed(error, 2) << " / " << fixed(blind, 2)
+       << " | " << fixed(skill, 2) << " | " << fixed(row.mean("idleness_worst_s"), 1) << " | "
+       << fixed(row.mean("visit_order_entropy_bits"), 3) << " |\n";
     const auto cost = row.mean("lap_time_overhead_pct");
     if (!cost) continue;
     auto add = [&](render::ChartSeries& series, const std::optional<double>& y) {
@@ -233,8 +248,9 @@ int threat(const ThreatOptions& options) {
   }
   if (!options.quiet) {
     std::fputs(md.str().c_str(), stdout);
-    std::printf("\nwrote %s%s\n", (dir / "threat.md").string().c_str(),
-                drawn ? (" and " + (dir / "threat.png").string()).c_str() : " (no plot: no row has a lap-time overhead)");
+    std::printf(
+        "\nwrote %s%s\n", (dir / "threat.md").string().c_str(),
+        drawn ? (" and " + (dir / "threat.png").string()).c_str() : " (no plot: no row has a lap-time overhead)");
   }
   return kExitOk;
 }
@@ -243,7 +259,8 @@ int threat(const ThreatOptions& options) {
 
 Command add_threat_command(CLI::App& app) {
   auto options = std::make_shared<ThreatOptions>();
-  CLI::App* sub = app.add_subcommand("threat", "One report of every adversary's success beside the mission's cost, for a folder");
+  CLI::App* sub =
+      app.add_subcommand("threat", "One report of every adversary's success beside the mission's cost, for a folder");
   sub->add_option("dir", options->dir, "a run, table1, compare or sweep folder")->required();
   sub->add_flag("--quiet,-q", options->quiet, "no report on stdout");
   return {sub, [options]() { return threat(*options); }};

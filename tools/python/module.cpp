@@ -3,24 +3,24 @@
 // protean.ScenarioError before anything is written), the run loop, the FTO-free baseline,
 // summary.json and the images. The GIL is released while a run steps; a Python avoider
 // takes it back for its calls.
-#include <pybind11/numpy.h>
-#include <pybind11/pybind11.h>
-#include <pybind11/stl.h>
-#include <pybind11/stl/filesystem.h>
-
 #include <atomic>
 #include <cctype>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
 #include "controllers/plugins/plugin_registry.hpp"
 #include "render/run_folder_plot.hpp"
 #include "sim/run/folder_lock.hpp"
 #include "sim/run/run_scenario.hpp"
 #include "sim/run/simulation.hpp"
-#include "sim/text/scenario_error.hpp"
 #include "sim/scenario/scenario_loader.hpp"
+#include "sim/text/scenario_error.hpp"
 #include "tools/python/csv_columns.hpp"
 #include "tools/python/python_avoider.hpp"
 #include "tools/python/python_types.hpp"
@@ -40,8 +40,7 @@ py::dict to_arrays(const sim::TrajectoryTable& table) {
       columns[py::str(table.names[c])] = py::module_::import("numpy").attr("array")(py::cast(table.text[c]));
     } else {
       const auto& values = table.numbers[c];
-      columns[py::str(table.names[c])] =
-          py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
+      columns[py::str(table.names[c])] = py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
     }
   }
   return columns;
@@ -64,7 +63,8 @@ class RegisteredAvoider {
       delete p;
     });
     controllers::plugin_registry().add_avoider(
-        name_, "a Python function", [shared](const controllers::PluginContext&) -> std::unique_ptr<controllers::Avoider> {
+        name_, "a Python function",
+        [shared](const controllers::PluginContext&) -> std::unique_ptr<controllers::Avoider> {
           return std::make_unique<PythonAvoider>(shared);
         });
   }
@@ -239,8 +239,9 @@ PYBIND11_MODULE(_core, m) {
 
   m.def("folder_writer", &sim::folder_writer, py::arg("folder"),
         "the process id of whoever is writing a run into `folder`, or None");
-  m.def("read_csv", [](const fs::path& file) { return to_arrays(read_csv_columns(file)); }, py::arg("file"),
-        "a CSV file of protean's as a dict of numpy arrays");
+  m.def(
+      "read_csv", [](const fs::path& file) { return to_arrays(read_csv_columns(file)); }, py::arg("file"),
+      "a CSV file of protean's as a dict of numpy arrays");
 
   m.def(
       "plot_data",
@@ -277,7 +278,8 @@ PYBIND11_MODULE(_core, m) {
         d["laps"] = laps;
         return d;
       },
-      py::arg("run_dir"), "what trajectory.png is drawn from, for a run folder: outlines and paths as (n, 2) arrays (m)");
+      py::arg("run_dir"),
+      "what trajectory.png is drawn from, for a run folder: outlines and paths as (n, 2) arrays (m)");
 
   py::class_<SteppedRun>(m, "SteppedRun")
       .def(py::init<const fs::path&, const std::vector<std::string>&, const fs::path&, const py::object&, py::object>(),

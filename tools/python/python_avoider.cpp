@@ -23,7 +23,7 @@ std::optional<double> number_of(const py::handle& value) {
   Py_DECREF(number);
   return result;
 }
-}
+}  // namespace
 
 PythonAvoider::PythonAvoider(std::shared_ptr<py::object> function) : function_(std::move(function)) {}
 
@@ -39,10 +39,10 @@ controllers::DriveCommand PythonAvoider::step(const controllers::Pose2& pose, co
   py::gil_scoped_acquire gil;
   try {
     if (!angles_ || py::len(angles_) != scan.angle_rad.size()) angles_ = read_only_array(scan.angle_rad);
-    const py::object result = (*function_)(Pose{pose.x_m, pose.y_m, pose.yaw_rad},
-                                           Scan{angles_, read_only_array(scan.range_m), scan.max_range_m,
-                                                scan.min_range_m, scan.t_s},
-                                           py::make_tuple(goal_m.x(), goal_m.y()), t_s);
+    const py::object result =
+        (*function_)(Pose{pose.x_m, pose.y_m, pose.yaw_rad},
+                     Scan{angles_, read_only_array(scan.range_m), scan.max_range_m, scan.min_range_m, scan.t_s},
+                     py::make_tuple(goal_m.x(), goal_m.y()), t_s);
     const auto values = py::isinstance<py::sequence>(result) && !py::isinstance<py::str>(result)
                             ? result.cast<py::sequence>()
                             : py::sequence(py::make_tuple(result));

@@ -4,11 +4,11 @@
 // run's command limiter, motors and physics like any avoider. An exception inside f is
 // the avoider's failure: the run ends as avoider_error with the Python traceback.
 
-#include <pybind11/pybind11.h>
-
 #include <memory>
 #include <optional>
 #include <string>
+
+#include <pybind11/pybind11.h>
 
 #include "controllers/core/avoider.hpp"
 

@@ -2,10 +2,10 @@
 // What Python sees of a run: the pose and scan handed to a Python avoider and returned
 // by a stepped simulation, and numpy arrays made from C++ vectors.
 
+#include <vector>
+
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
-
-#include <vector>
 
 namespace protean::python {
 
