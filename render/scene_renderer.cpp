@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string>
 
+#include "controllers/core/angles.hpp"
 #include "controllers/geometry/polygon.hpp"
 #include "render/font.hpp"
 #include "render/gl_api.hpp"
@@ -17,8 +18,6 @@
 namespace protean::render {
 
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 void set_colour(Rgba c, float alpha_scale = 1.0f) {
   const GLfloat rgba[] = {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, alpha_scale * c.a / 255.0f};
@@ -115,7 +114,7 @@ Eigen::Matrix4d Camera::view() const {
 Eigen::Matrix4d Camera::projection(double aspect) const {
   const double n = 0.05;
   const double f = 200.0;
-  const double t = 1.0 / std::tan(0.5 * fov_y_deg * kDegToRad);
+  const double t = 1.0 / std::tan(0.5 * controllers::deg_to_rad(fov_y_deg));
   Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
   m(0, 0) = t / aspect;
   m(1, 1) = t;
@@ -145,7 +144,7 @@ SceneRenderer::SceneRenderer(const sim::Scenario& scenario, int width_px, int he
     if (o.type == sim::ObstacleType::mesh) {
       const auto loaded = sim::load_obj_mesh(o.mesh_file, o.mesh_scale, "obstacles[" + std::to_string(i) + "].file");
       const Eigen::Isometry3d X = Eigen::Translation3d(o.position_m.x(), o.position_m.y(), 0.0) *
-                                  Eigen::AngleAxisd(o.yaw_deg * kDegToRad, Eigen::Vector3d::UnitZ());
+                                  Eigen::AngleAxisd(controllers::deg_to_rad(o.yaw_deg), Eigen::Vector3d::UnitZ());
       for (const auto& v : loaded.vertices_m) mesh.vertices_m.push_back(X * v);
       mesh.triangles = loaded.triangles;
     }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "controllers/core/angles.hpp"
 #include "controllers/geometry/ray_cast.hpp"
 
 namespace protean::controllers {
@@ -76,7 +77,7 @@ SegmentFrame segment_frame(const FtoConfig& config, const Pose2& pose, double ap
   // that end is farther ahead: a segment longer than the sensor sees shows the avoider
   // only where it leaves the range circle, and of those two ends the one farther ahead is
   // the nearer to the goal (TangentBug's heuristic), whatever the nudge.
-  const double tilt_rad = config.tie_tilt_deg * std::numbers::pi / 180.0;
+  const double tilt_rad = deg_to_rad(config.tie_tilt_deg);
   return {pose.position_m() + appear_m * heading - side * config.side_offset_m * left,
           std::cos(tilt_rad) * left + side * std::sin(tilt_rad) * heading};
 }

@@ -8,6 +8,7 @@
 #include "controllers/avoiders/bug.hpp"
 #include "controllers/avoiders/scan_geometry.hpp"
 #include "controllers/avoiders/tangent_bug.hpp"
+#include "controllers/core/angles.hpp"
 #include "controllers/fto/fto_injector.hpp"
 #include "controllers/strategy/additional_waypoints.hpp"
 #include "controllers/strategy/fto_strategy.hpp"
@@ -66,8 +67,8 @@ void register_builtins(PluginRegistry& registry) {
   registry.add_strategy(
       "heading_jitter", "random heading offsets for random times (a control baseline)", [](const PluginContext& c) {
         const auto& s = c.strategy;
-        return std::make_unique<HeadingJitter>(s.intensity * s.jitter_angle_deg * std::numbers::pi / 180.0,
-                                               s.jitter_gap_range_s, s.jitter_hold_range_s, c.seed, c.workspace);
+        return std::make_unique<HeadingJitter>(deg_to_rad(s.intensity * s.jitter_angle_deg), s.jitter_gap_range_s,
+                                               s.jitter_hold_range_s, c.seed, c.workspace);
       });
   registry.add_strategy("none", "the fixed patrol, unperturbed",
                         [](const PluginContext&) { return std::make_unique<Strategy>(); });

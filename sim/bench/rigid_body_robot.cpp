@@ -9,6 +9,7 @@
 #include <chrono>
 #include <memory>
 
+#include "controllers/core/angles.hpp"
 #include "sim/robot/collision_shape.hpp"
 #include "sim/robot/link_friction.hpp"
 #include "sim/robot/mass_properties.hpp"
@@ -103,7 +104,8 @@ RigidBodyRobotResult run_rigid_body_robot(const Scenario& scenario, const std::v
   Eigen::Isometry3d X_W_C = Eigen::Isometry3d::Identity();
   X_W_C.translation() =
       Eigen::Vector3d(config.start_position_m.x(), config.start_position_m.y(), -lowest_point_z(robot) + 0.0005);
-  X_W_C.linear() = Eigen::AngleAxisd(config.start_yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X_W_C.linear() =
+      Eigen::AngleAxisd(controllers::deg_to_rad(config.start_yaw_deg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   std::vector<Eigen::Isometry3d> X_LB(robot.links.size());
   for (std::size_t i = 0; i < robot.links.size(); ++i) {
     const LinkDescription& link = robot.links[i];

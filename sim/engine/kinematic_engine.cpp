@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "controllers/core/angles.hpp"
 #include "sim/sensor/range_sensor.hpp"
 #include "sim/world/workspace_walls.hpp"
 
@@ -19,7 +20,7 @@ KinematicEngine::KinematicEngine(const Scenario& scenario)
       physics_hz_(static_cast<double>(scenario.physics.physics_hz)),
       chassis_height_m_(-lowest_point_z(description_)),
       noise_(scenario.sensor, static_cast<std::uint64_t>(scenario.seed) ^ kSensorNoiseStream) {
-  yaw_rad_ = scenario.robot.start_yaw_deg * std::numbers::pi / 180.0;
+  yaw_rad_ = controllers::deg_to_rad(scenario.robot.start_yaw_deg);
   const Eigen::Vector2d heading(std::cos(yaw_rad_), std::sin(yaw_rad_));
   axle_m_ = scenario.robot.start_position_m + footprint_.turn_centre_x_m * heading;
   touching_ = world_.overlaps(body_outline());

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "controllers/core/angles.hpp"
+
 namespace protean::sim::metrics {
 
 DodgeDetector::DodgeDetector(DodgeDetectorSettings settings) : settings_(std::move(settings)) {
@@ -24,7 +26,7 @@ void DodgeDetector::observe(double t_s, const Eigen::Vector2d& position_m, std::
   std::optional<double> deviation_deg;
   if (speed >= settings_.min_speed_mps && bearing.norm() >= settings_.clear_m) {
     const double cross = bearing.x() * motion.y() - bearing.y() * motion.x();
-    deviation_deg = std::abs(std::atan2(cross, bearing.dot(motion))) * 180.0 / std::numbers::pi;
+    deviation_deg = controllers::rad_to_deg(std::abs(std::atan2(cross, bearing.dot(motion))));
   }
   if (onset_s_) {
     if (deviation_deg && *deviation_deg < settings_.end_deg) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "controllers/core/angles.hpp"
 #include "sim/metrics/fto_intervals.hpp"
 #include "sim/metrics/statistics.hpp"
 
@@ -39,7 +40,7 @@ AdversaryObserver::Settings adversary_settings(const Scenario& scenario) {
   s.aim_steps = std::max(1, static_cast<int>(std::lround(scenario.metrics.aim_s / s.dt_s)));
   s.aim_s = scenario.metrics.aim_s;
   s.hit_radius_m = scenario.metrics.hit_radius_m;
-  s.heading_threshold_rad = scenario.metrics.heading_change_threshold_deg * std::numbers::pi / 180.0;
+  s.heading_threshold_rad = controllers::deg_to_rad(scenario.metrics.heading_change_threshold_deg);
   // Moving means at least 40 % of the cruise speed: an in-place turn moves the chassis
   // centre on a small circle round the axle, and that is no straight run to aim at.
   s.min_speed_mps = 0.4 * scenario.controller.cruise_speed_mps;
@@ -170,7 +171,7 @@ RunMetrics compute_run_metrics(const Scenario& scenario, const RunRecord& record
   for (const auto& r : record.fto_responses) {
     speeds.push_back(r.mean_forward_mps / scenario.controller.cruise_speed_mps);
     dodges.push_back(std::abs(r.sideways_m));
-    turns.push_back(r.max_heading_change_rad * 180.0 / std::numbers::pi);
+    turns.push_back(controllers::rad_to_deg(r.max_heading_change_rad));
   }
   m.fto_speed_ratio_median = quantile(speeds, 0.5);
   m.fto_dodge_median_m = quantile(dodges, 0.5);

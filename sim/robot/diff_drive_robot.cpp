@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "controllers/core/angles.hpp"
 #include "sim/robot/collision_shape.hpp"
 #include "sim/robot/link_friction.hpp"
 #include "sim/robot/mass_properties.hpp"
@@ -66,7 +67,7 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
 
   // Start pose: the chassis frame over the start point, lowered until its lowest point
   // is 0.5 mm above the ground.
-  const double yaw_rad = config.start_yaw_deg * M_PI / 180.0;
+  const double yaw_rad = controllers::deg_to_rad(config.start_yaw_deg);
   Eigen::Isometry3d X_W_C = Eigen::Isometry3d::Identity();
   X_W_C.translation() =
       Eigen::Vector3d(config.start_position_m.x(), config.start_position_m.y(), -lowest_point_z(description_) + 0.0005);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "controllers/core/angles.hpp"
 #include "controllers/mission/workspace_fence.hpp"
 #include "controllers/plugins/plugin_registry.hpp"
 #include "controllers/strategy/fto_strategy.hpp"
@@ -21,19 +22,19 @@ namespace protean::sim {
 
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 /// Progress is reported every this many physics steps (10 s simulated at 240 Hz).
 constexpr std::int64_t kProgressEverySteps = 2400;
 
 controllers::CommandLimits limits_of(const controllers::ControllerConfig& c) {
-  return {c.cruise_speed_mps, c.max_yaw_rate_degps * kDegToRad, c.max_accel_mps2, c.max_yaw_accel_degps2 * kDegToRad};
+  return {c.cruise_speed_mps, controllers::deg_to_rad(c.max_yaw_rate_degps), c.max_accel_mps2,
+          controllers::deg_to_rad(c.max_yaw_accel_degps2)};
 }
 
 controllers::GoToGoalConfig go_to_goal_of(const controllers::ControllerConfig& c) {
   controllers::GoToGoalConfig config;
   config.cruise_speed_mps = c.cruise_speed_mps;
   config.heading_gain = c.heading_gain;
-  config.max_yaw_rate_radps = c.max_yaw_rate_degps * kDegToRad;
+  config.max_yaw_rate_radps = controllers::deg_to_rad(c.max_yaw_rate_degps);
   config.max_accel_mps2 = c.max_accel_mps2;
   return config;
 }
@@ -63,7 +64,7 @@ void write_ftos(const std::filesystem::path& dir, const std::vector<controllers:
     const auto it = std::find_if(responses.begin(), responses.end(), [&](const auto& x) { return x.index == r.index; });
     if (it != responses.end()) {
       text += sim::format_number(it->mean_forward_mps) + "," + sim::format_number(it->sideways_m) + "," +
-              sim::format_number(it->max_heading_change_rad * 180.0 / std::numbers::pi);
+              sim::format_number(controllers::rad_to_deg(it->max_heading_change_rad));
     } else {
       text += ",,";  // never seen active (it appeared on the run's last tick)
     }
@@ -96,7 +97,7 @@ Simulation::Simulation(const Scenario& scenario)
   // The robot starts with its whole footprint inside the workspace, or the run would end
   // left_workspace before it began.
   const controllers::Pose2 start{scenario_.robot.start_position_m.x(), scenario_.robot.start_position_m.y(),
-                                 scenario_.robot.start_yaw_deg * kDegToRad};
+                                 controllers::deg_to_rad(scenario_.robot.start_yaw_deg)};
   if (const double inside_m =
           controllers::footprint_inside_distance_m(workspace_, engine_->description().footprint(), start);
       inside_m < 0.0) {

@@ -7,12 +7,13 @@
 #include <numbers>
 #include <utility>
 
+#include "controllers/core/angles.hpp"
 #include "sim/world/collision_groups.hpp"
 
 namespace protean::sim {
 
 std::vector<double> ray_angles_rad(std::int64_t ray_count, double fov_deg) {
-  const double fov_rad = fov_deg * std::numbers::pi / 180.0;
+  const double fov_rad = controllers::deg_to_rad(fov_deg);
   std::vector<double> angles(static_cast<std::size_t>(ray_count));
   const bool full_circle = fov_deg >= 360.0;
   for (std::int64_t i = 0; i < ray_count; ++i) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numbers>
 
+#include "controllers/core/angles.hpp"
+
 namespace protean::sim {
 
 void begin_scan(const RangeSensorConfig& config, double t_s, std::size_t rays, controllers::RangeScan& scan) {
@@ -10,7 +12,7 @@ void begin_scan(const RangeSensorConfig& config, double t_s, std::size_t rays, c
   scan.max_range_m = config.max_range_m;
   scan.min_range_m = config.min_range_m;
   scan.origin_R = config.mount_position_m.head<2>();
-  scan.mount_yaw_rad = config.mount_yaw_deg * std::numbers::pi / 180.0;
+  scan.mount_yaw_rad = controllers::deg_to_rad(config.mount_yaw_deg);
   scan.angle_rad.resize(rays);
   scan.range_m.resize(rays);
 }

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "controllers/core/angles.hpp"
 #include "sim/world/mesh_loader.hpp"
 
 namespace protean::sim {
@@ -57,7 +58,7 @@ ObstacleOutline obstacle_outline(const ObstacleConfig& o, std::size_t index) {
       break;
     }
   }
-  const double yaw = o.yaw_deg * std::numbers::pi / 180.0;
+  const double yaw = controllers::deg_to_rad(o.yaw_deg);
   const double c = std::cos(yaw);
   const double s = std::sin(yaw);
   for (const auto& p : local) {

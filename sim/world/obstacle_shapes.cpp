@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "controllers/core/angles.hpp"
 #include "controllers/geometry/polygon.hpp"
 #include "sim/text/scenario_error.hpp"
 #include "sim/world/mesh_loader.hpp"
@@ -27,7 +28,7 @@ btTransform pose_transform(const ObstacleConfig& config, double z_m) {
   transform.setIdentity();
   transform.setOrigin(btVector3(config.position_m.x(), config.position_m.y(), z_m));
   btQuaternion rotation;
-  rotation.setRotation(btVector3(0, 0, 1), config.yaw_deg * std::numbers::pi / 180.0);
+  rotation.setRotation(btVector3(0, 0, 1), controllers::deg_to_rad(config.yaw_deg));
   transform.setRotation(rotation);
   return transform;
 }

@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "controllers/core/angles.hpp"
+
 using namespace protean::controllers;
 using Catch::Matchers::WithinAbs;
 
@@ -91,7 +93,7 @@ TEST_CASE("the tie tilt puts the chosen end farther ahead", "[controllers][fto]"
     const Eigen::Vector2d& other = &chosen == &fto.a_m ? fto.b_m : fto.a_m;
     CHECK(fto.side == (rule == FtoTieRule::left ? 1 : -1));
     const double half_length = 0.25 * 2.236;
-    CHECK_THAT(chosen.x() - other.x(), WithinAbs(2 * half_length * std::sin(10.0 * std::numbers::pi / 180), 1e-9));
+    CHECK_THAT(chosen.x() - other.x(), WithinAbs(2 * half_length * std::sin(deg_to_rad(10.0)), 1e-9));
     CHECK_THAT((fto.b_m - fto.a_m).norm(), WithinAbs(2 * half_length, 1e-9));  // still 2 v t_a long
     CHECK_THAT(0.5 * (fto.a_m.x() + fto.b_m.x()), WithinAbs(1.5, 1e-12));      // centred at the range
   }

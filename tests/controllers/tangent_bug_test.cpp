@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "controllers/avoiders/bug.hpp"
+#include "controllers/core/angles.hpp"
 #include "tests/support/kinematic_world.hpp"
 
 using namespace protean;
@@ -235,7 +236,7 @@ TEST_CASE("turning on the spot beside a U's arm, TangentBug does not flip betwee
                                    test::rotated_box(5.592, 5.997, 0.2, 1.591, -std::numbers::pi / 2),
                                    test::rotated_box(5.592, 4.535, 0.2, 1.591, -std::numbers::pi / 2),
                                    test::rotated_box(4.826, 1.731, 2.198, 0.2, std::numbers::pi),
-                                   test::rotated_box(6.512, 6.073, 0.289, 0.575, -48.03 * std::numbers::pi / 180)};
+                                   test::rotated_box(6.512, 6.073, 0.289, 0.575, controllers::deg_to_rad(-48.03))};
   const double axle_m = controllers::BodyFootprint{}.turn_centre_x_m;
   for (const double x : {6.60, 6.62, 6.64}) {
     for (const double y : {4.40, 4.42}) {

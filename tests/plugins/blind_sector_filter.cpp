@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "controllers/core/angles.hpp"
 #include "controllers/plugins/plugin_registry.hpp"
 
 namespace {
@@ -11,10 +12,9 @@ namespace {
 class BlindSector final : public protean::controllers::SensorFilter {
  public:
   explicit BlindSector(const protean::controllers::PluginContext& context)
-      : half_angle_rad_((context.controller.params.count("blind_half_angle_deg")
-                             ? context.controller.params.at("blind_half_angle_deg")
-                             : 45.0) *
-                        std::numbers::pi / 180.0) {}
+      : half_angle_rad_(protean::controllers::deg_to_rad(context.controller.params.count("blind_half_angle_deg")
+                                                             ? context.controller.params.at("blind_half_angle_deg")
+                                                             : 45.0)) {}
   void apply(const protean::controllers::FilterContext&, protean::controllers::RangeScan& scan) override {
     for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
       if (std::abs(scan.angle_rad[i]) <= half_angle_rad_) scan.range_m[i] = scan.max_range_m;

@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "controllers/core/angles.hpp"
 #include "sim/engine/bullet_engine.hpp"
 #include "sim/engine/footprint_world.hpp"
 #include "sim/run/simulation.hpp"
@@ -20,15 +21,13 @@ using Catch::Matchers::WithinAbs;
 
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-
 /// Drives `engine` for `duration_s` with `request` through the scenario's command limiter
 /// at its control rate, as a run does.
 void drive_limited(sim::Engine& engine, const sim::Scenario& scenario, const controllers::DriveCommand& request,
                    double duration_s) {
   const auto& c = scenario.controller;
-  controllers::CommandLimiter limiter(
-      {c.cruise_speed_mps, c.max_yaw_rate_degps * kDegToRad, c.max_accel_mps2, c.max_yaw_accel_degps2 * kDegToRad});
+  controllers::CommandLimiter limiter({c.cruise_speed_mps, controllers::deg_to_rad(c.max_yaw_rate_degps),
+                                       c.max_accel_mps2, controllers::deg_to_rad(c.max_yaw_accel_degps2)});
   const std::int64_t control_every = scenario.physics.physics_hz / c.rate_hz;
   const double control_dt = 1.0 / static_cast<double>(c.rate_hz);
   const auto steps =
@@ -76,8 +75,8 @@ TEST_CASE("the kinematic robot drives exact straight lines and circles about its
   engine.set_wheel_targets(controllers::wheel_speeds_for({0.25, 0.0}, engine.drive_geometry()));
   for (int k = 0; k < 2400; ++k) engine.step();  // 10 s at 240 Hz
   const auto line = engine.pose();
-  CHECK_THAT(line.x_m, WithinAbs(2.0 + 2.5 * std::cos(30 * kDegToRad), 1e-9));
-  CHECK_THAT(line.y_m, WithinAbs(3.0 + 2.5 * std::sin(30 * kDegToRad), 1e-9));
+  CHECK_THAT(line.x_m, WithinAbs(2.0 + 2.5 * std::cos(controllers::deg_to_rad(30)), 1e-9));
+  CHECK_THAT(line.y_m, WithinAbs(3.0 + 2.5 * std::sin(controllers::deg_to_rad(30)), 1e-9));
   CHECK_THAT(engine.time_s(), WithinAbs(10.0, 1e-12));
   CHECK(engine.body_velocity().forward_mps == 0.25);
 
@@ -247,7 +246,8 @@ TEST_CASE("on a straight line and on arcs at the default limits the kinematic an
     // speeds 6e-4 m/s (10x).
     const bool straight = c.request.omega_radps == 0.0;
     CHECK((a.position_m() - b.position_m()).norm() < (straight ? 0.005 : 0.03));
-    CHECK(std::abs(std::remainder(a.yaw_rad - b.yaw_rad, 2 * std::numbers::pi)) < (straight ? 0.001 : 1.5) * kDegToRad);
+    CHECK(std::abs(std::remainder(a.yaw_rad - b.yaw_rad, 2 * std::numbers::pi)) <
+          controllers::deg_to_rad(straight ? 0.001 : 1.5));
     CHECK_THAT(bullet.body_velocity().forward_mps, WithinAbs(kinematic.body_velocity().forward_mps, 6e-4));
   }
 }

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "controllers/core/angles.hpp"
 #include "sim/metrics/adversary.hpp"
 #include "sim/metrics/adversary_observer.hpp"
 #include "sim/metrics/cross_section.hpp"
@@ -158,7 +159,7 @@ TEST_CASE("the firing fraction on a circle worked by hand: all or nothing, eithe
 }
 
 TEST_CASE("straight runs: a run counts once it ends; leg-long runs on a zig-zag", "[metrics][adversary]") {
-  const double threshold = 10.0 * std::numbers::pi / 180.0;
+  const double threshold = protean::controllers::deg_to_rad(10.0);
   // A line that never turns: its run has no end within the track, so none is counted.
   const Track straight = make_track([](double t) { return Eigen::Vector2d(0.25 * t, 1.0); }, 30.0);
   CHECK(straight_segment_durations(straight, threshold).empty());
@@ -193,7 +194,7 @@ TEST_CASE("the streaming adversary equals the whole-track one: exact fractions a
   s.aim_steps = 40;
   s.aim_s = 2.0;
   s.hit_radius_m = 0.3;
-  s.heading_threshold_rad = 10.0 * M_PI / 180.0;
+  s.heading_threshold_rad = protean::controllers::deg_to_rad(10.0);
   s.min_speed_mps = 0.1;
   AdversaryObserver observer(s);
   for (const auto& p : track.position_m) observer.observe(p);

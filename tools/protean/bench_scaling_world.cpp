@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "controllers/core/angles.hpp"
 #include "sim/bench/scenery.hpp"
 #include "sim/engine/robot_world.hpp"
 #include "sim/run/simulation.hpp"
@@ -61,7 +62,7 @@ Building building_beside(const sim::Scenario& scenario, double gap_m) {
   const Eigen::Vector2d left(-d.y(), d.x());
   const double leg_m = w.size() > 1 ? (w[1] - a).norm() : 10.0;
   b.centre_m = a + 0.5 * leg_m * d + (gap_m + 0.5 * b.size_m.y()) * left;
-  b.yaw_deg = std::atan2(d.y(), d.x()) * 180.0 / M_PI;
+  b.yaw_deg = controllers::rad_to_deg(std::atan2(d.y(), d.x()));
   return b;
 }
 
