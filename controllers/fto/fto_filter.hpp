@@ -11,20 +11,21 @@
 #include <Eigen/Core>
 
 #include "controllers/core/sensor_filter.hpp"
+#include "controllers/fto/fto_source.hpp"
 
 namespace protean::controllers {
 
 struct FtoRecord {
-  std::int64_t index = 0;     ///< 1-based, among the FTOs that appeared
-  std::int64_t draw = 0;      ///< j of eq. 2: the source's draw it came from (FTOs held back have draws too)
-  double t_s = 0.0;           ///< wait since the previous FTO ended (s)
-  double t_a = 0.0;           ///< active time (s)
-  double tau_s = 0.0;         ///< absolute appearance time, eq. 2 (s)
-  double placed_s = 0.0;      ///< control tick at which it was placed (s)
-  int side = 0;               ///< +1 dodge left, -1 dodge right, 0 scripted
-  int side_drawn = 0;         ///< the side the tie rule drew (differs from `side` when the border turned it)
-  Eigen::Vector2d a_m{0, 0};  ///< segment end (scripted: bounding-box min corner)
-  Eigen::Vector2d b_m{0, 0};  ///< other end (scripted: bounding-box max corner)
+  std::int64_t index = 0;               ///< 1-based, among the FTOs that appeared
+  std::int64_t draw = 0;                ///< j of eq. 2: the source's draw it came from (FTOs held back have draws too)
+  double t_s = 0.0;                     ///< wait since the previous FTO ended (s)
+  double t_a = 0.0;                     ///< active time (s)
+  double tau_s = 0.0;                   ///< absolute appearance time, eq. 2 (s)
+  double placed_s = 0.0;                ///< control tick at which it was placed (s)
+  std::optional<DodgeSide> side;        ///< the side dodged; none for a scripted FTO
+  std::optional<DodgeSide> side_drawn;  ///< the side the tie rule drew (differs from `side` when the border turned it)
+  Eigen::Vector2d a_m{0, 0};            ///< segment end (scripted: bounding-box min corner)
+  Eigen::Vector2d b_m{0, 0};            ///< other end (scripted: bounding-box max corner)
   std::vector<Eigen::Vector2d> polygon_m;  ///< the obstacle itself, world frame
   bool in_way = false;                     ///< it blocked the straight way to the goal at some tick
   bool avoided = false;                    ///< the avoider left motion-to-goal while it was active (set by the run)

@@ -43,19 +43,19 @@ FtoInjector::FtoInjector(const FtoConfig& config, double speed_mps, double corri
   schedule_.emplace(make_fto_source(config_, seed));
 }
 
-int FtoInjector::dodge_side(const ScheduledFto& fto) const {
-  if (config_.placement == FtoPlacement::offset) return static_cast<int>(fto.times.side);
+DodgeSide FtoInjector::dodge_side(const ScheduledFto& fto) const {
+  if (config_.placement == FtoPlacement::offset) return fto.times.side;
   switch (config_.tie_rule) {
     case FtoTieRule::source:
-      return static_cast<int>(fto.times.side);
+      return fto.times.side;
     case FtoTieRule::left:
-      return 1;
+      return DodgeSide::left;
     case FtoTieRule::right:
-      return -1;
+      return DodgeSide::right;
     case FtoTieRule::alternate:
-      return fto.index % 2 == 1 ? 1 : -1;
+      return fto.index % 2 == 1 ? DodgeSide::left : DodgeSide::right;
   }
-  return 1;
+  return DodgeSide::left;
 }
 
 namespace {
@@ -69,7 +69,7 @@ struct SegmentFrame {
   Eigen::Vector2d along;
 };
 
-SegmentFrame segment_frame(const FtoConfig& config, const Pose2& pose, double appear_m, int side) {
+SegmentFrame segment_frame(const FtoConfig& config, const Pose2& pose, double appear_m, DodgeSide side) {
   const Eigen::Vector2d heading = pose.heading();
   const Eigen::Vector2d left(-heading.y(), heading.x());
   // Centred on the heading, where an obstacle enters the field of view; nudged away from
@@ -78,19 +78,19 @@ SegmentFrame segment_frame(const FtoConfig& config, const Pose2& pose, double ap
   // only where it leaves the range circle, and of those two ends the one farther ahead is
   // the nearer to the goal (TangentBug's heuristic), whatever the nudge.
   const double tilt_rad = deg_to_rad(config.tie_tilt_deg);
-  return {pose.position_m() + appear_m * heading - side * config.side_offset_m * left,
-          std::cos(tilt_rad) * left + side * std::sin(tilt_rad) * heading};
+  return {pose.position_m() + appear_m * heading - sign_of(side) * config.side_offset_m * left,
+          std::cos(tilt_rad) * left + sign_of(side) * std::sin(tilt_rad) * heading};
 }
 
 }  // namespace
 
-double FtoInjector::room_m(int side, const FilterContext& context, double appear_m, double wanted_m) const {
+double FtoInjector::room_m(DodgeSide side, const FilterContext& context, double appear_m, double wanted_m) const {
   // The chosen end is centre + side h along; the avoider passes it at the aim point, the
   // clearance beyond it. That point must keep the clearance and the margin from the
   // border, and the path round the end (from the robot to the aim point, and on past it)
   // from every real obstacle sensed so far.
   const SegmentFrame frame = segment_frame(config_, context.pose, appear_m, side);
-  const Eigen::Vector2d outward = side * frame.along;
+  const Eigen::Vector2d outward = sign_of(side) * frame.along;
   const double keep_m = room_.clearance_m + config_.dodge_margin_m;
   const Eigen::Vector2d first_aim_m = frame.centre_m + room_.clearance_m * outward;  // at h = 0
   const double border_m = room_.workspace ? reach_inside_m(*room_.workspace, first_aim_m, outward, keep_m)
@@ -120,9 +120,9 @@ std::optional<FtoInjector::Dodge> FtoInjector::fit_inside(const Dodge& drawn, co
   if (room_drawn >= drawn.half_length_m) return drawn;
   Dodge fitted = drawn;
   if (config_.dodge_fit == FtoDodgeFit::other_side) {
-    const double room_other = room_m(-drawn.side, context, appear_m, drawn.half_length_m);
-    if (room_other >= drawn.half_length_m) return Dodge{-drawn.side, drawn.half_length_m};
-    if (room_other > room_drawn) fitted.side = -drawn.side;
+    const double room_other = room_m(opposite(drawn.side), context, appear_m, drawn.half_length_m);
+    if (room_other >= drawn.half_length_m) return Dodge{opposite(drawn.side), drawn.half_length_m};
+    if (room_other > room_drawn) fitted.side = opposite(drawn.side);
     fitted.half_length_m = std::max(room_drawn, room_other);
   } else {
     fitted.half_length_m = room_drawn;

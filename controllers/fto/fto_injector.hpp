@@ -59,15 +59,15 @@ class FtoInjector final : public FtoFilter {
  private:
   /// A segment's chosen side and half-length.
   struct Dodge {
-    int side = 1;
+    DodgeSide side = DodgeSide::left;
     double half_length_m = 0.0;
   };
-  int dodge_side(const ScheduledFto& fto) const;
+  DodgeSide dodge_side(const ScheduledFto& fto) const;
   /// The dodge the border rule allows for the drawn one; empty when none fits.
   std::optional<Dodge> fit_inside(const Dodge& drawn, const FilterContext& context, double appear_m) const;
   /// How long the half-length on `side` may be (at most `wanted_m`) with the dodge in the
   /// free room; negative when not even a point-long one fits.
-  double room_m(int side, const FilterContext& context, double appear_m, double wanted_m) const;
+  double room_m(DodgeSide side, const FilterContext& context, double appear_m, double wanted_m) const;
   /// Remembers the real hits of `scan`.
   void remember(const FilterContext& context, const RangeScan& scan);
   /// Whether the mission holds this FTO back, counting it if so.

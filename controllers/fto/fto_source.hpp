@@ -16,6 +16,13 @@ namespace protean::controllers {
 
 enum class DodgeSide : int { right = -1, left = 1 };
 
+/// The other side.
+constexpr DodgeSide opposite(DodgeSide side) { return side == DodgeSide::left ? DodgeSide::right : DodgeSide::left; }
+/// +1 for left, -1 for right: the sign of a dodge's offset along the robot's left.
+constexpr double sign_of(DodgeSide side) { return static_cast<double>(static_cast<int>(side)); }
+/// +1 left, -1 right, 0 for none (a scripted FTO has no side): how files write a side.
+constexpr int side_number(const std::optional<DodgeSide>& side) { return side ? static_cast<int>(*side) : 0; }
+
 struct FtoTimes {
   double t_s = 0.0;  ///< wait from the previous FTO's end to this one's start (s)
   double t_a = 0.0;  ///< how long this one stays active (s)

@@ -127,7 +127,7 @@ MethodAwareReport method_aware_report(const MethodAwareSettings& settings, const
   report.ftos = static_cast<std::int64_t>(ftos.size());
   report.dodges = static_cast<std::int64_t>(dodges.size());
   std::vector<ObservedFto> truth;
-  for (const auto& f : ftos) truth.push_back({f.placed_s, f.placed_s + f.t_a, f.side_drawn});
+  for (const auto& f : ftos) truth.push_back({f.placed_s, f.placed_s + f.t_a, controllers::side_number(f.side_drawn)});
   std::vector<Eigen::Vector2d> centres;
   for (const auto& f : ftos) centres.push_back(0.5 * (f.a_m + f.b_m));
   std::vector<ObservedFto> inferred;

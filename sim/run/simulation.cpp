@@ -58,9 +58,10 @@ void write_ftos(const std::filesystem::path& dir, const std::vector<controllers:
       "mean_speed_mps,sideways_m,max_heading_change_deg,draw,side_drawn\n";
   for (const auto& r : records) {
     text += std::to_string(r.index) + "," + sim::format_number(r.t_s) + "," + sim::format_number(r.t_a) + "," +
-            sim::format_number(r.tau_s) + "," + sim::format_number(r.placed_s) + "," + std::to_string(r.side) + "," +
-            sim::format_number(r.a_m.x()) + "," + sim::format_number(r.a_m.y()) + "," + sim::format_number(r.b_m.x()) +
-            "," + sim::format_number(r.b_m.y()) + "," + (r.in_way ? "1," : "0,") + (r.avoided ? "1," : "0,");
+            sim::format_number(r.tau_s) + "," + sim::format_number(r.placed_s) + "," +
+            std::to_string(controllers::side_number(r.side)) + "," + sim::format_number(r.a_m.x()) + "," +
+            sim::format_number(r.a_m.y()) + "," + sim::format_number(r.b_m.x()) + "," + sim::format_number(r.b_m.y()) +
+            "," + (r.in_way ? "1," : "0,") + (r.avoided ? "1," : "0,");
     const auto it = std::find_if(responses.begin(), responses.end(), [&](const auto& x) { return x.index == r.index; });
     if (it != responses.end()) {
       text += sim::format_number(it->mean_forward_mps) + "," + sim::format_number(it->sideways_m) + "," +
@@ -68,7 +69,7 @@ void write_ftos(const std::filesystem::path& dir, const std::vector<controllers:
     } else {
       text += ",,";  // never seen active (it appeared on the run's last tick)
     }
-    text += "," + std::to_string(r.draw) + "," + std::to_string(r.side_drawn) + "\n";
+    text += "," + std::to_string(r.draw) + "," + std::to_string(controllers::side_number(r.side_drawn)) + "\n";
   }
   write_file_atomic(dir / "ftos.csv", text);
 }

@@ -48,7 +48,7 @@ TEST_CASE("an active FTO is a thin perpendicular segment of length 2 v t_a at th
   injector.apply({11.55, {1, 1, 0}, {11, 1}}, scan);
   REQUIRE(injector.active_index() == 1);
   const FtoRecord& fto = injector.records().at(0);
-  REQUIRE(fto.side == -1);
+  REQUIRE(fto.side == DodgeSide::right);
   CHECK_THAT((fto.b_m - fto.a_m).norm(), WithinAbs(2 * 0.25 * 2.236, 1e-9));
   CHECK_THAT(fto.a_m.x(), WithinAbs(1.5, 1e-12));  // perpendicular to the heading (+x), entering the view
   CHECK_THAT(fto.b_m.x(), WithinAbs(1.5, 1e-12));
@@ -88,10 +88,10 @@ TEST_CASE("the tie tilt puts the chosen end farther ahead", "[controllers][fto]"
     injector.apply({11.55, {1, 1, 0}, {11, 1}}, scan);  // heading +x: left is +y
     REQUIRE(injector.active_index() == 1);
     const FtoRecord& fto = injector.records().at(0);
-    const Eigen::Vector2d& chosen = fto.side == 1 ? (fto.a_m.y() > fto.b_m.y() ? fto.a_m : fto.b_m)
-                                                  : (fto.a_m.y() < fto.b_m.y() ? fto.a_m : fto.b_m);
+    const Eigen::Vector2d& chosen = fto.side == DodgeSide::left ? (fto.a_m.y() > fto.b_m.y() ? fto.a_m : fto.b_m)
+                                                                : (fto.a_m.y() < fto.b_m.y() ? fto.a_m : fto.b_m);
     const Eigen::Vector2d& other = &chosen == &fto.a_m ? fto.b_m : fto.a_m;
-    CHECK(fto.side == (rule == FtoTieRule::left ? 1 : -1));
+    CHECK(fto.side == (rule == FtoTieRule::left ? DodgeSide::left : DodgeSide::right));
     const double half_length = 0.25 * 2.236;
     CHECK_THAT(chosen.x() - other.x(), WithinAbs(2 * half_length * std::sin(deg_to_rad(10.0)), 1e-9));
     CHECK_THAT((fto.b_m - fto.a_m).norm(), WithinAbs(2 * half_length, 1e-9));  // still 2 v t_a long
@@ -113,8 +113,8 @@ TEST_CASE("the tie rule chooses the side the centred segment leads to", "[contro
     }
     std::vector<int> result;
     for (const FtoRecord& r : injector.records()) {
-      CHECK_THAT(0.5 * (r.a_m.y() + r.b_m.y()), WithinAbs(1.0 - r.side * config.side_offset_m, 1e-12));
-      result.push_back(r.side);
+      CHECK_THAT(0.5 * (r.a_m.y() + r.b_m.y()), WithinAbs(1.0 - side_number(r.side) * config.side_offset_m, 1e-12));
+      result.push_back(side_number(r.side));
     }
     REQUIRE(result.size() >= 12);
     result.resize(12);
@@ -160,7 +160,7 @@ TEST_CASE("offset placement shifts the segment away from the dodge side", "[cont
   RangeScan scan = empty_scan();
   injector.apply({11.55, {1, 1, 0}, {11, 1}}, scan);
   const FtoRecord& fto = injector.records().at(0);
-  REQUIRE(fto.side == -1);
+  REQUIRE(fto.side == DodgeSide::right);
   CHECK_THAT(0.5 * (fto.a_m.y() + fto.b_m.y()), WithinAbs(1.0 + config.side_offset_m, 1e-12));
 }
 
@@ -210,15 +210,15 @@ TEST_CASE("a dodge that would take the robot near the border goes to the other s
   injector.apply({11.55, {5, 1, 0}, {11, 1}}, scan);
   REQUIRE(injector.records().size() == 1);
   const FtoRecord& fto = injector.records().front();
-  CHECK(fto.side_drawn == -1);
-  CHECK(fto.side == 1);
+  CHECK(fto.side_drawn == DodgeSide::right);
+  CHECK(fto.side == DodgeSide::left);
   CHECK_THAT((fto.b_m - fto.a_m).norm(), WithinAbs(2 * 0.25 * 2.236, 1e-9));
   CHECK_THAT(0.5 * (fto.a_m.y() + fto.b_m.y()), WithinAbs(0.95, 1e-12));  // nudged away from the left
   // Far from the border the drawn side stands.
   auto open = border_injector(FtoDodgeFit::other_side, {{0, 0}, {12, 12}});
   RangeScan open_scan = empty_scan();
   open.apply({11.55, {5, 6, 0}, {11, 6}}, open_scan);
-  CHECK(open.records().front().side == -1);
+  CHECK(open.records().front().side == DodgeSide::right);
 }
 
 TEST_CASE("the shorten rule keeps the drawn side and shortens the dodge to fit", "[controllers][fto][workspace]") {
@@ -228,7 +228,7 @@ TEST_CASE("the shorten rule keeps the drawn side and shortens the dodge to fit",
   injector.apply({11.55, {5, 1, 0}, {11, 1}}, scan);
   REQUIRE(injector.records().size() == 1);
   const FtoRecord& fto = injector.records().front();
-  CHECK(fto.side == -1);
+  CHECK(fto.side == DodgeSide::right);
   CHECK_THAT(std::min(fto.a_m.y(), fto.b_m.y()), WithinAbs(0.70, 1e-12));
   CHECK_THAT(std::max(fto.a_m.y(), fto.b_m.y()), WithinAbs(1.40, 1e-12));
 }
@@ -241,7 +241,7 @@ TEST_CASE("cramped on both sides, the dodge is shortened on the side with more r
   injector.apply({11.55, {5, 1.1, 0}, {11, 1.1}}, scan);
   REQUIRE(injector.records().size() == 1);
   const FtoRecord& fto = injector.records().front();
-  CHECK(fto.side == -1);
+  CHECK(fto.side == DodgeSide::right);
   CHECK_THAT((fto.b_m - fto.a_m).norm(), WithinAbs(2 * 0.45, 1e-9));
 }
 
@@ -330,8 +330,8 @@ TEST_CASE("a dodge keeps clear of the real obstacles the robot has sensed", "[co
     injector.apply({11.55, {5, 5, 0}, {11, 5}}, scan);
     REQUIRE(injector.records().size() == 1);
     const FtoRecord& fto = injector.records().front();
-    CHECK(fto.side_drawn == -1);
-    CHECK(fto.side == (room == FtoDodgeRoom::border_and_sensed ? 1 : -1));
+    CHECK(fto.side_drawn == DodgeSide::right);
+    CHECK(fto.side == (room == FtoDodgeRoom::border_and_sensed ? DodgeSide::left : DodgeSide::right));
     CHECK_THAT((fto.b_m - fto.a_m).norm(), WithinAbs(2 * 0.25 * 2.236, 1e-9));
   }
 }

@@ -75,7 +75,7 @@ std::vector<controllers::FtoRecord> records_from(controllers::FtoSource& source,
     t += next.t_s;
     r.tau_s = t;
     r.placed_s = t;
-    r.side = r.side_drawn = static_cast<int>(next.side);
+    r.side = r.side_drawn = next.side;
     t += next.t_a;
     out.push_back(r);
   }
