@@ -128,7 +128,14 @@ target_link_libraries(protean_render_tests PRIVATE protean_render)
 catch_discover_tests(protean_render_tests TEST_PREFIX "render: " PROPERTIES LABELS "render")
 
 protean_add_test_binary(protean_cli_tests
-  tools/cli_test.cpp
+  tools/cli_check_test.cpp
+  tools/cli_compare_test.cpp
+  tools/cli_folders_test.cpp
+  tools/cli_render_test.cpp
+  tools/cli_run_test.cpp
+  tools/cli_soak_test.cpp
+  tools/cli_sweep_test.cpp
+  tools/cli_table1_test.cpp
   tools/sensitivity_cli_test.cpp
   tools/threat_cli_test.cpp
   tools/strategies_cli_test.cpp

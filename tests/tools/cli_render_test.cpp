@@ -1,0 +1,123 @@
+// protean render, run --frames and --video.
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include <catch2/catch.hpp>
+
+#include "render/image.hpp"
+#include "render/trajectory_plot.hpp"
+#include "tests/support/run_process.hpp"
+#include "tests/tools/cli_support.hpp"
+
+using protean::test::run_protean;
+using protean::test::TempDir;
+using protean::test::cli::kWorlds;
+using protean::test::cli::read_file;
+namespace fs = std::filesystem;
+
+TEST_CASE("run draws trajectory.png and render redraws it from the files", "[cli][render]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "run";
+  const auto result = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --duration 30 --out '" +
+                                  out.string() + "' --set output.image_size_px=[400,300]");
+  INFO(result.output);
+  REQUIRE(result.exit_status == 0);
+  REQUIRE(fs::exists(out / "trajectory.png"));
+  const std::string png = read_file(out / "trajectory.png");
+  REQUIRE(png.size() > 24);
+  CHECK(png.substr(1, 3) == "PNG");
+  auto big_endian = [&](std::size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  CHECK(big_endian(16) == 400u);  // IHDR width and height
+  CHECK(big_endian(20) == 300u);
+
+  const auto redraw =
+      run_protean("render '" + out.string() + "' --size 640x480 --slip --out '" + (out / "slip.png").string() + "'");
+  INFO(redraw.output);
+  CHECK(redraw.exit_status == 0);
+  // The slip image: a colour bar from the low-slip blue to red in the legend, and the
+  // path drawn in the slip colours (mostly low slip on dry ground), not the lap colours.
+  const auto image = protean::render::read_png(out / "slip.png");
+  REQUIRE(image.width == 640);
+  auto count = [&](protean::render::Rgba colour, int x0, int x1) {
+    int n = 0;
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = x0; x < x1; ++x) {
+        const auto c = image.at(x, y);
+        n += std::abs(c.r - colour.r) + std::abs(c.g - colour.g) + std::abs(c.b - colour.b) < 30;
+      }
+    }
+    return n;
+  };
+  const int legend_x = static_cast<int>(640 - 0.07 * 480 - 0.12 * 640);  // trajectory_plot's legend column
+  using protean::render::palette::slip;
+  CHECK(count(slip(0.0), legend_x, 640) > 20);                       // the bar's bottom
+  CHECK(count(slip(0.5), legend_x, 640) > 20);                       // its middle
+  CHECK(count(slip(1.0), legend_x, 640) > 20);                       // its top
+  CHECK(count(slip(0.0), 0, legend_x) > 100);                        // the path, at low slip
+  CHECK(count(protean::render::palette::lap(1), 0, legend_x) == 0);  // no lap colours
+  CHECK(run_protean("render /nonexistent").exit_status == 2);
+  const auto bad = run_protean("render '" + dir.path() + "'");  // a folder that is no run
+  CHECK(bad.exit_status == 2);
+  CHECK_THAT(bad.output, Catch::Contains("scenario.yaml"));
+
+  const auto none = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --duration 5 --no-render --out '" +
+                                (fs::path(dir.path()) / "quiet").string() + "'");
+  CHECK(none.exit_status == 0);
+  CHECK_FALSE(fs::exists(fs::path(dir.path()) / "quiet" / "trajectory.png"));
+}
+
+TEST_CASE("drawing frames does not change the run", "[cli][render][3d]") {
+  TempDir dir;
+  std::string trajectories[2];
+  for (int i = 0; i < 2; ++i) {
+    const fs::path out = fs::path(dir.path()) / ("run" + std::to_string(i));
+    const auto result =
+        run_protean("run '" + kWorlds + "/paper_obstacles.yaml' --quiet --no-render --duration 20 --out '" +
+                    out.string() + "'" + (i == 1 ? " --frames --fps 2 --size 160x120" : ""));
+    INFO(result.output);
+    REQUIRE(result.exit_status == 0);
+    trajectories[i] = read_file(out / "trajectory.csv");
+    if (i == 1) {
+      CHECK(fs::exists(out / "frames" / "000000.png"));
+      CHECK(fs::exists(out / "frames" / "000039.png"));
+      CHECK_FALSE(fs::exists(out / "frames" / "000040.png"));
+    }
+  }
+  CHECK(trajectories[0] == trajectories[1]);
+}
+
+TEST_CASE("video through ffmpeg: video.mp4, or a clear message when ffmpeg is missing", "[cli][render][3d]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "run";
+  const auto result = run_protean("run '" + kWorlds +
+                                  "/paper_empty.yaml' --no-render --duration 5 --video --fps 4 "
+                                  "--size 160x120 --quiet --out '" +
+                                  out.string() + "'");
+  INFO(result.output);
+  CHECK(result.exit_status == 0);
+  const bool have_ffmpeg = protean::test::run_process("command -v ffmpeg").exit_status == 0;
+  // CI installs ffmpeg (tools/install_deps.sh): there the video must be made for real.
+  if (const char* ci = std::getenv("PROTEAN_CI"); ci != nullptr && *ci != 0) REQUIRE(have_ffmpeg);
+  if (have_ffmpeg) {
+    REQUIRE(fs::exists(out / "video.mp4"));
+    // 5 simulated seconds at 4 frames a second: 20 frames of 160 x 120, a 5 s video.
+    const auto probe = protean::test::run_process(
+        "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=width,height,nb_read_frames "
+        "-show_entries format=duration -of default=noprint_wrappers=1 '" +
+        (out / "video.mp4").string() + "'");
+    INFO(probe.output);
+    REQUIRE(probe.exit_status == 0);
+    CHECK_THAT(probe.output, Catch::Contains("width=160"));
+    CHECK_THAT(probe.output, Catch::Contains("height=120"));
+    CHECK_THAT(probe.output, Catch::Contains("nb_read_frames=20"));
+    CHECK_THAT(probe.output, Catch::Contains("duration=5.0"));
+  } else {
+    CHECK_FALSE(fs::exists(out / "video.mp4"));
+    CHECK_THAT(result.output, Catch::Contains("ffmpeg is not installed"));
+  }
+}
