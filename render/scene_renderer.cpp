@@ -176,7 +176,27 @@ Camera SceneRenderer::camera_for(const sim::Simulation& simulation) const {
 }
 
 Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<Eigen::Vector2d>& trail_m) {
-  const Camera camera = camera_for(simulation);
+  set_up_view(camera_for(simulation));
+  // The floor one metre beyond the workspace on every side.
+  const Eigen::Vector2d lo = scenario_.workspace.min_m - Eigen::Vector2d(1, 1);
+  const Eigen::Vector2d hi = scenario_.workspace.max_m + Eigen::Vector2d(1, 1);
+  draw_ground(lo, hi);
+  draw_grid(lo, hi);
+  draw_shadows(simulation);
+  gl::api().Enable(GL_LIGHTING);
+  draw_obstacles();
+  draw_robot(simulation.engine());
+  gl::api().Disable(GL_LIGHTING);
+  draw_rays(simulation);
+  draw_trail(trail_m);
+  draw_active_ftos(simulation);
+  gl::api().Finish();
+  Image image = downsample_gl_buffer(context_.pixels(), width_ * kSupersample, height_ * kSupersample, kSupersample);
+  draw_overlay(image, simulation);
+  return image;
+}
+
+void SceneRenderer::set_up_view(const Camera& camera) const {
   gl::api().Viewport(0, 0, width_ * kSupersample, height_ * kSupersample);
   gl::api().ClearColor(0.85f, 0.9f, 0.97f, 1.0f);
   gl::api().Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -195,10 +215,10 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
   gl::api().Lightfv(GL_LIGHT0, GL_POSITION, light_direction);
   gl::api().LightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
   gl::api().LightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+}
 
-  // Ground and friction patches.
-  const Eigen::Vector2d lo = scenario_.workspace.min_m - Eigen::Vector2d(1, 1);
-  const Eigen::Vector2d hi = scenario_.workspace.max_m + Eigen::Vector2d(1, 1);
+/// The ground and its friction patches, lit.
+void SceneRenderer::draw_ground(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) const {
   set_colour({200, 200, 195, 255});
   gl::api().Begin(GL_QUADS);
   gl::api().Normal3d(0, 0, 1);
@@ -214,8 +234,10 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
     gl::api().Vertex3d(patch.min_m.x(), patch.max_m.y(), 0.002);
   }
   gl::api().End();
+}
 
-  // A 1 m floor grid, for scale.
+/// A 1 m floor grid, for scale (unlit from here on).
+void SceneRenderer::draw_grid(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) const {
   gl::api().Disable(GL_LIGHTING);
   set_colour({165, 165, 160, 255});
   gl::api().LineWidth(1.0f * kSupersample);
@@ -229,8 +251,11 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
     gl::api().Vertex3d(hi.x(), y, 0.003);
   }
   gl::api().End();
-  // Soft contact shadows under the obstacles and the robot: the footprint grown in
-  // steps, each a faint dark layer, darkest where they all overlap.
+}
+
+/// Soft contact shadows under the obstacles and the robot: the footprint grown in steps,
+/// each a faint dark layer, darkest where they all overlap.
+void SceneRenderer::draw_shadows(const sim::Simulation& simulation) const {
   const auto& robot_engine = simulation.engine();
   const auto fp = robot_engine.description().footprint();
   const controllers::Pose2 pose_now = robot_engine.pose();
@@ -263,9 +288,9 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
   }
   gl::api().DepthMask(GL_TRUE);
   gl::api().Disable(GL_BLEND);
-  gl::api().Enable(GL_LIGHTING);
+}
 
-  // Obstacles.
+void SceneRenderer::draw_obstacles() const {
   set_colour({110, 110, 120, 255});
   for (std::size_t i = 0; i < solids_.size(); ++i) {
     const auto& o = solids_[i];
@@ -279,9 +304,10 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
       extruded(footprints_[i], 0.0, o.type == sim::ObstacleType::box ? o.size_m.z() : o.height_m);
     }
   }
+}
 
-  // The robot's links at their simulated poses.
-  const sim::Engine& robot = simulation.engine();
+/// The robot's links at their simulated poses.
+void SceneRenderer::draw_robot(const sim::Engine& robot) const {
   const auto& links = robot.description().links;
   for (std::size_t i = 0; i < links.size(); ++i) {
     const Eigen::Isometry3d X_WL = robot.link_transform(static_cast<int>(i));
@@ -310,9 +336,11 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
       }
     }
   }
+}
 
-  gl::api().Disable(GL_LIGHTING);
-  // The sensed ray fan: red where a ray hits (real or fictive), green where it is free.
+/// The sensed ray fan: red where a ray hits (real or fictive), green where it is free.
+void SceneRenderer::draw_rays(const sim::Simulation& simulation) const {
+  const sim::Engine& robot = simulation.engine();
   const auto& scan = simulation.sensed_scan();
   if (!scan.range_m.empty()) {
     const Eigen::Isometry3d X = robot.chassis_transform();
@@ -329,13 +357,18 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
     }
     gl::api().End();
   }
-  // The trail so far.
+}
+
+void SceneRenderer::draw_trail(const std::vector<Eigen::Vector2d>& trail_m) const {
   set_colour({31, 119, 180, 255});
   gl::api().LineWidth(2.0f * kSupersample);
   gl::api().Begin(GL_LINE_STRIP);
   for (const auto& p : trail_m) gl::api().Vertex3d(p.x(), p.y(), 0.005);
   gl::api().End();
-  // The active FTO as a translucent ghost wall.
+}
+
+/// The active FTO as a translucent ghost wall.
+void SceneRenderer::draw_active_ftos(const sim::Simulation& simulation) const {
   gl::api().Enable(GL_BLEND);
   gl::api().BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   gl::api().DepthMask(GL_FALSE);
@@ -343,10 +376,6 @@ Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<E
   for (const auto* fto : simulation.injector().active()) extruded(fto->polygon_m, 0.0, 0.35);
   gl::api().DepthMask(GL_TRUE);
   gl::api().Disable(GL_BLEND);
-  gl::api().Finish();
-  Image image = downsample_gl_buffer(context_.pixels(), width_ * kSupersample, height_ * kSupersample, kSupersample);
-  draw_overlay(image, simulation);
-  return image;
 }
 
 void SceneRenderer::draw_overlay(Image& image, const sim::Simulation& simulation) const {

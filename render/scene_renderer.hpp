@@ -57,6 +57,16 @@ class SceneRenderer {
   std::vector<StaticMesh> obstacles_;                     ///< world-frame triangles of mesh solids
   std::vector<std::vector<Eigen::Vector2d>> footprints_;  ///< each solid's outline on the ground
 
+  // The frame's layers, in drawing order (draw).
+  void set_up_view(const Camera& camera) const;
+  void draw_ground(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) const;
+  void draw_grid(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) const;
+  void draw_shadows(const sim::Simulation& simulation) const;
+  void draw_obstacles() const;
+  void draw_robot(const sim::Engine& robot) const;
+  void draw_rays(const sim::Simulation& simulation) const;
+  void draw_trail(const std::vector<Eigen::Vector2d>& trail_m) const;
+  void draw_active_ftos(const sim::Simulation& simulation) const;
   void draw_overlay(Image& image, const sim::Simulation& simulation) const;
   OffscreenContext context_;
 };
