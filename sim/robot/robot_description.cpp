@@ -470,8 +470,10 @@ controllers::BodyFootprint RobotDescription::footprint() const {
   return footprint;
 }
 
-RobotDescription parse_robot_description(const std::string& urdf_xml, const std::string& origin,
-                                         const RobotConfig& config) {
+namespace {
+
+/// The URDF parsed, its parser's complaints turned into one ScenarioError.
+urdf::ModelInterfaceSharedPtr parse_urdf_model(const std::string& urdf_xml, const std::string& origin) {
   urdf::ModelInterfaceSharedPtr model;
   {
     // console_bridge's handler is process-wide: one parse at a time.
@@ -485,54 +487,53 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
       fail(origin, "a valid URDF robot",
            "a parse error (" + (handler.messages.empty() ? "unknown" : handler.messages) + ")");
   }
-  const urdf::LinkConstSharedPtr root = model->getRoot();
-  if (!root) fail(origin, "a URDF with a root link", "none");
+  return model;
+}
 
-  RobotDescription robot;
-  robot.name = model->getName();
-  ParseContext context{origin, std::filesystem::path(origin).parent_path(), config, {}};
-  TreeWalk tree;
-  walk(*root, Eigen::Isometry3d::Identity(), true, tree, origin);
-  const auto wheel_joints = find_wheels(*model, tree, config, origin);
-
-  // The wheels: each with everything below it, locked.
-  std::array<LinkDescription, 2> wheels;
-  std::vector<const urdf::Link*> in_wheels;
-  for (int side = 0; side < 2; ++side) {
-    const urdf::Joint& joint = *wheel_joints[side];
-    const auto link = model->getLink(joint.child_link_name);
-    Group group{link.get(), {}};
-    collect_subtree(*link, Eigen::Isometry3d::Identity(), group);
-    for (const auto& member : group.members) in_wheels.push_back(member.first);
-    LinkDescription& wheel = wheels[side];
-    wheel = describe_group(group, context);
-    wheel.role = side == 0 ? LinkRole::left_wheel : LinkRole::right_wheel;
-    wheel.joint_name = joint.name;
-    wheel.revolute = true;
-    wheel.X_CJ = tree.X_CL.at(link.get());
-    wheel.axis_L = Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z);
-    if (!(wheel.axis_L.norm() > 0.0)) fail(origin, "a non-zero axis on joint '" + joint.name + "'", "zero");
-    wheel.axis_L.normalize();
-    const ShapeDescription* tyre = rolling_shape(wheel);
-    if (!tyre) fail(origin, "a cylinder or sphere collision on wheel link '" + wheel.name + "'", "none");
-    if (tyre->kind == ShapeDescription::Kind::cylinder &&
-        std::abs(tyre->X_LS.linear().col(2).dot(wheel.axis_L)) < kAxleAlignment) {
-      fail(origin, "the collision cylinder of wheel link '" + wheel.name + "' along its joint's axis",
-           "a cylinder across it");
-    }
-    require_rigid_body(wheel, "a wheel", origin);
-    make_axle_principal(wheel, robot.notes);
-    if (joint.limits) {
-      const double effort = joint.limits->effort;
-      const double velocity = joint.limits->velocity;
-      if (effort > 0.0)
-        robot.torque_limit_nm = robot.torque_limit_nm > 0.0 ? std::min(robot.torque_limit_nm, effort) : effort;
-      if (velocity > 0.0) {
-        robot.max_wheel_speed_radps =
-            robot.max_wheel_speed_radps > 0.0 ? std::min(robot.max_wheel_speed_radps, velocity) : velocity;
-      }
+/// One driven wheel: its link with everything below it, locked; its joint's limits
+/// bound the robot's torque and speed. The links it took are added to `in_wheels`.
+LinkDescription describe_wheel(const urdf::ModelInterface& model, const urdf::Joint& joint, LinkRole role,
+                               const TreeWalk& tree, ParseContext& context, std::vector<const urdf::Link*>& in_wheels,
+                               RobotDescription& robot) {
+  const std::string& origin = context.origin;
+  const auto link = model.getLink(joint.child_link_name);
+  Group group{link.get(), {}};
+  collect_subtree(*link, Eigen::Isometry3d::Identity(), group);
+  for (const auto& member : group.members) in_wheels.push_back(member.first);
+  LinkDescription wheel = describe_group(group, context);
+  wheel.role = role;
+  wheel.joint_name = joint.name;
+  wheel.revolute = true;
+  wheel.X_CJ = tree.X_CL.at(link.get());
+  wheel.axis_L = Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z);
+  if (!(wheel.axis_L.norm() > 0.0)) fail(origin, "a non-zero axis on joint '" + joint.name + "'", "zero");
+  wheel.axis_L.normalize();
+  const ShapeDescription* tyre = rolling_shape(wheel);
+  if (!tyre) fail(origin, "a cylinder or sphere collision on wheel link '" + wheel.name + "'", "none");
+  if (tyre->kind == ShapeDescription::Kind::cylinder &&
+      std::abs(tyre->X_LS.linear().col(2).dot(wheel.axis_L)) < kAxleAlignment) {
+    fail(origin, "the collision cylinder of wheel link '" + wheel.name + "' along its joint's axis",
+         "a cylinder across it");
+  }
+  require_rigid_body(wheel, "a wheel", origin);
+  make_axle_principal(wheel, robot.notes);
+  if (joint.limits) {
+    const double effort = joint.limits->effort;
+    const double velocity = joint.limits->velocity;
+    if (effort > 0.0)
+      robot.torque_limit_nm = robot.torque_limit_nm > 0.0 ? std::min(robot.torque_limit_nm, effort) : effort;
+    if (velocity > 0.0) {
+      robot.max_wheel_speed_radps =
+          robot.max_wheel_speed_radps > 0.0 ? std::min(robot.max_wheel_speed_radps, velocity) : velocity;
     }
   }
+  return wheel;
+}
+
+/// The two wheels as a drive: axles along the chassis y axis, left on +y, one radius;
+/// sets the robot's wheel radius and track.
+void check_wheel_pair(const std::array<LinkDescription, 2>& wheels, const std::string& origin,
+                      RobotDescription& robot) {
   for (const LinkDescription* wheel : {&wheels[0], &wheels[1]}) {
     const Eigen::Vector3d axis_C = wheel->X_CJ.linear() * wheel->axis_L;
     if (std::abs(axis_C.y()) < kAxleAlignment) {
@@ -551,24 +552,36 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
          std::to_string(robot.wheel_radius_m) + " and " + std::to_string(right_radius));
   }
   robot.track_width_m = std::abs(wheels[0].X_CJ.translation().y() - wheels[1].X_CJ.translation().y());
-  double ground_z = std::numeric_limits<double>::infinity();
-  for (const auto& wheel : wheels) ground_z = std::min(ground_z, group_lowest_z(wheel, wheel.X_CJ));
+}
 
-  // Everything else is rigid with the chassis (moving joints locked at zero): links that
-  // reach the wheels' ground line are casters, the rest merge into the chassis.
-  Group chassis_group{root.get(), {}};
+/// Everything not a wheel, rigid with the chassis (moving joints locked at zero): links
+/// that reach the wheels' ground line are casters, the rest merge into the chassis.
+struct ChassisAndCasters {
+  LinkDescription chassis;
   std::vector<LinkDescription> casters;
-  std::vector<std::string> locked;
+  std::vector<std::string> locked;  ///< the moving joints locked, for the notes
+};
+
+ChassisAndCasters describe_chassis_and_casters(const urdf::ModelInterface& model, const urdf::Link& root_link,
+                                               const TreeWalk& tree,
+                                               const std::array<const urdf::Joint*, 2>& wheel_joints,
+                                               const std::vector<const urdf::Link*>& in_wheels, double ground_z,
+                                               ParseContext& context, RobotDescription& robot) {
+  const std::string& origin = context.origin;
+  const urdf::Link* const root = &root_link;
+  ChassisAndCasters out;
+  Group chassis_group{root, {}};
+  std::vector<LinkDescription>& casters = out.casters;
+  std::vector<std::string>& locked = out.locked;
   for (const urdf::Joint* joint : tree.moving) {
     if (joint != wheel_joints[0] && joint != wheel_joints[1] &&
-        std::find(in_wheels.begin(), in_wheels.end(), model->getLink(joint->child_link_name).get()) ==
-            in_wheels.end()) {
+        std::find(in_wheels.begin(), in_wheels.end(), model.getLink(joint->child_link_name).get()) == in_wheels.end()) {
       locked.push_back("'" + joint->name + "' (" + joint_type_name(joint->type) + ")");
     }
   }
   // In tree order (the walk's map is keyed by pointer): depth first from the root.
   std::vector<const urdf::Link*> order;
-  std::vector<const urdf::Link*> stack{root.get()};
+  std::vector<const urdf::Link*> stack{root};
   while (!stack.empty()) {
     const urdf::Link* link = stack.back();
     stack.pop_back();
@@ -577,14 +590,14 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
     for (auto it = link->child_links.rbegin(); it != link->child_links.rend(); ++it) stack.push_back(it->get());
   }
   // The heaviest of them is the body itself, never a caster, however low it hangs.
-  const urdf::Link* body = root.get();
+  const urdf::Link* body = root;
   for (const urdf::Link* link : order) {
     const double mass = link->inertial ? link->inertial->mass : 0.0;
     if (mass > (body->inertial ? body->inertial->mass : 0.0)) body = link;
   }
   for (const urdf::Link* link : order) {
     const Eigen::Isometry3d& X_CL = tree.X_CL.at(link);
-    if (link != root.get() && link != body) {
+    if (link != root && link != body) {
       Group single{link, {{link, Eigen::Isometry3d::Identity()}}};
       LinkDescription part = describe_group(single, context);
       if (!part.shapes.empty() && group_lowest_z(part, X_CL) <= ground_z + kCasterReachM) {
@@ -609,10 +622,14 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
     fail(origin, "collision geometry on the chassis (links " + join(chassis.merged_links) + ")", "none");
   }
   require_rigid_body(chassis, "the chassis", origin);
-  if (chassis.merged_links.size() > 1) robot.notes.push_back("merged into the chassis: " + join(chassis.merged_links));
-  if (!locked.empty()) robot.notes.push_back("joints locked at their zero position: " + join(locked));
+  out.chassis = std::move(chassis);
+  return out;
+}
+
+/// Notes the visual meshes, which are not read (images draw the collision shapes).
+void note_visual_meshes(const urdf::ModelInterface& model, RobotDescription& robot) {
   int visual_meshes = 0;
-  for (const auto& [name, link] : model->links_) {
+  for (const auto& [name, link] : model.links_) {
     for (const auto& visual : link->visual_array) {
       visual_meshes += visual && visual->geometry && visual->geometry->type == urdf::Geometry::MESH;
     }
@@ -621,13 +638,17 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
     robot.notes.push_back(std::to_string(visual_meshes) +
                           " visual mesh(es) not read: images draw the collision shapes");
   }
+}
 
-  // Description order: chassis, then the links in URDF child order (patrol_bot: wheels,
-  // then caster), so the multibody is built the same whatever the merging did.
+/// Description order: chassis, then the links in URDF child order (patrol_bot: wheels,
+/// then caster), so the multibody is built the same whatever the merging did.
+void order_links(const urdf::ModelInterface& model, const urdf::Link& root_link, LinkDescription chassis,
+                 std::array<LinkDescription, 2> wheels, std::vector<LinkDescription> casters, RobotDescription& robot) {
+  const urdf::Link* const root = &root_link;
   robot.links.push_back(std::move(chassis));
   std::vector<std::pair<std::size_t, LinkDescription>> rest;
   const auto position = [&](const std::string& name) {
-    const auto link = model->getLink(name);
+    const auto link = model.getLink(name);
     for (std::size_t i = 0; i < root->child_links.size(); ++i) {
       if (root->child_links[i] == link) return i;
     }
@@ -642,6 +663,39 @@ RobotDescription parse_robot_description(const std::string& urdf_xml, const std:
     if (link.role == LinkRole::right_wheel) robot.right_wheel = static_cast<int>(robot.links.size());
     robot.links.push_back(std::move(link));
   }
+}
+
+}  // namespace
+
+RobotDescription parse_robot_description(const std::string& urdf_xml, const std::string& origin,
+                                         const RobotConfig& config) {
+  const urdf::ModelInterfaceSharedPtr model = parse_urdf_model(urdf_xml, origin);
+  const urdf::LinkConstSharedPtr root = model->getRoot();
+  if (!root) fail(origin, "a URDF with a root link", "none");
+
+  RobotDescription robot;
+  robot.name = model->getName();
+  ParseContext context{origin, std::filesystem::path(origin).parent_path(), config, {}};
+  TreeWalk tree;
+  walk(*root, Eigen::Isometry3d::Identity(), true, tree, origin);
+  const auto wheel_joints = find_wheels(*model, tree, config, origin);
+
+  std::vector<const urdf::Link*> in_wheels;
+  std::array<LinkDescription, 2> wheels{
+      describe_wheel(*model, *wheel_joints[0], LinkRole::left_wheel, tree, context, in_wheels, robot),
+      describe_wheel(*model, *wheel_joints[1], LinkRole::right_wheel, tree, context, in_wheels, robot)};
+  check_wheel_pair(wheels, origin, robot);
+  double ground_z = std::numeric_limits<double>::infinity();
+  for (const auto& wheel : wheels) ground_z = std::min(ground_z, group_lowest_z(wheel, wheel.X_CJ));
+
+  ChassisAndCasters rest =
+      describe_chassis_and_casters(*model, *root, tree, wheel_joints, in_wheels, ground_z, context, robot);
+  if (rest.chassis.merged_links.size() > 1) {
+    robot.notes.push_back("merged into the chassis: " + join(rest.chassis.merged_links));
+  }
+  if (!rest.locked.empty()) robot.notes.push_back("joints locked at their zero position: " + join(rest.locked));
+  note_visual_meshes(*model, robot);
+  order_links(*model, *root, std::move(rest.chassis), std::move(wheels), std::move(rest.casters), robot);
   apply_overrides(robot, config, origin);
   return robot;
 }
