@@ -115,10 +115,33 @@ std::vector<std::size_t> obstacle_rays(const ScanPoints& points, std::size_t ray
   return rays;
 }
 
-std::optional<FollowStep> BoundaryFollower::step(const Pose2& pose, const ScanPoints& points, int obstacle_side) {
+namespace {
+
+/// The boundary's radius of curvature ahead of the followed point `boundary_m`, from the
+/// hit furthest ahead on the same obstacle (a circle tangent at the followed point through
+/// it); none ahead: a corner or a wall's end, radius 0.
+double radius_ahead_m(const ScanPoints& points, std::size_t ray, const Eigen::Vector2d& boundary_m,
+                      const Eigen::Vector2d& travel, const Eigen::Vector2d& toward) {
+  double radius_m = 0.0;
+  double furthest = kAheadM;
+  bool ahead = false;
+  for_each_on_obstacle(points, ray, kJumpM, [&](std::size_t i) {
+    const Eigen::Vector2d h = points.point_W[i] - boundary_m;
+    const double a = h.dot(travel);
+    if (a <= furthest) return;
+    furthest = a;
+    ahead = true;
+    const double b = h.dot(toward);  // > 0: the boundary curves away, round the obstacle
+    radius_m = b > 1e-9 ? (a * a + b * b) / (2.0 * b) : std::numeric_limits<double>::infinity();
+  });
+  return ahead ? radius_m : 0.0;
+}
+
+}  // namespace
+
+std::optional<BoundaryFollower::Choice> BoundaryFollower::choose_boundary(const Pose2& pose, const ScanPoints& points,
+                                                                          int obstacle_side, bool vanished) const {
   const Eigen::Vector2d x = pose.position_m();
-  const bool vanished = boundary_m_ && seen_through(points, *boundary_m_);
-  if (vanished) boundary_m_.reset();
   auto on_side = [&](std::size_t i) {
     const Eigen::Vector2d r = points.point_W[i] - x;
     const double relative = wrap_angle(std::atan2(r.y(), r.x()) - pose.yaw_rad);
@@ -167,84 +190,75 @@ std::optional<FollowStep> BoundaryFollower::step(const Pose2& pose, const ScanPo
   const bool remembered = !chosen && boundary_m_ && (*boundary_m_ - x).norm() < points.max_range_m + kTrackM;
   if (!chosen && !remembered) chosen = nearest;
   if (!chosen && !remembered) return std::nullopt;
+  return Choice{chosen};
+}
+
+DriveCommand BoundaryFollower::steer(const Pose2& pose, const ScanPoints& points, double heading,
+                                     double feed_forward_per_m, double nearest_m, bool& swept) const {
+  const GoToGoalConfig& steering = config_.steering;
+  const double error = wrap_angle(heading - pose.yaw_rad);
+  DriveCommand command;
+  swept = false;
+  if (std::abs(error) >= kSweptTurnRad && nearest_m >= config_.clearance_m) {
+    // Far off, with room all round: a swept turn, at the fastest speed whose arc through
+    // the whole heading error (and room to stop beyond) keeps the clearance share from
+    // every hit. (Already within the clearance, in a corner or a gap, the turn is
+    // careful: slow, or on the spot.)
+    for (const double share : {1.0, 0.5}) {
+      const DriveCommand turn{share * steering.cruise_speed_mps, std::copysign(steering.max_yaw_rate_radps, error)};
+      const double arc_m = turn.v_mps / std::abs(turn.omega_radps) * std::abs(error);
+      const double needed_m = std::min(arc_m + kMinFreeM, kArcLookaheadM);
+      // The whole clearance (not the share a careful turn may use: a swept turn must not
+      // carry the robot into a pocket it cannot keep its clearance in), and on the wider
+      // arc of a turn that lags the command too.
+      const DriveCommand lagging{turn.v_mps, kSweptLagShare * turn.omega_radps};
+      if (free_length(pose, points, turn, config_.clearance_m) >= needed_m &&
+          free_length(pose, points, lagging, config_.clearance_m) >= needed_m) {
+        swept = true;
+        return turn;
+      }
+    }
+  }
+  // Slower the more the heading is off (a boundary is hugged, not swept past); on the
+  // spot when far off with no clear arc (a wall just ahead, a concave corner).
+  if (std::abs(error) < kTurnInPlaceRad) command.v_mps = steering.cruise_speed_mps * std::cos(error) * std::cos(error);
+  command.omega_radps = std::clamp(feed_forward_per_m * command.v_mps + steering.heading_gain * error,
+                                   -steering.max_yaw_rate_radps, steering.max_yaw_rate_radps);
+  return command;
+}
+
+std::optional<FollowStep> BoundaryFollower::step(const Pose2& pose, const ScanPoints& points, int obstacle_side) {
+  const Eigen::Vector2d x = pose.position_m();
+  const bool vanished = boundary_m_ && seen_through(points, *boundary_m_);
+  if (vanished) boundary_m_.reset();
+  const std::optional<Choice> choice = choose_boundary(pose, points, obstacle_side, vanished);
+  if (!choice) return std::nullopt;
   FollowStep result;
   result.vanished = vanished;
-  result.ray = chosen;
-  result.boundary_m = chosen ? points.point_W[*chosen] : *boundary_m_;
+  result.ray = choice->ray;
+  result.boundary_m = choice->ray ? points.point_W[*choice->ray] : *boundary_m_;
   boundary_m_ = result.boundary_m;
-  const std::optional<std::size_t> nearest_on_obstacle = chosen;
 
   const Eigen::Vector2d r = result.boundary_m - x;
   const double d = std::max(r.norm(), 1e-6);
   const Eigen::Vector2d toward = r / d;
   const Eigen::Vector2d travel =
       obstacle_side > 0 ? Eigen::Vector2d(toward.y(), -toward.x()) : Eigen::Vector2d(-toward.y(), toward.x());
-  // The boundary's radius of curvature ahead, from the hit furthest ahead on the same
-  // obstacle (a circle tangent at the followed point through it); none ahead: a corner
-  // or a wall's end, radius 0.
-  double radius_m = 0.0;
-  if (nearest_on_obstacle) {
-    double furthest = kAheadM;
-    bool ahead = false;
-    for_each_on_obstacle(points, *nearest_on_obstacle, kJumpM, [&](std::size_t i) {
-      const Eigen::Vector2d h = points.point_W[i] - result.boundary_m;
-      const double a = h.dot(travel);
-      if (a <= furthest) return;
-      furthest = a;
-      ahead = true;
-      const double b = h.dot(toward);  // > 0: the boundary curves away, round the obstacle
-      radius_m = b > 1e-9 ? (a * a + b * b) / (2.0 * b) : std::numeric_limits<double>::infinity();
-    });
-    if (!ahead) radius_m = 0.0;
-  }
+  const double radius_m = choice->ray ? radius_ahead_m(points, *choice->ray, result.boundary_m, travel, toward) : 0.0;
   result.corner = radius_m < config_.clearance_m;
 
   const double correction =
       std::clamp(config_.follow_gain * (d - config_.clearance_m), -kMaxCorrectionRad, kMaxCorrectionRad);
   const double tangent = std::atan2(travel.y(), travel.x()) + obstacle_side * correction;
-  const GoToGoalConfig& steering = config_.steering;
   const double required_m = required_clearance_m(points, x);
   const double nearest_m = nearest_hit_distance(points, x);
-  // Heading control toward `heading`, with a feed-forward yaw rate scaled by the speed.
-  auto steer = [&](double heading, double feed_forward_per_m) {
-    const double error = wrap_angle(heading - pose.yaw_rad);
-    DriveCommand command;
-    result.swept = false;
-    if (std::abs(error) >= kSweptTurnRad && nearest_m >= config_.clearance_m) {
-      // Far off, with room all round: a swept turn, at the fastest speed whose arc through
-      // the whole heading error (and room to stop beyond) keeps the clearance share from
-      // every hit. (Already within the clearance, in a corner or a gap, the turn is
-      // careful: slow, or on the spot.)
-      for (const double share : {1.0, 0.5}) {
-        const DriveCommand swept{share * steering.cruise_speed_mps, std::copysign(steering.max_yaw_rate_radps, error)};
-        const double arc_m = swept.v_mps / std::abs(swept.omega_radps) * std::abs(error);
-        const double needed_m = std::min(arc_m + kMinFreeM, kArcLookaheadM);
-        // The whole clearance (not the share a careful turn may use: a swept turn must not
-        // carry the robot into a pocket it cannot keep its clearance in), and on the wider
-        // arc of a turn that lags the command too.
-        const DriveCommand lagging{swept.v_mps, kSweptLagShare * swept.omega_radps};
-        if (free_length(pose, points, swept, config_.clearance_m) >= needed_m &&
-            free_length(pose, points, lagging, config_.clearance_m) >= needed_m) {
-          result.swept = true;
-          return swept;
-        }
-      }
-    }
-    // Slower the more the heading is off (a boundary is hugged, not swept past); on the
-    // spot when far off with no clear arc (a wall just ahead, a concave corner).
-    if (std::abs(error) < kTurnInPlaceRad)
-      command.v_mps = steering.cruise_speed_mps * std::cos(error) * std::cos(error);
-    command.omega_radps = std::clamp(feed_forward_per_m * command.v_mps + steering.heading_gain * error,
-                                     -steering.max_yaw_rate_radps, steering.max_yaw_rate_radps);
-    return command;
-  };
   // Round a convex boundary the path is an arc of radius (boundary radius + distance):
   // turn at the rate that arc needs, or the robot drifts out of range of a wall's end.
   const double curvature = std::isfinite(radius_m) ? obstacle_side / (radius_m + d) : 0.0;
   auto free_along = [&](double heading) {
     return free_arc_length(points, {x, heading, 0.0, kArcLookaheadM}, required_m);
   };
-  DriveCommand command = steer(tangent, curvature);
+  DriveCommand command = steer(pose, points, tangent, curvature, nearest_m, result.swept);
   // The way on is free if the tangent is free straight ahead for the look-ahead, or the
   // arc the command drives is (round a wall's end the straight way may run into the
   // next obstacle while the arc clears it).
@@ -255,7 +269,7 @@ std::optional<FollowStep> BoundaryFollower::step(const Pose2& pose, const ScanPo
     for (int k = 1; k < 72; ++k) {
       const double candidate = tangent - obstacle_side * k * std::numbers::pi / 36;
       if (free_along(candidate) >= kArcLookaheadM) {
-        command = steer(candidate, 0.0);
+        command = steer(pose, points, candidate, 0.0, nearest_m, result.swept);
         break;
       }
     }

@@ -69,6 +69,17 @@ class BoundaryFollower {
   const std::optional<Eigen::Vector2d>& boundary_m() const { return boundary_m_; }
 
  private:
+  /// The point to follow this tick: a ray's hit, or (no ray) the point remembered from
+  /// the last tick; none when following ends.
+  struct Choice {
+    std::optional<std::size_t> ray;
+  };
+  std::optional<Choice> choose_boundary(const Pose2& pose, const ScanPoints& points, int obstacle_side,
+                                        bool vanished) const;
+  /// Heading control toward `heading`, with a feed-forward yaw rate scaled by the speed;
+  /// a swept turn (`swept` set) when far off with room all round.
+  DriveCommand steer(const Pose2& pose, const ScanPoints& points, double heading, double feed_forward_per_m,
+                     double nearest_m, bool& swept) const;
   /// The clearance the robot's path must keep from every hit: 0.8 x the clearance, or
   /// less when the robot is already nearer than that (then a path that comes no nearer).
   double required_clearance_m(const ScanPoints& points, const Eigen::Vector2d& x) const;
