@@ -123,7 +123,7 @@ if [ $quick = 1 ]; then
   patrol_n=2 patrol_seed=15000
   slip_frictions="[0.8, 0.05]" slip_seeds=1 slip_laps=1
   scaling_args=(--duration 5 --repeat 1)
-  bench_args=(--duration 5 --repeat 1 --world worlds/paper_empty.yaml); bench_what=pipeline,sensor,memory,render,scaling
+  bench_args=(--duration 2 --repeat 1 --world worlds/paper_empty.yaml); bench_what=pipeline,sensor,render
 else
   t1_args=(--repeat 5)
   kin_args=(--engine kinematic --repeat 20)
@@ -454,13 +454,14 @@ page_large_worlds() {
     header large_worlds "Large worlds"
     cat <<'EOF'
 What static obstacles cost away from the robot, and what a large mesh costs. The bench
-scatters N boxes at seeded positions at least 2 m off the patrol contour (the robot
-never senses them: every run must drive the empty world's path exactly, which the bench
-checks), and compares with the same world with the obstacles in Bullet's object list,
+scatters N boxes at seeded positions at least 2 m off the patrol contour, and compares
+with the same world with the obstacles in Bullet's object list,
 as Bullet's examples build worlds. Then a building beside the contour as one box or as a
 generated OBJ mesh of about a hundred thousand triangles: load time and ray cost.
 
-How to read it: "vs empty" near 1 means obstacles off the path cost nothing; the
+How to read it: "vs empty" near 1 means obstacles off the path cost nothing, provided
+the bench found every run on the empty world's path (it says so: a wide dodge can bring a
+box into the sensor's range, and then the runs differ in more than the boxes); the
 mesh's ray cost against the box's says whether the mesh's BVH does its work
 ([../physics.md](../physics.md), "Large worlds").
 
