@@ -161,14 +161,11 @@ set_tests_properties("slurm: a sweep as a job array equals the local sweep" PROP
 if(PROTEAN_SANITIZER_TEST)
   add_test(NAME "sanitize: fast tests under AddressSanitizer and UBSan"
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized_tests.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/sanitize)
-  # The longest test (it builds its own tree): started first, even without ctest's timings
-  # of an earlier run (a fresh clone), so that the rest runs beside it.
-  set_tests_properties("sanitize: fast tests under AddressSanitizer and UBSan" PROPERTIES LABELS "sanitize" TIMEOUT 1500
-    COST 100000)
+  set_tests_properties("sanitize: fast tests under AddressSanitizer and UBSan" PROPERTIES LABELS "sanitize" TIMEOUT 1500)
   add_test(NAME "fuzz: the scenario loader and --set parser for 60 s"
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz 60)
   set_tests_properties("fuzz: the scenario loader and --set parser for 60 s" PROPERTIES
-    LABELS "fuzz" TIMEOUT 900 SKIP_RETURN_CODE 77 RESOURCE_LOCK fuzz_build COST 50000 ENVIRONMENT "PROTEAN_CI=$ENV{PROTEAN_CI}")
+    LABELS "fuzz" TIMEOUT 900 SKIP_RETURN_CODE 77 RESOURCE_LOCK fuzz_build ENVIRONMENT "PROTEAN_CI=$ENV{PROTEAN_CI}")
   # No skip code here: a runner that turned this finding into a skip would fail.
   add_test(NAME "fuzz: a finding fails its test and the reproducer is kept"
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/finding_fails_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz)
