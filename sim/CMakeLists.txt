@@ -57,6 +57,7 @@ add_library(protean_sim
   engine/robot_world.cpp
   run/atomic_file.cpp
   run/folder_lock.cpp
+  run/recording_pipeline.cpp
   run/run_folder.cpp
   run/run_result.cpp
   run/run_scenario.cpp
@@ -75,7 +76,7 @@ add_library(protean_sim
 )
 target_include_directories(protean_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(protean_sim
-  PUBLIC protean_text protean_scenario protean_controllers PkgConfig::BULLET
+  PUBLIC protean_text protean_scenario protean_controllers PkgConfig::BULLET Threads::Threads
   PRIVATE PkgConfig::URDFDOM tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
 target_compile_definitions(protean_sim PRIVATE PROTEAN_VERSION="${PROJECT_VERSION}")
 protean_target_defaults(protean_sim)

@@ -51,6 +51,7 @@ protean_add_test_binary(protean_sim_tests
   sim/metrics_test.cpp
   sim/mesh_loader_test.cpp
   sim/range_sensor_test.cpp
+  sim/recording_pipeline_test.cpp
   sim/rigid_body_robot_test.cpp
   sim/slip_test.cpp
   sim/tracking_filter_test.cpp

@@ -18,6 +18,8 @@ class BulletEngine final : public Engine {
   void set_wheel_targets(const controllers::WheelSpeeds& targets) override {
     world_.robot().set_wheel_targets(targets);
   }
+  /// Bullet steps at the scenario's physics rate.
+  std::int64_t step_hz() const override { return static_cast<std::int64_t>(physics_hz_); }
   void step() override { world_.step(); }
   void sense(controllers::RangeScan& scan) override { world_.sense(scan); }
   double time_s() const override { return world_.time_s(); }

@@ -11,6 +11,7 @@
 // Controllers, the FTO injector, the mission and the metrics only see what this
 // interface gives: they never learn which engine runs.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -43,7 +44,10 @@ class Engine {
   /// The wheel speeds the command asks for (forward-positive rad/s), in force from the
   /// next step on.
   virtual void set_wheel_targets(const controllers::WheelSpeeds& targets) = 0;
-  /// Advances one fixed step of 1 / physics.physics_hz.
+  /// The rate the run loop steps this engine at (Hz): every tick of the run (sensing,
+  /// control, trajectory rows, frames) falls on one of its steps.
+  virtual std::int64_t step_hz() const = 0;
+  /// Advances one step of 1 / step_hz().
   virtual void step() = 0;
   /// The range sensor's scan at the current pose.
   virtual void sense(controllers::RangeScan& scan) = 0;

@@ -26,6 +26,14 @@ bool segments_meet(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const E
   return on(p0, p1, q0, d1) || on(p0, p1, q1, d2) || on(q0, q1, p0, d3) || on(q0, q1, p1, d4);
 }
 
+/// The distance from `p` to the segment a-b.
+double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
 }  // namespace
 
 FootprintWorld::FootprintWorld(const std::vector<ObstacleConfig>& solids) {
@@ -59,7 +67,22 @@ double FootprintWorld::cast(const Eigen::Vector2d& origin_W, const Eigen::Vector
   return best;
 }
 
-bool FootprintWorld::overlaps(const std::vector<Eigen::Vector2d>& body_W) const {
+bool FootprintWorld::Outline::overlaps(std::span<const Eigen::Vector2d> body_W) const {
+  // Two outlines overlap when an edge of one crosses an edge of the other, or one lies
+  // inside the other.
+  if (controllers::geometry::point_in_polygon(body_W.front(), polygon_m)) return true;
+  if (controllers::geometry::point_in_polygon(polygon_m.front(), body_W)) return true;
+  for (std::size_t i = 0; i < body_W.size(); ++i) {
+    const auto& a = body_W[i];
+    const auto& b = body_W[(i + 1) % body_W.size()];
+    for (std::size_t j = 0; j < polygon_m.size(); ++j) {
+      if (segments_meet(a, b, polygon_m[j], polygon_m[(j + 1) % polygon_m.size()])) return true;
+    }
+  }
+  return false;
+}
+
+bool FootprintWorld::overlaps(std::span<const Eigen::Vector2d> body_W) const {
   Eigen::Vector2d lo = body_W.front(), hi = lo;
   for (const auto& p : body_W) {
     lo = lo.cwiseMin(p);
@@ -67,19 +90,36 @@ bool FootprintWorld::overlaps(const std::vector<Eigen::Vector2d>& body_W) const 
   }
   for (const Outline& o : outlines_) {
     if (o.max_m.x() < lo.x() || o.min_m.x() > hi.x() || o.max_m.y() < lo.y() || o.min_m.y() > hi.y()) continue;
-    // Two outlines overlap when an edge of one crosses an edge of the other, or one lies
-    // inside the other.
-    if (controllers::geometry::point_in_polygon(body_W.front(), o.polygon_m)) return true;
-    if (controllers::geometry::point_in_polygon(o.polygon_m.front(), body_W)) return true;
+    if (o.overlaps(body_W)) return true;
+  }
+  return false;
+}
+
+double FootprintWorld::distance_m(std::span<const Eigen::Vector2d> body_W, double cap_m) const {
+  Eigen::Vector2d lo = body_W.front(), hi = lo;
+  for (const auto& p : body_W) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  double best = cap_m;
+  for (const Outline& o : outlines_) {
+    // The gap between the bounding boxes bounds the outlines' from below.
+    const double gx = std::max({o.min_m.x() - hi.x(), lo.x() - o.max_m.x(), 0.0});
+    const double gy = std::max({o.min_m.y() - hi.y(), lo.y() - o.max_m.y(), 0.0});
+    if (gx * gx + gy * gy >= best * best) continue;
+    if (o.overlaps(body_W)) return 0.0;
+    // Apart, their distance is that of the nearest vertex of either to an edge of the other.
     for (std::size_t i = 0; i < body_W.size(); ++i) {
       const auto& a = body_W[i];
       const auto& b = body_W[(i + 1) % body_W.size()];
       for (std::size_t j = 0; j < o.polygon_m.size(); ++j) {
-        if (segments_meet(a, b, o.polygon_m[j], o.polygon_m[(j + 1) % o.polygon_m.size()])) return true;
+        const auto& p = o.polygon_m[j];
+        const auto& q = o.polygon_m[(j + 1) % o.polygon_m.size()];
+        best = std::min({best, point_segment_distance(a, p, q), point_segment_distance(p, a, b)});
       }
     }
   }
-  return false;
+  return best;
 }
 
 }  // namespace protean::sim

@@ -7,6 +7,7 @@
 // (a concave building is drawn and sensed as its hull). A ray sees an obstacle when the
 // ray's height lies within the obstacle's heights, as Bullet's horizontal rays do.
 
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
@@ -25,12 +26,16 @@ class FootprintWorld {
               double max_range_m) const;
 
   /// Whether the convex polygon `body_W` overlaps an obstacle outline.
-  bool overlaps(const std::vector<Eigen::Vector2d>& body_W) const;
+  bool overlaps(std::span<const Eigen::Vector2d> body_W) const;
+  /// The distance from the convex polygon `body_W` to the nearest outline: 0 when they
+  /// overlap, `cap_m` when none lies nearer than that.
+  double distance_m(std::span<const Eigen::Vector2d> body_W, double cap_m) const;
 
   std::size_t size() const { return outlines_.size(); }
 
  private:
   struct Outline {
+    bool overlaps(std::span<const Eigen::Vector2d> body_W) const;
     std::vector<Eigen::Vector2d> polygon_m;
     Eigen::Vector2d min_m, max_m;  ///< bounding box
     double bottom_m = 0.0, top_m = 0.0;

@@ -5,6 +5,7 @@
 // functions are the definitions; runs measure with adversary_observer.hpp, which streams
 // the same computation in constant memory and is tested against them.
 
+#include <cmath>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -35,18 +36,54 @@ std::optional<Eigen::Vector2d> predict(const Track& track, std::size_t k, int le
 /// kEstimationWindow), estimated once, to extrapolate to any lead.
 class Extrapolation {
  public:
+  Extrapolation() = default;
   Extrapolation(const Eigen::Vector2d& p_k, const Eigen::Vector2d& p_k_w, const Eigen::Vector2d& p_k_2w, double dt_s,
                 Predictor predictor);
   /// Where the robot is expected `lead_steps` samples after k.
   Eigen::Vector2d at(int lead_steps) const;
+  /// Whether at(j) lies within `radius_m` of truth(j) for every j in 1..steps (strictly,
+  /// as |at(j) - truth(j)| < radius_m decides it). An arc is stepped without a sine per
+  /// point; where a stepped point is too near the radius for its rounding to be ignored,
+  /// at(j) decides. The verdict is at()'s.
+  template <typename Truth>
+  bool within(double radius_m, int steps, const Truth& truth) const;
 
  private:
-  Eigen::Vector2d p_k_;
-  Eigen::Vector2d v_;
-  double dt_s_;
+  Eigen::Vector2d p_k_{0.0, 0.0};
+  Eigen::Vector2d v_{0.0, 0.0};
+  double dt_s_ = 0.0;
   bool arc_ = false;  ///< on an arc (else straight on at v_)
   double speed_ = 0.0, rate_ = 0.0, h0_ = 0.0, sin_h0_ = 0.0, cos_h0_ = 0.0;
 };
+
+template <typename Truth>
+bool Extrapolation::within(double radius_m, int steps, const Truth& truth) const {
+  if (!arc_) {
+    for (int j = 1; j <= steps; ++j) {
+      if (!((at(j) - truth(j)).norm() < radius_m)) return false;
+    }
+    return true;
+  }
+  // On the arc: the heading's sine and cosine turned by rate dt a step. Their rounding,
+  // and at()'s, stay far below `slack` (a few ulps a step of the arc's size).
+  const double radius_of_turn_m = speed_ / rate_;
+  const double turn = rate_ * dt_s_;
+  const double sin_turn = std::sin(turn), cos_turn = std::cos(turn);
+  double sin_h = sin_h0_, cos_h = cos_h0_;
+  const double size = 1.0 + p_k_.norm() + std::abs(radius_of_turn_m) * (1.0 + std::abs(h0_) + std::abs(turn) * steps);
+  for (int j = 1; j <= steps; ++j) {
+    const double s = sin_h * cos_turn + cos_h * sin_turn;
+    cos_h = cos_h * cos_turn - sin_h * sin_turn;
+    sin_h = s;
+    const Eigen::Vector2d stepped = p_k_ + radius_of_turn_m * Eigen::Vector2d(sin_h - sin_h0_, cos_h0_ - cos_h);
+    const double off_m = (stepped - truth(j)).norm();
+    const double slack = 1e-11 * size * j;
+    if (off_m < radius_m - slack) continue;
+    if (off_m >= radius_m + slack) return false;
+    if (!((at(j) - truth(j)).norm() < radius_m)) return false;
+  }
+  return true;
+}
 
 /// The same for one lead.
 Eigen::Vector2d predict_from(const Eigen::Vector2d& p_k, const Eigen::Vector2d& p_k_w, const Eigen::Vector2d& p_k_2w,

@@ -67,6 +67,7 @@ AdversaryObserver::AdversaryObserver(Settings settings) : settings_(std::move(se
   for (const int lead : settings_.lead_steps) longest = std::max(longest, lead);
   ring_size_ = 2 * kEstimationWindow + longest + 1;
   ring_.resize(static_cast<std::size_t>(ring_size_));
+  extrapolations_.resize(static_cast<std::size_t>(ring_size_));
   errors_.resize(2 * settings_.lead_steps.size());
 }
 
@@ -79,33 +80,41 @@ void AdversaryObserver::end_segment(std::int64_t length_steps) {
   if (d >= settings_.aim_s) aimable_s_ += d;
 }
 
+bool AdversaryObserver::aimed(const Extrapolation& guess, std::int64_t k) const {
+  const int aim = settings_.aim_steps;
+  const double r = settings_.hit_radius_m;
+  // The verdict is every sample's own (at() stands alone): the order of the checks does
+  // not change it.
+  if (!((guess.at(aim) - at(k + aim)).norm() < r)) return false;
+  return guess.within(r, aim - 1, [&](int j) -> const Eigen::Vector2d& { return at(k + j); });
+}
+
 void AdversaryObserver::observe(const Eigen::Vector2d& position_m) {
   const std::int64_t n = n_++;
   ring_[static_cast<std::size_t>(n % ring_size_)] = position_m;
   const std::int64_t w = kEstimationWindow;
   const double dt = settings_.dt_s;
   const Predictor predictors[2] = {Predictor::constant_velocity, Predictor::constant_turn_rate};
+  if (n >= 2 * w) {
+    auto& made = extrapolations_[static_cast<std::size_t>(n % ring_size_)];
+    for (int p = 0; p < 2; ++p)
+      made[static_cast<std::size_t>(p)] = Extrapolation(at(n), at(n - w), at(n - 2 * w), dt, predictors[p]);
+  }
   // Predictions made `lead` samples ago, checked against where the robot is now.
   for (std::size_t l = 0; l < settings_.lead_steps.size(); ++l) {
     const std::int64_t k = n - settings_.lead_steps[l];
     if (k < 2 * w) continue;
-    for (int p = 0; p < 2; ++p) {
-      const Eigen::Vector2d guess =
-          predict_from(at(k), at(k - w), at(k - 2 * w), dt, settings_.lead_steps[l], predictors[p]);
-      errors_[2 * l + static_cast<std::size_t>(p)].add((guess - position_m).norm());
+    for (std::size_t p = 0; p < 2; ++p) {
+      const Eigen::Vector2d guess = from(k)[p].at(settings_.lead_steps[l]);
+      errors_[2 * l + p].add((guess - position_m).norm());
     }
   }
   // The aim window that began `aim_steps` ago is now complete.
   const std::int64_t k = n - settings_.aim_steps;
   if (k >= 2 * w) {
-    for (int p = 0; p < 2; ++p) {
+    for (std::size_t p = 0; p < 2; ++p) {
       ++tries_[p];
-      bool hit = true;
-      const Extrapolation guess(at(k), at(k - w), at(k - 2 * w), dt, predictors[p]);
-      for (int j = 1; j <= settings_.aim_steps && hit; ++j) {
-        hit = (guess.at(j) - at(k + j)).norm() < settings_.hit_radius_m;
-      }
-      solutions_[p] += hit;
+      solutions_[p] += aimed(from(k)[p], k);
     }
   }
   // Straight runs, as straight_segment_durations() finds them.

@@ -5,6 +5,7 @@
 // solutions and of straight-run lengths. The firing fractions and straight runs equal
 // the whole-track functions exactly; error quantiles to a bin (a test checks both).
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -62,11 +63,19 @@ class AdversaryObserver {
 
  private:
   const Eigen::Vector2d& at(std::int64_t i) const { return ring_[static_cast<std::size_t>(i % ring_size_)]; }
+  /// The two predictors' extrapolations from sample i (i >= 2 w), made when i was seen.
+  const std::array<Extrapolation, 2>& from(std::int64_t i) const {
+    return extrapolations_[static_cast<std::size_t>(i % ring_size_)];
+  }
+  /// Whether the extrapolation from k stays within the hit radius of every sample of the
+  /// aim window after it (the last first: a window is mostly missed at its far end).
+  bool aimed(const Extrapolation& guess, std::int64_t k) const;
   void end_segment(std::int64_t length_steps);
 
   Settings settings_;
   std::int64_t ring_size_;
   std::vector<Eigen::Vector2d> ring_;
+  std::vector<std::array<Extrapolation, 2>> extrapolations_;
   std::int64_t n_ = 0;                  ///< samples seen
   std::vector<ErrorHistogram> errors_;  ///< [lead][predictor]
   std::int64_t tries_[2] = {0, 0};

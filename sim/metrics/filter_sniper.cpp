@@ -1,6 +1,8 @@
 #include "sim/metrics/filter_sniper.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <span>
 
 namespace protean::sim::metrics {
 
@@ -12,6 +14,7 @@ FilterSniper::FilterSniper(FilterModel model, const FilterNoise& noise, const Ad
   ring_size_ = longest + 1;
   truth_.resize(static_cast<std::size_t>(ring_size_));
   forecast_.resize(static_cast<std::size_t>(ring_size_));
+  path_.resize(static_cast<std::size_t>(std::max(settings_.aim_steps, 0)));
   if (with_errors) errors_.resize(settings_.lead_steps.size());
 }
 
@@ -31,17 +34,35 @@ void FilterSniper::observe(const Eigen::Vector2d& truth_m, const Eigen::Vector2d
   // The aim window that began `aim_steps` ago is now complete.
   const std::int64_t k = n - settings_.aim_steps;
   if (k < first || !forecast_[slot(k)]) return;
-  ForecastSteps path(*forecast_[slot(k)], dt);
-  bool hit = true;
+  const int part = second_part_from_ >= 0 && k >= second_part_from_ ? 1 : 0;
+  ++tries_[part];
+  solutions_[part] += aimed(*forecast_[slot(k)], k, truth_m);
+}
+
+bool FilterSniper::aimed(const Forecast& forecast, std::int64_t k, const Eigen::Vector2d& last_truth_m) const {
+  const double dt = settings_.dt_s;
+  const double r = settings_.hit_radius_m;
+  // Most windows are missed at their far end: where the forecast lies off the robot's
+  // last position by more than the rounding between stepping and the closed form, the
+  // walk would miss too (at that step or before), and need not be taken.
+  const double last_off_m = (forecast.at(settings_.aim_steps * dt) - last_truth_m).norm();
+  if (last_off_m >= r + stepping_error_bound_m(forecast, settings_.aim_steps, dt)) return false;
+  // The walk: |step - truth| < r, as squared distances against r^2 widened by far more
+  // than their rounding, and the square root only between the two.
+  const double r2_below = r * r * (1.0 - 1e-12);
+  const double r2_above = r * r * (1.0 + 1e-12);
+  const std::span<Eigen::Vector2d> path(path_);
+  forecast_path(forecast, dt, path);
+  const std::size_t steps = path.size();
   // The ring's slots from k + 1 on, wrapping (no division per step).
   std::size_t i = slot(k + 1);
   const auto size = static_cast<std::size_t>(ring_size_);
-  for (int j = 1; j <= settings_.aim_steps && hit; ++j, i = i + 1 == size ? 0 : i + 1) {
-    hit = (path.next() - truth_[i]).norm() < settings_.hit_radius_m;
+  for (std::size_t j = 0; j < steps; ++j, i = i + 1 == size ? 0 : i + 1) {
+    const double d2 = (path[j] - truth_[i]).squaredNorm();
+    if (d2 < r2_below) continue;
+    if (d2 >= r2_above || !(std::sqrt(d2) < r)) return false;
   }
-  const int part = second_part_from_ >= 0 && k >= second_part_from_ ? 1 : 0;
-  ++tries_[part];
-  solutions_[part] += hit;
+  return true;
 }
 
 std::optional<double> FilterSniper::fraction(int from_part, int to_part) const {

@@ -39,6 +39,9 @@ class FilterSniper {
 
  private:
   std::optional<double> fraction(int from_part, int to_part) const;
+  /// Whether the forecast made at sample k stays within the hit radius of the robot at
+  /// every sample of the aim window after it (the last of which is `last_truth_m`).
+  bool aimed(const Forecast& forecast, std::int64_t k, const Eigen::Vector2d& last_truth_m) const;
   std::size_t slot(std::int64_t i) const { return static_cast<std::size_t>(i % ring_size_); }
 
   TrackingFilter filter_;
@@ -47,6 +50,7 @@ class FilterSniper {
   std::vector<Eigen::Vector2d> truth_;
   std::vector<std::optional<Forecast>> forecast_;  ///< the filter's forecast at each sample, once started
   std::vector<ErrorHistogram> errors_;             ///< per lead
+  mutable std::vector<Eigen::Vector2d> path_;      ///< scratch: an aim window's forecast path
   std::int64_t n_ = 0;
   std::int64_t second_part_from_ = -1;  ///< the first sample of the second part, once marked
   std::int64_t tries_[2] = {0, 0};

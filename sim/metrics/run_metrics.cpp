@@ -30,6 +30,30 @@ nlohmann::ordered_json value(const std::optional<double>& v) { return v ? nlohma
 
 }  // namespace
 
+void observe(RunRecord& record, std::span<const Observation> observations) {
+  if (record.adversary) {
+    for (const Observation& o : observations) {
+      if (o.flags & Observation::kSensed) record.adversary->observe(o.position_m);
+    }
+  }
+  if (record.filter_snipers) {
+    for (const Observation& o : observations) {
+      if (o.flags & Observation::kSensed) record.filter_snipers->observe(o.position_m);
+      if (o.flags & Observation::kSecondPartAfter) record.filter_snipers->start_second_part();
+    }
+  }
+  if (record.dodges) {
+    for (const Observation& o : observations) {
+      if (o.flags & Observation::kSensed) record.dodges->observe(o.t_s, o.position_m, o.goal_index);
+    }
+  }
+  if (record.ambusher) {
+    for (const Observation& o : observations) {
+      if (o.flags & Observation::kControl) record.ambusher->observe(o.position_m, o.t_s, o.goal_index, o.lap);
+    }
+  }
+}
+
 AdversaryObserver::Settings adversary_settings(const Scenario& scenario) {
   AdversaryObserver::Settings s;
   s.dt_s = 1.0 / static_cast<double>(scenario.sensor.rate_hz);

@@ -3,6 +3,7 @@
 // RMSD at the cross-section), the mission's cost, and the adversary's view.
 
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "sim/metrics/filter_snipers.hpp"
 #include "sim/metrics/fto_response.hpp"
 #include "sim/metrics/method_aware.hpp"
+#include "sim/metrics/observation.hpp"
 #include "sim/metrics/slip_statistics.hpp"
 #include "sim/metrics/visit_schedule.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -47,6 +49,10 @@ struct RunRecord {
   double longest_no_progress_s = 0.0;      ///< longest time the mission did not come nearer its waypoint (s)
   controllers::FtoHolds fto_holds;         ///< FTOs held back, by why
 };
+
+/// Feeds the record's observers (those it holds) the run's samples, in order: each
+/// observer takes the whole span before the next does.
+void observe(RunRecord& record, std::span<const Observation> observations);
 
 /// The FTO-free run of the same scenario, for the mission's overheads.
 struct Baseline {

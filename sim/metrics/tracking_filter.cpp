@@ -143,37 +143,63 @@ Eigen::Vector2d Motion::at(double t_s) const {
   return p_m + v_mps * t_s + 0.5 * a_mps2 * t_s * t_s;
 }
 
-MotionSteps::MotionSteps(const Motion& motion, double dt_s)
-    : motion_(&motion), dt_s_(dt_s), p_(motion.p_m), v_(motion.v_mps) {
+namespace {
+
+/// One motion's positions every dt_s, times `weight`, written into `path` (or added to
+/// what it holds): Motion::at at each step for a parabola, the arc stepped.
+void weighted_motion_path(const Motion& motion, double weight, double dt_s, std::span<Eigen::Vector2d> path, bool add) {
   const double w = motion.omega_radps;
-  arc_ = motion.turn && std::abs(w) >= kTinyTurnRadps;
-  if (!arc_) return;
-  sn_ = std::sin(w * dt_s);
-  cs_ = std::cos(w * dt_s);
-  a_ = sn_ / w;
-  b_ = (1.0 - cs_) / w;
-}
-
-Eigen::Vector2d MotionSteps::next() {
-  ++j_;
-  if (!arc_) {
-    const double t = j_ * dt_s_;
-    return motion_->p_m + motion_->v_mps * t + 0.5 * motion_->a_mps2 * t * t;
+  auto put = [&](std::size_t i, const Eigen::Vector2d& p) {
+    if (add) {
+      path[i] += weight * p;
+    } else {
+      path[i] = weight * p;
+    }
+  };
+  if (!(motion.turn && std::abs(w) >= kTinyTurnRadps)) {
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const double t = static_cast<int>(i + 1) * dt_s;
+      put(i, motion.p_m + motion.v_mps * t + 0.5 * motion.a_mps2 * t * t);
+    }
+    return;
   }
-  // Each step's chord: (sin(w dt) v + (1 - cos(w dt)) v_left) / w, the velocity turned by
-  // w dt after it.
-  p_ += Eigen::Vector2d(a_ * v_.x() - b_ * v_.y(), b_ * v_.x() + a_ * v_.y());
-  v_ = Eigen::Vector2d(cs_ * v_.x() - sn_ * v_.y(), sn_ * v_.x() + cs_ * v_.y());
-  return p_;
+  const double sn = std::sin(w * dt_s);
+  const double cs = std::cos(w * dt_s);
+  const double a = sn / w;
+  const double b = (1.0 - cs) / w;
+  Eigen::Vector2d p = motion.p_m;
+  Eigen::Vector2d v = motion.v_mps;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    // Each step's chord: (sin(w dt) v + (1 - cos(w dt)) v_left) / w, the velocity turned
+    // by w dt after it.
+    p += Eigen::Vector2d(a * v.x() - b * v.y(), b * v.x() + a * v.y());
+    v = Eigen::Vector2d(cs * v.x() - sn * v.y(), sn * v.x() + cs * v.y());
+    put(i, p);
+  }
 }
 
-ForecastSteps::ForecastSteps(const Forecast& forecast, double dt_s)
-    : forecast_(&forecast), steps_{MotionSteps(forecast.motion[0], dt_s), MotionSteps(forecast.motion[1], dt_s)} {}
+}  // namespace
 
-Eigen::Vector2d ForecastSteps::next() {
-  Eigen::Vector2d p = forecast_->weight[0] * steps_[0].next();
-  if (forecast_->models > 1) p += forecast_->weight[1] * steps_[1].next();
-  return p;
+void forecast_path(const Forecast& forecast, double dt_s, std::span<Eigen::Vector2d> path) {
+  weighted_motion_path(forecast.motion[0], forecast.weight[0], dt_s, path, false);
+  if (forecast.models > 1) weighted_motion_path(forecast.motion[1], forecast.weight[1], dt_s, path, true);
+}
+
+double stepping_error_bound_m(const Forecast& forecast, int steps, double dt_s) {
+  // Each step rounds a few operations on quantities no larger than the motion's position,
+  // its displacement and, on an arc, its radius (the chord's 1 - cos is exact to an ulp of
+  // 1, divided by the turn rate): a few hundred ulps of their sum over 40 steps. The bound
+  // is that sum times 1e-11, far above the rounding and far below the hit radius.
+  const double t = steps * dt_s;
+  double size = 1.0;
+  for (int m = 0; m < forecast.models; ++m) {
+    const Motion& motion = forecast.motion[static_cast<std::size_t>(m)];
+    double motion_size = motion.p_m.norm() + motion.v_mps.norm() * t + motion.a_mps2.norm() * t * t;
+    if (motion.turn && std::abs(motion.omega_radps) >= kTinyTurnRadps)
+      motion_size += motion.v_mps.norm() / std::abs(motion.omega_radps);
+    size += std::abs(forecast.weight[static_cast<std::size_t>(m)]) * motion_size;
+  }
+  return 1e-11 * static_cast<double>(std::max(steps, 1)) / 40.0 * size;
 }
 
 Eigen::Vector2d Forecast::at(double t_s) const {

@@ -18,6 +18,7 @@
 // estimate now, with no further measurement. Exact formulas in docs/metrics.md.
 
 #include <array>
+#include <span>
 #include <string_view>
 #include <variant>
 
@@ -57,23 +58,6 @@ struct Motion {
   Eigen::Vector2d at(double t_s) const;
 };
 
-/// A motion's positions every `dt_s`, stepped along the arc without a sine per point
-/// (the same points as Motion::at, to rounding).
-class MotionSteps {
- public:
-  MotionSteps(const Motion& motion, double dt_s);
-  /// The position one step later than the last (the first call: `dt_s` after the start).
-  Eigen::Vector2d next();
-
- private:
-  const Motion* motion_;
-  double dt_s_;
-  int j_ = 0;
-  bool arc_ = false;
-  double a_ = 0.0, b_ = 0.0, sn_ = 0.0, cs_ = 0.0;
-  Eigen::Vector2d p_, v_;
-};
-
 /// A filter's forecast: the weighted mean of its models' motions (one for a Kalman
 /// filter; an IMM weighs each model's by the model's probability now).
 struct Forecast {
@@ -83,16 +67,15 @@ struct Forecast {
   Eigen::Vector2d at(double t_s) const;
 };
 
-/// A forecast's positions every `dt_s` (the same points as Forecast::at, to rounding).
-class ForecastSteps {
- public:
-  ForecastSteps(const Forecast& forecast, double dt_s);
-  Eigen::Vector2d next();
+/// A forecast's positions every `dt_s`: path[j - 1] is where it is j dt_s after its
+/// start. An arc is stepped, its velocity turned each step, without a sine per point: the
+/// same points as Forecast::at, to rounding.
+void forecast_path(const Forecast& forecast, double dt_s, std::span<Eigen::Vector2d> path);
 
- private:
-  const Forecast* forecast_;
-  std::array<MotionSteps, 2> steps_;
-};
+/// A bound on how far forecast_path's position after `steps` steps of `dt_s` can lie from
+/// Forecast::at(steps dt_s): the two compute the same motion in different orders, so they
+/// differ by rounding only.
+double stepping_error_bound_m(const Forecast& forecast, int steps, double dt_s);
 
 class KalmanCv {
  public:

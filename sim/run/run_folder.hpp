@@ -34,6 +34,10 @@ struct RunOptions {
   StepProfile* profile = nullptr;
   /// When set, trajectory.csv's columns are also kept here as the rows are written.
   TrajectoryTable* trajectory_table = nullptr;
+  /// Process trajectory rows and the adversaries' samples on a thread beside the loop
+  /// (sim/run/recording_pipeline.hpp); without it the loop does, a batch at a time. The
+  /// files and metrics are the same either way.
+  bool recording_thread = true;
 };
 
 /// Creates `dir` (and parents) and checks it is writable; throws std::runtime_error if not.

@@ -14,7 +14,7 @@
 #include "sim/metrics/command_tracker.hpp"
 #include "sim/metrics/fto_response.hpp"
 #include "sim/run/atomic_file.hpp"
-#include "sim/run/trajectory_recorder.hpp"
+#include "sim/run/recording_pipeline.hpp"
 #include "sim/text/number_format.hpp"
 #include "sim/text/scenario_error.hpp"
 
@@ -22,8 +22,8 @@ namespace protean::sim {
 
 namespace {
 
-/// Progress is reported every this many physics steps (10 s simulated at 240 Hz).
-constexpr std::int64_t kProgressEverySteps = 2400;
+/// Progress is reported every this much simulated time (2400 steps at 240 Hz).
+constexpr std::int64_t kProgressEveryS = 10;
 
 controllers::CommandLimits limits_of(const controllers::ControllerConfig& c) {
   return {c.cruise_speed_mps, controllers::deg_to_rad(c.max_yaw_rate_degps), c.max_accel_mps2,
@@ -160,15 +160,16 @@ struct Simulation::Loop {
   Loop(Simulation& simulation, const RunOptions& run_options)
       : sim(simulation),
         options(run_options),
-        physics_hz(sim.scenario_.physics.physics_hz),
-        sensor_every(physics_hz / sim.scenario_.sensor.rate_hz),
-        control_every(physics_hz / sim.scenario_.controller.rate_hz),
-        record_every(physics_hz / sim.scenario_.output.trajectory_rate_hz),
-        frame_every(physics_hz / sim.scenario_.output.frame_rate_hz),
+        step_hz(sim.engine_->step_hz()),
+        sensor_every(step_hz / sim.scenario_.sensor.rate_hz),
+        control_every(step_hz / sim.scenario_.controller.rate_hz),
+        record_every(step_hz / sim.scenario_.output.trajectory_rate_hz),
+        frame_every(step_hz / sim.scenario_.output.frame_rate_hz),
+        progress_every(kProgressEveryS * step_hz),
         control_dt_s(1.0 / static_cast<double>(sim.scenario_.controller.rate_hz)),
         duration_s(sim.scenario_.duration_s),
         laps_wanted(sim.scenario_.mission.laps),
-        recorder(options.out_dir / "trajectory.csv", options.trajectory_table),
+        pipeline(options.out_dir / "trajectory.csv", options.trajectory_table, sim.record_, options.recording_thread),
         geometry(sim.engine_->drive_geometry()),
         footprint(sim.engine_->description().footprint()),
         tracker(sim.scenario_.metrics.tracking_window_s),
@@ -219,8 +220,9 @@ struct Simulation::Loop {
   // run ends in them; the checks (run_ends_before_step, left_workspace, stalled,
   // avoider_failed, goal_found_unreachable) return true when it ends there. Either way
   // result.status says why.
-  bool run_ends_before_step(double t_s);                             ///< mission done, duration, stop
-  void sense(const controllers::Pose2& pose, double t_s);            ///< 1. scan; what sight feeds
+  bool run_ends_before_step(double t_s);       ///< mission done, duration, stop
+  void sense(const controllers::Pose2& pose);  ///< 1. scan; what sight feeds
+  void watch(const controllers::Pose2& pose, double t_s, bool sensing, bool deciding);  ///< the adversaries' sample
   bool decide(const controllers::Pose2& pose, double t_s);           ///< 2. mission, filters, avoider
   bool advance_mission(const controllers::Pose2& pose, double t_s);  ///< true at a new goal
   bool left_workspace(const controllers::Pose2& pose, double t_s);
@@ -233,15 +235,16 @@ struct Simulation::Loop {
 
   Simulation& sim;
   RunOptions options;
-  const std::int64_t physics_hz;
+  const std::int64_t step_hz;  ///< the engine's steps per simulated second (engine.hpp)
   const std::int64_t sensor_every;
   const std::int64_t control_every;
   const std::int64_t record_every;
   const std::int64_t frame_every;
+  const std::int64_t progress_every;
   const double control_dt_s;
   const double duration_s;
   const std::int64_t laps_wanted;
-  TrajectoryRecorder recorder;
+  RecordingPipeline pipeline;  ///< trajectory rows and the adversaries' samples, beside the loop
   const controllers::DiffDriveGeometry geometry;
   const controllers::BodyFootprint footprint;
   metrics::CommandTracker tracker;
@@ -267,19 +270,20 @@ struct Simulation::Loop {
 };
 
 bool Simulation::Loop::tick() {
-  const double t_s = static_cast<double>(k) / static_cast<double>(physics_hz);
+  const double t_s = static_cast<double>(k) / static_cast<double>(step_hz);
   if (run_ends_before_step(t_s)) return false;
   // The pose is read where it is used: on sensing and control ticks only.
   const bool sensing = k % sensor_every == 0;
   const bool deciding = k % control_every == 0;
   const controllers::Pose2 pose = sensing || deciding ? sim.engine_->pose() : controllers::Pose2{};
   lap(&StepProfile::observe_s);
-  if (sensing) sense(pose, t_s);
+  if (sensing) sense(pose);
+  if (sensing || deciding) watch(pose, t_s, sensing, deciding);
   if (deciding && !decide(pose, t_s)) return false;
   sim.engine_->step();
   lap(&StepProfile::physics_s);
   ++result.physics_steps;
-  result.sim_time_s = static_cast<double>(k + 1) / static_cast<double>(physics_hz);
+  result.sim_time_s = static_cast<double>(k + 1) / static_cast<double>(step_hz);
   if (!observe()) return false;
   lap(&StepProfile::observe_s);
   if (!record()) return false;
@@ -302,27 +306,39 @@ bool Simulation::Loop::run_ends_before_step(double t_s) {
   return false;
 }
 
-void Simulation::Loop::sense(const controllers::Pose2& pose, double t_s) {
+void Simulation::Loop::sense(const controllers::Pose2& pose) {
   controllers::RangeScan& scan = sim.scan_;
   metrics::RunRecord& record = sim.record_;
   sim.engine_->sense(scan);
   lap(&StepProfile::sense_s);
-  record.adversary->observe(pose.position_m());
-  record.filter_snipers->observe(pose.position_m());
-  record.dodges->observe(t_s, pose.position_m(), sim.mission_.goal_index());
-  // The run's second part, for the snipers that tune themselves on the first: from half
-  // the laps wanted (half the duration without a lap target; none for a single lap).
-  if (!second_part_started && (laps_wanted >= 2 ? 2 * sim.mission_.laps_completed() >= laps_wanted
-                                                : laps_wanted == 0 && 2.0 * t_s >= duration_s)) {
-    record.filter_snipers->start_second_part();
-    second_part_started = true;
-  }
   if (last_sensed_m) driven_m += (pose.position_m() - *last_sensed_m).norm();
   last_sensed_m = pose.position_m();
   for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
     if (scan.hit(i))
       record.min_clearance_m = std::min(record.min_clearance_m.value_or(scan.range_m[i]), scan.range_m[i]);
   }
+  lap(&StepProfile::record_s);
+}
+
+void Simulation::Loop::watch(const controllers::Pose2& pose, double t_s, bool sensing, bool deciding) {
+  // What an outsider sees, for the adversaries beside the loop: the snipers, filters and
+  // dodge detector at the sensing rate, the ambusher at the control rate.
+  metrics::Observation seen;
+  seen.t_s = t_s;
+  seen.position_m = pose.position_m();
+  seen.goal_index = static_cast<std::uint32_t>(sim.mission_.goal_index());
+  seen.lap = sim.mission_.laps_completed() + 1;
+  seen.flags = static_cast<std::uint8_t>((sensing ? metrics::Observation::kSensed : 0) |
+                                         (deciding ? metrics::Observation::kControl : 0));
+  // The run's second part, for the snipers that tune themselves on the first: from half
+  // the laps wanted (half the duration without a lap target; none for a single lap).
+  if (sensing && !second_part_started &&
+      (laps_wanted >= 2 ? 2 * sim.mission_.laps_completed() >= laps_wanted
+                        : laps_wanted == 0 && 2.0 * t_s >= duration_s)) {
+    seen.flags |= metrics::Observation::kSecondPartAfter;
+    second_part_started = true;
+  }
+  pipeline.observe(seen);
   lap(&StepProfile::record_s);
 }
 
@@ -372,7 +388,6 @@ bool Simulation::Loop::advance_mission(const controllers::Pose2& pose, double t_
   controllers::PatrolMission& mission = sim.mission_;
   metrics::RunRecord& record = sim.record_;
   const std::int64_t laps_before = mission.laps_completed();
-  record.ambusher->observe(pose.position_m(), t_s, mission.goal_index(), laps_before + 1);
   const std::size_t goal_before = mission.goal_index();
   const bool new_goal = mission.update(pose.position_m(), t_s);
   if (new_goal) {
@@ -442,7 +457,7 @@ bool Simulation::Loop::observe() {
   const Engine& engine = *sim.engine_;
   if (const auto fault = engine.fault()) {
     // The state that ended the run is the last row: it is what a person debugging needs.
-    recorder.record(sample());
+    pipeline.row(sample());
     result.status = fault->kind == EngineFaultKind::runaway_motor ? RunStatus::motor_error : RunStatus::physics_error;
     result.message = fault->message;
     result.error_time_s = result.sim_time_s;
@@ -470,17 +485,18 @@ bool Simulation::Loop::observe() {
 bool Simulation::Loop::record() {
   if (options.on_frame && (k + 1) % frame_every == 0) options.on_frame(sim, result.sim_time_s);
   if ((k + 1) % record_every != 0) return true;
-  recorder.record(sample());
+  pipeline.row(sample());
   lap(&StepProfile::record_s);
-  if (recorder.ok()) return true;
+  const std::optional<double> failed_s = pipeline.failed_row_t_s();
+  if (!failed_s) return true;
   result.status = RunStatus::output_error;
-  result.message = "writing trajectory.csv failed at t = " + sim::format_number(result.sim_time_s) +
+  result.message = "writing trajectory.csv failed at t = " + sim::format_number(*failed_s) +
                    " s (disk full, a file size limit, or the folder gone)";
   return false;
 }
 
 void Simulation::Loop::report_progress() {
-  if (!options.on_progress || k % kProgressEverySteps != 0) return;
+  if (!options.on_progress || k % progress_every != 0) return;
   RunProgress progress;
   progress.sim_time_s = result.sim_time_s;
   progress.laps_completed = sim.mission_.laps_completed();
@@ -510,7 +526,7 @@ bool Simulation::advance(double until_s) {
   if (loop.ended) return false;
   const auto wall_start = std::chrono::steady_clock::now();
   loop.phase_start = wall_start;
-  while (static_cast<double>(loop.k) / static_cast<double>(loop.physics_hz) < until_s) {
+  while (static_cast<double>(loop.k) / static_cast<double>(loop.step_hz) < until_s) {
     if (!loop.tick()) {
       loop.ended = true;
       break;
@@ -523,7 +539,7 @@ bool Simulation::advance(double until_s) {
 bool Simulation::finished() const { return loop_ && loop_->ended; }
 
 double Simulation::time_s() const {
-  return loop_ ? static_cast<double>(loop_->k) / static_cast<double>(loop_->physics_hz) : 0.0;
+  return loop_ ? static_cast<double>(loop_->k) / static_cast<double>(loop_->step_hz) : 0.0;
 }
 
 RunResult Simulation::finish() {
@@ -543,7 +559,13 @@ RunResult Simulation::finish() {
   result.path_length_m = loop.driven_m;
   try {
     // A failed write leaves trajectory.csv.part: no reader takes it for a result.
-    if (result.status != RunStatus::output_error) loop.recorder.finish();
+    loop.pipeline.finish(result.status != RunStatus::output_error);
+    if (const auto failed_s = loop.pipeline.failed_row_t_s(); failed_s && result.status != RunStatus::output_error) {
+      // A row the pipeline met after the loop's last look (the run's last rows).
+      result.status = RunStatus::output_error;
+      result.message = "writing trajectory.csv failed at t = " + sim::format_number(*failed_s) +
+                       " s (disk full, a file size limit, or the folder gone)";
+    }
     write_laps(loop.options.out_dir, mission_.laps(), record_.crossings);
     loop.responses.finish();
     write_ftos(loop.options.out_dir, injector_->records(), loop.responses.responses());

@@ -2,8 +2,11 @@
 // One run: the fixed-step loop that ties the physical world to the controllers, in the
 // one documented tick order:
 //
-//   every physics step k (t = k / physics_hz) of the engine (sim/engine/engine.hpp):
+//   every step k (t = k / step_hz) of the engine (sim/engine/engine.hpp: Bullet at
+//   physics_hz, the kinematic robot at the rate of the run's ticks):
 //     1. sense    (k % sensor_every == 0)   ray-cast scan of the real world
+//        watch    (sensing or control)      the adversaries' sample (position, goal,
+//                                           lap), handed to the recording pipeline
 //     2. decide   (k % control_every == 0)  mission (the footprint inside the workspace)
 //                                           -> the border as a fence, FTO injector and
 //                                           other filters (sensed = min(real, fence,
@@ -12,11 +15,13 @@
 //                                           (an avoider that reports a failure ends the
 //                                           run here: avoider_error)
 //     3. actuate                            wheel PI loops -> saturated torques
-//     4. step                               Bullet advances 1 / physics_hz
+//     4. step                               the engine advances 1 / step_hz
 //     5. observe                            wheel slip, contacts, blow-up check
-//     6. record   (k % record_every == 0)   a trajectory.csv row
+//     6. record   (k % record_every == 0)   a trajectory.csv row, handed to the pipeline
 //
-// Nothing moves the robot but the wheel torques and contact forces.
+// The adversaries and the rows are processed beside the loop, in batches
+// (sim/run/recording_pipeline.hpp): the step never waits on them. Nothing moves the
+// robot but the wheel torques and contact forces.
 
 #include <atomic>
 #include <memory>

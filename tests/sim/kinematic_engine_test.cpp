@@ -28,10 +28,9 @@ void drive_limited(sim::Engine& engine, const sim::Scenario& scenario, const con
   const auto& c = scenario.controller;
   controllers::CommandLimiter limiter({c.cruise_speed_mps, controllers::deg_to_rad(c.max_yaw_rate_degps),
                                        c.max_accel_mps2, controllers::deg_to_rad(c.max_yaw_accel_degps2)});
-  const std::int64_t control_every = scenario.physics.physics_hz / c.rate_hz;
+  const std::int64_t control_every = engine.step_hz() / c.rate_hz;
   const double control_dt = 1.0 / static_cast<double>(c.rate_hz);
-  const auto steps =
-      static_cast<std::int64_t>(std::llround(duration_s * static_cast<double>(scenario.physics.physics_hz)));
+  const auto steps = static_cast<std::int64_t>(std::llround(duration_s * static_cast<double>(engine.step_hz())));
   for (std::int64_t k = 0; k < steps; ++k) {
     if (k % control_every == 0) {
       engine.set_wheel_targets(
@@ -72,8 +71,11 @@ TEST_CASE("the kinematic robot drives exact straight lines and circles about its
   CHECK_THAT(start.x_m, WithinAbs(2.0, 1e-12));
   CHECK_THAT(start.y_m, WithinAbs(3.0, 1e-12));
 
+  // The run's ticks are all at 20 Hz (sensing, control, rows) or 10 Hz (frames): the
+  // engine steps at 20 Hz, whatever physics_hz says.
+  REQUIRE(engine.step_hz() == 20);
   engine.set_wheel_targets(controllers::wheel_speeds_for({0.25, 0.0}, engine.drive_geometry()));
-  for (int k = 0; k < 2400; ++k) engine.step();  // 10 s at 240 Hz
+  for (int k = 0; k < 200; ++k) engine.step();  // 10 s
   const auto line = engine.pose();
   CHECK_THAT(line.x_m, WithinAbs(2.0 + 2.5 * std::cos(controllers::deg_to_rad(30)), 1e-9));
   CHECK_THAT(line.y_m, WithinAbs(3.0 + 2.5 * std::sin(controllers::deg_to_rad(30)), 1e-9));
@@ -83,7 +85,7 @@ TEST_CASE("the kinematic robot drives exact straight lines and circles about its
   // One full turn in 10 s: the axle comes back to where it was, and so does the pose.
   const double w = 2.0 * std::numbers::pi / 10.0;
   engine.set_wheel_targets(controllers::wheel_speeds_for({0.25, w}, engine.drive_geometry()));
-  for (int k = 0; k < 1200; ++k) engine.step();
+  for (int k = 0; k < 100; ++k) engine.step();
   // Half a turn: the axle is a diameter (2 v / w) across, the heading reversed.
   const auto half = engine.pose();
   const Eigen::Vector2d axle_start =
@@ -94,7 +96,7 @@ TEST_CASE("the kinematic robot drives exact straight lines and circles about its
   CHECK_THAT(std::abs(std::remainder(half.yaw_rad - line.yaw_rad, 2 * std::numbers::pi)),
              WithinAbs(std::numbers::pi, 1e-9));
   CHECK_THAT(engine.body_velocity().lateral_mps, WithinAbs(-d * w, 1e-12));
-  for (int k = 0; k < 1200; ++k) engine.step();
+  for (int k = 0; k < 100; ++k) engine.step();
   const auto full = engine.pose();
   CHECK_THAT(full.x_m, WithinAbs(line.x_m, 1e-9));
   CHECK_THAT(full.y_m, WithinAbs(line.y_m, 1e-9));
@@ -118,15 +120,63 @@ TEST_CASE("the kinematic robot's body touches an obstacle when its footprint ove
   CHECK(sim::KinematicEngine(at(0.75)).touches_obstacle());  // front at 0.90 = the box's face
   CHECK(sim::KinematicEngine(at(1.0)).touches_obstacle());   // inside
   CHECK_FALSE(sim::KinematicEngine(at(0.70)).touches_obstacle());
-  // Driving into it: touching from the step the front reaches the face, and on through it.
+  // Driving into it: touching from the step in which the front reaches the face, and on
+  // through it. It reaches it at 1.0 s, the end of the 20th step: the 20th or the 21st.
   sim::KinematicEngine engine(at(0.5));
   engine.set_wheel_targets(controllers::wheel_speeds_for({0.25, 0.0}, engine.drive_geometry()));
   int first_touch = -1;
-  for (int k = 0; k < 480 && first_touch < 0; ++k) {
+  for (int k = 0; k < 40 && first_touch < 0; ++k) {
     engine.step();
     if (engine.touches_obstacle()) first_touch = k + 1;
   }
-  CHECK_THAT(first_touch / 240.0, WithinAbs(0.25 / 0.25, 2.0 / 240.0));
+  CHECK(first_touch >= 20);
+  CHECK(first_touch <= 21);
+}
+
+TEST_CASE("the kinematic robot's footprint is swept along each step: no touch between steps is missed", "[kinematic]") {
+  // One step a second, turning in place at 1 rad/s: the front-left corner sweeps a
+  // radian about the axle each step. A 4 mm pillar just inside the corner's circle, half
+  // way along the sweep, lies outside the body at both ends of the step: only the sweep
+  // meets it.
+  const std::string rates =
+      "sensor: {rate_hz: 1}\ncontroller: {rate_hz: 1}\noutput: {trajectory_rate_hz: 1, frame_rate_hz: 1}\n";
+  const sim::Scenario bare = test::scenario_from("robot: {start: {position_m: [0, 0], yaw_deg: 0}}\n" + rates);
+  const controllers::BodyFootprint f = sim::KinematicEngine(bare).description().footprint();
+  const Eigen::Vector2d corner_A(f.front_m - f.turn_centre_x_m, f.half_width_m);  // from the axle's middle
+  const double corner_angle = std::atan2(corner_A.y(), corner_A.x());
+  auto world = [&](double radius_m, double yaw_deg) {
+    const double a = corner_angle + 0.5;
+    const Eigen::Vector2d axle(6.0, 6.0);  // it stays there
+    const Eigen::Vector2d pillar = axle + radius_m * Eigen::Vector2d(std::cos(a), std::sin(a));
+    // The pose point sits turn_centre_x_m behind the axle.
+    const Eigen::Vector2d start =
+        axle - f.turn_centre_x_m * Eigen::Vector2d(std::cos(controllers::deg_to_rad(yaw_deg)),
+                                                   std::sin(controllers::deg_to_rad(yaw_deg)));
+    return test::scenario_from("robot: {start: {position_m: [" + std::to_string(start.x()) + ", " +
+                               std::to_string(start.y()) + "], yaw_deg: " + std::to_string(yaw_deg) + "}}\n" + rates +
+                               "obstacles:\n  - {type: box, position_m: [" + std::to_string(pillar.x()) + ", " +
+                               std::to_string(pillar.y()) + "], size_m: [0.004, 0.004, 0.3]}\n");
+  };
+  const double inside_m = corner_A.norm() - 0.004;
+  const double end_yaw_deg = controllers::rad_to_deg(1.0);
+  INFO("footprint front " << f.front_m << ", back " << f.back_m << ", half width " << f.half_width_m << ", axle at "
+                          << f.turn_centre_x_m << "; corner at " << corner_angle << " rad, " << corner_A.norm()
+                          << " m");
+  CHECK_FALSE(sim::KinematicEngine(world(inside_m, 0.0)).touches_obstacle());
+  CHECK_FALSE(sim::KinematicEngine(world(inside_m, end_yaw_deg)).touches_obstacle());
+  sim::KinematicEngine turning(world(inside_m, 0.0));
+  REQUIRE(turning.step_hz() == 1);
+  turning.set_wheel_targets(controllers::wheel_speeds_for({0.0, 1.0}, turning.drive_geometry()));
+  turning.step();
+  CHECK_THAT(turning.pose().yaw_rad, WithinAbs(1.0, 1e-9));
+  CHECK(turning.touches_obstacle());
+  turning.step();  // the next radian sweeps clear of it
+  CHECK_FALSE(turning.touches_obstacle());
+  // Just outside the corner's circle, the sweep never meets it.
+  sim::KinematicEngine clear(world(corner_A.norm() + 0.004, 0.0));
+  clear.set_wheel_targets(controllers::wheel_speeds_for({0.0, 1.0}, clear.drive_geometry()));
+  clear.step();
+  CHECK_FALSE(clear.touches_obstacle());
 }
 
 TEST_CASE("kinematic rays read what Bullet's rays read against boxes, prisms, meshes and walls", "[kinematic]") {

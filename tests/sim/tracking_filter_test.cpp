@@ -3,10 +3,13 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <random>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
+#include "sim/metrics/adversary.hpp"
 #include "sim/metrics/filter_sniper.hpp"
 #include "sim/metrics/filter_snipers.hpp"
 
@@ -155,8 +158,12 @@ TEST_CASE("a forecast's path stepped along the arc is its position formula at ea
   f.weight = {0.3, 0.7};
   f.motion[0] = Motion{{1.0, 2.0}, {0.2, -0.1}, {0.05, 0.02}, 0.0, false};
   f.motion[1] = Motion{{1.0, 2.0}, {0.2, -0.1}, {0.0, 0.0}, 1.3, true};
-  ForecastSteps steps(f, 0.05);
-  for (int j = 1; j <= 40; ++j) CHECK((steps.next() - f.at(j * 0.05)).norm() < 1e-12);
+  std::vector<Eigen::Vector2d> path(40);
+  forecast_path(f, 0.05, path);
+  for (int j = 1; j <= 40; ++j) {
+    CHECK((path[static_cast<std::size_t>(j - 1)] - f.at(j * 0.05)).norm() < 1e-12);
+    CHECK((path[static_cast<std::size_t>(j - 1)] - f.at(j * 0.05)).norm() < stepping_error_bound_m(f, j, 0.05));
+  }
   // The arc by hand: a quarter turn at 1.3 rad/s from heading -0.4636 rad (v = (0.2, -0.1)),
   // radius |v| / w = 0.17200 m, ends 2 R sin(pi/4) = 0.24324 m from the start.
   const Eigen::Vector2d quarter = f.motion[1].at(std::numbers::pi / 2 / 1.3);
@@ -196,4 +203,57 @@ TEST_CASE("a self-tuned sniper keeps the multiplier that fired most on the first
   // Before the second part there is nothing to score.
   FilterSnipers fresh(settings, 0.0, 1);
   CHECK_FALSE(fresh.tuned(FilterModel::imm));
+}
+
+TEST_CASE("a filter sniper's firing is every aim window's plain walk, whatever it skips",
+          "[metrics][adversary][filter]") {
+  // The sniper checks a window's far end first and compares squared distances; its
+  // verdicts must be those of walking every step of the forecast path against |d| < r.
+  // A path that turns, weaves and stops, seen with noise, so that many windows end near
+  // the hit radius, for each model: the sniper's counts against a brute force over the
+  // same filter's forecasts.
+  const auto settings = sniper_settings();
+  const auto path = [](double t) {
+    // A zig-zag: sideways at 0.2 m/s, turning back every 3 s (a triangle wave), then a
+    // weave on arcs.
+    const double phase = std::fmod(t, 6.0);
+    const double zig = 0.2 * (phase < 3.0 ? phase : 6.0 - phase);
+    return t < 60.0 ? Eigen::Vector2d(0.25 * t, zig)
+                    : Eigen::Vector2d(15.0 + 0.25 * (t - 60.0), 0.5 * std::sin(0.9 * (t - 60.0)));
+  };
+  for (const auto model : {FilterModel::kalman_cv, FilterModel::kalman_ca, FilterModel::ekf_ct, FilterModel::imm}) {
+    FilterNoise noise;
+    noise.dt_s = settings.dt_s;
+    noise.measurement_m = 0.02;
+    FilterSniper sniper(model, noise, settings);
+    TrackingFilter filter(model, noise);
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    std::vector<Eigen::Vector2d> truth;
+    std::vector<std::optional<Forecast>> forecasts;
+    for (int k = 0; k <= 2400; ++k) {
+      const Eigen::Vector2d p = path(k * 0.05);
+      const Eigen::Vector2d z = p + 0.02 * Eigen::Vector2d(gauss(rng), gauss(rng));
+      sniper.observe(p, z);
+      filter.update(z);
+      truth.push_back(p);
+      forecasts.push_back(filter.ready() && k >= 2 * kEstimationWindow ? std::optional(filter.forecast())
+                                                                       : std::nullopt);
+    }
+    std::int64_t tries = 0, hits = 0;
+    std::vector<Eigen::Vector2d> steps(static_cast<std::size_t>(settings.aim_steps));
+    for (std::size_t k = 0; k + static_cast<std::size_t>(settings.aim_steps) < truth.size(); ++k) {
+      if (!forecasts[k]) continue;
+      ++tries;
+      forecast_path(*forecasts[k], settings.dt_s, steps);
+      bool hit = true;
+      for (std::size_t j = 0; j < steps.size() && hit; ++j) hit = (steps[j] - truth[k + 1 + j]).norm() < 0.3;
+      hits += hit;
+    }
+    INFO(to_string(model) << ": " << hits << " of " << tries);
+    REQUIRE(tries > 2000);
+    CHECK(hits > 0);
+    CHECK(hits < tries);
+    CHECK(*sniper.firing_fraction() == static_cast<double>(hits) / static_cast<double>(tries));
+  }
 }

@@ -159,7 +159,7 @@ class SteppedRun {
   }
 
  private:
-  /// Every 2400 physics steps while the run steps (GIL released): Ctrl-C and the
+  /// Every 10 s simulated while the run steps (GIL released): Ctrl-C and the
   /// progress callback; either raising stops the run at the next step.
   void poll(const sim::RunProgress& p) {
     py::gil_scoped_acquire gil;
