@@ -111,6 +111,7 @@ double free_arc_length(const ScanPoints& points, const geometry::Arc& arc, doubl
     if (points.hit[i] && (points.point_W[i] - arc.start_m).norm() < arc.length_m + clearance_m)
       near.push_back(points.point_W[i]);
   }
+  if (near.empty()) return arc.length_m;  // nothing the arc could come near
   const double clearance2 = clearance_m * clearance_m;
   for (double s = 0.0; s < arc.length_m + 0.5 * kStepM; s += kStepM) {
     const double at = std::min(s, arc.length_m);

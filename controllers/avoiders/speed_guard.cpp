@@ -488,7 +488,7 @@ DriveCommand SpeedGuard::remember(const DriveCommand& command) {
   // that, which would crowd the way in out of the history).
   if (still_ticks_ > kStillTicksKept) return command;
   history_.push_back(command);
-  if (history_.size() > kHistoryTicks) history_.erase(history_.begin());
+  if (history_.size() > kHistoryTicks) history_.pop_front();
   return command;
 }
 

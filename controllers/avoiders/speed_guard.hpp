@@ -31,6 +31,7 @@
 // distance) is made on the move instead, at the creep on an arc as gentle as keeps the
 // margin; where no arc does, after a straight creep.
 
+#include <deque>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -120,7 +121,7 @@ class SpeedGuard {
   int still_ticks_ = 0;                      ///< guard calls in a row within kStillM of it
   Eigen::Vector2d confined_at_m_{0.0, 0.0};  ///< where the robot has been confined since
   int confined_ticks_ = 0;                   ///< guard calls in a row within kConfinedM of it
-  std::vector<DriveCommand> history_;        ///< the commands given, the latest last
+  std::deque<DriveCommand> history_;         ///< the commands given, the latest last
   std::optional<std::size_t> unwinding_;     ///< the next command to undo, while unwinding
   std::size_t unwound_ticks_ = 0;
   double unwind_done_ = 0.0;  ///< the share of the command being undone that is undone

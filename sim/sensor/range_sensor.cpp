@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <utility>
 
 #include "controllers/core/angles.hpp"
+#include "sim/world/bullet_convert.hpp"
 #include "sim/world/collision_groups.hpp"
 
 namespace protean::sim {
@@ -100,18 +102,61 @@ bool RangeSensor::collect_sectors(const btCollisionWorld& world, const Eigen::Ve
       }
     }
     constexpr double kAngleMarginRad = 1e-9;
-    sectors_.push_back({centre + 0.5 * (low + high), 0.5 * (high - low) + kAngleMarginRad});
+    // The object's own bounding box, in its frame (tight for a box at any yaw): what a
+    // ray in the sector must pass through to hit it. Bullet's ray-versus-convex cast
+    // reports a hit once the ray comes within 1 mm of the shape (btGjkConvexCast's
+    // radius), so the box is grown by 2 mm, and a hair for its rounding.
+    const auto* object = static_cast<const btCollisionObject*>(proxy.m_clientObject);
+    Sector sector{centre + 0.5 * (low + high), 0.5 * (high - low) + kAngleMarginRad, {}, {}, {}};
+    sector.X_local_W = object->getWorldTransform().inverse();
+    object->getCollisionShape()->getAabb(btTransform::getIdentity(), sector.local_min, sector.local_max);
+    constexpr double kCastRadiusM = 0.002;
+    const double pad = kCastRadiusM + kPad * (1.0 + (sector.local_max - sector.local_min).length() +
+                                              object->getWorldTransform().getOrigin().length());
+    sector.local_min -= btVector3(pad, pad, pad);
+    sector.local_max += btVector3(pad, pad, pad);
+    sectors_.push_back(sector);
     return true;
   });
   const_cast<btCollisionWorld&>(world).getBroadphase()->aabbTest(query_min, query_max, visitor);
   return !inside;
 }
 
-bool RangeSensor::may_hit(double angle_W_rad) const {
+namespace {
+
+/// Whether the segment from `a` to `b` meets the box [lo, hi] (slabs; touching counts).
+bool segment_meets_box(const btVector3& a, const btVector3& b, const btVector3& lo, const btVector3& hi) {
+  double t0 = 0.0, t1 = 1.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double d = b[axis] - a[axis];
+    if (d == 0.0) {
+      if (a[axis] < lo[axis] || a[axis] > hi[axis]) return false;
+      continue;
+    }
+    double near = (lo[axis] - a[axis]) / d, far = (hi[axis] - a[axis]) / d;
+    if (near > far) std::swap(near, far);
+    t0 = std::max(t0, near);
+    t1 = std::min(t1, far);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool RangeSensor::may_hit(double angle_W_rad, const Eigen::Vector3d& origin_W) const {
+  std::optional<btVector3> from_W, to_W;
   for (const Sector& sector : sectors_) {
     double d = angle_W_rad - sector.centre_rad;
     d -= 2.0 * std::numbers::pi * std::nearbyint(d / (2.0 * std::numbers::pi));
-    if (std::abs(d) <= sector.half_width_rad) return true;
+    if (std::abs(d) > sector.half_width_rad) continue;
+    // In the sector: the ray, up to its range, must also pass through the object's box.
+    if (!from_W) {
+      from_W = to_bt(origin_W);
+      to_W = to_bt(origin_W + config_.max_range_m * Eigen::Vector3d(std::cos(angle_W_rad), std::sin(angle_W_rad), 0.0));
+    }
+    if (segment_meets_box(sector.X_local_W * *from_W, sector.X_local_W * *to_W, sector.local_min, sector.local_max))
+      return true;
   }
   return false;
 }
@@ -128,7 +173,7 @@ void RangeSensor::scan(const btCollisionWorld& world, const Eigen::Isometry3d& X
     const double angle_R = mount_yaw_rad + angles_rad_[i];
     const double angle_W = chassis_yaw + angle_R;
     double range = config_.max_range_m;
-    if (!cull || may_hit(angle_W)) {
+    if (!cull || may_hit(angle_W, origin_W)) {
       const Eigen::Vector3d direction_W(std::cos(angle_W), std::sin(angle_W), 0.0);
       range = cast(world, origin_W, direction_W);
       ++rays_cast_;

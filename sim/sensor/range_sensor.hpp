@@ -6,9 +6,10 @@
 //
 // Rays that cannot hit are not cast: before a scan the sensor collects the angular
 // sectors that the bounding boxes of the objects a ray may see subtend from its origin
-// within range, and only rays inside a sector go to Bullet. A bounding box contains
-// its object, so the skipped rays are exactly the ones that would read max range; a
-// test checks the scan against casting every ray.
+// within range, and only rays inside a sector whose segment (up to max range) passes
+// through that object's own bounding box, in the object's frame, go to Bullet. A
+// bounding box contains its object, so the skipped rays are exactly the ones that would
+// read max range; a test checks the scan against casting every ray.
 
 #include <btBulletDynamicsCommon.h>
 
@@ -47,15 +48,19 @@ class RangeSensor {
   double cast(const btCollisionWorld& world, const Eigen::Vector3d& from_W, const Eigen::Vector3d& direction_W) const;
 
  private:
-  /// Directions (world yaw) in which a ray may hit something: centre +- half width.
+  /// Directions (world yaw) in which a ray may hit something: centre +- half width, and
+  /// the object's bounding box in its own frame, which the ray must pass through.
   struct Sector {
     double centre_rad;
     double half_width_rad;
+    btTransform X_local_W;
+    btVector3 local_min, local_max;
   };
   /// The sectors seen from `origin_W`; false when every ray must be cast (the origin is
   /// inside a bounding box).
   bool collect_sectors(const btCollisionWorld& world, const Eigen::Vector3d& origin_W);
-  bool may_hit(double angle_W_rad) const;
+  /// Whether the ray from `origin_W` at world yaw `angle_W_rad` may hit, up to its range.
+  bool may_hit(double angle_W_rad, const Eigen::Vector3d& origin_W) const;
 
   RangeSensorConfig config_;
   std::vector<double> angles_rad_;
