@@ -3,6 +3,7 @@ add_executable(protean
   protean/bench_scaling_world.cpp
   protean/check_command.cpp
   protean/claimed_keys.cpp
+  protean/command_line.cpp
   protean/compare_command.cpp
   protean/job_pool.cpp
   protean/main.cpp
@@ -21,9 +22,10 @@ add_executable(protean
   protean/sweep_table.cpp
   protean/table1_command.cpp
   protean/threat_command.cpp
+  protean/worker_command.cpp
 )
 target_include_directories(protean PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(protean PRIVATE protean_sim protean_bench protean_render CLI11::CLI11)
+target_link_libraries(protean PRIVATE protean_sim protean_bench protean_render CLI11::CLI11 nlohmann_json::nlohmann_json)
 protean_target_defaults(protean)
 # Plugins loaded with --plugin resolve the registry's symbols against the executable.
 set_target_properties(protean PROPERTIES ENABLE_EXPORTS ON)

@@ -1,6 +1,8 @@
 #include "controllers/fto/fto_source.hpp"
 
 #include <cmath>
+#include <deque>
+#include <mutex>
 #include <stdexcept>
 
 #include "controllers/fto/keyed_source.hpp"
@@ -87,8 +89,39 @@ std::unique_ptr<FtoSource> make_fto_source(const FtoConfig& config, std::uint64_
   return nullptr;
 }
 
+namespace {
+std::optional<std::uint64_t> find_cat_map_cycle(const Eigen::Vector2d& seed_xy, bool lattice, std::uint64_t max_steps);
+}  // namespace
+
 std::optional<std::uint64_t> cat_map_cycle_length(const Eigen::Vector2d& seed_xy, bool lattice,
                                                   std::uint64_t max_steps) {
+  // A million steps of the map take about 10 ms, and every scenario read checks its seed:
+  // a process answers each question once (runs of a study share their seeds).
+  struct Answer {
+    Eigen::Vector2d seed_xy;
+    bool lattice;
+    std::uint64_t max_steps;
+    std::optional<std::uint64_t> length;
+  };
+  constexpr std::size_t kKept = 64;
+  static std::mutex mutex;
+  static std::deque<Answer> kept;
+  {
+    const std::lock_guard lock(mutex);
+    for (const Answer& a : kept) {
+      if (a.seed_xy == seed_xy && a.lattice == lattice && a.max_steps == max_steps) return a.length;
+    }
+  }
+  const auto length = find_cat_map_cycle(seed_xy, lattice, max_steps);
+  const std::lock_guard lock(mutex);
+  kept.push_back({seed_xy, lattice, max_steps, length});
+  if (kept.size() > kKept) kept.pop_front();
+  return length;
+}
+
+namespace {
+
+std::optional<std::uint64_t> find_cat_map_cycle(const Eigen::Vector2d& seed_xy, bool lattice, std::uint64_t max_steps) {
   // Brent's cycle detection on the map's own state: O(1) memory.
   auto run = [&](auto state, auto step) -> std::optional<std::uint64_t> {
     auto tortoise = state;
@@ -120,5 +153,7 @@ std::optional<std::uint64_t> cat_map_cycle_length(const Eigen::Vector2d& seed_xy
     return State{next.x(), next.y()};
   });
 }
+
+}  // namespace
 
 }  // namespace protean::controllers

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -474,6 +475,17 @@ namespace {
 
 /// The URDF parsed, its parser's complaints turned into one ScenarioError.
 urdf::ModelInterfaceSharedPtr parse_urdf_model(const std::string& urdf_xml, const std::string& origin) {
+  // The models this process has parsed, by their text: runs that share a robot read its
+  // URDF once (the description is still derived from each run's robot settings).
+  constexpr std::size_t kKept = 8;
+  static std::mutex kept_mutex;
+  static std::deque<std::pair<std::string, urdf::ModelInterfaceSharedPtr>> kept;
+  {
+    const std::lock_guard lock(kept_mutex);
+    for (const auto& [text, parsed] : kept) {
+      if (text == urdf_xml) return parsed;
+    }
+  }
   urdf::ModelInterfaceSharedPtr model;
   {
     // console_bridge's handler is process-wide: one parse at a time.
@@ -487,6 +499,9 @@ urdf::ModelInterfaceSharedPtr parse_urdf_model(const std::string& urdf_xml, cons
       fail(origin, "a valid URDF robot",
            "a parse error (" + (handler.messages.empty() ? "unknown" : handler.messages) + ")");
   }
+  const std::lock_guard lock(kept_mutex);
+  kept.emplace_back(urdf_xml, model);
+  if (kept.size() > kKept) kept.pop_front();
   return model;
 }
 

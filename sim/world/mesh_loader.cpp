@@ -8,8 +8,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <deque>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <sstream>
 
 #include <Eigen/Geometry>
@@ -38,9 +40,7 @@ void check_mesh_file(const std::filesystem::path& file, const std::string& key_p
     fail(file, key_path, "an " + format + " file of at most 512 MiB", std::to_string(bytes) + " bytes");
   }
 }
-}  // namespace
-
-TriangleMesh load_obj_mesh(const std::filesystem::path& file, double scale, const std::string& key_path) {
+TriangleMesh read_obj_mesh(const std::filesystem::path& file, double scale, const std::string& key_path) {
   check_mesh_file(file, key_path, "OBJ");
 
   // tinyobjloader reads a coordinate it cannot parse ("nan", "1e999", "x") as 0 without a
@@ -111,8 +111,6 @@ TriangleMesh load_obj_mesh(const std::filesystem::path& file, double scale, cons
   return mesh;
 }
 
-namespace {
-
 void check_surface(const TriangleMesh& mesh, const std::filesystem::path& file, const std::string& key_path) {
   if (mesh.triangles.empty()) fail(file, key_path, "an STL file with facets", "none");
   if (mesh.triangles.size() > kMaxMeshTriangles) {
@@ -178,9 +176,7 @@ TriangleMesh read_ascii_stl(const std::string& text, const std::filesystem::path
   return mesh;
 }
 
-}  // namespace
-
-TriangleMesh load_stl_mesh(const std::filesystem::path& file, double scale, const std::string& key_path) {
+TriangleMesh read_stl_mesh(const std::filesystem::path& file, double scale, const std::string& key_path) {
   check_mesh_file(file, key_path, "STL");
   std::ifstream in(file, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -197,6 +193,49 @@ TriangleMesh load_stl_mesh(const std::filesystem::path& file, double scale, cons
   }
   check_surface(mesh, file, key_path);
   return mesh;
+}
+
+/// The meshes this process has read, by file (as it is on disk now: its size and time of
+/// writing) and scale: runs that share a world read each of its meshes once. Bad files
+/// are not kept: they are refused again, with their message, each time.
+template <typename Read>
+TriangleMesh read_once(const std::filesystem::path& file, double scale, const std::string& key_path, Read read) {
+  struct Entry {
+    std::filesystem::path file;
+    std::uintmax_t bytes;
+    std::filesystem::file_time_type written;
+    double scale;
+    TriangleMesh mesh;
+  };
+  constexpr std::size_t kKept = 16;
+  static std::mutex mutex;
+  static std::deque<Entry> kept;
+  std::error_code ec;
+  const std::filesystem::path absolute = std::filesystem::absolute(file, ec);
+  const auto bytes = std::filesystem::file_size(file, ec);
+  const auto written = ec ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(file, ec);
+  if (ec) return read(file, scale, key_path);  // it says what is wrong with the file
+  {
+    const std::lock_guard lock(mutex);
+    for (const Entry& e : kept) {
+      if (e.file == absolute && e.bytes == bytes && e.written == written && e.scale == scale) return e.mesh;
+    }
+  }
+  TriangleMesh mesh = read(file, scale, key_path);
+  const std::lock_guard lock(mutex);
+  kept.push_back({absolute, bytes, written, scale, mesh});
+  if (kept.size() > kKept) kept.pop_front();
+  return mesh;
+}
+
+}  // namespace
+
+TriangleMesh load_obj_mesh(const std::filesystem::path& file, double scale, const std::string& key_path) {
+  return read_once(file, scale, key_path, read_obj_mesh);
+}
+
+TriangleMesh load_stl_mesh(const std::filesystem::path& file, double scale, const std::string& key_path) {
+  return read_once(file, scale, key_path, read_stl_mesh);
 }
 
 TriangleMesh load_mesh_file(const std::filesystem::path& file, double scale, const std::string& key_path) {

@@ -1,6 +1,8 @@
 #pragma once
 // Triangle meshes from Wavefront OBJ and STL (binary or ASCII) files, checked: bad files
-// are ScenarioErrors naming the file (and line where the parser gives one).
+// are ScenarioErrors naming the file (and line where the parser gives one). A process
+// reads each file once: a file loaded again, unchanged (its size and time of writing),
+// comes from memory, so runs that share a world share its meshes.
 
 #include <array>
 #include <filesystem>

@@ -129,3 +129,30 @@ TEST_CASE("SIGINT stops a sweep with its finished runs kept, and the sweep resum
   CHECK(fresh.exit_status == 0);
   CHECK(read_file(out + "/sweep.csv") == read_file(dir.path() + "/fresh/sweep.csv"));
 }
+
+TEST_CASE("runs one worker process makes one after another equal the same runs made alone", "[cli][sweep]") {
+  // --jobs 1: one worker makes all six runs in turn (both engines, three seeds), sharing
+  // what the process reads once; each run folder's own scenario.yaml, run by a lone
+  // `protean run`, must write the same trajectory and FTOs byte for byte.
+  TempDir dir;
+  const std::string sweep = dir.path() + "/engines.yaml";
+  std::ofstream(sweep) << "version: 1\nscenario: " << kWorlds << "/paper_obstacles.yaml\nseeds: 3\n"
+                       << "set: {duration_s: 25, mission.laps: 0, metrics.compare_with_fto_free: false}\n"
+                       << "parameters:\n  physics.engine: [kinematic, bullet]\n";
+  const auto swept = run_protean("sweep " + sweep + " --quiet --keep-runs --jobs 1 --out " + dir.path() + "/swept");
+  INFO(swept.output);
+  REQUIRE(swept.exit_status == 0);
+  int compared = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir.path() + "/swept")) {
+    if (entry.path().filename() != "trajectory.csv") continue;
+    const fs::path run = entry.path().parent_path();
+    const std::string alone = dir.path() + "/alone" + std::to_string(compared);
+    const auto single = run_protean("run " + (run / "scenario.yaml").string() + " --quiet --no-render --out " + alone);
+    INFO(single.output);
+    REQUIRE(single.exit_status == 0);
+    CHECK(read_file(alone + "/trajectory.csv") == read_file(run / "trajectory.csv"));
+    CHECK(read_file(alone + "/ftos.csv") == read_file(run / "ftos.csv"));
+    ++compared;
+  }
+  CHECK(compared == 6);
+}

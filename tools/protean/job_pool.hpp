@@ -1,7 +1,10 @@
 #pragma once
-// Runs protean subprocesses in parallel (one per run: every run has its own process,
-// so Bullet's process-wide state is never shared between runs), at most `jobs` at a
-// time, with a combined progress bar fed by each child's progress file.
+// Runs protean commands (runs) in parallel: at most `max_parallel` worker processes
+// (`protean worker`), each running one job after another in its own process, so that the
+// runs one worker makes share what a process reads once (a world's meshes, a robot's
+// URDF, a seed's check), and no two runs ever share a process at the same time (Bullet's
+// process-wide state), with a combined progress bar fed by each run's progress file. A
+// worker that dies takes only its job with it: the next jobs go to a new one.
 
 #include <functional>
 #include <string>
@@ -10,7 +13,7 @@
 namespace protean::tools {
 
 struct Job {
-  std::vector<std::string> arguments;  ///< after the program name
+  std::vector<std::string> arguments;  ///< after the program name: a command, as `protean` takes it
   std::string progress_file;           ///< the child writes its fraction done here
   std::string log_file;                ///< the child's stdout and stderr
   int exit_status = -1;
