@@ -1,6 +1,7 @@
 #include "sim/run/recording_pipeline.hpp"
 
 #include <chrono>
+#include <stdexcept>
 
 namespace protean::sim {
 
@@ -11,9 +12,10 @@ void RecordingPipeline::Batch::clear() {
   modes.clear();
 }
 
-RecordingPipeline::RecordingPipeline(const std::filesystem::path& file, TrajectoryTable* table,
+RecordingPipeline::RecordingPipeline(const std::optional<std::filesystem::path>& file, TrajectoryTable* table,
                                      metrics::RunRecord& record, bool threaded)
-    : recorder_(file, table), record_(record) {
+    : record_(record) {
+  if (file) recorder_.emplace(*file, table);
   for (Batch* batch : {&filling_, &pending_}) {
     batch->observations.reserve(kObservations);
     batch->rows.reserve(kRows);
@@ -34,6 +36,7 @@ RecordingPipeline::~RecordingPipeline() {
 }
 
 void RecordingPipeline::row(const TrajectorySample& sample) {
+  if (!recorder_) throw std::logic_error("RecordingPipeline::row: a pipeline without a trajectory file");
   filling_.rows.push_back(sample);
   filling_.modes += sample.mode;
   filling_.mode_ends.push_back(static_cast<std::uint32_t>(filling_.modes.size()));
@@ -93,8 +96,8 @@ void RecordingPipeline::process(Batch& batch) {
     TrajectorySample& sample = batch.rows[i];
     sample.mode = std::string_view(batch.modes).substr(mode_start, batch.mode_ends[i] - mode_start);
     mode_start = batch.mode_ends[i];
-    recorder_.record(sample);
-    if (!recorder_.ok()) {
+    recorder_->record(sample);
+    if (!recorder_->ok()) {
       failed_t_s_ = sample.t_s;
       failed_.store(true, std::memory_order_release);
     }
@@ -116,7 +119,7 @@ void RecordingPipeline::finish(bool commit) {
     thread_.join();
   }
   if (error_) std::rethrow_exception(error_);
-  if (commit && !failed_.load()) recorder_.finish();
+  if (commit && !failed_.load() && recorder_) recorder_->finish();
 }
 
 }  // namespace protean::sim

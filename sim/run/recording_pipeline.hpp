@@ -27,10 +27,11 @@ namespace protean::sim {
 
 class RecordingPipeline {
  public:
-  /// Rows go to `file` (and `table`, when given); samples to `record`'s observers. With
-  /// `threaded`, a thread processes the batches; without, the loop does when one fills.
-  RecordingPipeline(const std::filesystem::path& file, TrajectoryTable* table, metrics::RunRecord& record,
-                    bool threaded);
+  /// Rows go to `file` (and `table`, when given; without a file, rows are refused); samples
+  /// to `record`'s observers. With `threaded`, a thread processes the batches; without,
+  /// the loop does when one fills.
+  RecordingPipeline(const std::optional<std::filesystem::path>& file, TrajectoryTable* table,
+                    metrics::RunRecord& record, bool threaded);
   /// Stops the thread; the file is left as .part unless finish() committed it.
   ~RecordingPipeline();
   RecordingPipeline(const RecordingPipeline&) = delete;
@@ -68,7 +69,7 @@ class RecordingPipeline {
   void process(Batch& batch);
   void work();
 
-  TrajectoryRecorder recorder_;
+  std::optional<TrajectoryRecorder> recorder_;
   metrics::RunRecord& record_;
   Batch filling_;  ///< the loop's
   Batch pending_;  ///< the thread's, while busy_

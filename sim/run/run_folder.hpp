@@ -38,6 +38,9 @@ struct RunOptions {
   /// (sim/run/recording_pipeline.hpp); without it the loop does, a batch at a time. The
   /// files and metrics are the same either way.
   bool recording_thread = true;
+  /// Write trajectory.csv (and fill trajectory_table). Without it every other file and
+  /// metric is the same: a study that keeps only summaries spares the rows' cost.
+  bool write_trajectory = true;
 };
 
 /// Creates `dir` (and parents) and checks it is writable; throws std::runtime_error if not.

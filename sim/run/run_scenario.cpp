@@ -28,6 +28,8 @@ void complete_run_folder(const Scenario& scenario, const Simulation& simulation,
     without.name = scenario.name + "-fto_free";
     RunOptions baseline_options;
     baseline_options.out_dir = options.out_dir / "baseline";
+    baseline_options.recording_thread = options.recording_thread;
+    baseline_options.write_trajectory = options.write_trajectory;
     prepare_run_folder(baseline_options.out_dir);
     Simulation fto_free(without);
     run_scenario(without, fto_free, baseline_options);

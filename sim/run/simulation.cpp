@@ -169,7 +169,8 @@ struct Simulation::Loop {
         control_dt_s(1.0 / static_cast<double>(sim.scenario_.controller.rate_hz)),
         duration_s(sim.scenario_.duration_s),
         laps_wanted(sim.scenario_.mission.laps),
-        pipeline(options.out_dir / "trajectory.csv", options.trajectory_table, sim.record_, options.recording_thread),
+        pipeline(options.write_trajectory ? std::optional(options.out_dir / "trajectory.csv") : std::nullopt,
+                 options.trajectory_table, sim.record_, options.recording_thread),
         geometry(sim.engine_->drive_geometry()),
         footprint(sim.engine_->description().footprint()),
         tracker(sim.scenario_.metrics.tracking_window_s),
@@ -457,7 +458,7 @@ bool Simulation::Loop::observe() {
   const Engine& engine = *sim.engine_;
   if (const auto fault = engine.fault()) {
     // The state that ended the run is the last row: it is what a person debugging needs.
-    pipeline.row(sample());
+    if (options.write_trajectory) pipeline.row(sample());
     result.status = fault->kind == EngineFaultKind::runaway_motor ? RunStatus::motor_error : RunStatus::physics_error;
     result.message = fault->message;
     result.error_time_s = result.sim_time_s;
@@ -484,7 +485,7 @@ bool Simulation::Loop::observe() {
 
 bool Simulation::Loop::record() {
   if (options.on_frame && (k + 1) % frame_every == 0) options.on_frame(sim, result.sim_time_s);
-  if ((k + 1) % record_every != 0) return true;
+  if ((k + 1) % record_every != 0 || !options.write_trajectory) return true;
   pipeline.row(sample());
   lap(&StepProfile::record_s);
   const std::optional<double> failed_s = pipeline.failed_row_t_s();

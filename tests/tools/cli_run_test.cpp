@@ -60,6 +60,34 @@ TEST_CASE("the same scenario twice gives byte-identical trajectories", "[cli][de
   CHECK(files[0] == files[1]);
 }
 
+TEST_CASE("--no-trajectory writes every file but trajectory.csv, with the same figures", "[cli]") {
+  // What a sweep that keeps only summaries asks of its runs: the rows are not made at
+  // all, and nothing else changes (the FTO-free baseline's rows neither).
+  TempDir dir;
+  const std::string common = "run '" + kWorlds + "/paper_obstacles.yaml' --quiet --duration 40 --set physics.engine=";
+  for (const std::string engine : {"kinematic", "bullet"}) {
+    INFO(engine);
+    const fs::path with = fs::path(dir.path()) / ("with-" + engine),
+                   without = fs::path(dir.path()) / ("without-" + engine);
+    REQUIRE(run_protean(common + engine + " --no-render --out '" + with.string() + "'").exit_status == 0);
+    const auto result = run_protean(common + engine + " --no-trajectory --out '" + without.string() + "'");
+    INFO(result.output);
+    REQUIRE(result.exit_status == 0);
+    CHECK_FALSE(fs::exists(without / "trajectory.csv"));
+    CHECK_FALSE(fs::exists(without / "trajectory.png"));  // drawn from the rows: none either
+    CHECK_FALSE(fs::exists(without / "baseline" / "trajectory.csv"));
+    CHECK(read_file(without / "ftos.csv") == read_file(with / "ftos.csv"));
+    CHECK(read_file(without / "laps.csv") == read_file(with / "laps.csv"));
+    auto a = nlohmann::json::parse(read_file(with / "summary.json"));
+    auto b = nlohmann::json::parse(read_file(without / "summary.json"));
+    for (auto* s : {&a, &b}) {
+      s->erase("wall_time_s");
+      s->erase("real_time_factor");
+    }
+    CHECK(a == b);
+  }
+}
+
 TEST_CASE("a lap of the paper's contour completes and is logged", "[cli]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "run";

@@ -42,6 +42,7 @@ struct RunCommandOptions {
   std::int64_t laps = -1;
   bool quiet = false;
   bool no_render = false;
+  bool no_trajectory = false;
   bool overwrite = false;
   std::string progress_file;
 };
@@ -141,6 +142,8 @@ int run(const RunCommandOptions& options) {
   option_sets(options.duration_s >= 0.0, "--duration", "duration_s", sim::format_number(options.duration_s));
   option_sets(options.laps >= 0, "--laps", "mission.laps", std::to_string(options.laps));
   option_sets(options.no_render, "--no-render", "output.render", "false");
+  // The image is drawn from trajectory.csv: without it there is none.
+  option_sets(options.no_trajectory && !options.no_render, "--no-trajectory", "output.render", "false");
   option_sets(options.frames, "--frames", "output.frames", "true");
   option_sets(options.video, "--video", "output.video", "true");
   option_sets(options.fps > 0, "--fps", "output.frame_rate_hz", std::to_string(options.fps));
@@ -169,6 +172,7 @@ int run(const RunCommandOptions& options) {
   if (!folder) return kExitBadInput;
   sim::RunOptions run_options;
   run_options.out_dir = folder->write_dir;
+  run_options.write_trajectory = !options.no_trajectory;
   try {
     sim::prepare_run_folder(run_options.out_dir);
     sim::check_free_space(run_options.out_dir, sim::estimated_output_bytes(scenario));
@@ -288,6 +292,9 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("--plugin", options->plugins, "load avoiders or sensor filters from a shared library (repeatable)");
   sub->add_flag("--quiet,-q", options->quiet, "no progress bar, no summary line");
   sub->add_flag("--no-render", options->no_render, "do not render images (sets output.render=false)");
+  sub->add_flag("--no-trajectory", options->no_trajectory,
+                "do not write trajectory.csv, nor so the image (a sweep's runs without --keep-runs); every other "
+                "file and figure is the same");
   sub->add_flag("--overwrite", options->overwrite,
                 "replace a run already in --out: the new one is written beside it and takes its place when it ends");
   sub->add_flag("--frames", options->frames, "write 3D frames/000000.png ... (sets output.frames)");

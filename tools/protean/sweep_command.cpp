@@ -118,6 +118,8 @@ int run_sweep(const SweepOptions& options) {
                      dir.string(),
                      "--progress-file",
                      (out / "runs" / (run.name() + ".progress")).string()};
+    // Runs the sweep does not keep write no trajectory (every figure it tables is the same).
+    if (!options.keep_runs) job.arguments.push_back("--no-trajectory");
     for (const auto& o : run.overrides) job.arguments.insert(job.arguments.end(), {"--set", o});
     job.progress_file = (out / "runs" / (run.name() + ".progress")).string();
     job.log_file = (out / "runs" / (run.name() + ".log")).string();
