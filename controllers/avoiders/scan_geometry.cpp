@@ -124,19 +124,17 @@ double free_arc_length(const ScanPoints& points, const geometry::Arc& arc, doubl
 }
 
 double nearest_hit_distance(const ScanPoints& points, const Eigen::Vector2d& point_m) {
+  // The least squared distance, then one root: the root is monotonic, so this is the
+  // least of the distances exactly.
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < points.point_W.size(); ++i) {
-    if (points.hit[i]) best = std::min(best, (points.point_W[i] - point_m).norm());
+    if (points.hit[i]) best = std::min(best, (points.point_W[i] - point_m).squaredNorm());
   }
-  return best;
+  return std::sqrt(best);
 }
 
 double closest_hit_distance(const ScanPoints& points, const Eigen::Vector2d& goal_m) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < points.point_W.size(); ++i) {
-    if (points.hit[i]) best = std::min(best, (points.point_W[i] - goal_m).norm());
-  }
-  return best;
+  return nearest_hit_distance(points, goal_m);
 }
 
 }  // namespace protean::controllers

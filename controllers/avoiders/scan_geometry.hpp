@@ -2,6 +2,7 @@
 // A range scan as points in the world, and the questions avoiders ask of it: is the
 // corridor to a point free, where are the ends of the visible obstacles.
 
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,7 +21,7 @@ struct ScanPoints {
   std::vector<Eigen::Vector2d> point_W;  ///< ray end: the hit, or the max-range point
   std::vector<Eigen::Vector2d> dir_W;    ///< unit ray directions
   std::vector<double> range_m;
-  std::vector<bool> hit;
+  std::vector<std::uint8_t> hit;  ///< 1 where the ray hit (bytes, not bits: read in every loop)
   double max_range_m = 0.5;
   bool full_circle = true;  ///< the last ray neighbours the first
   /// The scan's ray angles in the robot frame and their cosines and sines, kept while

@@ -117,10 +117,14 @@ void KinematicEngine::sense(controllers::RangeScan& scan) {
       p.position_m() + Eigen::Vector2d(c * mount.x() - s * mount.y(), s * mount.x() + c * mount.y());
   const double height_m = chassis_height_m_ + mount.z();
   begin_scan(sensor_, time_s(), ray_angles_rad_.size(), scan);
+  const bool anything = world_.size() > 0;  // an open workspace: every ray reads max range
   for (std::size_t i = 0; i < ray_angles_rad_.size(); ++i) {
-    const Eigen::Vector2d& d = ray_dirs_R_[i];
-    double range = world_.cast(origin_W, {c * d.x() - s * d.y(), s * d.x() + c * d.y()}, height_m, sensor_.max_range_m);
-    if (range < sensor_.max_range_m) range = std::max(range, sensor_.min_range_m);
+    double range = sensor_.max_range_m;
+    if (anything) {
+      const Eigen::Vector2d& d = ray_dirs_R_[i];
+      range = world_.cast(origin_W, {c * d.x() - s * d.y(), s * d.x() + c * d.y()}, height_m, sensor_.max_range_m);
+      if (range < sensor_.max_range_m) range = std::max(range, sensor_.min_range_m);
+    }
     scan.angle_rad[i] = ray_angles_rad_[i];
     scan.range_m[i] = noise_.apply(range);
   }

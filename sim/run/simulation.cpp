@@ -553,11 +553,9 @@ RunResult Simulation::finish() {
     loop.result.message = "stopped by hand at t = " + sim::format_number(time_s()) + " s";
   }
   RunResult result = loop.result;
-  StepProfile* const profile = loop.profile;
-  if (profile) profile->steps += result.physics_steps;
-  result.wall_time_s = loop.wall_s;
   result.laps_completed = mission_.laps_completed();
   result.path_length_m = loop.driven_m;
+  const auto drain_start = std::chrono::steady_clock::now();
   try {
     // A failed write leaves trajectory.csv.part: no reader takes it for a result.
     loop.pipeline.finish(result.status != RunStatus::output_error);
@@ -567,12 +565,19 @@ RunResult Simulation::finish() {
       result.message = "writing trajectory.csv failed at t = " + sim::format_number(*failed_s) +
                        " s (disk full, a file size limit, or the folder gone)";
     }
+    // The run's time includes waiting for the rows and samples still on their way.
+    loop.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - drain_start).count();
     write_laps(loop.options.out_dir, mission_.laps(), record_.crossings);
     loop.responses.finish();
     write_ftos(loop.options.out_dir, injector_->records(), loop.responses.responses());
   } catch (const std::exception& e) {
     result.status = RunStatus::output_error;
     result.message = e.what();
+  }
+  result.wall_time_s = loop.wall_s;
+  if (StepProfile* const profile = loop.profile) {
+    profile->steps += result.physics_steps;
+    profile->beside_s += loop.pipeline.busy_s();
   }
   record_.laps = mission_.laps();
   record_.ftos = injector_->records();

@@ -17,9 +17,6 @@ void begin_scan(const RangeSensorConfig& config, double t_s, std::size_t rays, c
   scan.range_m.resize(rays);
 }
 
-double RangeNoise::apply(double range_m) {
-  if (stddev_m_ <= 0.0 || range_m >= max_m_) return range_m;
-  return std::clamp(range_m + stddev_m_ * unit_(rng_), min_m_, max_m_);
-}
+double RangeNoise::noisy(double range_m) { return std::clamp(range_m + stddev_m_ * unit_(rng_), min_m_, max_m_); }
 
 }  // namespace protean::sim

@@ -21,10 +21,14 @@ class RangeNoise {
  public:
   RangeNoise(const RangeSensorConfig& config, std::uint64_t seed)
       : stddev_m_(config.noise_stddev_m), min_m_(config.min_range_m), max_m_(config.max_range_m), rng_(seed) {}
-  double apply(double range_m);
+  double apply(double range_m) {
+    if (stddev_m_ <= 0.0 || range_m >= max_m_) return range_m;
+    return noisy(range_m);
+  }
 
  private:
   double stddev_m_, min_m_, max_m_;
+  double noisy(double range_m);
   std::mt19937_64 rng_;
   std::normal_distribution<double> unit_{0.0, 1.0};
 };

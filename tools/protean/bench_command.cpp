@@ -43,6 +43,16 @@ struct PipelineFigures {
 /// rate such a robot needs (its light wheels on hinges converge slowly below it).
 constexpr std::int64_t kRigidBodyRobotHz = 240;
 
+/// One run of `scenario` into `out_dir`, as `protean run` makes it: no profile, no hook.
+sim::RunResult plain_run(const sim::Scenario& scenario, const fs::path& out_dir, controllers::Pose2* end = nullptr) {
+  sim::Simulation simulation(scenario);
+  sim::RunOptions run;
+  run.out_dir = out_dir;
+  const sim::RunResult result = simulation.run(run);
+  if (end != nullptr) *end = simulation.engine().pose();
+  return result;
+}
+
 void bench_world(const BenchOptions& options, const std::string& world, const fs::path& out_dir) {
   std::vector<std::string> overrides = options.overrides;
   overrides.push_back("mission.laps=0");
@@ -55,7 +65,10 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
   PipelineFigures f;
   bool retraced = true;
   for (int r = 0; r < options.repeat; ++r) {
-    // (b) first, then (a) for as many steps: neighbours in time share the machine's state.
+    // A profiled run gives where the time goes and the wheel torques of every step; the
+    // pipeline is timed in a plain run (the profile's clock reads and the hook cost a
+    // run nothing), then the bare loop for as many steps: neighbours in time share the
+    // machine's state.
     sim::StepProfile profile;
     sim::Simulation simulation(scenario);
     sim::RunOptions run;
@@ -73,7 +86,9 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
       torques.push_back({left.torque_nm, right.torque_nm});
       targets.push_back({left.target_radps, right.target_radps});
     };
-    const sim::RunResult result = simulation.run(run);
+    const sim::RunResult profiled = simulation.run(run);
+    controllers::Pose2 end;
+    const sim::RunResult result = plain_run(scenario, out_dir, &end);
     const auto bare = sim::bench::run_bare_loop(scenario, torques);
     const auto rigid =
         sim::bench::run_rigid_body_robot(scenario, targets, scenario.physics.physics_hz, kRigidBodyRobotHz);
@@ -82,11 +97,11 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
     f.rigid_us_per_step.push_back(rigid.us_per_step());
     f.rigid_path_m.push_back(rigid.path_m);
     f.run_path_m.push_back(result.path_length_m);
-    const controllers::Pose2 end = simulation.engine().pose();
-    retraced = retraced && bare.final_x_m == end.x_m && bare.final_y_m == end.y_m;
-    const double pipeline_rtf = result.sim_time_s / result.wall_time_s;
+    const controllers::Pose2 profiled_end = simulation.engine().pose();
+    retraced = retraced && bare.final_x_m == end.x_m && bare.final_y_m == end.y_m && profiled_end.x_m == end.x_m &&
+               profiled_end.y_m == end.y_m && profiled.physics_steps == result.physics_steps;
     f.bare_rtf.push_back(bare.real_time_factor());
-    f.pipeline_rtf.push_back(pipeline_rtf);
+    f.pipeline_rtf.push_back(result.sim_time_s / result.wall_time_s);
     f.ratio.push_back(result.wall_time_s / bare.wall_time_s);
     f.profiles.push_back(profile);
   }
@@ -99,7 +114,7 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
   std::printf("%s (%.0f s simulated, %lld physics steps, median of %d)\n", fs::path(world).filename().c_str(),
               options.duration_s, static_cast<long long>(f.profiles.front().steps), options.repeat);
   std::printf("  (a) bare Bullet loop     %8.0f x real time\n", median(f.bare_rtf));
-  std::printf("  (b) full pipeline        %8.0f x real time\n", median(f.pipeline_rtf));
+  std::printf("  (b) full pipeline        %8.0f x real time (every adversary on)\n", median(f.pipeline_rtf));
   // On a shared machine speed drifts within a measurement; the best of each is the
   // least disturbed, so the ratio of the best times is printed beside the median ratio.
   const double best_ratio = *std::max_element(f.bare_rtf.begin(), f.bare_rtf.end()) /
@@ -122,34 +137,42 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
   std::printf("    %-32s %7.3f  (below 1: ours costs less)\n", "ratio a/r per step",
               ours_step_us / median(f.rigid_us_per_step));
   std::printf("    %-32s %7.3f  (each at its own rate)\n", "ratio a/r per simulated second", ours_ms / rigid_ms);
-  std::printf("  where (b) goes, microseconds per physics step:\n");
+  std::printf("  where (b) goes, microseconds per physics step (a profiled run):\n");
   std::printf("    physics (PI + Bullet)  %8.2f\n", per_step_us(&sim::StepProfile::physics_s));
   std::printf("    sense (ray casts)      %8.2f\n", per_step_us(&sim::StepProfile::sense_s));
   std::printf("    decide (controllers)   %8.2f\n", per_step_us(&sim::StepProfile::decide_s));
   std::printf("    observe (slip, checks) %8.2f\n", per_step_us(&sim::StepProfile::observe_s));
-  std::printf("    record (rows, samples) %8.2f\n", per_step_us(&sim::StepProfile::record_s));
+  std::printf("    hand rows and samples  %8.2f\n", per_step_us(&sim::StepProfile::record_s));
+  std::printf("    beside the loop        %8.2f  (rows and adversaries, on the recording thread)\n",
+              per_step_us(&sim::StepProfile::beside_s));
 
   // The same runs on the kinematic engine (no frame hook: nothing to replay).
   sim::Scenario kinematic = scenario;
   kinematic.physics.engine = sim::EngineKind::kinematic;
   kinematic.output.frame_rate_hz = sim::OutputConfig{}.frame_rate_hz;
-  std::vector<double> rtf, step_us, engine_us;
+  std::vector<double> rtf, step_us, engine_us, beside_us;
+  std::int64_t kinematic_hz = 0;
   for (int r = 0; r < options.repeat; ++r) {
     sim::StepProfile profile;
-    sim::Simulation simulation(kinematic);
-    sim::RunOptions run;
-    run.out_dir = out_dir;
-    run.profile = &profile;
-    const sim::RunResult result = simulation.run(run);
+    {
+      sim::Simulation simulation(kinematic);
+      kinematic_hz = simulation.engine().step_hz();
+      sim::RunOptions run;
+      run.out_dir = out_dir;
+      run.profile = &profile;
+      simulation.run(run);
+    }
+    const sim::RunResult result = plain_run(kinematic, out_dir);
     rtf.push_back(result.real_time_factor());
-    step_us.push_back(result.wall_time_s / static_cast<double>(result.physics_steps) * 1e6);
-    engine_us.push_back((profile.physics_s + profile.sense_s) / static_cast<double>(profile.steps) * 1e6);
+    const double kinematic_steps = static_cast<double>(profile.steps);
+    step_us.push_back(profile.total_s() / kinematic_steps * 1e6);
+    engine_us.push_back((profile.physics_s + profile.sense_s) / kinematic_steps * 1e6);
+    beside_us.push_back(profile.beside_s / kinematic_steps * 1e6);
   }
   std::printf(
-      "  kinematic engine         %8.0f x real time, %.2f us a step (%.2f of it moving and sensing;\n"
-      "                           Bullet's physics and sensing above: %.2f)\n",
-      median(rtf), median(step_us), median(engine_us),
-      per_step_us(&sim::StepProfile::physics_s) + per_step_us(&sim::StepProfile::sense_s));
+      "  kinematic engine         %8.0f x real time (every adversary on), at %lld steps a second:\n"
+      "                           the loop %.2f us a step (%.2f of it moving and sensing), beside it %.2f\n",
+      median(rtf), static_cast<long long>(kinematic_hz), median(step_us), median(engine_us), median(beside_us));
 }
 
 /// A child protean process (this very binary): its wall time and peak resident memory.
