@@ -45,19 +45,44 @@ bool FilterSniper::aimed(const Forecast& forecast, std::int64_t k, const Eigen::
   // Most windows are missed at their far end: where the forecast lies off the robot's
   // last position by more than the rounding between stepping and the closed form, the
   // walk would miss too (at that step or before), and need not be taken.
+  const double bound_m = stepping_error_bound_m(forecast, settings_.aim_steps, dt);
   const double last_off_m = (forecast.at(settings_.aim_steps * dt) - last_truth_m).norm();
-  if (last_off_m >= r + stepping_error_bound_m(forecast, settings_.aim_steps, dt)) return false;
-  // The walk: |step - truth| < r, as squared distances against r^2 widened by far more
-  // than their rounding, and the square root only between the two.
+  if (last_off_m >= r + bound_m) return false;
+  // The walk, first on the path computed with no step waiting on the last: a step nearer
+  // or farther than the radius by more than the two paths' rounding apart is the stepped
+  // path's verdict too. Only a window with a step too near the radius to tell is walked
+  // along the stepped path itself.
+  const std::span<Eigen::Vector2d> path(path_);
+  forecast_path_interleaved(forecast, dt, path);
+  const double margin_m = 2.0 * bound_m;
+  if (margin_m < r) {
+    const double sure_in2 = (r - margin_m) * (r - margin_m), sure_out2 = (r + margin_m) * (r + margin_m);
+    bool unsure = false;
+    std::size_t i = slot(k + 1);
+    const auto size = static_cast<std::size_t>(ring_size_);
+    for (std::size_t j = 0; j < path.size(); ++j, i = i + 1 == size ? 0 : i + 1) {
+      const double d2 = (path[j] - truth_[i]).squaredNorm();
+      if (d2 < sure_in2) continue;
+      if (d2 >= sure_out2) return false;
+      unsure = true;
+    }
+    if (!unsure) return true;
+  }
+  return walked(forecast, k);
+}
+
+bool FilterSniper::walked(const Forecast& forecast, std::int64_t k) const {
+  // |step - truth| < r along the stepped path, as squared distances against r^2 widened
+  // by far more than their rounding, and the square root only between the two.
+  const double r = settings_.hit_radius_m;
   const double r2_below = r * r * (1.0 - 1e-12);
   const double r2_above = r * r * (1.0 + 1e-12);
   const std::span<Eigen::Vector2d> path(path_);
-  forecast_path(forecast, dt, path);
-  const std::size_t steps = path.size();
+  forecast_path(forecast, settings_.dt_s, path);
   // The ring's slots from k + 1 on, wrapping (no division per step).
   std::size_t i = slot(k + 1);
   const auto size = static_cast<std::size_t>(ring_size_);
-  for (std::size_t j = 0; j < steps; ++j, i = i + 1 == size ? 0 : i + 1) {
+  for (std::size_t j = 0; j < path.size(); ++j, i = i + 1 == size ? 0 : i + 1) {
     const double d2 = (path[j] - truth_[i]).squaredNorm();
     if (d2 < r2_below) continue;
     if (d2 >= r2_above || !(std::sqrt(d2) < r)) return false;

@@ -42,6 +42,8 @@ class FilterSniper {
   /// Whether the forecast made at sample k stays within the hit radius of the robot at
   /// every sample of the aim window after it (the last of which is `last_truth_m`).
   bool aimed(const Forecast& forecast, std::int64_t k, const Eigen::Vector2d& last_truth_m) const;
+  /// The same, walking the stepped forecast path (forecast_path) step by step.
+  bool walked(const Forecast& forecast, std::int64_t k) const;
   std::size_t slot(std::int64_t i) const { return static_cast<std::size_t>(i % ring_size_); }
 
   TrackingFilter filter_;

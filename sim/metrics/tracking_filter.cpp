@@ -178,7 +178,46 @@ void weighted_motion_path(const Motion& motion, double weight, double dt_s, std:
   }
 }
 
+/// One motion's positions as weighted_motion_path gives them, to rounding: an arc's
+/// velocity after step j is the start's turned by j w dt, stepped four at a time along four
+/// chains (from the start turned by 0, 1, 2 and 3 steps), and its position
+/// p0 + (v0_left - vj_left) / w, the arc's closed form.
+void interleaved_motion_path(const Motion& motion, double weight, double dt_s, std::span<Eigen::Vector2d> path,
+                             bool add) {
+  const double w = motion.omega_radps;
+  if (!(motion.turn && std::abs(w) >= kTinyTurnRadps)) {
+    weighted_motion_path(motion, weight, dt_s, path, add);
+    return;
+  }
+  const double sn = std::sin(w * dt_s), cs = std::cos(w * dt_s);
+  // The turn by one, two and four steps.
+  const double s2 = 2.0 * sn * cs, c2 = cs * cs - sn * sn;
+  const double s4 = 2.0 * s2 * c2, c4 = c2 * c2 - s2 * s2;
+  const Eigen::Vector2d v0 = motion.v_mps;
+  auto turn = [](const Eigen::Vector2d& v, double c, double s) {
+    return Eigen::Vector2d(c * v.x() - s * v.y(), s * v.x() + c * v.y());
+  };
+  // Chain q holds the velocity after steps q + 1, q + 5, q + 9, ...
+  Eigen::Vector2d chain[4] = {turn(v0, cs, sn), turn(v0, c2, s2), turn(turn(v0, c2, s2), cs, sn), turn(v0, c4, s4)};
+  const Eigen::Vector2d left0(-v0.y(), v0.x());
+  const double scale = weight / w;
+  const Eigen::Vector2d base = weight * motion.p_m;
+  for (std::size_t i = 0; i < path.size(); i += 4) {
+    for (std::size_t q = 0; q < 4 && i + q < path.size(); ++q) {
+      const Eigen::Vector2d& v = chain[q];
+      const Eigen::Vector2d p = base + scale * (left0 - Eigen::Vector2d(-v.y(), v.x()));
+      path[i + q] = add ? Eigen::Vector2d(path[i + q] + p) : p;
+      chain[q] = turn(v, c4, s4);
+    }
+  }
+}
+
 }  // namespace
+
+void forecast_path_interleaved(const Forecast& forecast, double dt_s, std::span<Eigen::Vector2d> path) {
+  interleaved_motion_path(forecast.motion[0], forecast.weight[0], dt_s, path, false);
+  if (forecast.models > 1) interleaved_motion_path(forecast.motion[1], forecast.weight[1], dt_s, path, true);
+}
 
 void forecast_path(const Forecast& forecast, double dt_s, std::span<Eigen::Vector2d> path) {
   weighted_motion_path(forecast.motion[0], forecast.weight[0], dt_s, path, false);
@@ -311,7 +350,7 @@ Forecast KalmanCa::forecast() const {
   return f;
 }
 
-EkfCt::EkfCt(const FilterNoise& noise) : noise_(noise) {
+EkfCt::EkfCt(const FilterNoise& noise) : noise_(noise), Q_(turn_state_q(noise.ct_q, noise.turn_rate_q, noise.dt_s)) {
   x_.setZero();
   P_.setZero();
 }
@@ -327,7 +366,7 @@ void EkfCt::update(const Eigen::Vector2d& z_m) {
   }
   Covariance F;
   x_ = turn_step(x_, t, &F);
-  P_ = F * P_ * F.transpose() + turn_state_q(noise_.ct_q, noise_.turn_rate_q, t);
+  P_ = F * P_ * F.transpose() + Q_;
   update_position(x_, P_, z_m, r);
 }
 
@@ -340,7 +379,10 @@ Forecast EkfCt::forecast() const {
   return f;
 }
 
-ImmCvCt::ImmCvCt(const FilterNoise& noise) : noise_(noise) {
+ImmCvCt::ImmCvCt(const FilterNoise& noise)
+    : noise_(noise),
+      Q_{turn_state_q(noise.imm_cv_q, noise.turn_rate_q, noise.dt_s),
+         turn_state_q(noise.ct_q, noise.turn_rate_q, noise.dt_s)} {
   stay_ = std::clamp(1.0 - noise.dt_s / noise.imm_sojourn_s, 0.0, 1.0);
   for (auto& x : x_) x.setZero();
   for (auto& P : P_) P.setZero();
@@ -378,7 +420,7 @@ void ImmCvCt::update(const Eigen::Vector2d& z_m) {
   // Each model's filter from its mixed start.
   std::array<double, 2> log_likelihood{};
   for (int j = 0; j < 2; ++j) {
-    const Covariance Q = turn_state_q(j == 0 ? noise_.imm_cv_q : noise_.ct_q, noise_.turn_rate_q, t);
+    const Covariance& Q = Q_[static_cast<std::size_t>(j)];
     Covariance F;
     State x;
     if (j == 0) {

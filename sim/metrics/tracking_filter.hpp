@@ -72,6 +72,12 @@ struct Forecast {
 /// same points as Forecast::at, to rounding.
 void forecast_path(const Forecast& forecast, double dt_s, std::span<Eigen::Vector2d> path);
 
+/// The same positions as forecast_path, computed so that no step waits on the last (an
+/// arc's velocity turned by four steps at a time in four interleaved chains, each position
+/// from its velocity): each within stepping_error_bound_m of forecast_path's, and of
+/// Forecast::at.
+void forecast_path_interleaved(const Forecast& forecast, double dt_s, std::span<Eigen::Vector2d> path);
+
 /// A bound on how far forecast_path's position after `steps` steps of `dt_s` can lie from
 /// Forecast::at(steps dt_s): the two compute the same motion in different orders, so they
 /// differ by rounding only.
@@ -124,6 +130,7 @@ class EkfCt {
   Eigen::Vector2d first_{0.0, 0.0};
   State x_;
   Covariance P_;
+  Covariance Q_;  ///< the process noise over a step
 };
 
 class ImmCvCt {
@@ -144,7 +151,8 @@ class ImmCvCt {
   std::array<State, 2> x_;
   std::array<Covariance, 2> P_;
   std::array<double, 2> mu_{0.5, 0.5};
-  double stay_ = 0.975;  ///< probability of staying in a model over one step
+  double stay_ = 0.975;          ///< probability of staying in a model over one step
+  std::array<Covariance, 2> Q_;  ///< each model's process noise over a step
 };
 
 /// Any of the filters, by model.

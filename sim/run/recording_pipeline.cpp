@@ -49,11 +49,14 @@ void RecordingPipeline::observe(const metrics::Observation& observation) {
 }
 
 std::optional<double> RecordingPipeline::failed_row_t_s() const {
-  if (!failed_.load(std::memory_order_acquire)) return std::nullopt;
+  if (!failed_seen_) return std::nullopt;
   return failed_t_s_;
 }
 
 void RecordingPipeline::hand_over() {
+  // The loop learns of a failed row here, once a batch, not by reading the thread's flag
+  // at every row.
+  failed_seen_ = failed_seen_ || failed_.load(std::memory_order_acquire);
   if (filling_.empty()) return;
   if (!thread_.joinable()) {
     process(filling_);
@@ -61,7 +64,11 @@ void RecordingPipeline::hand_over() {
     return;
   }
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [this] { return !busy_; });
+  if (busy_) {
+    const auto start = std::chrono::steady_clock::now();
+    changed_.wait(lock, [this] { return !busy_; });
+    waited_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
   std::swap(filling_, pending_);
   busy_ = true;
   lock.unlock();
@@ -119,7 +126,8 @@ void RecordingPipeline::finish(bool commit) {
     thread_.join();
   }
   if (error_) std::rethrow_exception(error_);
-  if (commit && !failed_.load() && recorder_) recorder_->finish();
+  failed_seen_ = failed_.load();
+  if (commit && !failed_seen_ && recorder_) recorder_->finish();
 }
 
 }  // namespace protean::sim

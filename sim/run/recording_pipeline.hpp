@@ -43,7 +43,8 @@ class RecordingPipeline {
   void observe(const metrics::Observation& observation);
 
   /// The time of the first row that could not be written (disk full, a file size limit,
-  /// the folder gone), once the pipeline has met one; rows after it are dropped.
+  /// the folder gone), once the loop has heard of it (at the next batch handed over);
+  /// rows after it are dropped.
   std::optional<double> failed_row_t_s() const;
 
   /// Processes what is left and waits for it; then the record's observers are complete.
@@ -52,6 +53,8 @@ class RecordingPipeline {
 
   /// Wall time the batches took to process, wherever they ran (s).
   double busy_s() const { return busy_s_; }
+  /// Wall time the loop waited for the thread to take a batch (s): the thread was behind.
+  double waited_s() const { return waited_s_; }
 
  private:
   struct Batch {
@@ -71,11 +74,13 @@ class RecordingPipeline {
 
   std::optional<TrajectoryRecorder> recorder_;
   metrics::RunRecord& record_;
-  Batch filling_;  ///< the loop's
-  Batch pending_;  ///< the thread's, while busy_
-  std::atomic<bool> failed_{false};
-  double failed_t_s_ = 0.0;  ///< written before failed_ is set
+  Batch filling_;                                ///< the loop's
+  Batch pending_;                                ///< the thread's, while busy_
+  alignas(64) std::atomic<bool> failed_{false};  ///< set by whoever processes the rows
+  double failed_t_s_ = 0.0;                      ///< written before failed_ is set
+  alignas(64) bool failed_seen_ = false;         ///< the loop's copy of failed_, read at each hand-over
   double busy_s_ = 0.0;
+  double waited_s_ = 0.0;
   bool finished_ = false;
 
   std::thread thread_;

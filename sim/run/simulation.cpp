@@ -578,6 +578,7 @@ RunResult Simulation::finish() {
   if (StepProfile* const profile = loop.profile) {
     profile->steps += result.physics_steps;
     profile->beside_s += loop.pipeline.busy_s();
+    profile->waiting_s += loop.pipeline.waited_s();
   }
   record_.laps = mission_.laps();
   record_.ftos = injector_->records();

@@ -15,6 +15,8 @@ struct StepProfile {
   /// Beside the loop: the recording pipeline's processing of the rows and samples, on its
   /// thread (without one, the loop does it, and it is inside the phases above too).
   double beside_s = 0.0;
+  /// Of the phases above, the time the loop waited for the pipeline's thread (behind it).
+  double waiting_s = 0.0;
   std::int64_t steps = 0;
 
   /// The loop's own wall time (the phases of the tick order).

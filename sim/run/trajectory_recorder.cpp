@@ -1,6 +1,7 @@
 #include "sim/run/trajectory_recorder.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -36,12 +37,25 @@ TrajectoryRecorder::TrajectoryRecorder(const std::filesystem::path& file, Trajec
 }
 
 void TrajectoryRecorder::number(double value) {
-  // CSV readers (pandas, numpy) spell non-finite values nan and inf.
-  if (!std::isfinite(value)) {
-    line_ += value != value ? "nan," : (value > 0 ? "inf," : "-inf,");
+  // A column that holds its value from row to row (the command, a wheel at rest, the
+  // goal) is written from the text it had.
+  if (last_.size() <= column_) last_.resize(column_ + 1);
+  Written& last = last_[column_];
+  if (last.length > 0 && std::bit_cast<std::uint64_t>(value) == last.bits) {
+    line_.append(last.text.data(), last.length);
   } else {
-    sim::append_number(line_, value);
-    line_ += ',';
+    const std::size_t start = line_.size();
+    // CSV readers (pandas, numpy) spell non-finite values nan and inf.
+    if (!std::isfinite(value)) {
+      line_ += value != value ? "nan," : (value > 0 ? "inf," : "-inf,");
+    } else {
+      sim::append_number(line_, value);
+      line_ += ',';
+    }
+    const std::size_t length = line_.size() - start;
+    last.bits = std::bit_cast<std::uint64_t>(value);
+    last.length = length <= last.text.size() ? static_cast<std::uint8_t>(length) : 0;
+    if (last.length > 0) line_.copy(last.text.data(), length, start);
   }
   if (table_ != nullptr) table_->numbers[column_].push_back(value);
   ++column_;

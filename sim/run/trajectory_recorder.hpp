@@ -2,9 +2,12 @@
 // trajectory.csv: one row per recording tick with the robot's pose, velocities, each
 // wheel's speed, torque and slip, and what the controller asked for.
 
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "controllers/core/types.hpp"
 #include "sim/robot/robot_state.hpp"
@@ -51,6 +54,13 @@ class TrajectoryRecorder {
   std::size_t column_ = 0;
   std::string line_;
   std::int64_t rows_ = 0;
+  /// Each number column's last value and its text with the comma (length 0: none kept).
+  struct Written {
+    std::uint64_t bits = 0;
+    std::array<char, 40> text{};
+    std::uint8_t length = 0;
+  };
+  std::vector<Written> last_;
 };
 
 }  // namespace protean::sim

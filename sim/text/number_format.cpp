@@ -17,7 +17,7 @@ std::string format_number(double value) {
 }
 
 void append_number(std::string& out, double value) {
-  std::array<char, 64> buffer{};
+  std::array<char, 32> buffer;  // the longest double: 24 characters
   const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
   out.append(buffer.data(), result.ptr);
 }

@@ -164,6 +164,20 @@ TEST_CASE("a forecast's path stepped along the arc is its position formula at ea
     CHECK((path[static_cast<std::size_t>(j - 1)] - f.at(j * 0.05)).norm() < 1e-12);
     CHECK((path[static_cast<std::size_t>(j - 1)] - f.at(j * 0.05)).norm() < stepping_error_bound_m(f, j, 0.05));
   }
+  // The interleaved path (no step waiting on the last) gives the same points, within the
+  // same bound, for slow and fast turns alike.
+  for (const double w : {1e-6, -4.0, 1.3}) {  // the last as it was
+    f.motion[1].omega_radps = w;
+    std::vector<Eigen::Vector2d> stepped(40), interleaved(40);
+    forecast_path(f, 0.05, stepped);
+    forecast_path_interleaved(f, 0.05, interleaved);
+    for (std::size_t j = 0; j < 40; ++j) {
+      INFO("w " << w << ", step " << j + 1);
+      CHECK((interleaved[j] - stepped[j]).norm() < stepping_error_bound_m(f, static_cast<int>(j) + 1, 0.05));
+      CHECK((interleaved[j] - f.at(static_cast<double>(j + 1) * 0.05)).norm() <
+            stepping_error_bound_m(f, static_cast<int>(j) + 1, 0.05));
+    }
+  }
   // The arc by hand: a quarter turn at 1.3 rad/s from heading -0.4636 rad (v = (0.2, -0.1)),
   // radius |v| / w = 0.17200 m, ends 2 R sin(pi/4) = 0.24324 m from the start.
   const Eigen::Vector2d quarter = f.motion[1].at(std::numbers::pi / 2 / 1.3);

@@ -143,14 +143,16 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
   std::printf("    decide (controllers)   %8.2f\n", per_step_us(&sim::StepProfile::decide_s));
   std::printf("    observe (slip, checks) %8.2f\n", per_step_us(&sim::StepProfile::observe_s));
   std::printf("    hand rows and samples  %8.2f\n", per_step_us(&sim::StepProfile::record_s));
-  std::printf("    beside the loop        %8.2f  (rows and adversaries, on the recording thread)\n",
-              per_step_us(&sim::StepProfile::beside_s));
+  std::printf(
+      "    beside the loop        %8.2f  (rows and adversaries, on the recording thread; the loop\n"
+      "                                     waited %.2f of the above for it)\n",
+      per_step_us(&sim::StepProfile::beside_s), per_step_us(&sim::StepProfile::waiting_s));
 
   // The same runs on the kinematic engine (no frame hook: nothing to replay).
   sim::Scenario kinematic = scenario;
   kinematic.physics.engine = sim::EngineKind::kinematic;
   kinematic.output.frame_rate_hz = sim::OutputConfig{}.frame_rate_hz;
-  std::vector<double> rtf, step_us, engine_us, beside_us;
+  std::vector<double> rtf, step_us, engine_us, beside_us, waiting_us;
   std::int64_t kinematic_hz = 0;
   for (int r = 0; r < options.repeat; ++r) {
     sim::StepProfile profile;
@@ -168,11 +170,14 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
     step_us.push_back(profile.total_s() / kinematic_steps * 1e6);
     engine_us.push_back((profile.physics_s + profile.sense_s) / kinematic_steps * 1e6);
     beside_us.push_back(profile.beside_s / kinematic_steps * 1e6);
+    waiting_us.push_back(profile.waiting_s / kinematic_steps * 1e6);
   }
   std::printf(
       "  kinematic engine         %8.0f x real time (every adversary on), at %lld steps a second:\n"
-      "                           the loop %.2f us a step (%.2f of it moving and sensing), beside it %.2f\n",
-      median(rtf), static_cast<long long>(kinematic_hz), median(step_us), median(engine_us), median(beside_us));
+      "                           the loop %.2f us a step (%.2f of it moving and sensing, %.2f waiting\n"
+      "                           for the recording thread), beside it %.2f\n",
+      median(rtf), static_cast<long long>(kinematic_hz), median(step_us), median(engine_us), median(waiting_us),
+      median(beside_us));
 }
 
 /// A child protean process (this very binary): its wall time and peak resident memory.
