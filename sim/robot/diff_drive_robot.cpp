@@ -168,6 +168,7 @@ DiffDriveRobot::DiffDriveRobot(PhysicsWorld& world, RobotDescription description
     const int index = side == WheelSide::left ? description_.left_wheel : description_.right_wheel;
     const Eigen::Vector3d axis_C = links[index].X_CJ.linear() * links[index].axis_L;
     spin_sign_[static_cast<int>(side)] = axis_C.y() >= 0 ? 1.0 : -1.0;
+    axle_C_[static_cast<std::size_t>(side)] = axis_C;
   }
 }
 
@@ -222,12 +223,21 @@ Eigen::Isometry3d DiffDriveRobot::link_transform(int link_index) const {
   return from_bt(colliders_[static_cast<std::size_t>(f.collider)]->getWorldTransform()) * f.X_BL;
 }
 
-Eigen::Isometry3d DiffDriveRobot::chassis_transform() const { return link_transform(0); }
-
-controllers::Pose2 DiffDriveRobot::pose() const {
-  const Eigen::Isometry3d X = chassis_transform();
-  return {X.translation().x(), X.translation().y(), std::atan2(X.linear()(1, 0), X.linear()(0, 0))};
+const DiffDriveRobot::Chassis& DiffDriveRobot::chassis() const {
+  // The chassis moves only when the world steps: worked out once a step, however often
+  // it is asked for (the sensor, the controllers, the rows, the checks).
+  if (chassis_.step != world_.steps()) {
+    chassis_.X_W_C = link_transform(0);
+    const Eigen::Isometry3d& X = chassis_.X_W_C;
+    chassis_.pose = {X.translation().x(), X.translation().y(), std::atan2(X.linear()(1, 0), X.linear()(0, 0))};
+    chassis_.step = world_.steps();
+  }
+  return chassis_;
 }
+
+Eigen::Isometry3d DiffDriveRobot::chassis_transform() const { return chassis().X_W_C; }
+
+controllers::Pose2 DiffDriveRobot::pose() const { return chassis().pose; }
 
 Eigen::Vector3d DiffDriveRobot::point_velocity_W(const Eigen::Vector3d& p_W) const {
   const Eigen::Vector3d com_W = from_bt(body_->getBasePos());
@@ -249,7 +259,7 @@ void DiffDriveRobot::update_after_step() {
   for (int side = 0; side < 2; ++side) {
     const auto& link = description_.links[index[side]];
     WheelState& wheel = wheels_[side];
-    const Eigen::Vector3d axle_W = X_W_C.linear() * (link.X_CJ.linear() * link.axis_L) * spin_sign_[side];
+    const Eigen::Vector3d axle_W = X_W_C.linear() * axle_C_[static_cast<std::size_t>(side)] * spin_sign_[side];
     Eigen::Vector3d forward_W = axle_W.cross(Eigen::Vector3d::UnitZ());
     forward_W.z() = 0.0;
     forward_W.normalize();

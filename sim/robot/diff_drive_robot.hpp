@@ -69,6 +69,15 @@ class DiffDriveRobot {
  private:
   /// Where a description link is in the multibody: a jointed link (a wheel) is a Bullet
   /// link with its own collider; a link fixed to the chassis is part of the base.
+  /// The chassis's pose as of a world step.
+  struct Chassis {
+    std::int64_t step = -1;  ///< the world's step count it was worked out at
+    Eigen::Isometry3d X_W_C = Eigen::Isometry3d::Identity();
+    controllers::Pose2 pose;
+  };
+  const Chassis& chassis() const;
+  mutable Chassis chassis_;
+
   struct LinkFrames {
     Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();  ///< its Bullet body's (COM, principal) frame in link frame
     Eigen::Isometry3d X_BL = Eigen::Isometry3d::Identity();  ///< its inverse
@@ -91,6 +100,7 @@ class DiffDriveRobot {
   std::array<WheelMotor, 2> motors_;
   std::array<WheelState, 2> wheels_{};
   std::array<double, 2> spin_sign_{1.0, 1.0};  ///< joint velocity sign that rolls forward
+  std::array<Eigen::Vector3d, 2> axle_C_;      ///< each driven wheel's axle in the chassis frame
 };
 
 }  // namespace protean::sim

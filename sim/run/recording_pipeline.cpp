@@ -48,11 +48,6 @@ void RecordingPipeline::observe(const metrics::Observation& observation) {
   if (filling_.observations.size() == kObservations) hand_over();
 }
 
-std::optional<double> RecordingPipeline::failed_row_t_s() const {
-  if (!failed_seen_) return std::nullopt;
-  return failed_t_s_;
-}
-
 void RecordingPipeline::hand_over() {
   // The loop learns of a failed row here, once a batch, not by reading the thread's flag
   // at every row.

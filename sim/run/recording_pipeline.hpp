@@ -45,7 +45,10 @@ class RecordingPipeline {
   /// The time of the first row that could not be written (disk full, a file size limit,
   /// the folder gone), once the loop has heard of it (at the next batch handed over);
   /// rows after it are dropped.
-  std::optional<double> failed_row_t_s() const;
+  std::optional<double> failed_row_t_s() const {
+    if (!failed_seen_) return std::nullopt;
+    return failed_t_s_;
+  }
 
   /// Processes what is left and waits for it; then the record's observers are complete.
   /// With `commit`, renames trajectory.csv into place (throws on a write error).

@@ -25,6 +25,22 @@ namespace {
 /// Progress is reported every this much simulated time (2400 steps at 240 Hz).
 constexpr std::int64_t kProgressEveryS = 10;
 
+/// Whether step k is one of every `every` steps from `first` on (first, first + every,
+/// ...): asked of each k in turn, it needs no division.
+class Cadence {
+ public:
+  Cadence(std::int64_t every, std::int64_t first) : every_(every), next_(first) {}
+  bool at(std::int64_t k) {
+    if (k != next_) return false;
+    next_ += every_;
+    return true;
+  }
+
+ private:
+  std::int64_t every_;
+  std::int64_t next_;
+};
+
 controllers::CommandLimits limits_of(const controllers::ControllerConfig& c) {
   return {c.cruise_speed_mps, controllers::deg_to_rad(c.max_yaw_rate_degps), c.max_accel_mps2,
           controllers::deg_to_rad(c.max_yaw_accel_degps2)};
@@ -242,6 +258,10 @@ struct Simulation::Loop {
   const std::int64_t record_every;
   const std::int64_t frame_every;
   const std::int64_t progress_every;
+  // Which steps sense, decide, draw a frame, write a row and report progress: k % every
+  // == 0 (a frame and a row: (k + 1) % every == 0, after the step).
+  Cadence sense_steps{sensor_every, 0}, decide_steps{control_every, 0}, frame_steps{frame_every, frame_every},
+      row_steps{record_every, record_every}, progress_steps{progress_every, 0};
   const double control_dt_s;
   const double duration_s;
   const std::int64_t laps_wanted;
@@ -274,8 +294,8 @@ bool Simulation::Loop::tick() {
   const double t_s = static_cast<double>(k) / static_cast<double>(step_hz);
   if (run_ends_before_step(t_s)) return false;
   // The pose is read where it is used: on sensing and control ticks only.
-  const bool sensing = k % sensor_every == 0;
-  const bool deciding = k % control_every == 0;
+  const bool sensing = sense_steps.at(k);
+  const bool deciding = decide_steps.at(k);
   const controllers::Pose2 pose = sensing || deciding ? sim.engine_->pose() : controllers::Pose2{};
   lap(&StepProfile::observe_s);
   if (sensing) sense(pose);
@@ -484,8 +504,8 @@ bool Simulation::Loop::observe() {
 }
 
 bool Simulation::Loop::record() {
-  if (options.on_frame && (k + 1) % frame_every == 0) options.on_frame(sim, result.sim_time_s);
-  if ((k + 1) % record_every != 0 || !options.write_trajectory) return true;
+  if (frame_steps.at(k + 1) && options.on_frame) options.on_frame(sim, result.sim_time_s);
+  if (!row_steps.at(k + 1) || !options.write_trajectory) return true;
   pipeline.row(sample());
   lap(&StepProfile::record_s);
   const std::optional<double> failed_s = pipeline.failed_row_t_s();
@@ -497,7 +517,7 @@ bool Simulation::Loop::record() {
 }
 
 void Simulation::Loop::report_progress() {
-  if (!options.on_progress || k % progress_every != 0) return;
+  if (!progress_steps.at(k) || !options.on_progress) return;
   RunProgress progress;
   progress.sim_time_s = result.sim_time_s;
   progress.laps_completed = sim.mission_.laps_completed();

@@ -62,7 +62,7 @@ struct ProxyVisitor final : btBroadphaseAabbCallback {
 
 }  // namespace
 
-bool RangeSensor::collect_sectors(const btCollisionWorld& world, const Eigen::Vector3d& origin_W) {
+void RangeSensor::collect_sectors(const btCollisionWorld& world, const Eigen::Vector3d& origin_W) {
   sectors_.clear();
   // The broadphase tree holds every object, the static scenery included (which is not in
   // the world's object list: see PhysicsWorld), and finds those near the sensor without
@@ -72,7 +72,6 @@ bool RangeSensor::collect_sectors(const btCollisionWorld& world, const Eigen::Ve
   const double reach = config_.max_range_m + kPad;
   const btVector3 query_min(ox - reach, oy - reach, origin_W.z() - kPad);
   const btVector3 query_max(ox + reach, oy + reach, origin_W.z() + kPad);
-  bool inside = false;
   ProxyVisitor visitor([&](const btBroadphaseProxy& proxy) {
     // Bullet's own filter test for a ray (group kGroupSensorRay, mask kMaskSensorRay).
     if ((proxy.m_collisionFilterGroup & kMaskSensorRay) == 0 || (kGroupSensorRay & proxy.m_collisionFilterMask) == 0) {
@@ -85,20 +84,22 @@ bool RangeSensor::collect_sectors(const btCollisionWorld& world, const Eigen::Ve
     if (origin_W.z() < proxy.m_aabbMin.z() - kPad || origin_W.z() > proxy.m_aabbMax.z() + kPad) return true;
     const double dx = std::max({x0 - ox, 0.0, ox - x1});
     const double dy = std::max({y0 - oy, 0.0, oy - y1});
-    if (dx == 0.0 && dy == 0.0) {
-      inside = true;  // inside the box: anything goes
-      return true;
-    }
     if (dx * dx + dy * dy > config_.max_range_m * config_.max_range_m) return true;
-    // Seen from outside, a box subtends less than half a turn around the direction to
-    // its centre; its corners bound the sector.
-    const double centre = std::atan2(0.5 * (y0 + y1) - oy, 0.5 * (x0 + x1) - ox);
-    double low = 0.0, high = 0.0;
-    for (const double cx : {x0, x1}) {
-      for (const double cy : {y0, y1}) {
-        const double relative = std::remainder(std::atan2(cy - oy, cx - ox) - centre, 2.0 * std::numbers::pi);
-        low = std::min(low, relative);
-        high = std::max(high, relative);
+    double centre = 0.0, low = 0.0, high = 0.0;
+    if (dx == 0.0 && dy == 0.0) {
+      // Inside the box (in a building's courtyard, beside a long wall): every direction.
+      low = -2.0 * std::numbers::pi;
+      high = 2.0 * std::numbers::pi;
+    } else {
+      // Seen from outside, a box subtends less than half a turn around the direction to
+      // its centre; its corners bound the sector.
+      centre = std::atan2(0.5 * (y0 + y1) - oy, 0.5 * (x0 + x1) - ox);
+      for (const double cx : {x0, x1}) {
+        for (const double cy : {y0, y1}) {
+          const double relative = std::remainder(std::atan2(cy - oy, cx - ox) - centre, 2.0 * std::numbers::pi);
+          low = std::min(low, relative);
+          high = std::max(high, relative);
+        }
       }
     }
     constexpr double kAngleMarginRad = 1e-9;
@@ -107,7 +108,7 @@ bool RangeSensor::collect_sectors(const btCollisionWorld& world, const Eigen::Ve
     // reports a hit once the ray comes within 1 mm of the shape (btGjkConvexCast's
     // radius), so the box is grown by 2 mm, and a hair for its rounding.
     const auto* object = static_cast<const btCollisionObject*>(proxy.m_clientObject);
-    Sector sector{centre + 0.5 * (low + high), 0.5 * (high - low) + kAngleMarginRad, {}, {}, {}};
+    Sector sector{centre + 0.5 * (low + high), 0.5 * (high - low) + kAngleMarginRad, object, {}, {}, {}};
     sector.X_local_W = object->getWorldTransform().inverse();
     object->getCollisionShape()->getAabb(btTransform::getIdentity(), sector.local_min, sector.local_max);
     constexpr double kCastRadiusM = 0.002;
@@ -119,7 +120,6 @@ bool RangeSensor::collect_sectors(const btCollisionWorld& world, const Eigen::Ve
     return true;
   });
   const_cast<btCollisionWorld&>(world).getBroadphase()->aabbTest(query_min, query_max, visitor);
-  return !inside;
 }
 
 namespace {
@@ -144,7 +144,8 @@ bool segment_meets_box(const btVector3& a, const btVector3& b, const btVector3& 
 
 }  // namespace
 
-bool RangeSensor::may_hit(double angle_W_rad, const Eigen::Vector3d& origin_W) const {
+void RangeSensor::candidates(double angle_W_rad, const Eigen::Vector3d& origin_W) {
+  candidates_.clear();
   std::optional<btVector3> from_W, to_W;
   for (const Sector& sector : sectors_) {
     double d = angle_W_rad - sector.centre_rad;
@@ -156,9 +157,34 @@ bool RangeSensor::may_hit(double angle_W_rad, const Eigen::Vector3d& origin_W) c
       to_W = to_bt(origin_W + config_.max_range_m * Eigen::Vector3d(std::cos(angle_W_rad), std::sin(angle_W_rad), 0.0));
     }
     if (segment_meets_box(sector.X_local_W * *from_W, sector.X_local_W * *to_W, sector.local_min, sector.local_max))
-      return true;
+      candidates_.push_back(sector.object);
   }
-  return false;
+}
+
+double RangeSensor::cast_at_candidates(const Eigen::Vector3d& from_W, const Eigen::Vector3d& direction_W) const {
+  // What world.rayTest does for the objects its broadphase finds on the ray, for the ones
+  // that can be hit: the same narrowphase test, into the same callback. Each object's
+  // hit fraction is its own (the convex cast reads nothing of the others'), so the
+  // closest is the same whatever their order.
+  const Eigen::Vector3d to_W = from_W + config_.max_range_m * direction_W;
+  const btVector3 from(from_W.x(), from_W.y(), from_W.z());
+  const btVector3 to(to_W.x(), to_W.y(), to_W.z());
+  btCollisionWorld::ClosestRayResultCallback callback(from, to);
+  callback.m_collisionFilterGroup = kGroupSensorRay;
+  callback.m_collisionFilterMask = kMaskSensorRay;
+  callback.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
+  btTransform from_X, to_X;
+  from_X.setIdentity();
+  from_X.setOrigin(from);
+  to_X.setIdentity();
+  to_X.setOrigin(to);
+  for (const btCollisionObject* object : candidates_) {
+    if (callback.m_closestHitFraction == 0.0) break;  // as the broadphase stops
+    btCollisionWorld::rayTestSingle(from_X, to_X, const_cast<btCollisionObject*>(object), object->getCollisionShape(),
+                                    object->getWorldTransform(), callback);
+  }
+  if (!callback.hasHit()) return config_.max_range_m;
+  return std::max(config_.min_range_m, callback.m_closestHitFraction * config_.max_range_m);
 }
 
 void RangeSensor::scan(const btCollisionWorld& world, const Eigen::Isometry3d& X_W_chassis, double t_s,
@@ -167,16 +193,22 @@ void RangeSensor::scan(const btCollisionWorld& world, const Eigen::Isometry3d& X
   const double chassis_yaw = std::atan2(X_W_chassis.linear()(1, 0), X_W_chassis.linear()(0, 0));
   begin_scan(config_, t_s, angles_rad_.size(), scan);
   const double mount_yaw_rad = scan.mount_yaw_rad;
-  const bool cull = culling_ && collect_sectors(world, origin_W);
+  const bool cull = culling_;
+  if (cull) collect_sectors(world, origin_W);
   for (std::size_t i = 0; i < angles_rad_.size(); ++i) {
     // The fan stays horizontal whatever the chassis pitch: rays in the world's plane.
     const double angle_R = mount_yaw_rad + angles_rad_[i];
     const double angle_W = chassis_yaw + angle_R;
     double range = config_.max_range_m;
-    if (!cull || may_hit(angle_W, origin_W)) {
-      const Eigen::Vector3d direction_W(std::cos(angle_W), std::sin(angle_W), 0.0);
-      range = cast(world, origin_W, direction_W);
+    if (!cull) {
+      range = cast(world, origin_W, Eigen::Vector3d(std::cos(angle_W), std::sin(angle_W), 0.0));
       ++rays_cast_;
+    } else {
+      candidates(angle_W, origin_W);
+      if (!candidates_.empty()) {
+        range = cast_at_candidates(origin_W, Eigen::Vector3d(std::cos(angle_W), std::sin(angle_W), 0.0));
+        ++rays_cast_;
+      }
     }
     range = noise_.apply(range);
     scan.angle_rad[i] = angle_R;

@@ -53,19 +53,23 @@ class RangeSensor {
   struct Sector {
     double centre_rad;
     double half_width_rad;
+    const btCollisionObject* object;
     btTransform X_local_W;
     btVector3 local_min, local_max;
   };
-  /// The sectors seen from `origin_W`; false when every ray must be cast (the origin is
-  /// inside a bounding box).
-  bool collect_sectors(const btCollisionWorld& world, const Eigen::Vector3d& origin_W);
-  /// Whether the ray from `origin_W` at world yaw `angle_W_rad` may hit, up to its range.
-  bool may_hit(double angle_W_rad, const Eigen::Vector3d& origin_W) const;
+  /// The sectors seen from `origin_W` (every direction, for a box the origin is inside).
+  void collect_sectors(const btCollisionWorld& world, const Eigen::Vector3d& origin_W);
+  /// The objects the ray from `origin_W` at world yaw `angle_W_rad` may hit, up to its
+  /// range, into candidates_.
+  void candidates(double angle_W_rad, const Eigen::Vector3d& origin_W);
+  /// The range the ray reads, Bullet's narrowphase cast against candidates_ alone.
+  double cast_at_candidates(const Eigen::Vector3d& from_W, const Eigen::Vector3d& direction_W) const;
 
   RangeSensorConfig config_;
   std::vector<double> angles_rad_;
   bool culling_ = true;
   std::vector<Sector> sectors_;
+  std::vector<const btCollisionObject*> candidates_;
   std::int64_t rays_cast_ = 0;
   RangeNoise noise_;
 };

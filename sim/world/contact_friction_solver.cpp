@@ -74,32 +74,52 @@ void centre_caster_contact(btPersistentManifold& manifold, bool caster_is_a, con
 }  // namespace
 
 void ContactFrictionSolver::add_robot_collider(const btCollisionObject* collider, std::vector<RobotPart> children) {
-  for (const RobotPart& child : children) contacts_[{collider, child.link}] = ColliderContact{};
-  robot_parts_[collider] = std::move(children);
+  forget_robot_collider(collider);
+  for (const RobotPart& child : children) {
+    if (!std::any_of(contacts_.begin(), contacts_.end(),
+                     [&](const SeenContact& s) { return s.collider == collider && s.link == child.link; }))
+      contacts_.push_back({collider, child.link, {}});
+  }
+  robot_parts_.emplace_back(collider, std::move(children));
 }
 
 void ContactFrictionSolver::forget_robot_collider(const btCollisionObject* collider) {
-  robot_parts_.erase(collider);
-  for (auto it = contacts_.begin(); it != contacts_.end();) {
-    it = it->first.first == collider ? contacts_.erase(it) : std::next(it);
-  }
+  std::erase_if(robot_parts_, [&](const auto& entry) { return entry.first == collider; });
+  std::erase_if(contacts_, [&](const SeenContact& s) { return s.collider == collider; });
 }
 
 void ContactFrictionSolver::begin_step() {
-  for (auto& [key, contact] : contacts_) contact = ColliderContact{};
+  for (SeenContact& s : contacts_) s.contact = ColliderContact{};
   robot_touches_obstacle_ = false;
 }
 
 const ColliderContact& ContactFrictionSolver::contact_of(const btCollisionObject* collider, int link) const {
-  const auto it = contacts_.find({collider, link});
-  return it == contacts_.end() ? none_ : it->second;
+  for (const SeenContact& s : contacts_) {
+    if (s.collider == collider && s.link == link) return s.contact;
+  }
+  return none_;
+}
+
+ColliderContact& ContactFrictionSolver::seen_contact(const btCollisionObject* collider, int link) {
+  for (SeenContact& s : contacts_) {
+    if (s.collider == collider && s.link == link) return s.contact;
+  }
+  contacts_.push_back({collider, link, {}});
+  return contacts_.back().contact;
+}
+
+const std::vector<RobotPart>* ContactFrictionSolver::parts_of(const btCollisionObject* collider) const {
+  for (const auto& [object, parts] : robot_parts_) {
+    if (object == collider) return &parts;
+  }
+  return nullptr;
 }
 
 const RobotPart* ContactFrictionSolver::part_of(const btCollisionObject* collider, const btManifoldPoint& point,
                                                 bool collider_is_a) const {
-  const auto it = robot_parts_.find(collider);
-  if (it == robot_parts_.end()) return nullptr;
-  const std::vector<RobotPart>& children = it->second;
+  const std::vector<RobotPart>* parts = parts_of(collider);
+  if (parts == nullptr) return nullptr;
+  const std::vector<RobotPart>& children = *parts;
   // The compound's child shape the narrowphase reported this point for.
   const int child = collider_is_a ? point.m_index0 : point.m_index1;
   if (child >= 0 && child < static_cast<int>(children.size())) return &children[static_cast<std::size_t>(child)];
@@ -117,11 +137,11 @@ btScalar ContactFrictionSolver::solveGroupCacheFriendlySetup(btCollisionObject**
     if (manifold->getNumContacts() == 0) continue;
     const btCollisionObject* a = manifold->getBody0();
     const btCollisionObject* b = manifold->getBody1();
-    const bool part_is_a = robot_parts_.count(a) > 0;
-    const btCollisionObject* collider = part_is_a ? a : (robot_parts_.count(b) ? b : nullptr);
+    const bool part_is_a = parts_of(a) != nullptr;
+    const btCollisionObject* collider = part_is_a ? a : (parts_of(b) != nullptr ? b : nullptr);
     if (collider == nullptr) continue;
     const btCollisionObject* other = part_is_a ? b : a;
-    if (obstacles_.count(other)) {
+    if (is_obstacle(other)) {
       for (int i = 0; i < manifold->getNumContacts(); ++i) {
         if (manifold->getContactPoint(i).getDistance() < 0.0) robot_touches_obstacle_ = true;
       }
@@ -135,7 +155,7 @@ btScalar ContactFrictionSolver::solveGroupCacheFriendlySetup(btCollisionObject**
         centre_caster_contact(*manifold, part_is_a, *rules->caster);
         caster_manifolds_.push_back(manifold);
       }
-      ColliderContact& seen = contacts_[{collider, rules->link}];
+      ColliderContact& seen = seen_contact(collider, rules->link);
       for (int i = 0; i < manifold->getNumContacts(); ++i) {
         btManifoldPoint& point = manifold->getContactPoint(i);
         const btVector3& p = point.getPositionWorldOnB();

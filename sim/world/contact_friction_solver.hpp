@@ -11,10 +11,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <btBulletCollisionCommon.h>
 
-#include <map>
 #include <optional>
-#include <unordered_map>
-#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -68,7 +65,9 @@ class ContactFrictionSolver final : public btMultiBodyConstraintSolver {
   explicit ContactFrictionSolver(FrictionMap friction) : friction_(std::move(friction)) {}
 
   void set_ground(const btCollisionObject* ground) { ground_ = ground; }
-  void add_obstacle(const btCollisionObject* obstacle) { obstacles_.insert(obstacle); }
+  /// Marks `obstacle` as a real obstacle (in its user index 3, which nothing else uses):
+  /// found at every manifold of every step without a lookup.
+  void add_obstacle(btCollisionObject* obstacle) { obstacle->setUserIndex3(kObstacleMark); }
   /// A robot collider and how each child shape of its compound is treated (in child order).
   void add_robot_collider(const btCollisionObject* collider, std::vector<RobotPart> children);
   void forget_robot_collider(const btCollisionObject* collider);
@@ -101,13 +100,23 @@ class ContactFrictionSolver final : public btMultiBodyConstraintSolver {
   FrictionMap friction_;
   std::vector<btPersistentManifold*> caster_manifolds_;  ///< this step's caster-ground manifolds
   std::vector<btPersistentManifold*> others_;            ///< scratch: the rest of them
+  static constexpr int kObstacleMark = 0x0b57ac1e;
+  static bool is_obstacle(const btCollisionObject* object) { return object->getUserIndex3() == kObstacleMark; }
   const btCollisionObject* ground_ = nullptr;
-  std::unordered_set<const btCollisionObject*> obstacles_;
   /// The rules of `point`'s child shape of robot collider `collider` (null for other objects).
   const RobotPart* part_of(const btCollisionObject* collider, const btManifoldPoint& point, bool collider_is_a) const;
+  /// A robot collider's child shapes' rules, or null for any other object.
+  const std::vector<RobotPart>* parts_of(const btCollisionObject* collider) const;
+  ColliderContact& seen_contact(const btCollisionObject* collider, int link);
 
-  std::unordered_map<const btCollisionObject*, std::vector<RobotPart>> robot_parts_;
-  std::map<std::pair<const btCollisionObject*, int>, ColliderContact> contacts_;  ///< by collider and link
+  // A robot has a handful of colliders and links: plain lists, searched in a few compares.
+  std::vector<std::pair<const btCollisionObject*, std::vector<RobotPart>>> robot_parts_;
+  struct SeenContact {
+    const btCollisionObject* collider;
+    int link;
+    ColliderContact contact;
+  };
+  std::vector<SeenContact> contacts_;  ///< by collider and link
   bool robot_touches_obstacle_ = false;
   ColliderContact none_;
 };
