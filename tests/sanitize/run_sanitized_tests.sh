@@ -8,8 +8,11 @@ set -euo pipefail
 source_dir=$(realpath "$1")
 build_dir=$(realpath -m "$2")
 if [[ ! -f $build_dir/CMakeCache.txt ]]; then
-  cmake -S "$source_dir" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPROTEAN_SANITIZE=ON \
-    -DPROTEAN_SANITIZER_TEST=OFF -DPROTEAN_PYTHON=OFF >"$build_dir.configure.log" 2>&1 || { cat "$build_dir.configure.log"; exit 1; }
+  # -O1 -g1: the sanitizers' reports keep their lines, and the tree builds in half the
+  # time of -O2 -g (the test code itself at -O0, Catch2's main unsanitized: tests/CMakeLists.txt).
+  cmake -S "$source_dir" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
+    "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" -DPROTEAN_SANITIZE=ON -DPROTEAN_SANITIZER_TEST=OFF -DPROTEAN_PYTHON=OFF \
+    >"$build_dir.configure.log" 2>&1 || { cat "$build_dir.configure.log"; exit 1; }
 fi
 binaries=(protean_scenario_tests protean_controllers_tests protean_sim_tests protean_scenario_run_tests)
 cmake --build "$build_dir" -j2 --target "${binaries[@]}" >"$build_dir.build.log" 2>&1 ||

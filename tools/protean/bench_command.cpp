@@ -14,6 +14,8 @@
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "render/image.hpp"
 #include "sim/bench/bare_loop.hpp"
 #include "sim/bench/rigid_body_robot.hpp"
@@ -251,6 +253,68 @@ void bench_sensor(const BenchOptions& options, const std::string& world, const f
               100.0 * static_cast<double>(cast_culled) / total);
 }
 
+/// How fast bare Bullet steps `world`'s robot (real-time factor): the torques of a run of
+/// `duration_s` replayed on the bare loop (the median of three).
+double bare_bullet_rtf(const BenchOptions& options, const std::string& world, const fs::path& out_dir,
+                       double duration_s) {
+  std::vector<std::string> overrides = options.overrides;
+  overrides.insert(overrides.end(), {"mission.laps=0", "duration_s=" + std::to_string(duration_s)});
+  const std::int64_t physics_hz = sim::scenario::load_scenario_file(world, options.overrides).physics.physics_hz;
+  overrides.push_back("output.frame_rate_hz=" + std::to_string(physics_hz));
+  sim::Scenario scenario = sim::scenario::load_scenario_file(world, overrides);
+  scenario.physics.engine = sim::EngineKind::bullet;
+  std::vector<double> rtf;
+  for (int r = 0; r < 3; ++r) {
+    std::vector<sim::bench::WheelTorques> torques;
+    sim::Simulation simulation(scenario);
+    sim::RunOptions run;
+    run.out_dir = out_dir;
+    run.on_frame = [&torques](const sim::Simulation& s, double) {
+      torques.push_back(
+          {s.engine().wheel(sim::WheelSide::left)->torque_nm, s.engine().wheel(sim::WheelSide::right)->torque_nm});
+    };
+    simulation.run(run);
+    rtf.push_back(sim::bench::run_bare_loop(scenario, torques).real_time_factor());
+  }
+  return median(rtf);
+}
+
+/// The studies users wait on, each timed as a whole process: Table 1 with five seeds a
+/// case on Bullet, beside the time bare Bullet alone needs for the same simulated time,
+/// and the default strategies study (kinematic).
+void bench_studies(const BenchOptions& options, const std::string& world, const fs::path& out_dir) {
+  const std::string name = fs::path(world).filename().string();
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const fs::path table1_dir = out_dir / "table1-repeat5";
+  std::vector<std::string> table1{"table1",   "--world", world,     "--repeat", "5",
+                                  "--engine", "bullet",  "--quiet", "--out",    table1_dir.string()};
+  for (const auto& o : options.overrides) table1.insert(table1.end(), {"--set", o});
+  const ChildRun table = run_child(table1, out_dir / "table1-repeat5.log");
+  double simulated_s = 0.0;
+  int runs = 0;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(table1_dir, ec)) {
+    std::ifstream in(entry.path() / "summary.json");
+    if (!in) continue;
+    const auto summary = nlohmann::json::parse(in, nullptr, false);
+    if (summary.is_discarded() || !summary.contains("sim_time_s")) continue;
+    simulated_s += summary["sim_time_s"].get<double>();
+    ++runs;
+  }
+  const double bare_rtf = bare_bullet_rtf(options, world, out_dir, 120.0);
+  const double floor_s = bare_rtf > 0.0 ? simulated_s / bare_rtf : 0.0;
+  std::printf(
+      "%s table1 --repeat 5 (Bullet): %d runs, %.0f s simulated, in %.1f s wall on %u parallel jobs (status %d);\n"
+      "  bare Bullet alone steps the same simulated time in %.1f s of one core (%.0f x real time), %.1f s on %u\n",
+      name.c_str(), runs, simulated_s, table.wall_s, cores, table.status, floor_s, bare_rtf,
+      floor_s / static_cast<double>(cores), cores);
+  std::vector<std::string> study{"strategies", world, "--quiet", "--out", (out_dir / "strategies").string()};
+  for (const auto& o : options.overrides) study.insert(study.end(), {"--set", o});
+  const ChildRun strategies = run_child(study, out_dir / "strategies.log");
+  std::printf("%s strategies (the default study, kinematic): %.1f s wall on %u parallel jobs (status %d)\n",
+              name.c_str(), strategies.wall_s, cores, strategies.status);
+}
+
 /// A 40-lap run without images (peak memory), its 1600 x 1600 image, 3D frames, and
 /// protean table1, each in a child process.
 void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
@@ -334,6 +398,7 @@ void bench_processes(const BenchOptions& options, const fs::path& out_dir) {
     std::printf("%s table1: 8 cases + FTO-free x 40 laps in %.1f s wall on all cores (status %d)\n", name.c_str(),
                 table.wall_s, table.status);
   }
+  if (options.wants("study")) bench_studies(options, world, out_dir);
   if (options.wants("scaling")) {
     // The same sweep (12 one-lap runs) on one and on two parallel jobs.
     const fs::path sweep = out_dir / "scaling.yaml";
@@ -396,10 +461,11 @@ Command add_bench_command(CLI::App& app) {
   auto options = std::make_shared<BenchOptions>();
   CLI::App* sub = app.add_subcommand("bench", "Measure the pipeline against bare Bullet, and where its time goes");
   sub->add_option("--what", options->what,
-                  "figures to measure: pipeline, sensor, memory, render, table1, scaling, scaling-world "
-                  "(table1 and scaling-world take minutes)")
+                  "figures to measure: pipeline, sensor, memory, render, table1, study, scaling, scaling-world "
+                  "(table1 and scaling-world take minutes, study (table1 --repeat 5 and the strategies study) "
+                  "about ten)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"pipeline", "sensor", "memory", "render", "table1", "scaling", "scaling-world"}));
+      ->check(CLI::IsMember({"pipeline", "sensor", "memory", "render", "table1", "study", "scaling", "scaling-world"}));
   sub->add_option("--world", options->worlds, "scenarios to measure (default paper_empty and paper_obstacles)");
   sub->add_option("--duration", options->duration_s, "simulated seconds per measurement")
       ->check(CLI::Range(1.0, 36000.0));

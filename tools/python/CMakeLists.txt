@@ -1,4 +1,7 @@
 # The Python module: build/python/protean (import it with PYTHONPATH=build/python).
+# No link-time optimisation (pybind11's default in a release build): one serial LTO link
+# of the module costs the build more than it gives a module that calls into the libraries.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(protean_python MODULE module.cpp python_avoider.cpp csv_columns.cpp)
 set_target_properties(protean_python PROPERTIES
   OUTPUT_NAME _core
