@@ -60,7 +60,7 @@ TEST_CASE("the same scenario twice gives byte-identical trajectories", "[cli][de
   CHECK(files[0] == files[1]);
 }
 
-TEST_CASE("--no-trajectory writes every file but trajectory.csv, with the same figures", "[cli]") {
+TEST_CASE("run --no-trajectory writes every file but trajectory.csv, with the same figures", "[cli]") {
   // What a sweep that keeps only summaries asks of its runs: the rows are not made at
   // all, and nothing else changes (the FTO-free baseline's rows neither).
   TempDir dir;
