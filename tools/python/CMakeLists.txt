@@ -7,6 +7,7 @@ set_target_properties(protean_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/protean)
 target_include_directories(protean_python PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(protean_python PRIVATE -O1)  # glue around the libraries, as the program's commands
 target_link_libraries(protean_python PRIVATE protean_sim protean_render)
 protean_target_defaults(protean_python)
 # The package's Python side, next to the compiled part (copied again when it changes).
