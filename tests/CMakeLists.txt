@@ -168,7 +168,10 @@ set_tests_properties("slurm: a sweep as a job array equals the local sweep" PROP
 if(PROTEAN_SANITIZER_TEST)
   add_test(NAME "sanitize: fast tests under AddressSanitizer and UBSan"
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/run_sanitized_tests.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/sanitize)
-  set_tests_properties("sanitize: fast tests under AddressSanitizer and UBSan" PROPERTIES LABELS "sanitize" TIMEOUT 1500)
+  # The longest test (it builds a tree of its own) starts first, so that the rest of the
+  # suite runs beside it instead of after it.
+  set_tests_properties("sanitize: fast tests under AddressSanitizer and UBSan" PROPERTIES LABELS "sanitize" TIMEOUT 1500
+    COST 10000)
   add_test(NAME "fuzz: the scenario loader and --set parser for 60 s"
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz 60)
   set_tests_properties("fuzz: the scenario loader and --set parser for 60 s" PROPERTIES

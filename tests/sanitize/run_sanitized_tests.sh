@@ -19,21 +19,28 @@ cmake --build "$build_dir" -j2 --target "${binaries[@]}" >"$build_dir.build.log"
   { tail -30 "$build_dir.build.log"; exit 1; }
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-failed=0
 # The whole-run expectations (40-lap runs, ten of them for the reference statistics) and
 # the strategies' mission runs (about a hundred runs; the strategies themselves are
 # sanitized through protean_controllers_tests) run the code paths the other scenario tests
 # run, for minutes under the sanitizers: left out.
-for binary in "${binaries[@]}"; do
-  start=$SECONDS
-  args=()
+# The two long binaries run side by side (a core each), then the two short ones.
+sanitized() {
+  local binary=$1 start=$SECONDS args=()
   [[ $binary == protean_scenario_run_tests ]] && args=("~[expectations]~[strategies]")
   if "$build_dir/bin/$binary" "${args[@]}" >"$build_dir/$binary.log" 2>&1; then
-    printf '%-30s clean (%d s)\n' "$binary" $((SECONDS - start))
+    printf '%-30s clean (%d s)\n' "$binary" $((SECONDS - start)) >"$build_dir/$binary.verdict"
   else
-    echo "$binary: FAILED under the sanitizers:"
-    tail -40 "$build_dir/$binary.log"
-    failed=1
+    { echo "$binary: FAILED under the sanitizers:"; tail -40 "$build_dir/$binary.log"; } >"$build_dir/$binary.verdict"
+    return 1
   fi
+}
+failed=0
+pids=()
+for binary in protean_scenario_run_tests protean_sim_tests; do
+  sanitized "$binary" &
+  pids+=($!)
 done
+for binary in protean_scenario_tests protean_controllers_tests; do sanitized "$binary" || failed=1; done
+for pid in "${pids[@]}"; do wait "$pid" || failed=1; done
+for binary in "${binaries[@]}"; do cat "$build_dir/$binary.verdict"; done
 exit $failed
