@@ -140,7 +140,7 @@ else
   patrol_n=200 patrol_seed=15000
   slip_frictions="" slip_seeds="" slip_laps=""
   scaling_args=(--duration 200 --repeat 3)
-  bench_args=(--repeat 7); bench_what=pipeline,sensor,memory,render,scaling,table1
+  bench_args=(--repeat 7); bench_what=pipeline,sensor,memory,render,scaling,table1,study
 fi
 worlds="paper_empty paper_obstacles"
 
