@@ -2,6 +2,7 @@ add_executable(protean
   protean/bench_command.cpp
   protean/bench_scaling_world.cpp
   protean/check_command.cpp
+  protean/child_process.cpp
   protean/claimed_keys.cpp
   protean/command_line.cpp
   protean/compare_command.cpp

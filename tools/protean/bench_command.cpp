@@ -1,8 +1,6 @@
 // protean bench: what a run costs against the physics engine's own floor, where the time
 // goes, and the other figures the README quotes. Benchmarks print figures; they never
 // pass or fail.
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -26,6 +24,7 @@
 #include "sim/sensor/range_sensor.hpp"
 #include "tools/protean/bench_options.hpp"
 #include "tools/protean/bench_scaling_world.hpp"
+#include "tools/protean/child_process.hpp"
 #include "tools/protean/claimed_keys.hpp"
 #include "tools/protean/commands.hpp"
 
@@ -180,37 +179,6 @@ void bench_world(const BenchOptions& options, const std::string& world, const fs
       "                           for the recording thread), beside it %.2f\n",
       median(rtf), static_cast<long long>(kinematic_hz), median(step_us), median(engine_us), median(waiting_us),
       median(beside_us));
-}
-
-/// A child protean process (this very binary): its wall time and peak resident memory.
-struct ChildRun {
-  int status = -1;
-  double wall_s = 0.0;
-  long peak_kib = 0;
-};
-
-ChildRun run_child(const std::vector<std::string>& arguments, const fs::path& log) {
-  std::fflush(stdout);  // or the child would print our buffered lines again
-  const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::FILE* out = std::freopen(log.c_str(), "w", stdout);
-    if (out != nullptr) dup2(fileno(stdout), fileno(stderr));
-    std::vector<char*> argv{const_cast<char*>("protean")};
-    for (const auto& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv("/proc/self/exe", argv.data());
-    _exit(127);
-  }
-  ChildRun run;
-  int status = 0;
-  struct rusage usage {};
-  if (pid > 0 && wait4(pid, &status, 0, &usage) == pid) {
-    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.peak_kib = usage.ru_maxrss;
-  }
-  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return run;
 }
 
 /// Rays per second: every ray cast (Bullet's per-ray rayTest) against the culling scan,
@@ -438,6 +406,7 @@ int bench_command(const BenchOptions& options) {
       {"metrics.compare_with_fto_free", "the benchmarks time one run at a time"},
       {"output.render", "the benchmarks choose when to draw"}};
   if (!overrides_free_of("bench", options.overrides, claimed)) return kExitBadInput;
+  start_child_launcher();  // before this process grows: the children's peak memory is their own
   const fs::path out_dir = options.out_dir.empty()
                                ? fs::temp_directory_path() / ("protean-bench-" + std::to_string(getpid()))
                                : fs::path(options.out_dir);
