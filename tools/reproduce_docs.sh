@@ -4,7 +4,7 @@
 #
 #   tools/reproduce_docs.sh [--quick] [--build DIR] [--out DIR] [--work DIR] [--only PAGE,...] [--write-only]
 #
-#   (default)  the full measurements (about 100 minutes on 2 cores), written into this
+#   (default)  the full measurements (about 45 minutes on 2 cores), written into this
 #              repository's docs/results/ and docs/images/;
 #   --quick    the same pages from a reduced set (few cases, seeds and laps; about 3
 #              minutes), written into OUT/docs/ (default runs/docs-quick): the test suite

@@ -155,23 +155,25 @@ TEST_CASE("Table 1's cases 1 and 8 on the kinematic engine: five seeds agree wit
           "[scenario][expectations][reference]") {
   // The references: `protean table1 --engine kinematic --repeat 20` on paper_empty (seeds
   // as table1 draws them, r = 0 ... 19), mean and standard deviation between the seeds,
-  // measured at 8790ac9 (the turn's swing checked outside the reflex). Five of those seeds (r = 0 ... 4) must give a
-  // mean within three standard errors of the seed spread, 3 sd / sqrt(5), of each reference. That holds while a change
-  // moves results by rounding, and fails when it moves a statistic by more than the seeds do. A change that must move
-  // these says so in its commit subject and measures the table again. The five seeds gave, case 1: RMSD 0.377 m, MTBFTO
-  // 12.31 s, lap overhead 9.56 %, CV firing fraction 0.8449; case 8: 1.128 m, 6.169 s,
-  // 54.12 %, 0.6688 (the test prints them when one fails).
+  // measured at 8743cb0 (the engine stepping at the ticks' rate, exact arcs, swept
+  // footprint). Five of those seeds (r = 0 ... 4) must give a mean within three standard
+  // errors of the seed spread, 3 sd / sqrt(5), of each reference. That holds while a change
+  // moves results by rounding, and fails when it moves a statistic by more than the seeds
+  // do. A change that must move these says so in its commit subject and measures the table
+  // again. The five seeds gave, case 1: RMSD 0.377 m, MTBFTO 12.31 s, lap overhead 9.56 %,
+  // CV firing fraction 0.8449; case 8: 1.134 m, 6.168 s, 54.12 %, 0.6689 (the test prints
+  // them when one fails).
   const std::vector<CaseReference> references{
       {1,
-       {{"rmsd_m", 0.37368, 0.04607},
+       {{"rmsd_m", 0.37368, 0.04609},
         {"mtbfto_measured_s", 12.3621, 0.1636},
         {"lap_time_overhead_pct", 9.604, 0.298},
-        {"firing_fraction_cv", 0.84425, 0.00360}}},
+        {"firing_fraction_cv", 0.84423, 0.00359}}},
       {8,
-       {{"rmsd_m", 1.07708, 0.11109},
-        {"mtbfto_measured_s", 6.1515, 0.0516},
-        {"lap_time_overhead_pct", 53.552, 1.074},
-        {"firing_fraction_cv", 0.66949, 0.00358}}},
+       {{"rmsd_m", 1.06231, 0.11398},
+        {"mtbfto_measured_s", 6.1515, 0.0531},
+        {"lap_time_overhead_pct", 53.569, 1.091},
+        {"firing_fraction_cv", 0.66963, 0.00381}}},
   };
   const auto common = with(kQuiet, {"mission.laps=40", "fto.source=cat_map"});
   const auto baseline = test::run_simulation(test::world_file("paper_empty.yaml", with(common, {"fto.enabled=false"})));
