@@ -4,8 +4,11 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -45,6 +48,33 @@ inline std::vector<std::vector<std::string>> read_csv(const std::string& path) {
   return rows;
 }
 
+/// The columns of trajectory.csv the tests read (a 40-lap run has 130,000 rows of 30
+/// columns: splitting each into strings took longer than the run).
+inline std::vector<TrajectoryRow> read_trajectory(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<TrajectoryRow> rows;
+  std::size_t at = text.find('\n');  // past the header
+  std::vector<std::string_view> cells;
+  while (at != std::string::npos && at + 1 < text.size()) {
+    const std::size_t begin = at + 1;
+    at = text.find('\n', begin);
+    const std::string_view line(text.data() + begin, (at == std::string::npos ? text.size() : at) - begin);
+    cells.clear();
+    for (std::size_t from = 0;;) {
+      const std::size_t comma = line.find(',', from);
+      cells.push_back(line.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from));
+      if (comma == std::string_view::npos) break;
+      from = comma + 1;
+    }
+    if (cells.size() < 24) throw std::runtime_error(path + ": a row of " + std::to_string(cells.size()) + " columns");
+    auto number = [&](std::size_t i) { return std::stod(std::string(cells[i])); };
+    rows.push_back({number(0), number(1), number(2), number(3), number(4), std::string(cells[22]),
+                    std::stoi(std::string(cells[23]))});
+  }
+  return rows;
+}
+
 inline FinishedRun run_simulation(const sim::Scenario& scenario) {
   TempDir dir;
   sim::Simulation simulation(scenario);
@@ -52,10 +82,7 @@ inline FinishedRun run_simulation(const sim::Scenario& scenario) {
   options.out_dir = dir.path();
   FinishedRun run;
   run.result = sim::run_scenario(scenario, simulation, options);
-  for (const auto& cells : read_csv(dir.path() + "/trajectory.csv")) {
-    run.rows.push_back({std::stod(cells[0]), std::stod(cells[1]), std::stod(cells[2]), std::stod(cells[3]),
-                        std::stod(cells[4]), cells[22], std::stoi(cells[23])});
-  }
+  run.rows = read_trajectory(dir.path() + "/trajectory.csv");
   run.ftos = read_csv(dir.path() + "/ftos.csv");
   run.laps = read_csv(dir.path() + "/laps.csv");
   std::ifstream summary(dir.path() + "/summary.json");
