@@ -2,9 +2,10 @@ include(Catch)
 
 add_library(protean_test_main OBJECT support/test_main.cpp)
 target_link_libraries(protean_test_main PUBLIC Catch2::Catch2)
-# The test code drives the libraries: it needs no optimisation of its own (the libraries
-# keep theirs), and compiles in a fraction of the time. Catch2's own main (the slowest
-# file of the suite to compile) is none of our code to sanitize.
+# The test code drives the libraries, which keep their optimisation: -O1 is enough for it
+# (-O0 in the sanitizers' tree) and compiles in a fraction of the time. Catch2's own main
+# (the slowest file of the suite to compile) is built at -O0 and is none of our code to
+# sanitize.
 set(PROTEAN_TEST_CODE_OPTIONS $<IF:$<BOOL:${PROTEAN_SANITIZE}>,-O0,-O1>)
 target_compile_options(protean_test_main PRIVATE -O0 $<$<BOOL:${PROTEAN_SANITIZE}>:-fno-sanitize=all>)
 

@@ -67,8 +67,6 @@ class DiffDriveRobot {
   std::optional<WheelSide> runaway_wheel(double window_s) const;
 
  private:
-  /// Where a description link is in the multibody: a jointed link (a wheel) is a Bullet
-  /// link with its own collider; a link fixed to the chassis is part of the base.
   /// The chassis's pose as of a world step.
   struct Chassis {
     std::int64_t step = -1;  ///< the world's step count it was worked out at
@@ -78,6 +76,8 @@ class DiffDriveRobot {
   const Chassis& chassis() const;
   mutable Chassis chassis_;
 
+  /// Where a description link is in the multibody: a jointed link (a wheel) is a Bullet
+  /// link with its own collider; a link fixed to the chassis is part of the base.
   struct LinkFrames {
     Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();  ///< its Bullet body's (COM, principal) frame in link frame
     Eigen::Isometry3d X_BL = Eigen::Isometry3d::Identity();  ///< its inverse

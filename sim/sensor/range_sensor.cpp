@@ -33,21 +33,36 @@ std::vector<double> ray_angles_rad(std::int64_t ray_count, double fov_deg) {
 RangeSensor::RangeSensor(const RangeSensorConfig& config, std::uint64_t noise_seed)
     : config_(config), angles_rad_(ray_angles_rad(config.ray_count, config.fov_deg)), noise_(config, noise_seed) {}
 
-double RangeSensor::cast(const btCollisionWorld& world, const Eigen::Vector3d& from_W,
-                         const Eigen::Vector3d& direction_W) const {
-  const Eigen::Vector3d to_W = from_W + config_.max_range_m * direction_W;
-  const btVector3 from(from_W.x(), from_W.y(), from_W.z());
-  const btVector3 to(to_W.x(), to_W.y(), to_W.z());
-  btCollisionWorld::ClosestRayResultCallback callback(from, to);
-  callback.m_collisionFilterGroup = kGroupSensorRay;
-  callback.m_collisionFilterMask = kMaskSensorRay;
-  // Bullet's default ray-versus-convex test (subsimplex) can report hits on the plane of
-  // a box's face beyond the box (bullet3 #4464, drake #1712; a test here shows one); the
-  // GJK cast does not.
-  callback.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
-  world.rayTest(from, to, callback);
+namespace {
+
+/// A sensor ray from `from_W` along `direction_W` up to `range_m`, and the callback that
+/// keeps its closest hit, filtered as a sensor ray.
+struct SensorRay {
+  SensorRay(const Eigen::Vector3d& from_W, const Eigen::Vector3d& direction_W, double range_m)
+      : from(to_bt(from_W)), to(to_bt(from_W + range_m * direction_W)), callback(from, to) {
+    callback.m_collisionFilterGroup = kGroupSensorRay;
+    callback.m_collisionFilterMask = kMaskSensorRay;
+    // Bullet's default ray-versus-convex test (subsimplex) can report hits on the plane of
+    // a box's face beyond the box (bullet3 #4464, drake #1712; a test here shows one); the
+    // GJK cast does not.
+    callback.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
+  }
+  btVector3 from, to;
+  btCollisionWorld::ClosestRayResultCallback callback;
+};
+
+}  // namespace
+
+double RangeSensor::range_of(const btCollisionWorld::ClosestRayResultCallback& callback) const {
   if (!callback.hasHit()) return config_.max_range_m;
   return std::max(config_.min_range_m, callback.m_closestHitFraction * config_.max_range_m);
+}
+
+double RangeSensor::cast(const btCollisionWorld& world, const Eigen::Vector3d& from_W,
+                         const Eigen::Vector3d& direction_W) const {
+  SensorRay ray(from_W, direction_W, config_.max_range_m);
+  world.rayTest(ray.from, ray.to, ray.callback);
+  return range_of(ray.callback);
 }
 
 namespace {
@@ -166,25 +181,18 @@ double RangeSensor::cast_at_candidates(const Eigen::Vector3d& from_W, const Eige
   // that can be hit: the same narrowphase test, into the same callback. Each object's
   // hit fraction is its own (the convex cast reads nothing of the others'), so the
   // closest is the same whatever their order.
-  const Eigen::Vector3d to_W = from_W + config_.max_range_m * direction_W;
-  const btVector3 from(from_W.x(), from_W.y(), from_W.z());
-  const btVector3 to(to_W.x(), to_W.y(), to_W.z());
-  btCollisionWorld::ClosestRayResultCallback callback(from, to);
-  callback.m_collisionFilterGroup = kGroupSensorRay;
-  callback.m_collisionFilterMask = kMaskSensorRay;
-  callback.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
+  SensorRay ray(from_W, direction_W, config_.max_range_m);
   btTransform from_X, to_X;
   from_X.setIdentity();
-  from_X.setOrigin(from);
+  from_X.setOrigin(ray.from);
   to_X.setIdentity();
-  to_X.setOrigin(to);
+  to_X.setOrigin(ray.to);
   for (const btCollisionObject* object : candidates_) {
-    if (callback.m_closestHitFraction == 0.0) break;  // as the broadphase stops
+    if (ray.callback.m_closestHitFraction == 0.0) break;  // as the broadphase stops
     btCollisionWorld::rayTestSingle(from_X, to_X, const_cast<btCollisionObject*>(object), object->getCollisionShape(),
-                                    object->getWorldTransform(), callback);
+                                    object->getWorldTransform(), ray.callback);
   }
-  if (!callback.hasHit()) return config_.max_range_m;
-  return std::max(config_.min_range_m, callback.m_closestHitFraction * config_.max_range_m);
+  return range_of(ray.callback);
 }
 
 void RangeSensor::scan(const btCollisionWorld& world, const Eigen::Isometry3d& X_W_chassis, double t_s,

@@ -64,6 +64,8 @@ class RangeSensor {
   void candidates(double angle_W_rad, const Eigen::Vector3d& origin_W);
   /// The range the ray reads, Bullet's narrowphase cast against candidates_ alone.
   double cast_at_candidates(const Eigen::Vector3d& from_W, const Eigen::Vector3d& direction_W) const;
+  /// The range a ray reads from its callback: its range where it hit nothing.
+  double range_of(const btCollisionWorld::ClosestRayResultCallback& callback) const;
 
   RangeSensorConfig config_;
   std::vector<double> angles_rad_;

@@ -54,15 +54,21 @@ sim::RunResult plain_run(const sim::Scenario& scenario, const fs::path& out_dir,
   return result;
 }
 
-void bench_world(const BenchOptions& options, const std::string& world, const fs::path& out_dir) {
+/// `world` on Bullet for `duration_s`, its frame hook called every physics step (where
+/// the wheel torques are collected for the bare loop to replay).
+sim::Scenario replay_scenario(const BenchOptions& options, const std::string& world, double duration_s) {
   std::vector<std::string> overrides = options.overrides;
   overrides.push_back("mission.laps=0");
-  overrides.push_back("duration_s=" + std::to_string(options.duration_s));
-  // The frame hook, called every step, collects the wheel torques for the bare loop.
+  overrides.push_back("duration_s=" + std::to_string(duration_s));
   overrides.push_back("output.frame_rate_hz=" +
                       std::to_string(sim::scenario::load_scenario_file(world, options.overrides).physics.physics_hz));
   sim::Scenario scenario = sim::scenario::load_scenario_file(world, overrides);
   scenario.physics.engine = sim::EngineKind::bullet;  // the bare loop is Bullet's
+  return scenario;
+}
+
+void bench_world(const BenchOptions& options, const std::string& world, const fs::path& out_dir) {
+  const sim::Scenario scenario = replay_scenario(options, world, options.duration_s);
   PipelineFigures f;
   bool retraced = true;
   for (int r = 0; r < options.repeat; ++r) {
@@ -225,12 +231,7 @@ void bench_sensor(const BenchOptions& options, const std::string& world, const f
 /// `duration_s` replayed on the bare loop (the median of three).
 double bare_bullet_rtf(const BenchOptions& options, const std::string& world, const fs::path& out_dir,
                        double duration_s) {
-  std::vector<std::string> overrides = options.overrides;
-  overrides.insert(overrides.end(), {"mission.laps=0", "duration_s=" + std::to_string(duration_s)});
-  const std::int64_t physics_hz = sim::scenario::load_scenario_file(world, options.overrides).physics.physics_hz;
-  overrides.push_back("output.frame_rate_hz=" + std::to_string(physics_hz));
-  sim::Scenario scenario = sim::scenario::load_scenario_file(world, overrides);
-  scenario.physics.engine = sim::EngineKind::bullet;
+  const sim::Scenario scenario = replay_scenario(options, world, duration_s);
   std::vector<double> rtf;
   for (int r = 0; r < 3; ++r) {
     std::vector<sim::bench::WheelTorques> torques;
