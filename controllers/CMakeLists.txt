@@ -31,3 +31,9 @@ add_library(protean_controllers
 target_include_directories(protean_controllers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(protean_controllers PUBLIC Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS} PkgConfig::SODIUM)
 protean_target_defaults(protean_controllers)
+
+# protean_agmon: Agmon's abstract perimeter-patrol model, plain math with its own tests
+# (the anchor the physical teams are measured against).
+add_library(protean_agmon team/agmon_model.cpp)
+target_include_directories(protean_agmon PUBLIC ${PROJECT_SOURCE_DIR})
+protean_target_defaults(protean_agmon)

@@ -31,6 +31,7 @@ target_link_libraries(protean_scenario_tests PRIVATE protean_scenario)
 catch_discover_tests(protean_scenario_tests TEST_PREFIX "scenario: " PROPERTIES LABELS "unit")
 
 protean_add_test_binary(protean_controllers_tests
+  controllers/agmon_model_test.cpp
   controllers/arc_test.cpp
   controllers/boundary_follower_test.cpp
   controllers/diff_drive_kinematics_test.cpp
@@ -47,7 +48,7 @@ protean_add_test_binary(protean_controllers_tests
   controllers/tangent_bug_test.cpp
   controllers/workspace_test.cpp
 )
-target_link_libraries(protean_controllers_tests PRIVATE protean_controllers)
+target_link_libraries(protean_controllers_tests PRIVATE protean_controllers protean_agmon)
 catch_discover_tests(protean_controllers_tests TEST_PREFIX "controllers: " PROPERTIES LABELS "unit")
 
 protean_add_test_binary(protean_sim_tests
@@ -136,6 +137,7 @@ target_link_libraries(protean_render_tests PRIVATE protean_render)
 catch_discover_tests(protean_render_tests TEST_PREFIX "render: " PROPERTIES LABELS "render")
 
 protean_add_test_binary(protean_cli_tests
+  tools/agmon_cli_test.cpp
   tools/cli_check_test.cpp
   tools/cli_compare_test.cpp
   tools/cli_folders_test.cpp

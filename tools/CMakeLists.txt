@@ -1,4 +1,5 @@
 add_executable(protean
+  protean/agmon_command.cpp
   protean/bench_command.cpp
   protean/bench_scaling_world.cpp
   protean/check_command.cpp
@@ -29,7 +30,7 @@ target_include_directories(protean PRIVATE ${PROJECT_SOURCE_DIR})
 # The commands are glue (options, files, tables) around the libraries, which keep their
 # optimisation: -O1 halves the time CLI11's header-only code takes to compile in each.
 target_compile_options(protean PRIVATE -O1)
-target_link_libraries(protean PRIVATE protean_sim protean_bench protean_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(protean PRIVATE protean_agmon protean_sim protean_bench protean_render CLI11::CLI11 nlohmann_json::nlohmann_json)
 protean_target_defaults(protean)
 # Plugins loaded with --plugin resolve the registry's symbols against the executable.
 set_target_properties(protean PROPERTIES ENABLE_EXPORTS ON)

@@ -13,7 +13,12 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
 AtomicOutputFile::AtomicOutputFile(std::filesystem::path path)
     : path_(std::move(path)), part_path_(path_.string() + ".part") {
   out_.open(part_path_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot write " + part_path_.string());
+  if (!out_) {
+    const auto folder = path_.parent_path();
+    const bool no_folder = !folder.empty() && !std::filesystem::is_directory(folder);
+    throw std::runtime_error("cannot write " + path_.string() +
+                             (no_folder ? ": the folder " + folder.string() + " does not exist" : ""));
+  }
 }
 
 AtomicOutputFile::~AtomicOutputFile() {
