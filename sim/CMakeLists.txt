@@ -40,6 +40,7 @@ add_library(protean_sim
   metrics/statistics.cpp
   metrics/tracking_filter.cpp
   metrics/twin_divergence.cpp
+  metrics/perimeter_watch.cpp
   metrics/visit_schedule.cpp
   robot/collision_shape.cpp
   robot/diff_drive_robot.cpp
@@ -61,6 +62,7 @@ add_library(protean_sim
   run/run_folder.cpp
   run/run_result.cpp
   run/run_scenario.cpp
+  run/placement_check.cpp
   run/simulation.cpp
   run/trajectory_recorder.cpp
   run/versions.cpp

@@ -14,6 +14,7 @@
 #include "sim/metrics/command_tracker.hpp"
 #include "sim/metrics/fto_response.hpp"
 #include "sim/run/atomic_file.hpp"
+#include "sim/run/placement_check.hpp"
 #include "sim/run/recording_pipeline.hpp"
 #include "sim/text/number_format.hpp"
 #include "sim/text/scenario_error.hpp"
@@ -122,6 +123,7 @@ Simulation::Simulation(const Scenario& scenario)
         {"scenario", 0, 0}, "robot.start.position_m", "a start whose footprint lies inside the workspace",
         "the robot's body " + sim::format_number(std::round(-inside_m * 1000) / 1000) + " m across its border");
   }
+  check_placement(scenario_, engine_->description().name, engine_->description().footprint());
   const auto seed = static_cast<std::uint64_t>(scenario_.seed);
   const controllers::PluginContext context{controller,
                                            scenario_.fto,

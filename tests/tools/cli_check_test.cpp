@@ -211,3 +211,38 @@ TEST_CASE("a --set of a key the command sets itself is refused with status 2, na
       out.string() + "'");
   CHECK(table.exit_status == 0);
 }
+
+TEST_CASE("a start on an obstacle and a waypoint inside one are refused by check and run, naming both",
+          "[cli][placement]") {
+  // Tried as a new user would: before, both passed check, and the runs ended stuck after
+  // 60 s and unreachable after 113 s.
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "run";
+  const std::string world = "'" + kWorlds + "/paper_empty.yaml'";
+  const std::string on_start =
+      " --set 'obstacles=[{type: box, name: crate, position_m: [1.2, 1.1], size_m: [0.4, 0.4, 0.5]}]'";
+  for (const std::string command :
+       {"check " + world + on_start, "run " + world + on_start + " --quiet --out '" + out.string() + "'"}) {
+    const auto result = run_protean(command);
+    INFO(result.output);
+    CHECK(result.exit_status == 2);
+    CHECK_THAT(result.output, Catch::Contains("robot.start.position_m: expected a start clear of every obstacle"));
+    CHECK_THAT(result.output, Catch::Contains("robot 'patrol_bot' at (1, 1) overlaps obstacle 'crate' (obstacles[0])"));
+  }
+  CHECK_FALSE(fs::exists(out));
+  // The third waypoint of the square, (11, 11), in the second obstacle.
+  const std::string on_waypoint =
+      " --set 'obstacles=[{type: box, position_m: [6, 6], size_m: [1, 1, 0.5]}, {type: prism, position_m: [11, 11], "
+      "polygon_m: [[-0.5, -0.5], [0.5, -0.5], [0, 0.5]], height_m: 0.5}]'";
+  const auto waypoint = run_protean("check " + world + on_waypoint);
+  INFO(waypoint.output);
+  CHECK(waypoint.exit_status == 2);
+  CHECK_THAT(waypoint.output,
+             Catch::Contains("mission.waypoints_m[2]: expected a waypoint outside every obstacle, found "
+                             "(11, 11) inside obstacle obstacles[1]"));
+  // Near is not on: the body facing +y spans x 0.845..1.155 m; a box from x 1.165 m passes.
+  const auto clear = run_protean("check " + world +
+                                 " --set 'obstacles=[{type: box, position_m: [1.215, 1], size_m: [0.1, 0.1, 0.5]}]'");
+  INFO(clear.output);
+  CHECK(clear.exit_status == 0);
+}
