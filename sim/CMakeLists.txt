@@ -64,6 +64,7 @@ add_library(protean_sim
   run/run_scenario.cpp
   run/placement_check.cpp
   run/simulation.cpp
+  run/trajectory_columns.cpp
   run/trajectory_recorder.cpp
   run/versions.cpp
   sensor/range_sensor.cpp

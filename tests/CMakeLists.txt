@@ -64,6 +64,7 @@ protean_add_test_binary(protean_sim_tests
   sim/slip_test.cpp
   sim/tracking_filter_test.cpp
   sim/ambusher_test.cpp
+  sim/perimeter_watch_test.cpp
   sim/visit_schedule_test.cpp
   sim/method_aware_test.cpp
   sim/twin_divergence_test.cpp
@@ -138,6 +139,7 @@ catch_discover_tests(protean_render_tests TEST_PREFIX "render: " PROPERTIES LABE
 
 protean_add_test_binary(protean_cli_tests
   tools/agmon_cli_test.cpp
+  tools/perimeter_cli_test.cpp
   tools/cli_check_test.cpp
   tools/cli_compare_test.cpp
   tools/cli_folders_test.cpp

@@ -11,6 +11,7 @@ add_executable(protean
   protean/main.cpp
   protean/merge_command.cpp
   protean/output_lock.cpp
+  protean/perimeter_command.cpp
   protean/plugin_options.cpp
   protean/progress_bar.cpp
   protean/render_command.cpp

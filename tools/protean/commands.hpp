@@ -36,5 +36,6 @@ Command add_threat_command(CLI::App& app);
 Command add_strategies_command(CLI::App& app);
 Command add_worker_command(CLI::App& app);
 Command add_agmon_command(CLI::App& app);
+Command add_perimeter_command(CLI::App& app);
 
 }  // namespace protean::tools

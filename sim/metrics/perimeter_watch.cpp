@@ -1,0 +1,166 @@
+#include "sim/metrics/perimeter_watch.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace protean::sim::metrics {
+
+std::vector<Watch> watches_of(const Eigen::Vector2d& place_m, std::span<const Track> tracks, double range_m) {
+  std::vector<Watch> runs;
+  const double range2 = range_m * range_m;
+  for (const Track& track : tracks) {
+    bool open = false;
+    for (std::size_t i = 0; i < track.size(); ++i) {
+      const TimedPoint& sample = track[i];
+      const double d2 = (sample.p_m - place_m).squaredNorm();
+      if (d2 > range2) {
+        open = false;
+        continue;
+      }
+      const double d = std::sqrt(d2);
+      if (!open) {
+        runs.push_back({sample.t_s, sample.t_s, sample.t_s, d, i == 0});
+        open = true;
+      }
+      Watch& w = runs.back();
+      w.cut = w.cut || i + 1 == track.size();
+      w.to_s = sample.t_s;
+      if (d < w.closest_m) {
+        w.closest_m = d;
+        w.closest_s = sample.t_s;
+      }
+    }
+  }
+  // The robots' runs merged where they overlap: the place is watched by one or another.
+  std::sort(runs.begin(), runs.end(), [](const Watch& x, const Watch& y) { return x.from_s < y.from_s; });
+  std::vector<Watch> merged;
+  for (const Watch& w : runs) {
+    if (!merged.empty() && w.from_s <= merged.back().to_s) {
+      Watch& m = merged.back();
+      m.to_s = std::max(m.to_s, w.to_s);
+      m.cut = m.cut || w.cut;
+      if (w.closest_m < m.closest_m) {
+        m.closest_m = w.closest_m;
+        m.closest_s = w.closest_s;
+      }
+    } else {
+      merged.push_back(w);
+    }
+  }
+  return merged;
+}
+
+std::optional<double> ppd_random_start(std::span<const Watch> watches, double a_s, double b_s, double intruder_s) {
+  const double last_start = b_s - intruder_s;
+  if (!(last_start > a_s)) return std::nullopt;
+  // A start t0 is detected when [t0, t0 + T] meets a watch [from, to], i.e. t0 in
+  // [from - T, to]: the measure of the union of those within [a, b - T].
+  double covered = 0.0, open_from = 0.0, open_to = 0.0;
+  bool open = false;
+  for (const Watch& w : watches) {
+    const double from = std::max(w.from_s - intruder_s, a_s), to = std::min(w.to_s, last_start);
+    if (to < from) continue;
+    if (open && from <= open_to) {
+      open_to = std::max(open_to, to);
+      continue;
+    }
+    if (open) covered += open_to - open_from;
+    open_from = from;
+    open_to = to;
+    open = true;
+  }
+  if (open) covered += open_to - open_from;
+  return covered / (last_start - a_s);
+}
+
+std::optional<double> ppd_full_knowledge(std::span<const Watch> watches, double a_s, double b_s, double intruder_s) {
+  std::size_t starts = 0, detected = 0;
+  for (std::size_t j = 0; j < watches.size(); ++j) {
+    const double t0 = watches[j].to_s;
+    if (t0 < a_s || t0 > b_s - intruder_s) continue;
+    ++starts;
+    // The watches are merged, so the next one begins after this one ends.
+    if (j + 1 < watches.size() && watches[j + 1].from_s <= t0 + intruder_s) ++detected;
+  }
+  if (starts == 0) return std::nullopt;
+  return static_cast<double>(detected) / static_cast<double>(starts);
+}
+
+std::vector<Section> contour_sections(std::span<const Eigen::Vector2d> loop_m, double section_m) {
+  if (loop_m.size() < 2) throw std::invalid_argument("a contour needs at least two waypoints");
+  if (!(section_m > 0.0)) throw std::invalid_argument("a section's length must be above 0");
+  const std::size_t n = loop_m.size();
+  double length_m = 0.0;
+  for (std::size_t i = 0; i < n; ++i) length_m += (loop_m[(i + 1) % n] - loop_m[i]).norm();
+  if (!(length_m > 0.0)) throw std::invalid_argument("the contour has no length");
+  const auto count = static_cast<std::size_t>(std::max(1.0, std::round(length_m / section_m)));
+  const double each_m = length_m / static_cast<double>(count);
+  std::vector<Section> sections;
+  sections.reserve(count);
+  std::size_t edge = 0;
+  double edge_start_m = 0.0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double s = (static_cast<double>(k) + 0.5) * each_m;
+    double edge_m = (loop_m[(edge + 1) % n] - loop_m[edge]).norm();
+    while (edge + 1 < n && s > edge_start_m + edge_m) {
+      edge_start_m += edge_m;
+      ++edge;
+      edge_m = (loop_m[(edge + 1) % n] - loop_m[edge]).norm();
+    }
+    const double u = edge_m > 0.0 ? (s - edge_start_m) / edge_m : 0.0;
+    sections.push_back({s, loop_m[edge] + u * (loop_m[(edge + 1) % n] - loop_m[edge])});
+  }
+  return sections;
+}
+
+PerimeterWatch perimeter_watch(std::span<const Eigen::Vector2d> loop_m, double section_m, std::span<const Track> tracks,
+                               double range_m, double intruder_s, double a_s, double b_s) {
+  PerimeterWatch out;
+  out.intruder_s = intruder_s;
+  double mean_sum = 0.0;
+  std::size_t with_mean = 0;
+  for (const Section& section : contour_sections(loop_m, section_m)) {
+    const auto watches = watches_of(section.place_m, tracks, range_m);
+    PerimeterWatch::PerSection row;
+    row.section = section;
+    row.watches = watches.size();
+    row.ppd_random = ppd_random_start(watches, a_s, b_s, intruder_s);
+    row.ppd_full_knowledge = ppd_full_knowledge(watches, a_s, b_s, intruder_s);
+    // No watch ends in the span (never watched, or watched throughout): knowing the
+    // robots tells the intruder no better moment than any other.
+    if (!row.ppd_full_knowledge) row.ppd_full_knowledge = row.ppd_random;
+    double sum = 0.0, worst = 0.0;
+    std::size_t intervals = 0;
+    for (std::size_t j = 1; j < watches.size(); ++j) {
+      if (watches[j].cut || watches[j - 1].cut) continue;
+      const double gap = watches[j].closest_s - watches[j - 1].closest_s;
+      sum += gap;
+      worst = std::max(worst, gap);
+      ++intervals;
+    }
+    if (intervals > 0) {
+      row.idleness_mean_s = sum / static_cast<double>(intervals);
+      row.idleness_worst_s = worst;
+      mean_sum += *row.idleness_mean_s;
+      ++with_mean;
+      out.idleness_worst_s = std::max(out.idleness_worst_s.value_or(0.0), worst);
+    } else {
+      ++out.unwatched_sections;
+    }
+    const std::size_t k = out.sections.size();
+    if (row.ppd_random && (!out.ppd_random || *row.ppd_random < *out.ppd_random)) {
+      out.ppd_random = row.ppd_random;
+      out.weakest_random = k;
+    }
+    if (row.ppd_full_knowledge && (!out.ppd_full_knowledge || *row.ppd_full_knowledge < *out.ppd_full_knowledge)) {
+      out.ppd_full_knowledge = row.ppd_full_knowledge;
+      out.weakest_full = k;
+    }
+    out.sections.push_back(row);
+  }
+  if (with_mean > 0) out.idleness_mean_s = mean_sum / static_cast<double>(with_mean);
+  return out;
+}
+
+}  // namespace protean::sim::metrics

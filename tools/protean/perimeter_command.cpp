@@ -1,0 +1,211 @@
+// protean perimeter DIR: what a run's patrol leaves an intruder who must cross the
+// contour (sim/metrics/perimeter_watch.hpp): penetration detection for a random-start
+// and a full-knowledge intruder, the weakest section and the sections' idleness, from
+// each run folder's scenario.yaml and trajectory.csv alone. Writes perimeter.md and
+// perimeter.png (each run's detection along the contour) into DIR.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "render/xy_chart.hpp"
+#include "sim/metrics/perimeter_watch.hpp"
+#include "sim/run/atomic_file.hpp"
+#include "sim/run/trajectory_columns.hpp"
+#include "sim/scenario/scenario_loader.hpp"
+#include "sim/text/scenario_error.hpp"
+#include "tools/protean/commands.hpp"
+#include "tools/protean/progress_bar.hpp"
+
+namespace protean::tools {
+
+namespace {
+
+namespace fs = std::filesystem;
+using sim::metrics::PerimeterWatch;
+
+struct PerimeterOptions {
+  std::string dir;
+  std::vector<double> intruder_s{30.0};
+  double section_m = 0.5;
+  std::optional<double> range_m;
+  bool quiet = false;
+};
+
+/// The run folders at or under `dir` (not a run's own baseline/), in name order.
+std::vector<fs::path> run_folders(const fs::path& dir) {
+  const auto is_run = [](const fs::path& p) {
+    return fs::exists(p / "scenario.yaml") && fs::exists(p / "trajectory.csv");
+  };
+  std::vector<fs::path> runs;
+  if (is_run(dir)) return {dir};
+  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
+    if (it->is_directory() && is_run(it->path())) {
+      runs.push_back(it->path());
+      it.disable_recursion_pending();
+    }
+  }
+  std::sort(runs.begin(), runs.end());
+  return runs;
+}
+
+std::string fixed(const std::optional<double>& value, int digits) {
+  if (!value) return "";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, *value);
+  return buffer;
+}
+
+std::string place_of(const PerimeterWatch& w, const std::optional<std::size_t>& k) {
+  if (!k) return "";
+  const auto& s = w.sections[*k].section;
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "%.2f m along, at (%.2f, %.2f)", s.s_m, s.place_m.x(), s.place_m.y());
+  return buffer;
+}
+
+struct RunWatch {
+  std::string label;
+  std::vector<PerimeterWatch> by_intruder;  ///< one per --intruder-s
+  double range_m = 0.0;
+};
+
+/// The figures of one run folder, or a note saying why it has none.
+std::optional<RunWatch> watch_run(const fs::path& run, const std::string& label, const PerimeterOptions& o,
+                                  std::string& note) {
+  const auto scenario = sim::scenario::load_scenario_file(run / "scenario.yaml");
+  if (!scenario.mission.loop || scenario.mission.waypoints_m.size() < 2) {
+    note = label + ": its mission is not a closed loop of two or more waypoints, so it has no perimeter";
+    return std::nullopt;
+  }
+  const auto columns = sim::read_csv_columns(run / "trajectory.csv", {"t_s", "x_m", "y_m"});
+  sim::metrics::Track track;
+  for (std::size_t i = 0; i < columns[0].size(); ++i) {
+    if (std::isfinite(columns[0][i]) && std::isfinite(columns[1][i]) && std::isfinite(columns[2][i]))
+      track.push_back({columns[0][i], {columns[1][i], columns[2][i]}});
+  }
+  if (track.size() < 2) {
+    note = label + ": trajectory.csv holds fewer than two rows";
+    return std::nullopt;
+  }
+  RunWatch out{label, {}, o.range_m.value_or(scenario.sensor.max_range_m)};
+  const std::vector<sim::metrics::Track> tracks{track};
+  for (const double t : o.intruder_s) {
+    out.by_intruder.push_back(sim::metrics::perimeter_watch(scenario.mission.waypoints_m, o.section_m, tracks,
+                                                            out.range_m, t, track.front().t_s, track.back().t_s));
+  }
+  return out;
+}
+
+std::string table_of(const std::vector<RunWatch>& runs, const PerimeterOptions& o) {
+  std::ostringstream md;
+  md << "| run | intruder T (s) | PPD, random start | PPD, full knowledge | weakest section (full knowledge) | "
+        "idleness mean (s) | idleness worst (s) | sections never timed |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : runs) {
+    for (std::size_t i = 0; i < o.intruder_s.size(); ++i) {
+      const auto& w = r.by_intruder[i];
+      md << "| " << r.label << " | " << fixed(o.intruder_s[i], 0) << " | " << fixed(w.ppd_random, 3) << " | "
+         << fixed(w.ppd_full_knowledge, 3) << " | " << place_of(w, w.weakest_full) << " | "
+         << fixed(w.idleness_mean_s, 1) << " | " << fixed(w.idleness_worst_s, 1) << " | " << w.unwatched_sections
+         << " of " << w.sections.size() << " |\n";
+    }
+  }
+  return md.str();
+}
+
+void write_chart(const fs::path& png, const std::vector<RunWatch>& runs, const PerimeterOptions& o) {
+  render::ChartSpec chart;
+  char title[160];
+  std::snprintf(title, sizeof title, "Penetration detection along the contour (random start, T = %.0f s)",
+                o.intruder_s.front());
+  chart.title = title;
+  chart.x_label = "along the contour (m)";
+  chart.y_label = "PPD";
+  for (std::size_t r = 0; r < runs.size() && r < 8; ++r) {
+    render::ChartSeries series{runs[r].label, {}, {}};
+    for (const auto& s : runs[r].by_intruder.front().sections)
+      if (s.ppd_random) series.points.emplace_back(s.section.s_m, *s.ppd_random);
+    chart.series.push_back(std::move(series));
+  }
+  render::write_png(png, render::plot_chart(chart));
+}
+
+int perimeter(const PerimeterOptions& o) {
+  const fs::path dir(o.dir);
+  if (!fs::is_directory(dir)) {
+    std::fprintf(stderr, "protean perimeter: %s is not a folder\n", o.dir.c_str());
+    return kExitBadInput;
+  }
+  const auto folders = run_folders(dir);
+  if (folders.empty()) {
+    std::fprintf(stderr, "protean perimeter: no run folder (scenario.yaml and trajectory.csv) at or under %s\n",
+                 o.dir.c_str());
+    return kExitBadInput;
+  }
+  std::vector<RunWatch> runs;
+  std::vector<std::string> notes;
+  ProgressBar progress("perimeter", !o.quiet);
+  for (const auto& run : folders) {
+    const std::string label = run == dir ? run.filename().string() : fs::relative(run, dir).string();
+    std::string note;
+    try {
+      if (auto w = watch_run(run, label, o, note)) runs.push_back(std::move(*w));
+    } catch (const std::exception& e) {
+      note = label + ": " + e.what();
+    }
+    if (!note.empty()) notes.push_back(note);
+    const std::size_t done = runs.size() + notes.size();
+    progress.update(static_cast<double>(done) / static_cast<double>(folders.size()),
+                    std::to_string(done) + " of " + std::to_string(folders.size()) + " runs");
+  }
+  progress.finish();
+  for (const auto& note : notes) std::fprintf(stderr, "protean perimeter: skipped %s\n", note.c_str());
+  if (runs.empty()) {
+    std::fprintf(stderr, "protean perimeter: no run had a perimeter to measure\n");
+    return kExitBadInput;
+  }
+  std::ostringstream md;
+  char head[256];
+  std::snprintf(head, sizeof head,
+                "# Penetration detection\n\nSections of %.2f m along each run's contour, watched while the robot's "
+                "centre is within %.2f m of their middle (docs/metrics.md, \"Penetration detection and section "
+                "idleness\").\n\n",
+                o.section_m, runs.front().range_m);
+  md << head << table_of(runs, o) << "\n![detection along the contour](perimeter.png)\n";
+  try {
+    sim::write_file_atomic(dir / "perimeter.md", md.str());
+    write_chart(dir / "perimeter.png", runs, o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "protean perimeter: %s\n", e.what());
+    return kExitBadInput;
+  }
+  std::fputs(table_of(runs, o).c_str(), stdout);
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_perimeter_command(CLI::App& app) {
+  auto options = std::make_shared<PerimeterOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "perimeter", "Penetration detection and section idleness of the runs in a folder, from their trajectories");
+  sub->add_option("dir", options->dir, "a run folder, or a folder of run folders (table1, sweep --keep-runs)")
+      ->required();
+  sub->add_option("--intruder-s", options->intruder_s, "seconds the intruder needs to cross, e.g. 10,30,60")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--section-m", options->section_m, "length of a section of the contour (m)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--range-m", options->range_m,
+                  "how near a robot's centre watches a section (default: the sensor's range)")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--quiet", options->quiet, "no progress line");
+  return {sub, [options]() { return perimeter(*options); }};
+}
+
+}  // namespace protean::tools
