@@ -64,6 +64,8 @@ add_library(protean_sim
   run/run_scenario.cpp
   run/placement_check.cpp
   run/simulation.cpp
+  run/team_layout.cpp
+  run/team_run.cpp
   run/trajectory_columns.cpp
   run/trajectory_recorder.cpp
   run/versions.cpp

@@ -65,6 +65,7 @@ protean_add_test_binary(protean_sim_tests
   sim/tracking_filter_test.cpp
   sim/ambusher_test.cpp
   sim/perimeter_watch_test.cpp
+  sim/team_run_test.cpp
   sim/visit_schedule_test.cpp
   sim/method_aware_test.cpp
   sim/twin_divergence_test.cpp

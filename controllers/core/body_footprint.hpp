@@ -4,6 +4,12 @@
 // the axle). The simulator derives it from the robot's collision shapes; the defaults
 // are the shipped patrol_bot's.
 
+#include <array>
+
+#include <Eigen/Core>
+
+#include "controllers/core/types.hpp"
+
 namespace protean::controllers {
 
 struct BodyFootprint {
@@ -12,5 +18,12 @@ struct BodyFootprint {
   double half_width_m = 0.155;    ///< the larger of the two sides (m)
   double turn_centre_x_m = 0.06;  ///< the axle's middle, ahead of the pose point (m)
 };
+
+/// The rectangle's corners in the world at `pose`, counter-clockwise from the front right.
+inline std::array<Eigen::Vector2d, 4> footprint_corners_W(const BodyFootprint& body, const Pose2& pose) {
+  const Eigen::Vector2d h = pose.heading(), n(-h.y(), h.x()), c = pose.position_m();
+  return {c + body.front_m * h - body.half_width_m * n, c + body.front_m * h + body.half_width_m * n,
+          c - body.back_m * h + body.half_width_m * n, c - body.back_m * h - body.half_width_m * n};
+}
 
 }  // namespace protean::controllers

@@ -11,8 +11,11 @@
 // Controllers, the FTO injector, the mission and the metrics only see what this
 // interface gives: they never learn which engine runs.
 
+#include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
+#include <stdexcept>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -32,6 +35,11 @@ enum class EngineFaultKind { physics_blow_up, runaway_motor };
 struct EngineFault {
   EngineFaultKind kind = EngineFaultKind::physics_blow_up;
   std::string message;
+};
+
+/// Another robot of a team as this robot's world holds it: its footprint's corners now.
+struct OtherRobot {
+  std::array<Eigen::Vector2d, 4> corners_W;
 };
 
 class Engine {
@@ -72,6 +80,13 @@ class Engine {
   /// The wheels' speed-loop gains as designed for this robot, or none for an engine
   /// without motors.
   virtual std::optional<MotorGains> motor_gains() const = 0;
+  /// Whether the engine can hold a team's other robots (set_other_robots).
+  virtual bool hosts_other_robots() const { return false; }
+  /// The team's other robots where they are now: obstacles to this robot's rays (at every
+  /// height) and body from the next step on, in place of the last ones set.
+  virtual void set_other_robots(std::span<const OtherRobot> /*others*/) {
+    throw std::logic_error(std::string("the ") + name() + " engine cannot hold other robots");
+  }
   virtual controllers::DiffDriveGeometry drive_geometry() const {
     return {description().wheel_radius_m, description().track_width_m};
   }

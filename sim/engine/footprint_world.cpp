@@ -36,33 +36,45 @@ double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a
 
 }  // namespace
 
+FootprintWorld::Outline FootprintWorld::outline_of(std::vector<Eigen::Vector2d> polygon_m, double bottom_m,
+                                                   double top_m) {
+  Outline o;
+  o.polygon_m = std::move(polygon_m);
+  o.bottom_m = bottom_m;
+  o.top_m = top_m;
+  o.min_m = o.max_m = o.polygon_m.front();
+  for (const auto& p : o.polygon_m) {
+    o.min_m = o.min_m.cwiseMin(p);
+    o.max_m = o.max_m.cwiseMax(p);
+  }
+  return o;
+}
+
 FootprintWorld::FootprintWorld(const std::vector<ObstacleConfig>& solids) {
   outlines_.reserve(solids.size());
   for (std::size_t i = 0; i < solids.size(); ++i) {
-    const ObstacleOutline outline = obstacle_outline(solids[i], i);
-    Outline o;
-    o.polygon_m = outline.polygon_m;
-    o.bottom_m = outline.bottom_m;
-    o.top_m = outline.top_m;
-    o.min_m = o.max_m = o.polygon_m.front();
-    for (const auto& p : o.polygon_m) {
-      o.min_m = o.min_m.cwiseMin(p);
-      o.max_m = o.max_m.cwiseMax(p);
-    }
-    outlines_.push_back(std::move(o));
+    ObstacleOutline outline = obstacle_outline(solids[i], i);
+    outlines_.push_back(outline_of(std::move(outline.polygon_m), outline.bottom_m, outline.top_m));
   }
+}
+
+void FootprintWorld::set_movers(std::span<const Mover> movers) {
+  movers_.clear();
+  for (const Mover& m : movers) movers_.push_back(outline_of(m.polygon_m, m.bottom_m, m.top_m));
 }
 
 double FootprintWorld::cast(const Eigen::Vector2d& origin_W, const Eigen::Vector2d& direction_W, double height_m,
                             double max_range_m) const {
   double best = max_range_m;
-  for (const Outline& o : outlines_) {
-    if (height_m < o.bottom_m || height_m > o.top_m) continue;
-    // Outlines whose box lies beyond the nearest hit so far cannot be nearer.
-    const double dx = std::max({o.min_m.x() - origin_W.x(), 0.0, origin_W.x() - o.max_m.x()});
-    const double dy = std::max({o.min_m.y() - origin_W.y(), 0.0, origin_W.y() - o.max_m.y()});
-    if (dx * dx + dy * dy > best * best) continue;
-    best = std::min(best, controllers::geometry::ray_polygon_distance(origin_W, direction_W, o.polygon_m, best));
+  for (const auto* list : {&outlines_, &movers_}) {
+    for (const Outline& o : *list) {
+      if (height_m < o.bottom_m || height_m > o.top_m) continue;
+      // Outlines whose box lies beyond the nearest hit so far cannot be nearer.
+      const double dx = std::max({o.min_m.x() - origin_W.x(), 0.0, origin_W.x() - o.max_m.x()});
+      const double dy = std::max({o.min_m.y() - origin_W.y(), 0.0, origin_W.y() - o.max_m.y()});
+      if (dx * dx + dy * dy > best * best) continue;
+      best = std::min(best, controllers::geometry::ray_polygon_distance(origin_W, direction_W, o.polygon_m, best));
+    }
   }
   return best;
 }
@@ -88,9 +100,11 @@ bool FootprintWorld::overlaps(std::span<const Eigen::Vector2d> body_W) const {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  for (const Outline& o : outlines_) {
-    if (o.max_m.x() < lo.x() || o.min_m.x() > hi.x() || o.max_m.y() < lo.y() || o.min_m.y() > hi.y()) continue;
-    if (o.overlaps(body_W)) return true;
+  for (const auto* list : {&outlines_, &movers_}) {
+    for (const Outline& o : *list) {
+      if (o.max_m.x() < lo.x() || o.min_m.x() > hi.x() || o.max_m.y() < lo.y() || o.min_m.y() > hi.y()) continue;
+      if (o.overlaps(body_W)) return true;
+    }
   }
   return false;
 }
@@ -102,20 +116,22 @@ double FootprintWorld::distance_m(std::span<const Eigen::Vector2d> body_W, doubl
     hi = hi.cwiseMax(p);
   }
   double best = cap_m;
-  for (const Outline& o : outlines_) {
-    // The gap between the bounding boxes bounds the outlines' from below.
-    const double gx = std::max({o.min_m.x() - hi.x(), lo.x() - o.max_m.x(), 0.0});
-    const double gy = std::max({o.min_m.y() - hi.y(), lo.y() - o.max_m.y(), 0.0});
-    if (gx * gx + gy * gy >= best * best) continue;
-    if (o.overlaps(body_W)) return 0.0;
-    // Apart, their distance is that of the nearest vertex of either to an edge of the other.
-    for (std::size_t i = 0; i < body_W.size(); ++i) {
-      const auto& a = body_W[i];
-      const auto& b = body_W[(i + 1) % body_W.size()];
-      for (std::size_t j = 0; j < o.polygon_m.size(); ++j) {
-        const auto& p = o.polygon_m[j];
-        const auto& q = o.polygon_m[(j + 1) % o.polygon_m.size()];
-        best = std::min({best, point_segment_distance(a, p, q), point_segment_distance(p, a, b)});
+  for (const auto* list : {&outlines_, &movers_}) {
+    for (const Outline& o : *list) {
+      // The gap between the bounding boxes bounds the outlines' from below.
+      const double gx = std::max({o.min_m.x() - hi.x(), lo.x() - o.max_m.x(), 0.0});
+      const double gy = std::max({o.min_m.y() - hi.y(), lo.y() - o.max_m.y(), 0.0});
+      if (gx * gx + gy * gy >= best * best) continue;
+      if (o.overlaps(body_W)) return 0.0;
+      // Apart, their distance is that of the nearest vertex of either to an edge of the other.
+      for (std::size_t i = 0; i < body_W.size(); ++i) {
+        const auto& a = body_W[i];
+        const auto& b = body_W[(i + 1) % body_W.size()];
+        for (std::size_t j = 0; j < o.polygon_m.size(); ++j) {
+          const auto& p = o.polygon_m[j];
+          const auto& q = o.polygon_m[(j + 1) % o.polygon_m.size()];
+          best = std::min({best, point_segment_distance(a, p, q), point_segment_distance(p, a, b)});
+        }
       }
     }
   }

@@ -31,7 +31,17 @@ class FootprintWorld {
   /// overlap, `cap_m` when none lies nearer than that.
   double distance_m(std::span<const Eigen::Vector2d> body_W, double cap_m) const;
 
-  std::size_t size() const { return outlines_.size(); }
+  std::size_t size() const { return outlines_.size() + movers_.size(); }
+
+  /// Outlines that move (a team's other robots): each a convex polygon with the heights
+  /// it fills, in place of the last ones set, seen by cast, overlaps and distance_m after
+  /// the static outlines.
+  struct Mover {
+    std::vector<Eigen::Vector2d> polygon_m;
+    double bottom_m = 0.0;
+    double top_m = 0.0;
+  };
+  void set_movers(std::span<const Mover> movers);
 
  private:
   struct Outline {
@@ -40,7 +50,9 @@ class FootprintWorld {
     Eigen::Vector2d min_m, max_m;  ///< bounding box
     double bottom_m = 0.0, top_m = 0.0;
   };
+  static Outline outline_of(std::vector<Eigen::Vector2d> polygon_m, double bottom_m, double top_m);
   std::vector<Outline> outlines_;
+  std::vector<Outline> movers_;
 };
 
 }  // namespace protean::sim

@@ -130,6 +130,16 @@ void KinematicEngine::sense(controllers::RangeScan& scan) {
   }
 }
 
+void KinematicEngine::set_other_robots(std::span<const OtherRobot> others) {
+  others_.resize(others.size());
+  for (std::size_t i = 0; i < others.size(); ++i) {
+    others_[i].polygon_m.assign(others[i].corners_W.begin(), others[i].corners_W.end());
+    others_[i].bottom_m = -std::numeric_limits<double>::infinity();
+    others_[i].top_m = std::numeric_limits<double>::infinity();
+  }
+  world_.set_movers(others_);
+}
+
 controllers::Pose2 KinematicEngine::pose() const {
   const Eigen::Vector2d heading(std::cos(yaw_rad_), std::sin(yaw_rad_));
   const Eigen::Vector2d p = axle_m_ - footprint_.turn_centre_x_m * heading;

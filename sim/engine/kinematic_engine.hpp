@@ -19,6 +19,10 @@
 //   drives on through it.
 // * Sensor: the same rays (count, field, mount, ranges, seeded noise on hits) cast in
 //   2D against the obstacles' outlines at the sensor's height (FootprintWorld).
+// * A team's other robots (set_other_robots): their footprints, set once a tick where
+//   they stand, are outlines like the obstacles' (at every height) for the rays and the
+//   swept body. They move about 1 cm a tick at cruise speed, far less than a body, so a
+//   touch between two robots is not missed between ticks.
 // * No wheels, no joints: the wheel states are empty, as are the trajectory columns
 //   that need them.
 
@@ -56,6 +60,8 @@ class KinematicEngine final : public Engine {
   std::optional<double> joint_offset_error_m() const override { return std::nullopt; }
   const RobotDescription& description() const override { return description_; }
   std::optional<MotorGains> motor_gains() const override { return std::nullopt; }
+  bool hosts_other_robots() const override { return true; }
+  void set_other_robots(std::span<const OtherRobot> others) override;
 
  private:
   /// The footprint's corners with the axle's middle at `axle_m` and heading `yaw_rad`.
@@ -80,6 +86,7 @@ class KinematicEngine final : public Engine {
   controllers::DriveCommand command_;
   bool touching_ = false;
   RangeNoise noise_;
+  std::vector<FootprintWorld::Mover> others_;  ///< kept for their storage between ticks
 };
 
 }  // namespace protean::sim

@@ -6,10 +6,10 @@
 
 namespace protean::sim::metrics {
 
-std::vector<Watch> watches_of(const Eigen::Vector2d& place_m, std::span<const Track> tracks, double range_m) {
+std::vector<Watch> watches_of(const Eigen::Vector2d& place_m, std::span<const RobotTrack> tracks, double range_m) {
   std::vector<Watch> runs;
   const double range2 = range_m * range_m;
-  for (const Track& track : tracks) {
+  for (const RobotTrack& track : tracks) {
     bool open = false;
     for (std::size_t i = 0; i < track.size(); ++i) {
       const TimedPoint& sample = track[i];
@@ -114,8 +114,9 @@ std::vector<Section> contour_sections(std::span<const Eigen::Vector2d> loop_m, d
   return sections;
 }
 
-PerimeterWatch perimeter_watch(std::span<const Eigen::Vector2d> loop_m, double section_m, std::span<const Track> tracks,
-                               double range_m, double intruder_s, double a_s, double b_s) {
+PerimeterWatch perimeter_watch(std::span<const Eigen::Vector2d> loop_m, double section_m,
+                               std::span<const RobotTrack> tracks, double range_m, double intruder_s, double a_s,
+                               double b_s) {
   PerimeterWatch out;
   out.intruder_s = intruder_s;
   double mean_sum = 0.0;

@@ -31,7 +31,7 @@ struct TimedPoint {
   Eigen::Vector2d p_m{0.0, 0.0};
 };
 /// A robot's recorded centres, in time order.
-using Track = std::vector<TimedPoint>;
+using RobotTrack = std::vector<TimedPoint>;
 
 /// A stretch of time a place was watched, and its moment of closest approach.
 struct Watch {
@@ -45,7 +45,7 @@ struct Watch {
 };
 
 /// The watches of `place_m` by any of `tracks`, in time order.
-std::vector<Watch> watches_of(const Eigen::Vector2d& place_m, std::span<const Track> tracks, double range_m);
+std::vector<Watch> watches_of(const Eigen::Vector2d& place_m, std::span<const RobotTrack> tracks, double range_m);
 
 /// Penetration detection for an intruder who starts at a uniform time on [a_s, b_s - T];
 /// empty when b_s - a_s <= T.
@@ -86,7 +86,8 @@ struct PerimeterWatch {
 };
 
 /// The figures for `tracks` over the span [a_s, b_s] (a team: one track per robot).
-PerimeterWatch perimeter_watch(std::span<const Eigen::Vector2d> loop_m, double section_m, std::span<const Track> tracks,
-                               double range_m, double intruder_s, double a_s, double b_s);
+PerimeterWatch perimeter_watch(std::span<const Eigen::Vector2d> loop_m, double section_m,
+                               std::span<const RobotTrack> tracks, double range_m, double intruder_s, double a_s,
+                               double b_s);
 
 }  // namespace protean::sim::metrics

@@ -29,10 +29,8 @@ std::string obstacle_text(const ObstacleConfig& obstacle, std::size_t index) {
 void check_placement(const Scenario& scenario, const std::string& robot_name,
                      const controllers::BodyFootprint& footprint) {
   const Eigen::Vector2d c = scenario.robot.start_position_m;
-  const double yaw_rad = controllers::deg_to_rad(scenario.robot.start_yaw_deg);
-  const Eigen::Vector2d h(std::cos(yaw_rad), std::sin(yaw_rad)), n(-h.y(), h.x());
-  const double f = footprint.front_m, b = footprint.back_m, s = footprint.half_width_m;
-  const std::array<Eigen::Vector2d, 4> body{c + f * h - s * n, c + f * h + s * n, c - b * h + s * n, c - b * h - s * n};
+  const auto body = controllers::footprint_corners_W(
+      footprint, {c.x(), c.y(), controllers::deg_to_rad(scenario.robot.start_yaw_deg)});
   const auto& obstacles = scenario.obstacles;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     if (FootprintWorld({obstacles[i]}).overlaps(body)) {

@@ -37,6 +37,9 @@ FolderContents inspect_output_folder(const std::filesystem::path& dir) {
     if (name == ".protean.lock") continue;
     bool run_file = false;
     for (const char* f : kRunFiles) run_file = run_file || name == f;
+    // A team's run: team.json and a folder per robot (sim/run/team_run.hpp).
+    run_file = run_file || name == "team.json" ||
+               (name.rfind("robot", 0) == 0 && fs::exists(entry.path() / "scenario.yaml", ec));
     if (run_file) {
       contents.kind = FolderContents::Kind::run;
     } else if (other.empty()) {
@@ -45,7 +48,7 @@ FolderContents inspect_output_folder(const std::filesystem::path& dir) {
   }
   if (contents.kind == FolderContents::Kind::run) {
     contents.description = "an unfinished run (no summary.json)";
-    std::ifstream in(dir / "summary.json");
+    std::ifstream in(fs::exists(dir / "team.json", ec) ? dir / "team.json" : dir / "summary.json");
     if (in) {
       try {
         const auto summary = nlohmann::json::parse(in);

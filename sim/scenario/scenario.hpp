@@ -10,6 +10,7 @@
 #include "controllers/fto/fto_config.hpp"
 #include "controllers/mission/mission_config.hpp"
 #include "controllers/strategy/strategy_config.hpp"
+#include "controllers/team/team_config.hpp"
 #include "sim/robot/robot_config.hpp"
 #include "sim/scenario/metrics_config.hpp"
 #include "sim/scenario/output_config.hpp"
@@ -34,6 +35,7 @@ struct Scenario {
   controllers::FtoConfig fto;
   controllers::StrategyConfig strategy;
   controllers::MissionConfig mission;
+  controllers::TeamConfig team;
   MetricsConfig metrics;
   OutputConfig output;
 };

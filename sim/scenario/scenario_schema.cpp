@@ -22,6 +22,7 @@ using controllers::MissionConfig;
 using controllers::ScriptedFtoConfig;
 using controllers::StrategyConfig;
 using controllers::TangentBugConfig;
+using controllers::TeamConfig;
 
 constexpr std::int64_t kMaxRateHz = 100000;
 constexpr std::int64_t kMaxInt = std::numeric_limits<std::int64_t>::max();
@@ -314,6 +315,15 @@ void describe_fto(FieldVisitor& v, FtoConfig& f) {
   }
 }
 
+void describe_team(FieldVisitor& v, TeamConfig& t) {
+  v.integer("size", t.size, 1, 32,
+            "robots in the team, identical, spaced evenly along the mission's loop from robot.start and facing along "
+            "it (1: the single-robot run; more: kinematic engine only for now)");
+  static constexpr std::array<std::string_view, 1> kStrategies{"cyclic"};
+  v.choice("strategy", t.strategy, kStrategies,
+           "cyclic: every robot patrols the whole loop one way, no coordination beyond the start (Chevaleyre 2004)");
+}
+
 void describe_strategy(FieldVisitor& v, StrategyConfig& t) {
   v.text("name", t.name,
          "how the patrol is made unpredictable: fto (the paper's FTOs, the fto section), additional_waypoints, "
@@ -428,6 +438,8 @@ void describe(FieldVisitor& v, Scenario& s) {
   v.section("strategy", "how the patrol is made unpredictable",
             [&](FieldVisitor& w) { describe_strategy(w, s.strategy); });
   v.section("mission", "the patrol", [&](FieldVisitor& w) { describe_mission(w, s.mission); });
+  v.section("team", "several robots on the one patrol (docs/controllers.md, Teams)",
+            [&](FieldVisitor& w) { describe_team(w, s.team); });
   v.section("metrics", "what is measured", [&](FieldVisitor& w) { describe_metrics(w, s.metrics); });
   v.section("output", "what a run writes", [&](FieldVisitor& w) { describe_output(w, s.output); });
 

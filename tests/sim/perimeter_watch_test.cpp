@@ -14,8 +14,8 @@ namespace {
 
 /// A robot going round the square (0,0)-(4,4) counter-clockwise from (0,0) at 1 m/s,
 /// starting `head_m` along it, sampled every 0.05 s from 0 to `end_s`.
-Track round_square(double head_m, double end_s) {
-  Track track;
+RobotTrack round_square(double head_m, double end_s) {
+  RobotTrack track;
   for (int i = 0; i * 0.05 <= end_s + 1e-9; ++i) {
     const double t = i * 0.05;
     const double s = std::fmod(head_m + t, 16.0);
@@ -35,9 +35,9 @@ const std::vector<Eigen::Vector2d> kSquare{{0, 0}, {4, 0}, {4, 4}, {0, 4}};
 TEST_CASE("perimeter watch: a pass by a place is one watch, and overlapping robots' are merged", "[metrics][team]") {
   // Along y = 0 at 1 m/s, t = x + 5: within 0.55 m of (0, 0.3) while |x| <= 0.461, so the
   // samples at x = -0.4 .. 0.4 (t = 4.6 .. 5.4), closest at x = 0.
-  Track line;
+  RobotTrack line;
   for (int i = 0; i <= 100; ++i) line.push_back({0.1 * i, {-5.0 + 0.1 * i, 0.0}});
-  const std::vector<Track> one{line};
+  const std::vector<RobotTrack> one{line};
   const auto w = watches_of({0.0, 0.3}, one, 0.55);
   REQUIRE(w.size() == 1);
   CHECK_THAT(w[0].from_s, WithinAbs(4.6, 1e-9));
@@ -47,9 +47,9 @@ TEST_CASE("perimeter watch: a pass by a place is one watch, and overlapping robo
   // A second robot 0.5 s behind on y = 0.1, within range while |x| <= 0.512 (t = 5.0 ..
   // 6.0): its watch overlaps, so one watch, to 6.0 s, and its closer pass (0.2 m) is the
   // closest.
-  Track behind;
+  RobotTrack behind;
   for (int i = 0; i <= 100; ++i) behind.push_back({0.1 * i, {-5.5 + 0.1 * i, 0.1}});
-  const std::vector<Track> two{line, behind};
+  const std::vector<RobotTrack> two{line, behind};
   const auto m = watches_of({0.0, 0.3}, two, 0.55);
   REQUIRE(m.size() == 1);
   CHECK_THAT(m[0].to_s, WithinAbs(6.0, 1e-9));
@@ -87,7 +87,7 @@ TEST_CASE("perimeter watch: one robot and two round a square, worked by hand", "
   // Lap 16 s. Within 0.32 m of a mid-side place for 0.6 s of each lap (samples every
   // 0.05 s at +-0.3 s of the pass). Section 4 lies at s = 2.25 m: passes at 2.25, 18.25
   // and 34.25 s of [0, 48].
-  const std::vector<Track> one{round_square(0.0, 48.0)};
+  const std::vector<RobotTrack> one{round_square(0.0, 48.0)};
   const auto a = perimeter_watch(kSquare, 0.5, one, 0.32, 4.0, 0.0, 48.0);
   const auto& s4 = a.sections[4];
   CHECK(s4.watches == 3);
@@ -105,13 +105,13 @@ TEST_CASE("perimeter watch: one robot and two round a square, worked by hand", "
   // track's first or last sample, as at the corners the robots start on, does not time its
   // pass and gives no interval), and a full-knowledge
   // intruder who needs 8 s is always caught (7.4 s unwatched).
-  const std::vector<Track> team{round_square(0.0, 48.0), round_square(8.0, 48.0)};
+  const std::vector<RobotTrack> team{round_square(0.0, 48.0), round_square(8.0, 48.0)};
   const auto b = perimeter_watch(kSquare, 0.5, team, 0.32, 8.0, 0.0, 48.0);
   CHECK_THAT(*b.idleness_mean_s, WithinAbs(8.0, 1e-9));
   CHECK_THAT(*b.idleness_worst_s, WithinAbs(8.0, 1e-9));
   CHECK(*b.ppd_full_knowledge == 1.0);
   // No robot: nothing watched, PPD 0 for both intruders.
-  const std::vector<Track> none{Track{{0.0, {10, 10}}, {48.0, {10, 10}}}};
+  const std::vector<RobotTrack> none{RobotTrack{{0.0, {10, 10}}, {48.0, {10, 10}}}};
   const auto c = perimeter_watch(kSquare, 0.5, none, 0.32, 4.0, 0.0, 48.0);
   CHECK(*c.ppd_random == 0.0);
   CHECK(*c.ppd_full_knowledge == 0.0);

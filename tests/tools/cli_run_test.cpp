@@ -297,3 +297,42 @@ TEST_CASE("an unreachable goal ends the run with status 3 and a message naming t
   CHECK_THAT(summary["message"].get<std::string>(), Catch::Contains("waypoint 0 at (6, 6)"));
   CHECK(summary["path_length_m"].get<double>() > 8.0);
 }
+
+TEST_CASE("a team's run: a folder per robot and team.json; refused on Bullet; its perimeter is the team's",
+          "[cli][team]") {
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "team";
+  const std::string world = "'" + kWorlds + "/paper_empty.yaml' --set team.size=2 --set fto.enabled=false --laps 2";
+  const auto bullet = run_protean("run " + world + " --quiet --out '" + out.string() + "'");
+  CHECK(bullet.exit_status == 2);
+  CHECK_THAT(bullet.output, Catch::Contains("team.size: expected 1 on the bullet engine"));
+  CHECK_FALSE(fs::exists(out));
+  const auto result =
+      run_protean("run " + world + " --set physics.engine=kinematic --no-render --out '" + out.string() + "'");
+  INFO(result.output);
+  REQUIRE(result.exit_status == 0);
+  CHECK_THAT(result.output, Catch::Contains("a team of 2, completed"));
+  for (const char* robot : {"robot0", "robot1"}) {
+    CHECK(fs::exists(out / robot / "summary.json"));
+    CHECK(fs::exists(out / robot / "trajectory.csv"));
+  }
+  const auto team = nlohmann::json::parse(read_file(out / "team.json"));
+  CHECK(team["status"] == "completed");
+  CHECK(team["collisions"] == 0);
+  CHECK(team["robots"][1]["laps"] == 2);
+  // A second run into the folder is refused as a run's folder is.
+  const auto again =
+      run_protean("run " + world + " --set physics.engine=kinematic --quiet --no-render --out '" + out.string() + "'");
+  CHECK(again.exit_status == 2);
+  CHECK_THAT(again.output, Catch::Contains("already holds a run of 'paper_empty' (completed)"));
+  const auto watch = run_protean("perimeter '" + out.string() + "' --quiet");
+  INFO(watch.output);
+  CHECK(watch.exit_status == 0);
+  CHECK_THAT(watch.output, Catch::Contains("| team (team of 2) | 30 | "));
+  // check says where each robot stands.
+  const auto check =
+      run_protean("check '" + kWorlds + "/paper_empty.yaml' --set team.size=2 --set physics.engine=kinematic");
+  CHECK_THAT(
+      check.output,
+      Catch::Contains("a team of 2 (cyclic): robot 0 at (1, 1) facing 90 deg; robot 1 at (11, 11) facing -90 deg;"));
+}

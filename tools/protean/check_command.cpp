@@ -1,9 +1,11 @@
 // protean check FILE: validate a scenario, optionally print it resolved.
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/run/simulation.hpp"
+#include "sim/run/team_run.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "sim/text/number_format.hpp"
 #include "tools/protean/commands.hpp"
@@ -62,12 +64,26 @@ Command add_check_command(CLI::App& app) {
             // The robot's URDF, the obstacle meshes and the controllers' names too:
             // building the simulation reads and resolves them (it runs nothing).
             const sim::Simulation simulation(scenario);
+            // A team: every robot's place along the loop, and an engine that holds them.
+            std::optional<sim::TeamRun> team;
+            if (scenario.team.size > 1) team.emplace(scenario);
             if (options->print) {
               std::fputs(sim::scenario::scenario_to_yaml(scenario).c_str(), stdout);
             } else {
               std::printf("%s: ok (scenario '%s': %zu obstacles, %zu waypoints, %s)\n", options->file.c_str(),
                           scenario.name.c_str(), scenario.obstacles.size(), scenario.mission.waypoints_m.size(),
                           scenario.fto.enabled ? "FTOs on" : "FTOs off");
+              if (team) {
+                std::printf("a team of %zu (%s):", team->size(), scenario.team.strategy.c_str());
+                for (std::size_t k = 0; k < team->size(); ++k) {
+                  const auto& start = team->robot_scenario(k).robot;
+                  std::printf(" robot %zu at (%s, %s) facing %s deg;", k,
+                              sim::format_significant(start.start_position_m.x(), 4).c_str(),
+                              sim::format_significant(start.start_position_m.y(), 4).c_str(),
+                              sim::format_significant(start.start_yaw_deg, 4).c_str());
+                }
+                std::printf("\n");
+              }
               if (const auto gains = simulation.engine().motor_gains()) {
                 print_robot(simulation.engine().description(), *gains);
               } else {

@@ -1,12 +1,14 @@
 // protean perimeter DIR: what a run's patrol leaves an intruder who must cross the
 // contour (sim/metrics/perimeter_watch.hpp): penetration detection for a random-start
 // and a full-knowledge intruder, the weakest section and the sections' idleness, from
-// each run folder's scenario.yaml and trajectory.csv alone. Writes perimeter.md and
+// each run folder's scenario.yaml and trajectory.csv alone; a team's robots (a folder
+// with team.json) as one patrol. Writes perimeter.md and
 // perimeter.png (each run's detection along the contour) into DIR.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -36,21 +38,40 @@ struct PerimeterOptions {
   bool quiet = false;
 };
 
-/// The run folders at or under `dir` (not a run's own baseline/), in name order.
-std::vector<fs::path> run_folders(const fs::path& dir) {
-  const auto is_run = [](const fs::path& p) {
-    return fs::exists(p / "scenario.yaml") && fs::exists(p / "trajectory.csv");
-  };
-  std::vector<fs::path> runs;
-  if (is_run(dir)) return {dir};
+/// What one row measures: a run folder, or a team's robots' folders (team.json).
+struct Patrol {
+  fs::path dir;
+  std::vector<fs::path> robots;  ///< the run folders whose tracks it joins
+};
+
+bool is_run(const fs::path& p) { return fs::exists(p / "scenario.yaml") && fs::exists(p / "trajectory.csv"); }
+
+/// A team folder's robots (robot0, robot1, ... as team.json lists them).
+std::optional<Patrol> team_at(const fs::path& dir) {
+  if (!fs::exists(dir / "team.json")) return std::nullopt;
+  Patrol team{dir, {}};
+  for (int k = 0; is_run(dir / ("robot" + std::to_string(k))); ++k)
+    team.robots.push_back(dir / ("robot" + std::to_string(k)));
+  return team;
+}
+
+/// The patrols at or under `dir` (not a run's own baseline/), in name order.
+std::vector<Patrol> patrols_under(const fs::path& dir) {
+  if (auto team = team_at(dir)) return {*team};
+  if (is_run(dir)) return {{dir, {dir}}};
+  std::vector<Patrol> patrols;
   for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
-    if (it->is_directory() && is_run(it->path())) {
-      runs.push_back(it->path());
+    if (!it->is_directory()) continue;
+    if (auto team = team_at(it->path())) {
+      patrols.push_back(*team);
+      it.disable_recursion_pending();
+    } else if (is_run(it->path())) {
+      patrols.push_back({it->path(), {it->path()}});
       it.disable_recursion_pending();
     }
   }
-  std::sort(runs.begin(), runs.end());
-  return runs;
+  std::sort(patrols.begin(), patrols.end(), [](const Patrol& a, const Patrol& b) { return a.dir < b.dir; });
+  return patrols;
 }
 
 std::string fixed(const std::optional<double>& value, int digits) {
@@ -74,29 +95,39 @@ struct RunWatch {
   double range_m = 0.0;
 };
 
-/// The figures of one run folder, or a note saying why it has none.
-std::optional<RunWatch> watch_run(const fs::path& run, const std::string& label, const PerimeterOptions& o,
-                                  std::string& note) {
-  const auto scenario = sim::scenario::load_scenario_file(run / "scenario.yaml");
+/// The figures of one patrol (its robots' tracks together), or a note saying why it has none.
+std::optional<RunWatch> watch_patrol(const Patrol& patrol, const std::string& label, const PerimeterOptions& o,
+                                     std::string& note) {
+  if (patrol.robots.empty()) {
+    note = label + ": its team.json has no robot folders beside it";
+    return std::nullopt;
+  }
+  // The contour is the first robot's loop (the others' begin at other waypoints of it).
+  const auto scenario = sim::scenario::load_scenario_file(patrol.robots.front() / "scenario.yaml");
   if (!scenario.mission.loop || scenario.mission.waypoints_m.size() < 2) {
     note = label + ": its mission is not a closed loop of two or more waypoints, so it has no perimeter";
     return std::nullopt;
   }
-  const auto columns = sim::read_csv_columns(run / "trajectory.csv", {"t_s", "x_m", "y_m"});
-  sim::metrics::Track track;
-  for (std::size_t i = 0; i < columns[0].size(); ++i) {
-    if (std::isfinite(columns[0][i]) && std::isfinite(columns[1][i]) && std::isfinite(columns[2][i]))
-      track.push_back({columns[0][i], {columns[1][i], columns[2][i]}});
-  }
-  if (track.size() < 2) {
-    note = label + ": trajectory.csv holds fewer than two rows";
-    return std::nullopt;
+  std::vector<sim::metrics::RobotTrack> tracks;
+  double a_s = std::numeric_limits<double>::infinity(), b_s = -a_s;
+  for (const auto& robot : patrol.robots) {
+    const auto columns = sim::read_csv_columns(robot / "trajectory.csv", {"t_s", "x_m", "y_m"});
+    sim::metrics::RobotTrack& track = tracks.emplace_back();
+    for (std::size_t i = 0; i < columns[0].size(); ++i) {
+      if (std::isfinite(columns[0][i]) && std::isfinite(columns[1][i]) && std::isfinite(columns[2][i]))
+        track.push_back({columns[0][i], {columns[1][i], columns[2][i]}});
+    }
+    if (track.size() < 2) {
+      note = label + ": " + robot.filename().string() + "/trajectory.csv holds fewer than two rows";
+      return std::nullopt;
+    }
+    a_s = std::min(a_s, track.front().t_s);
+    b_s = std::max(b_s, track.back().t_s);
   }
   RunWatch out{label, {}, o.range_m.value_or(scenario.sensor.max_range_m)};
-  const std::vector<sim::metrics::Track> tracks{track};
   for (const double t : o.intruder_s) {
-    out.by_intruder.push_back(sim::metrics::perimeter_watch(scenario.mission.waypoints_m, o.section_m, tracks,
-                                                            out.range_m, t, track.front().t_s, track.back().t_s));
+    out.by_intruder.push_back(
+        sim::metrics::perimeter_watch(scenario.mission.waypoints_m, o.section_m, tracks, out.range_m, t, a_s, b_s));
   }
   return out;
 }
@@ -141,7 +172,7 @@ int perimeter(const PerimeterOptions& o) {
     std::fprintf(stderr, "protean perimeter: %s is not a folder\n", o.dir.c_str());
     return kExitBadInput;
   }
-  const auto folders = run_folders(dir);
+  const auto folders = patrols_under(dir);
   if (folders.empty()) {
     std::fprintf(stderr, "protean perimeter: no run folder (scenario.yaml and trajectory.csv) at or under %s\n",
                  o.dir.c_str());
@@ -150,11 +181,13 @@ int perimeter(const PerimeterOptions& o) {
   std::vector<RunWatch> runs;
   std::vector<std::string> notes;
   ProgressBar progress("perimeter", !o.quiet);
-  for (const auto& run : folders) {
-    const std::string label = run == dir ? run.filename().string() : fs::relative(run, dir).string();
+  for (const auto& patrol : folders) {
+    const fs::path& run = patrol.dir;
+    std::string label = run == dir ? run.filename().string() : fs::relative(run, dir).string();
+    if (patrol.robots.size() > 1) label += " (team of " + std::to_string(patrol.robots.size()) + ")";
     std::string note;
     try {
-      if (auto w = watch_run(run, label, o, note)) runs.push_back(std::move(*w));
+      if (auto w = watch_patrol(patrol, label, o, note)) runs.push_back(std::move(*w));
     } catch (const std::exception& e) {
       note = label + ": " + e.what();
     }

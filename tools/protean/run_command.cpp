@@ -15,6 +15,7 @@
 #include "sim/run/folder_lock.hpp"
 #include "sim/run/run_folder.hpp"
 #include "sim/run/run_scenario.hpp"
+#include "sim/run/team_run.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "sim/text/number_format.hpp"
 #include "tools/protean/claimed_keys.hpp"
@@ -50,8 +51,11 @@ struct RunCommandOptions {
 /// The simulation a SIGINT/SIGTERM should stop (one run per process at a time).
 std::atomic<sim::Simulation*> g_running{nullptr};
 
+std::atomic<sim::TeamRun*> g_running_team{nullptr};
+
 extern "C" void stop_running_simulation(int) {
   if (sim::Simulation* simulation = g_running.load()) simulation->request_stop();
+  if (sim::TeamRun* team = g_running_team.load()) team->request_stop();
 }
 
 /// runs/NAME-DATE-TIME, numbered if that is taken (two runs in the same second).
@@ -127,6 +131,105 @@ void give_back(OutputFolder& folder) {
   if (folder.created) std::filesystem::remove_all(folder.out, ec);
 }
 
+/// Takes the run's folder (locked, checked) before anything is written into it, with room
+/// for `robots` runs of `scenario`, and points `run_options` at it; says why not (nothing
+/// written) and returns none when it cannot.
+std::optional<OutputFolder> open_run_folder(const RunCommandOptions& options, const sim::Scenario& scenario,
+                                            std::size_t robots, sim::RunOptions& run_options) {
+  auto folder =
+      take_output_folder(options.out_dir.empty() ? default_out_dir(scenario.name) : options.out_dir, options.overwrite);
+  if (!folder) return std::nullopt;
+  run_options.out_dir = folder->write_dir;
+  run_options.write_trajectory = !options.no_trajectory;
+  try {
+    sim::prepare_run_folder(run_options.out_dir);
+    sim::check_free_space(run_options.out_dir,
+                          sim::estimated_output_bytes(scenario) * static_cast<std::uint64_t>(robots));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "protean: %s\n", e.what());
+    give_back(*folder);
+    return std::nullopt;
+  }
+  return folder;
+}
+
+/// A run written beside the old one it replaces takes its place whole, and only if it ran
+/// to an end; false when the swap failed (the new run is then where it was written).
+bool put_in_place(OutputFolder& folder, sim::RunStatus status) {
+  if (!folder.replacing()) return true;
+  std::error_code ec;
+  if (status == sim::RunStatus::interrupted || status == sim::RunStatus::output_error) {
+    std::filesystem::remove_all(folder.write_dir, ec);
+    std::fprintf(stderr, "protean: the run did not finish (%s); the old run in %s is kept\n",
+                 std::string(sim::to_string(status)).c_str(), folder.out.string().c_str());
+    return true;
+  }
+  folder.write_lock->release();
+  try {
+    sim::replace_folder(folder.out, folder.write_dir);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "protean: %s; the new run is in %s\n", e.what(), folder.write_dir.string().c_str());
+    return false;
+  }
+  return true;
+}
+
+/// A team's run (team.size > 1): a folder per robot and team.json (sim/run/team_run.hpp).
+int run_team(const RunCommandOptions& options, const sim::Scenario& scenario) {
+  if (scenario.output.frames || scenario.output.video) {
+    std::fprintf(stderr, "protean: a team's run draws no frames or video yet; run without --frames/--video\n");
+    return kExitBadInput;
+  }
+  auto team = std::make_unique<sim::TeamRun>(scenario);
+  sim::RunOptions run_options;
+  auto folder = open_run_folder(options, scenario, team->size(), run_options);
+  if (!folder) return kExitBadInput;
+  ProgressBar bar("team " + scenario.name, !options.quiet);
+  run_options.on_progress = [&bar](const sim::RunProgress& p) {
+    bar.update(p.fraction, "t=" + std::to_string(static_cast<long>(p.sim_time_s)) + " s, robot 0's laps " +
+                               std::to_string(p.laps_completed));
+  };
+  g_running_team.store(team.get());
+  std::signal(SIGINT, stop_running_simulation);
+  std::signal(SIGTERM, stop_running_simulation);
+  sim::TeamResult result;
+  try {
+    result = team->run(run_options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "protean: the team's results could not be written: %s; nothing in %s is complete\n", e.what(),
+                 run_options.out_dir.string().c_str());
+    return kExitRunFailed;
+  }
+  g_running_team.store(nullptr);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  bar.finish();
+  std::vector<sim::Scenario> robots;
+  for (std::size_t k = 0; k < team->size(); ++k) robots.push_back(team->robot_scenario(k));
+  team.reset();
+  if (scenario.output.render && !options.no_trajectory) {
+    try {
+      for (std::size_t k = 0; k < robots.size(); ++k)
+        render::render_run_images(run_options.out_dir / sim::TeamRun::robot_folder(k), robots[k]);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "protean: the team's files are written, but not its images: %s\n", e.what());
+    }
+  }
+  if (!put_in_place(*folder, result.status)) return kExitInternalError;
+  if (!options.quiet) {
+    std::printf("%s: a team of %zu, %s, %.1f s simulated in %.2f s, %lld collisions -> %s\n", scenario.name.c_str(),
+                robots.size(), std::string(sim::to_string(result.status)).c_str(), result.sim_time_s,
+                result.wall_time_s, static_cast<long long>(result.collisions), folder->out.string().c_str());
+    for (std::size_t k = 0; k < result.robots.size(); ++k) {
+      const auto& r = result.robots[k];
+      std::printf("  robot %zu: %s, %lld %s%s%s\n", k, std::string(sim::to_string(r.status)).c_str(),
+                  static_cast<long long>(r.laps_completed), r.laps_completed == 1 ? "lap" : "laps",
+                  r.message.empty() ? "" : ": ", r.message.c_str());
+    }
+  }
+  return sim::is_success(result.status) ? kExitOk : kExitRunFailed;
+}
+
 int run(const RunCommandOptions& options) {
   // The options that set a scenario key, as overrides like any --set (so they are
   // validated the same way), each the option's name and "key=value" when given.
@@ -162,25 +265,14 @@ int run(const RunCommandOptions& options) {
 
   if (!load_plugins(options.plugins)) return kExitBadInput;
   const sim::Scenario scenario = sim::scenario::load_scenario_file(options.file, overrides);
+  if (scenario.team.size > 1) return run_team(options, scenario);
 
   // Build the world first: a bad URDF or mesh is bad input, and leaves no run folder.
   auto simulation = std::make_unique<sim::Simulation>(scenario);
 
-  // The folder is taken (locked, checked) before anything is written into it.
-  auto folder =
-      take_output_folder(options.out_dir.empty() ? default_out_dir(scenario.name) : options.out_dir, options.overwrite);
-  if (!folder) return kExitBadInput;
   sim::RunOptions run_options;
-  run_options.out_dir = folder->write_dir;
-  run_options.write_trajectory = !options.no_trajectory;
-  try {
-    sim::prepare_run_folder(run_options.out_dir);
-    sim::check_free_space(run_options.out_dir, sim::estimated_output_bytes(scenario));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "protean: %s\n", e.what());
-    give_back(*folder);
-    return kExitBadInput;
-  }
+  auto folder = open_run_folder(options, scenario, 1, run_options);
+  if (!folder) return kExitBadInput;
 
   ProgressBar bar("run " + scenario.name, !options.quiet);
   run_options.on_progress = [&bar, &options](const sim::RunProgress& p) {
@@ -247,23 +339,7 @@ int run(const RunCommandOptions& options) {
                    e.what());
     }
   }
-  if (folder->replacing()) {
-    // The new run replaces the old one whole, and only if it ran to an end.
-    std::error_code ec;
-    if (result.status == sim::RunStatus::interrupted || result.status == sim::RunStatus::output_error) {
-      std::filesystem::remove_all(folder->write_dir, ec);
-      std::fprintf(stderr, "protean: the run did not finish (%s); the old run in %s is kept\n",
-                   std::string(sim::to_string(result.status)).c_str(), folder->out.string().c_str());
-    } else {
-      folder->write_lock->release();
-      try {
-        sim::replace_folder(folder->out, folder->write_dir);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "protean: %s; the new run is in %s\n", e.what(), folder->write_dir.string().c_str());
-        return kExitInternalError;
-      }
-    }
-  }
+  if (!put_in_place(*folder, result.status)) return kExitInternalError;
   if (!options.quiet) {
     std::printf("%s: %s, %.1f s simulated in %.2f s (%.0fx real time), %lld %s -> %s\n", scenario.name.c_str(),
                 std::string(sim::to_string(result.status)).c_str(), result.sim_time_s, result.wall_time_s,

@@ -1,0 +1,27 @@
+#pragma once
+// Where a team's robots start, and what each of them is told: the team short form
+// (`team: {size: N}`) made into N single-robot scenarios (docs/controllers.md, "Teams").
+// * Robot 0 is the scenario as written.
+// * Robot k stands k L / N along the mission's closed loop (length L, in waypoint order)
+//   from robot 0's nearest point on it, facing along the loop. Where its footprint would
+//   overlap an obstacle, another robot or the workspace's border, it is moved on along
+//   the loop, 5 cm at a time, up to half the spacing; if no place there is clear, the
+//   scenario is refused.
+// * Its waypoints are the loop's, begun at the next one ahead of it; its seed is the
+//   scenario's + k (sensor noise, the observers, a keyed FTO stream); a cat-map FTO seed is
+//   moved by k (0.6180339887, 0.4142135624) modulo 1 (the golden ratio's and the square
+//   root of 2's fractional parts).
+// * It keeps no FTO-free twin (the twin of a team run is a team run, not built yet).
+
+#include <vector>
+
+#include "controllers/core/body_footprint.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace protean::sim {
+
+/// The team's robots as scenarios, robot 0 first; throws ScenarioError (key team.size)
+/// when the mission is no closed loop or a robot has no clear place.
+std::vector<Scenario> team_robot_scenarios(const Scenario& scenario, const controllers::BodyFootprint& footprint);
+
+}  // namespace protean::sim

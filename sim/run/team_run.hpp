@@ -1,0 +1,60 @@
+#pragma once
+// A team's run: N robots in one world, each the single-robot run of its own scenario
+// (sim/run/team_layout.hpp), stepped in one tick order:
+//
+//   every tick k (the engine's rate; every robot steps at the same rate):
+//     1. each robot is told where the others stand (their footprints after tick k - 1)
+//     2. each robot, in index order, takes its tick k (simulation.hpp)
+//
+// so that no robot sees another's tick k before its own. A robot whose run has ended
+// (its laps done, or a failure) goes off duty: it leaves the world, so that a robot parked
+// on the waypoint where its laps ended does not block the others' last lap.
+// Each robot writes a run folder of its own, robot0/ .. robotN-1/, and the team a
+// team.json. Teams run on engines that hold other robots (the kinematic engine for now).
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "sim/run/run_folder.hpp"
+#include "sim/run/run_result.hpp"
+#include "sim/run/simulation.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace protean::sim {
+
+struct TeamResult {
+  RunStatus status = RunStatus::completed;  ///< completed when every robot's run is; else the first robot's that is not
+  std::string message;
+  std::vector<RunResult> robots;
+  std::int64_t collisions = 0;  ///< every robot's contacts, with obstacles and with each other
+  double sim_time_s = 0.0;      ///< the longest robot's
+  double wall_time_s = 0.0;
+};
+
+class TeamRun {
+ public:
+  /// Builds every robot's run; throws ScenarioError for a team that cannot be placed or an
+  /// engine that cannot hold it.
+  explicit TeamRun(const Scenario& scenario);
+  ~TeamRun();
+
+  std::size_t size() const { return robots_.size(); }
+  const Scenario& robot_scenario(std::size_t k) const { return scenarios_[k]; }
+  /// The folder robot k writes under the team's.
+  static std::string robot_folder(std::size_t k) { return "robot" + std::to_string(k); }
+
+  /// Runs every robot to its end into options.out_dir/robotK (made here) and writes
+  /// team.json there; options.on_progress follows robot 0.
+  TeamResult run(const RunOptions& options);
+
+  /// Asks every robot to stop at its next tick (thread- and signal-safe).
+  void request_stop();
+
+ private:
+  Scenario scenario_;
+  std::vector<Scenario> scenarios_;
+  std::vector<std::unique_ptr<Simulation>> robots_;
+};
+
+}  // namespace protean::sim
