@@ -188,6 +188,36 @@ void render_run_folder(const std::filesystem::path& run_dir, const std::filesyst
   write_png(png, plot_trajectory(load_run_plot(run_dir, output.laps_shown), options));
 }
 
+TrajectoryPlotData load_team_plot(const std::filesystem::path& team_dir) {
+  TrajectoryPlotData team;
+  for (int k = 0;; ++k) {
+    const auto robot_dir = team_dir / ("robot" + std::to_string(k));
+    if (!std::filesystem::exists(robot_dir / "scenario.yaml")) break;
+    TrajectoryPlotData robot = load_run_plot(robot_dir, {});
+    PlotLap path{k + 1, {}, {}, "robot " + std::to_string(k)};
+    for (const auto& lap : robot.laps)
+      path.points_m.insert(path.points_m.end(), lap.points_m.begin(), lap.points_m.end());
+    if (k == 0) {
+      team = std::move(robot);
+      team.laps.clear();
+    } else {
+      for (auto& fto : robot.ftos) team.ftos.push_back(std::move(fto));
+    }
+    team.laps.push_back(std::move(path));
+  }
+  if (team.laps.empty()) throw std::runtime_error(team_dir.string() + " holds no robot0/ run folder");
+  team.title += " (a team of " + std::to_string(team.laps.size()) + ")";
+  return team;
+}
+
+void render_team_folder(const std::filesystem::path& team_dir, const std::filesystem::path& png,
+                        const sim::OutputConfig& output) {
+  TrajectoryPlotOptions options;
+  options.width_px = static_cast<int>(output.image_size_px.at(0));
+  options.height_px = static_cast<int>(output.image_size_px.at(1));
+  write_png(png, plot_trajectory(load_team_plot(team_dir), options));
+}
+
 void render_run_images(const std::filesystem::path& run_dir, const sim::Scenario& scenario) {
   render_run_folder(run_dir, run_dir / "trajectory.png", scenario.output);
   if (scenario.metrics.compare_with_fto_free && std::filesystem::exists(run_dir / "baseline" / "summary.json")) {

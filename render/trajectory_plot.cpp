@@ -186,7 +186,8 @@ Image plot_trajectory(const TrajectoryPlotData& data, const TrajectoryPlotOption
       }
       canvas.polyline({{lx, ly + 0.4 * row}, {lx + 0.25 * legend_width, ly + 0.4 * row}}, palette::lap(lap.index),
                       2 * line_px);
-      canvas.text({lx + 0.3 * legend_width, ly}, "lap " + std::to_string(lap.index), kText, text_scale);
+      canvas.text({lx + 0.3 * legend_width, ly}, lap.label.empty() ? "lap " + std::to_string(lap.index) : lap.label,
+                  kText, text_scale);
       ly += row;
     }
     ly += 0.5 * row;

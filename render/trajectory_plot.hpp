@@ -19,6 +19,7 @@ struct PlotLap {
   int index = 0;  ///< 1-based lap number; 0 for the part outside any lap
   std::vector<Eigen::Vector2d> points_m;
   std::vector<double> slip;  ///< per point, |slip ratio| (for the slip overlay)
+  std::string label;         ///< the legend's text; empty: "lap N"
 };
 
 struct PlotFto {

@@ -1,12 +1,15 @@
 // protean run: the run folder, determinism, how runs end, plugins, the kinematic engine.
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "render/image.hpp"
+#include "render/trajectory_plot.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tests/support/run_process.hpp"
 #include "tests/tools/cli_support.hpp"
@@ -329,6 +332,23 @@ TEST_CASE("a team's run: a folder per robot and team.json; refused on Bullet; it
   INFO(watch.output);
   CHECK(watch.exit_status == 0);
   CHECK_THAT(watch.output, Catch::Contains("| team (team of 2) | 30 | "));
+  // The team in one picture: each robot's path in its own colour.
+  const fs::path png = fs::path(dir.path()) / "team.png";
+  const auto drawn = run_protean("render '" + out.string() + "' --size 480x480 --out '" + png.string() + "'");
+  INFO(drawn.output);
+  REQUIRE(drawn.exit_status == 0);
+  const auto image = protean::render::read_png(png);
+  for (const int k : {1, 2}) {
+    const auto colour = protean::render::palette::lap(k);
+    int n = 0;
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = 0; x < image.width; ++x) {
+        const auto c = image.at(x, y);
+        n += std::abs(c.r - colour.r) + std::abs(c.g - colour.g) + std::abs(c.b - colour.b) < 30;
+      }
+    }
+    CHECK(n > 100);
+  }
   // check says where each robot stands.
   const auto check =
       run_protean("check '" + kWorlds + "/paper_empty.yaml' --set team.size=2 --set physics.engine=kinematic");

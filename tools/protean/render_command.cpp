@@ -1,4 +1,5 @@
-// protean render RUN_DIR: redraw a run's trajectory image from its recorded files.
+// protean render RUN_DIR: redraw a run's trajectory image from its recorded files (a
+// team's folder: every robot in one picture).
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -25,6 +26,15 @@ int render_command(const RenderOptions& options) {
   // Only a complete run is drawn: none while its writer is at work, none without its summary.
   if (!not_being_written(dir)) return kExitBadInput;
   try {
+    if (std::filesystem::exists(dir / "team.json")) {
+      // A team: every robot in one picture, from robot 0's settings.
+      sim::OutputConfig output = sim::scenario::load_scenario_file(dir / "robot0" / "scenario.yaml").output;
+      if (options.size_px.size() == 2) output.image_size_px = {options.size_px[0], options.size_px[1]};
+      const auto png = options.out.empty() ? dir / "trajectory.png" : std::filesystem::path(options.out);
+      render::render_team_folder(dir, png, output);
+      std::printf("wrote %s\n", png.string().c_str());
+      return kExitOk;
+    }
     sim::OutputConfig output = sim::scenario::load_scenario_file(dir / "scenario.yaml").output;
     if (!std::filesystem::exists(dir / "summary.json")) {
       std::fprintf(stderr, "protean: %s holds no finished run (no summary.json); run it to the end first\n",

@@ -211,6 +211,7 @@ int run_team(const RunCommandOptions& options, const sim::Scenario& scenario) {
     try {
       for (std::size_t k = 0; k < robots.size(); ++k)
         render::render_run_images(run_options.out_dir / sim::TeamRun::robot_folder(k), robots[k]);
+      render::render_team_folder(run_options.out_dir, run_options.out_dir / "trajectory.png", scenario.output);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "protean: the team's files are written, but not its images: %s\n", e.what());
     }
