@@ -178,14 +178,21 @@ TrajectoryPlotData load_run_plot(const std::filesystem::path& dir, const std::ve
   return data;
 }
 
-void render_run_folder(const std::filesystem::path& run_dir, const std::filesystem::path& png,
-                       const sim::OutputConfig& output) {
+namespace {
+/// The image's settings from the scenario's output section.
+TrajectoryPlotOptions plot_options(const sim::OutputConfig& output) {
   TrajectoryPlotOptions options;
   options.width_px = static_cast<int>(output.image_size_px.at(0));
   options.height_px = static_cast<int>(output.image_size_px.at(1));
   options.fto_labels = output.fto_labels;
   options.slip_overlay = output.slip_overlay;
-  write_png(png, plot_trajectory(load_run_plot(run_dir, output.laps_shown), options));
+  return options;
+}
+}  // namespace
+
+void render_run_folder(const std::filesystem::path& run_dir, const std::filesystem::path& png,
+                       const sim::OutputConfig& output) {
+  write_png(png, plot_trajectory(load_run_plot(run_dir, output.laps_shown), plot_options(output)));
 }
 
 TrajectoryPlotData load_team_plot(const std::filesystem::path& team_dir) {
@@ -212,9 +219,8 @@ TrajectoryPlotData load_team_plot(const std::filesystem::path& team_dir) {
 
 void render_team_folder(const std::filesystem::path& team_dir, const std::filesystem::path& png,
                         const sim::OutputConfig& output) {
-  TrajectoryPlotOptions options;
-  options.width_px = static_cast<int>(output.image_size_px.at(0));
-  options.height_px = static_cast<int>(output.image_size_px.at(1));
+  TrajectoryPlotOptions options = plot_options(output);
+  options.slip_overlay = false;  // the robots' colours, not slip's
   write_png(png, plot_trajectory(load_team_plot(team_dir), options));
 }
 
