@@ -16,6 +16,7 @@ add_library(protean_controllers
   fto/keyed_source.cpp
   fto/sensed_obstacles.cpp
   geometry/arc.cpp
+  geometry/closed_loop.cpp
   geometry/grid_cells.cpp
   geometry/polygon.cpp
   geometry/ray_cast.cpp
@@ -32,8 +33,10 @@ target_include_directories(protean_controllers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(protean_controllers PUBLIC Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS} PkgConfig::SODIUM)
 protean_target_defaults(protean_controllers)
 
-# protean_agmon: Agmon's abstract perimeter-patrol model, plain math with its own tests
-# (the anchor the physical teams are measured against).
-add_library(protean_agmon team/agmon_model.cpp)
-target_include_directories(protean_agmon PUBLIC ${PROJECT_SOURCE_DIR})
-protean_target_defaults(protean_agmon)
+# protean_team: the team's decisions and plain math, with their own tests: Agmon's abstract
+# perimeter-patrol model (the anchor the physical teams are measured against), the headway
+# rule and the following guard.
+add_library(protean_team team/agmon_model.cpp team/following_guard.cpp team/headway.cpp)
+target_include_directories(protean_team PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(protean_team PUBLIC protean_controllers)
+protean_target_defaults(protean_team)

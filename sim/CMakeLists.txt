@@ -81,7 +81,7 @@ add_library(protean_sim
 )
 target_include_directories(protean_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(protean_sim
-  PUBLIC protean_text protean_scenario protean_controllers PkgConfig::BULLET Threads::Threads
+  PUBLIC protean_text protean_scenario protean_controllers protean_team PkgConfig::BULLET Threads::Threads
   PRIVATE PkgConfig::URDFDOM tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
 target_compile_definitions(protean_sim PRIVATE PROTEAN_VERSION="${PROJECT_VERSION}")
 protean_target_defaults(protean_sim)

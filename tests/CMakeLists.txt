@@ -32,6 +32,8 @@ catch_discover_tests(protean_scenario_tests TEST_PREFIX "scenario: " PROPERTIES 
 
 protean_add_test_binary(protean_controllers_tests
   controllers/agmon_model_test.cpp
+  controllers/closed_loop_test.cpp
+  controllers/headway_test.cpp
   controllers/arc_test.cpp
   controllers/boundary_follower_test.cpp
   controllers/diff_drive_kinematics_test.cpp
@@ -48,7 +50,7 @@ protean_add_test_binary(protean_controllers_tests
   controllers/tangent_bug_test.cpp
   controllers/workspace_test.cpp
 )
-target_link_libraries(protean_controllers_tests PRIVATE protean_controllers protean_agmon)
+target_link_libraries(protean_controllers_tests PRIVATE protean_controllers protean_team)
 catch_discover_tests(protean_controllers_tests TEST_PREFIX "controllers: " PROPERTIES LABELS "unit")
 
 protean_add_test_binary(protean_sim_tests

@@ -31,7 +31,7 @@ target_include_directories(protean PRIVATE ${PROJECT_SOURCE_DIR})
 # The commands are glue (options, files, tables) around the libraries, which keep their
 # optimisation: -O1 halves the time CLI11's header-only code takes to compile in each.
 target_compile_options(protean PRIVATE -O1)
-target_link_libraries(protean PRIVATE protean_agmon protean_sim protean_bench protean_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(protean PRIVATE protean_team protean_sim protean_bench protean_render CLI11::CLI11 nlohmann_json::nlohmann_json)
 protean_target_defaults(protean)
 # Plugins loaded with --plugin resolve the registry's symbols against the executable.
 set_target_properties(protean PROPERTIES ENABLE_EXPORTS ON)

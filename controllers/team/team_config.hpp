@@ -11,8 +11,11 @@ struct TeamConfig {
   /// Robots in the team, spaced evenly along the mission's loop from robot.start.
   std::int64_t size = 1;
   /// cyclic: every robot patrols the whole loop in one direction, with no coordination
-  /// beyond the start (Chevaleyre 2004). The other team strategies are not built yet.
+  /// beyond the start (Chevaleyre 2004); spacing: cyclic with headway control
+  /// (controllers/team/headway.hpp). The other team strategies are not built yet.
   std::string strategy = "cyclic";
+  double spacing_gain = 0.5;        ///< spacing: slowing per gap imbalance of one spacing
+  double spacing_min_factor = 0.2;  ///< spacing: the slowest a robot is asked to go, of its cruise
 };
 
 }  // namespace protean::controllers

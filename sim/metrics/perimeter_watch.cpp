@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "controllers/geometry/closed_loop.hpp"
+
 namespace protean::sim::metrics {
 
 std::vector<Watch> watches_of(const Eigen::Vector2d& place_m, std::span<const RobotTrack> tracks, double range_m) {
@@ -11,8 +13,7 @@ std::vector<Watch> watches_of(const Eigen::Vector2d& place_m, std::span<const Ro
   const double range2 = range_m * range_m;
   for (const RobotTrack& track : tracks) {
     bool open = false;
-    for (std::size_t i = 0; i < track.size(); ++i) {
-      const TimedPoint& sample = track[i];
+    for (const TimedPoint& sample : track) {
       const double d2 = (sample.p_m - place_m).squaredNorm();
       if (d2 > range2) {
         open = false;
@@ -20,11 +21,10 @@ std::vector<Watch> watches_of(const Eigen::Vector2d& place_m, std::span<const Ro
       }
       const double d = std::sqrt(d2);
       if (!open) {
-        runs.push_back({sample.t_s, sample.t_s, sample.t_s, d, i == 0});
+        runs.push_back({sample.t_s, sample.t_s, sample.t_s, d});
         open = true;
       }
       Watch& w = runs.back();
-      w.cut = w.cut || i + 1 == track.size();
       w.to_s = sample.t_s;
       if (d < w.closest_m) {
         w.closest_m = d;
@@ -39,7 +39,6 @@ std::vector<Watch> watches_of(const Eigen::Vector2d& place_m, std::span<const Ro
     if (!merged.empty() && w.from_s <= merged.back().to_s) {
       Watch& m = merged.back();
       m.to_s = std::max(m.to_s, w.to_s);
-      m.cut = m.cut || w.cut;
       if (w.closest_m < m.closest_m) {
         m.closest_m = w.closest_m;
         m.closest_s = w.closest_s;
@@ -88,30 +87,49 @@ std::optional<double> ppd_full_knowledge(std::span<const Watch> watches, double 
 }
 
 std::vector<Section> contour_sections(std::span<const Eigen::Vector2d> loop_m, double section_m) {
-  if (loop_m.size() < 2) throw std::invalid_argument("a contour needs at least two waypoints");
   if (!(section_m > 0.0)) throw std::invalid_argument("a section's length must be above 0");
-  const std::size_t n = loop_m.size();
-  double length_m = 0.0;
-  for (std::size_t i = 0; i < n; ++i) length_m += (loop_m[(i + 1) % n] - loop_m[i]).norm();
-  if (!(length_m > 0.0)) throw std::invalid_argument("the contour has no length");
-  const auto count = static_cast<std::size_t>(std::max(1.0, std::round(length_m / section_m)));
-  const double each_m = length_m / static_cast<double>(count);
+  const controllers::geometry::ClosedLoop loop(loop_m);
+  const auto count = static_cast<std::size_t>(std::max(1.0, std::round(loop.length_m() / section_m)));
+  const double each_m = loop.length_m() / static_cast<double>(count);
   std::vector<Section> sections;
   sections.reserve(count);
-  std::size_t edge = 0;
-  double edge_start_m = 0.0;
   for (std::size_t k = 0; k < count; ++k) {
     const double s = (static_cast<double>(k) + 0.5) * each_m;
-    double edge_m = (loop_m[(edge + 1) % n] - loop_m[edge]).norm();
-    while (edge + 1 < n && s > edge_start_m + edge_m) {
-      edge_start_m += edge_m;
-      ++edge;
-      edge_m = (loop_m[(edge + 1) % n] - loop_m[edge]).norm();
-    }
-    const double u = edge_m > 0.0 ? (s - edge_start_m) / edge_m : 0.0;
-    sections.push_back({s, loop_m[edge] + u * (loop_m[(edge + 1) % n] - loop_m[edge])});
+    sections.push_back({s, loop.point_at(s)});
   }
   return sections;
+}
+
+std::vector<std::vector<double>> section_passes(std::span<const Eigen::Vector2d> loop_m, std::size_t count,
+                                                std::span<const RobotTrack> tracks, double corridor_m) {
+  const controllers::geometry::ClosedLoop loop(loop_m);
+  const double length_m = loop.length_m();
+  const double each_m = length_m / static_cast<double>(count);
+  const auto sections = static_cast<std::int64_t>(count);
+  std::vector<std::vector<double>> passes(count);
+  for (const RobotTrack& track : tracks) {
+    double s_prev = std::nan(""), t_prev = 0.0;
+    for (const TimedPoint& sample : track) {
+      const double s = loop.nearest_s(sample.p_m, corridor_m).value_or(std::nan(""));
+      if (!std::isnan(s) && !std::isnan(s_prev)) {
+        // The way it moved along the loop: the shorter way round.
+        const double ds = std::remainder(s - s_prev, length_m);
+        const double lo = std::min(s_prev, s_prev + ds), hi = std::max(s_prev, s_prev + ds);
+        // Middles (j + 1/2) each_m in (lo, hi], j counting on past the loop's ends.
+        for (auto j = static_cast<std::int64_t>(std::floor(lo / each_m - 0.5));
+             (static_cast<double>(j) + 0.5) * each_m <= hi; ++j) {
+          const double v = (static_cast<double>(j) + 0.5) * each_m;
+          if (v <= lo) continue;
+          const auto k = static_cast<std::size_t>(((j % sections) + sections) % sections);
+          passes[k].push_back(t_prev + std::abs(v - s_prev) / std::abs(ds) * (sample.t_s - t_prev));
+        }
+      }
+      s_prev = s;
+      t_prev = sample.t_s;
+    }
+  }
+  for (auto& times : passes) std::sort(times.begin(), times.end());
+  return passes;
 }
 
 PerimeterWatch perimeter_watch(std::span<const Eigen::Vector2d> loop_m, double section_m,
@@ -121,7 +139,9 @@ PerimeterWatch perimeter_watch(std::span<const Eigen::Vector2d> loop_m, double s
   out.intruder_s = intruder_s;
   double mean_sum = 0.0;
   std::size_t with_mean = 0;
-  for (const Section& section : contour_sections(loop_m, section_m)) {
+  const auto sections = contour_sections(loop_m, section_m);
+  const auto passes = section_passes(loop_m, sections.size(), tracks, kPassCorridorM);
+  for (const Section& section : sections) {
     const auto watches = watches_of(section.place_m, tracks, range_m);
     PerimeterWatch::PerSection row;
     row.section = section;
@@ -131,17 +151,16 @@ PerimeterWatch perimeter_watch(std::span<const Eigen::Vector2d> loop_m, double s
     // No watch ends in the span (never watched, or watched throughout): knowing the
     // robots tells the intruder no better moment than any other.
     if (!row.ppd_full_knowledge) row.ppd_full_knowledge = row.ppd_random;
-    double sum = 0.0, worst = 0.0;
-    std::size_t intervals = 0;
-    for (std::size_t j = 1; j < watches.size(); ++j) {
-      if (watches[j].cut || watches[j - 1].cut) continue;
-      const double gap = watches[j].closest_s - watches[j - 1].closest_s;
-      sum += gap;
-      worst = std::max(worst, gap);
-      ++intervals;
+    // Only the passes within the span: a team's robots go off duty as their laps end.
+    std::vector<double> times;
+    for (const double t : passes[out.sections.size()]) {
+      if (t >= a_s && t <= b_s) times.push_back(t);
     }
-    if (intervals > 0) {
-      row.idleness_mean_s = sum / static_cast<double>(intervals);
+    row.passes = times.size();
+    if (times.size() >= 2) {
+      double worst = 0.0;
+      for (std::size_t j = 1; j < times.size(); ++j) worst = std::max(worst, times[j] - times[j - 1]);
+      row.idleness_mean_s = (times.back() - times.front()) / static_cast<double>(times.size() - 1);
       row.idleness_worst_s = worst;
       mean_sum += *row.idleness_mean_s;
       ++with_mean;

@@ -13,8 +13,10 @@
 //   - full knowledge: t0 = the end of a watch (a robot has just gone out of range), for
 //     every watch that ends by b - T; the share of them detected (the random start's
 //     figure where no watch ends in that span).
-// * Idleness of a section: the time between the closest approaches of its consecutive
-//   watches (pairs with a watch cut by the record's start or end left out).
+// * Idleness of a section: the time between consecutive passes of it by any robot. A
+//   robot passes a section when its centre's nearest point on the loop moves past the
+//   section's middle (either way; the time interpolated between the two samples), while
+//   the centre lies within `corridor_m` of the loop: a dodge off the contour still passes.
 
 #include <cstddef>
 #include <optional>
@@ -39,9 +41,6 @@ struct Watch {
   double to_s = 0.0;
   double closest_s = 0.0;
   double closest_m = 0.0;  ///< the least distance of a centre from the place (m)
-  /// It holds a track's first or last sample, so its pass may have begun before the
-  /// record or ended after it: its closest approach is not the pass's.
-  bool cut = false;
 };
 
 /// The watches of `place_m` by any of `tracks`, in time order.
@@ -64,6 +63,12 @@ struct Section {
 /// The closed loop through `loop_m` cut into sections about `section_m` long.
 std::vector<Section> contour_sections(std::span<const Eigen::Vector2d> loop_m, double section_m);
 
+/// For each of the `count` equal sections of the loop, the times robots pass it (in time
+/// order): the crossings of its middle by each centre's nearest point on the loop, for
+/// centres within `corridor_m` of the loop.
+std::vector<std::vector<double>> section_passes(std::span<const Eigen::Vector2d> loop_m, std::size_t count,
+                                                std::span<const RobotTrack> tracks, double corridor_m);
+
 /// What the patrol leaves an intruder, over every section.
 struct PerimeterWatch {
   struct PerSection {
@@ -71,7 +76,8 @@ struct PerimeterWatch {
     std::optional<double> ppd_random;
     std::optional<double> ppd_full_knowledge;
     std::size_t watches = 0;
-    std::optional<double> idleness_mean_s;   ///< over its consecutive watches
+    std::size_t passes = 0;
+    std::optional<double> idleness_mean_s;   ///< over its consecutive passes
     std::optional<double> idleness_worst_s;  ///< the longest
   };
   std::vector<PerSection> sections;
@@ -82,8 +88,11 @@ struct PerimeterWatch {
   std::optional<std::size_t> weakest_full;    ///< the section with it (the first of equals)
   std::optional<double> idleness_mean_s;      ///< the mean of the sections' means
   std::optional<double> idleness_worst_s;     ///< the longest of any section
-  std::size_t unwatched_sections = 0;         ///< sections with fewer than two watches
+  std::size_t unwatched_sections = 0;         ///< sections passed fewer than twice
 };
+
+/// Within this of the loop a centre's nearest point on it times its passes (m).
+inline constexpr double kPassCorridorM = 2.0;
 
 /// The figures for `tracks` over the span [a_s, b_s] (a team: one track per robot).
 PerimeterWatch perimeter_watch(std::span<const Eigen::Vector2d> loop_m, double section_m,

@@ -395,8 +395,11 @@ bool Simulation::Loop::decide(const controllers::Pose2& pose, double t_s) {
   fto_was_active = fto_active;
   if (fto_active) fto_active_at_s = t_s;
   responses.observe(sim.injector_->active_index().value_or(0), pose, sim.engine_->body_velocity().forward_mps);
-  const controllers::DriveCommand request =
-      sim.strategy_->shape(context, sim.avoider_->step(pose, sensed, steer_m, t_s));
+  controllers::DriveCommand request = sim.strategy_->shape(context, sim.avoider_->step(pose, sensed, steer_m, t_s));
+  if (sim.speed_factor_ != 1.0) {
+    request.v_mps *= sim.speed_factor_;
+    request.omega_radps *= sim.speed_factor_;
+  }
   if (avoider_failed(t_s)) return false;
   avoiding = sim.avoider_->avoiding();
   if (sim.avoider_->mode() != "to_goal") sim.injector_->mark_active_avoided();

@@ -67,6 +67,10 @@ class Simulation {
   /// (status interrupted).
   RunResult finish();
 
+  /// Scales the command the avoider (and strategy) give, forward speed and turn rate
+  /// alike, from the next control tick on: a team's headway control. 1: as they ask.
+  void set_speed_factor(double factor) { speed_factor_ = factor; }
+
   /// Asks a running simulation to stop at the next step (thread- and signal-safe).
   void request_stop() { stop_requested_.store(true); }
 
@@ -98,6 +102,7 @@ class Simulation {
   metrics::RunRecord record_;
   controllers::RangeScan scan_;    ///< the last real scan
   controllers::RangeScan sensed_;  ///< the last scan the avoider saw
+  double speed_factor_ = 1.0;
   std::atomic<bool> stop_requested_{false};
   struct Loop;
   std::unique_ptr<Loop> loop_;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "controllers/core/angles.hpp"
+#include "controllers/geometry/closed_loop.hpp"
 #include "controllers/mission/workspace.hpp"
 #include "sim/engine/footprint_world.hpp"
 #include "sim/text/number_format.hpp"
@@ -13,47 +14,6 @@
 namespace protean::sim {
 
 namespace {
-
-/// The closed loop through the waypoints, by arc length.
-struct Loop {
-  explicit Loop(const std::vector<Eigen::Vector2d>& points) : points_m(points) {
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      starts_m.push_back(length_m);
-      length_m += (points[(i + 1) % points.size()] - points[i]).norm();
-    }
-  }
-  /// The edge that `s_m` (in [0, L)) lies on.
-  std::size_t edge_at(double s_m) const {
-    std::size_t e = 0;
-    while (e + 1 < points_m.size() && s_m >= starts_m[e + 1]) ++e;
-    return e;
-  }
-  Eigen::Vector2d direction(std::size_t e) const {
-    return (points_m[(e + 1) % points_m.size()] - points_m[e]).normalized();
-  }
-  Eigen::Vector2d point_at(double s_m) const {
-    const std::size_t e = edge_at(s_m);
-    return points_m[e] + (s_m - starts_m[e]) * direction(e);
-  }
-  /// The arc length of the loop's nearest point to `p_m`.
-  double nearest_s(const Eigen::Vector2d& p_m) const {
-    double best_d = std::numeric_limits<double>::infinity(), best_s = 0.0;
-    for (std::size_t e = 0; e < points_m.size(); ++e) {
-      const Eigen::Vector2d a = points_m[e], b = points_m[(e + 1) % points_m.size()];
-      const double edge = (b - a).norm();
-      const double u = edge > 0.0 ? std::clamp((p_m - a).dot(b - a) / (edge * edge), 0.0, 1.0) : 0.0;
-      const double d = (a + u * (b - a) - p_m).norm();
-      if (d < best_d) {
-        best_d = d;
-        best_s = starts_m[e] + u * edge;
-      }
-    }
-    return best_s;
-  }
-  std::vector<Eigen::Vector2d> points_m;
-  std::vector<double> starts_m;
-  double length_m = 0.0;
-};
 
 [[noreturn]] void refuse(const std::string& expected, const std::string& found) {
   throw ScenarioError({"scenario", 0, 0}, "team.size", expected, found);
@@ -71,8 +31,8 @@ std::vector<Scenario> team_robot_scenarios(const Scenario& scenario, const contr
     refuse("a mission that is a closed loop of two or more waypoints, to space the team along",
            scenario.mission.loop ? "one waypoint" : "mission.loop false");
   }
-  const Loop loop(waypoints);
-  const double spacing_m = loop.length_m / static_cast<double>(n);
+  const controllers::geometry::ClosedLoop loop(waypoints);
+  const double spacing_m = loop.length_m() / static_cast<double>(n);
   const FootprintWorld obstacles(scenario.obstacles);
   const controllers::Workspace workspace{scenario.workspace.min_m, scenario.workspace.max_m};
   std::vector<FootprintWorld::Mover> placed;
@@ -83,7 +43,8 @@ std::vector<Scenario> team_robot_scenarios(const Scenario& scenario, const contr
     return FootprintWorld::Mover{{corners.begin(), corners.end()}, -1.0, 1.0};
   };
   placed.push_back(place_of(robots.front()));
-  const double s0 = loop.nearest_s(scenario.robot.start_position_m);
+  const double s0 =
+      loop.nearest_s(scenario.robot.start_position_m, std::numeric_limits<double>::infinity()).value_or(0.0);
   for (std::size_t k = 1; k < n; ++k) {
     Scenario robot = scenario;
     robot.team.size = 1;
@@ -94,7 +55,7 @@ std::vector<Scenario> team_robot_scenarios(const Scenario& scenario, const contr
                          std::fmod(scenario.fto.seed_xy.y() + 0.4142135623730951 * static_cast<double>(k), 1.0)};
     bool clear = false;
     for (double shift_m = 0.0; shift_m <= 0.5 * spacing_m && !clear; shift_m += 0.05) {
-      const double s = std::fmod(s0 + static_cast<double>(k) * spacing_m + shift_m, loop.length_m);
+      const double s = std::fmod(s0 + static_cast<double>(k) * spacing_m + shift_m, loop.length_m());
       const std::size_t edge = loop.edge_at(s);
       const Eigen::Vector2d p = loop.point_at(s), dir = loop.direction(edge);
       robot.robot.start_position_m = p;

@@ -1,9 +1,13 @@
 #include "sim/run/team_run.hpp"
 
 #include <chrono>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
+#include "controllers/geometry/closed_loop.hpp"
+#include "controllers/team/following_guard.hpp"
+#include "controllers/team/headway.hpp"
 #include "sim/run/atomic_file.hpp"
 #include "sim/run/run_scenario.hpp"
 #include "sim/run/team_layout.hpp"
@@ -50,11 +54,43 @@ TeamResult TeamRun::run(const RunOptions& options) {
   const double step_s = 1.0 / static_cast<double>(robots_.front()->engine().step_hz());
   std::vector<OtherRobot> bodies(n), others;
   others.reserve(n);
+  // The spacing strategy's headway control: every robot's place along the loop, each tick.
+  const bool spacing = scenario_.team.strategy == "spacing";
+  const controllers::geometry::ClosedLoop loop(scenario_.mission.waypoints_m);
+  const controllers::team::HeadwaySettings headway{scenario_.team.spacing_gain, scenario_.team.spacing_min_factor};
+  const controllers::team::FollowingSettings following;
+  const controllers::BodyFootprint body = robots_.front()->engine().description().footprint();
+  std::vector<double> places;
+  std::vector<std::size_t> on_duty;
+  std::vector<controllers::Pose2> poses, others_poses;
   for (std::int64_t tick = 0;; ++tick) {
     bool any = false;
     for (std::size_t k = 0; k < n; ++k) {
       const Engine& engine = robots_[k]->engine();
       bodies[k].corners_W = controllers::footprint_corners_W(engine.description().footprint(), engine.pose());
+    }
+    // Each robot's speed factor: the following guard, and the spacing strategy's headway.
+    poses.clear();
+    on_duty.clear();
+    for (std::size_t k = 0; k < n; ++k) {
+      if (robots_[k]->finished()) continue;
+      poses.push_back(robots_[k]->engine().pose());
+      on_duty.push_back(k);
+    }
+    std::vector<double> factors(on_duty.size(), 1.0);
+    if (spacing) {
+      places.clear();
+      for (const auto& pose : poses)
+        places.push_back(loop.nearest_s(pose.position_m(), std::numeric_limits<double>::infinity()).value_or(0.0));
+      factors = controllers::team::headway_factors(places, loop.length_m(), headway);
+    }
+    for (std::size_t i = 0; i < on_duty.size(); ++i) {
+      others_poses.clear();
+      for (std::size_t j = 0; j < on_duty.size(); ++j) {
+        if (j != i) others_poses.push_back(poses[j]);
+      }
+      factors[i] *= controllers::team::following_factor(poses[i], body, others_poses, following);
+      robots_[on_duty[i]]->set_speed_factor(factors[i]);
     }
     const double until_s = static_cast<double>(tick + 1) * step_s;
     for (std::size_t k = 0; k < n; ++k) {

@@ -3,7 +3,9 @@
 // (sim/run/team_layout.hpp), stepped in one tick order:
 //
 //   every tick k (the engine's rate; every robot steps at the same rate):
-//     1. each robot is told where the others stand (their footprints after tick k - 1)
+//     1. each robot is told where the others stand (their footprints after tick k - 1),
+//        and its speed factor: the following guard (controllers/team/following_guard.hpp)
+//        times, under the spacing strategy, the headway rule (headway.hpp)
 //     2. each robot, in index order, takes its tick k (simulation.hpp)
 //
 // so that no robot sees another's tick k before its own. A robot whose run has ended

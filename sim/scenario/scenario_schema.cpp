@@ -319,9 +319,15 @@ void describe_team(FieldVisitor& v, TeamConfig& t) {
   v.integer("size", t.size, 1, 32,
             "robots in the team, identical, spaced evenly along the mission's loop from robot.start and facing along "
             "it (1: the single-robot run; more: kinematic engine only for now)");
-  static constexpr std::array<std::string_view, 1> kStrategies{"cyclic"};
+  static constexpr std::array<std::string_view, 2> kStrategies{"cyclic", "spacing"};
   v.choice("strategy", t.strategy, kStrategies,
-           "cyclic: every robot patrols the whole loop one way, no coordination beyond the start (Chevaleyre 2004)");
+           "cyclic: every robot patrols the whole loop one way, no coordination beyond the start (Chevaleyre 2004); "
+           "spacing: cyclic, each robot slowing when it has closed on the robot ahead more than the one behind has "
+           "on it (docs/controllers.md, Teams)");
+  v.number("spacing_gain", t.spacing_gain, between(0.0, 100.0),
+           "spacing: the slowing per gap imbalance of one spacing (loop length / size)");
+  v.number("spacing_min_factor", t.spacing_min_factor, between(0.05, 1.0),
+           "spacing: the slowest a robot is asked to go, as a share of the command its avoider gives");
 }
 
 void describe_strategy(FieldVisitor& v, StrategyConfig& t) {

@@ -101,9 +101,7 @@ TEST_CASE("perimeter watch: one robot and two round a square, worked by hand", "
   CHECK(*longer.sections[4].ppd_full_knowledge == 1.0);  // 15.4 s < 16 s
   CHECK_THAT(*a.idleness_worst_s, WithinAbs(16.0, 1e-9));
   CHECK(a.unwatched_sections == 0);
-  // Two robots half a lap apart: every section is passed every 8 s (a watch that holds a
-  // track's first or last sample, as at the corners the robots start on, does not time its
-  // pass and gives no interval), and a full-knowledge
+  // Two robots half a lap apart: every section is passed every 8 s, and a full-knowledge
   // intruder who needs 8 s is always caught (7.4 s unwatched).
   const std::vector<RobotTrack> team{round_square(0.0, 48.0), round_square(8.0, 48.0)};
   const auto b = perimeter_watch(kSquare, 0.5, team, 0.32, 8.0, 0.0, 48.0);
@@ -117,4 +115,41 @@ TEST_CASE("perimeter watch: one robot and two round a square, worked by hand", "
   CHECK(*c.ppd_full_knowledge == 0.0);
   CHECK(c.unwatched_sections == 32);
   CHECK_FALSE(c.idleness_worst_s);
+}
+
+TEST_CASE("perimeter watch: a pass is timed where the centre's nearest point on the loop crosses a middle",
+          "[metrics][team]") {
+  // 1 m outside the square's bottom side, along it at 1 m/s: the nearest points run along
+  // the side, so sections 0 .. 7 (middles at x = 0.25 .. 3.75) are passed at t = x, as a
+  // dodge off the contour still passes them. 3 m out, beyond the 2 m corridor: no pass.
+  RobotTrack beside, far;
+  for (int i = 0; i <= 40; ++i) {
+    beside.push_back({0.1 * i, {0.1 * i, -1.0}});
+    far.push_back({0.1 * i, {0.1 * i, -3.0}});
+  }
+  const std::vector<RobotTrack> one{beside};
+  const auto passes = section_passes(kSquare, 32, one, kPassCorridorM);
+  for (int k = 0; k < 8; ++k) {
+    REQUIRE(passes[k].size() == 1);
+    CHECK_THAT(passes[k][0], WithinAbs(0.25 + 0.5 * k, 1e-9));
+  }
+  for (int k = 8; k < 32; ++k) CHECK(passes[k].empty());
+  const std::vector<RobotTrack> none{far};
+  for (const auto& p : section_passes(kSquare, 32, none, kPassCorridorM)) CHECK(p.empty());
+  // Back the other way, and across the loop's start: from x = 0.9 on the bottom side to
+  // the corner (0, 0) and up the left side to y = 1.1 (s from 0.9 down through 0 to 14.9
+  // m, the short way round): sections 1, 0, 31 and 30 (middles 0.75, 0.25, 15.75 and
+  // 15.25 m) are passed at 0.15, 0.65, 1.15 and 1.65 s.
+  RobotTrack back;
+  for (int i = 0; i <= 20; ++i) {
+    const double s = 0.9 - 0.1 * i;
+    back.push_back({0.1 * i, s >= 0 ? Eigen::Vector2d(s, 0) : Eigen::Vector2d(0, -s)});
+  }
+  const std::vector<RobotTrack> round{back};
+  const auto turned = section_passes(kSquare, 32, round, kPassCorridorM);
+  REQUIRE((turned[1].size() == 1 && turned[0].size() == 1 && turned[31].size() == 1 && turned[30].size() == 1));
+  CHECK_THAT(turned[1][0], WithinAbs(0.15, 1e-9));
+  CHECK_THAT(turned[0][0], WithinAbs(0.65, 1e-9));
+  CHECK_THAT(turned[31][0], WithinAbs(1.15, 1e-9));
+  CHECK_THAT(turned[30][0], WithinAbs(1.65, 1e-9));
 }

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <string>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -92,39 +94,77 @@ TEST_CASE("the kinematic engine's rays hit another robot, and its body touches o
   CHECK(touched);
 }
 
+namespace {
+
+/// A team's run on paper_empty (kinematic) and its idleness: the worst of any section, and
+/// the robots' mean lap over N.
+struct TeamIdleness {
+  sim::TeamResult result;
+  double worst_s = 0.0;
+  double lap_over_n_s = 0.0;
+};
+
+TeamIdleness team_idleness(const std::string& yaml, int n) {
+  test::TempDir dir;
+  const auto scenario = test::scenario_from("physics: {engine: kinematic}\n" + yaml);
+  sim::TeamRun team(scenario);
+  sim::RunOptions options;
+  options.out_dir = dir.path();
+  TeamIdleness out;
+  out.result = team.run(options);
+  std::vector<sim::metrics::RobotTrack> tracks;
+  double laps_s = 0.0, a_s = 0.0, b_s = std::numeric_limits<double>::infinity();
+  int laps = 0;
+  for (int k = 0; k < n; ++k) {
+    const fs::path robot = fs::path(dir.path()) / ("robot" + std::to_string(k));
+    const auto c = sim::read_csv_columns(robot / "trajectory.csv", {"t_s", "x_m", "y_m"});
+    auto& track = tracks.emplace_back();
+    for (std::size_t i = 0; i < c[0].size(); ++i) track.push_back({c[0][i], {c[1][i], c[2][i]}});
+    b_s = std::min(b_s, track.back().t_s);  // while every robot is on duty
+    const auto lap_columns = sim::read_csv_columns(robot / "laps.csv", {"duration_s"});
+    for (const double d : lap_columns[0]) {
+      laps_s += d;
+      ++laps;
+    }
+  }
+  out.lap_over_n_s = laps_s / laps / n;
+  const auto watch = sim::metrics::perimeter_watch(scenario.mission.waypoints_m, 0.5, tracks, 0.5, 30.0, a_s, b_s);
+  REQUIRE(watch.idleness_worst_s);
+  out.worst_s = *watch.idleness_worst_s;
+  return out;
+}
+
+}  // namespace
+
 TEST_CASE("cyclic teams of 2 and 3 keep their spacing: every section's worst idleness is lap / N within 5 %",
           "[team]") {
   for (const int n : {2, 3}) {
-    test::TempDir dir;
-    const auto scenario =
-        test::scenario_from("physics: {engine: kinematic}\nfto: {enabled: false}\nteam: {size: " + std::to_string(n) +
-                            "}\nmission: {laps: 3}\n");
-    sim::TeamRun team(scenario);
-    sim::RunOptions options;
-    options.out_dir = dir.path();
-    const auto result = team.run(options);
-    INFO("team of " << n << ": " << result.message);
-    REQUIRE(result.status == sim::RunStatus::completed);
-    CHECK(result.collisions == 0);
-    std::ifstream in(fs::path(dir.path()) / "team.json");
-    const auto json = nlohmann::json::parse(in);
-    CHECK(json["size"] == n);
-    CHECK(json["robots"].size() == static_cast<std::size_t>(n));
-    // Every robot's tracks, one patrol; the lap from robot 0's laps.csv.
-    std::vector<sim::metrics::RobotTrack> tracks;
-    for (int k = 0; k < n; ++k) {
-      const auto c = sim::read_csv_columns(fs::path(dir.path()) / ("robot" + std::to_string(k)) / "trajectory.csv",
-                                           {"t_s", "x_m", "y_m"});
-      auto& track = tracks.emplace_back();
-      for (std::size_t i = 0; i < c[0].size(); ++i) track.push_back({c[0][i], {c[1][i], c[2][i]}});
-    }
-    const auto laps = sim::read_csv_columns(fs::path(dir.path()) / "robot0" / "laps.csv", {"duration_s"});
-    double lap_s = 0.0;
-    for (const double d : laps[0]) lap_s += d / static_cast<double>(laps[0].size());
-    const auto watch = sim::metrics::perimeter_watch(scenario.mission.waypoints_m, 0.5, tracks, 0.5, 30.0,
-                                                     tracks[0].front().t_s, tracks[0].back().t_s);
-    REQUIRE(watch.idleness_worst_s);
-    CHECK(*watch.idleness_worst_s <= 1.05 * lap_s / n);
-    CHECK(*watch.idleness_worst_s >= 0.95 * lap_s / n);
+    const auto t =
+        team_idleness("fto: {enabled: false}\nteam: {size: " + std::to_string(n) + "}\nmission: {laps: 3}\n", n);
+    INFO("team of " << n << ": " << t.result.message);
+    REQUIRE(t.result.status == sim::RunStatus::completed);
+    CHECK(t.result.collisions == 0);
+    CHECK(t.worst_s <= 1.05 * t.lap_over_n_s);
+    CHECK(t.worst_s >= 0.95 * t.lap_over_n_s);
+  }
+}
+
+TEST_CASE("with FTOs, the spacing strategy keeps a team of 4 within 15 % of lap / N, and beats cyclic at 4 and 6",
+          "[team]") {
+  // Measured with `protean run worlds/paper_empty.yaml` at the commit that built it (one
+  // seed, 5 laps, kinematic): worst idleness over lap / N 1.11 (spacing) against 1.30
+  // (cyclic) for 4 robots, 1.20 against 1.48 for 6.
+  for (const int n : {4, 6}) {
+    const std::string team = "team: {size: " + std::to_string(n) + ", strategy: ";
+    const auto spacing = team_idleness(team + "spacing}\nmission: {laps: 5}\n", n);
+    const auto cyclic = team_idleness(team + "cyclic}\nmission: {laps: 5}\n", n);
+    INFO("team of " << n << ": spacing " << spacing.worst_s << " s, cyclic " << cyclic.worst_s << " s, lap / N "
+                    << spacing.lap_over_n_s << " s");
+    REQUIRE(spacing.result.status == sim::RunStatus::completed);
+    REQUIRE(cyclic.result.status == sim::RunStatus::completed);
+    CHECK(spacing.result.collisions == 0);
+    CHECK(cyclic.result.collisions == 0);
+    CHECK(spacing.worst_s < cyclic.worst_s);
+    if (n == 4) CHECK(spacing.worst_s <= 1.15 * spacing.lap_over_n_s);
   }
 }

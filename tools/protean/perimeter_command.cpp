@@ -109,7 +109,7 @@ std::optional<RunWatch> watch_patrol(const Patrol& patrol, const std::string& la
     return std::nullopt;
   }
   std::vector<sim::metrics::RobotTrack> tracks;
-  double a_s = std::numeric_limits<double>::infinity(), b_s = -a_s;
+  double a_s = -std::numeric_limits<double>::infinity(), b_s = -a_s;
   for (const auto& robot : patrol.robots) {
     const auto columns = sim::read_csv_columns(robot / "trajectory.csv", {"t_s", "x_m", "y_m"});
     sim::metrics::RobotTrack& track = tracks.emplace_back();
@@ -121,8 +121,9 @@ std::optional<RunWatch> watch_patrol(const Patrol& patrol, const std::string& la
       note = label + ": " + robot.filename().string() + "/trajectory.csv holds fewer than two rows";
       return std::nullopt;
     }
-    a_s = std::min(a_s, track.front().t_s);
-    b_s = std::max(b_s, track.back().t_s);
+    // The span every robot was on duty (each leaves the world when its laps are done).
+    a_s = std::max(a_s, track.front().t_s);
+    b_s = std::min(b_s, track.back().t_s);
   }
   RunWatch out{label, {}, o.range_m.value_or(scenario.sensor.max_range_m)};
   for (const double t : o.intruder_s) {
