@@ -42,11 +42,7 @@ FootprintWorld::Outline FootprintWorld::outline_of(std::vector<Eigen::Vector2d> 
   o.polygon_m = std::move(polygon_m);
   o.bottom_m = bottom_m;
   o.top_m = top_m;
-  o.min_m = o.max_m = o.polygon_m.front();
-  for (const auto& p : o.polygon_m) {
-    o.min_m = o.min_m.cwiseMin(p);
-    o.max_m = o.max_m.cwiseMax(p);
-  }
+  o.bound();
   return o;
 }
 
@@ -59,8 +55,15 @@ FootprintWorld::FootprintWorld(const std::vector<ObstacleConfig>& solids) {
 }
 
 void FootprintWorld::set_movers(std::span<const Mover> movers) {
-  movers_.clear();
-  for (const Mover& m : movers) movers_.push_back(outline_of(m.polygon_m, m.bottom_m, m.top_m));
+  // Set once a tick: the outlines' storage is kept from tick to tick.
+  movers_.resize(movers.size());
+  for (std::size_t i = 0; i < movers.size(); ++i) {
+    Outline& o = movers_[i];
+    o.polygon_m.assign(movers[i].polygon_m.begin(), movers[i].polygon_m.end());
+    o.bottom_m = movers[i].bottom_m;
+    o.top_m = movers[i].top_m;
+    o.bound();
+  }
 }
 
 double FootprintWorld::cast(const Eigen::Vector2d& origin_W, const Eigen::Vector2d& direction_W, double height_m,
@@ -77,6 +80,14 @@ double FootprintWorld::cast(const Eigen::Vector2d& origin_W, const Eigen::Vector
     }
   }
   return best;
+}
+
+void FootprintWorld::Outline::bound() {
+  min_m = max_m = polygon_m.front();
+  for (const auto& p : polygon_m) {
+    min_m = min_m.cwiseMin(p);
+    max_m = max_m.cwiseMax(p);
+  }
 }
 
 bool FootprintWorld::Outline::overlaps(std::span<const Eigen::Vector2d> body_W) const {

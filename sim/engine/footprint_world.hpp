@@ -46,6 +46,7 @@ class FootprintWorld {
  private:
   struct Outline {
     bool overlaps(std::span<const Eigen::Vector2d> body_W) const;
+    void bound();  ///< sets the bounding box from the polygon
     std::vector<Eigen::Vector2d> polygon_m;
     Eigen::Vector2d min_m, max_m;  ///< bounding box
     double bottom_m = 0.0, top_m = 0.0;

@@ -26,6 +26,7 @@ std::vector<Scenario> team_robot_scenarios(const Scenario& scenario, const contr
   std::vector<Scenario> robots{scenario};
   robots.front().team.size = 1;
   if (n <= 1) return robots;
+  robots.front().metrics.compare_with_fto_free = false;
   const auto& waypoints = scenario.mission.waypoints_m;
   if (!scenario.mission.loop || waypoints.size() < 2) {
     refuse("a mission that is a closed loop of two or more waypoints, to space the team along",
