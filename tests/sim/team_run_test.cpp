@@ -168,3 +168,18 @@ TEST_CASE("with FTOs, the spacing strategy keeps a team of 4 within 15 % of lap 
     if (n == 4) CHECK(spacing.worst_s <= 1.15 * spacing.lap_over_n_s);
   }
 }
+
+TEST_CASE("the shipped team worlds: every robot completes its laps with no collision", "[team]") {
+  for (const char* name : {"team_paper.yaml", "team_corridor_ring.yaml", "team_yard.yaml"}) {
+    test::TempDir dir;
+    const auto scenario = sim::scenario::load_scenario_file(sim::scenario::worlds_dir() / name);
+    sim::TeamRun team(scenario);
+    sim::RunOptions options;
+    options.out_dir = dir.path();
+    const auto result = team.run(options);
+    INFO(name << ": " << result.message);
+    CHECK(result.status == sim::RunStatus::completed);
+    CHECK(result.collisions == 0);
+    CHECK(result.robots.size() == static_cast<std::size_t>(scenario.team.size));
+  }
+}
