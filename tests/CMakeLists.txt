@@ -18,6 +18,8 @@ function(protean_add_test_binary name)
     PROTEAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PROTEAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   target_compile_options(${name} PRIVATE ${PROTEAN_TEST_CODE_OPTIONS})
+  # Catch2's single header, parsed once per binary instead of once per test file.
+  target_precompile_headers(${name} PRIVATE <catch2/catch.hpp>)
   protean_target_defaults(${name})
 endfunction()
 

@@ -56,7 +56,7 @@ TEST_CASE("a trajectory image puts each thing where it is, in its colour", "[ren
   data.waypoints_m = {};
   data.cross_point_m = {9, 9};
   data.ftos = {{1, {{2, 4.995}, {4, 4.995}, {4, 5.005}, {2, 5.005}}}};
-  data.laps = {{1, {{1, 2}, {9, 2}}, {}}};
+  data.laps = {{1, {{1, 2}, {9, 2}}, {}, ""}};
   TrajectoryPlotOptions options;
   options.width_px = 1200;
   options.height_px = 900;
@@ -86,7 +86,7 @@ TEST_CASE("a trajectory image puts each thing where it is, in its colour", "[ren
 TEST_CASE("the slip overlay colours the path by slip", "[render]") {
   TrajectoryPlotData data;
   data.workspace_max_m = {10, 10};
-  data.laps = {{1, {{1, 2}, {5, 2}, {9, 2}}, {0.0, 0.0, 1.0}}};
+  data.laps = {{1, {{1, 2}, {5, 2}, {9, 2}}, {0.0, 0.0, 1.0}, ""}};
   TrajectoryPlotOptions options;
   options.width_px = 1200;
   options.height_px = 900;

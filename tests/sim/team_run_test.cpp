@@ -150,7 +150,7 @@ TEST_CASE("cyclic teams of 2 and 3 keep their spacing: every section's worst idl
 }
 
 TEST_CASE("with FTOs, the spacing strategy keeps a team of 4 within 15 % of lap / N, and beats cyclic at 4 and 6",
-          "[team]") {
+          "[team][heavy]") {
   // Measured with `protean run worlds/paper_empty.yaml` at the commit that built it (one
   // seed, 5 laps, kinematic): worst idleness over lap / N 1.11 (spacing) against 1.30
   // (cyclic) for 4 robots, 1.20 against 1.48 for 6.
@@ -169,7 +169,7 @@ TEST_CASE("with FTOs, the spacing strategy keeps a team of 4 within 15 % of lap 
   }
 }
 
-TEST_CASE("the shipped team worlds: every robot completes its laps with no collision", "[team]") {
+TEST_CASE("the shipped team worlds: every robot completes its laps with no collision", "[team][heavy]") {
   for (const char* name : {"team_paper.yaml", "team_corridor_ring.yaml", "team_yard.yaml"}) {
     test::TempDir dir;
     const auto scenario = sim::scenario::load_scenario_file(sim::scenario::worlds_dir() / name);

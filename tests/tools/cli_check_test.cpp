@@ -221,7 +221,7 @@ TEST_CASE("a start on an obstacle and a waypoint inside one are refused by check
   const std::string world = "'" + kWorlds + "/paper_empty.yaml'";
   const std::string on_start =
       " --set 'obstacles=[{type: box, name: crate, position_m: [1.2, 1.1], size_m: [0.4, 0.4, 0.5]}]'";
-  for (const std::string command :
+  for (const std::string& command :
        {"check " + world + on_start, "run " + world + on_start + " --quiet --out '" + out.string() + "'"}) {
     const auto result = run_protean(command);
     INFO(result.output);
