@@ -54,7 +54,7 @@ TeamResult TeamRun::run(const RunOptions& options) {
   const double step_s = 1.0 / static_cast<double>(robots_.front()->engine().step_hz());
   std::vector<OtherRobot> bodies(n), others;
   others.reserve(n);
-  // The spacing strategy's headway control: every robot's place along the loop, each tick.
+  // The speed factors' inputs: the spacing strategy's loop and headway, the following guard.
   const bool spacing = scenario_.team.strategy == "spacing";
   const controllers::geometry::ClosedLoop loop(scenario_.mission.waypoints_m);
   const controllers::team::HeadwaySettings headway{scenario_.team.spacing_gain, scenario_.team.spacing_min_factor};
