@@ -112,6 +112,13 @@ Simulation::Simulation(const Scenario& scenario)
       limiter_(limits_of(scenario_.controller)),
       cross_section_(scenario_.metrics) {
   const auto& controller = scenario_.controller;
+  if (scenario_.team.size > 1) {
+    // A team is N of these, stepped together (sim/run/team_run.hpp): one alone would
+    // quietly drop the others.
+    throw sim::ScenarioError({"scenario", 0, 0}, "team.size",
+                             "1 for one robot's run (a team runs through protean run: sim/run/team_run.hpp)",
+                             std::to_string(scenario_.team.size));
+  }
   // The robot starts with its whole footprint inside the workspace, or the run would end
   // left_workspace before it began.
   const controllers::Pose2 start{scenario_.robot.start_position_m.x(), scenario_.robot.start_position_m.y(),

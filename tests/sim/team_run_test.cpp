@@ -66,6 +66,9 @@ TEST_CASE("a team's robot is moved on along the loop off an obstacle, or the tea
       Catch::Contains("team.size") && Catch::Contains("no place for robot 1"));
   CHECK_THROWS_AS(sim::team_robot_scenarios(test::scenario_from("team: {size: 2}\nmission: {loop: false}\n"), kBody),
                   sim::ScenarioError);
+  // One robot's run of a team scenario would quietly drop the others: refused.
+  CHECK_THROWS_WITH(sim::Simulation(test::scenario_from("team: {size: 2}\nphysics: {engine: kinematic}\n")),
+                    Catch::Contains("team.size: expected 1 for one robot's run"));
   // Bullet cannot hold a team yet: refused, naming the key.
   CHECK_THROWS_WITH(sim::TeamRun(test::scenario_from("team: {size: 2}\n")),
                     Catch::Contains("team.size") && Catch::Contains("kinematic"));

@@ -63,7 +63,9 @@ Command add_check_command(CLI::App& app) {
             const auto scenario = sim::scenario::load_scenario_file(options->file, options->overrides);
             // The robot's URDF, the obstacle meshes and the controllers' names too:
             // building the simulation reads and resolves them (it runs nothing).
-            const sim::Simulation simulation(scenario);
+            sim::Scenario lead = scenario;  // a team's robot 0 as a run of its own
+            lead.team.size = 1;
+            const sim::Simulation simulation(lead);
             // A team: every robot's place along the loop, and an engine that holds them.
             std::optional<sim::TeamRun> team;
             if (scenario.team.size > 1) team.emplace(scenario);
