@@ -63,6 +63,7 @@ TEST_CASE("every shipped world runs byte-identically with its scenery in or out 
   for (const auto& world : worlds) {
     INFO(world.filename().string());
     sim::Scenario scenario = sim::scenario::load_scenario_file(world, kShortRun);
+    scenario.team.size = 1;  // a team world: its robot 0 alone, in the same scenery
     const RunFiles out = run_files(scenario);
     scenario.physics.scenery_in_object_list = true;
     const RunFiles listed = run_files(scenario);
