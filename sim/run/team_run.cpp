@@ -20,6 +20,8 @@ TeamRun::TeamRun(const Scenario& scenario) : scenario_(scenario) {
   // is the team's.
   Scenario first = scenario;
   first.team.size = 1;
+  // As team_robot_scenarios makes robot 0: no FTO-free twin of a lone robot in a team.
+  if (scenario.team.size > 1) first.metrics.compare_with_fto_free = false;
   auto lead = std::make_unique<Simulation>(first);
   if (scenario.team.size > 1 && !lead->engine().hosts_other_robots()) {
     throw ScenarioError(
@@ -63,6 +65,7 @@ TeamResult TeamRun::run(const RunOptions& options) {
   std::vector<double> places;
   std::vector<std::size_t> on_duty;
   std::vector<controllers::Pose2> poses, others_poses;
+  std::vector<double> factors;
   for (std::int64_t tick = 0;; ++tick) {
     bool any = false;
     for (std::size_t k = 0; k < n; ++k) {
@@ -77,7 +80,7 @@ TeamResult TeamRun::run(const RunOptions& options) {
       poses.push_back(robots_[k]->engine().pose());
       on_duty.push_back(k);
     }
-    std::vector<double> factors(on_duty.size(), 1.0);
+    factors.assign(on_duty.size(), 1.0);
     if (spacing) {
       places.clear();
       for (const auto& pose : poses)
