@@ -36,7 +36,7 @@ protean_target_defaults(protean_controllers)
 # protean_team: the team's decisions and plain math, with their own tests: Agmon's abstract
 # perimeter-patrol model (the anchor the physical teams are measured against), the headway
 # rule and the following guard.
-add_library(protean_team team/agmon_model.cpp team/following_guard.cpp team/headway.cpp)
+add_library(protean_team team/agmon_clock.cpp team/agmon_model.cpp team/following_guard.cpp team/grid_pace.cpp team/headway.cpp)
 target_include_directories(protean_team PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(protean_team PUBLIC protean_controllers)
 protean_target_defaults(protean_team)

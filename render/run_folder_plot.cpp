@@ -128,7 +128,7 @@ TrajectoryPlotData load_run_plot(const std::filesystem::path& dir, const std::ve
     const Eigen::Vector2d p(cells[x_col], cells[y_col]);
     if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
     if (lap != current) {
-      data.laps.push_back({lap, {}, {}});
+      data.laps.push_back({lap, {}, {}, {}});
       // Join the polylines: a lap starts where the previous part ended.
       if (data.laps.size() > 1 && !data.laps[data.laps.size() - 2].points_m.empty() && current != -1) {
         data.laps.back().points_m.push_back(data.laps[data.laps.size() - 2].points_m.back());

@@ -40,6 +40,7 @@ add_library(protean_sim
   metrics/statistics.cpp
   metrics/tracking_filter.cpp
   metrics/twin_divergence.cpp
+  metrics/agmon_watch.cpp
   metrics/perimeter_watch.cpp
   metrics/visit_schedule.cpp
   robot/collision_shape.cpp
@@ -64,7 +65,9 @@ add_library(protean_sim
   run/run_scenario.cpp
   run/placement_check.cpp
   run/simulation.cpp
+  run/agmon_plan.cpp
   run/team_layout.cpp
+  run/team_metrics.cpp
   run/team_run.cpp
   run/trajectory_columns.cpp
   run/trajectory_recorder.cpp

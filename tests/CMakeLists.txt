@@ -33,6 +33,7 @@ target_link_libraries(protean_scenario_tests PRIVATE protean_scenario)
 catch_discover_tests(protean_scenario_tests TEST_PREFIX "scenario: " PROPERTIES LABELS "unit")
 
 protean_add_test_binary(protean_controllers_tests
+  controllers/agmon_clock_test.cpp
   controllers/agmon_model_test.cpp
   controllers/closed_loop_test.cpp
   controllers/headway_test.cpp
@@ -68,6 +69,7 @@ protean_add_test_binary(protean_sim_tests
   sim/slip_test.cpp
   sim/tracking_filter_test.cpp
   sim/ambusher_test.cpp
+  sim/agmon_watch_test.cpp
   sim/perimeter_watch_test.cpp
   sim/team_run_test.cpp
   sim/visit_schedule_test.cpp
@@ -156,7 +158,9 @@ protean_add_test_binary(protean_cli_tests
   tools/sensitivity_cli_test.cpp
   tools/threat_cli_test.cpp
   tools/strategies_cli_test.cpp
+  tools/team_cli_test.cpp
   ${PROJECT_SOURCE_DIR}/tools/protean/strategy_study.cpp
+  ${PROJECT_SOURCE_DIR}/tools/protean/team_study.cpp
   support/run_process.cpp
 )
 target_link_libraries(protean_cli_tests PRIVATE protean_render nlohmann_json::nlohmann_json)

@@ -20,10 +20,13 @@ add_executable(protean
   protean/sensitivity_command.cpp
   protean/strategies_command.cpp
   protean/strategy_study.cpp
+  protean/study_sweep.cpp
   protean/sweep_command.cpp
   protean/sweep_plot.cpp
   protean/sweep_table.cpp
   protean/table1_command.cpp
+  protean/team_command.cpp
+  protean/team_study.cpp
   protean/threat_command.cpp
   protean/worker_command.cpp
 )

@@ -14,7 +14,7 @@
 #   --work     the commands' own folders (default runs/reproduce, or OUT/work with
 #              --quick, emptied first); a full run's sweeps and strategies studies
 #              found there resume;
-#   --only     some pages: table1, engines, adversaries, strategies, mission, slip,
+#   --only     some pages: table1, engines, adversaries, strategies, team, mission, slip,
 #              large_worlds, bench (table1's runs are made first when engines or
 #              adversaries need them);
 #   --write-only  the pages again from the work folder's outputs, nothing run (after an
@@ -55,7 +55,7 @@ results=$out/docs/results images=$out/docs/images
 py=$([ -x /usr/bin/python3 ] && echo /usr/bin/python3 || command -v python3)
 tables="$py $repo/tools/docs/results_tables.py"
 
-all_pages="table1 engines adversaries strategies mission slip large_worlds bench"
+all_pages="table1 engines adversaries strategies team mission slip large_worlds bench"
 pages=${only//,/ }; pages=${pages:-$all_pages}
 for p in $pages; do
   case " $all_pages " in *" $p "*) ;; *) echo "reproduce_docs.sh: no page '$p' (pages: $all_pages)" >&2; exit 2 ;; esac
@@ -124,6 +124,8 @@ if [ $quick = 1 ]; then
   slip_frictions="[0.8, 0.05]" slip_seeds=1 slip_laps=1
   scaling_args=(--duration 5 --repeat 1)
   bench_args=(--duration 2 --repeat 1 --world worlds/paper_empty.yaml); bench_what=pipeline,sensor,render
+  team_args=(--sizes 1,2 --strategies cyclic,spacing,agmon --repeat 1 --laps 1 --intruder-s 30)
+  agmon_checks="2:8:1:60:1" agmon_laps=2
 else
   t1_args=(--repeat 5)
   kin_args=(--engine kinematic --repeat 20)
@@ -141,6 +143,9 @@ else
   slip_frictions="" slip_seeds="" slip_laps=""
   scaling_args=(--duration 200 --repeat 3)
   bench_args=(--repeat 7); bench_what=pipeline,sensor,memory,render,scaling,table1,study
+  team_args=()
+  # N:d:tau:T:seed of the agmon teams measured against the abstract model.
+  agmon_checks="2:8:1:60:1 3:10:1:32:3 4:8:1:30:4 6:6:1:17.8:6 6:6:2:17.8:7" agmon_laps=20
 fi
 worlds="paper_empty paper_obstacles"
 
@@ -326,6 +331,52 @@ EOF
     done
     footer
   } >"$results/strategies.md"
+}
+
+page_team() {
+  {
+    header team "Teams: the FTO method against Agmon's optimal patrol"
+    cat <<'EOF'
+A team of robots on the paper's square (`worlds/team_paper.yaml`, kinematic), each
+robot with its own FTO stream when FTOs are on. The team strategies are in
+[../controllers.md](../controllers.md), "Teams"; the figures in
+[../metrics.md](../metrics.md), "The team study" and "Against Agmon's model".
+
+## The anchor: an agmon team against the abstract model
+
+An `agmon` team at p*, FTO-free, measured in the abstract model's own terms (each
+robot's place on the model's grid, the intruder's segment i ahead of it, detection at
+the model's steps) beside the model's PPD_i for the same d, t, tau and p.
+
+EOF
+    for check in $agmon_checks; do
+      IFS=: read -r n d tau t seed <<<"$check"
+      local dir="$work/agmon-$n-$d-$tau"
+      protean run worlds/team_paper.yaml --set team.size="$n" --set team.strategy=agmon --set team.agmon_segments="$d" \
+        --set team.agmon_turn_steps="$tau" --set team.agmon_intruder_s="$t" --set seed="$seed" --set fto.enabled=false \
+        --laps "$agmon_laps" --out "$dir" --overwrite --quiet --no-render
+      protean perimeter "$dir" --quiet
+      printf '### %s robots, d = %s, tau = %s, T = %s s\n\n' "$n" "$d" "$tau" "$t"
+      show "run worlds/team_paper.yaml --set team.size=$n --set team.strategy=agmon --set team.agmon_segments=$d --set team.agmon_turn_steps=$tau --set team.agmon_intruder_s=$t --set seed=$seed --set fto.enabled=false --laps $agmon_laps --out DIR"
+      show "perimeter DIR"
+      sed -n '/against Agmon/,$p' "$dir/perimeter.md" | sed '1,2d'
+      printf '\n'
+    done
+    cat <<'EOF'
+## The study
+
+Every team size and team strategy with and without FTOs (`protean team`). How to read
+it: the first table is the finding. For each team size, intruder time and intruder, does
+the best FTO team reach the detection of the agmon team at p*, and at what lap-time cost
+(against the cyclic FTO-free team of the same size)? PPD is the weakest 0.5 m section's.
+
+EOF
+    protean team worlds/team_paper.yaml "${team_args[@]}" --out "$work/team" --quiet
+    show "team worlds/team_paper.yaml ${team_args[*]}"
+    $tables demote "$work/team/team.md" | sed '1d' | sed 's#](team.png)#](../images/team.png)#'
+    image "$work/team/team.png" team.png
+    footer
+  } >"$results/team.md"
 }
 
 page_mission() {

@@ -14,6 +14,19 @@ PatrolMission::PatrolMission(MissionConfig config, const Eigen::Vector2d& start_
   start_goal(0.0, start_m);
 }
 
+std::size_t PatrolMission::step_from(std::size_t waypoint) const {
+  const std::size_t count = config_.waypoints_m.size();
+  return direction_ > 0 ? (waypoint + 1) % count : (waypoint + count - 1) % count;
+}
+
+bool PatrolMission::turn_back(const Eigen::Vector2d& position_m, double t_s) {
+  if (finished_ || !config_.loop || route_ != nullptr || config_.waypoints_m.size() < 2) return false;
+  direction_ = -direction_;
+  target_ = step_from(target_);
+  start_goal(t_s, position_m);
+  return true;
+}
+
 void PatrolMission::start_goal(double t_s, const Eigen::Vector2d& position_m) {
   best_distance_m_ = (goal_m() - position_m).norm();
   last_progress_s_ = t_s;
@@ -69,7 +82,7 @@ bool PatrolMission::update(const Eigen::Vector2d& position_m, double t_s) {
     finished_ = true;
     return true;
   }
-  target_ = route_ != nullptr && config_.loop ? route_->next(target_, count) % count : (target_ + 1) % count;
+  target_ = route_ != nullptr && config_.loop ? route_->next(target_, count) % count : step_from(target_);
   if (count == 1) finished_ = true;
   start_goal(t_s, position_m);
   return true;

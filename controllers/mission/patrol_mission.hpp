@@ -35,6 +35,16 @@ class PatrolMission {
   /// goal changed (a waypoint was reached).
   bool update(const Eigen::Vector2d& position_m, double t_s);
 
+  /// Turns the patrol of a loop round where the robot stands (at `position_m`, `t_s`): its
+  /// goal becomes the waypoint behind it and the waypoints follow in the reverse order
+  /// from then on (a team's coordinated turn-back). Laps close as before, on reaching the
+  /// first waypoint with every other visited since the lap began. Nothing happens on an
+  /// open route, on a finished mission, or with a route policy (which orders the
+  /// waypoints itself); returns whether the goal changed.
+  bool turn_back(const Eigen::Vector2d& position_m, double t_s);
+  /// +1 while the waypoints follow in their order, -1 after an odd number of turn-backs.
+  int direction() const { return direction_; }
+
   const Eigen::Vector2d& goal_m() const { return config_.waypoints_m[target_]; }
   std::size_t goal_index() const { return target_; }
   bool finished() const { return finished_; }
@@ -59,10 +69,13 @@ class PatrolMission {
 
  private:
   void start_goal(double t_s, const Eigen::Vector2d& position_m);
+  /// The waypoint after `waypoint` in the direction of travel.
+  std::size_t step_from(std::size_t waypoint) const;
 
   MissionConfig config_;
   RoutePolicy* route_ = nullptr;
   std::size_t target_ = 0;
+  int direction_ = 1;
   std::vector<bool> visited_in_lap_;  ///< waypoints reached since the lap began
   std::optional<double> lap_start_s_;
   std::vector<LapRecord> laps_;

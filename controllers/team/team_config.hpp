@@ -3,7 +3,9 @@
 // (docs/controllers.md, "Teams"). One robot, the default, is the single-robot run.
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace protean::controllers {
 
@@ -12,10 +14,23 @@ struct TeamConfig {
   std::int64_t size = 1;
   /// cyclic: every robot patrols the whole loop in one direction, with no coordination
   /// beyond the start (Chevaleyre 2004); spacing: cyclic with headway control
-  /// (controllers/team/headway.hpp). The other team strategies are not built yet.
+  /// (controllers/team/headway.hpp); agmon: Agmon's coordinated turn-back
+  /// (controllers/team/agmon_clock.hpp). The partition strategy is not built yet.
   std::string strategy = "cyclic";
   double spacing_gain = 0.5;        ///< spacing: slowing per gap imbalance of one spacing
   double spacing_min_factor = 0.2;  ///< spacing: the slowest a robot is asked to go, of its cruise
+  /// agmon: the model's d, segments between neighbouring robots; a segment is then
+  /// L / (size d) of the loop, and the model's step the time it takes at agmon_pace times
+  /// the cruise speed.
+  std::int64_t agmon_segments = 8;
+  double agmon_pace = 0.95;           ///< agmon: the grid's speed, a share of the cruise speed (grid_pace.hpp)
+  std::int64_t agmon_turn_steps = 1;  ///< agmon: tau, a turn's hold in steps
+  /// agmon: the probability of going on at a decision; none: the abstract model's optimum
+  /// for d, tau and t = agmon_intruder_s in steps (rounded, at least 1).
+  std::optional<double> agmon_p;
+  double agmon_intruder_s = 60.0;  ///< agmon: the intruder's time T the optimum is for (s)
+  /// The intruders' times T of the penetration figures team.json reports (s).
+  std::vector<double> intruder_s{30.0, 60.0, 120.0};
 };
 
 }  // namespace protean::controllers

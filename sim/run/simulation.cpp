@@ -47,6 +47,9 @@ controllers::CommandLimits limits_of(const controllers::ControllerConfig& c) {
           controllers::deg_to_rad(c.max_yaw_accel_degps2)};
 }
 
+/// A robot held by its team waits once its heading is this near its goal's bearing (rad).
+constexpr double kFacingRad = 0.2;
+
 controllers::GoToGoalConfig go_to_goal_of(const controllers::ControllerConfig& c) {
   controllers::GoToGoalConfig config;
   config.cruise_speed_mps = c.cruise_speed_mps;
@@ -290,6 +293,7 @@ struct Simulation::Loop {
   bool second_part_started = false;        ///< the filter snipers' second part has begun
   bool avoiding = false;                   ///< the avoider was going round an obstacle at the last control tick
   bool fto_was_active = false;             ///< an FTO was active at the last control tick
+  bool was_held = false;                   ///< the team held the robot at the last control tick
   Eigen::Vector2d steer_goal_m{0.0, 0.0};  ///< where the avoider steered at the last control tick
   // When an FTO was last active, and the avoider's last finding of an unreachable goal.
   double fto_active_at_s = -std::numeric_limits<double>::infinity();
@@ -377,8 +381,16 @@ bool Simulation::Loop::decide(const controllers::Pose2& pose, double t_s) {
   metrics::RunRecord& record = sim.record_;
   tracker.advance(pose, command, k == 0 ? 0.0 : control_dt_s);  // the command in force since the last tick
   sim.cross_section_.observe(pose.position_m());
-  const bool new_goal = advance_mission(pose, t_s);
+  bool new_goal = advance_mission(pose, t_s);
   if (mission.finished()) return false;
+  if (sim.turn_back_pending_) {
+    sim.turn_back_pending_ = false;
+    if (mission.turn_back(pose.position_m(), t_s)) {
+      sim.avoider_->reset_goal();
+      sim.strategy_->on_goal(mission.goal_index(), mission.goal_m(), pose.position_m(), t_s);
+      new_goal = true;
+    }
+  }
   if (left_workspace(pose, t_s)) return false;
   const double no_progress_s = mission.time_without_progress_s(t_s);
   record.longest_no_progress_s = std::max(record.longest_no_progress_s, no_progress_s);
@@ -403,6 +415,17 @@ bool Simulation::Loop::decide(const controllers::Pose2& pose, double t_s) {
   if (fto_active) fto_active_at_s = t_s;
   responses.observe(sim.injector_->active_index().value_or(0), pose, sim.engine_->body_velocity().forward_mps);
   controllers::DriveCommand request = sim.strategy_->shape(context, sim.avoider_->step(pose, sensed, steer_m, t_s));
+  // Held by its team (a turn's hold): the avoider turns the robot toward its new goal (its
+  // guard keeping the footprint's swing off walls), and once the robot faces the goal it
+  // waits there; released, the avoider starts afresh toward the goal.
+  if (sim.held_) {
+    const Eigen::Vector2d to_goal = mission.goal_m() - pose.position_m();
+    const double error_rad = controllers::wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - pose.yaw_rad);
+    if (std::abs(error_rad) < kFacingRad) request = {};
+  } else if (was_held) {
+    sim.avoider_->reset_goal();
+  }
+  was_held = sim.held_;
   if (sim.speed_factor_ != 1.0) {
     request.v_mps *= sim.speed_factor_;
     request.omega_radps *= sim.speed_factor_;

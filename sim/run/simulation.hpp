@@ -70,6 +70,12 @@ class Simulation {
   /// Scales the command the avoider (and strategy) give, forward speed and turn rate
   /// alike, from the next control tick on: a team's headway control. 1: as they ask.
   void set_speed_factor(double factor) { speed_factor_ = factor; }
+  /// A team's coordinated turn-back (the agmon strategy): at the next control tick the
+  /// patrol turns round its loop where the robot stands (PatrolMission::turn_back).
+  void turn_back() { turn_back_pending_ = true; }
+  /// While held (a turn's hold), the robot turns to face its goal as its avoider steers it
+  /// and then waits; released, the avoider starts afresh toward the goal.
+  void set_held(bool held) { held_ = held; }
 
   /// Asks a running simulation to stop at the next step (thread- and signal-safe).
   void request_stop() { stop_requested_.store(true); }
@@ -103,6 +109,8 @@ class Simulation {
   controllers::RangeScan scan_;    ///< the last real scan
   controllers::RangeScan sensed_;  ///< the last scan the avoider saw
   double speed_factor_ = 1.0;
+  bool turn_back_pending_ = false;
+  bool held_ = false;
   std::atomic<bool> stop_requested_{false};
   struct Loop;
   std::unique_ptr<Loop> loop_;

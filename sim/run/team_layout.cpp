@@ -25,8 +25,8 @@ std::vector<Scenario> team_robot_scenarios(const Scenario& scenario, const contr
   const auto n = static_cast<std::size_t>(scenario.team.size);
   std::vector<Scenario> robots{scenario};
   robots.front().team.size = 1;
-  if (n <= 1) return robots;
   robots.front().metrics.compare_with_fto_free = false;
+  if (n <= 1) return robots;
   const auto& waypoints = scenario.mission.waypoints_m;
   if (!scenario.mission.loop || waypoints.size() < 2) {
     refuse("a mission that is a closed loop of two or more waypoints, to space the team along",

@@ -11,7 +11,8 @@
 //   scenario's + k (sensor noise, the observers, a keyed FTO stream); a cat-map FTO seed is
 //   moved by k (0.6180339887, 0.4142135624) modulo 1 (the golden ratio's and the square
 //   root of 2's fractional parts).
-// * It keeps no FTO-free twin (the twin of a team run is a team run, not built yet).
+// * No robot keeps an FTO-free twin, robot 0 included, in a team of one too (the twin of a
+//   team run is a team run: the same scenario with fto.enabled false).
 
 #include <vector>
 

@@ -1,27 +1,45 @@
 #include "sim/run/team_run.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <limits>
 
 #include <nlohmann/json.hpp>
 
 #include "controllers/geometry/closed_loop.hpp"
 #include "controllers/team/following_guard.hpp"
+#include "controllers/team/grid_pace.hpp"
 #include "controllers/team/headway.hpp"
 #include "sim/run/atomic_file.hpp"
 #include "sim/run/run_scenario.hpp"
 #include "sim/run/team_layout.hpp"
+#include "sim/run/team_metrics.hpp"
+#include "sim/text/number_format.hpp"
 #include "sim/text/scenario_error.hpp"
 
 namespace protean::sim {
+
+namespace {
+
+/// The rate the team samples its robots' centres at for team.json's figures (Hz).
+constexpr std::int64_t kTrackRateHz = 10;
+
+/// An arc difference on a loop of `length_m`, in [-L/2, L/2).
+double wrapped_arc(double ds_m, double length_m) {
+  double d = std::fmod(ds_m + length_m / 2.0, length_m);
+  if (d < 0.0) d += length_m;
+  return d - length_m / 2.0;
+}
+
+}  // namespace
 
 TeamRun::TeamRun(const Scenario& scenario) : scenario_(scenario) {
   // Robot 0 as written first: its engine says whether teams can run on it, and its body
   // is the team's.
   Scenario first = scenario;
   first.team.size = 1;
-  // As team_robot_scenarios makes robot 0: no FTO-free twin of a lone robot in a team.
-  if (scenario.team.size > 1) first.metrics.compare_with_fto_free = false;
+  // As team_robot_scenarios makes robot 0: no FTO-free twin of a robot in a team.
+  first.metrics.compare_with_fto_free = false;
   auto lead = std::make_unique<Simulation>(first);
   if (scenario.team.size > 1 && !lead->engine().hosts_other_robots()) {
     throw ScenarioError(
@@ -29,6 +47,7 @@ TeamRun::TeamRun(const Scenario& scenario) : scenario_(scenario) {
         std::string("1 on the ") + lead->engine().name() + " engine (teams run on physics.engine: kinematic for now)",
         std::to_string(scenario.team.size));
   }
+  if (scenario.team.strategy == "agmon") agmon_ = agmon_plan(scenario);
   scenarios_ = team_robot_scenarios(scenario, lead->engine().description().footprint());
   robots_.push_back(std::move(lead));
   for (std::size_t k = 1; k < scenarios_.size(); ++k) robots_.push_back(std::make_unique<Simulation>(scenarios_[k]));
@@ -66,6 +85,18 @@ TeamResult TeamRun::run(const RunOptions& options) {
   std::vector<std::size_t> on_duty;
   std::vector<controllers::Pose2> poses, others_poses;
   std::vector<double> factors;
+  std::optional<controllers::team::AgmonClock> clock;
+  std::vector<double> start_s;  // agmon: each robot's start along the loop, its place at displacement 0
+  const controllers::team::GridPaceSettings pace{scenario_.team.agmon_pace};
+  if (agmon_) {
+    clock.emplace(agmon_->clock);
+    for (const auto& robot : scenarios_)
+      start_s.push_back(
+          loop.nearest_s(robot.robot.start_position_m, std::numeric_limits<double>::infinity()).value_or(0.0));
+  }
+  // The robots' centres for team.json's figures, at 10 Hz (every tick at a slower rate).
+  std::vector<metrics::RobotTrack> tracks(n);
+  const auto sample_every = std::max<std::int64_t>(1, robots_.front()->engine().step_hz() / kTrackRateHz);
   for (std::int64_t tick = 0;; ++tick) {
     bool any = false;
     for (std::size_t k = 0; k < n; ++k) {
@@ -95,6 +126,27 @@ TeamResult TeamRun::run(const RunOptions& options) {
       factors[i] *= controllers::team::following_factor(poses[i], body, others_poses, following);
       robots_[on_duty[i]]->set_speed_factor(factors[i]);
     }
+    if (clock) {
+      // The team's decision for this tick, and each robot's pace to its place on the grid.
+      const double t_s = static_cast<double>(tick) * step_s;
+      const auto orders = clock->at(t_s);
+      const double moved_m = clock->displacement_steps(t_s) * agmon_->segment_m;
+      const int direction = clock->decisions().back().direction;
+      for (std::size_t i = 0; i < on_duty.size(); ++i) {
+        const std::size_t k = on_duty[i];
+        if (orders.turn_back) robots_[k]->turn_back();
+        robots_[k]->set_held(orders.holding);
+        if (orders.holding) {  // turning on the spot: nothing to keep clear of, no pace
+          robots_[k]->set_speed_factor(1.0);
+          continue;
+        }
+        const double s = loop.nearest_s(poses[i].position_m(), std::numeric_limits<double>::infinity()).value_or(0.0);
+        const double lead_m = direction * wrapped_arc(s - (start_s[k] + moved_m), loop.length_m());
+        robots_[k]->set_speed_factor(
+            factors[i] * controllers::team::grid_pace_factor(lead_m, agmon_->clock.step_s,
+                                                             scenarios_[k].controller.cruise_speed_mps, pace));
+      }
+    }
     const double until_s = static_cast<double>(tick + 1) * step_s;
     for (std::size_t k = 0; k < n; ++k) {
       if (robots_[k]->finished()) continue;
@@ -104,12 +156,15 @@ TeamResult TeamRun::run(const RunOptions& options) {
       }
       robots_[k]->engine().set_other_robots(others);
       any = robots_[k]->advance(until_s) || any;
+      if ((tick + 1) % sample_every == 0) tracks[k].push_back({until_s, robots_[k]->engine().pose().position_m()});
     }
     if (!any) break;
   }
   TeamResult team;
+  std::vector<std::vector<controllers::LapRecord>> laps(n);
   for (std::size_t k = 0; k < n; ++k) {
     RunResult result = robots_[k]->finish();
+    laps[k] = robots_[k]->record().laps;
     complete_run_folder(scenarios_[k], *robots_[k], each[k], result);
     team.collisions += result.collisions;
     team.sim_time_s = std::max(team.sim_time_s, result.sim_time_s);
@@ -130,16 +185,39 @@ TeamResult TeamRun::run(const RunOptions& options) {
                       {"collisions", r.collisions},
                       {"sim_time_s", r.sim_time_s}});
   }
-  const nlohmann::ordered_json summary{{"version", 1},
-                                       {"scenario", scenario_.name},
-                                       {"size", n},
-                                       {"strategy", scenario_.team.strategy},
-                                       {"status", std::string(to_string(team.status))},
-                                       {"message", team.message},
-                                       {"collisions", team.collisions},
-                                       {"sim_time_s", team.sim_time_s},
-                                       {"wall_time_s", team.wall_time_s},
-                                       {"robots", robots}};
+  nlohmann::ordered_json summary{{"version", 1},
+                                 {"scenario", scenario_.name},
+                                 {"size", n},
+                                 {"strategy", scenario_.team.strategy},
+                                 {"status", std::string(to_string(team.status))},
+                                 {"message", team.message},
+                                 {"collisions", team.collisions},
+                                 {"sim_time_s", team.sim_time_s},
+                                 {"wall_time_s", team.wall_time_s},
+                                 {"robots", robots}};
+  if (clock) {
+    std::string rows = "t_s,turn,direction\n";
+    std::int64_t turns = 0;
+    for (const auto& decision : clock->decisions()) {
+      rows += format_number(decision.t_s) + "," + (decision.turn ? "1" : "0") + "," +
+              std::to_string(decision.direction) + "\n";
+      turns += decision.turn ? 1 : 0;
+    }
+    write_file_atomic(options.out_dir / "decisions.csv", rows);
+    summary["agmon"] = {{"p", agmon_->clock.p},
+                        {"p_optimal", agmon_->p_optimal},
+                        {"p_degenerate", agmon_->p_degenerate},
+                        {"segments", agmon_->model.d_segments},
+                        {"segment_m", agmon_->segment_m},
+                        {"step_s", agmon_->clock.step_s},
+                        {"turn_steps", agmon_->model.tau_steps},
+                        {"intruder_steps", agmon_->model.t_steps},
+                        {"model_min_ppd", agmon_->model_min_ppd},
+                        {"decisions", clock->decisions().size()},
+                        {"turns", turns}};
+  }
+  static const std::vector<controllers::team::AgmonDecision> kNoDecisions;
+  summary["metrics"] = team_metrics(scenario_, tracks, laps, agmon_, clock ? clock->decisions() : kNoDecisions);
   write_file_atomic(options.out_dir / "team.json", summary.dump(2) + "\n");
   return team;
 }

@@ -6,18 +6,23 @@
 //     1. each robot is told where the others stand (their footprints after tick k - 1),
 //        and its speed factor: the following guard (controllers/team/following_guard.hpp)
 //        times, under the spacing strategy, the headway rule (headway.hpp)
+//        (under the agmon strategy, instead of the headway rule: the team's decision for
+//        tick k, a turn-back and the turn's hold, controllers/team/agmon_clock.hpp)
 //     2. each robot, in index order, takes its tick k (simulation.hpp)
 //
 // so that no robot sees another's tick k before its own. A robot whose run has ended
 // (its laps done, or a failure) goes off duty: it leaves the world, so that a robot parked
 // on the waypoint where its laps ended does not block the others' last lap.
 // Each robot writes a run folder of its own, robot0/ .. robotN-1/, and the team a
-// team.json. Teams run on engines that hold other robots (the kinematic engine for now).
+// team.json (and under agmon decisions.csv, every decision drawn). Teams run on engines that hold other robots (the
+// kinematic engine for now).
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "sim/run/agmon_plan.hpp"
 #include "sim/run/run_folder.hpp"
 #include "sim/run/run_result.hpp"
 #include "sim/run/simulation.hpp"
@@ -43,6 +48,8 @@ class TeamRun {
 
   std::size_t size() const { return robots_.size(); }
   const Scenario& robot_scenario(std::size_t k) const { return scenarios_[k]; }
+  /// The agmon strategy's sizes (none for another strategy).
+  const std::optional<AgmonPlan>& agmon() const { return agmon_; }
   /// The folder robot k writes under the team's.
   static std::string robot_folder(std::size_t k) { return "robot" + std::to_string(k); }
 
@@ -55,6 +62,7 @@ class TeamRun {
 
  private:
   Scenario scenario_;
+  std::optional<AgmonPlan> agmon_;  ///< the agmon strategy's sizes
   std::vector<Scenario> scenarios_;
   std::vector<std::unique_ptr<Simulation>> robots_;
 };

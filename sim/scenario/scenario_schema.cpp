@@ -319,15 +319,33 @@ void describe_team(FieldVisitor& v, TeamConfig& t) {
   v.integer("size", t.size, 1, 32,
             "robots in the team, identical, spaced evenly along the mission's loop from robot.start and facing along "
             "it (1: the single-robot run; more: kinematic engine only for now)");
-  static constexpr std::array<std::string_view, 2> kStrategies{"cyclic", "spacing"};
+  static constexpr std::array<std::string_view, 3> kStrategies{"cyclic", "spacing", "agmon"};
   v.choice("strategy", t.strategy, kStrategies,
            "cyclic: every robot patrols the whole loop one way, no coordination beyond the start (Chevaleyre 2004); "
            "spacing: cyclic, each robot slowing when it has closed on the robot ahead more than the one behind has "
-           "on it (docs/controllers.md, Teams)");
+           "on it; agmon: at every step of Agmon's model every robot goes on with probability agmon_p, or all turn "
+           "back together (docs/controllers.md, Teams)");
   v.number("spacing_gain", t.spacing_gain, between(0.0, 100.0),
            "spacing: the slowing per gap imbalance of one spacing (loop length / size)");
   v.number("spacing_min_factor", t.spacing_min_factor, between(0.05, 1.0),
            "spacing: the slowest a robot is asked to go, as a share of the command its avoider gives");
+  v.integer("agmon_segments", t.agmon_segments, 1, 1000,
+            "agmon: d, the model's segments between neighbouring robots; a segment is loop length / (size d), the "
+            "model's step the time it takes at agmon_pace times controller.cruise_speed_mps");
+  v.number("agmon_pace", t.agmon_pace, between(0.5, 1.0),
+           "agmon: the speed the model's grid moves at, a share of controller.cruise_speed_mps; each robot paces "
+           "itself to its place on it, and the margin lets a robot that lost time at a corner make it up");
+  v.integer("agmon_turn_steps", t.agmon_turn_steps, 1, 500,
+            "agmon: tau, how many steps a turn-back holds every robot (turning on the spot, then waiting)");
+  v.optional_number("agmon_p", t.agmon_p, NumberRange{0.0, 1.0, true, false},
+                    "agmon: the probability of going on at each step (above 0: a team that never goes on never ends "
+                    "its laps); null: the abstract model's optimum p* for d, tau and t = agmon_intruder_s in steps, "
+                    "or 1 where no p detects at every segment (t too short for d)");
+  v.number("agmon_intruder_s", t.agmon_intruder_s, positive(),
+           "agmon: the intruder's time T that p* is computed for, when agmon_p is null (s)");
+  v.numbers("intruder_s", t.intruder_s, 1, 16, positive(),
+            "the intruders' times T (s) of the penetration detection and idleness team.json reports (as protean "
+            "perimeter's, from the robots' centres sampled at 10 Hz)");
 }
 
 void describe_strategy(FieldVisitor& v, StrategyConfig& t) {

@@ -130,3 +130,56 @@ TEST_CASE("a single-waypoint route is one lap from the start to the arrival", "[
   CHECK(mission.laps()[0].start_s == 0.0);
   CHECK(mission.laps()[0].end_s == 70.15);
 }
+
+TEST_CASE("a turn-back heads for the waypoint behind and follows the loop backwards; laps close as before",
+          "[controllers][mission][team]") {
+  // The square 0 (0,0), 1 (4,0), 2 (4,4), 3 (0,4); the robot starts on waypoint 0.
+  MissionConfig config;
+  config.waypoints_m = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  config.laps = 2;
+  config.reach_tolerance_m = 0.1;
+  PatrolMission mission(config, {0, 0});
+  REQUIRE(mission.goal_index() == 1);
+  // Halfway to waypoint 1 the team turns back: the goal is waypoint 0 again, then 3, 2, 1.
+  CHECK(mission.turn_back({2, 0}, 8.0));
+  CHECK(mission.direction() == -1);
+  CHECK(mission.goal_index() == 0);
+  CHECK(mission.time_without_progress_s(8.0) == 0.0);  // a new goal
+  CHECK(mission.update({0, 0}, 16.0));
+  CHECK(mission.goal_index() == 3);
+  CHECK(mission.laps_completed() == 0);  // back on waypoint 0 with 1..3 not visited: the lap goes on
+  CHECK(mission.update({0, 4}, 32.0));
+  CHECK(mission.goal_index() == 2);
+  CHECK(mission.update({4, 4}, 48.0));
+  CHECK(mission.goal_index() == 1);
+  CHECK(mission.update({4, 0}, 64.0));
+  CHECK(mission.goal_index() == 0);
+  // Waypoint 0 with every other visited since the lap began at t = 0: lap 1 closes.
+  CHECK(mission.update({0, 0}, 80.0));
+  REQUIRE(mission.laps_completed() == 1);
+  CHECK(mission.laps()[0].start_s == 0.0);
+  CHECK(mission.laps()[0].end_s == 80.0);
+  CHECK(mission.goal_index() == 3);
+  // Turned again: forwards, toward waypoint 0 (the one behind on the way to 3).
+  CHECK(mission.turn_back({0, 1}, 84.0));
+  CHECK(mission.direction() == 1);
+  CHECK(mission.goal_index() == 0);
+}
+
+TEST_CASE("no turn-back on an open route or once the mission is done", "[controllers][mission][team]") {
+  MissionConfig open;
+  open.waypoints_m = {{0, 0}, {4, 0}, {4, 4}};
+  open.loop = false;
+  PatrolMission route(open, {0, 0});
+  CHECK_FALSE(route.turn_back({1, 0}, 1.0));
+  CHECK(route.goal_index() == 1);
+  MissionConfig loop;
+  loop.waypoints_m = {{0, 0}, {4, 0}};
+  loop.laps = 1;
+  loop.reach_tolerance_m = 0.1;
+  PatrolMission done(loop, {0, 0});
+  CHECK(done.update({4, 0}, 10.0));
+  CHECK(done.update({0, 0}, 20.0));
+  REQUIRE(done.finished());
+  CHECK_FALSE(done.turn_back({0, 0}, 21.0));
+}

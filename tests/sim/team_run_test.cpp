@@ -2,15 +2,20 @@
 // (sim/run/team_layout.hpp, sim/run/team_run.hpp).
 #include "sim/run/team_run.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "controllers/team/agmon_model.hpp"
 #include "sim/engine/kinematic_engine.hpp"
+#include "sim/metrics/agmon_watch.hpp"
 #include "sim/metrics/perimeter_watch.hpp"
 #include "sim/run/team_layout.hpp"
 #include "sim/run/trajectory_columns.hpp"
@@ -185,4 +190,137 @@ TEST_CASE("the shipped team worlds: every robot completes its laps with no colli
     CHECK(result.collisions == 0);
     CHECK(result.robots.size() == static_cast<std::size_t>(scenario.team.size));
   }
+}
+
+namespace {
+
+/// An agmon team's run on paper_empty (kinematic, FTO-free unless `yaml` says), and its
+/// detection in the model's terms against the model's.
+struct AgmonRun {
+  sim::TeamResult result;
+  nlohmann::json team;
+  sim::metrics::AgmonMeasured measured;
+  std::vector<double> model;
+};
+
+AgmonRun agmon_run(const std::string& yaml, int n) {
+  test::TempDir dir;
+  const auto scenario = test::scenario_from("physics: {engine: kinematic}\nfto: {enabled: false}\n" + yaml);
+  sim::TeamRun team(scenario);
+  sim::RunOptions options;
+  options.out_dir = dir.path();
+  AgmonRun out;
+  out.result = team.run(options);
+  std::ifstream in(fs::path(dir.path()) / "team.json");
+  out.team = nlohmann::json::parse(in);
+  const auto& a = out.team.at("agmon");
+  std::vector<sim::metrics::RobotTrack> tracks;
+  double b_s = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n; ++k) {
+    const auto c = sim::read_csv_columns(fs::path(dir.path()) / ("robot" + std::to_string(k)) / "trajectory.csv",
+                                         {"t_s", "x_m", "y_m"});
+    auto& track = tracks.emplace_back();
+    for (std::size_t i = 0; i < c[0].size(); ++i) track.push_back({c[0][i], {c[1][i], c[2][i]}});
+    b_s = std::min(b_s, track.back().t_s);
+  }
+  const auto d = sim::read_csv_columns(fs::path(dir.path()) / "decisions.csv", {"t_s", "direction"});
+  std::vector<int> after;
+  for (const double v : d[1]) after.push_back(v < 0 ? -1 : 1);
+  const sim::metrics::AgmonGrid grid{a.at("segment_m").get<double>(), a.at("step_s").get<double>(),
+                                     a.at("segments").get<int>(), a.at("intruder_steps").get<int>()};
+  out.measured = sim::metrics::agmon_measured_ppd(scenario.mission.waypoints_m, tracks,
+                                                  sim::metrics::moments_of(d[0], after), grid, 0.0, b_s);
+  out.model = controllers::team::penetration_detection({grid.d_segments, grid.t_steps, a.at("turn_steps").get<int>()},
+                                                       a.at("p").get<double>());
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("an agmon team at p = 1, paced at cruise, is the cyclic team row for row", "[team]") {
+  const std::string team = "mission: {laps: 1}\nteam: {size: 3, strategy: ";
+  test::TempDir cyclic_dir, agmon_dir;
+  for (const auto& [dir, strategy] : {std::pair{&cyclic_dir, std::string("cyclic}")},
+                                      std::pair{&agmon_dir, std::string("agmon, agmon_p: 1, agmon_pace: 1}")}}) {
+    sim::TeamRun run(test::scenario_from("physics: {engine: kinematic}\nfto: {enabled: false}\n" + team + strategy));
+    sim::RunOptions options;
+    options.out_dir = dir->path();
+    REQUIRE(run.run(options).status == sim::RunStatus::completed);
+  }
+  for (int k = 0; k < 3; ++k) {
+    const auto robot = "robot" + std::to_string(k);
+    std::ifstream a(fs::path(cyclic_dir.path()) / robot / "trajectory.csv"),
+        b(fs::path(agmon_dir.path()) / robot / "trajectory.csv");
+    const std::string rows_a((std::istreambuf_iterator<char>(a)), {}), rows_b((std::istreambuf_iterator<char>(b)), {});
+    CHECK(rows_a == rows_b);
+  }
+}
+
+TEST_CASE("an agmon team of 2 at p* detects as Agmon's model: every PPD_i within 0.05, FTO-free", "[team]") {
+  // The paper's 40 m loop, 2 robots, d = 8 segments of 2.5 m; at 0.95 x 0.25 m/s a step is
+  // 10.53 s, so T = 60 s is t = 6 steps; tau = 1. The model's optimum for (8, 6, 1) is
+  // p* = 0.7325, min PPD 0.395 (protean agmon --d 8 --t 6 --tau 1).
+  const auto run = agmon_run("mission: {laps: 12}\nteam: {size: 2, strategy: agmon, agmon_intruder_s: 60}\n", 2);
+  INFO(run.result.message);
+  REQUIRE(run.result.status == sim::RunStatus::completed);
+  CHECK(run.result.collisions == 0);
+  CHECK(run.team.at("agmon").at("p_optimal").get<bool>());
+  CHECK_THAT(run.team.at("agmon").at("p").get<double>(), WithinAbs(0.7325, 0.0005));
+  CHECK(run.team.at("agmon").at("turns").get<int>() > 100);
+  REQUIRE(run.measured.ppd.size() == 8);
+  CHECK(run.measured.samples > 1000);
+  for (std::size_t i = 0; i < 8; ++i) {
+    INFO("segment " << i + 1);
+    CHECK_THAT(run.measured.ppd[i], WithinAbs(run.model[i], 0.05));
+  }
+  CHECK_THAT(run.measured.weakest_ppd, WithinAbs(*std::min_element(run.model.begin(), run.model.end()), 0.05));
+}
+
+TEST_CASE("agmon teams of 4 and 6 at p* detect as the model, and the corridor ring's turn-backs touch nothing",
+          "[team][heavy]") {
+  // 4 robots, d = 8 (segments of 1.25 m, steps of 5.26 s), T = 30 s: t = 6, tau = 1.
+  // 6 robots, d = 6 (1.11 m, 4.68 s), T = 17.8 s: t = 4, tau = 2.
+  for (const auto& [n, yaml] :
+       {std::pair{4, std::string("team: {size: 4, strategy: agmon, agmon_intruder_s: 30}\n")},
+        std::pair{6, std::string("team: {size: 6, strategy: agmon, agmon_segments: 6, agmon_turn_steps: 2, "
+                                 "agmon_intruder_s: 17.8}\n")}}) {
+    const auto run = agmon_run("mission: {laps: 8}\n" + yaml, n);
+    INFO("team of " << n << ": " << run.result.message);
+    REQUIRE(run.result.status == sim::RunStatus::completed);
+    CHECK(run.result.collisions == 0);
+    for (std::size_t i = 0; i < run.model.size(); ++i) CHECK_THAT(run.measured.ppd[i], WithinAbs(run.model[i], 0.05));
+  }
+  // The 1.2 m ring corridor with FTOs: robots that turn back mid-dodge turn beside a wall.
+  test::TempDir dir;
+  auto scenario = sim::scenario::load_scenario_file(sim::scenario::worlds_dir() / "team_corridor_ring.yaml");
+  scenario.team.strategy = "agmon";
+  scenario.team.agmon_intruder_s = 30.0;
+  scenario.mission.laps = 5;
+  sim::TeamRun team(scenario);
+  sim::RunOptions options;
+  options.out_dir = dir.path();
+  const auto result = team.run(options);
+  INFO(result.message);
+  CHECK(result.status == sim::RunStatus::completed);
+  CHECK(result.collisions == 0);
+}
+
+TEST_CASE("an agmon hold too short for a half turn, or an intruder beyond the model's sizes, is refused by key",
+          "[team]") {
+  // 6 robots, d = 100: segments of 0.067 m, a step of 0.28 s; a half turn at 90 deg/s
+  // takes 2 s.
+  const auto refused_key = [](const std::string& yaml) {
+    try {
+      sim::TeamRun team(test::scenario_from("physics: {engine: kinematic}\n" + yaml));
+    } catch (const sim::ScenarioError& e) {
+      return e.key_path();
+    }
+    return std::string("accepted");
+  };
+  CHECK(refused_key("team: {size: 6, strategy: agmon, agmon_segments: 100}\n") == "team.agmon_turn_steps");
+  CHECK(refused_key("team: {size: 6, strategy: agmon, agmon_segments: 100, agmon_turn_steps: 8, agmon_p: 0.8}\n") ==
+        "accepted");
+  // t = 4000 s / 0.28 s > 500 steps.
+  CHECK(refused_key("team: {size: 6, strategy: agmon, agmon_segments: 100, agmon_turn_steps: 8, agmon_intruder_s: "
+                    "4000}\n") == "team.agmon_intruder_s");
 }

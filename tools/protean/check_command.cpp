@@ -85,6 +85,18 @@ Command add_check_command(CLI::App& app) {
                               sim::format_significant(start.start_yaw_deg, 4).c_str());
                 }
                 std::printf("\n");
+                if (const auto& plan = team->agmon()) {
+                  std::printf(
+                      "agmon: d = %d segments of %s m, a step of %s s, t = %d steps, tau = %d, p = %s (%s; its min "
+                      "PPD %s)\n",
+                      plan->model.d_segments, sim::format_significant(plan->segment_m, 4).c_str(),
+                      sim::format_significant(plan->clock.step_s, 4).c_str(), plan->model.t_steps,
+                      plan->model.tau_steps, sim::format_significant(plan->clock.p, 4).c_str(),
+                      plan->p_degenerate ? "every p leaves a segment undetected: going on always"
+                      : plan->p_optimal  ? "the model's optimum"
+                                         : "as given",
+                      sim::format_significant(plan->model_min_ppd, 3).c_str());
+                }
               }
               if (const auto gains = simulation.engine().motor_gains()) {
                 print_robot(simulation.engine().description(), *gains);

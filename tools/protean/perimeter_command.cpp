@@ -8,13 +8,18 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "controllers/team/agmon_model.hpp"
 #include "render/xy_chart.hpp"
+#include "sim/metrics/agmon_watch.hpp"
 #include "sim/metrics/perimeter_watch.hpp"
 #include "sim/run/atomic_file.hpp"
 #include "sim/run/trajectory_columns.hpp"
@@ -89,11 +94,48 @@ std::string place_of(const PerimeterWatch& w, const std::optional<std::size_t>& 
   return buffer;
 }
 
+/// An agmon team's detection in the model's terms beside the model's own (team.json's
+/// "agmon" block and decisions.csv).
+struct AgmonComparison {
+  sim::metrics::AgmonGrid grid;
+  int tau_steps = 1;
+  double p = 1.0;
+  sim::metrics::AgmonMeasured measured;
+  std::vector<double> model_ppd;
+};
+
 struct RunWatch {
   std::string label;
   std::vector<PerimeterWatch> by_intruder;  ///< one per --intruder-s
   double range_m = 0.0;
+  std::optional<AgmonComparison> agmon;
 };
+
+/// The comparison for a team folder whose team.json has an "agmon" block, else none.
+std::optional<AgmonComparison> agmon_comparison(const fs::path& dir, std::span<const Eigen::Vector2d> loop_m,
+                                                std::span<const sim::metrics::RobotTrack> tracks, double a_s,
+                                                double b_s) {
+  std::ifstream in(dir / "team.json");
+  if (!in) return std::nullopt;
+  const auto team = nlohmann::json::parse(in);
+  if (!team.contains("agmon")) return std::nullopt;
+  const auto& block = team.at("agmon");
+  AgmonComparison out;
+  out.grid.segment_m = block.at("segment_m").get<double>();
+  out.grid.step_s = block.at("step_s").get<double>();
+  out.grid.d_segments = block.at("segments").get<int>();
+  out.grid.t_steps = block.at("intruder_steps").get<int>();
+  out.tau_steps = block.at("turn_steps").get<int>();
+  out.p = block.at("p").get<double>();
+  const auto columns = sim::read_csv_columns(dir / "decisions.csv", {"t_s", "direction"});
+  std::vector<int> directions;
+  for (const double d : columns[1]) directions.push_back(d < 0.0 ? -1 : 1);
+  const auto moments = sim::metrics::moments_of(columns[0], directions);
+  out.measured = sim::metrics::agmon_measured_ppd(loop_m, tracks, moments, out.grid, a_s, b_s);
+  out.model_ppd =
+      controllers::team::penetration_detection({out.grid.d_segments, out.grid.t_steps, out.tau_steps}, out.p);
+  return out;
+}
 
 /// The figures of one patrol (its robots' tracks together), or a note saying why it has none.
 std::optional<RunWatch> watch_patrol(const Patrol& patrol, const std::string& label, const PerimeterOptions& o,
@@ -125,7 +167,9 @@ std::optional<RunWatch> watch_patrol(const Patrol& patrol, const std::string& la
     a_s = std::max(a_s, track.front().t_s);
     b_s = std::min(b_s, track.back().t_s);
   }
-  RunWatch out{label, {}, o.range_m.value_or(scenario.sensor.max_range_m)};
+  RunWatch out{label, {}, o.range_m.value_or(scenario.sensor.max_range_m), std::nullopt};
+  if (patrol.robots.size() > 1 || patrol.dir != patrol.robots.front())
+    out.agmon = agmon_comparison(patrol.dir, scenario.mission.waypoints_m, tracks, a_s, b_s);
   for (const double t : o.intruder_s) {
     out.by_intruder.push_back(
         sim::metrics::perimeter_watch(scenario.mission.waypoints_m, o.section_m, tracks, out.range_m, t, a_s, b_s));
@@ -146,6 +190,31 @@ std::string table_of(const std::vector<RunWatch>& runs, const PerimeterOptions& 
          << fixed(w.idleness_mean_s, 1) << " | " << fixed(w.idleness_worst_s, 1) << " | " << w.unwatched_sections
          << " of " << w.sections.size() << " |\n";
     }
+  }
+  return md.str();
+}
+
+/// The agmon teams' detection against the model's, segment by segment.
+std::string agmon_table_of(const std::vector<RunWatch>& runs) {
+  std::ostringstream md;
+  for (const auto& r : runs) {
+    if (!r.agmon) continue;
+    const AgmonComparison& a = *r.agmon;
+    char head[512];
+    std::snprintf(head, sizeof head,
+                  "\n## %s against Agmon's model\n\nd = %d segments of %.3f m, a step of %.3f s, t = %d steps, tau "
+                  "= %d, p = %.4f; %zu (moment, robot) pairs (docs/metrics.md, \"Against Agmon's model\").\n\n"
+                  "| segment i | PPD_i measured | PPD_i model | difference |\n|---|---|---|---|\n",
+                  r.label.c_str(), a.grid.d_segments, a.grid.segment_m, a.grid.step_s, a.grid.t_steps, a.tau_steps, a.p,
+                  a.measured.samples);
+    md << head;
+    for (std::size_t i = 0; i < a.measured.ppd.size(); ++i) {
+      md << "| " << i + 1 << " | " << fixed(a.measured.ppd[i], 3) << " | " << fixed(a.model_ppd[i], 3) << " | "
+         << fixed(a.measured.ppd[i] - a.model_ppd[i], 3) << " |\n";
+    }
+    const double model_min = *std::min_element(a.model_ppd.begin(), a.model_ppd.end());
+    md << "| weakest | " << fixed(a.measured.weakest_ppd, 3) << " (i = " << a.measured.weakest_segment << ") | "
+       << fixed(model_min, 3) << " | " << fixed(a.measured.weakest_ppd - model_min, 3) << " |\n";
   }
   return md.str();
 }
@@ -210,7 +279,7 @@ int perimeter(const PerimeterOptions& o) {
                 "centre is within %.2f m of their middle (docs/metrics.md, \"Penetration detection and section "
                 "idleness\").\n\n",
                 o.section_m, runs.front().range_m);
-  md << head << table_of(runs, o) << "\n![detection along the contour](perimeter.png)\n";
+  md << head << table_of(runs, o) << "\n![detection along the contour](perimeter.png)\n" << agmon_table_of(runs);
   try {
     sim::write_file_atomic(dir / "perimeter.md", md.str());
     write_chart(dir / "perimeter.png", runs, o);
@@ -219,6 +288,7 @@ int perimeter(const PerimeterOptions& o) {
     return kExitBadInput;
   }
   std::fputs(table_of(runs, o).c_str(), stdout);
+  std::fputs(agmon_table_of(runs).c_str(), stdout);
   return kExitOk;
 }
 

@@ -44,6 +44,7 @@ struct RunCommandOptions {
   bool quiet = false;
   bool no_render = false;
   bool no_trajectory = false;
+  bool as_team = false;  ///< a team's folders even for one robot (--team)
   bool overwrite = false;
   std::string progress_file;
 };
@@ -266,7 +267,9 @@ int run(const RunCommandOptions& options) {
 
   if (!load_plugins(options.plugins)) return kExitBadInput;
   const sim::Scenario scenario = sim::scenario::load_scenario_file(options.file, overrides);
-  if (scenario.team.size > 1) return run_team(options, scenario);
+  // A team, or a robot that turns back with its team (agmon), or asked for as a team.
+  if (scenario.team.size > 1 || scenario.team.strategy == "agmon" || options.as_team)
+    return run_team(options, scenario);
 
   // Build the world first: a bad URDF or mesh is bad input, and leaves no run folder.
   auto simulation = std::make_unique<sim::Simulation>(scenario);
@@ -369,6 +372,8 @@ Command add_run_command(CLI::App& app) {
   sub->add_option("--plugin", options->plugins, "load avoiders or sensor filters from a shared library (repeatable)");
   sub->add_flag("--quiet,-q", options->quiet, "no progress bar, no summary line");
   sub->add_flag("--no-render", options->no_render, "do not render images (sets output.render=false)");
+  sub->add_flag("--team", options->as_team,
+                "write a team's folders (robot0/, team.json with its figures) even for one robot, as a team of one");
   sub->add_flag("--no-trajectory", options->no_trajectory,
                 "do not write trajectory.csv, nor so the image (a sweep's runs without --keep-runs); every other "
                 "file and figure is the same");

@@ -21,6 +21,7 @@
 #include "sim/scenario/sweep_spec.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/strategy_study.hpp"
+#include "tools/protean/study_sweep.hpp"
 #include "tools/protean/sweep_runner.hpp"
 #include "tools/protean/sweep_table.hpp"
 
@@ -133,18 +134,9 @@ std::vector<StudyRun> collect_runs(const std::vector<fs::path>& dirs, std::int64
   std::size_t expected = 0;
   std::optional<std::string> fingerprint;
   for (const auto& dir : dirs) {
-    std::ifstream in(dir / "sweep.json");
-    if (!in) {
-      error = dir.string() + ": no sweep.json (not a strategies folder)";
-      return {};
-    }
-    sim::scenario::SweepSpec spec;
-    try {
-      spec = spec_from_record(nlohmann::ordered_json::parse(in));
-    } catch (const nlohmann::json::exception& e) {
-      error = dir.string() + "/sweep.json: " + e.what();
-      return {};
-    }
+    const auto read = study_spec(dir, "a strategies folder", error);
+    if (!read) return {};
+    const sim::scenario::SweepSpec& spec = *read;
     if (spec.parameters.size() != 1 || spec.parameters.front().key != "strategy") {
       error = dir.string() + " is a sweep, not a strategies study";
       return {};
@@ -252,23 +244,9 @@ int report(const std::vector<fs::path>& dirs, const fs::path& out, double wall_s
     heading << ", " << std::thread::hardware_concurrency() << " cores, " << number(std::round(wall_s)) << " s wall";
   }
   heading << ". Written by `protean strategies`.";
-  try {
-    fs::create_directories(out);
-    sim::write_file_atomic(out / "strategies.csv", strategies_csv(points));
-    const std::string md = strategies_markdown(points, heading.str());
-    sim::write_file_atomic(out / "strategies.md", md);
-    if (!quiet) std::fputs(md.c_str(), stdout);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "protean: cannot write the study's tables in %s: %s\n", out.string().c_str(), e.what());
-    return kExitBadInput;
-  }
-  try {
-    write_pareto_png(points, out / "pareto.png", world);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "protean: strategies.csv is written, but pareto.png is not: %s\n", e.what());
-  }
-  if (!quiet) std::printf("\nwrote %s, strategies.md and pareto.png\n", (out / "strategies.csv").string().c_str());
-  return kExitOk;
+  return write_study_report(
+      out, "strategies", strategies_csv(points), strategies_markdown(points, heading.str()), "pareto.png",
+      [&](const fs::path& png) { write_pareto_png(points, png, world); }, quiet);
 }
 
 int strategies(const StrategiesOptions& options) {
@@ -311,45 +289,10 @@ int strategies(const StrategiesOptions& options) {
   const std::string stem = fs::path(options.world).stem().string();
   const fs::path out = options.out_dir.empty() ? fs::path("runs") / ("strategies-" + stem + "-" + options.engine)
                                                : fs::path(options.out_dir);
-  const fs::path sweep_file = out / "strategies_sweep.yaml";
-  try {
-    fs::create_directories(out);
-    const std::string text = sweep_file_text(options, values);
-    std::ifstream existing(sweep_file);
-    std::stringstream before;
-    before << existing.rdbuf();
-    // A different study in the folder is refused by the sweep (its fingerprint differs).
-    if (!existing || before.str() != text) {
-      if (existing && fs::exists(out / "sweep.json")) {
-        std::fprintf(stderr, "protean: %s holds another study (its strategies_sweep.yaml differs); use another --out\n",
-                     out.string().c_str());
-        return kExitBadInput;
-      }
-      sim::write_file_atomic(sweep_file, text);
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "protean: cannot write %s: %s\n", sweep_file.string().c_str(), e.what());
-    return kExitBadInput;
-  }
-  SweepOptions sweep;
-  sweep.sweep_file = sweep_file.string();
-  sweep.out_dir = out.string();
-  sweep.shard = options.shard;
-  sweep.jobs = options.jobs;
-  sweep.quiet = options.quiet;
-  const auto start = std::chrono::steady_clock::now();
-  const int status = run_sweep(sweep);
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!options.quiet) std::printf("study runs: %.0f s wall\n", wall_s);
-  if (status != kExitOk || options.no_report) return status;
-  if (options.shard != "1/1") {
-    if (!options.quiet) {
-      std::printf("shard %s done; report on every shard with: protean strategies --report DIR...\n",
-                  options.shard.c_str());
-    }
-    return status;
-  }
-  return report({out}, out, wall_s, options.quiet);
+  StudySweep study{
+      "strategies", out,           "strategies_sweep.yaml", sweep_file_text(options, values), {}, options.shard,
+      options.jobs, options.quiet, options.no_report};
+  return run_study_sweep(study, [&](double wall_s) { return report({out}, out, wall_s, options.quiet); });
 }
 
 }  // namespace

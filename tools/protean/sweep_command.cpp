@@ -37,12 +37,13 @@ bool parse_shard(const std::string& text, std::int64_t& k, std::int64_t& n) {
   return true;
 }
 
-/// Keeps what a row needs (summary.json) and the resolved scenario; drops the rest.
+/// Keeps what a row needs (summary.json, or a team's team.json) and the resolved
+/// scenario; drops the rest.
 void trim_run_folder(const fs::path& dir) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
-    if (name != "summary.json" && name != "scenario.yaml") fs::remove_all(entry.path(), ec);
+    if (name != "summary.json" && name != "scenario.yaml" && name != "team.json") fs::remove_all(entry.path(), ec);
   }
 }
 
@@ -120,6 +121,7 @@ int run_sweep(const SweepOptions& options) {
                      (out / "runs" / (run.name() + ".progress")).string()};
     // Runs the sweep does not keep write no trajectory (every figure it tables is the same).
     if (!options.keep_runs) job.arguments.push_back("--no-trajectory");
+    job.arguments.insert(job.arguments.end(), options.run_arguments.begin(), options.run_arguments.end());
     for (const auto& o : run.overrides) job.arguments.insert(job.arguments.end(), {"--set", o});
     job.progress_file = (out / "runs" / (run.name() + ".progress")).string();
     job.log_file = (out / "runs" / (run.name() + ".log")).string();

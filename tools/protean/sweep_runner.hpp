@@ -15,8 +15,9 @@ struct SweepOptions {
   int jobs = 0;
   bool keep_runs = false;
   bool quiet = false;
-  std::vector<std::string> plots;  ///< sweep.csv columns to plot against each parameter
-  std::vector<std::string> table;  ///< sweep.csv columns for sweep_means.md (mean over seeds)
+  std::vector<std::string> plots;          ///< sweep.csv columns to plot against each parameter
+  std::vector<std::string> table;          ///< sweep.csv columns for sweep_means.md (mean over seeds)
+  std::vector<std::string> run_arguments;  ///< added to every run's command line (the team study's --team)
 };
 
 /// The process exit status (ExitStatus): 0 when every run of the shard finished.

@@ -49,7 +49,9 @@ SweepSpec spec_from_record(const nlohmann::ordered_json& record) {
 }
 
 std::optional<nlohmann::ordered_json> finished_summary(const fs::path& run_dir) {
+  // A run's summary, or a team's (team.json, with its robots' folders beside it).
   std::ifstream in(run_dir / "summary.json");
+  if (!in) in.open(run_dir / "team.json");
   if (!in) return std::nullopt;
   try {
     nlohmann::ordered_json summary = nlohmann::ordered_json::parse(in);
