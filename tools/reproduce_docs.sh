@@ -346,20 +346,22 @@ robot with its own FTO stream when FTOs are on. The team strategies are in
 
 An `agmon` team at p*, FTO-free, measured in the abstract model's own terms (each
 robot's place on the model's grid, the intruder's segment i ahead of it, detection at
-the model's steps) beside the model's PPD_i for the same d, t, tau and p.
+the model's steps) beside the model's PPD_i for the same d, t, tau and p: the `agmon`
+block of `team.json`'s metrics (`protean perimeter DIR` prints the same comparison from
+trajectory.csv when the run keeps one).
 
 EOF
     for check in $agmon_checks; do
       IFS=: read -r n d tau t seed <<<"$check"
       local dir="$work/agmon-$n-$d-$tau"
+      # No trajectory.csv (20 rows a second of every robot: gigabytes for these runs);
+      # team.json holds the same comparison from centres sampled at 10 Hz.
       protean run worlds/team_paper.yaml --set team.size="$n" --set team.strategy=agmon --set team.agmon_segments="$d" \
         --set team.agmon_turn_steps="$tau" --set team.agmon_intruder_s="$t" --set seed="$seed" --set fto.enabled=false \
-        --laps "$agmon_laps" --out "$dir" --overwrite --quiet --no-render
-      protean perimeter "$dir" --quiet
+        --laps "$agmon_laps" --out "$dir" --overwrite --quiet --no-render --no-trajectory
       printf '### %s robots, d = %s, tau = %s, T = %s s\n\n' "$n" "$d" "$tau" "$t"
       show "run worlds/team_paper.yaml --set team.size=$n --set team.strategy=agmon --set team.agmon_segments=$d --set team.agmon_turn_steps=$tau --set team.agmon_intruder_s=$t --set seed=$seed --set fto.enabled=false --laps $agmon_laps --out DIR"
-      show "perimeter DIR"
-      sed -n '/against Agmon/,$p' "$dir/perimeter.md" | sed '1,2d'
+      $tables agmon "$dir/team.json"
       printf '\n'
     done
     cat <<'EOF'

@@ -11,13 +11,16 @@ several files and formats them; it computes nothing but a count. Standard librar
   results_tables.py outcomes LABEL=compare.csv ...
       one row per scenario, one column per file: how the run ended (compare.csv);
   results_tables.py demote FILE.md
-      the Markdown file with each heading one level down (a command's page inside ours).
+      the Markdown file with each heading one level down (a command's page inside ours);
+  results_tables.py agmon TEAM.json
+      an agmon team's sizes, and its PPD_i measured beside the model's (team.json's metrics).
 
 SPEC is comma-separated HEADER=COLUMN[:DIGITS][+std]: the column's value with DIGITS
 decimals (default 3), and with "+std" its COLUMN_std as "mean ± std".
 """
 
 import csv
+import json
 import sys
 
 
@@ -115,12 +118,27 @@ def demote_command(args):
     print()
 
 
+def agmon_command(args):
+    with open(args[0]) as f:
+        team = json.load(f)
+    plan, measured = team["agmon"], team["metrics"]["agmon"]
+    print(f"{team['size']} robots, status {team['status']}, {team['collisions']} collisions; d = {plan['segments']} "
+          f"segments of {plan['segment_m']:.3f} m, a step of {plan['step_s']:.3f} s, t = {plan['intruder_steps']} "
+          f"steps, tau = {plan['turn_steps']}, p = {plan['p']:.4f}, {plan['turns']} turn-backs in "
+          f"{plan['decisions']} decisions; {measured['samples']} (moment, robot) pairs.\n")
+    rows = [[str(i + 1), f"{m:.3f}", f"{a:.3f}"]
+            for i, (m, a) in enumerate(zip(measured["ppd_measured"], measured["ppd_model"]))]
+    rows.append([f"weakest (measured at i = {measured['weakest_segment']})", f"{measured['weakest_measured']:.3f}",
+                 f"{measured['min_model']:.3f}"])
+    print(markdown(["segment i", "PPD_i measured", "PPD_i, the model"], rows))
+
+
 def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
     command, args = sys.argv[1], sys.argv[2:]
     commands = {"columns": columns_command, "side-by-side": side_by_side_command,
-                "outcomes": outcomes_command, "demote": demote_command}
+                "outcomes": outcomes_command, "demote": demote_command, "agmon": agmon_command}
     if command not in commands:
         sys.exit(f"results_tables.py: unknown command '{command}'\n{__doc__}")
     commands[command](args)

@@ -172,7 +172,7 @@ void write_charts(const std::vector<TeamPoint>& points, const fs::path& file, co
     }
     agmon.series.push_back(render::sorted_by_x(measured));
   }
-  render::ChartSeries model{"the abstract model's min PPD at p", {}, {}};
+  render::ChartSeries model{"the model's min PPD", {}, {}};
   for (const auto& p : points) {
     if (p.strategy == "agmon" && !p.fto && p.agmon_min_model) model.points.emplace_back(p.size, *p.agmon_min_model);
   }
