@@ -23,8 +23,20 @@ bool PatrolMission::turn_back(const Eigen::Vector2d& position_m, double t_s) {
   if (finished_ || !config_.loop || route_ != nullptr || config_.waypoints_m.size() < 2) return false;
   direction_ = -direction_;
   target_ = step_from(target_);
-  start_goal(t_s, position_m);
+  // A new goal, but not new progress: the stall clocks run on, so that a team that keeps
+  // turning back where it stands is found stuck (a turn's hold is excused, excuse_stall).
+  (void)t_s;
+  best_distance_m_ = (goal_m() - position_m).norm();
+  ground_covered_.clear();
+  ground_covered_.insert(position_m);
+  for (auto& crossed : ground_crossed_) crossed.clear();
+  heading_from_m_ = position_m;
   return true;
+}
+
+void PatrolMission::excuse_stall(double duration_s) {
+  last_progress_s_ += duration_s;
+  last_headway_s_ += duration_s;
 }
 
 void PatrolMission::start_goal(double t_s, const Eigen::Vector2d& position_m) {

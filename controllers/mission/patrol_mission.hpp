@@ -38,10 +38,14 @@ class PatrolMission {
   /// Turns the patrol of a loop round where the robot stands (at `position_m`, `t_s`): its
   /// goal becomes the waypoint behind it and the waypoints follow in the reverse order
   /// from then on (a team's coordinated turn-back). Laps close as before, on reaching the
-  /// first waypoint with every other visited since the lap began. Nothing happens on an
-  /// open route, on a finished mission, or with a route policy (which orders the
-  /// waypoints itself); returns whether the goal changed.
+  /// first waypoint with every other visited since the lap began. The stall clocks run on
+  /// (a turn-back is no progress). Nothing happens on an open route, on a finished
+  /// mission, or with a route policy (which orders the waypoints itself); returns whether
+  /// the goal changed.
   bool turn_back(const Eigen::Vector2d& position_m, double t_s);
+  /// Moves the stall clocks on by `duration_s`: time the robot was held by its team (a
+  /// turn's hold), which counts neither as progress nor as stalling.
+  void excuse_stall(double duration_s);
   /// +1 while the waypoints follow in their order, -1 after an odd number of turn-backs.
   int direction() const { return direction_; }
 

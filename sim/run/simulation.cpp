@@ -47,8 +47,10 @@ controllers::CommandLimits limits_of(const controllers::ControllerConfig& c) {
           controllers::deg_to_rad(c.max_yaw_accel_degps2)};
 }
 
-/// A robot held by its team waits once its heading is this near its goal's bearing (rad).
+/// A robot held by its team waits once its heading is this near its goal's bearing (rad),
+/// and until then moves no faster than this while it turns (the speed guard's creep, m/s).
 constexpr double kFacingRad = 0.2;
+constexpr double kHeldCreepMps = 0.05;
 
 controllers::GoToGoalConfig go_to_goal_of(const controllers::ControllerConfig& c) {
   controllers::GoToGoalConfig config;
@@ -294,6 +296,7 @@ struct Simulation::Loop {
   bool avoiding = false;                   ///< the avoider was going round an obstacle at the last control tick
   bool fto_was_active = false;             ///< an FTO was active at the last control tick
   bool was_held = false;                   ///< the team held the robot at the last control tick
+  double held_since_s = 0.0;               ///< when the team's hold began
   Eigen::Vector2d steer_goal_m{0.0, 0.0};  ///< where the avoider steered at the last control tick
   // When an FTO was last active, and the avoider's last finding of an unreachable goal.
   double fto_active_at_s = -std::numeric_limits<double>::infinity();
@@ -394,7 +397,7 @@ bool Simulation::Loop::decide(const controllers::Pose2& pose, double t_s) {
   if (left_workspace(pose, t_s)) return false;
   const double no_progress_s = mission.time_without_progress_s(t_s);
   record.longest_no_progress_s = std::max(record.longest_no_progress_s, no_progress_s);
-  if (stalled(t_s)) return false;
+  if (!sim.held_ && stalled(t_s)) return false;  // a team's hold is excused (below)
   // The interface block: the avoider sees min(real, fictive) and nothing else.
   controllers::RangeScan& sensed = sim.sensed_;
   sensed = sim.scan_;
@@ -416,11 +419,14 @@ bool Simulation::Loop::decide(const controllers::Pose2& pose, double t_s) {
   responses.observe(sim.injector_->active_index().value_or(0), pose, sim.engine_->body_velocity().forward_mps);
   controllers::DriveCommand request = sim.strategy_->shape(context, sim.avoider_->step(pose, sensed, steer_m, t_s));
   // Held by its team (a turn's hold): the avoider turns the robot toward its new goal (its
-  // guard keeping the footprint's swing off walls), and once the robot faces the goal it
-  // waits there; released, the avoider starts afresh toward the goal.
+  // guard keeping the footprint's swing off walls), at no more than a creep, and once the
+  // robot faces the goal it waits there; released, the avoider starts afresh toward the goal.
+  if (sim.held_ && !was_held) held_since_s = t_s;
+  if (!sim.held_ && was_held) mission.excuse_stall(t_s - held_since_s);
   if (sim.held_) {
     const Eigen::Vector2d to_goal = mission.goal_m() - pose.position_m();
     const double error_rad = controllers::wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - pose.yaw_rad);
+    request.v_mps = std::clamp(request.v_mps, -kHeldCreepMps, kHeldCreepMps);
     if (std::abs(error_rad) < kFacingRad) request = {};
   } else if (was_held) {
     sim.avoider_->reset_goal();

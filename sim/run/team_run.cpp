@@ -136,10 +136,7 @@ TeamResult TeamRun::run(const RunOptions& options) {
         const std::size_t k = on_duty[i];
         if (orders.turn_back) robots_[k]->turn_back();
         robots_[k]->set_held(orders.holding);
-        if (orders.holding) {  // turning on the spot: nothing to keep clear of, no pace
-          robots_[k]->set_speed_factor(1.0);
-          continue;
-        }
+        if (orders.holding) continue;  // turning toward its goal: the following guard alone
         const double s = loop.nearest_s(poses[i].position_m(), std::numeric_limits<double>::infinity()).value_or(0.0);
         const double lead_m = direction * wrapped_arc(s - (start_s[k] + moved_m), loop.length_m());
         robots_[k]->set_speed_factor(

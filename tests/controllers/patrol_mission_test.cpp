@@ -144,7 +144,12 @@ TEST_CASE("a turn-back heads for the waypoint behind and follows the loop backwa
   CHECK(mission.turn_back({2, 0}, 8.0));
   CHECK(mission.direction() == -1);
   CHECK(mission.goal_index() == 0);
-  CHECK(mission.time_without_progress_s(8.0) == 0.0);  // a new goal
+  // A turn-back is no progress: the clocks run on from the last (the start, t = 0), and
+  // a hold excused moves them on.
+  CHECK(mission.time_without_progress_s(8.0) == 8.0);
+  CHECK(mission.time_stalled_s(8.0) == 8.0);
+  mission.excuse_stall(3.0);
+  CHECK(mission.time_stalled_s(8.0) == 5.0);
   CHECK(mission.update({0, 0}, 16.0));
   CHECK(mission.goal_index() == 3);
   CHECK(mission.laps_completed() == 0);  // back on waypoint 0 with 1..3 not visited: the lap goes on
