@@ -17,12 +17,12 @@ namespace {
 
 // A square of side 2 m: a loop of 8 m, cut into segments of 1 m. Two robots 4 segments
 // apart (d = 4), a step of 1 s, an intruder of t = 2 steps.
-const std::vector<Eigen::Vector2d> kSquare{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
-const AgmonGrid kGrid{1.0, 1.0, 4, 2};
+const std::vector<Eigen::Vector2d> kEightMetreSquare{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+const AgmonGrid kModelGrid{1.0, 1.0, 4, 2};
 
 /// A robot's track at 10 rows a second over [0, 40 s], at arc s(t) on the square.
-RobotTrack track_of(const std::function<double(double)>& s_of_t) {
-  const protean::controllers::geometry::ClosedLoop loop(kSquare);
+RobotTrack track_on_square(const std::function<double(double)>& s_of_t) {
+  const protean::controllers::geometry::ClosedLoop loop(kEightMetreSquare);
   RobotTrack track;
   for (int k = 0; k <= 400; ++k) {
     const double t = k * 0.1;
@@ -33,7 +33,7 @@ RobotTrack track_of(const std::function<double(double)>& s_of_t) {
   return track;
 }
 
-std::vector<TeamMoment> every_step(int direction) {
+std::vector<TeamMoment> moments_every_step(int direction) {
   std::vector<TeamMoment> moments;
   for (int k = 0; k <= 40; ++k) moments.push_back({static_cast<double>(k), direction});
   return moments;
@@ -47,9 +47,10 @@ TEST_CASE(
   // A at s = t, B at s = 4 + t. From each robot, segment i lies i m ahead; A reaches it
   // at time i, so i = 1, 2 are detected within t = 2 and i = 3, 4 are not (B moves away
   // from 4). PPD = [1, 1, 0, 0].
-  const std::vector<RobotTrack> tracks{track_of([](double t) { return t; }), track_of([](double t) { return 4 + t; })};
-  const auto moments = every_step(+1);
-  const auto m = agmon_measured_ppd(kSquare, tracks, moments, kGrid, 0.0, 40.0);
+  const std::vector<RobotTrack> tracks{track_on_square([](double t) { return t; }),
+                                       track_on_square([](double t) { return 4 + t; })};
+  const auto moments = moments_every_step(+1);
+  const auto m = agmon_measured_ppd(kEightMetreSquare, tracks, moments, kModelGrid, 0.0, 40.0);
   REQUIRE(m.ppd.size() == 4);
   CHECK(m.ppd == std::vector<double>{1, 1, 0, 0});
   CHECK(m.weakest_ppd == 0.0);
@@ -65,7 +66,8 @@ TEST_CASE("agmon watch: a team that turns at every step stands still and detects
   // p = 0, tau = 1: a decision every step, each a turn, so the directions alternate. A
   // stays at 0 and B at 4: only segment 4 (where B stands) is detected. PPD = [0, 0, 0, 1],
   // the model's at p = 0.
-  const std::vector<RobotTrack> tracks{track_of([](double) { return 0.0; }), track_of([](double) { return 4.0; })};
+  const std::vector<RobotTrack> tracks{track_on_square([](double) { return 0.0; }),
+                                       track_on_square([](double) { return 4.0; })};
   std::vector<double> t;
   std::vector<int> after;
   for (int k = 0; k <= 40; ++k) {
@@ -75,7 +77,7 @@ TEST_CASE("agmon watch: a team that turns at every step stands still and detects
   const auto moments = moments_of(t, after);
   REQUIRE(moments[0].direction == 1);
   REQUIRE(moments[1].direction == -1);
-  const auto m = agmon_measured_ppd(kSquare, tracks, moments, kGrid, 0.0, 40.0);
+  const auto m = agmon_measured_ppd(kEightMetreSquare, tracks, moments, kModelGrid, 0.0, 40.0);
   CHECK(m.ppd == std::vector<double>{0, 0, 0, 1});
   const auto model = protean::controllers::team::penetration_detection({4, 2, 1}, 0.0);
   for (std::size_t i = 0; i < 4; ++i) CHECK_THAT(m.ppd[i], WithinAbs(model[i], 1e-12));
@@ -85,20 +87,27 @@ TEST_CASE("agmon watch: segments are counted along the moment's direction of tra
   // The robots drive backwards (s = -t and 4 - t) while the moments say +: segment i,
   // i m ahead in +, is i m behind A and 4 - i m ahead of B along B's way. B reaches 3 at
   // time 1 and 2 at time 2; A moves away from 1..4. PPD = [0, 1, 1, 0].
-  const std::vector<RobotTrack> tracks{track_of([](double t) { return -t; }), track_of([](double t) { return 4 - t; })};
-  CHECK(agmon_measured_ppd(kSquare, tracks, every_step(+1), kGrid, 0.0, 40.0).ppd == std::vector<double>{0, 1, 1, 0});
+  const std::vector<RobotTrack> tracks{track_on_square([](double t) { return -t; }),
+                                       track_on_square([](double t) { return 4 - t; })};
+  CHECK(agmon_measured_ppd(kEightMetreSquare, tracks, moments_every_step(+1), kModelGrid, 0.0, 40.0).ppd ==
+        std::vector<double>{0, 1, 1, 0});
   // Told the truth (direction -1), it is the forward case: [1, 1, 0, 0].
-  CHECK(agmon_measured_ppd(kSquare, tracks, every_step(-1), kGrid, 0.0, 40.0).ppd == std::vector<double>{1, 1, 0, 0});
+  CHECK(agmon_measured_ppd(kEightMetreSquare, tracks, moments_every_step(-1), kModelGrid, 0.0, 40.0).ppd ==
+        std::vector<double>{1, 1, 0, 0});
 }
 
 TEST_CASE("agmon watch: the span bounds the moments; nothing to measure is refused", "[metrics][team]") {
-  const std::vector<RobotTrack> tracks{track_of([](double t) { return t; }), track_of([](double t) { return 4 + t; })};
+  const std::vector<RobotTrack> tracks{track_on_square([](double t) { return t; }),
+                                       track_on_square([](double t) { return 4 + t; })};
   // Moments 10..18 fit [10, 20] with their 2 s.
-  CHECK(agmon_measured_ppd(kSquare, tracks, every_step(+1), kGrid, 10.0, 20.0).samples == 9 * 2);
-  CHECK_THROWS_AS(agmon_measured_ppd(kSquare, tracks, every_step(+1), kGrid, 10.0, 11.0), std::invalid_argument);
-  CHECK_THROWS_AS(agmon_measured_ppd(kSquare, {}, every_step(+1), kGrid, 0.0, 40.0), std::invalid_argument);
-  CHECK_THROWS_AS(agmon_measured_ppd(kSquare, tracks, every_step(+1), AgmonGrid{1.0, 1.0, 0, 2}, 0.0, 40.0),
+  CHECK(agmon_measured_ppd(kEightMetreSquare, tracks, moments_every_step(+1), kModelGrid, 10.0, 20.0).samples == 9 * 2);
+  CHECK_THROWS_AS(agmon_measured_ppd(kEightMetreSquare, tracks, moments_every_step(+1), kModelGrid, 10.0, 11.0),
                   std::invalid_argument);
+  CHECK_THROWS_AS(agmon_measured_ppd(kEightMetreSquare, {}, moments_every_step(+1), kModelGrid, 0.0, 40.0),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(
+      agmon_measured_ppd(kEightMetreSquare, tracks, moments_every_step(+1), AgmonGrid{1.0, 1.0, 0, 2}, 0.0, 40.0),
+      std::invalid_argument);
 }
 
 TEST_CASE("agmon watch: a centre between two rows is interpolated", "[metrics][team]") {
