@@ -264,22 +264,13 @@ int strategies(const StrategiesOptions& options) {
                  options.engine.c_str());
     return kExitBadInput;
   }
-  for (const auto& set : options.sets) {
-    const auto eq = set.find('=');
-    const std::string key = set.substr(0, eq);
-    if (eq == std::string::npos || eq == 0) {
-      std::fprintf(stderr, "protean: strategies: --set: expected key.path=value, found '%s'\n", set.c_str());
-      return kExitBadInput;
-    }
-    if (key == "mission.laps" || key == "physics.engine" || key == "metrics.compare_with_fto_free" ||
-        key.rfind("strategy", 0) == 0) {
-      std::fprintf(stderr,
-                   "protean: strategies: --set %s: the study sets it (--laps, --engine; the strategy section is swept: "
-                   "its settings come from the world file)\n",
-                   key.c_str());
-      return kExitBadInput;
-    }
-  }
+  const auto claimed = [](const std::string& key) {
+    return key == "mission.laps" || key == "physics.engine" || key == "metrics.compare_with_fto_free" ||
+           key.rfind("strategy", 0) == 0;
+  };
+  if (!study_sets_valid("strategies", options.sets, claimed,
+                        "--laps, --engine; the strategy section is swept: its settings come from the world file"))
+    return kExitBadInput;
   std::string error;
   const auto values = strategy_values(options, error);
   if (!error.empty()) {

@@ -28,6 +28,24 @@ std::optional<sim::scenario::SweepSpec> study_spec(const fs::path& dir, const st
   }
 }
 
+bool study_sets_valid(const std::string& command, const std::vector<std::string>& sets,
+                      const std::function<bool(const std::string& key)>& claimed, const std::string& why) {
+  for (const auto& set : sets) {
+    const auto eq = set.find('=');
+    const std::string key = set.substr(0, eq);
+    if (eq == std::string::npos || eq == 0) {
+      std::fprintf(stderr, "protean: %s: --set: expected key.path=value, found '%s'\n", command.c_str(), set.c_str());
+      return false;
+    }
+    if (claimed(key)) {
+      std::fprintf(stderr, "protean: %s: --set %s: the study sets it (%s)\n", command.c_str(), key.c_str(),
+                   why.c_str());
+      return false;
+    }
+  }
+  return true;
+}
+
 int write_study_report(const fs::path& out, const std::string& name, const std::string& csv,
                        const std::string& markdown, const std::string& image,
                        const std::function<void(const fs::path&)>& draw, bool quiet) {

@@ -31,6 +31,11 @@ struct StudySweep {
 std::optional<sim::scenario::SweepSpec> study_spec(const std::filesystem::path& dir, const std::string& what,
                                                    std::string& error);
 
+/// Whether every --set of a study is key.path=value on a key the study does not set itself
+/// (`claimed`); says why not on stderr, with `why` after a claimed key.
+bool study_sets_valid(const std::string& command, const std::vector<std::string>& sets,
+                      const std::function<bool(const std::string& key)>& claimed, const std::string& why);
+
 /// Writes a study's report into `out`: NAME.csv and NAME.md (the markdown printed unless
 /// `quiet`), then IMAGE by `draw` (a failure there leaves the tables, and says so). The
 /// process exit status.

@@ -222,20 +222,12 @@ int team(const TeamOptions& options) {
       return kExitBadInput;
     }
   }
-  for (const auto& set : options.sets) {
-    const auto eq = set.find('=');
-    const std::string key = set.substr(0, eq);
-    if (eq == std::string::npos || eq == 0) {
-      std::fprintf(stderr, "protean: team: --set: expected key.path=value, found '%s'\n", set.c_str());
-      return kExitBadInput;
-    }
-    if (key == "mission.laps" || key == "physics.engine" || key == "team.size" || key == "team.strategy" ||
-        key == "fto.enabled" || key == "team.intruder_s" || key == "team.agmon_intruder_s") {
-      std::fprintf(stderr, "protean: team: --set %s: the study sets it (--laps, --sizes, --strategies, --intruder-s)\n",
-                   key.c_str());
-      return kExitBadInput;
-    }
-  }
+  const auto claimed = [](const std::string& key) {
+    return key == "mission.laps" || key == "physics.engine" || key == "team.size" || key == "team.strategy" ||
+           key == "fto.enabled" || key == "team.intruder_s" || key == "team.agmon_intruder_s";
+  };
+  if (!study_sets_valid("team", options.sets, claimed, "--laps, --sizes, --strategies, --intruder-s"))
+    return kExitBadInput;
   const fs::path out = options.out_dir.empty() ? fs::path("runs") / ("team-" + fs::path(options.world).stem().string())
                                                : fs::path(options.out_dir);
   StudySweep study{"team",        out,          "team_sweep.yaml", sweep_file_text(options), {"--team"},
