@@ -161,6 +161,7 @@ protean_add_test_binary(protean_cli_tests
   tools/team_cli_test.cpp
   ${PROJECT_SOURCE_DIR}/tools/protean/strategy_study.cpp
   ${PROJECT_SOURCE_DIR}/tools/protean/team_study.cpp
+  ${PROJECT_SOURCE_DIR}/tools/protean/report_text.cpp
   support/run_process.cpp
 )
 target_link_libraries(protean_cli_tests PRIVATE protean_render nlohmann_json::nlohmann_json)

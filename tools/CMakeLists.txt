@@ -14,6 +14,7 @@ add_executable(protean
   protean/perimeter_command.cpp
   protean/plugin_options.cpp
   protean/progress_bar.cpp
+  protean/report_text.cpp
   protean/render_command.cpp
   protean/run_command.cpp
   protean/schema_command.cpp

@@ -6,7 +6,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install_deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${PROTEAN_CMAKE_ARGS:-} >/dev/null
+# A unity build (six files a unit) parses the shared headers (Bullet, Eigen, CLI11,
+# Catch2) a sixth as often: a fresh build takes half the CPU time. Outputs are the same
+# byte for byte (-ffp-contract=off). Building by hand without it rebuilds less after an edit.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=6 \
+  ${PROTEAN_CMAKE_ARGS:-} >/dev/null
 if [ "$#" -gt 0 ]; then
   cmake --build build -j "$(nproc)" --target "$@"
 else

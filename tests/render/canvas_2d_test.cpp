@@ -5,16 +5,15 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/render/colour_near.hpp"
+
 using namespace protean::render;
+using protean::test::near;
 
 namespace {
 
 constexpr Rgba kWhite{255, 255, 255, 255};
 constexpr Rgba kBlue{20, 60, 200, 255};
-
-bool near(Rgba a, Rgba b, int tolerance = 40) {
-  return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance && std::abs(a.b - b.b) <= tolerance;
-}
 
 }  // namespace
 

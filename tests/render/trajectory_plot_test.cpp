@@ -7,14 +7,12 @@
 #include <catch2/catch.hpp>
 
 #include "render/offscreen_context.hpp"
+#include "tests/render/colour_near.hpp"
 
 using namespace protean::render;
+using protean::test::near;
 
 namespace {
-
-bool near(Rgba a, Rgba b, int tolerance = 40) {
-  return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance && std::abs(a.b - b.b) <= tolerance;
-}
 
 std::string describe(Rgba c) {
   return "(" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + ")";

@@ -8,13 +8,14 @@
 #include <catch2/catch.hpp>
 
 #include "tests/support/run_process.hpp"
+#include "tests/tools/cli_support.hpp"
 
 using protean::test::run_protean;
 using protean::test::TempDir;
+using protean::test::cli::kWorlds;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kWorlds = std::string(PROTEAN_SOURCE_DIR) + "/worlds";
 
 std::vector<std::vector<std::string>> csv_rows(const fs::path& path) {
   std::ifstream in(path);

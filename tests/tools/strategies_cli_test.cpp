@@ -6,18 +6,17 @@
 #include <catch2/catch.hpp>
 
 #include "tests/support/run_process.hpp"
+#include "tests/tools/cli_support.hpp"
 #include "tools/protean/strategy_study.hpp"
 
 using protean::test::run_protean;
 using protean::test::TempDir;
+using protean::test::cli::kWorlds;
+using protean::test::cli::read_file;
 using namespace protean::tools;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kWorlds = std::string(PROTEAN_SOURCE_DIR) + "/worlds";
-
-std::string read_file(const fs::path& path) { return protean::test::read_text_file(path.string()); }
-
 StudyRun made_run(const std::string& strategy, double intensity, double lap_s, double ambush, double idle_s,
                   const std::string& status = "completed") {
   StudyRun run{strategy, intensity, {}};

@@ -6,16 +6,17 @@
 #include <catch2/catch.hpp>
 
 #include "tests/support/run_process.hpp"
+#include "tests/tools/cli_support.hpp"
 #include "tools/protean/team_study.hpp"
 
 using protean::test::run_protean;
 using protean::test::TempDir;
+using protean::test::cli::kWorlds;
 using namespace protean::tools;
 using Catch::Matchers::WithinAbs;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kWorlds = std::string(PROTEAN_SOURCE_DIR) + "/worlds";
 
 TeamStudyRun made_run(int size, const std::string& strategy, bool fto, double lap_s, double ppd_random, double ppd_full,
                       const std::string& status = "completed") {

@@ -5,16 +5,13 @@
 #include <catch2/catch.hpp>
 
 #include "tests/support/run_process.hpp"
+#include "tests/tools/cli_support.hpp"
 
 using protean::test::run_protean;
 using protean::test::TempDir;
+using protean::test::cli::kWorlds;
+using protean::test::cli::read_file;
 namespace fs = std::filesystem;
-
-namespace {
-const std::string kWorlds = std::string(PROTEAN_SOURCE_DIR) + "/worlds";
-
-std::string read_file(const fs::path& path) { return protean::test::read_text_file(path.string()); }
-}  // namespace
 
 TEST_CASE("threat reports a table1 folder's cases against its FTO-free run, and a single run", "[cli][threat]") {
   TempDir dir;

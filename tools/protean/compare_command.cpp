@@ -21,6 +21,7 @@
 #include "tools/protean/job_pool.hpp"
 #include "tools/protean/output_lock.hpp"
 #include "tools/protean/plugin_options.hpp"
+#include "tools/protean/report_text.hpp"
 
 namespace protean::tools {
 
@@ -44,12 +45,6 @@ struct Cell {
   fs::path dir;
   int job = -1;
 };
-
-std::string fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
-  return buffer;
-}
 
 /// "completed · 52.9 s · 14.1 m", or the status in bold when the run ended early.
 std::string describe(const nlohmann::json& summary) {

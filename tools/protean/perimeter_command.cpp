@@ -27,6 +27,7 @@
 #include "sim/text/scenario_error.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/progress_bar.hpp"
+#include "tools/protean/report_text.hpp"
 
 namespace protean::tools {
 
@@ -77,13 +78,6 @@ std::vector<Patrol> patrols_under(const fs::path& dir) {
   }
   std::sort(patrols.begin(), patrols.end(), [](const Patrol& a, const Patrol& b) { return a.dir < b.dir; });
   return patrols;
-}
-
-std::string fixed(const std::optional<double>& value, int digits) {
-  if (!value) return "";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, *value);
-  return buffer;
 }
 
 std::string place_of(const PerimeterWatch& w, const std::optional<std::size_t>& k) {

@@ -26,6 +26,7 @@
 #include "tools/protean/commands.hpp"
 #include "tools/protean/job_pool.hpp"
 #include "tools/protean/output_lock.hpp"
+#include "tools/protean/report_text.hpp"
 
 namespace protean::tools {
 
@@ -42,12 +43,6 @@ struct SensitivityOptions {
   int jobs = 0;
   bool quiet = false;
 };
-
-std::string fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
-  return buffer;
-}
 
 std::string exact(double value) {
   char buffer[64];

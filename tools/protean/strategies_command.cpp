@@ -20,6 +20,7 @@
 #include "sim/run/atomic_file.hpp"
 #include "sim/scenario/sweep_spec.hpp"
 #include "tools/protean/commands.hpp"
+#include "tools/protean/report_text.hpp"
 #include "tools/protean/strategy_study.hpp"
 #include "tools/protean/study_sweep.hpp"
 #include "tools/protean/sweep_runner.hpp"
@@ -48,12 +49,6 @@ struct StrategiesOptions {
   bool no_report = false;
   bool quiet = false;
 };
-
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", value);
-  return text;
-}
 
 /// The strategy values the study sweeps, as YAML flow maps.
 std::vector<std::string> strategy_values(const StrategiesOptions& options, std::string& error) {

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tools/protean/report_text.hpp"
+
 namespace protean::tools {
 
 namespace {
@@ -16,19 +18,6 @@ std::optional<double> metric(const nlohmann::ordered_json& summary, const char* 
   const auto it = metrics->find(key);
   if (it == metrics->end() || !it->is_number()) return std::nullopt;
   return it->get<double>();
-}
-
-std::string fixed(const std::optional<double>& value, int digits) {
-  if (!value) return "";
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, *value);
-  return text;
-}
-
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", value);
-  return text;
 }
 
 }  // namespace

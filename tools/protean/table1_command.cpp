@@ -27,6 +27,7 @@
 #include "tools/protean/commands.hpp"
 #include "tools/protean/job_pool.hpp"
 #include "tools/protean/output_lock.hpp"
+#include "tools/protean/report_text.hpp"
 
 namespace protean::tools {
 
@@ -89,13 +90,6 @@ std::pair<std::optional<double>, std::optional<double>> spread(const std::vector
   double sum = 0.0;
   for (const double v : present) sum += (v - *mean) * (v - *mean);
   return {mean, std::sqrt(sum / static_cast<double>(present.size() - 1))};
-}
-
-std::string fixed(const std::optional<double>& v, int digits) {
-  if (!v) return "";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, *v);
-  return buffer;
 }
 
 struct Column {

@@ -20,6 +20,7 @@
 #include "sim/run/atomic_file.hpp"
 #include "sim/scenario/sweep_spec.hpp"
 #include "tools/protean/commands.hpp"
+#include "tools/protean/report_text.hpp"
 #include "tools/protean/study_sweep.hpp"
 #include "tools/protean/sweep_table.hpp"
 #include "tools/protean/team_study.hpp"
@@ -45,12 +46,6 @@ struct TeamOptions {
   bool no_report = false;
   bool quiet = false;
 };
-
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", value);
-  return text;
-}
 
 std::string sweep_file_text(const TeamOptions& o) {
   std::ostringstream yaml;

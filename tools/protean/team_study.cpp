@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "tools/protean/report_text.hpp"
+
 namespace protean::tools {
 
 namespace {
@@ -26,13 +28,6 @@ struct Mean {
   }
   std::optional<double> value() const { return count > 0 ? std::optional<double>(sum / count) : std::nullopt; }
 };
-
-std::string fixed(const std::optional<double>& v, int digits) {
-  if (!v) return "";
-  char text[48];
-  std::snprintf(text, sizeof text, "%.*f", digits, *v);
-  return text;
-}
 
 std::string adversary_label(TeamAdversary a) {
   return a == TeamAdversary::random_intruder ? "random-start intruder" : "full-knowledge intruder";

@@ -19,6 +19,7 @@
 #include "render/xy_chart.hpp"
 #include "sim/run/atomic_file.hpp"
 #include "tools/protean/commands.hpp"
+#include "tools/protean/report_text.hpp"
 
 namespace protean::tools {
 
@@ -48,7 +49,7 @@ const std::vector<std::string> kKeys{"lap_time_overhead_pct",
                                      "visit_order_entropy_bits",
                                      "mean_lap_s"};
 
-struct Row {
+struct ThreatRow {
   std::string label;
   std::map<std::string, std::vector<double>> values;  ///< per key, one per run that has it
   int runs = 0;
@@ -61,13 +62,6 @@ struct Row {
   }
 };
 
-std::string fixed(const std::optional<double>& value, int digits) {
-  if (!value) return "";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, *value);
-  return buffer;
-}
-
 /// A table1 repeat folder's name without its repeat: "case1-r3" -> "case1".
 std::string without_repeat(const std::string& name) {
   const auto dash = name.rfind("-r");
@@ -78,7 +72,7 @@ std::string without_repeat(const std::string& name) {
   return name.substr(0, dash);
 }
 
-Row& row_of(std::vector<Row>& rows, const std::string& label) {
+ThreatRow& row_of(std::vector<ThreatRow>& rows, const std::string& label) {
   for (auto& r : rows) {
     if (r.label == label) return r;
   }
@@ -88,7 +82,7 @@ Row& row_of(std::vector<Row>& rows, const std::string& label) {
 
 /// Rows from the run folders at or under `dir` (a run folder's own summary.json, not its
 /// baseline/): grouped by their path below `dir` without the repeat suffix.
-std::vector<Row> rows_from_runs(const fs::path& dir) {
+std::vector<ThreatRow> rows_from_runs(const fs::path& dir) {
   std::vector<fs::path> summaries;
   if (fs::exists(dir / "summary.json")) {
     summaries.push_back(dir / "summary.json");
@@ -101,13 +95,14 @@ std::vector<Row> rows_from_runs(const fs::path& dir) {
     }
   }
   std::sort(summaries.begin(), summaries.end());
-  std::vector<Row> rows;
+  std::vector<ThreatRow> rows;
   for (const auto& file : summaries) {
     std::ifstream in(file);
     const auto summary = nlohmann::json::parse(in, nullptr, false);
     if (summary.is_discarded() || !summary.contains("metrics")) continue;
     const fs::path run = file.parent_path();
-    Row& row = row_of(rows, run == dir ? run.filename().string() : without_repeat(fs::relative(run, dir).string()));
+    ThreatRow& row =
+        row_of(rows, run == dir ? run.filename().string() : without_repeat(fs::relative(run, dir).string()));
     ++row.runs;
     for (const auto& key : kKeys) {
       const auto& m = summary["metrics"];
@@ -119,7 +114,7 @@ std::vector<Row> rows_from_runs(const fs::path& dir) {
 
 /// Rows from a sweep folder's sweep.csv: one per setting (the columns before seed_index
 /// and after it up to the first result, without run and seed).
-std::vector<Row> rows_from_sweep(const fs::path& csv_file) {
+std::vector<ThreatRow> rows_from_sweep(const fs::path& csv_file) {
   std::ifstream in(csv_file);
   std::string line;
   std::vector<std::string> header;
@@ -137,7 +132,7 @@ std::vector<Row> rows_from_sweep(const fs::path& csv_file) {
     if (header[i] == "status" || header[i].rfind("metrics.", 0) == 0) break;
     parameters.push_back(i);
   }
-  std::vector<Row> rows;
+  std::vector<ThreatRow> rows;
   while (std::getline(in, line)) {
     std::vector<std::string> cells;
     std::stringstream s(line);
@@ -145,7 +140,7 @@ std::vector<Row> rows_from_sweep(const fs::path& csv_file) {
     std::string label;
     for (const auto p : parameters)
       label += (label.empty() ? "" : ", ") + header[p] + "=" + (p < cells.size() ? cells[p] : "");
-    Row& row = row_of(rows, label.empty() ? "all runs" : label);
+    ThreatRow& row = row_of(rows, label.empty() ? "all runs" : label);
     ++row.runs;
     for (const auto& key : kKeys) {
       const auto it = column.find("metrics." + key);
@@ -166,17 +161,19 @@ int threat(const ThreatOptions& options) {
                  options.dir.c_str());
     return kExitBadInput;
   }
-  std::vector<Row> rows = fs::exists(dir / "sweep.csv") ? rows_from_sweep(dir / "sweep.csv") : rows_from_runs(dir);
+  std::vector<ThreatRow> rows =
+      fs::exists(dir / "sweep.csv") ? rows_from_sweep(dir / "sweep.csv") : rows_from_runs(dir);
   if (rows.empty()) {
     std::fprintf(stderr, "protean: threat: no run summaries (summary.json) or sweep.csv in %s\n", options.dir.c_str());
     return kExitBadInput;
   }
   // A table1 folder's runs have no baseline of their own: their lap time is against its
   // FTO-free run, the folder "baseline".
-  const auto baseline = std::find_if(rows.begin(), rows.end(), [](const Row& r) { return r.label == "baseline"; });
+  const auto baseline =
+      std::find_if(rows.begin(), rows.end(), [](const ThreatRow& r) { return r.label == "baseline"; });
   if (baseline != rows.end() && baseline->mean("mean_lap_s")) {
     const double lap_s = *baseline->mean("mean_lap_s");
-    for (Row& row : rows) {
+    for (ThreatRow& row : rows) {
       if (!row.values["lap_time_overhead_pct"].empty()) continue;
       for (const double lap : row.values["mean_lap_s"])
         row.values["lap_time_overhead_pct"].push_back(100.0 * (lap / lap_s - 1.0));
@@ -196,7 +193,7 @@ int threat(const ThreatOptions& options) {
      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   render::ChartSeries sniper{"CV sniper firing", {}, {}}, filter{"best tracking filter firing", {}, {}},
       ambush{"ambusher hit, weakest section", {}, {}}, aware{"method-aware skill", {}, {}};
-  for (const Row& row : rows) {
+  for (const ThreatRow& row : rows) {
     std::optional<double> best;
     std::string best_name;
     for (const std::string model : {"kalman_cv", "kalman_ca", "ekf_ct", "imm"}) {
