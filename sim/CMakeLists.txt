@@ -79,6 +79,7 @@ add_library(protean_sim
   world/mesh_loader.cpp
   world/obstacle_footprint.cpp
   world/obstacle_shapes.cpp
+  world/other_robot_bodies.cpp
   world/physics_world.cpp
   world/workspace_walls.cpp
 )

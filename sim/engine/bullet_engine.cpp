@@ -23,6 +23,12 @@ BulletEngine::BulletEngine(const Scenario& scenario)
       max_speed_mps_(scenario.physics.max_speed_mps),
       runaway_window_s_(scenario.robot.motor.runaway_window_s) {}
 
+void BulletEngine::set_other_robots(std::span<const OtherRobot> others) {
+  others_corners_W_.clear();
+  for (const auto& other : others) others_corners_W_.push_back(other.corners_W);
+  others_.set(others_corners_W_);
+}
+
 std::optional<EngineFault> BulletEngine::fault() const {
   const DiffDriveRobot& robot = world_.robot();
   // The run's clock, counted the way the run loop counts it.

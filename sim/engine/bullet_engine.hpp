@@ -1,12 +1,16 @@
 #pragma once
 // The physical engine: the Bullet world, the multibody robot on its wheel motors and
-// the ray-cast sensor (RobotWorld), behind the engine interface.
+// the ray-cast sensor (RobotWorld), behind the engine interface. A team's other robots
+// stand in its world as kinematic boxes over their footprints (OtherRobotBodies).
 
+#include <array>
 #include <memory>
+#include <vector>
 
 #include "sim/engine/engine.hpp"
 #include "sim/engine/robot_world.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "sim/world/other_robot_bodies.hpp"
 
 namespace protean::sim {
 
@@ -34,9 +38,13 @@ class BulletEngine final : public Engine {
   std::optional<double> joint_offset_error_m() const override { return world_.robot().joint_offset_error_m(); }
   const RobotDescription& description() const override { return world_.robot().description(); }
   std::optional<MotorGains> motor_gains() const override { return world_.robot().motor_gains(); }
+  bool hosts_other_robots() const override { return true; }
+  void set_other_robots(std::span<const OtherRobot> others) override;
 
  private:
   RobotWorld world_;
+  OtherRobotBodies others_{world_.physics()};                     ///< after world_: out of its world before it goes
+  std::vector<std::array<Eigen::Vector2d, 4>> others_corners_W_;  ///< scratch, kept for its storage
   double physics_hz_;
   double max_speed_mps_;
   double runaway_window_s_;

@@ -44,7 +44,7 @@ TeamRun::TeamRun(const Scenario& scenario) : scenario_(scenario) {
   if (scenario.team.size > 1 && !lead->engine().hosts_other_robots()) {
     throw ScenarioError(
         {"scenario", 0, 0}, "team.size",
-        std::string("1 on the ") + lead->engine().name() + " engine (teams run on physics.engine: kinematic for now)",
+        std::string("1 on the ") + lead->engine().name() + " engine (it cannot hold a team's other robots)",
         std::to_string(scenario.team.size));
   }
   if (scenario.team.strategy == "agmon") agmon_ = agmon_plan(scenario);

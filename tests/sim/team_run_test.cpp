@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "controllers/team/agmon_model.hpp"
+#include "sim/engine/bullet_engine.hpp"
 #include "sim/engine/kinematic_engine.hpp"
 #include "sim/metrics/agmon_watch.hpp"
 #include "sim/metrics/perimeter_watch.hpp"
@@ -28,8 +29,18 @@ using Catch::Matchers::WithinAbs;
 namespace fs = std::filesystem;
 
 namespace {
+
 const controllers::BodyFootprint kBody{};  // patrol_bot's: 0.3 m long, 0.31 m wide
+
+/// A team's whole run of `scenario`, its folders in `dir`.
+sim::TeamResult run_team(const sim::Scenario& scenario, const test::TempDir& dir) {
+  sim::TeamRun team(scenario);
+  sim::RunOptions options;
+  options.out_dir = dir.path();
+  return team.run(options);
 }
+
+}  // namespace
 
 TEST_CASE("a team of three on the paper's square: a third of the loop apart, each from the waypoint ahead", "[team]") {
   // The loop (1,1) (1,11) (11,11) (11,1) is 40 m long; robot 0 starts on its first
@@ -74,9 +85,6 @@ TEST_CASE("a team's robot is moved on along the loop off an obstacle, or the tea
   // One robot's run of a team scenario would quietly drop the others: refused.
   CHECK_THROWS_WITH(sim::Simulation(test::scenario_from("team: {size: 2}\nphysics: {engine: kinematic}\n")),
                     Catch::Contains("team.size: expected 1 for one robot's run"));
-  // Bullet cannot hold a team yet: refused, naming the key.
-  CHECK_THROWS_WITH(sim::TeamRun(test::scenario_from("team: {size: 2}\n")),
-                    Catch::Contains("team.size") && Catch::Contains("kinematic"));
 }
 
 TEST_CASE("the kinematic engine's rays hit another robot, and its body touches one", "[team]") {
@@ -100,6 +108,72 @@ TEST_CASE("the kinematic engine's rays hit another robot, and its body touches o
     touched = engine.touches_obstacle();
   }
   CHECK(touched);
+}
+
+TEST_CASE("the Bullet engine's rays hit another robot where the kinematic engine's do, and its body touches one",
+          "[team]") {
+  const std::string yaml = "fto: {enabled: false}\n";
+  sim::BulletEngine bullet(test::scenario_from(yaml));
+  sim::KinematicEngine kinematic(test::scenario_from("physics: {engine: kinematic}\n" + yaml));
+  // The robot at (1, 1) facing +y, its sensor on the chassis origin; another robot at
+  // (1, 1.6) facing +x: its box spans y from 1.6 - 0.155 = 1.445, so the ray straight
+  // ahead reads 0.445 m.
+  const std::vector<sim::OtherRobot> others{{controllers::footprint_corners_W(kBody, {1.0, 1.6, 0.0})}};
+  controllers::RangeScan alone, seen, expected, gone;
+  bullet.sense(alone);
+  for (const double r : alone.range_m) CHECK(r == alone.max_range_m);  // the empty square
+  bullet.set_other_robots(others);
+  kinematic.set_other_robots(others);
+  bullet.sense(seen);
+  kinematic.sense(expected);
+  REQUIRE(seen.range_m.size() == expected.range_m.size());
+  int hits = 0;
+  for (std::size_t i = 0; i < seen.range_m.size(); ++i) {
+    INFO("ray " << i << " at " << seen.angle_rad[i] << " rad");
+    CHECK_THAT(seen.range_m[i], WithinAbs(expected.range_m[i], 1e-3));
+    if (std::abs(seen.angle_rad[i]) < 1e-9) CHECK_THAT(seen.range_m[i], WithinAbs(0.445, 1e-3));
+    hits += seen.range_m[i] < seen.max_range_m ? 1 : 0;
+  }
+  CHECK(hits >= 3);
+  // Taken out again: the square is empty.
+  bullet.set_other_robots({});
+  bullet.sense(gone);
+  for (const double r : gone.range_m) CHECK(r == gone.max_range_m);
+  // Driving at it on the wheels: the bodies meet within two seconds (0.3 m apart).
+  bullet.set_other_robots(others);
+  bool touched = false;
+  bullet.set_wheel_targets(controllers::wheel_speeds_for({0.5, 0.0}, bullet.drive_geometry()));
+  for (int i = 0; i < 2 * bullet.step_hz() && !touched; ++i) {
+    bullet.step();
+    touched = bullet.touches_obstacle();
+  }
+  CHECK(touched);
+}
+
+TEST_CASE("Bullet teams: three robots with FTOs on the paper's square, and agmon turn-backs in the corridor ring",
+          "[team][heavy]") {
+  for (const std::string world : {"paper_empty.yaml", "team_corridor_ring.yaml"}) {
+    INFO(world);
+    test::TempDir dir;
+    auto scenario = sim::scenario::load_scenario_file(sim::scenario::worlds_dir() / world);
+    scenario.physics.engine = sim::EngineKind::bullet;
+    scenario.team.size = 3;
+    scenario.mission.laps = 2;
+    if (world == "team_corridor_ring.yaml") {
+      scenario.team.strategy = "agmon";
+      scenario.team.agmon_intruder_s = 30.0;
+    }
+    const auto result = run_team(scenario, dir);
+    INFO(result.message);
+    CHECK(result.status == sim::RunStatus::completed);
+    CHECK(result.collisions == 0);
+    REQUIRE(result.robots.size() == 3);
+    for (const auto& robot : result.robots) CHECK(robot.laps_completed == 2);
+    if (world == "team_corridor_ring.yaml") {
+      const auto json = nlohmann::json::parse(std::ifstream(fs::path(dir.path()) / "team.json"));
+      CHECK(json["agmon"]["turns"].get<int>() > 0);
+    }
+  }
 }
 
 namespace {
@@ -296,10 +370,7 @@ TEST_CASE("agmon teams of 4 and 6 at p* detect as the model, and the corridor ri
   scenario.team.strategy = "agmon";
   scenario.team.agmon_intruder_s = 30.0;
   scenario.mission.laps = 5;
-  sim::TeamRun team(scenario);
-  sim::RunOptions options;
-  options.out_dir = dir.path();
-  const auto result = team.run(options);
+  const auto result = run_team(scenario, dir);
   INFO(result.message);
   CHECK(result.status == sim::RunStatus::completed);
   CHECK(result.collisions == 0);

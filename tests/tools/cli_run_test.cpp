@@ -301,15 +301,16 @@ TEST_CASE("an unreachable goal ends the run with status 3 and a message naming t
   CHECK(summary["path_length_m"].get<double>() > 8.0);
 }
 
-TEST_CASE("a team's run: a folder per robot and team.json; refused on Bullet; its perimeter is the team's",
+TEST_CASE("a team's run: a folder per robot and team.json, on both engines; its perimeter is the team's",
           "[cli][team]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "team";
   const std::string world = "'" + kWorlds + "/paper_empty.yaml' --set team.size=2 --set fto.enabled=false --laps 2";
-  const auto bullet = run_protean("run " + world + " --quiet --out '" + out.string() + "'");
-  CHECK(bullet.exit_status == 2);
-  CHECK_THAT(bullet.output, Catch::Contains("team.size: expected 1 on the bullet engine"));
-  CHECK_FALSE(fs::exists(out));
+  const auto bullet =
+      run_protean("run " + world + " --no-render --out '" + (fs::path(dir.path()) / "bullet").string() + "'");
+  INFO(bullet.output);
+  CHECK(bullet.exit_status == 0);
+  CHECK_THAT(bullet.output, Catch::Contains("a team of 2, completed"));
   const auto result =
       run_protean("run " + world + " --set physics.engine=kinematic --no-render --out '" + out.string() + "'");
   INFO(result.output);
