@@ -72,7 +72,13 @@ TeamResult TeamRun::run(const RunOptions& options) {
     write_resolved_scenario(each[k].out_dir, scenarios_[k]);
     robots_[k]->start(each[k]);
   }
-  const double step_s = 1.0 / static_cast<double>(robots_.front()->engine().step_hz());
+  // The team's tick: its robots' control rate, which divides every engine's step rate (the
+  // kinematic engine steps at it; on Bullet a tick is 12 physics steps of 240 Hz). A robot's
+  // controller reads its speed factor and the team's orders only at its own ticks, so they
+  // are set once a tick. So are the others' bodies in each robot's world: they lag at most a
+  // tick, 1.25 cm at 0.25 m/s, on both engines.
+  const std::int64_t tick_hz = scenarios_.front().controller.rate_hz;
+  const double tick_s = 1.0 / static_cast<double>(tick_hz);
   std::vector<OtherRobot> bodies(n), others;
   others.reserve(n);
   // The speed factors' inputs: the spacing strategy's loop and headway, the following guard.
@@ -96,12 +102,14 @@ TeamResult TeamRun::run(const RunOptions& options) {
   }
   // The robots' centres for team.json's figures, at 10 Hz (every tick at a slower rate).
   std::vector<metrics::RobotTrack> tracks(n);
-  const auto sample_every = std::max<std::int64_t>(1, robots_.front()->engine().step_hz() / kTrackRateHz);
+  const auto sample_every = std::max<std::int64_t>(1, tick_hz / kTrackRateHz);
+  std::vector<controllers::BodyFootprint> footprints;  // each robot's, worked out once from its shapes
+  for (const auto& robot : robots_) footprints.push_back(robot->engine().description().footprint());
   for (std::int64_t tick = 0;; ++tick) {
     bool any = false;
     for (std::size_t k = 0; k < n; ++k) {
       const Engine& engine = robots_[k]->engine();
-      bodies[k].corners_W = controllers::footprint_corners_W(engine.description().footprint(), engine.pose());
+      bodies[k].corners_W = controllers::footprint_corners_W(footprints[k], engine.pose());
     }
     // Each robot's speed factor: the following guard, and the spacing strategy's headway.
     poses.clear();
@@ -128,7 +136,7 @@ TeamResult TeamRun::run(const RunOptions& options) {
     }
     if (clock) {
       // The team's decision for this tick, and each robot's pace to its place on the grid.
-      const double t_s = static_cast<double>(tick) * step_s;
+      const double t_s = static_cast<double>(tick) * tick_s;
       const auto orders = clock->at(t_s);
       const double moved_m = clock->displacement_steps(t_s) * agmon_->segment_m;
       const int direction = clock->decisions().back().direction;
@@ -144,7 +152,7 @@ TeamResult TeamRun::run(const RunOptions& options) {
                                                              scenarios_[k].controller.cruise_speed_mps, pace));
       }
     }
-    const double until_s = static_cast<double>(tick + 1) * step_s;
+    const double until_s = static_cast<double>(tick + 1) * tick_s;
     for (std::size_t k = 0; k < n; ++k) {
       if (robots_[k]->finished()) continue;
       others.clear();

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "sim/world/collision_groups.hpp"
 #include "sim/world/obstacle_shapes.hpp"
 
 namespace protean::sim {
@@ -11,7 +10,7 @@ OtherRobotBodies::~OtherRobotBodies() {
   for (auto& body : bodies_) remove(body);
 }
 
-void OtherRobotBodies::remove(Body& body) { world_.bullet().removeCollisionObject(body.object.get()); }
+void OtherRobotBodies::remove(Body& body) { world_.remove_moving_obstacle(*body.object); }
 
 void OtherRobotBodies::set(std::span<const std::array<Eigen::Vector2d, 4>> corners_W) {
   while (bodies_.size() > corners_W.size()) {
@@ -26,28 +25,27 @@ void OtherRobotBodies::set(std::span<const std::array<Eigen::Vector2d, 4>> corne
     const double half_length_m = 0.5 * length.norm(), half_width_m = 0.5 * width.norm();
     if (i == bodies_.size()) bodies_.emplace_back();
     Body& body = bodies_[i];
-    const bool added = body.object != nullptr;
-    if (!added || body.half_length_m != half_length_m || body.half_width_m != half_width_m) {
-      if (added) remove(body);
-      body.shape = std::make_unique<btBoxShape>(btVector3(half_length_m, half_width_m, 0.5 * kKinematicHeightM));
-      body.shape->setMargin(kObstacleMarginM);
-      body.object = std::make_unique<btCollisionObject>();
-      body.object->setCollisionShape(body.shape.get());
-      body.object->setCollisionFlags(btCollisionObject::CF_KINEMATIC_OBJECT);
-      body.object->setFriction(kObstacleFriction);
-      body.object->setRestitution(0.0);
-      body.half_length_m = half_length_m;
-      body.half_width_m = half_width_m;
-      world_.contacts().add_obstacle(body.object.get());
-      world_.bullet().addCollisionObject(body.object.get(), kGroupObstacle, kMaskObstacle);
-    }
     const Eigen::Vector2d centre = 0.25 * (c[0] + c[1] + c[2] + c[3]);
     btTransform X_W_box;
     X_W_box.setIdentity();
     X_W_box.setOrigin(btVector3(centre.x(), centre.y(), 0.5 * kKinematicHeightM));
     X_W_box.setRotation(btQuaternion(btVector3(0, 0, 1), std::atan2(length.y(), length.x())));
-    body.object->setWorldTransform(X_W_box);
-    world_.bullet().updateSingleAabb(body.object.get());
+    // The sides' lengths from corners at another heading differ in their last bits: a box
+    // is made anew only for another body (a micrometre off), not every tick.
+    constexpr double kSameSideM = 1e-6;
+    if (body.object != nullptr && std::abs(body.half_length_m - half_length_m) <= kSameSideM &&
+        std::abs(body.half_width_m - half_width_m) <= kSameSideM) {
+      world_.move_obstacle(*body.object, X_W_box);
+      continue;
+    }
+    if (body.object != nullptr) remove(body);
+    body.shape = std::make_unique<btBoxShape>(btVector3(half_length_m, half_width_m, 0.5 * kKinematicHeightM));
+    body.shape->setMargin(kObstacleMarginM);
+    body.object = std::make_unique<btCollisionObject>();
+    body.object->setCollisionShape(body.shape.get());
+    body.half_length_m = half_length_m;
+    body.half_width_m = half_width_m;
+    world_.add_moving_obstacle(*body.object, X_W_box);
   }
 }
 

@@ -2,11 +2,12 @@
 // A team's other robots in one robot's Bullet world. Each robot of a team runs in a world
 // of its own (its scenery, its multibody, its sensor); the others stand in it as boxes
 // over their plan-view footprints, kKinematicHeightM tall from the ground, moved to where
-// they are once a tick. The boxes are real obstacles of that world: rays see them (at any
-// sensor height of the shipped robots) and a touch of this robot's bodies counts as a
-// collision. They are kinematic: a contact pushes this robot back, never the box, so a
-// collision between two robots is seen by both but its momentum is not exchanged (a
-// team's target is no collision at all).
+// they are once a tick. The boxes are real obstacles of that world
+// (PhysicsWorld::add_moving_obstacle): rays see them (at any sensor height of the shipped
+// robots) and a touch of this robot's bodies counts as a collision. Each step takes them as
+// they stand: a contact pushes this robot back, never the box, so a collision between two
+// robots is seen by both but its momentum is not exchanged (a team's target is no
+// collision at all).
 
 #include <btBulletCollisionCommon.h>
 

@@ -55,25 +55,54 @@ void PhysicsWorld::add_scenery(btCollisionObject& object, int group, int mask) {
     world_->addCollisionObject(&object, group, mask);
     return;
   }
-  // What addCollisionObject and the first updateAabbs give a static object: its shape's
-  // bounds grown by the contact breaking threshold, a proxy in the broadphase (created in
-  // the same order, so with the same ids), and the island tag of static objects.
-  btVector3 min_W, max_W;
+  add_proxy(object, group, mask);
+}
+
+void PhysicsWorld::padded_aabb(const btCollisionObject& object, btVector3& min_W, btVector3& max_W) {
   object.getCollisionShape()->getAabb(object.getWorldTransform(), min_W, max_W);
   const btVector3 threshold(gContactBreakingThreshold, gContactBreakingThreshold, gContactBreakingThreshold);
   min_W -= threshold;
   max_W += threshold;
+}
+
+void PhysicsWorld::add_proxy(btCollisionObject& object, int group, int mask) {
+  // What addCollisionObject and the first updateAabbs give a static object: its shape's
+  // bounds grown by the contact breaking threshold, a proxy in the broadphase (created in
+  // the same order, so with the same ids), and the island tag of static objects.
+  btVector3 min_W, max_W;
+  padded_aabb(object, min_W, max_W);
   object.setBroadphaseHandle(broadphase_->createProxy(min_W, max_W, object.getCollisionShape()->getShapeType(), &object,
                                                       group, mask, dispatcher_.get()));
   object.setIslandTag(-1);
   object.setCompanionId(-2);
 }
 
+void PhysicsWorld::add_moving_obstacle(btCollisionObject& object, const btTransform& X_W_object) {
+  object.setWorldTransform(X_W_object);
+  object.setFriction(kObstacleFriction);
+  object.setRestitution(0.0);
+  solver_->add_obstacle(&object);
+  add_proxy(object, kGroupObstacle, kMaskObstacle);
+}
+
+void PhysicsWorld::move_obstacle(btCollisionObject& object, const btTransform& X_W_object) {
+  object.setWorldTransform(X_W_object);
+  btVector3 min_W, max_W;
+  padded_aabb(object, min_W, max_W);
+  broadphase_->setAabb(object.getBroadphaseHandle(), min_W, max_W, dispatcher_.get());
+}
+
+void PhysicsWorld::remove_moving_obstacle(btCollisionObject& object) { remove_proxy(object); }
+
 void PhysicsWorld::remove_scenery(btCollisionObject& object) {
   if (scenery_in_object_list_) {
     world_->removeCollisionObject(&object);
     return;
   }
+  remove_proxy(object);
+}
+
+void PhysicsWorld::remove_proxy(btCollisionObject& object) {
   btBroadphaseProxy* proxy = object.getBroadphaseHandle();
   if (proxy == nullptr) return;
   broadphase_->getOverlappingPairCache()->cleanProxyFromPairs(proxy, dispatcher_.get());

@@ -46,6 +46,14 @@ class PhysicsWorld {
   /// Static obstacles in scenario order (for drawing and tests).
   const std::vector<std::unique_ptr<btCollisionObject>>& obstacles() const { return obstacle_objects_; }
 
+  /// An obstacle that its owner moves (a team's other robot): like the scenery, in the
+  /// broadphase only, a real obstacle to rays and bodies, and static to each step. Added at
+  /// `X_W_object`; the owner keeps it alive and removes it before the world goes.
+  void add_moving_obstacle(btCollisionObject& object, const btTransform& X_W_object);
+  /// Moves it (its broadphase box follows); the next step's contacts and rays see it there.
+  void move_obstacle(btCollisionObject& object, const btTransform& X_W_object);
+  void remove_moving_obstacle(btCollisionObject& object);
+
  private:
   double dt_s_;
   std::int64_t steps_ = 0;
@@ -61,6 +69,11 @@ class PhysicsWorld {
   std::vector<std::unique_ptr<btCollisionObject>> obstacle_objects_;
 
   void add_scenery(btCollisionObject& object, int group, int mask);
+  /// The broadphase proxy for `object` where it stands now (see add_scenery).
+  void add_proxy(btCollisionObject& object, int group, int mask);
+  void remove_proxy(btCollisionObject& object);
+  /// Its shape's bounds grown by the contact breaking threshold, as the world's own update gives.
+  static void padded_aabb(const btCollisionObject& object, btVector3& min_W, btVector3& max_W);
   void remove_scenery(btCollisionObject& object);
 };
 
