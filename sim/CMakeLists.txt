@@ -67,6 +67,7 @@ add_library(protean_sim
   run/simulation.cpp
   run/agmon_plan.cpp
   run/team_layout.cpp
+  run/team_adversaries.cpp
   run/team_metrics.cpp
   run/team_run.cpp
   run/trajectory_columns.cpp

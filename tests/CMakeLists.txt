@@ -71,6 +71,7 @@ protean_add_test_binary(protean_sim_tests
   sim/ambusher_test.cpp
   sim/agmon_watch_test.cpp
   sim/perimeter_watch_test.cpp
+  sim/team_adversaries_test.cpp
   sim/team_run_test.cpp
   sim/visit_schedule_test.cpp
   sim/method_aware_test.cpp

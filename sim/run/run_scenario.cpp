@@ -11,8 +11,8 @@ RunResult run_scenario(const Scenario& scenario, Simulation& simulation, const R
   return result;
 }
 
-void complete_run_folder(const Scenario& scenario, const Simulation& simulation, const RunOptions& options,
-                         const RunResult& result) {
+nlohmann::ordered_json complete_run_folder(const Scenario& scenario, const Simulation& simulation,
+                                           const RunOptions& options, const RunResult& result) {
   std::optional<metrics::Baseline> baseline;
   if (controllers::perturbs(scenario.strategy, scenario.fto) && scenario.metrics.compare_with_fto_free &&
       result.status != RunStatus::interrupted && result.status != RunStatus::output_error) {
@@ -35,8 +35,9 @@ void complete_run_folder(const Scenario& scenario, const Simulation& simulation,
     run_scenario(without, fto_free, baseline_options);
     baseline = metrics::baseline_of(fto_free.record());
   }
-  write_summary(options.out_dir, scenario, result,
-                metrics::to_json(metrics::compute_run_metrics(simulation.scenario(), simulation.record(), baseline)));
+  auto metrics = metrics::to_json(metrics::compute_run_metrics(simulation.scenario(), simulation.record(), baseline));
+  write_summary(options.out_dir, scenario, result, metrics);
+  return metrics;
 }
 
 }  // namespace protean::sim

@@ -1,6 +1,8 @@
 #pragma once
 // Runs one scenario to its end and writes its run folder.
 
+#include <nlohmann/json.hpp>
+
 #include "sim/run/run_folder.hpp"
 #include "sim/run/run_result.hpp"
 #include "sim/run/simulation.hpp"
@@ -15,8 +17,9 @@ RunResult run_scenario(const Scenario& scenario, Simulation& simulation, const R
 
 /// What run_scenario does after the run: the FTO-free baseline run (when the scenario
 /// asks for it) and summary.json. For a simulation stepped by hand (start, advance,
-/// finish) into a folder that already holds scenario.yaml.
-void complete_run_folder(const Scenario& scenario, const Simulation& simulation, const RunOptions& options,
-                         const RunResult& result);
+/// finish) into a folder that already holds scenario.yaml. Returns the metrics it wrote
+/// (summary.json's "metrics").
+nlohmann::ordered_json complete_run_folder(const Scenario& scenario, const Simulation& simulation,
+                                           const RunOptions& options, const RunResult& result);
 
 }  // namespace protean::sim

@@ -12,6 +12,7 @@
 #include "controllers/team/headway.hpp"
 #include "sim/run/atomic_file.hpp"
 #include "sim/run/run_scenario.hpp"
+#include "sim/run/team_adversaries.hpp"
 #include "sim/run/team_layout.hpp"
 #include "sim/run/team_metrics.hpp"
 #include "sim/text/number_format.hpp"
@@ -167,10 +168,11 @@ TeamResult TeamRun::run(const RunOptions& options) {
   }
   TeamResult team;
   std::vector<std::vector<controllers::LapRecord>> laps(n);
+  std::vector<nlohmann::ordered_json> robot_metrics(n);
   for (std::size_t k = 0; k < n; ++k) {
     RunResult result = robots_[k]->finish();
     laps[k] = robots_[k]->record().laps;
-    complete_run_folder(scenarios_[k], *robots_[k], each[k], result);
+    robot_metrics[k] = complete_run_folder(scenarios_[k], *robots_[k], each[k], result);
     team.collisions += result.collisions;
     team.sim_time_s = std::max(team.sim_time_s, result.sim_time_s);
     if (team.status == RunStatus::completed && result.status != RunStatus::completed) {
@@ -192,6 +194,7 @@ TeamResult TeamRun::run(const RunOptions& options) {
   }
   nlohmann::ordered_json summary{{"version", 1},
                                  {"scenario", scenario_.name},
+                                 {"engine", robots_.front()->engine().name()},
                                  {"size", n},
                                  {"strategy", scenario_.team.strategy},
                                  {"status", std::string(to_string(team.status))},
@@ -223,6 +226,7 @@ TeamResult TeamRun::run(const RunOptions& options) {
   }
   static const std::vector<controllers::team::AgmonDecision> kNoDecisions;
   summary["metrics"] = team_metrics(scenario_, tracks, laps, agmon_, clock ? clock->decisions() : kNoDecisions);
+  summary["adversaries"] = team_adversaries(robot_metrics);
   write_file_atomic(options.out_dir / "team.json", summary.dump(2) + "\n");
   return team;
 }

@@ -169,10 +169,21 @@ TEST_CASE("Bullet teams: three robots with FTOs on the paper's square, and agmon
     CHECK(result.collisions == 0);
     REQUIRE(result.robots.size() == 3);
     for (const auto& robot : result.robots) CHECK(robot.laps_completed == 2);
-    if (world == "team_corridor_ring.yaml") {
-      const auto json = nlohmann::json::parse(std::ifstream(fs::path(dir.path()) / "team.json"));
-      CHECK(json["agmon"]["turns"].get<int>() > 0);
+    const auto json = nlohmann::json::parse(std::ifstream(fs::path(dir.path()) / "team.json"));
+    CHECK(json["engine"] == "bullet");
+    if (world == "team_corridor_ring.yaml") CHECK(json["agmon"]["turns"].get<int>() > 0);
+    // Every robot faced the single-robot adversaries; the team's figure is one robot's.
+    bool sniper = false;
+    for (const auto& entry : json["adversaries"]) {
+      if (entry["figure"] != "firing_fraction_cv") continue;
+      sniper = true;
+      const int k = entry["robot"].get<int>();
+      REQUIRE((k >= 0 && k < 3));
+      const auto robot =
+          nlohmann::json::parse(std::ifstream(fs::path(dir.path()) / ("robot" + std::to_string(k)) / "summary.json"));
+      CHECK(entry["value"] == robot["metrics"]["firing_fraction_cv"]);
     }
+    CHECK(sniper);
   }
 }
 
