@@ -125,6 +125,7 @@ if [ $quick = 1 ]; then
   scaling_args=(--duration 5 --repeat 1)
   bench_args=(--duration 2 --repeat 1 --world worlds/paper_empty.yaml); bench_what=pipeline,sensor,render
   team_args=(--sizes 1,2 --strategies cyclic,spacing,agmon --repeat 1 --laps 1 --intruder-s 30)
+  team_spot_args=(--engine bullet --sizes 2 --strategies cyclic,agmon --repeat 1 --laps 1 --intruder-s 30)
   agmon_checks="2:8:1:60:1" agmon_laps=2
 else
   t1_args=(--repeat 5)
@@ -144,6 +145,7 @@ else
   scaling_args=(--duration 200 --repeat 3)
   bench_args=(--repeat 7); bench_what=pipeline,sensor,memory,render,scaling,table1,study
   team_args=()
+  team_spot_args=(--engine bullet --sizes 3,4 --repeat 4 --laps 5 --intruder-s 30)
   # N:d:tau:T:seed of the agmon teams measured against the abstract model.
   agmon_checks="2:8:1:60:1 3:10:1:32:3 4:8:1:30:4 6:6:1:17.8:6 6:6:2:17.8:7" agmon_laps=20
 fi
@@ -377,6 +379,19 @@ EOF
     show "team worlds/team_paper.yaml ${team_args[*]}"
     $tables demote "$work/team/team.md" | sed '1d' | sed 's#](team.png)#](../images/team.png)#'
     image "$work/team/team.png" team.png
+    cat <<'EOF'
+
+## Bullet spot-check
+
+The same study on the Bullet engine (wheel torques, friction, the other robots as boxes
+in each robot's world), fewer sizes, seeds and laps: does the finding hold with physics?
+
+EOF
+    protean team worlds/team_paper.yaml "${team_spot_args[@]}" --out "$work/team-bullet" --quiet
+    show "team worlds/team_paper.yaml ${team_spot_args[*]}"
+    $tables demote "$work/team-bullet/team.md" | $tables demote /dev/stdin | sed '1d' |
+      sed 's#](team.png)#](../images/team_bullet.png)#'
+    image "$work/team-bullet/team.png" team_bullet.png
     footer
   } >"$results/team.md"
 }

@@ -318,7 +318,7 @@ void describe_fto(FieldVisitor& v, FtoConfig& f) {
 void describe_team(FieldVisitor& v, TeamConfig& t) {
   v.integer("size", t.size, 1, 32,
             "robots in the team, identical, spaced evenly along the mission's loop from robot.start and facing along "
-            "it (1: the single-robot run; more: kinematic engine only for now)");
+            "it (1: the single-robot run; more: a team, on either engine)");
   static constexpr std::array<std::string_view, 3> kStrategies{"cyclic", "spacing", "agmon"};
   v.choice("strategy", t.strategy, kStrategies,
            "cyclic: every robot patrols the whole loop one way, no coordination beyond the start (Chevaleyre 2004); "

@@ -4,6 +4,7 @@
 #include <string>
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include "tests/support/run_process.hpp"
 #include "tests/tools/cli_support.hpp"
@@ -88,6 +89,30 @@ TEST_CASE("a small team study runs end to end, resumes, and reports every point"
   // Run again: every run is found finished, and the report is the same.
   REQUIRE(run_protean(args).exit_status == 0);
   CHECK(protean::test::read_text_file(out + "/team.csv") == csv);
-  // A study's keys are refused from --set.
+  CHECK(protean::test::read_text_file(out + "/team.md").find("8 team runs, kinematic engine") != std::string::npos);
+  // A study's keys are refused from --set, and an engine that is not one.
   CHECK(run_protean("team " + kWorlds + "/team_paper.yaml --set team.size=3 --out " + out + "2").exit_status == 2);
+  const auto engine = run_protean("team " + kWorlds + "/team_paper.yaml --engine ode --out " + out + "3");
+  CHECK(engine.exit_status == 2);
+  CHECK_THAT(engine.output, Catch::Contains("--engine: expected kinematic or bullet, found 'ode'"));
+  CHECK_FALSE(fs::exists(out + "3"));
+}
+
+TEST_CASE("a Bullet team study: the runs are Bullet teams, and the report says so", "[cli][team]") {
+  TempDir dir;
+  const std::string out = (fs::path(dir.path()) / "study").string();
+  REQUIRE(run_protean("team " + kWorlds + "/team_paper.yaml --engine bullet --sizes 2 --strategies cyclic --repeat 1 " +
+                      "--laps 1 --intruder-s 60 --out " + out + " --quiet")
+              .exit_status == 0);
+  CHECK(protean::test::read_text_file(out + "/team.md").find("2 team runs, bullet engine") != std::string::npos);
+  CHECK(protean::test::read_text_file(out + "/team.csv").find("\n2,cyclic,true,1,1,0,") != std::string::npos);
+  // Each run's team ran on Bullet: its team.json says so (the study keeps only that file).
+  int runs = 0;
+  for (const auto& entry : fs::directory_iterator(out + "/runs")) {
+    const auto team = nlohmann::json::parse(protean::test::read_text_file((entry.path() / "team.json").string()));
+    CHECK(team["engine"] == "bullet");
+    CHECK(team["collisions"] == 0);
+    ++runs;
+  }
+  CHECK(runs == 2);  // FTOs off and on
 }

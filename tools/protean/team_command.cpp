@@ -1,5 +1,5 @@
 // protean team WORLD: every team size and team strategy, with and without FTOs, R seeds
-// each, on one world (kinematic): what each team leaves an intruder (team.json's figures)
+// each, on one world (kinematic, or Bullet for a spot-check): what each team leaves an intruder (team.json's figures)
 // against its lap-time cost, and whether the paper's FTO method reaches the detection of
 // Agmon's optimal turn-back team (tools/protean/team_study.hpp). The runs are a sweep
 // (team_sweep.yaml in the folder), each a team's run (`run --team`), so the study resumes,
@@ -38,6 +38,7 @@ struct TeamOptions {
   std::vector<double> intruder_s{30.0, 60.0, 120.0};
   std::int64_t repeat = 20;
   std::int64_t laps = 10;
+  std::string engine = "kinematic";
   int jobs = 0;
   std::string shard = "1/1";
   std::string out_dir;
@@ -55,7 +56,7 @@ std::string sweep_file_text(const TeamOptions& o) {
        << "seeds: " << o.repeat << "\n"
        << "set:\n"
        << "  mission.laps: " << o.laps << "\n"
-       << "  physics.engine: kinematic\n"
+       << "  physics.engine: " << o.engine << "\n"
        << "  team.intruder_s: [";
   for (std::size_t i = 0; i < o.intruder_s.size(); ++i) yaml << (i ? ", " : "") << number(o.intruder_s[i]);
   // agmon's p* is for the first intruder.
@@ -73,8 +74,8 @@ std::string sweep_file_text(const TeamOptions& o) {
 }
 
 /// Every finished run in the study folders (shards), each once; `error` says what is missing.
-std::vector<TeamStudyRun> collect_runs(const std::vector<fs::path>& dirs, std::string& world, std::string& info,
-                                       std::string& error) {
+std::vector<TeamStudyRun> collect_runs(const std::vector<fs::path>& dirs, std::string& world, std::string& engine,
+                                       std::string& info, std::string& error) {
   std::vector<TeamStudyRun> runs;
   std::set<std::int64_t> seen;
   std::size_t expected = 0;
@@ -95,7 +96,11 @@ std::vector<TeamStudyRun> collect_runs(const std::vector<fs::path>& dirs, std::s
     if (!fingerprint) {
       world = spec.scenario_file.stem().string();
       for (const auto& f : spec.fixed) {
-        if (f.yaml.rfind("physics.engine=", 0) != 0) info += (info.empty() ? "" : ", ") + f.yaml;
+        if (f.yaml.rfind("physics.engine=", 0) == 0) {
+          engine = f.yaml.substr(std::string("physics.engine=").size());
+        } else {
+          info += (info.empty() ? "" : ", ") + f.yaml;
+        }
       }
       info += ", " + std::to_string(spec.seeds) + " seeds";
     }
@@ -177,15 +182,15 @@ void write_charts(const std::vector<TeamPoint>& points, const fs::path& file, co
 }
 
 int report(const std::vector<fs::path>& dirs, const fs::path& out, double wall_s, bool quiet) {
-  std::string world, info, error;
-  const auto runs = collect_runs(dirs, world, info, error);
+  std::string world, engine = "kinematic", info, error;
+  const auto runs = collect_runs(dirs, world, engine, info, error);
   if (!error.empty()) {
     std::fprintf(stderr, "protean: team: %s\n", error.c_str());
     return kExitBadInput;
   }
   const auto points = team_points(runs);
   std::ostringstream heading;
-  heading << "# Teams on " << world << "\n\n" << runs.size() << " team runs, kinematic (" << info << ")";
+  heading << "# Teams on " << world << "\n\n" << runs.size() << " team runs, " << engine << " engine (" << info << ")";
   if (wall_s > 0.0) {
     heading << ", " << std::thread::hardware_concurrency() << " cores, " << number(std::round(wall_s)) << " s wall";
   }
@@ -211,6 +216,10 @@ int team(const TeamOptions& options) {
       return kExitBadInput;
     }
   }
+  if (options.engine != "kinematic" && options.engine != "bullet") {
+    std::fprintf(stderr, "protean: team: --engine: expected kinematic or bullet, found '%s'\n", options.engine.c_str());
+    return kExitBadInput;
+  }
   for (const auto n : options.sizes) {
     if (n < 1 || n > 32) {
       std::fprintf(stderr, "protean: team: --sizes: expected 1 to 32 robots, found %lld\n", static_cast<long long>(n));
@@ -221,7 +230,7 @@ int team(const TeamOptions& options) {
     return key == "mission.laps" || key == "physics.engine" || key == "team.size" || key == "team.strategy" ||
            key == "fto.enabled" || key == "team.intruder_s" || key == "team.agmon_intruder_s";
   };
-  if (!study_sets_valid("team", options.sets, claimed, "--laps, --sizes, --strategies, --intruder-s"))
+  if (!study_sets_valid("team", options.sets, claimed, "--laps, --engine, --sizes, --strategies, --intruder-s"))
     return kExitBadInput;
   const fs::path out = options.out_dir.empty() ? fs::path("runs") / ("team-" + fs::path(options.world).stem().string())
                                                : fs::path(options.out_dir);
@@ -244,6 +253,7 @@ Command add_team_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--repeat", options->repeat, "seeds per point")->check(CLI::PositiveNumber);
   sub->add_option("--laps", options->laps, "laps per robot")->check(CLI::PositiveNumber);
+  sub->add_option("--engine", options->engine, "kinematic (the default) or bullet (a spot-check: fewer seeds)");
   sub->add_option("--set", options->sets, "key.path=value for every run; not the keys the study sets itself");
   sub->add_option("--jobs", options->jobs, "parallel runs (default: all cores)")->check(CLI::NonNegativeNumber);
   sub->add_option("--shard", options->shard, "run only share k of N: k/N (then --report the shard folders)");
