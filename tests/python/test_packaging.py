@@ -100,7 +100,7 @@ def test_every_public_function_and_class_has_a_docstring():
     for name in protean.__all__:
         item = getattr(protean, name)
         assert (item.__doc__ or "").strip(), name
-    for cls in (protean.Run, protean.Simulation, protean.Sweep):
+    for cls in (protean.Run, protean.Team, protean.Simulation, protean.Sweep):
         for member, value in vars(cls).items():
             if member.startswith("_"):
                 continue

@@ -47,7 +47,7 @@ from ._core import Pose, Scan
 from ._plots import run_figure as _run_figure, sweep_figure as _sweep_figure
 from ._program import program as _program
 
-__all__ = ["ScenarioError", "Run", "Sweep", "Simulation", "run", "load", "sweep", "Pose", "Scan"]
+__all__ = ["ScenarioError", "Run", "Team", "Sweep", "Simulation", "run", "run_team", "load", "sweep", "Pose", "Scan"]
 
 
 class ScenarioError(ValueError):
@@ -153,6 +153,31 @@ class Run:
         return f"Run(status={self.status!r}, out={self.out!r})"
 
 
+class Team:
+    """A team's run folder (team.size robots, or a team of one): status, message and
+    summary (team.json as a dict: the team's status, collisions, its figures under
+    "metrics" and, for an agmon team, "agmon"), and robots, each robot's folder as a Run:
+    robots[k].trajectory, .ftos and .laps are dicts of column name to numpy arrays."""
+
+    def __init__(self, out, keep=None):
+        self.out = out
+        self._keep = keep  # a temporary folder lives as long as its Team
+        with open(os.path.join(out, "team.json")) as f:
+            self.summary = json.load(f)
+        self.status = self.summary["status"]
+        self.message = self.summary.get("message", "")
+        self.robots = [Run(os.path.join(out, robot["folder"])) for robot in self.summary["robots"]]
+
+    @property
+    def metrics(self):
+        """team.json's figures: laps, idleness, and for each intruder time the lowest
+        random-start and full-knowledge PPD of any section (docs/metrics.md)."""
+        return self.summary.get("metrics", {})
+
+    def __repr__(self):
+        return f"Team(status={self.status!r}, robots={len(self.robots)}, out={self.out!r})"
+
+
 def _folder(out, overwrite, prefix):
     """The run folder to write, and the temporary folder holding it when out is None."""
     if out is None:
@@ -179,9 +204,38 @@ def run(scenario_path, out=None, set=None, avoider=None, overwrite=False, progre
     return Run(out, stepped.finish(), keep)
 
 
+def run_team(scenario_path, out=None, set=None, overwrite=False):
+    """Runs a scenario as a team (team.size robots; a team of one when it is 1) with the
+    protean program, as `protean run --team` does, and returns its Team.
+
+    out: the team's folder (a temporary one, removed with the Team, when None); set: key
+    paths to values, as --set. Raises ScenarioError for bad input (nothing written) and
+    RuntimeError when the run writes no team.json."""
+    keep = None
+    if out is None:
+        keep = tempfile.TemporaryDirectory(prefix="protean-team-")
+        out = os.path.join(keep.name, "team")
+    out = os.fspath(out)
+    command = [_program(), "run", os.fspath(scenario_path), "--team", "--out", out, "--quiet", "--no-render"]
+    for override in _overrides(set):
+        command += ["--set", override]
+    if overwrite:
+        command.append("--overwrite")
+    done = subprocess.run(command, capture_output=True, text=True)
+    if done.returncode == 2:
+        raise ScenarioError(done.stderr.strip().removeprefix("protean: "), os.fspath(scenario_path))
+    if not os.path.exists(os.path.join(out, "team.json")):
+        raise RuntimeError(f"protean run --team failed (exit {done.returncode}): {done.stderr.strip()}")
+    return Team(out, keep)
+
+
 def load(run_folder):
-    """A run folder written earlier (by protean run, a sweep or this module) as a Run."""
-    return Run(os.fspath(run_folder))
+    """A run folder written earlier (by protean run, a sweep or this module) as a Run, or
+    a team's folder (it holds team.json) as a Team."""
+    folder = os.fspath(run_folder)
+    if os.path.exists(os.path.join(folder, "team.json")):
+        return Team(folder)
+    return Run(folder)
 
 
 class Simulation:
