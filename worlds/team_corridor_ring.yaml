@@ -1,7 +1,7 @@
 # A ring corridor 1.2 m wide round a 9.6 m x 9.6 m block, walled outside, patrolled by a
 # team of 3 along its middle (docs/controllers.md, "Teams"). Robots 0.31 m wide in 1.2 m:
-# an FTO's dodge and a robot ahead both have little room. Kinematic engine: Bullet does
-# not hold teams yet.
+# an FTO's dodge and a robot ahead both have little room. Kinematic engine
+# (physics.engine=bullet runs the same team with physics).
 version: 1
 name: team_corridor_ring
 description: "A 1.2 m wide ring corridor patrolled by a team of 3 (spacing), kinematic engine"
@@ -16,7 +16,7 @@ obstacles:
   - {type: box, name: block, position_m: [6, 6], size_m: [9.6, 9.6, 0.5]}
 
 physics:
-  engine: kinematic  # teams run on the kinematic engine for now
+  engine: kinematic  # the team study's engine; bullet runs the same team with physics
   physics_hz: 120
 
 robot:

@@ -1,6 +1,7 @@
 # The paper's case study 5.1 (Curiac & Volosencu 2015) patrolled by a team: three
 # identical robots spaced evenly along the square contour, each with its own FTO stream
-# (docs/controllers.md, "Teams"). Kinematic engine: Bullet does not hold teams yet.
+# (docs/controllers.md, "Teams"). Kinematic engine, as the team study
+# runs it (physics.engine=bullet runs it with physics).
 version: 1
 name: team_paper
 description: "The paper's case study 5.1 patrolled by a team of 3 (spacing strategy), kinematic engine"
@@ -22,7 +23,7 @@ ground:
 # then designed at 1.44 Hz instead of 2.5 Hz (the fastest a slipping wheel allows at
 # this step; docs/physics.md, "Motor gains").
 physics:
-  engine: kinematic  # teams run on the kinematic engine for now
+  engine: kinematic  # the team study's engine; bullet runs the same team with physics
   physics_hz: 120
 
 robot:

@@ -1,6 +1,7 @@
 # A fenced yard with pillars beside its patrol route, patrolled by a team of 4 (docs/
 # controllers.md, "Teams"): six waypoints round the yard, 0.4 m pillars 0.8 m off the
-# route on both sides. Kinematic engine: Bullet does not hold teams yet.
+# route on both sides. Kinematic engine, as the team study
+# runs it (physics.engine=bullet runs it with physics).
 version: 1
 name: team_yard
 description: "A fenced yard with pillars, patrolled by a team of 4 (spacing), kinematic engine"
@@ -21,7 +22,7 @@ obstacles:
   - {type: box, name: shed, position_m: [7, 5], size_m: [3, 2, 2.5]}
 
 physics:
-  engine: kinematic  # teams run on the kinematic engine for now
+  engine: kinematic  # the team study's engine; bullet runs the same team with physics
   physics_hz: 120
 
 robot:
