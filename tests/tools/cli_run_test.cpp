@@ -350,6 +350,21 @@ TEST_CASE("a team's run: a folder per robot and team.json, on both engines; its 
     }
     CHECK(n > 100);
   }
+  // One robot of the team: its own folder drawn as a run's, as `render TEAM/robot1` draws it.
+  const fs::path one = fs::path(dir.path()) / "robot1.png", direct = fs::path(dir.path()) / "direct.png";
+  REQUIRE(
+      run_protean("render '" + out.string() + "' --robot 1 --size 480x480 --out '" + one.string() + "'").exit_status ==
+      0);
+  REQUIRE(run_protean("render '" + (out / "robot1").string() + "' --size 480x480 --out '" + direct.string() + "'")
+              .exit_status == 0);
+  CHECK(read_file(one) == read_file(direct));
+  CHECK(read_file(one) != read_file(png));
+  const auto beyond = run_protean("render '" + out.string() + "' --robot 2");
+  CHECK(beyond.exit_status == 2);
+  CHECK_THAT(beyond.output, Catch::Contains("--robot 2: the team has 2 robots (0 to 1)"));
+  const auto single = run_protean("render '" + (out / "robot0").string() + "' --robot 0");
+  CHECK(single.exit_status == 2);
+  CHECK_THAT(single.output, Catch::Contains("--robot: " + (out / "robot0").string() + " is not a team's folder"));
   // check says where each robot stands.
   const auto check =
       run_protean("check '" + kWorlds + "/paper_empty.yaml' --set team.size=2 --set physics.engine=kinematic");

@@ -1,8 +1,12 @@
 // protean render RUN_DIR: redraw a run's trajectory image from its recorded files (a
-// team's folder: every robot in one picture).
+// team's folder: every robot in one picture, or with --robot K robot K alone).
 #include <cstdio>
+#include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "render/run_folder_plot.hpp"
 #include "sim/scenario/scenario_loader.hpp"
@@ -19,10 +23,31 @@ struct RenderOptions {
   std::vector<int> size_px;
   bool labels = false;
   bool slip = false;
+  std::optional<std::int64_t> robot;  ///< a team's robot K alone (its folder drawn as a run's)
 };
 
-int render_command(const RenderOptions& options) {
+/// The folder to draw: the run folder named, or with --robot K a team's robot K's.
+std::optional<std::filesystem::path> folder_to_draw(const RenderOptions& options) {
   const std::filesystem::path dir(options.run_dir);
+  if (!options.robot) return dir;
+  const auto team = dir / "team.json";
+  if (!std::filesystem::exists(team)) {
+    std::fprintf(stderr, "protean: render: --robot: %s is not a team's folder (no team.json)\n", dir.string().c_str());
+    return std::nullopt;
+  }
+  const auto size = nlohmann::json::parse(std::ifstream(team)).value("size", 0);
+  if (*options.robot < 0 || *options.robot >= size) {
+    std::fprintf(stderr, "protean: render: --robot %lld: the team has %d robots (0 to %d)\n",
+                 static_cast<long long>(*options.robot), size, size - 1);
+    return std::nullopt;
+  }
+  return dir / ("robot" + std::to_string(*options.robot));
+}
+
+int render_command(const RenderOptions& options) {
+  const auto folder = folder_to_draw(options);
+  if (!folder) return kExitBadInput;
+  const std::filesystem::path& dir = *folder;
   // Only a complete run is drawn: none while its writer is at work, none without its summary.
   if (!not_being_written(dir)) return kExitBadInput;
   try {
@@ -74,6 +99,8 @@ Command add_render_command(CLI::App& app) {
       ->check(CLI::Range(64, 8192));
   sub->add_flag("--labels", options->labels, "print each FTO's index");
   sub->add_flag("--slip", options->slip, "colour the path by wheel slip ratio, with a colour bar");
+  sub->add_option("--robot", options->robot,
+                  "a team's folder: draw robot K alone (its folder, as render TEAM/robotK draws it)");
   return {sub, [options]() { return render_command(*options); }};
 }
 
