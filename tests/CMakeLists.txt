@@ -36,6 +36,7 @@ protean_add_test_binary(protean_controllers_tests
   controllers/agmon_clock_test.cpp
   controllers/agmon_model_test.cpp
   controllers/closed_loop_test.cpp
+  controllers/following_guard_test.cpp
   controllers/headway_test.cpp
   controllers/arc_test.cpp
   controllers/boundary_follower_test.cpp

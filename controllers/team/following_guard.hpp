@@ -10,8 +10,14 @@
 // lane_margin_m). With d the gap between the bodies along x (x - front_m - back_m), the
 // speed factor is clamp((d - stop_at_m) / (slow_from_m - stop_at_m), 0, 1) for the
 // nearest such robot, 1 without one.
+//
+// Two robots can each be ahead in the other's lane (one swung across the other's path by
+// a dodge, at a corner): each would wait for the other for ever. Of two such robots the
+// one ahead along the loop, in the team's direction of travel, goes on as if the other
+// were not there; the one behind waits for it (following_factors).
 
 #include <span>
+#include <vector>
 
 #include "controllers/core/body_footprint.hpp"
 #include "controllers/core/types.hpp"
@@ -28,5 +34,16 @@ struct FollowingSettings {
 /// robots at `others`.
 double following_factor(const Pose2& self, const BodyFootprint& body, std::span<const Pose2> others,
                         const FollowingSettings& settings);
+
+/// Whether `other` is ahead of `self` in its lane.
+bool ahead_in_lane(const Pose2& self, const BodyFootprint& body, const Pose2& other, const FollowingSettings& settings);
+
+/// Every robot's speed factor for the others: following_factor, where of two robots each
+/// ahead in the other's lane the one ahead along the loop disregards the other. `places_m`
+/// are the robots' places along a loop of `loop_length_m`, `direction` the team's
+/// direction of travel along it (+1 or -1).
+std::vector<double> following_factors(std::span<const Pose2> poses, std::span<const double> places_m,
+                                      double loop_length_m, int direction, const BodyFootprint& body,
+                                      const FollowingSettings& settings);
 
 }  // namespace protean::controllers::team

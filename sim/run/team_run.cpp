@@ -90,7 +90,7 @@ TeamResult TeamRun::run(const RunOptions& options) {
   const controllers::BodyFootprint body = robots_.front()->engine().description().footprint();
   std::vector<double> places;
   std::vector<std::size_t> on_duty;
-  std::vector<controllers::Pose2> poses, others_poses;
+  std::vector<controllers::Pose2> poses;
   std::vector<double> factors;
   std::optional<controllers::team::AgmonClock> clock;
   std::vector<double> start_s;  // agmon: each robot's start along the loop, its place at displacement 0
@@ -120,34 +120,34 @@ TeamResult TeamRun::run(const RunOptions& options) {
       poses.push_back(robots_[k]->engine().pose());
       on_duty.push_back(k);
     }
+    places.clear();
+    for (const auto& pose : poses)
+      places.push_back(loop.nearest_s(pose.position_m(), std::numeric_limits<double>::infinity()).value_or(0.0));
     factors.assign(on_duty.size(), 1.0);
-    if (spacing) {
-      places.clear();
-      for (const auto& pose : poses)
-        places.push_back(loop.nearest_s(pose.position_m(), std::numeric_limits<double>::infinity()).value_or(0.0));
-      factors = controllers::team::headway_factors(places, loop.length_m(), headway);
+    if (spacing) factors = controllers::team::headway_factors(places, loop.length_m(), headway);
+    // agmon: the team's decision for this tick, which may turn its direction of travel.
+    const double t_s = static_cast<double>(tick) * tick_s;
+    std::optional<controllers::team::AgmonClock::Orders> orders;
+    int direction = 1;
+    if (clock) {
+      orders = clock->at(t_s);
+      direction = clock->decisions().back().direction;
     }
+    const auto following_factors =
+        controllers::team::following_factors(poses, places, loop.length_m(), direction, body, following);
     for (std::size_t i = 0; i < on_duty.size(); ++i) {
-      others_poses.clear();
-      for (std::size_t j = 0; j < on_duty.size(); ++j) {
-        if (j != i) others_poses.push_back(poses[j]);
-      }
-      factors[i] *= controllers::team::following_factor(poses[i], body, others_poses, following);
+      factors[i] *= following_factors[i];
       robots_[on_duty[i]]->set_speed_factor(factors[i]);
     }
     if (clock) {
-      // The team's decision for this tick, and each robot's pace to its place on the grid.
-      const double t_s = static_cast<double>(tick) * tick_s;
-      const auto orders = clock->at(t_s);
+      // Each robot's pace to its place on the model's grid.
       const double moved_m = clock->displacement_steps(t_s) * agmon_->segment_m;
-      const int direction = clock->decisions().back().direction;
       for (std::size_t i = 0; i < on_duty.size(); ++i) {
         const std::size_t k = on_duty[i];
-        if (orders.turn_back) robots_[k]->turn_back();
-        robots_[k]->set_held(orders.holding);
-        if (orders.holding) continue;  // turning toward its goal: the following guard alone
-        const double s = loop.nearest_s(poses[i].position_m(), std::numeric_limits<double>::infinity()).value_or(0.0);
-        const double lead_m = direction * wrapped_arc(s - (start_s[k] + moved_m), loop.length_m());
+        if (orders->turn_back) robots_[k]->turn_back();
+        robots_[k]->set_held(orders->holding);
+        if (orders->holding) continue;  // turning toward its goal: the following guard alone
+        const double lead_m = direction * wrapped_arc(places[i] - (start_s[k] + moved_m), loop.length_m());
         robots_[k]->set_speed_factor(
             factors[i] * controllers::team::grid_pace_factor(lead_m, agmon_->clock.step_s,
                                                              scenarios_[k].controller.cruise_speed_mps, pace));
