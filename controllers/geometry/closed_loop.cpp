@@ -6,6 +6,12 @@
 
 namespace protean::controllers::geometry {
 
+double wrapped_arc_m(double ds_m, double length_m) {
+  double d = std::fmod(ds_m + length_m / 2.0, length_m);
+  if (d < 0.0) d += length_m;
+  return d - length_m / 2.0;
+}
+
 ClosedLoop::ClosedLoop(std::span<const Eigen::Vector2d> points_m) : points_m_(points_m.begin(), points_m.end()) {
   if (points_m_.size() < 2) throw std::invalid_argument("a closed loop needs at least two points");
   for (std::size_t i = 0; i < points_m_.size(); ++i) {

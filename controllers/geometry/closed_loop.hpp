@@ -12,6 +12,10 @@
 
 namespace protean::controllers::geometry {
 
+/// An arc difference on a loop of `length_m`, in [-L/2, L/2): how far ahead (or, below 0,
+/// behind) a place `ds_m` on is, the short way round.
+double wrapped_arc_m(double ds_m, double length_m);
+
 class ClosedLoop {
  public:
   /// Throws std::invalid_argument for fewer than two points or no length.

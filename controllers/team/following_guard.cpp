@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "controllers/geometry/closed_loop.hpp"
+
 namespace protean::controllers::team {
 
 bool ahead_in_lane(const Pose2& self, const BodyFootprint& body, const Pose2& other,
@@ -37,9 +39,7 @@ std::vector<double> following_factors(std::span<const Pose2> poses, std::span<co
       if (ahead_in_lane(poses[j], body, poses[i], settings)) {
         // j has i ahead in its lane too: i goes on if it is ahead of j along the loop (by
         // less than half the loop, in the direction of travel).
-        double lead_m = std::fmod(direction * (places_m[i] - places_m[j]) + 1.5 * loop_length_m, loop_length_m);
-        lead_m -= 0.5 * loop_length_m;
-        if (lead_m > 0.0) continue;
+        if (geometry::wrapped_arc_m(direction * (places_m[i] - places_m[j]), loop_length_m) > 0.0) continue;
       }
       followed.push_back(poses[j]);
     }

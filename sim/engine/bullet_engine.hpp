@@ -1,7 +1,7 @@
 #pragma once
 // The physical engine: the Bullet world, the multibody robot on its wheel motors and
 // the ray-cast sensor (RobotWorld), behind the engine interface. A team's other robots
-// stand in its world as kinematic boxes over their footprints (OtherRobotBodies).
+// stand in its world as boxes over their footprints (OtherRobotBodies).
 
 #include <array>
 #include <memory>
@@ -38,7 +38,6 @@ class BulletEngine final : public Engine {
   std::optional<double> joint_offset_error_m() const override { return world_.robot().joint_offset_error_m(); }
   const RobotDescription& description() const override { return world_.robot().description(); }
   std::optional<MotorGains> motor_gains() const override { return world_.robot().motor_gains(); }
-  bool hosts_other_robots() const override { return true; }
   void set_other_robots(std::span<const OtherRobot> others) override;
 
  private:

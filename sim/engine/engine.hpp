@@ -80,13 +80,9 @@ class Engine {
   /// The wheels' speed-loop gains as designed for this robot, or none for an engine
   /// without motors.
   virtual std::optional<MotorGains> motor_gains() const = 0;
-  /// Whether the engine can hold a team's other robots (set_other_robots).
-  virtual bool hosts_other_robots() const { return false; }
   /// The team's other robots where they are now: obstacles to this robot's rays (at every
   /// height) and body from the next step on, in place of the last ones set.
-  virtual void set_other_robots(std::span<const OtherRobot> /*others*/) {
-    throw std::logic_error(std::string("the ") + name() + " engine cannot hold other robots");
-  }
+  virtual void set_other_robots(std::span<const OtherRobot> others) = 0;
   virtual controllers::DiffDriveGeometry drive_geometry() const {
     return {description().wheel_radius_m, description().track_width_m};
   }

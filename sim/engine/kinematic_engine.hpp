@@ -60,7 +60,6 @@ class KinematicEngine final : public Engine {
   std::optional<double> joint_offset_error_m() const override { return std::nullopt; }
   const RobotDescription& description() const override { return description_; }
   std::optional<MotorGains> motor_gains() const override { return std::nullopt; }
-  bool hosts_other_robots() const override { return true; }
   void set_other_robots(std::span<const OtherRobot> others) override;
 
  private:

@@ -25,29 +25,15 @@ namespace {
 /// The rate the team samples its robots' centres at for team.json's figures (Hz).
 constexpr std::int64_t kTrackRateHz = 10;
 
-/// An arc difference on a loop of `length_m`, in [-L/2, L/2).
-double wrapped_arc(double ds_m, double length_m) {
-  double d = std::fmod(ds_m + length_m / 2.0, length_m);
-  if (d < 0.0) d += length_m;
-  return d - length_m / 2.0;
-}
-
 }  // namespace
 
 TeamRun::TeamRun(const Scenario& scenario) : scenario_(scenario) {
-  // Robot 0 as written first: its engine says whether teams can run on it, and its body
-  // is the team's.
+  // Robot 0 as written first: its body is the team's.
   Scenario first = scenario;
   first.team.size = 1;
   // As team_robot_scenarios makes robot 0: no FTO-free twin of a robot in a team.
   first.metrics.compare_with_fto_free = false;
   auto lead = std::make_unique<Simulation>(first);
-  if (scenario.team.size > 1 && !lead->engine().hosts_other_robots()) {
-    throw ScenarioError(
-        {"scenario", 0, 0}, "team.size",
-        std::string("1 on the ") + lead->engine().name() + " engine (it cannot hold a team's other robots)",
-        std::to_string(scenario.team.size));
-  }
   if (scenario.team.strategy == "agmon") agmon_ = agmon_plan(scenario);
   scenarios_ = team_robot_scenarios(scenario, lead->engine().description().footprint());
   robots_.push_back(std::move(lead));
@@ -87,7 +73,9 @@ TeamResult TeamRun::run(const RunOptions& options) {
   const controllers::geometry::ClosedLoop loop(scenario_.mission.waypoints_m);
   const controllers::team::HeadwaySettings headway{scenario_.team.spacing_gain, scenario_.team.spacing_min_factor};
   const controllers::team::FollowingSettings following;
-  const controllers::BodyFootprint body = robots_.front()->engine().description().footprint();
+  std::vector<controllers::BodyFootprint> footprints;  // each robot's, worked out once from its shapes
+  for (const auto& robot : robots_) footprints.push_back(robot->engine().description().footprint());
+  const controllers::BodyFootprint& body = footprints.front();  // the team's, for the following guard
   std::vector<double> places;
   std::vector<std::size_t> on_duty;
   std::vector<controllers::Pose2> poses;
@@ -104,8 +92,6 @@ TeamResult TeamRun::run(const RunOptions& options) {
   // The robots' centres for team.json's figures, at 10 Hz (every tick at a slower rate).
   std::vector<metrics::RobotTrack> tracks(n);
   const auto sample_every = std::max<std::int64_t>(1, tick_hz / kTrackRateHz);
-  std::vector<controllers::BodyFootprint> footprints;  // each robot's, worked out once from its shapes
-  for (const auto& robot : robots_) footprints.push_back(robot->engine().description().footprint());
   for (std::int64_t tick = 0;; ++tick) {
     bool any = false;
     for (std::size_t k = 0; k < n; ++k) {
@@ -147,7 +133,8 @@ TeamResult TeamRun::run(const RunOptions& options) {
         if (orders->turn_back) robots_[k]->turn_back();
         robots_[k]->set_held(orders->holding);
         if (orders->holding) continue;  // turning toward its goal: the following guard alone
-        const double lead_m = direction * wrapped_arc(places[i] - (start_s[k] + moved_m), loop.length_m());
+        const double lead_m =
+            direction * controllers::geometry::wrapped_arc_m(places[i] - (start_s[k] + moved_m), loop.length_m());
         robots_[k]->set_speed_factor(
             factors[i] * controllers::team::grid_pace_factor(lead_m, agmon_->clock.step_s,
                                                              scenarios_[k].controller.cruise_speed_mps, pace));

@@ -28,7 +28,7 @@ void OtherRobotBodies::set(std::span<const std::array<Eigen::Vector2d, 4>> corne
     const Eigen::Vector2d centre = 0.25 * (c[0] + c[1] + c[2] + c[3]);
     btTransform X_W_box;
     X_W_box.setIdentity();
-    X_W_box.setOrigin(btVector3(centre.x(), centre.y(), 0.5 * kKinematicHeightM));
+    X_W_box.setOrigin(btVector3(centre.x(), centre.y(), 0.5 * kHeightM));
     X_W_box.setRotation(btQuaternion(btVector3(0, 0, 1), std::atan2(length.y(), length.x())));
     // The sides' lengths from corners at another heading differ in their last bits: a box
     // is made anew only for another body (a micrometre off), not every tick.
@@ -39,7 +39,7 @@ void OtherRobotBodies::set(std::span<const std::array<Eigen::Vector2d, 4>> corne
       continue;
     }
     if (body.object != nullptr) remove(body);
-    body.shape = std::make_unique<btBoxShape>(btVector3(half_length_m, half_width_m, 0.5 * kKinematicHeightM));
+    body.shape = std::make_unique<btBoxShape>(btVector3(half_length_m, half_width_m, 0.5 * kHeightM));
     body.shape->setMargin(kObstacleMarginM);
     body.object = std::make_unique<btCollisionObject>();
     body.object->setCollisionShape(body.shape.get());

@@ -1,7 +1,7 @@
 #pragma once
 // A team's other robots in one robot's Bullet world. Each robot of a team runs in a world
 // of its own (its scenery, its multibody, its sensor); the others stand in it as boxes
-// over their plan-view footprints, kKinematicHeightM tall from the ground, moved to where
+// over their plan-view footprints, kHeightM tall from the ground, moved to where
 // they are once a tick. The boxes are real obstacles of that world
 // (PhysicsWorld::add_moving_obstacle): rays see them (at any sensor height of the shipped
 // robots) and a touch of this robot's bodies counts as a collision. Each step takes them as
@@ -25,7 +25,7 @@ namespace protean::sim {
 class OtherRobotBodies {
  public:
   /// The boxes' height above the ground (m): above every shipped robot and its sensor.
-  static constexpr double kKinematicHeightM = 1.0;
+  static constexpr double kHeightM = 1.0;
 
   explicit OtherRobotBodies(PhysicsWorld& world) : world_(world) {}
   ~OtherRobotBodies();

@@ -36,10 +36,8 @@ PhysicsWorld::PhysicsWorld(const PhysicsConfig& physics, const GroundConfig& gro
     auto object = std::make_unique<btCollisionObject>();
     object->setCollisionShape(obstacle_shapes_.back().shape.get());
     object->setWorldTransform(obstacle_shapes_.back().transform);
-    object->setFriction(kObstacleFriction);
-    object->setRestitution(0.0);
+    make_obstacle(*object);
     add_scenery(*object, kGroupObstacle, kMaskObstacle);
-    solver_->add_obstacle(object.get());
     obstacle_objects_.push_back(std::move(object));
   }
   if (scenery_in_object_list_) world_->updateAabbs();
@@ -77,11 +75,15 @@ void PhysicsWorld::add_proxy(btCollisionObject& object, int group, int mask) {
   object.setCompanionId(-2);
 }
 
-void PhysicsWorld::add_moving_obstacle(btCollisionObject& object, const btTransform& X_W_object) {
-  object.setWorldTransform(X_W_object);
+void PhysicsWorld::make_obstacle(btCollisionObject& object) {
   object.setFriction(kObstacleFriction);
   object.setRestitution(0.0);
   solver_->add_obstacle(&object);
+}
+
+void PhysicsWorld::add_moving_obstacle(btCollisionObject& object, const btTransform& X_W_object) {
+  object.setWorldTransform(X_W_object);
+  make_obstacle(object);
   add_proxy(object, kGroupObstacle, kMaskObstacle);
 }
 

@@ -68,6 +68,8 @@ class PhysicsWorld {
   std::vector<ObstacleShape> obstacle_shapes_;
   std::vector<std::unique_ptr<btCollisionObject>> obstacle_objects_;
 
+  /// A real obstacle's surface (friction, no bounce), marked as one for the solver.
+  void make_obstacle(btCollisionObject& object);
   void add_scenery(btCollisionObject& object, int group, int mask);
   /// The broadphase proxy for `object` where it stands now (see add_scenery).
   void add_proxy(btCollisionObject& object, int group, int mask);

@@ -45,12 +45,12 @@ std::optional<std::filesystem::path> folder_to_draw(const RenderOptions& options
 }
 
 int render_command(const RenderOptions& options) {
-  const auto folder = folder_to_draw(options);
-  if (!folder) return kExitBadInput;
-  const std::filesystem::path& dir = *folder;
-  // Only a complete run is drawn: none while its writer is at work, none without its summary.
-  if (!not_being_written(dir)) return kExitBadInput;
   try {
+    const auto folder = folder_to_draw(options);  // a team.json that does not parse throws
+    if (!folder) return kExitBadInput;
+    const std::filesystem::path& dir = *folder;
+    // Only a complete run is drawn: none while its writer is at work, none without its summary.
+    if (!not_being_written(dir)) return kExitBadInput;
     if (std::filesystem::exists(dir / "team.json")) {
       // A team: every robot in one picture, from robot 0's settings.
       sim::OutputConfig output = sim::scenario::load_scenario_file(dir / "robot0" / "scenario.yaml").output;

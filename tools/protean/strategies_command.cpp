@@ -254,11 +254,7 @@ int strategies(const StrategiesOptions& options) {
     std::fprintf(stderr, "protean: strategies: name a world (a scenario file), or --report study folders\n");
     return kExitBadInput;
   }
-  if (options.engine != "kinematic" && options.engine != "bullet") {
-    std::fprintf(stderr, "protean: strategies: --engine: expected kinematic or bullet, found '%s'\n",
-                 options.engine.c_str());
-    return kExitBadInput;
-  }
+  if (!study_engine_valid("strategies", options.engine)) return kExitBadInput;
   const auto claimed = [](const std::string& key) {
     return key == "mission.laps" || key == "physics.engine" || key == "metrics.compare_with_fto_free" ||
            key.rfind("strategy", 0) == 0;

@@ -28,6 +28,13 @@ std::optional<sim::scenario::SweepSpec> study_spec(const fs::path& dir, const st
   }
 }
 
+bool study_engine_valid(const std::string& command, const std::string& engine) {
+  if (engine == "kinematic" || engine == "bullet") return true;
+  std::fprintf(stderr, "protean: %s: --engine: expected kinematic or bullet, found '%s'\n", command.c_str(),
+               engine.c_str());
+  return false;
+}
+
 bool study_sets_valid(const std::string& command, const std::vector<std::string>& sets,
                       const std::function<bool(const std::string& key)>& claimed, const std::string& why) {
   for (const auto& set : sets) {

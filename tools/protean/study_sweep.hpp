@@ -36,6 +36,9 @@ std::optional<sim::scenario::SweepSpec> study_spec(const std::filesystem::path& 
 bool study_sets_valid(const std::string& command, const std::vector<std::string>& sets,
                       const std::function<bool(const std::string& key)>& claimed, const std::string& why);
 
+/// Whether `engine` is one a study runs on (kinematic or bullet); says why not on stderr.
+bool study_engine_valid(const std::string& command, const std::string& engine);
+
 /// Writes a study's report into `out`: NAME.csv and NAME.md (the markdown printed unless
 /// `quiet`), then IMAGE by `draw` (a failure there leaves the tables, and says so). The
 /// process exit status.

@@ -216,10 +216,7 @@ int team(const TeamOptions& options) {
       return kExitBadInput;
     }
   }
-  if (options.engine != "kinematic" && options.engine != "bullet") {
-    std::fprintf(stderr, "protean: team: --engine: expected kinematic or bullet, found '%s'\n", options.engine.c_str());
-    return kExitBadInput;
-  }
+  if (!study_engine_valid("team", options.engine)) return kExitBadInput;
   for (const auto n : options.sizes) {
     if (n < 1 || n > 32) {
       std::fprintf(stderr, "protean: team: --sizes: expected 1 to 32 robots, found %lld\n", static_cast<long long>(n));

@@ -178,6 +178,16 @@ class Team:
         return f"Team(status={self.status!r}, robots={len(self.robots)}, out={self.out!r})"
 
 
+def _run_program(command, source, made, what):
+    """Runs the protean program: ScenarioError for its bad-input exit (2, nothing written,
+    `source` the file it names), RuntimeError when it did not write `made`."""
+    done = subprocess.run(command, capture_output=True, text=True)
+    if done.returncode == 2:
+        raise ScenarioError(done.stderr.strip().removeprefix("protean: "), os.fspath(source))
+    if not os.path.exists(made):
+        raise RuntimeError(f"{what} failed (exit {done.returncode}): {done.stderr.strip()}")
+
+
 def _folder(out, overwrite, prefix):
     """The run folder to write, and the temporary folder holding it when out is None."""
     if out is None:
@@ -221,11 +231,7 @@ def run_team(scenario_path, out=None, set=None, overwrite=False):
         command += ["--set", override]
     if overwrite:
         command.append("--overwrite")
-    done = subprocess.run(command, capture_output=True, text=True)
-    if done.returncode == 2:
-        raise ScenarioError(done.stderr.strip().removeprefix("protean: "), os.fspath(scenario_path))
-    if not os.path.exists(os.path.join(out, "team.json")):
-        raise RuntimeError(f"protean run --team failed (exit {done.returncode}): {done.stderr.strip()}")
+    _run_program(command, scenario_path, os.path.join(out, "team.json"), "protean run --team")
     return Team(out, keep)
 
 
@@ -318,10 +324,5 @@ def sweep(sweep_path, out, jobs=None):
     command = [_program(), "sweep", os.fspath(sweep_path), "--out", os.fspath(out), "--quiet"]
     if jobs is not None:
         command += ["--jobs", str(int(jobs))]
-    done = subprocess.run(command, capture_output=True, text=True)
-    table = os.path.join(os.fspath(out), "sweep.csv")
-    if done.returncode == 2:
-        raise ScenarioError(done.stderr.strip().removeprefix("protean: "), os.fspath(sweep_path))
-    if not os.path.exists(table):
-        raise RuntimeError(f"protean sweep failed (exit {done.returncode}): {done.stderr.strip()}")
+    _run_program(command, sweep_path, os.path.join(os.fspath(out), "sweep.csv"), "protean sweep")
     return Sweep(out)
