@@ -45,7 +45,6 @@ void for_each_on_obstacle(const ScanPoints& points, std::size_t ray, double jump
   }
 }
 
-constexpr double kJumpM = 0.15;  ///< the range jump that separates obstacles (as obstacle_ends)
 }  // namespace
 
 double BoundaryFollower::required_clearance_m(const ScanPoints& points, const Eigen::Vector2d& x) const {
@@ -125,7 +124,7 @@ double radius_ahead_m(const ScanPoints& points, std::size_t ray, const Eigen::Ve
   double radius_m = 0.0;
   double furthest = kAheadM;
   bool ahead = false;
-  for_each_on_obstacle(points, ray, kJumpM, [&](std::size_t i) {
+  for_each_on_obstacle(points, ray, kObstacleJumpM, [&](std::size_t i) {
     const Eigen::Vector2d h = points.point_W[i] - boundary_m;
     const double a = h.dot(travel);
     if (a <= furthest) return;
@@ -177,7 +176,7 @@ std::optional<BoundaryFollower::Choice> BoundaryFollower::choose_boundary(const 
       }
     }
     if (seed) {
-      for_each_on_obstacle(points, *seed, kJumpM, [&](std::size_t i) {
+      for_each_on_obstacle(points, *seed, kObstacleJumpM, [&](std::size_t i) {
         if (followable(i) && on_side(i) && (!tracked || distance_to(i) < distance_to(*tracked))) tracked = i;
       });
     }

@@ -15,6 +15,9 @@ namespace protean::controllers {
 /// The avoiders' corridor toward a goal: its half-width as a share of the clearance they
 /// keep (the FTO injector's "in the way" uses the same corridor).
 inline constexpr double kCorridorShare = 0.8;
+/// The range jump between neighbouring rays that separates two obstacles (the avoiders'
+/// `jump_m` for obstacle_ends and the rays of one obstacle).
+inline constexpr double kObstacleJumpM = 0.15;
 
 struct ScanPoints {
   Eigen::Vector2d origin_W{0, 0};        ///< sensor origin

@@ -9,7 +9,6 @@ namespace protean::controllers {
 
 namespace {
 constexpr double kHeuristicMarginM = 0.05;  ///< h must grow this much to call it a local minimum
-constexpr double kJumpM = 0.15;             ///< range jump that marks an obstacle end
 constexpr double kImprovementM = 0.05;      ///< d_followed must fall this much to count as progress
 constexpr double kSameEndM = 0.15;          ///< an end this near the last target is the same end
 constexpr double kTurnBackAgainM = 0.5;     ///< following turns back at the border again only this far on
@@ -98,7 +97,7 @@ std::optional<DriveCommand> TangentBug::start_following(int side, const Pose2& p
     swept_ = step->swept;
     side_ = candidate;
     if (step->ray)
-      d_followed_m_ = std::min(d_followed_m_, obstacle_closest_distance(points_, *step->ray, kJumpM, goal_m));
+      d_followed_m_ = std::min(d_followed_m_, obstacle_closest_distance(points_, *step->ray, kObstacleJumpM, goal_m));
     // The loop is watched from the first following on: leaving for a point that turns out
     // to lead nowhere and following again is part of the same loop.
     if (!loop_.running()) {
@@ -162,7 +161,7 @@ std::optional<DriveCommand> TangentBug::keep_following(const Pose2& pose, const 
     return std::nullopt;
   }
   if (step->ray)
-    d_followed_m_ = std::min(d_followed_m_, obstacle_closest_distance(points_, *step->ray, kJumpM, goal_m));
+    d_followed_m_ = std::min(d_followed_m_, obstacle_closest_distance(points_, *step->ray, kObstacleJumpM, goal_m));
   if (d_followed_m_ < d_followed_at_anchor_m_ - kImprovementM) {
     // Progress: a nearer part of the boundary. The loop is watched from here.
     loop_.start(pose.position_m(), pose.yaw_rad, t_s);
@@ -185,8 +184,8 @@ std::optional<DriveCommand> TangentBug::keep_following(const Pose2& pose, const 
 }
 
 bool TangentBug::way_round_closed(std::size_t followed_ray) {
-  const std::vector<std::size_t> rays = obstacle_rays(points_, followed_ray, kJumpM);
-  obstacle_ends(points_, config_.clearance_m, kJumpM, ends_);
+  const std::vector<std::size_t> rays = obstacle_rays(points_, followed_ray, kObstacleJumpM);
+  obstacle_ends(points_, config_.clearance_m, kObstacleJumpM, ends_);
   for (const ObstacleEnd& end : ends_) {
     // Passed with the obstacle on the side it is followed on: the end ahead.
     if (end.obstacle_side != side_ || std::find(rays.begin(), rays.end(), end.ray) == rays.end()) continue;
@@ -230,7 +229,7 @@ DriveCommand TangentBug::decide(const Pose2& pose, const Eigen::Vector2d& goal_m
     return steer_toward(pose, goal_m, steering_);
   }
 
-  obstacle_ends(points_, config_.clearance_m, kJumpM, ends_);
+  obstacle_ends(points_, config_.clearance_m, kObstacleJumpM, ends_);
   if (workspace_) {
     // A way round that passes nearer the border than the clearance is closed.
     std::erase_if(ends_, [&](const ObstacleEnd& end) { return closed_by_border(end); });
