@@ -32,9 +32,17 @@ if(PROTEAN_SANITIZE)
 endif()
 
 include(cmake/ProteanDependencies.cmake)
+include(GNUInstallDirs)
 
-# Where the shipped scenarios and robots live; the default robot is found here.
-set(PROTEAN_WORLDS_DIR "${PROJECT_SOURCE_DIR}/worlds")
+# The one version number is project(VERSION) above: generated/protean/version.hpp carries
+# it to the code (and to plugins, which record the version they were built against).
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/protean/version.hpp @ONLY)
+
+# The libraries' headers: the source tree while building, include/protean once installed.
+function(protean_library_includes target)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/protean>)
+endfunction()
 
 function(protean_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
@@ -47,6 +55,8 @@ add_subdirectory(controllers)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(tools)
+
+include(cmake/ProteanInstall.cmake)
 
 if(PROTEAN_BUILD_TESTS)
   enable_testing()

@@ -29,7 +29,7 @@ add_library(protean_controllers
   strategy/random_turnback.cpp
   strategy/speed_modulation.cpp
 )
-target_include_directories(protean_controllers PUBLIC ${PROJECT_SOURCE_DIR})
+protean_library_includes(protean_controllers)
 target_link_libraries(protean_controllers PUBLIC Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS} PkgConfig::SODIUM)
 protean_target_defaults(protean_controllers)
 
@@ -37,6 +37,6 @@ protean_target_defaults(protean_controllers)
 # perimeter-patrol model (the anchor the physical teams are measured against), the headway
 # rule and the following guard.
 add_library(protean_team team/agmon_clock.cpp team/agmon_model.cpp team/following_guard.cpp team/grid_pace.cpp team/headway.cpp)
-target_include_directories(protean_team PUBLIC ${PROJECT_SOURCE_DIR})
+protean_library_includes(protean_team)
 target_link_libraries(protean_team PUBLIC protean_controllers)
 protean_target_defaults(protean_team)

@@ -11,7 +11,7 @@ add_library(protean_render
   xy_chart.cpp
   trajectory_plot.cpp
 )
-target_include_directories(protean_render PUBLIC ${PROJECT_SOURCE_DIR})
+protean_library_includes(protean_render)
 # OSMesa's headers only: the library is loaded at run time by gl_api.cpp, on first use.
 target_include_directories(protean_render PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(protean_render PUBLIC protean_sim PRIVATE PkgConfig::LIBPNG protean_stb ${CMAKE_DL_LIBS})

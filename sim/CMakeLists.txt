@@ -4,11 +4,12 @@ add_library(protean_text
   text/number_format.cpp
   text/scenario_error.cpp
 )
-target_include_directories(protean_text PUBLIC ${PROJECT_SOURCE_DIR})
+protean_library_includes(protean_text)
 protean_target_defaults(protean_text)
 
 # protean_scenario: the scenario format (the only code that reads YAML).
 add_library(protean_scenario
+  scenario/data_paths.cpp
   scenario/doc_writer.cpp
   scenario/field_visitor.cpp
   scenario/scenario_loader.cpp
@@ -17,9 +18,11 @@ add_library(protean_scenario
   scenario/yaml_reader.cpp
   scenario/yaml_writer.cpp
 )
-target_include_directories(protean_scenario PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(protean_scenario PUBLIC protean_text protean_controllers Eigen3::Eigen yaml-cpp)
-target_compile_definitions(protean_scenario PRIVATE PROTEAN_WORLDS_DIR="${PROTEAN_WORLDS_DIR}")
+protean_library_includes(protean_scenario)
+target_link_libraries(protean_scenario PUBLIC protean_text protean_controllers Eigen3::Eigen yaml-cpp PRIVATE ${CMAKE_DL_LIBS})
+# The source tree's worlds, used only by code running from this build tree (data_paths.hpp).
+target_compile_definitions(protean_scenario PRIVATE PROTEAN_SOURCE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds"
+  PROTEAN_BUILD_DIR="${PROJECT_BINARY_DIR}")
 protean_target_defaults(protean_scenario)
 
 # protean_sim: the physical world (Bullet, double precision) and the run loop.
@@ -84,11 +87,12 @@ add_library(protean_sim
   world/physics_world.cpp
   world/workspace_walls.cpp
 )
-target_include_directories(protean_sim PUBLIC ${PROJECT_SOURCE_DIR})
+protean_library_includes(protean_sim)
 target_link_libraries(protean_sim
   PUBLIC protean_text protean_scenario protean_controllers protean_team PkgConfig::BULLET Threads::Threads
   PRIVATE PkgConfig::URDFDOM tinyobjloader::tinyobjloader_double nlohmann_json::nlohmann_json)
-target_compile_definitions(protean_sim PRIVATE PROTEAN_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(protean_sim PRIVATE PROTEAN_BULLET_VERSION="${BULLET_VERSION}"
+  PROTEAN_URDFDOM_VERSION="${URDFDOM_VERSION}" PROTEAN_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
 protean_target_defaults(protean_sim)
 
 # protean_bench: the yardsticks `protean bench` measures the pipeline against (the bare
@@ -98,7 +102,7 @@ add_library(protean_bench
   bench/rigid_body_robot.cpp
   bench/scenery.cpp
 )
-target_include_directories(protean_bench PUBLIC ${PROJECT_SOURCE_DIR})
+protean_library_includes(protean_bench)
 target_link_libraries(protean_bench PUBLIC protean_sim PkgConfig::BULLET)
 protean_target_defaults(protean_bench)
 

@@ -47,6 +47,7 @@ protean_add_test_binary(protean_controllers_tests
   controllers/keyed_source_test.cpp
   controllers/loop_detector_test.cpp
   controllers/patrol_mission_test.cpp
+  controllers/plugin_loading_test.cpp
   controllers/polygon_test.cpp
   controllers/scan_geometry_test.cpp
   controllers/speed_guard_test.cpp
@@ -130,13 +131,30 @@ add_test(NAME "style: the code follows .clang-format"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/style/clang_format_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties("style: the code follows .clang-format" PROPERTIES LABELS "unit" SKIP_RETURN_CODE 77)
 
+add_test(NAME "install: cmake --install, then the program, a plugin and Python with the clone hidden"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties("install: cmake --install, then the program, a plugin and Python with the clone hidden"
+  PROPERTIES LABELS "install;slow" TIMEOUT 900 SKIP_RETURN_CODE 77)
+
 # A plugin built the way a user builds one: headers only, symbols from the executable.
 add_library(protean_test_circle_plugin MODULE plugins/circle_avoider.cpp)
-target_include_directories(protean_test_circle_plugin PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(protean_test_circle_plugin PRIVATE Eigen3::Eigen)
+target_link_libraries(protean_test_circle_plugin PRIVATE protean::plugin)
 add_library(protean_test_blind_plugin MODULE plugins/blind_sector_filter.cpp)
-target_include_directories(protean_test_blind_plugin PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(protean_test_blind_plugin PRIVATE Eigen3::Eigen)
+target_link_libraries(protean_test_blind_plugin PRIVATE protean::plugin)
+# Libraries protean must refuse, each with its reason.
+foreach(bad wrong_version throwing no_symbol)
+  add_library(protean_test_${bad}_plugin MODULE plugins/${bad}_plugin.cpp)
+  target_link_libraries(protean_test_${bad}_plugin PRIVATE protean::plugin)
+endforeach()
+# The controllers' tests load them in process: the binary exports the registry as the
+# program does.
+set_target_properties(protean_controllers_tests PROPERTIES ENABLE_EXPORTS ON)
+target_compile_definitions(protean_controllers_tests PRIVATE PROTEAN_TEST_PLUGIN="$<TARGET_FILE:protean_test_circle_plugin>"
+  PROTEAN_TEST_WRONG_VERSION_PLUGIN="$<TARGET_FILE:protean_test_wrong_version_plugin>"
+  PROTEAN_TEST_THROWING_PLUGIN="$<TARGET_FILE:protean_test_throwing_plugin>"
+  PROTEAN_TEST_NO_SYMBOL_PLUGIN="$<TARGET_FILE:protean_test_no_symbol_plugin>")
+add_dependencies(protean_controllers_tests protean_test_circle_plugin protean_test_wrong_version_plugin
+  protean_test_throwing_plugin protean_test_no_symbol_plugin)
 
 protean_add_test_binary(protean_render_tests
   render/canvas_2d_test.cpp
@@ -169,8 +187,12 @@ protean_add_test_binary(protean_cli_tests
 target_link_libraries(protean_cli_tests PRIVATE protean_render nlohmann_json::nlohmann_json)
 target_compile_definitions(protean_cli_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:protean>"
   PROTEAN_TEST_PLUGIN="$<TARGET_FILE:protean_test_circle_plugin>"
-  PROTEAN_TEST_FILTER_PLUGIN="$<TARGET_FILE:protean_test_blind_plugin>")
-add_dependencies(protean_cli_tests protean protean_test_circle_plugin protean_test_blind_plugin)
+  PROTEAN_TEST_FILTER_PLUGIN="$<TARGET_FILE:protean_test_blind_plugin>"
+  PROTEAN_TEST_WRONG_VERSION_PLUGIN="$<TARGET_FILE:protean_test_wrong_version_plugin>"
+  PROTEAN_TEST_THROWING_PLUGIN="$<TARGET_FILE:protean_test_throwing_plugin>"
+  PROTEAN_TEST_NO_SYMBOL_PLUGIN="$<TARGET_FILE:protean_test_no_symbol_plugin>")
+add_dependencies(protean_cli_tests protean protean_test_circle_plugin protean_test_blind_plugin
+  protean_test_wrong_version_plugin protean_test_throwing_plugin protean_test_no_symbol_plugin)
 catch_discover_tests(protean_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS "cli")
 add_test(NAME "cli: soak, 200 laps twice" COMMAND protean_cli_tests "[soak]")
 set_tests_properties("cli: soak, 200 laps twice" PROPERTIES LABELS "soak" TIMEOUT 1200)

@@ -32,6 +32,16 @@ add_executable(protean
   protean/worker_command.cpp
 )
 target_include_directories(protean PRIVATE ${PROJECT_SOURCE_DIR})
+# The commit, for --version: written at every build, rewritten only when it changed.
+set(PROTEAN_COMMIT_SOURCE ${PROJECT_BINARY_DIR}/generated/build_commit.cpp)
+add_custom_target(protean_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${PROTEAN_COMMIT_SOURCE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_commit.cmake
+  BYPRODUCTS ${PROTEAN_COMMIT_SOURCE}
+  COMMENT "protean's commit for --version")
+target_sources(protean PRIVATE ${PROTEAN_COMMIT_SOURCE})
+set_source_files_properties(${PROTEAN_COMMIT_SOURCE} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+add_dependencies(protean protean_build_commit)
 # The commands are glue (options, files, tables) around the libraries, which keep their
 # optimisation: -O1 halves the time CLI11's header-only code takes to compile in each.
 target_compile_options(protean PRIVATE -O1)

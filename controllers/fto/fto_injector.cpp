@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "controllers/core/angles.hpp"
 #include "controllers/geometry/ray_cast.hpp"
@@ -41,6 +42,14 @@ FtoInjector::FtoInjector(const FtoConfig& config, double speed_mps, double corri
     return;
   }
   schedule_.emplace(make_fto_source(config_, seed));
+}
+
+FtoInjector::FtoInjector(const FtoConfig& config, double speed_mps, double corridor_half_width_m,
+                         std::unique_ptr<FtoSource> source, const DodgeRoom& room)
+    : config_(config), speed_mps_(speed_mps), corridor_half_width_m_(corridor_half_width_m), room_(room) {
+  if (config_.source == FtoSourceKind::scripted) throw std::invalid_argument("a scripted FTO list has no source");
+  if (!source) throw std::invalid_argument("an FTO source is needed");
+  if (config_.enabled) schedule_.emplace(std::move(source));
 }
 
 DodgeSide FtoInjector::dodge_side(const ScheduledFto& fto) const {

@@ -23,6 +23,7 @@
 // (`hold_*`): its time passes unused and the schedule (eq. 2) goes on unchanged.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -31,6 +32,7 @@
 #include "controllers/fto/fto_config.hpp"
 #include "controllers/fto/fto_filter.hpp"
 #include "controllers/fto/fto_schedule.hpp"
+#include "controllers/fto/fto_source.hpp"
 #include "controllers/fto/sensed_obstacles.hpp"
 #include "controllers/mission/workspace.hpp"
 
@@ -47,6 +49,10 @@ class FtoInjector final : public FtoFilter {
   /// `speed_mps` is v in l = 2 v t_a; `corridor_half_width_m` decides "in the way".
   FtoInjector(const FtoConfig& config, double speed_mps, double corridor_half_width_m, std::uint64_t seed,
               const DodgeRoom& room = {});
+  /// The same injector with FTO times from `source` in place of config.source's (a
+  /// plugin's own source, docs/plugins.md); config.source must not be scripted.
+  FtoInjector(const FtoConfig& config, double speed_mps, double corridor_half_width_m,
+              std::unique_ptr<FtoSource> source, const DodgeRoom& room = {});
 
   void apply(const FilterContext& context, RangeScan& scan) override;
 

@@ -2,7 +2,9 @@
 
 #include <dlfcn.h>
 
+#include <filesystem>
 #include <numbers>
+#include <set>
 #include <stdexcept>
 
 #include "controllers/avoiders/bug.hpp"
@@ -88,6 +90,14 @@ void PluginRegistry::add_avoider(const std::string& name, const std::string& des
   avoiders_[name] = {description, std::move(factory)};
 }
 
+void PluginRegistry::add_all(const PluginRegistry& other) {
+  if (&other == this) return;
+  const std::scoped_lock lock(mutex_, other.mutex_);
+  for (const auto& [name, entry] : other.avoiders_) avoiders_[name] = entry;
+  for (const auto& [name, entry] : other.filters_) filters_[name] = entry;
+  for (const auto& [name, entry] : other.strategies_) strategies_[name] = entry;
+}
+
 void PluginRegistry::remove_avoider(const std::string& name) {
   const std::lock_guard lock(mutex_);
   avoiders_.erase(name);
@@ -163,11 +173,50 @@ PluginRegistry& plugin_registry() {
 }
 
 void load_plugin_library(const std::string& path) {
-  plugin_registry();  // built-ins first, so a plugin may replace one deliberately
-  if (dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL) == nullptr) {
-    const char* error = dlerror();
-    throw std::runtime_error(error ? error : ("cannot load " + path));
+  PluginRegistry& registry = plugin_registry();  // built-ins first, so a plugin may replace one deliberately
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (!std::filesystem::exists(status)) throw PluginError(path, "no such file");
+  if (!std::filesystem::is_regular_file(status)) throw PluginError(path, "not a file");
+  // Once per file (by its canonical path): a second load would register it twice.
+  static std::mutex loaded_mutex;
+  static std::set<std::string> loaded;
+  const std::string key = std::filesystem::weakly_canonical(path, error).string();
+  const std::lock_guard lock(loaded_mutex);
+  if (loaded.count(key) != 0) return;
+  void* const handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) {
+    const char* why = dlerror();
+    throw PluginError(path, std::string("not a loadable shared library (") + (why ? why : "dlopen failed") + ")");
   }
+  // From here on the library stays loaded whatever happens: its static objects may have
+  // been handed to the process, and unloading code that may still be referenced is worse.
+  using VersionFunction = const char* (*)();
+  using RegisterFunction = void (*)(PluginRegistry*);
+  const auto version = reinterpret_cast<VersionFunction>(dlsym(handle, "protean_plugin_version"));
+  const auto register_all = reinterpret_cast<RegisterFunction>(dlsym(handle, "protean_plugin_register"));
+  if (version == nullptr || register_all == nullptr) {
+    throw PluginError(path, std::string("not a protean plugin: it has no ") +
+                                (version == nullptr ? "protean_plugin_version" : "protean_plugin_register") +
+                                " symbol (write PROTEAN_PLUGIN_LIBRARY() once in one of its source files)");
+  }
+  const std::string built_for = version();
+  if (built_for != PROTEAN_VERSION_STRING) {
+    throw PluginError(path, "built against protean " + built_for +
+                                ", and this is protean " PROTEAN_VERSION_STRING
+                                ": build it again against this one (find_package(protean " PROTEAN_VERSION_STRING
+                                " EXACT CONFIG))");
+  }
+  PluginRegistry staged;  // taken whole, or not at all
+  try {
+    register_all(&staged);
+  } catch (const std::exception& e) {
+    throw PluginError(path, std::string("its registration threw: ") + e.what());
+  } catch (...) {
+    throw PluginError(path, "its registration threw something that is not a std::exception");
+  }
+  registry.add_all(staged);
+  loaded.insert(key);
 }
 
 }  // namespace protean::controllers

@@ -1,8 +1,9 @@
 #pragma once
 // The controllers' composition root: avoiders, sensor filters and strategies created by
 // name, above everything it composes (core, avoiders, fto, mission, strategy). Built-ins
-// are registered explicitly (so no linker can drop them); an external shared library adds
-// its own with one macro and is loaded with `protean run --plugin path.so`:
+// are registered explicitly (so no linker can drop them). An external shared library adds
+// its own with one macro each, names itself a plugin once, and is loaded with
+// `protean run --plugin path.so` or a scenario's `plugins:` list (docs/plugins.md):
 //
 //   class Spinner : public protean::controllers::Avoider {
 //    public:
@@ -10,11 +11,17 @@
 //     ...
 //   };
 //   PROTEAN_REGISTER_AVOIDER(Spinner, "spinner", "turns in place forever");
+//   PROTEAN_PLUGIN_LIBRARY()  // once per library, in one of its source files
+//
+// Loading a library registers nothing by itself: protean first checks the protean version
+// it was built against (protean_plugin_version), then calls its protean_plugin_register
+// with a registry of its own, and takes the entries only if that returned.
 
 #include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,6 +34,7 @@
 #include "controllers/mission/workspace.hpp"
 #include "controllers/strategy/strategy.hpp"
 #include "controllers/strategy/strategy_config.hpp"
+#include "protean/version.hpp"
 
 namespace protean::controllers {
 
@@ -66,6 +74,9 @@ class PluginRegistry {
   std::vector<std::pair<std::string, std::string>> strategies() const;
   std::string avoider_names() const;  ///< "bug0, bug2, ..." for messages
 
+  /// Takes every entry of `other`, replacing those of the same names.
+  void add_all(const PluginRegistry& other);
+
  private:
   template <class Factory>
   struct Entry {
@@ -89,38 +100,77 @@ class PluginRegistry {
 /// The process's registry, with the built-in avoiders in it.
 PluginRegistry& plugin_registry();
 
-/// dlopens a plugin library, whose static registrations then run. Throws
-/// std::runtime_error with the loader's message.
+/// Why a plugin library was refused: `what()` is "FILE: REASON".
+class PluginError : public std::runtime_error {
+ public:
+  PluginError(const std::string& file, const std::string& reason)
+      : std::runtime_error(file + ": " + reason), file_(file), reason_(reason) {}
+  const std::string& file() const { return file_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string file_, reason_;
+};
+
+/// Loads a plugin library into the process's registry: dlopen, the version check, then its
+/// registrations. Throws PluginError, with nothing registered, for a file that is missing,
+/// not a shared library, not a protean plugin, built against another protean version, or
+/// whose registration throws. Loading the same file again does nothing.
 void load_plugin_library(const std::string& path);
+
+namespace plugin_detail {
+
+using Registration = void (*)(PluginRegistry&);
+
+/// This shared object's registrations, waiting for protean_plugin_register. Hidden, so
+/// each library (and the program) has a list of its own.
+[[gnu::visibility("hidden")]] inline std::vector<Registration>& pending() {
+  static std::vector<Registration> registrations;
+  return registrations;
+}
+[[gnu::visibility("hidden")]] inline bool defer(Registration registration) {
+  pending().push_back(registration);
+  return true;
+}
+[[gnu::visibility("hidden")]] inline void register_pending(PluginRegistry& registry) {
+  for (const Registration registration : pending()) registration(registry);
+}
+
+}  // namespace plugin_detail
 
 }  // namespace protean::controllers
 
 #define PROTEAN_PLUGIN_CONCAT_(a, b) a##b
 #define PROTEAN_PLUGIN_CONCAT(a, b) PROTEAN_PLUGIN_CONCAT_(a, b)
 
+/// Registers class `Type` (constructible from a PluginContext, derived from `Base`) with
+/// the registry's `add`: what the three macros below share.
+#define PROTEAN_REGISTER_AS_(add, Base, Type, name, description)                                          \
+  static const bool PROTEAN_PLUGIN_CONCAT(protean_registered_, __LINE__) =                                \
+      ::protean::controllers::plugin_detail::defer([](::protean::controllers::PluginRegistry& registry) { \
+        registry.add(name, description,                                                                   \
+                     [](const ::protean::controllers::PluginContext& context) -> std::unique_ptr<Base> {  \
+                       return std::make_unique<Type>(context);                                            \
+                     });                                                                                  \
+      })
+
 /// Registers avoider class `Type` (constructible from a PluginContext) as `name`.
-#define PROTEAN_REGISTER_AVOIDER(Type, name, description)                                                        \
-  static const bool PROTEAN_PLUGIN_CONCAT(protean_registered_avoider_, __LINE__) =                               \
-      (::protean::controllers::plugin_registry().add_avoider(                                                    \
-           name, description,                                                                                    \
-           [](const ::protean::controllers::PluginContext& context)                                              \
-               -> std::unique_ptr<::protean::controllers::Avoider> { return std::make_unique<Type>(context); }), \
-       true)
-
+#define PROTEAN_REGISTER_AVOIDER(Type, name, description) \
+  PROTEAN_REGISTER_AS_(add_avoider, ::protean::controllers::Avoider, Type, name, description)
 /// Registers sensor-filter class `Type` (constructible from a PluginContext) as `name`.
-#define PROTEAN_REGISTER_FILTER(Type, name, description)                                                              \
-  static const bool PROTEAN_PLUGIN_CONCAT(protean_registered_filter_, __LINE__) =                                     \
-      (::protean::controllers::plugin_registry().add_filter(                                                          \
-           name, description,                                                                                         \
-           [](const ::protean::controllers::PluginContext& context)                                                   \
-               -> std::unique_ptr<::protean::controllers::SensorFilter> { return std::make_unique<Type>(context); }), \
-       true)
-
+#define PROTEAN_REGISTER_FILTER(Type, name, description) \
+  PROTEAN_REGISTER_AS_(add_filter, ::protean::controllers::SensorFilter, Type, name, description)
 /// Registers strategy class `Type` (constructible from a PluginContext) as `name`.
-#define PROTEAN_REGISTER_STRATEGY(Type, name, description)                                                        \
-  static const bool PROTEAN_PLUGIN_CONCAT(protean_registered_strategy_, __LINE__) =                               \
-      (::protean::controllers::plugin_registry().add_strategy(                                                    \
-           name, description,                                                                                     \
-           [](const ::protean::controllers::PluginContext& context)                                               \
-               -> std::unique_ptr<::protean::controllers::Strategy> { return std::make_unique<Type>(context); }), \
-       true)
+#define PROTEAN_REGISTER_STRATEGY(Type, name, description) \
+  PROTEAN_REGISTER_AS_(add_strategy, ::protean::controllers::Strategy, Type, name, description)
+
+/// Makes a shared library a protean plugin: write it once, in one of its source files. It
+/// defines the two symbols protean looks up when it loads the library: the protean version
+/// the library was built against, and the function that registers its avoiders, filters
+/// and strategies.
+#define PROTEAN_PLUGIN_LIBRARY()                                                                                    \
+  extern "C" [[gnu::visibility("default")]] const char* protean_plugin_version() { return PROTEAN_VERSION_STRING; } \
+  extern "C" [[gnu::visibility("default")]] void protean_plugin_register(                                           \
+      ::protean::controllers::PluginRegistry* registry) {                                                           \
+    ::protean::controllers::plugin_detail::register_pending(*registry);                                             \
+  }

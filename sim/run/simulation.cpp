@@ -97,8 +97,21 @@ void write_ftos(const std::filesystem::path& dir, const std::vector<controllers:
 }
 
 [[noreturn]] void unknown_plugin(const std::string& key, const std::string& name, const std::string& choices) {
-  throw sim::ScenarioError({"scenario", 0, 0}, key, choices + " (or a plugin's, loaded with --plugin)",
+  throw sim::ScenarioError({"scenario", 0, 0}, key, choices + " (or a plugin's, loaded with --plugin or plugins:)",
                            "'" + name + "'");
+}
+
+/// Loads the scenario's plugin libraries (each once a process): bad input when one is
+/// refused, naming its key, its file and why.
+void load_plugins_of(const Scenario& scenario) {
+  for (std::size_t i = 0; i < scenario.plugins.size(); ++i) {
+    try {
+      controllers::load_plugin_library(scenario.plugins[i]);
+    } catch (const controllers::PluginError& e) {
+      throw sim::ScenarioError({"scenario", 0, 0}, "plugins[" + std::to_string(i) + "]", "a protean plugin library",
+                               e.what());
+    }
+  }
 }
 
 /// The scenario as the run uses it: the FTO settings under the strategy's intensity.
@@ -110,7 +123,7 @@ Scenario under_strategy(Scenario scenario) {
 }  // namespace
 
 Simulation::Simulation(const Scenario& scenario)
-    : scenario_(under_strategy(scenario)),
+    : scenario_((load_plugins_of(scenario), under_strategy(scenario))),
       workspace_{scenario_.workspace.min_m, scenario_.workspace.max_m},
       engine_(make_engine(scenario_)),
       mission_(scenario_.mission, scenario_.robot.start_position_m),

@@ -91,6 +91,10 @@ void DocWriter::directories(std::string_view key, std::vector<std::string>& path
   row(key, "list of folders", list_text(paths), "existing folders; relative to the scenario's folder", doc);
 }
 
+void DocWriter::files(std::string_view key, std::vector<std::string>& paths, std::string_view doc) {
+  row(key, "list of files", list_text(paths), "existing files; relative to the scenario's folder", doc);
+}
+
 void DocWriter::points(std::string_view key, std::vector<Eigen::Vector2d>& values, std::size_t min_count,
                        std::size_t max_count, std::string_view doc) {
   std::vector<std::string> items;

@@ -32,6 +32,7 @@ class DocWriter final : public FieldVisitor {
                 std::int64_t min, std::int64_t max, std::string_view doc) override;
   void texts(std::string_view key, std::vector<std::string>& values, std::string_view doc) override;
   void directories(std::string_view key, std::vector<std::string>& paths, std::string_view doc) override;
+  void files(std::string_view key, std::vector<std::string>& paths, std::string_view doc) override;
   void points(std::string_view key, std::vector<Eigen::Vector2d>& values, std::size_t min_count, std::size_t max_count,
               std::string_view doc) override;
   void number_map(std::string_view key, std::map<std::string, double>& values, std::string_view doc) override;

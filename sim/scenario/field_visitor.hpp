@@ -95,6 +95,8 @@ class FieldVisitor {
   /// Folder paths, relative ones taken from the scenario file's folder; the reader turns
   /// them absolute and checks that each is a folder.
   virtual void directories(std::string_view key, std::vector<std::string>& paths, std::string_view doc) = 0;
+  /// File paths, as directories: made absolute, and each checked to be a file.
+  virtual void files(std::string_view key, std::vector<std::string>& paths, std::string_view doc) = 0;
   virtual void points(std::string_view key, std::vector<Eigen::Vector2d>& values, std::size_t min_count,
                       std::size_t max_count, std::string_view doc) = 0;
   virtual void number_map(std::string_view key, std::map<std::string, double>& values, std::string_view doc) = 0;

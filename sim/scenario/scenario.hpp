@@ -36,6 +36,7 @@ struct Scenario {
   controllers::StrategyConfig strategy;
   controllers::MissionConfig mission;
   controllers::TeamConfig team;
+  std::vector<std::string> plugins;  ///< plugin libraries the run loads (absolute paths)
   MetricsConfig metrics;
   OutputConfig output;
 };

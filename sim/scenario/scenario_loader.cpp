@@ -151,8 +151,6 @@ bool key_path_within(const std::string& inner, const std::string& outer) {
   return inner.size() == outer.size() || inner[outer.size()] == '.' || inner[outer.size()] == '[';
 }
 
-std::filesystem::path worlds_dir() { return std::filesystem::path(PROTEAN_WORLDS_DIR); }
-
 Scenario default_scenario() {
   Scenario scenario;
   scenario.robot.urdf_file = (worlds_dir() / "robots" / "patrol_bot.urdf").lexically_normal().string();
@@ -173,11 +171,15 @@ Scenario load_scenario_text(std::string_view yaml, const std::string& origin, co
   return read_scenario(root, origin, base_dir, overrides);
 }
 
-Scenario load_scenario_file(const std::filesystem::path& file, std::span<const std::string> overrides) {
+Scenario load_scenario_file(const std::filesystem::path& named, std::span<const std::string> overrides) {
+  // A bare name (paper_empty) is a shipped world when no such file is here.
+  const std::filesystem::path file = resolve_scenario_path(named);
   const std::string origin = file.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
-    throw ScenarioError({origin, 0, 0}, "", "a readable scenario file", "no such file");
+    throw ScenarioError({origin, 0, 0}, "", "a readable scenario file (or the name of a shipped world)",
+                        file.has_parent_path() ? std::string("no such file")
+                                               : "no such file, nor a world of that name in " + worlds_dir().string());
   }
   const auto size = std::filesystem::file_size(file, ec);
   if (ec || size > kMaxScenarioBytes) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "sim/scenario/data_paths.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/text/scenario_error.hpp"
 
@@ -13,7 +14,9 @@ namespace protean::sim::scenario {
 
 /// Loads and validates a scenario file, after applying `overrides` ("key.path=value",
 /// the value in YAML syntax, list items by index: "obstacles.0.size_m=[1, 1, 1]").
-/// Relative file paths resolve against the scenario's folder. Throws ScenarioError.
+/// Relative file paths resolve against the scenario's folder. A bare name that is no file
+/// here (paper_empty, paper_empty.yaml) is the shipped world of that name
+/// (resolve_scenario_path). Throws ScenarioError.
 Scenario load_scenario_file(const std::filesystem::path& file, std::span<const std::string> overrides = {});
 
 /// Same, from text; `origin` names it in errors, `base_dir` resolves relative paths.
@@ -36,8 +39,5 @@ std::string scenario_reference_markdown();
 
 /// A scenario with every default (the paper's case study, case 1, FTOs on).
 Scenario default_scenario();
-
-/// The folder the shipped worlds live in (the source tree's worlds/).
-std::filesystem::path worlds_dir();
 
 }  // namespace protean::sim::scenario

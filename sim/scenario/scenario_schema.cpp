@@ -447,6 +447,9 @@ void describe(FieldVisitor& v, Scenario& s) {
   v.integer("version", s.version, 1, 1, "scenario format version");
   v.text("name", s.name, "short name: run folders and plots use it");
   v.text("description", s.description, "free text");
+  v.files("plugins", s.plugins,
+          "plugin libraries (.so) to load before the run is built: their avoiders, filters and strategies are then "
+          "chosen by name (docs/plugins.md)");
   v.integer("seed", s.seed, 0, kMaxInt, "master seed: sensor noise and non-chaotic FTO sources");
   v.number("duration_s", s.duration_s, between(0.0, kMaxDurationS),
            "simulated-time cap (s); 0: until the mission's laps are done");

@@ -326,20 +326,30 @@ void YamlReader::texts(std::string_view key, std::vector<std::string>& values, s
 }
 
 void YamlReader::directories(std::string_view key, std::vector<std::string>& paths, std::string_view) {
+  read_paths(key, paths, true);
+}
+
+void YamlReader::files(std::string_view key, std::vector<std::string>& paths, std::string_view) {
+  read_paths(key, paths, false);
+}
+
+void YamlReader::read_paths(std::string_view key, std::vector<std::string>& paths, bool folders) {
   const YAML::Node node = lookup(key);
   if (!node.IsDefined()) return;
   const std::string path = path_of(key);
-  const std::size_t n = check_sequence(node, path, 0, 1000, "folders");
+  const std::string kind = folders ? "folder" : "file";
+  const std::size_t n = check_sequence(node, path, 0, 1000, kind + "s");
   std::vector<std::string> read(n);
   for (std::size_t i = 0; i < n; ++i) {
     const std::string item = path + "[" + std::to_string(i) + "]";
-    if (!node[i].IsScalar() || node[i].Scalar().empty()) error(node[i], item, "a folder path", describe_node(node[i]));
+    if (!node[i].IsScalar() || node[i].Scalar().empty())
+      error(node[i], item, "a " + kind + " path", describe_node(node[i]));
     std::filesystem::path resolved(node[i].Scalar());
     if (resolved.is_relative()) resolved = base_dir_ / resolved;
     read[i] = std::filesystem::absolute(resolved).lexically_normal().string();
     std::error_code ec;
-    if (!std::filesystem::is_directory(read[i], ec)) {
-      error(node[i], item, "an existing folder", "'" + node[i].Scalar() + "' (no folder at " + read[i] + ")");
+    if (folders ? !std::filesystem::is_directory(read[i], ec) : !std::filesystem::is_regular_file(read[i], ec)) {
+      error(node[i], item, "an existing " + kind, "'" + node[i].Scalar() + "' (no " + kind + " at " + read[i] + ")");
     }
   }
   paths = std::move(read);

@@ -88,6 +88,10 @@ void YamlWriter::directories(std::string_view name, std::vector<std::string>& pa
   texts(name, paths, doc);
 }
 
+void YamlWriter::files(std::string_view name, std::vector<std::string>& paths, std::string_view doc) {
+  texts(name, paths, doc);
+}
+
 void YamlWriter::points(std::string_view name, std::vector<Eigen::Vector2d>& values, std::size_t, std::size_t,
                         std::string_view doc) {
   key(name);

@@ -28,3 +28,4 @@ class BlindSector final : public protean::controllers::SensorFilter {
 }  // namespace
 
 PROTEAN_REGISTER_FILTER(BlindSector, "test_blind_sector", "blinds the rays near straight ahead (a test plugin)");
+PROTEAN_PLUGIN_LIBRARY()

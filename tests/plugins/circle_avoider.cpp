@@ -21,3 +21,4 @@ class CircleAvoider final : public protean::controllers::Avoider {
 }  // namespace
 
 PROTEAN_REGISTER_AVOIDER(CircleAvoider, "test_circle", "drives a circle (a test plugin)");
+PROTEAN_PLUGIN_LIBRARY()

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -371,4 +375,51 @@ TEST_CASE("a team's run: a folder per robot and team.json, on both engines; its 
   CHECK_THAT(
       check.output,
       Catch::Contains("a team of 2 (cyclic): robot 0 at (1, 1) facing 90 deg; robot 1 at (11, 11) facing -90 deg;"));
+}
+
+TEST_CASE("a scenario's plugins key loads its libraries; a bad one is refused, naming file and reason",
+          "[cli][plugin]") {
+  TempDir dir;
+  const fs::path scenario = fs::path(dir.path()) / "circle.yaml";
+  // Relative to the scenario's folder, as every path in a scenario.
+  fs::copy_file(PROTEAN_TEST_PLUGIN, fs::path(dir.path()) / "circle.so");
+  std::ofstream(scenario) << "version: 1\nplugins: [circle.so]\ncontroller: {avoider: test_circle}\n"
+                          << "duration_s: 5\nstrategy: {name: none}\n";
+  const fs::path out = fs::path(dir.path()) / "run";
+  const auto ran = run_protean("run '" + scenario.string() + "' --quiet --no-render --out '" + out.string() + "'");
+  INFO(ran.output);
+  REQUIRE(ran.exit_status == 0);
+  CHECK_THAT(read_file(out / "trajectory.csv"), Catch::Contains(",circle,"));
+  // The resolved scenario names the library by its absolute path: the folder runs again.
+  CHECK_THAT(read_file(out / "scenario.yaml"), Catch::Contains((fs::path(dir.path()) / "circle.so").string()));
+  const auto checked = run_protean("check '" + scenario.string() + "'");
+  CHECK(checked.exit_status == 0);
+  CHECK_THAT(checked.output, Catch::Contains("avoider 'test_circle': drives a circle (a test plugin)"));
+  const auto schema = run_protean("schema --plugin '" + std::string(PROTEAN_TEST_PLUGIN) + "'");
+  CHECK_THAT(schema.output, Catch::Contains("| avoider | `test_circle` | drives a circle (a test plugin) |"));
+  CHECK_THAT(schema.output, Catch::Contains("| avoider | `tangent_bug` |"));
+
+  // Each refusal exits 2 before anything is written, and says which file and why.
+  std::ofstream(fs::path(dir.path()) / "notes.so") << "not a library\n";
+  const std::vector<std::pair<std::string, std::string>> bad{
+      {PROTEAN_TEST_WRONG_VERSION_PLUGIN, "built against protean 0.0.1-elsewhere"},
+      {PROTEAN_TEST_NO_SYMBOL_PLUGIN, "not a protean plugin"},
+      {PROTEAN_TEST_THROWING_PLUGIN, "its registration threw: the licence file is missing"},
+      {(fs::path(dir.path()) / "notes.so").string(), "not a loadable shared library"},
+      {(fs::path(dir.path()) / "gone.so").string(), "no such file"}};
+  for (const auto& [library, reason] : bad) {
+    INFO(library);
+    const fs::path refused = fs::path(dir.path()) / "refused";
+    const auto option =
+        run_protean("run paper_empty --quiet --out '" + refused.string() + "' --plugin '" + library + "'");
+    CHECK(option.exit_status == 2);
+    CHECK_THAT(option.output, Catch::Contains("--plugin " + library + ": " + reason));
+    CHECK_FALSE(fs::exists(refused));
+    if (reason == "no such file") continue;  // the scenario reader names a missing file itself
+    std::ofstream(scenario) << "version: 1\nplugins: ['" << library << "']\n";
+    const auto key = run_protean("run '" + scenario.string() + "' --quiet --out '" + refused.string() + "'");
+    CHECK(key.exit_status == 2);
+    CHECK_THAT(key.output, Catch::Contains("plugins[0]") && Catch::Contains(library + ": " + reason));
+    CHECK_FALSE(fs::exists(refused));
+  }
 }

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers/plugins/plugin_registry.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/run/team_run.hpp"
 #include "sim/scenario/scenario_loader.hpp"
@@ -33,6 +34,14 @@ void print_robot(const sim::RobotDescription& d, const sim::MotorGains& gains) {
       casters == 1 ? "" : "s", fmt(gains.kp_nm_per_radps).c_str(), fmt(gains.ki_nm_per_rad).c_str(),
       fmt(gains.crossover_hz).c_str(), gains.lowered ? " (lowered to what a slipping wheel allows)" : "");
   for (const auto& note : d.notes) std::printf("note: %s\n", note.c_str());
+}
+
+/// The registry's description of `name` (a built-in's or a plugin's).
+std::string description_of(const std::vector<std::pair<std::string, std::string>>& entries, const std::string& name) {
+  for (const auto& [entry, description] : entries) {
+    if (entry == name) return description;
+  }
+  return "?";
 }
 
 /// The kinematic engine's robot: the footprint and wheel geometry it moves with.
@@ -75,6 +84,11 @@ Command add_check_command(CLI::App& app) {
               std::printf("%s: ok (scenario '%s': %zu obstacles, %zu waypoints, %s)\n", options->file.c_str(),
                           scenario.name.c_str(), scenario.obstacles.size(), scenario.mission.waypoints_m.size(),
                           scenario.fto.enabled ? "FTOs on" : "FTOs off");
+              const auto& registry = controllers::plugin_registry();
+              std::printf("avoider '%s': %s; strategy '%s': %s\n", scenario.controller.avoider.c_str(),
+                          description_of(registry.avoiders(), scenario.controller.avoider).c_str(),
+                          scenario.strategy.name.c_str(),
+                          description_of(registry.strategies(), scenario.strategy.name).c_str());
               if (team) {
                 std::printf("a team of %zu (%s):", team->size(), scenario.team.strategy.c_str());
                 for (std::size_t k = 0; k < team->size(); ++k) {

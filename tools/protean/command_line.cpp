@@ -5,14 +5,38 @@
 
 #include <CLI/CLI.hpp>
 
+#include "sim/run/versions.hpp"
+#include "sim/scenario/data_paths.hpp"
 #include "sim/text/scenario_error.hpp"
+#include "tools/protean/build_commit.hpp"
 #include "tools/protean/commands.hpp"
 
 namespace protean::tools {
 
+namespace {
+
+/// What `protean --version` prints: the version, the commit, what it was built with and
+/// where it finds its shipped worlds.
+std::string version_text() {
+  std::string text;
+  std::string built_with;
+  for (const auto& [name, version] : sim::dependency_versions()) {
+    if (name == "protean") {
+      text = "protean " + version + " (commit " + build_commit() + ")\n";
+    } else {
+      built_with += (built_with.empty() ? "" : ", ") + name + " " + version;
+    }
+  }
+  return text + "built with " + built_with + "\nworlds: " + sim::scenario::worlds_dir().string();
+}
+
+}  // namespace
+
 int run_command_line(const std::vector<std::string>& arguments) {
   CLI::App app{"protean: a patrol robot made unpredictable by fictive-temporary obstacles"};
   app.require_subcommand(1, 1);
+  app.set_version_flag("--version", version_text(),
+                       "print the version, the commit, the libraries and where the worlds are");
   const std::vector<Command> commands{
       add_run_command(app),     add_check_command(app),       add_table1_command(app),    add_render_command(app),
       add_schema_command(app),  add_bench_command(app),       add_sweep_command(app),     add_merge_command(app),

@@ -12,8 +12,8 @@ bool load_plugins(const std::vector<std::string>& paths) {
     try {
       controllers::load_plugin_library(path);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "protean: --plugin %s: expected a loadable plugin library, found an error (%s)\n",
-                   path.c_str(), e.what());
+      // PluginError's text names the file and the reason.
+      std::fprintf(stderr, "protean: --plugin %s\n", e.what());
       return false;
     }
   }
