@@ -12,7 +12,7 @@ packages=(
   slurm-wlm munge
   clang libclang-rt-14-dev clang-format
   python3 python3-yaml python3-dev python3-numpy python3-pytest python3-matplotlib pybind11-dev
-  python3-venv python3-pip python3-setuptools python3-wheel python3-pandas python3-nbclient python3-nbformat python3-ipykernel mypy
+  python3-venv python3-pip python3-setuptools python3-wheel python3-pandas python3-nbclient python3-nbformat python3-ipykernel jupyter-notebook mypy
   ffmpeg
 )
 

@@ -89,7 +89,13 @@ SweepSpec load_sweep_file(const std::filesystem::path& file_in) {
   const YAML::Node scenario = scalar("scenario");
   spec.scenario_file = std::filesystem::absolute(file.parent_path() / scenario.as<std::string>()).lexically_normal();
   if (!std::filesystem::is_regular_file(spec.scenario_file)) {
-    throw ScenarioError(at(file, scenario), "scenario", "a scenario file (relative to the sweep file)",
+    // Not beside the sweep file: a shipped world's name (paper_empty)?
+    const std::filesystem::path shipped = resolve_scenario_path(scenario.as<std::string>());
+    if (shipped.is_absolute() && std::filesystem::is_regular_file(shipped)) spec.scenario_file = shipped;
+  }
+  if (!std::filesystem::is_regular_file(spec.scenario_file)) {
+    throw ScenarioError(at(file, scenario), "scenario",
+                        "a scenario file (relative to the sweep file) or the name of a shipped world",
                         "'" + scenario.as<std::string>() + "': no such file");
   }
   if (root["seeds"]) {

@@ -114,3 +114,59 @@ def test_mypy_stubtest_finds_the_stubs_consistent_with_the_module():
     done = subprocess.run([sys.executable, "-m", "mypy.stubtest", "protean._core", "--allowlist", allowlist],
                           env=env, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stdout + done.stderr
+
+
+def _can_hide_folders():
+    return shutil.which("unshare") and subprocess.run(["unshare", "--mount", "true"], capture_output=True).returncode == 0
+
+
+def test_a_wheel_installed_elsewhere_runs_worlds_by_name_and_the_notebook_with_the_clone_hidden(tmp_path):
+    # pip wheel ., then a virtual environment in another folder, and, in a mount namespace
+    # where the clone is an empty folder: a run by world name, the program it installed,
+    # and the tour notebook on the kernel that notebook servers started from the
+    # environment use (its own interpreter).
+    if not _can_hide_folders():
+        pytest.skip("no mount namespace here (unshare --mount) to hide the clone in")
+    # A Jupyter data folder of its own: no kernel a user installed in theirs takes part.
+    env = dict(os.environ, PROTEAN_CMAKE_BUILD_DIR=BUILD, JUPYTER_DATA_DIR=str(tmp_path / "jupyter"))
+    env.pop("PYTHONPATH", None)
+    built = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-build-isolation", "--no-deps", "--no-index",
+                            "--quiet", "-w", str(tmp_path / "wheels"), REPO], env=env, capture_output=True, text=True)
+    assert built.returncode == 0, built.stdout + built.stderr
+    wheels = list((tmp_path / "wheels").glob("protean-*.whl"))
+    assert len(wheels) == 1 and "linux_x86_64" in wheels[0].name  # a platform wheel: it holds compiled code
+    venv = tmp_path / "elsewhere" / "v"
+    subprocess.run([sys.executable, "-m", "venv", "--system-site-packages", str(venv)], check=True)
+    done = subprocess.run([str(venv / "bin" / "pip"), "install", "--no-index", "--quiet", str(wheels[0])], env=env,
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout + done.stderr
+    shutil.copy(os.path.join(REPO, "examples", "protean_tour.ipynb"), tmp_path / "elsewhere")
+    script = tmp_path / "elsewhere" / "check.py"
+    script.write_text(
+        "import os, subprocess, sys\n"
+        f"assert not os.listdir({REPO!r}), 'the clone is still visible'\n"
+        "import protean\n"
+        "run = protean.run('paper_empty', set={'mission.laps': 1, 'physics.engine': 'kinematic'})\n"
+        "print('run', run.status, run.summary['laps_completed'], protean.__file__)\n"
+        "print(subprocess.run([protean._program(), '--version'], capture_output=True, text=True, check=True).stdout)\n"
+        "from jupyter_client.kernelspec import KernelSpecManager\n"
+        "print('kernel', KernelSpecManager().get_kernel_spec('python3').resource_dir)\n"
+        "print('notebook server', subprocess.run([sys.executable, '-m', 'notebook', '--version'],\n"
+        "                                        capture_output=True, text=True).stdout.strip())\n"
+        "import nbclient, nbformat\n"
+        "notebook = nbformat.read('protean_tour.ipynb', as_version=4)\n"
+        "nbclient.NotebookClient(notebook, timeout=120, kernel_name='python3').execute()\n"
+        "errors = [o for c in notebook.cells if c.cell_type == 'code' for o in c.get('outputs', [])\n"
+        "          if o.get('output_type') == 'error']\n"
+        "print('notebook errors', len(errors))\n")
+    hidden = subprocess.run(["unshare", "--mount", "--propagation", "private", "bash", "-c",
+                             f"mount -t tmpfs protean-hidden {REPO} && cd {tmp_path / 'elsewhere'} && "
+                             f"{venv / 'bin' / 'python'} check.py"], env=env, capture_output=True, text=True,
+                            timeout=600)
+    assert hidden.returncode == 0, hidden.stdout + hidden.stderr
+    out = hidden.stdout
+    assert "run completed 1 " + str(venv) in out
+    assert "worlds: " + str(venv) in out  # the program found the worlds inside the environment
+    assert "kernel " + str(venv / "share" / "jupyter" / "kernels" / "python3") in out  # the environment's
+    assert "notebook errors 0" in out
+    assert "notebook server 6." in out  # Debian's jupyter-notebook opens it: python -m notebook
