@@ -50,7 +50,7 @@ class FtoInjector final : public FtoFilter {
   FtoInjector(const FtoConfig& config, double speed_mps, double corridor_half_width_m, std::uint64_t seed,
               const DodgeRoom& room = {});
   /// The same injector with FTO times from `source` in place of config.source's (a
-  /// plugin's own source, docs/plugins.md); config.source must not be scripted.
+  /// plugin's own source, docs/controllers.md, Plugins); config.source must not be scripted.
   FtoInjector(const FtoConfig& config, double speed_mps, double corridor_half_width_m,
               std::unique_ptr<FtoSource> source, const DodgeRoom& room = {});
 

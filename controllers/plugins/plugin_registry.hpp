@@ -3,7 +3,7 @@
 // name, above everything it composes (core, avoiders, fto, mission, strategy). Built-ins
 // are registered explicitly (so no linker can drop them). An external shared library adds
 // its own with one macro each, names itself a plugin once, and is loaded with
-// `protean run --plugin path.so` or a scenario's `plugins:` list (docs/plugins.md):
+// `protean run --plugin path.so` or a scenario's `plugins:` list (docs/controllers.md, Plugins):
 //
 //   class Spinner : public protean::controllers::Avoider {
 //    public:

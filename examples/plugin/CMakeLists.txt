@@ -1,5 +1,5 @@
 # An out-of-tree protean plugin: an avoider, an FTO source and a strategy in one shared
-# library, built against an installed protean (docs/plugins.md):
+# library, built against an installed protean (docs/controllers.md, Plugins):
 #   cmake -S examples/plugin -B build-plugin -DCMAKE_PREFIX_PATH=P && cmake --build build-plugin
 #   P/bin/protean run paper_empty --plugin build-plugin/libexample_plugin.so \
 #       --set controller.avoider=example_cautious --set strategy.name=none

@@ -449,7 +449,7 @@ void describe(FieldVisitor& v, Scenario& s) {
   v.text("description", s.description, "free text");
   v.files("plugins", s.plugins,
           "plugin libraries (.so) to load before the run is built: their avoiders, filters and strategies are then "
-          "chosen by name (docs/plugins.md)");
+          "chosen by name (docs/controllers.md, Plugins)");
   v.integer("seed", s.seed, 0, kMaxInt, "master seed: sensor noise and non-chaotic FTO sources");
   v.number("duration_s", s.duration_s, between(0.0, kMaxDurationS),
            "simulated-time cap (s); 0: until the mission's laps are done");
