@@ -29,6 +29,7 @@ install(EXPORT proteanPluginTargets NAMESPACE protean:: DESTINATION ${PROTEAN_CM
 
 set(PROTEAN_EXPORTED_LIBRARIES protean_text protean_scenario protean_controllers protean_team protean_sim)
 foreach(library ${PROTEAN_EXPORTED_LIBRARIES})
+  target_compile_features(${library} PUBLIC cxx_std_20)  # what their headers are written in
   string(REPLACE "protean_" "" short ${library})
   set_target_properties(${library} PROPERTIES EXPORT_NAME ${short})
 endforeach()

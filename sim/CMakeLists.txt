@@ -22,7 +22,8 @@ protean_library_includes(protean_scenario)
 target_link_libraries(protean_scenario PUBLIC protean_text protean_controllers Eigen3::Eigen yaml-cpp PRIVATE ${CMAKE_DL_LIBS})
 # The source tree's worlds, used only by code running from this build tree (data_paths.hpp).
 target_compile_definitions(protean_scenario PRIVATE PROTEAN_SOURCE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds"
-  PROTEAN_BUILD_DIR="${PROJECT_BINARY_DIR}")
+  PROTEAN_BUILD_DIR="${PROJECT_BINARY_DIR}"
+  PROTEAN_INSTALL_WORLDS_DIR="${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/protean/worlds")
 protean_target_defaults(protean_scenario)
 
 # protean_sim: the physical world (Bullet, double precision) and the run loop.

@@ -134,7 +134,7 @@ set_tests_properties("style: the code follows .clang-format" PROPERTIES LABELS "
 add_test(NAME "install: cmake --install, then the program, a plugin and Python with the clone hidden"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties("install: cmake --install, then the program, a plugin and Python with the clone hidden"
-  PROPERTIES LABELS "install;slow" TIMEOUT 900 SKIP_RETURN_CODE 77)
+  PROPERTIES LABELS "install;slow" TIMEOUT 900)
 
 # A plugin built the way a user builds one: headers only, symbols from the executable.
 add_library(protean_test_circle_plugin MODULE plugins/circle_avoider.cpp)

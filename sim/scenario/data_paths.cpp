@@ -51,6 +51,7 @@ std::vector<fs::path> worlds_dir_candidates() {
   candidates.push_back((folder / "../../../.." / share).lexically_normal());  // P/lib/python3/dist-packages/protean
   if (within(file.lexically_normal(), fs::path(PROTEAN_BUILD_DIR).lexically_normal()))
     candidates.emplace_back(PROTEAN_SOURCE_WORLDS_DIR);
+  candidates.emplace_back(PROTEAN_INSTALL_WORLDS_DIR);
   return candidates;
 }
 

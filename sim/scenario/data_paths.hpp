@@ -18,7 +18,9 @@ std::filesystem::path worlds_dir();
 ///      the program P/bin/protean that is P/share/protean/worlds; for the Python module
 ///      .../protean/_core.so, .../protean/share/protean/worlds (a wheel) or
 ///      P/share/protean/worlds four folders up (P/lib/python3/dist-packages/protean);
-///   3. the source tree's worlds/, only while F is inside the build tree it was built in.
+///   3. the source tree's worlds/, only while F is inside the build tree it was built in;
+///   4. the prefix protean was configured to install into (CMAKE_INSTALL_PREFIX, /usr for
+///      the Debian package): what a program of one's own linked with protean::sim finds.
 std::vector<std::filesystem::path> worlds_dir_candidates();
 
 /// The file this code was loaded from: the program, or the shared library (the Python

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # protean installed as a user installs it, with the clone out of sight: cmake --install into
 # a temporary prefix P, then, in a mount namespace where the source and build trees are
-# empty folders (unshare; without it, exit 77: skipped),
+# empty folders (unshare; where no namespace can be made, the same checks run with the
+# clone in view, and the worlds must still come from P),
 #   P/bin/protean --version, run paper_empty --laps 1, table1 --engine kinematic --cases 1 --laps 2;
 #   examples/plugin built against P with only CMAKE_PREFIX_PATH=P, and with pkg-config;
 #   a run whose avoider is the plugin's (its lap completes), one under the plugin's FTO
@@ -14,22 +15,26 @@ build_dir=$(cd "$2" && pwd)
 work=$(mktemp -d /tmp/protean-install-test.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 
+hide=1
 if ! unshare --mount true 2>/dev/null; then
-  echo "install_test: cannot make a mount namespace here (unshare --mount): skipped"
-  exit 77
+  echo "install_test: no mount namespace here (unshare --mount): the checks run with the clone in view"
+  hide=0
 fi
 
 prefix="$work/P"
 cmake --install "$build_dir" --prefix "$prefix" >"$work/install.log"
 cp -r "$source_dir/examples/plugin" "$work/plugin-src"
+cp -r "$source_dir/tests/install/sim_program" "$work/sim-program-src"
 
 cat >"$work/checks.sh" <<'CHECKS'
 set -euo pipefail
-work=$1 prefix=$1/P source_dir=$2 build_dir=$3
-# Out of sight: the clone and its build become empty folders for this process.
-mount -t tmpfs protean-hidden "$source_dir"
-if [ -d "$build_dir" ] && [ "${build_dir#"$source_dir"/}" = "$build_dir" ]; then mount -t tmpfs protean-hidden "$build_dir"; fi
-[ -z "$(ls -A "$source_dir")" ] || { echo "FAIL: the source tree is still visible"; exit 1; }
+work=$1 prefix=$1/P source_dir=$2 build_dir=$3 hide=$4
+if [ "$hide" = 1 ]; then
+  # Out of sight: the clone and its build become empty folders for this process.
+  mount -t tmpfs protean-hidden "$source_dir"
+  if [ -d "$build_dir" ] && [ "${build_dir#"$source_dir"/}" = "$build_dir" ]; then mount -t tmpfs protean-hidden "$build_dir"; fi
+  [ -z "$(ls -A "$source_dir")" ] || { echo "FAIL: the source tree is still visible"; exit 1; }
+fi
 cd "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 
@@ -65,6 +70,14 @@ PKG_CONFIG_PATH="$prefix/lib/pkgconfig" c++ -shared -fPIC -o "$work/by-pkg-confi
 "$prefix/bin/protean" check paper_empty --plugin "$work/by-pkg-config.so" --set controller.avoider=example_cautious |
   grep -q "avoider 'example_cautious'" || fail "the pkg-config build is not a loadable plugin"
 
+# A program of one's own on protean::sim. It is not installed beside P/bin, so it finds
+# the worlds where PROTEAN_WORLDS_DIR says (or in the prefix protean was configured for).
+cmake -S "$work/sim-program-src" -B "$work/sim-program-build" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake --build "$work/sim-program-build" >/dev/null
+PROTEAN_WORLDS_DIR="$prefix/share/protean/worlds" "$work/sim-program-build/one_lap" paper_empty "$work/sim-run" |
+  tee sim-program.txt
+grep -q "^completed 1$" sim-program.txt || fail "the program on protean::sim did not complete its lap"
+
 # The Python module as installed, by world name.
 if [ -d "$prefix/lib/python3/dist-packages/protean" ]; then
   PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c "
@@ -76,4 +89,8 @@ print('python: a lap of paper_empty by name from', protean.__file__)
 fi
 echo "install_test: every check passed"
 CHECKS
-unshare --mount --propagation private bash "$work/checks.sh" "$work" "$source_dir" "$build_dir"
+if [ "$hide" = 1 ]; then
+  unshare --mount --propagation private bash "$work/checks.sh" "$work" "$source_dir" "$build_dir" 1
+else
+  bash "$work/checks.sh" "$work" "$source_dir" "$build_dir" 0
+fi

@@ -124,9 +124,9 @@ def test_a_wheel_installed_elsewhere_runs_worlds_by_name_and_the_notebook_with_t
     # pip wheel ., then a virtual environment in another folder, and, in a mount namespace
     # where the clone is an empty folder: a run by world name, the program it installed,
     # and the tour notebook on the kernel that notebook servers started from the
-    # environment use (its own interpreter).
-    if not _can_hide_folders():
-        pytest.skip("no mount namespace here (unshare --mount) to hide the clone in")
+    # environment use (its own interpreter). Where no namespace can be made the checks run
+    # with the clone in view (the worlds must still come from the environment).
+    hide = _can_hide_folders()
     # A Jupyter data folder of its own: no kernel a user installed in theirs takes part.
     env = dict(os.environ, PROTEAN_CMAKE_BUILD_DIR=BUILD, JUPYTER_DATA_DIR=str(tmp_path / "jupyter"))
     env.pop("PYTHONPATH", None)
@@ -141,13 +141,18 @@ def test_a_wheel_installed_elsewhere_runs_worlds_by_name_and_the_notebook_with_t
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stdout + done.stderr
     shutil.copy(os.path.join(REPO, "examples", "protean_tour.ipynb"), tmp_path / "elsewhere")
+    # A scenario file of the user's own, beside the script (a path, not a name): its
+    # robot is the default one, from the installed worlds.
+    shutil.copy(os.path.join(WORLDS, "paper_empty.yaml"), tmp_path / "elsewhere")
     script = tmp_path / "elsewhere" / "check.py"
     script.write_text(
         "import os, subprocess, sys\n"
-        f"assert not os.listdir({REPO!r}), 'the clone is still visible'\n"
+        f"assert {not hide} or not os.listdir({REPO!r}), 'the clone is still visible'\n"
         "import protean\n"
         "run = protean.run('paper_empty', set={'mission.laps': 1, 'physics.engine': 'kinematic'})\n"
         "print('run', run.status, run.summary['laps_completed'], protean.__file__)\n"
+        "by_path = protean.run('paper_empty.yaml', set={'mission.laps': 1, 'physics.engine': 'kinematic'})\n"
+        "print('by path', by_path.status)\n"
         "print(subprocess.run([protean._program(), '--version'], capture_output=True, text=True, check=True).stdout)\n"
         "from jupyter_client.kernelspec import KernelSpecManager\n"
         "print('kernel', KernelSpecManager().get_kernel_spec('python3').resource_dir)\n"
@@ -159,13 +164,17 @@ def test_a_wheel_installed_elsewhere_runs_worlds_by_name_and_the_notebook_with_t
         "errors = [o for c in notebook.cells if c.cell_type == 'code' for o in c.get('outputs', [])\n"
         "          if o.get('output_type') == 'error']\n"
         "print('notebook errors', len(errors))\n")
-    hidden = subprocess.run(["unshare", "--mount", "--propagation", "private", "bash", "-c",
-                             f"mount -t tmpfs protean-hidden {REPO} && cd {tmp_path / 'elsewhere'} && "
-                             f"{venv / 'bin' / 'python'} check.py"], env=env, capture_output=True, text=True,
-                            timeout=600)
+    checks = f"cd {tmp_path / 'elsewhere'} && {venv / 'bin' / 'python'} check.py"
+    if hide:
+        command = ["unshare", "--mount", "--propagation", "private", "bash", "-c",
+                   f"mount -t tmpfs protean-hidden {REPO} && {checks}"]
+    else:
+        command = ["bash", "-c", checks]
+    hidden = subprocess.run(command, env=env, capture_output=True, text=True, timeout=600)
     assert hidden.returncode == 0, hidden.stdout + hidden.stderr
     out = hidden.stdout
     assert "run completed 1 " + str(venv) in out
+    assert "by path completed" in out
     assert "worlds: " + str(venv) in out  # the program found the worlds inside the environment
     assert "kernel " + str(venv / "share" / "jupyter" / "kernels" / "python3") in out  # the environment's
     assert "notebook errors 0" in out
