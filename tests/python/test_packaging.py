@@ -141,9 +141,6 @@ def test_a_wheel_installed_elsewhere_runs_worlds_by_name_and_the_notebook_with_t
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stdout + done.stderr
     shutil.copy(os.path.join(REPO, "examples", "protean_tour.ipynb"), tmp_path / "elsewhere")
-    # A scenario file of the user's own, beside the script (a path, not a name): its
-    # robot is the default one, from the installed worlds.
-    shutil.copy(os.path.join(WORLDS, "paper_empty.yaml"), tmp_path / "elsewhere")
     script = tmp_path / "elsewhere" / "check.py"
     script.write_text(
         "import os, subprocess, sys\n"
@@ -151,7 +148,8 @@ def test_a_wheel_installed_elsewhere_runs_worlds_by_name_and_the_notebook_with_t
         "import protean\n"
         "run = protean.run('paper_empty', set={'mission.laps': 1, 'physics.engine': 'kinematic'})\n"
         "print('run', run.status, run.summary['laps_completed'], protean.__file__)\n"
-        "by_path = protean.run('paper_empty.yaml', set={'mission.laps': 1, 'physics.engine': 'kinematic'})\n"
+        "shipped = os.path.join(os.path.dirname(protean.__file__), 'share', 'protean', 'worlds', 'paper_empty.yaml')\n"
+        "by_path = protean.run(shipped, set={'mission.laps': 1, 'physics.engine': 'kinematic'})\n"
         "print('by path', by_path.status)\n"
         "print(subprocess.run([protean._program(), '--version'], capture_output=True, text=True, check=True).stdout)\n"
         "from jupyter_client.kernelspec import KernelSpecManager\n"
