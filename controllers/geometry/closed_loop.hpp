@@ -28,6 +28,8 @@ class ClosedLoop {
   /// The unit direction of edge e.
   Eigen::Vector2d direction(std::size_t edge) const;
   Eigen::Vector2d point_at(double s_m) const;
+  /// The s of point `i`.
+  double s_of(std::size_t i) const { return starts_m_[i]; }
   /// The s of the loop's nearest point to `p_m`, or none when it lies farther than
   /// `within_m` (the first edge's of equals).
   std::optional<double> nearest_s(const Eigen::Vector2d& p_m, double within_m) const;

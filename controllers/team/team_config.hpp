@@ -15,7 +15,8 @@ struct TeamConfig {
   /// cyclic: every robot patrols the whole loop in one direction, with no coordination
   /// beyond the start (Chevaleyre 2004); spacing: cyclic with headway control
   /// (controllers/team/headway.hpp); agmon: Agmon's coordinated turn-back
-  /// (controllers/team/agmon_clock.hpp). The partition strategy is not built yet.
+  /// (controllers/team/agmon_clock.hpp); partition: each robot patrols its own stretch of
+  /// the loop there and back (Chevaleyre 2004; sim/run/team_layout.hpp).
   std::string strategy = "cyclic";
   double spacing_gain = 0.5;        ///< spacing: slowing per gap imbalance of one spacing
   double spacing_min_factor = 0.2;  ///< spacing: the slowest a robot is asked to go, of its cruise

@@ -1,5 +1,6 @@
 #include "sim/run/team_layout.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -15,18 +16,45 @@ namespace protean::sim {
 
 namespace {
 
+/// partition: the room between two robots' bodies when both stand at their shared
+/// boundary (beyond the following guard's stop gap, 0.2 m).
+constexpr double kPartitionClearM = 0.3;
+
 [[noreturn]] void refuse(const std::string& expected, const std::string& found) {
   throw ScenarioError({"scenario", 0, 0}, "team.size", expected, found);
 }
 
 }  // namespace
 
+namespace {
+
+/// The waypoints of a partition robot's round trip on the stretch [a, b] of `loop` (b > a,
+/// both in [0, 2 L)): the loop's points inside it, its end, the points in reverse, its start.
+std::vector<Eigen::Vector2d> round_trip(const controllers::geometry::ClosedLoop& loop, double a_m, double b_m) {
+  const double length = loop.length_m();
+  std::vector<Eigen::Vector2d> inside;
+  for (int lap = 0; lap < 2; ++lap) {
+    for (std::size_t i = 0; i < loop.points_m().size(); ++i) {
+      const double s = loop.s_of(i) + lap * length;
+      if (s > a_m && s < b_m) inside.push_back(loop.points_m()[i]);
+    }
+  }
+  std::vector<Eigen::Vector2d> waypoints = inside;
+  waypoints.push_back(loop.point_at(std::fmod(b_m, length)));
+  waypoints.insert(waypoints.end(), inside.rbegin(), inside.rend());
+  waypoints.push_back(loop.point_at(std::fmod(a_m, length)));
+  return waypoints;
+}
+
+}  // namespace
+
 std::vector<Scenario> team_robot_scenarios(const Scenario& scenario, const controllers::BodyFootprint& footprint) {
   const auto n = static_cast<std::size_t>(scenario.team.size);
+  const bool partition = scenario.team.strategy == "partition";
   std::vector<Scenario> robots{scenario};
   robots.front().team.size = 1;
   robots.front().metrics.compare_with_fto_free = false;
-  if (n <= 1) return robots;
+  if (n <= 1 && !partition) return robots;
   const auto& waypoints = scenario.mission.waypoints_m;
   if (!scenario.mission.loop || waypoints.size() < 2) {
     refuse("a mission that is a closed loop of two or more waypoints, to space the team along",
@@ -34,6 +62,13 @@ std::vector<Scenario> team_robot_scenarios(const Scenario& scenario, const contr
   }
   const controllers::geometry::ClosedLoop loop(waypoints);
   const double spacing_m = loop.length_m() / static_cast<double>(n);
+  const double body_m = footprint.front_m + footprint.back_m;
+  const double gap_m = partition ? body_m + kPartitionClearM : 0.0;
+  if (partition && spacing_m < 2.0 * gap_m) {
+    refuse("stretches of at least twice the gap between them (" + format_number(std::round(200.0 * gap_m) / 100.0) +
+               " m) for partition",
+           format_number(std::round(100.0 * spacing_m) / 100.0) + " m a robot");
+  }
   const FootprintWorld obstacles(scenario.obstacles);
   const controllers::Workspace workspace{scenario.workspace.min_m, scenario.workspace.max_m};
   std::vector<FootprintWorld::Mover> placed;
@@ -43,20 +78,29 @@ std::vector<Scenario> team_robot_scenarios(const Scenario& scenario, const contr
         controllers::footprint_corners_W(footprint, {c.x(), c.y(), controllers::deg_to_rad(s.robot.start_yaw_deg)});
     return FootprintWorld::Mover{{corners.begin(), corners.end()}, -1.0, 1.0};
   };
-  placed.push_back(place_of(robots.front()));
+  // A partition team places robot 0 too (at its stretch's start).
+  if (partition) {
+    robots.clear();
+  } else {
+    placed.push_back(place_of(robots.front()));
+  }
   const double s0 =
       loop.nearest_s(scenario.robot.start_position_m, std::numeric_limits<double>::infinity()).value_or(0.0);
-  for (std::size_t k = 1; k < n; ++k) {
+  for (std::size_t k = partition ? 0 : 1; k < n; ++k) {
     Scenario robot = scenario;
     robot.team.size = 1;
-    robot.name = scenario.name + "-robot" + std::to_string(k);
-    robot.seed = scenario.seed + static_cast<std::int64_t>(k);
+    if (k > 0) {
+      robot.name = scenario.name + "-robot" + std::to_string(k);
+      robot.seed = scenario.seed + static_cast<std::int64_t>(k);
+      robot.fto.seed_xy = {std::fmod(scenario.fto.seed_xy.x() + 0.6180339887498949 * static_cast<double>(k), 1.0),
+                           std::fmod(scenario.fto.seed_xy.y() + 0.4142135623730951 * static_cast<double>(k), 1.0)};
+    }
     robot.metrics.compare_with_fto_free = false;
-    robot.fto.seed_xy = {std::fmod(scenario.fto.seed_xy.x() + 0.6180339887498949 * static_cast<double>(k), 1.0),
-                         std::fmod(scenario.fto.seed_xy.y() + 0.4142135623730951 * static_cast<double>(k), 1.0)};
+    const double stretch_start_m = s0 + static_cast<double>(k) * spacing_m + 0.5 * gap_m;
+    const double stretch_end_m = s0 + static_cast<double>(k + 1) * spacing_m - 0.5 * gap_m;
     bool clear = false;
-    for (double shift_m = 0.0; shift_m <= 0.5 * spacing_m && !clear; shift_m += 0.05) {
-      const double s = std::fmod(s0 + static_cast<double>(k) * spacing_m + shift_m, loop.length_m());
+    for (double shift_m = 0.0; shift_m <= 0.5 * (spacing_m - gap_m) && !clear; shift_m += 0.05) {
+      const double s = std::fmod(stretch_start_m + shift_m, loop.length_m());
       const std::size_t edge = loop.edge_at(s);
       const Eigen::Vector2d p = loop.point_at(s), dir = loop.direction(edge);
       robot.robot.start_position_m = p;
@@ -68,6 +112,12 @@ std::vector<Scenario> team_robot_scenarios(const Scenario& scenario, const contr
       clear = !obstacles.overlaps(body.polygon_m) && !others.overlaps(body.polygon_m) &&
               controllers::footprint_inside_distance_m(workspace, footprint, pose) >= 0.0;
       if (!clear) continue;
+      if (partition) {
+        robot.mission.waypoints_m =
+            round_trip(loop, std::fmod(stretch_start_m, loop.length_m()) + shift_m,
+                       std::fmod(stretch_start_m, loop.length_m()) + stretch_end_m - stretch_start_m);
+        continue;
+      }
       // Its waypoints from the next one ahead: the end of the edge it stands on (or the
       // one it stands on, which it then reaches at once).
       std::size_t first = (edge + 1) % waypoints.size();

@@ -319,12 +319,13 @@ void describe_team(FieldVisitor& v, TeamConfig& t) {
   v.integer("size", t.size, 1, 32,
             "robots in the team, identical, spaced evenly along the mission's loop from robot.start and facing along "
             "it (1: the single-robot run; more: a team, on either engine)");
-  static constexpr std::array<std::string_view, 3> kStrategies{"cyclic", "spacing", "agmon"};
+  static constexpr std::array<std::string_view, 4> kStrategies{"cyclic", "spacing", "agmon", "partition"};
   v.choice("strategy", t.strategy, kStrategies,
            "cyclic: every robot patrols the whole loop one way, no coordination beyond the start (Chevaleyre 2004); "
            "spacing: cyclic, each robot slowing when it has closed on the robot ahead more than the one behind has "
            "on it; agmon: at every step of Agmon's model every robot goes on with probability agmon_p, or all turn "
-           "back together (docs/controllers.md, Teams)");
+           "back together; partition: each robot patrols its own stretch of the loop there and back (Chevaleyre "
+           "2004; docs/controllers.md, Teams)");
   v.number("spacing_gain", t.spacing_gain, between(0.0, 100.0),
            "spacing: the slowing per gap imbalance of one spacing (loop length / size)");
   v.number("spacing_min_factor", t.spacing_min_factor, between(0.05, 1.0),

@@ -63,6 +63,38 @@ TEST_CASE("a team of three on the paper's square: a third of the loop apart, eac
   for (const auto& r : robots) CHECK(r.team.size == 1);
 }
 
+TEST_CASE("a partition team of two: each robot its own half of the loop, there and back, 0.6 m between", "[team]") {
+  // The gap is patrol_bot's length (0.3 m) plus 0.3 m. Robot 0's stretch runs from 0.3 m
+  // to 19.7 m along the 40 m loop: up the left side from (1, 1.3), past the corner (1, 11),
+  // to (10.7, 11). Robot 1's from 20.3 m to 39.7 m: down the right side from (11, 10.7),
+  // past (11, 1), to (1.3, 1).
+  const auto robots = sim::team_robot_scenarios(test::scenario_from("team: {size: 2, strategy: partition}\n"), kBody);
+  REQUIRE(robots.size() == 2);
+  const auto near = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return (a - b).norm() < 1e-9; };
+  CHECK(near(robots[0].robot.start_position_m, {1, 1.3}));
+  CHECK_THAT(robots[0].robot.start_yaw_deg, WithinAbs(90.0, 1e-9));
+  REQUIRE(robots[0].mission.waypoints_m.size() == 4);
+  CHECK(near(robots[0].mission.waypoints_m[0], {1, 11}));
+  CHECK(near(robots[0].mission.waypoints_m[1], {10.7, 11}));
+  CHECK(near(robots[0].mission.waypoints_m[2], {1, 11}));
+  CHECK(near(robots[0].mission.waypoints_m[3], {1, 1.3}));
+  CHECK(near(robots[1].robot.start_position_m, {11, 10.7}));
+  CHECK_THAT(robots[1].robot.start_yaw_deg, WithinAbs(-90.0, 1e-9));
+  REQUIRE(robots[1].mission.waypoints_m.size() == 4);
+  CHECK(near(robots[1].mission.waypoints_m[0], {11, 1}));
+  CHECK(near(robots[1].mission.waypoints_m[1], {1.3, 1}));
+  CHECK(near(robots[1].mission.waypoints_m[2], {11, 1}));
+  CHECK(near(robots[1].mission.waypoints_m[3], {11, 10.7}));
+  CHECK(robots[0].name == "unnamed");
+  CHECK(robots[1].seed == robots[0].seed + 1);
+  // Stretches shorter than twice the gap are refused: 4 robots on a 4 m loop get 1 m each.
+  CHECK_THROWS_AS(
+      sim::team_robot_scenarios(test::scenario_from("team: {size: 4, strategy: partition}\n"
+                                                    "mission: {waypoints_m: [[1, 1], [1, 2], [2, 2], [2, 1]]}\n"),
+                                kBody),
+      sim::ScenarioError);
+}
+
 TEST_CASE("a team's robot is moved on along the loop off an obstacle, or the team is refused", "[team]") {
   // Robot 1 of two would stand on (11, 11) facing -y, its body reaching x 11.155 m: a box
   // from x 11.15 m beside the corner moves it 0.35 m on, clear of the box's y 10.85 m.
@@ -239,6 +271,25 @@ TEST_CASE("cyclic teams of 2 and 3 keep their spacing: every section's worst idl
     CHECK(t.result.collisions == 0);
     CHECK(t.worst_s <= 1.05 * t.lap_over_n_s);
     CHECK(t.worst_s >= 0.95 * t.lap_over_n_s);
+  }
+}
+
+TEST_CASE("partition teams of 2 and 4: a section waits a round trip of its stretch, twice cyclic's lap / N", "[team]") {
+  // Worked by hand: a stretch is l = L / N - g long (L = 40 m, g = 0.6 m); a section near
+  // a stretch's end is passed going out and again coming back, 2 (l - x) / v apart for a
+  // section x from that end, so the worst idleness is about 2 l / v at v = 0.25 m/s:
+  // 155.2 s for 2 robots, 75.2 s for 4 (the turns add a little, the sections' distance
+  // from the ends takes a little off).
+  for (const int n : {2, 4}) {
+    const auto t = team_idleness(
+        "fto: {enabled: false}\nteam: {size: " + std::to_string(n) + ", strategy: partition}\nmission: {laps: 3}\n", n);
+    const double stretch_m = 40.0 / n - 0.6;
+    const double round_trip_s = 2.0 * stretch_m / 0.25;
+    INFO("partition team of " << n << ": worst idleness " << t.worst_s << " s, 2 l / v " << round_trip_s << " s");
+    REQUIRE(t.result.status == sim::RunStatus::completed);
+    CHECK(t.result.collisions == 0);
+    CHECK(t.worst_s <= 1.10 * round_trip_s);
+    CHECK(t.worst_s >= 0.90 * round_trip_s);
   }
 }
 

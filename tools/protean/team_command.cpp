@@ -211,8 +211,9 @@ int team(const TeamOptions& options) {
     return kExitBadInput;
   }
   for (const auto& s : options.strategies) {
-    if (s != "cyclic" && s != "spacing" && s != "agmon") {
-      std::fprintf(stderr, "protean: team: --strategies: expected cyclic, spacing or agmon, found '%s'\n", s.c_str());
+    if (s != "cyclic" && s != "spacing" && s != "agmon" && s != "partition") {
+      std::fprintf(stderr, "protean: team: --strategies: expected cyclic, spacing, agmon or partition, found '%s'\n",
+                   s.c_str());
       return kExitBadInput;
     }
   }
