@@ -149,12 +149,16 @@ endforeach()
 # The controllers' tests load them in process: the binary exports the registry as the
 # program does.
 set_target_properties(protean_controllers_tests PROPERTIES ENABLE_EXPORTS ON)
-target_compile_definitions(protean_controllers_tests PRIVATE PROTEAN_TEST_PLUGIN="$<TARGET_FILE:protean_test_circle_plugin>"
+# The test plugins' paths, for every test binary that loads them.
+set(PROTEAN_TEST_PLUGIN_PATHS PROTEAN_TEST_PLUGIN="$<TARGET_FILE:protean_test_circle_plugin>"
+  PROTEAN_TEST_FILTER_PLUGIN="$<TARGET_FILE:protean_test_blind_plugin>"
   PROTEAN_TEST_WRONG_VERSION_PLUGIN="$<TARGET_FILE:protean_test_wrong_version_plugin>"
   PROTEAN_TEST_THROWING_PLUGIN="$<TARGET_FILE:protean_test_throwing_plugin>"
   PROTEAN_TEST_NO_SYMBOL_PLUGIN="$<TARGET_FILE:protean_test_no_symbol_plugin>")
-add_dependencies(protean_controllers_tests protean_test_circle_plugin protean_test_wrong_version_plugin
+set(PROTEAN_TEST_PLUGINS protean_test_circle_plugin protean_test_blind_plugin protean_test_wrong_version_plugin
   protean_test_throwing_plugin protean_test_no_symbol_plugin)
+target_compile_definitions(protean_controllers_tests PRIVATE ${PROTEAN_TEST_PLUGIN_PATHS})
+add_dependencies(protean_controllers_tests ${PROTEAN_TEST_PLUGINS})
 
 protean_add_test_binary(protean_render_tests
   render/canvas_2d_test.cpp
@@ -185,14 +189,8 @@ protean_add_test_binary(protean_cli_tests
   support/run_process.cpp
 )
 target_link_libraries(protean_cli_tests PRIVATE protean_render nlohmann_json::nlohmann_json)
-target_compile_definitions(protean_cli_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:protean>"
-  PROTEAN_TEST_PLUGIN="$<TARGET_FILE:protean_test_circle_plugin>"
-  PROTEAN_TEST_FILTER_PLUGIN="$<TARGET_FILE:protean_test_blind_plugin>"
-  PROTEAN_TEST_WRONG_VERSION_PLUGIN="$<TARGET_FILE:protean_test_wrong_version_plugin>"
-  PROTEAN_TEST_THROWING_PLUGIN="$<TARGET_FILE:protean_test_throwing_plugin>"
-  PROTEAN_TEST_NO_SYMBOL_PLUGIN="$<TARGET_FILE:protean_test_no_symbol_plugin>")
-add_dependencies(protean_cli_tests protean protean_test_circle_plugin protean_test_blind_plugin
-  protean_test_wrong_version_plugin protean_test_throwing_plugin protean_test_no_symbol_plugin)
+target_compile_definitions(protean_cli_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:protean>" ${PROTEAN_TEST_PLUGIN_PATHS})
+add_dependencies(protean_cli_tests protean ${PROTEAN_TEST_PLUGINS})
 catch_discover_tests(protean_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS "cli")
 add_test(NAME "cli: soak, 200 laps twice" COMMAND protean_cli_tests "[soak]")
 set_tests_properties("cli: soak, 200 laps twice" PROPERTIES LABELS "soak" TIMEOUT 1200)

@@ -37,14 +37,7 @@ void register_builtins(PluginRegistry& registry) {
       "bug2", "Bug2: leave the boundary on the m-line, closer to the goal", [](const PluginContext& c) {
         return std::make_unique<BugAvoider>(BugAvoider::Variant::bug2, c.controller.bug, c.steering, c.body);
       });
-  // v in l = 2 v t_a; "in the way" within the avoider's corridor; the dodges inside the
-  // workspace, passing ends at the avoider's clearance.
-  const auto make_injector = [](const PluginContext& c) {
-    const double speed = c.fto.length_speed_mps.value_or(c.controller.cruise_speed_mps);
-    const double clearance = c.controller.tangent_bug.clearance_m;
-    return std::make_unique<FtoInjector>(c.fto, speed, kCorridorShare * clearance, c.seed,
-                                         DodgeRoom{c.workspace, clearance});
-  };
+  const auto make_injector = [](const PluginContext& c) { return make_fto_injector(c, c.fto); };
   registry.add_filter("fto_injector", "the paper's fictive-temporary obstacles, per ray min(real, fictive)",
                       make_injector);
   registry.add_strategy(
@@ -84,6 +77,15 @@ std::vector<std::pair<std::string, std::string>> listing(const Map& map) {
 }
 
 }  // namespace
+
+std::unique_ptr<FtoInjector> make_fto_injector(const PluginContext& c, const FtoConfig& fto,
+                                               std::unique_ptr<FtoSource> source) {
+  const double speed = fto.length_speed_mps.value_or(c.controller.cruise_speed_mps);
+  const double clearance = c.controller.tangent_bug.clearance_m;
+  const DodgeRoom room{c.workspace, clearance};
+  if (source) return std::make_unique<FtoInjector>(fto, speed, kCorridorShare * clearance, std::move(source), room);
+  return std::make_unique<FtoInjector>(fto, speed, kCorridorShare * clearance, c.seed, room);
+}
 
 void PluginRegistry::add_avoider(const std::string& name, const std::string& description, AvoiderFactory factory) {
   const std::lock_guard lock(mutex_);

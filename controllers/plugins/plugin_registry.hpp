@@ -31,6 +31,7 @@
 #include "controllers/core/controller_config.hpp"
 #include "controllers/core/sensor_filter.hpp"
 #include "controllers/fto/fto_config.hpp"
+#include "controllers/fto/fto_injector.hpp"
 #include "controllers/mission/workspace.hpp"
 #include "controllers/strategy/strategy.hpp"
 #include "controllers/strategy/strategy_config.hpp"
@@ -50,6 +51,13 @@ struct PluginContext {
   Workspace workspace;  ///< the border the robot's footprint never crosses
   bool fence = true;    ///< the avoider knows the border (workspace.fence)
 };
+
+/// protean's FTO injector for `fto` as the fto strategy builds it: v in l = 2 v t_a from
+/// fto.length_speed_mps or the cruise speed, "in the way" within the avoiders' corridor,
+/// the dodges inside the workspace, passing ends at TangentBug's clearance. Its FTO times
+/// come from `source` when one is given (a plugin's own), else from fto.source.
+std::unique_ptr<FtoInjector> make_fto_injector(const PluginContext& context, const FtoConfig& fto,
+                                               std::unique_ptr<FtoSource> source = nullptr);
 
 using AvoiderFactory = std::function<std::unique_ptr<Avoider>(const PluginContext&)>;
 using FilterFactory = std::function<std::unique_ptr<SensorFilter>(const PluginContext&)>;

@@ -2,12 +2,18 @@
 // A team of identical robots on one patrol: how many, and how they share the perimeter
 // (docs/controllers.md, "Teams"). One robot, the default, is the single-robot run.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace protean::controllers {
+
+/// The team strategies TeamConfig::strategy may name (the scenario schema and protean team
+/// both check against this list).
+inline constexpr std::array<std::string_view, 4> kTeamStrategies{"cyclic", "spacing", "agmon", "partition"};
 
 struct TeamConfig {
   /// Robots in the team, spaced evenly along the mission's loop from robot.start.

@@ -4,8 +4,6 @@
 // opposite of the paper's cat map: compare the two with `protean strategies`.
 #include <memory>
 
-#include "controllers/avoiders/scan_geometry.hpp"
-#include "controllers/fto/fto_injector.hpp"
 #include "controllers/plugins/plugin_registry.hpp"
 #include "controllers/strategy/strategy.hpp"
 
@@ -26,20 +24,18 @@ class MetronomeSource final : public FtoSource {
   DodgeSide side_ = DodgeSide::right;
 };
 
-/// protean's FTO injector, built as the "fto" strategy builds it, with the metronome's
-/// times: the middle of the scenario's t_s and t_a ranges. (Under any strategy but "fto"
-/// the scenario's fto section comes switched off; this strategy switches it on.)
+/// protean's FTO injector, built as the "fto" strategy builds it (make_fto_injector), with
+/// the metronome's times: the middle of the scenario's t_s and t_a ranges. (Under any
+/// strategy but "fto" the scenario's fto section comes switched off; this one switches it
+/// on.)
 class MetronomeFtos final : public Strategy {
  public:
   explicit MetronomeFtos(const PluginContext& c) {
     FtoConfig fto = c.fto;
     fto.enabled = true;
-    const double speed = fto.length_speed_mps.value_or(c.controller.cruise_speed_mps);
-    const double clearance = c.controller.tangent_bug.clearance_m;
-    auto source = std::make_unique<MetronomeSource>(0.5 * (fto.t_s_range_s.x() + fto.t_s_range_s.y()),
-                                                    0.5 * (fto.t_a_range_s.x() + fto.t_a_range_s.y()));
-    injector_ = std::make_unique<FtoInjector>(fto, speed, kCorridorShare * clearance, std::move(source),
-                                              DodgeRoom{c.workspace, clearance});
+    injector_ = make_fto_injector(c, fto,
+                                  std::make_unique<MetronomeSource>(0.5 * (fto.t_s_range_s.x() + fto.t_s_range_s.y()),
+                                                                    0.5 * (fto.t_a_range_s.x() + fto.t_a_range_s.y())));
   }
   void filter(const FilterContext& context, RangeScan& scan) override { injector_->apply(context, scan); }
   FtoFilter* ftos() override { return injector_.get(); }

@@ -24,10 +24,6 @@ constexpr double kPartitionClearM = 0.3;
   throw ScenarioError({"scenario", 0, 0}, "team.size", expected, found);
 }
 
-}  // namespace
-
-namespace {
-
 /// The waypoints of a partition robot's round trip on the stretch [a, b] of `loop` (b > a,
 /// both in [0, 2 L)): the loop's points inside it, its end, the points in reverse, its start.
 std::vector<Eigen::Vector2d> round_trip(const controllers::geometry::ClosedLoop& loop, double a_m, double b_m) {
@@ -113,9 +109,9 @@ std::vector<Scenario> team_robot_scenarios(const Scenario& scenario, const contr
               controllers::footprint_inside_distance_m(workspace, footprint, pose) >= 0.0;
       if (!clear) continue;
       if (partition) {
-        robot.mission.waypoints_m =
-            round_trip(loop, std::fmod(stretch_start_m, loop.length_m()) + shift_m,
-                       std::fmod(stretch_start_m, loop.length_m()) + stretch_end_m - stretch_start_m);
+        // From where it stands to the stretch's end, the stretch's start taken into [0, L).
+        const double start_m = std::fmod(stretch_start_m, loop.length_m());
+        robot.mission.waypoints_m = round_trip(loop, start_m + shift_m, start_m + stretch_end_m - stretch_start_m);
         continue;
       }
       // Its waypoints from the next one ahead: the end of the edge it stands on (or the

@@ -319,8 +319,7 @@ void describe_team(FieldVisitor& v, TeamConfig& t) {
   v.integer("size", t.size, 1, 32,
             "robots in the team, identical, spaced evenly along the mission's loop from robot.start and facing along "
             "it (1: the single-robot run; more: a team, on either engine)");
-  static constexpr std::array<std::string_view, 4> kStrategies{"cyclic", "spacing", "agmon", "partition"};
-  v.choice("strategy", t.strategy, kStrategies,
+  v.choice("strategy", t.strategy, controllers::kTeamStrategies,
            "cyclic: every robot patrols the whole loop one way, no coordination beyond the start (Chevaleyre 2004); "
            "spacing: cyclic, each robot slowing when it has closed on the robot ahead more than the one behind has "
            "on it; agmon: at every step of Agmon's model every robot goes on with probability agmon_p, or all turn "

@@ -39,7 +39,8 @@ cd "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 
 "$prefix/bin/protean" --version | tee version.txt
-grep -q "^protean [0-9]" version.txt || fail "--version names no version"
+grep -q "^protean [0-9][0-9.]* (commit [^)]*)$" version.txt || fail "--version names no version and commit"
+grep -q "^built with .*bullet [0-9].*yaml-cpp [0-9]" version.txt || fail "--version names no library versions"
 grep -q "worlds: $prefix/share/protean/worlds" version.txt || fail "the worlds are not found under the prefix"
 
 "$prefix/bin/protean" run paper_empty --laps 1 --quiet --out "$work/run"

@@ -211,7 +211,8 @@ int team(const TeamOptions& options) {
     return kExitBadInput;
   }
   for (const auto& s : options.strategies) {
-    if (s != "cyclic" && s != "spacing" && s != "agmon" && s != "partition") {
+    if (std::find(controllers::kTeamStrategies.begin(), controllers::kTeamStrategies.end(), s) ==
+        controllers::kTeamStrategies.end()) {
       std::fprintf(stderr, "protean: team: --strategies: expected cyclic, spacing, agmon or partition, found '%s'\n",
                    s.c_str());
       return kExitBadInput;
