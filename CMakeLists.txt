@@ -32,6 +32,7 @@ if(PROTEAN_SANITIZE)
 endif()
 
 include(cmake/ProteanDependencies.cmake)
+include(cmake/ProteanRos.cmake)
 include(GNUInstallDirs)
 
 # The one version number is project(VERSION) above: generated/protean/version.hpp carries

@@ -41,6 +41,8 @@ install(DIRECTORY controllers sim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/protea
   FILES_MATCHING PATTERN "*.hpp" PATTERN "bench" EXCLUDE)
 install(FILES ${PROJECT_BINARY_DIR}/generated/protean/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/protean/protean)
 install(DIRECTORY worlds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/protean/worlds)
+# The RViz configuration and the Foxglove layout for exported bags (docs/ros.md).
+install(DIRECTORY tools/ros/config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/protean/ros)
 
 configure_package_config_file(cmake/proteanConfig.cmake.in ${PROJECT_BINARY_DIR}/proteanConfig.cmake
   INSTALL_DESTINATION ${PROTEAN_CMAKE_DIR})

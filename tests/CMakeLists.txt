@@ -227,3 +227,12 @@ if(PROTEAN_PYTHON)
   set_tests_properties("python: the protean module (pytest)" PROPERTIES
     LABELS "python" TIMEOUT 600 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PROTEAN_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endif()
+
+# The ROS 1 parts, read back with Debian's python3-rosbag (Debian's interpreter: rosbag
+# lives there, whichever Python the module was built for).
+if(PROTEAN_HAVE_ROS)
+  add_test(NAME "ros: protean export --bag, read back with rosbag (pytest)"
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/ros)
+  set_tests_properties("ros: protean export --bag, read back with rosbag (pytest)" PROPERTIES
+    LABELS "ros" TIMEOUT 600 ENVIRONMENT "PROTEAN_EXE=$<TARGET_FILE:protean>")
+endif()

@@ -7,6 +7,7 @@ add_executable(protean
   protean/claimed_keys.cpp
   protean/command_line.cpp
   protean/compare_command.cpp
+  protean/export_command.cpp
   protean/job_pool.cpp
   protean/main.cpp
   protean/merge_command.cpp
@@ -49,6 +50,16 @@ target_link_libraries(protean PRIVATE protean_team protean_sim protean_bench pro
 protean_target_defaults(protean)
 # Plugins loaded with --plugin resolve the registry's symbols against the executable.
 set_target_properties(protean PROPERTIES ENABLE_EXPORTS ON)
+
+if(PROTEAN_HAVE_ROS)
+  # Runs as ROS 1 bags (tools/ros/bag_export.hpp); only this and the command know ROS.
+  add_library(protean_ros STATIC ros/run_capture.cpp ros/ros_messages.cpp ros/world_markers.cpp ros/bag_export.cpp)
+  target_include_directories(protean_ros PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(protean_ros PUBLIC protean_sim protean_ros_deps PRIVATE PkgConfig::URDFDOM)
+  protean_target_defaults(protean_ros)
+  target_link_libraries(protean PRIVATE protean_ros)
+  target_compile_definitions(protean PRIVATE PROTEAN_HAVE_ROS=1)
+endif()
 
 if(PROTEAN_PYTHON)
   add_subdirectory(python)

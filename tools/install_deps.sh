@@ -2,6 +2,10 @@
 # Installs every build and test dependency of protean from Debian 12 packages.
 # Safe to run twice: apt-get only installs what is missing; the package index is
 # refreshed only when something is missing (or PROTEAN_APT_UPDATE=1).
+#   bash tools/install_deps.sh                 everything
+#   bash tools/install_deps.sh --program-only  without the ROS 1 packages (protean export
+#                                              --bag and its test need them; the program
+#                                              builds without)
 set -euo pipefail
 
 packages=(
@@ -15,6 +19,15 @@ packages=(
   python3-venv python3-pip python3-setuptools python3-wheel python3-pandas python3-nbclient python3-nbformat python3-ipykernel jupyter-notebook mypy
   ffmpeg
 )
+# ROS 1 as Debian 12 ships it: rosbag and the message packages (C++ for protean export
+# --bag, Python for reading bags back in the tests).
+ros_packages=(
+  librosbag-dev libroscpp-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
+  libtf2-msgs-dev libstd-msgs-dev
+  python3-rosbag python3-sensor-msgs python3-nav-msgs python3-geometry-msgs python3-visualization-msgs
+  python3-tf2-msgs python3-std-msgs
+)
+if [ "${1:-}" != --program-only ]; then packages+=("${ros_packages[@]}"); fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -5,7 +5,7 @@
 #   bash tools/setup.sh protean    the program only (what `protean run` needs): faster
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash tools/install_deps.sh
+if [ "$#" -gt 0 ]; then bash tools/install_deps.sh --program-only; else bash tools/install_deps.sh; fi
 # A unity build (six files a unit) parses the shared headers (Bullet, Eigen, CLI11,
 # Catch2) a sixth as often: a fresh build takes half the CPU time. Outputs are the same
 # byte for byte (-ffp-contract=off). Building by hand without it rebuilds less after an edit.

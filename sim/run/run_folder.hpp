@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "controllers/core/types.hpp"
 #include "sim/run/run_result.hpp"
 #include "sim/run/step_profile.hpp"
 #include "sim/run/trajectory_table.hpp"
@@ -30,6 +31,14 @@ struct RunOptions {
   /// Called every 1 / output.frame_rate_hz of simulated time, after the physics step, with
   /// read-only access (drawing frames must not change the run); may be empty.
   std::function<void(const Simulation&, double t_s)> on_frame;
+  /// Called after each scan of the real world (the sensor's rate), before the controllers
+  /// see it: Simulation::real_scan() is the scan taken at `t_s`, the engine's pose the one
+  /// it was taken from. Read-only, like on_frame; may be empty.
+  std::function<void(const Simulation&, double t_s)> on_scan;
+  /// Called after each control tick's decision: Simulation::sensed_scan() is what the
+  /// avoider saw at `t_s` (the real scan with the fence and the FTOs in it), `command`
+  /// what the wheels were then asked for. Read-only; may be empty.
+  std::function<void(const Simulation&, double t_s, const controllers::DriveCommand& command)> on_decision;
   /// When set, filled with the wall time of each phase of the tick order (for benchmarks).
   StepProfile* profile = nullptr;
   /// When set, trajectory.csv's columns are also kept here as the rows are written.

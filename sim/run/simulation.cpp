@@ -327,7 +327,10 @@ bool Simulation::Loop::tick() {
   const bool deciding = decide_steps.at(k);
   const controllers::Pose2 pose = sensing || deciding ? sim.engine_->pose() : controllers::Pose2{};
   lap(&StepProfile::observe_s);
-  if (sensing) sense(pose);
+  if (sensing) {
+    sense(pose);
+    if (options.on_scan) options.on_scan(sim, t_s);
+  }
   if (sensing || deciding) watch(pose, t_s, sensing, deciding);
   if (deciding && !decide(pose, t_s)) return false;
   sim.engine_->step();
@@ -456,6 +459,7 @@ bool Simulation::Loop::decide(const controllers::Pose2& pose, double t_s) {
   command = sim.limiter_.limit(request, control_dt_s);
   sim.engine_->set_wheel_targets(controllers::wheel_speeds_for(command, geometry));
   lap(&StepProfile::decide_s);
+  if (options.on_decision) options.on_decision(sim, t_s, command);
   return true;
 }
 

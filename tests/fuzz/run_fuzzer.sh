@@ -17,7 +17,7 @@ if ! command -v clang++ >/dev/null; then
 fi
 if [[ ! -f $build_dir/CMakeCache.txt ]]; then
   CC=clang CXX=clang++ cmake -S "$source_dir" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" -DPROTEAN_FUZZ=ON -DPROTEAN_SANITIZER_TEST=OFF -DPROTEAN_PYTHON=OFF \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" -DPROTEAN_FUZZ=ON -DPROTEAN_SANITIZER_TEST=OFF -DPROTEAN_PYTHON=OFF -DPROTEAN_ROS=OFF \
     -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=6 >"$build_dir.configure.log" 2>&1 ||
     { cat "$build_dir.configure.log"; exit 1; }
 fi

@@ -13,7 +13,7 @@ if [[ ! -f $build_dir/CMakeCache.txt ]]; then
   # A unity build (six files a unit) parses the shared headers (Bullet, Eigen, Catch2) a
   # sixth as often: the libraries build in 58 % of the CPU time. This tree only runs tests.
   cmake -S "$source_dir" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
-    "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" -DPROTEAN_SANITIZE=ON -DPROTEAN_SANITIZER_TEST=OFF -DPROTEAN_PYTHON=OFF \
+    "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" -DPROTEAN_SANITIZE=ON -DPROTEAN_SANITIZER_TEST=OFF -DPROTEAN_PYTHON=OFF -DPROTEAN_ROS=OFF \
     -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=6 \
     >"$build_dir.configure.log" 2>&1 || { cat "$build_dir.configure.log"; exit 1; }
 fi

@@ -35,6 +35,7 @@ Command add_sensitivity_command(CLI::App& app);
 Command add_threat_command(CLI::App& app);
 Command add_strategies_command(CLI::App& app);
 Command add_team_command(CLI::App& app);
+Command add_export_command(CLI::App& app);
 Command add_worker_command(CLI::App& app);
 Command add_agmon_command(CLI::App& app);
 Command add_perimeter_command(CLI::App& app);
