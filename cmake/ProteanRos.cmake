@@ -5,6 +5,7 @@
 set(PROTEAN_ROS AUTO CACHE STRING "Build the ROS 1 parts: AUTO (when Debian's ROS packages are found), ON or OFF")
 set_property(CACHE PROTEAN_ROS PROPERTY STRINGS AUTO ON OFF)
 set(PROTEAN_HAVE_ROS OFF)
+set(PROTEAN_HAVE_ROSCPP OFF)
 if(NOT PROTEAN_ROS STREQUAL "OFF")
   # rosbag_storage's CMake files run Python (ament's templates): Debian's interpreter,
   # which holds ament_package, not one a version manager put first on PATH.
@@ -39,6 +40,17 @@ if(NOT PROTEAN_ROS STREQUAL "OFF")
     target_link_libraries(protean_ros_deps INTERFACE ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES}
                           ${rostime_LIBRARIES})
     message(STATUS "protean: ROS 1 found: protean export --bag is built")
+    # The FTO filter node needs the client library too (libroscpp-dev).
+    find_package(roscpp QUIET)
+    if(roscpp_FOUND)
+      set(PROTEAN_HAVE_ROSCPP ON)
+      add_library(protean_roscpp_deps INTERFACE)
+      target_include_directories(protean_roscpp_deps SYSTEM INTERFACE ${roscpp_INCLUDE_DIRS})
+      target_link_libraries(protean_roscpp_deps INTERFACE ${roscpp_LIBRARIES})
+      message(STATUS "protean: roscpp found: the protean_fto_filter node is built")
+    else()
+      message(STATUS "protean: roscpp not found: built without the protean_fto_filter node")
+    endif()
   elseif(PROTEAN_ROS STREQUAL "ON")
     message(FATAL_ERROR "PROTEAN_ROS=ON but these ROS 1 parts are missing: ${_protean_ros_missing} "
                         "(bash tools/install_deps.sh installs them)")

@@ -234,5 +234,6 @@ if(PROTEAN_HAVE_ROS)
   add_test(NAME "ros: protean export --bag, read back with rosbag (pytest)"
     COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/ros)
   set_tests_properties("ros: protean export --bag, read back with rosbag (pytest)" PROPERTIES
-    LABELS "ros" TIMEOUT 600 ENVIRONMENT "PROTEAN_EXE=$<TARGET_FILE:protean>")
+    LABELS "ros" TIMEOUT 600
+    ENVIRONMENT "PROTEAN_EXE=$<TARGET_FILE:protean>;ROS_PACKAGE_PATH=${CMAKE_BINARY_DIR}/ros")
 endif()

@@ -53,12 +53,29 @@ set_target_properties(protean PROPERTIES ENABLE_EXPORTS ON)
 
 if(PROTEAN_HAVE_ROS)
   # Runs as ROS 1 bags (tools/ros/bag_export.hpp); only this and the command know ROS.
-  add_library(protean_ros STATIC ros/run_capture.cpp ros/ros_messages.cpp ros/world_markers.cpp ros/bag_export.cpp)
+  add_library(protean_ros STATIC ros/run_capture.cpp ros/ros_messages.cpp ros/world_markers.cpp ros/bag_export.cpp
+    ros/scan_fto_filter.cpp)
   target_include_directories(protean_ros PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(protean_ros PUBLIC protean_sim protean_ros_deps PRIVATE PkgConfig::URDFDOM)
   protean_target_defaults(protean_ros)
   target_link_libraries(protean PRIVATE protean_ros)
   target_compile_definitions(protean PRIVATE PROTEAN_HAVE_ROS=1)
+  if(PROTEAN_HAVE_ROSCPP)
+    # The paper's FTOs as a ROS node between a laser driver and a planner (docs/ros.md).
+    # It lives in a ROS package folder of its own (package.xml, launch/), which
+    # roslaunch finds on ROS_PACKAGE_PATH: build/ros here, lib/protean/ros installed.
+    set(PROTEAN_ROS_PACKAGE_DIR ${PROJECT_BINARY_DIR}/ros/protean)
+    add_executable(protean_fto_filter ros/fto_filter_node.cpp)
+    target_link_libraries(protean_fto_filter PRIVATE protean_ros protean_roscpp_deps)
+    protean_target_defaults(protean_fto_filter)
+    set_target_properties(protean_fto_filter PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROTEAN_ROS_PACKAGE_DIR})
+    configure_file(ros/package.xml.in ${PROTEAN_ROS_PACKAGE_DIR}/package.xml @ONLY)
+    configure_file(ros/launch/fto_filter.launch ${PROTEAN_ROS_PACKAGE_DIR}/launch/fto_filter.launch COPYONLY)
+    set(PROTEAN_ROS_PACKAGE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/protean/ros/protean)
+    install(TARGETS protean_fto_filter RUNTIME DESTINATION ${PROTEAN_ROS_PACKAGE_INSTALL_DIR})
+    install(FILES ${PROTEAN_ROS_PACKAGE_DIR}/package.xml DESTINATION ${PROTEAN_ROS_PACKAGE_INSTALL_DIR})
+    install(FILES ros/launch/fto_filter.launch DESTINATION ${PROTEAN_ROS_PACKAGE_INSTALL_DIR}/launch)
+  endif()
 endif()
 
 if(PROTEAN_PYTHON)

@@ -19,13 +19,13 @@ packages=(
   python3-venv python3-pip python3-setuptools python3-wheel python3-pandas python3-nbclient python3-nbformat python3-ipykernel jupyter-notebook mypy
   ffmpeg
 )
-# ROS 1 as Debian 12 ships it: rosbag and the message packages (C++ for protean export
-# --bag, Python for reading bags back in the tests).
+# ROS 1 as Debian 12 ships it: rosbag, roscpp and the message packages (C++ for protean
+# export --bag and the FTO filter node; Python, the master and roslaunch for the tests).
 ros_packages=(
   librosbag-dev libroscpp-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
   libtf2-msgs-dev libstd-msgs-dev
   python3-rosbag python3-sensor-msgs python3-nav-msgs python3-geometry-msgs python3-visualization-msgs
-  python3-tf2-msgs python3-std-msgs
+  python3-tf2-msgs python3-std-msgs python3-rospy python3-rosmaster python3-roslaunch
 )
 if [ "${1:-}" != --program-only ]; then packages+=("${ros_packages[@]}"); fi
 

@@ -69,9 +69,10 @@ int export_command(const ExportOptions& options) {
   if (!not_being_written(dir) || !bag_path_usable(options)) return kExitBadInput;
   try {
     ScratchFolder scratch;
-    std::printf("protean: making the run of %s again (its scans, the avoider's view and its commands are not kept "
-                "in a run folder)\n",
-                dir.string().c_str());
+    std::printf(
+        "protean: making the run of %s again (its scans, the avoider's view and its commands are not kept "
+        "in a run folder)\n",
+        dir.string().c_str());
     std::fflush(stdout);
     const ros_bridge::CapturedRun run = ros_bridge::capture_run(dir, scratch.path);
     const ros_bridge::TrajectoryCheck& check = run.check;
@@ -115,7 +116,9 @@ int export_command(const ExportOptions& options) {
 Command add_export_command(CLI::App& app) {
   auto options = std::make_shared<ExportOptions>();
   CLI::App* sub = app.add_subcommand("export", "Write a run folder's run as a ROS 1 bag (docs/ros.md)");
-  sub->add_option("run_dir", options->run_dir, "run folder (from protean run)")->required()->check(CLI::ExistingDirectory);
+  sub->add_option("run_dir", options->run_dir, "run folder (from protean run)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   sub->add_option("--bag", options->bag, "bag file to write (its folder must exist)")->required();
   sub->add_flag("--overwrite", options->overwrite, "replace the bag file if it exists");
   return {sub, [options] { return export_command(*options); }};

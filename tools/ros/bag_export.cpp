@@ -1,5 +1,8 @@
 #include "tools/ros/bag_export.hpp"
 
+#include <rosbag/bag.h>
+#include <urdf_parser/urdf_parser.h>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -7,8 +10,6 @@
 #include <stdexcept>
 
 #include <boost/make_shared.hpp>
-#include <rosbag/bag.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include "tools/ros/ros_messages.hpp"
 #include "tools/ros/world_markers.hpp"
@@ -24,7 +25,8 @@ constexpr const char* kOdomFrame = "odom";
 Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z).toRotationMatrix();
+  X.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z).toRotationMatrix();
   return X;
 }
 
@@ -45,7 +47,8 @@ struct RobotFrames {
 
 RobotFrames robot_frames(const CapturedRun& run) {
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(run.urdf_xml);
-  if (!model || !model->getRoot()) throw std::runtime_error("the robot's URDF does not parse: " + run.scenario.robot.urdf_file);
+  if (!model || !model->getRoot())
+    throw std::runtime_error("the robot's URDF does not parse: " + run.scenario.robot.urdf_file);
   RobotFrames frames;
   frames.root = model->getRoot()->name;
   frames.laser = model->links_.count("laser") ? "protean_laser" : "laser";
@@ -68,7 +71,8 @@ RobotFrames robot_frames(const CapturedRun& run) {
   }
   Eigen::Isometry3d mount = Eigen::Isometry3d::Identity();
   mount.translation() = run.scenario.sensor.mount_position_m;
-  mount.linear() = Eigen::AngleAxisd(run.scenario.sensor.mount_yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  mount.linear() =
+      Eigen::AngleAxisd(run.scenario.sensor.mount_yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   frames.fixed.push_back(to_transform(mount, frames.root, frames.laser, 0.0));
   return frames;
 }
@@ -142,8 +146,7 @@ TopicCounts write_bag(const CapturedRun& run, const fs::path& bag_file) {
       X.linear() = Eigen::AngleAxisd(pose.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       tf.transforms.push_back(to_transform(X, kOdomFrame, frames.root, t_s));
       for (const auto& [wheel, angle] : {std::pair{&frames.left, left_rad}, std::pair{&frames.right, right_rad}}) {
-        const Eigen::Isometry3d turned =
-            wheel->origin * Eigen::AngleAxisd(wheel->forward_sign * angle, wheel->axis);
+        const Eigen::Isometry3d turned = wheel->origin * Eigen::AngleAxisd(wheel->forward_sign * angle, wheel->axis);
         tf.transforms.push_back(to_transform(turned, wheel->parent, wheel->child, t_s));
       }
       write("/tf", t_s, tf);
@@ -177,8 +180,7 @@ TopicCounts write_bag(const CapturedRun& run, const fs::path& bag_file) {
       last_right = wr;
       const controllers::Pose2 pose{x[i], y[i], yaw[i]};
       add(t[i], [&, i, pose, wl, wr, left_rad, right_rad] {
-        write("/odom", t[i],
-              to_odometry(pose, z_m, forward[i], lateral[i], omega[i], t[i], kOdomFrame, frames.root));
+        write("/odom", t[i], to_odometry(pose, z_m, forward[i], lateral[i], omega[i], t[i], kOdomFrame, frames.root));
         tf_at(t[i], pose, left_rad, right_rad);
         msg::JointState joints;
         joints.header.stamp = sim_stamp(t[i]);

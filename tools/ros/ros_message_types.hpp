@@ -5,9 +5,6 @@
 // compile here; the same message templates over RosAllocator, which has rebind, do. The
 // type names, md5sums and bytes on the wire are the same: only the C++ containers differ.
 
-#include <memory>
-#include <string>
-
 #include <geometry_msgs/Point.h>
 #include <geometry_msgs/Quaternion.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -17,8 +14,12 @@
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/ColorRGBA.h>
 #include <std_msgs/String.h>
-#include <tf2_msgs/TFMessage.h>
 #include <visualization_msgs/MarkerArray.h>
+
+#include <memory>
+#include <string>
+
+#include <tf2_msgs/TFMessage.h>
 
 namespace protean::ros_bridge {
 

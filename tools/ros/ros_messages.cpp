@@ -22,7 +22,7 @@ msg::Quaternion yaw_quaternion(double yaw_rad) {
 }
 
 msg::TransformStamped to_transform(const Eigen::Isometry3d& X_parent_child, const std::string& parent,
-                                             const std::string& child, double t_s) {
+                                   const std::string& child, double t_s) {
   msg::TransformStamped tf;
   tf.header.stamp = sim_stamp(t_s);
   tf.header.frame_id = msg::text(parent);
@@ -40,9 +40,10 @@ msg::TransformStamped to_transform(const Eigen::Isometry3d& X_parent_child, cons
 }
 
 msg::LaserScan to_laser_scan(const controllers::RangeScan& scan, double t_s, const std::string& frame_id,
-                                     double period_s) {
+                             double period_s) {
   const std::size_t n = scan.range_m.size();
-  if (n == 0 || scan.angle_rad.size() != n) throw ScanLayoutError("a scan with no rays, or angles and ranges of different counts");
+  if (n == 0 || scan.angle_rad.size() != n)
+    throw ScanLayoutError("a scan with no rays, or angles and ranges of different counts");
   const double increment = n > 1 ? (scan.angle_rad[n - 1] - scan.angle_rad[0]) / static_cast<double>(n - 1) : 0.0;
   for (std::size_t i = 1; i < n; ++i) {
     const double expected = scan.angle_rad[0] + increment * static_cast<double>(i);
@@ -66,8 +67,8 @@ msg::LaserScan to_laser_scan(const controllers::RangeScan& scan, double t_s, con
 }
 
 msg::Odometry to_odometry(const controllers::Pose2& pose, double z_m, double forward_mps, double lateral_mps,
-                               double omega_radps, double t_s, const std::string& odom_frame,
-                               const std::string& child_frame) {
+                          double omega_radps, double t_s, const std::string& odom_frame,
+                          const std::string& child_frame) {
   msg::Odometry odom;
   odom.header.stamp = sim_stamp(t_s);
   odom.header.frame_id = msg::text(odom_frame);

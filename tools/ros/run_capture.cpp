@@ -87,7 +87,8 @@ CapturedRun capture_run(const fs::path& run_dir, const fs::path& scratch_dir) {
   if (fs::is_regular_file(original)) {
     captured.check = compare_trajectories(read_file(original), read_file(scratch_dir / "trajectory.csv"));
   } else {
-    captured.check.rows = static_cast<std::int64_t>(captured.rows.numbers.empty() ? 0 : captured.rows.numbers[0].size());
+    captured.check.rows =
+        static_cast<std::int64_t>(captured.rows.numbers.empty() ? 0 : captured.rows.numbers[0].size());
   }
   return captured;
 }

@@ -39,16 +39,16 @@ struct CapturedDecision {
 struct TrajectoryCheck {
   bool compared = false;  ///< false: the folder holds no trajectory.csv (a --no-trajectory run)
   bool identical = false;
-  std::int64_t rows = 0;              ///< rows in the re-run's trajectory.csv
+  std::int64_t rows = 0;                             ///< rows in the re-run's trajectory.csv
   std::optional<std::int64_t> first_difference_row;  ///< 1-based data row where they part
 };
 
 struct CapturedRun {
   sim::Scenario scenario;
   sim::RobotDescription robot;
-  std::string urdf_xml;        ///< the robot's URDF as read from scenario.robot.urdf
-  double stand_height_m = 0.0; ///< the chassis frame's height over a flat floor
-  sim::TrajectoryTable rows;   ///< trajectory.csv's columns
+  std::string urdf_xml;         ///< the robot's URDF as read from scenario.robot.urdf
+  double stand_height_m = 0.0;  ///< the chassis frame's height over a flat floor
+  sim::TrajectoryTable rows;    ///< trajectory.csv's columns
   std::vector<CapturedScan> scans;
   std::vector<CapturedDecision> decisions;
   std::vector<controllers::FtoRecord> ftos;  ///< every FTO that appeared, in order

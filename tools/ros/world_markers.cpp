@@ -60,9 +60,9 @@ msg::MarkerArray world_markers(const sim::Scenario& scenario, const std::string&
     for (std::size_t k = 0; k < poly.size(); ++k) {
       const Eigen::Vector2d& a = poly[k];
       const Eigen::Vector2d& b = poly[(k + 1) % poly.size()];
-      for (const auto& [p, z] : {std::pair{a, outline.bottom_m}, std::pair{b, outline.bottom_m},
-                                 std::pair{b, outline.top_m}, std::pair{a, outline.bottom_m},
-                                 std::pair{b, outline.top_m}, std::pair{a, outline.top_m}})
+      for (const auto& [p, z] :
+           {std::pair{a, outline.bottom_m}, std::pair{b, outline.bottom_m}, std::pair{b, outline.top_m},
+            std::pair{a, outline.bottom_m}, std::pair{b, outline.top_m}, std::pair{a, outline.top_m}})
         walls.points.push_back(point(p, z));
     }
     array.markers.push_back(std::move(walls));
@@ -111,8 +111,8 @@ msg::MarkerArray world_markers(const sim::Scenario& scenario, const std::string&
   return array;
 }
 
-msg::MarkerArray fto_markers(const std::vector<const controllers::FtoRecord*>& active, double t_s,
-                                            double height_m, const std::string& frame_id) {
+msg::MarkerArray fto_markers(const std::vector<const controllers::FtoRecord*>& active, double t_s, double height_m,
+                             const std::string& frame_id) {
   msg::MarkerArray array;
   Marker clear = base_marker("ftos", 0, Marker::LINE_STRIP, frame_id, t_s);
   clear.action = Marker::DELETEALL;

@@ -5,7 +5,6 @@
 #include <string>
 #include <vector>
 
-
 #include "controllers/fto/fto_filter.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "tools/ros/ros_message_types.hpp"
@@ -18,7 +17,7 @@ msg::MarkerArray world_markers(const sim::Scenario& scenario, const std::string&
 
 /// The FTOs active at `t_s`: a DELETEALL, then each one's outline (a closed line strip at
 /// the sensor's height, its index as the marker id).
-msg::MarkerArray fto_markers(const std::vector<const controllers::FtoRecord*>& active, double t_s,
-                                            double height_m, const std::string& frame_id);
+msg::MarkerArray fto_markers(const std::vector<const controllers::FtoRecord*>& active, double t_s, double height_m,
+                             const std::string& frame_id);
 
 }  // namespace protean::ros_bridge
