@@ -228,12 +228,12 @@ if(PROTEAN_PYTHON)
     LABELS "python" TIMEOUT 600 ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PROTEAN_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endif()
 
-# The ROS 1 parts, read back with Debian's python3-rosbag (Debian's interpreter: rosbag
-# lives there, whichever Python the module was built for).
+# The ROS 1 parts through Debian's rospy, rosbag, rosmaster and roslaunch (Debian's
+# interpreter holds them, whichever Python the module was built for).
 if(PROTEAN_HAVE_ROS)
-  add_test(NAME "ros: protean export --bag, read back with rosbag (pytest)"
+  add_test(NAME "ros: bags read back with rosbag, the FTO filter node and protean ros with a rosmaster (pytest)"
     COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/ros)
-  set_tests_properties("ros: protean export --bag, read back with rosbag (pytest)" PROPERTIES
+  set_tests_properties("ros: bags read back with rosbag, the FTO filter node and protean ros with a rosmaster (pytest)" PROPERTIES
     LABELS "ros" TIMEOUT 600
     ENVIRONMENT "PROTEAN_EXE=$<TARGET_FILE:protean>;ROS_PACKAGE_PATH=${CMAKE_BINARY_DIR}/ros")
 endif()

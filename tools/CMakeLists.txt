@@ -7,7 +7,9 @@ add_executable(protean
   protean/claimed_keys.cpp
   protean/command_line.cpp
   protean/compare_command.cpp
+  protean/ros_commands_loader.cpp
   protean/export_command.cpp
+  protean/ros_command.cpp
   protean/job_pool.cpp
   protean/main.cpp
   protean/merge_command.cpp
@@ -51,31 +53,37 @@ protean_target_defaults(protean)
 # Plugins loaded with --plugin resolve the registry's symbols against the executable.
 set_target_properties(protean PROPERTIES ENABLE_EXPORTS ON)
 
+# protean export and protean ros load their ROS code from a module
+# (tools/protean/ros_commands_api.hpp): the program links no ROS library.
+target_compile_definitions(protean PRIVATE
+  PROTEAN_ROS_MODULE_INSTALL_REL="${CMAKE_INSTALL_LIBDIR}/protean/libprotean_ros_commands.so")
 if(PROTEAN_HAVE_ROS)
-  # Runs as ROS 1 bags (tools/ros/bag_export.hpp); only this and the command know ROS.
-  add_library(protean_ros STATIC ros/run_capture.cpp ros/ros_messages.cpp ros/world_markers.cpp ros/bag_export.cpp
-    ros/scan_fto_filter.cpp)
-  target_include_directories(protean_ros PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(protean_ros PUBLIC protean_sim protean_ros_deps PRIVATE PkgConfig::URDFDOM)
-  protean_target_defaults(protean_ros)
-  target_link_libraries(protean PRIVATE protean_ros)
-  target_compile_definitions(protean PRIVATE PROTEAN_HAVE_ROS=1)
-  if(PROTEAN_HAVE_ROSCPP)
-    # The paper's FTOs as a ROS node between a laser driver and a planner (docs/ros.md).
-    # It lives in a ROS package folder of its own (package.xml, launch/), which
-    # roslaunch finds on ROS_PACKAGE_PATH: build/ros here, lib/protean/ros installed.
-    set(PROTEAN_ROS_PACKAGE_DIR ${PROJECT_BINARY_DIR}/ros/protean)
-    add_executable(protean_fto_filter ros/fto_filter_node.cpp)
-    target_link_libraries(protean_fto_filter PRIVATE protean_ros protean_roscpp_deps)
-    protean_target_defaults(protean_fto_filter)
-    set_target_properties(protean_fto_filter PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROTEAN_ROS_PACKAGE_DIR})
-    configure_file(ros/package.xml.in ${PROTEAN_ROS_PACKAGE_DIR}/package.xml @ONLY)
-    configure_file(ros/launch/fto_filter.launch ${PROTEAN_ROS_PACKAGE_DIR}/launch/fto_filter.launch COPYONLY)
-    set(PROTEAN_ROS_PACKAGE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/protean/ros/protean)
-    install(TARGETS protean_fto_filter RUNTIME DESTINATION ${PROTEAN_ROS_PACKAGE_INSTALL_DIR})
-    install(FILES ${PROTEAN_ROS_PACKAGE_DIR}/package.xml DESTINATION ${PROTEAN_ROS_PACKAGE_INSTALL_DIR})
-    install(FILES ros/launch/fto_filter.launch DESTINATION ${PROTEAN_ROS_PACKAGE_INSTALL_DIR}/launch)
-  endif()
+  set(PROTEAN_ROS_SOURCES ros/run_capture.cpp ros/ros_messages.cpp ros/world_markers.cpp ros/bag_export.cpp)
+  # The module: protean's headers only, its calls into protean resolved against the
+  # program (ENABLE_EXPORTS), as a plugin's are; it must hold no second copy of them.
+  add_library(protean_ros_commands MODULE ros/commands_module.cpp ros/export_run.cpp ros/drive_run.cpp
+    ros/ros_drive_link.cpp ${PROTEAN_ROS_SOURCES})
+  target_link_libraries(protean_ros_commands PRIVATE protean_plugin nlohmann_json::nlohmann_json protean_ros_deps
+    PkgConfig::URDFDOM)
+  target_include_directories(protean_ros_commands PRIVATE ${PROJECT_SOURCE_DIR})
+  protean_target_defaults(protean_ros_commands)
+  install(TARGETS protean_ros_commands LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/protean)
+
+  # The paper's FTOs as a ROS node between a laser driver and a planner (docs/ros.md), a
+  # program of its own. It lives in a ROS package folder (package.xml, launch/), which
+  # roslaunch finds on ROS_PACKAGE_PATH: build/ros here, lib/protean/ros installed.
+  set(PROTEAN_ROS_PACKAGE_DIR ${PROJECT_BINARY_DIR}/ros/protean)
+  add_executable(protean_fto_filter ros/fto_filter_node.cpp ros/scan_fto_filter.cpp ros/ros_messages.cpp)
+  target_link_libraries(protean_fto_filter PRIVATE protean_sim protean_ros_deps)
+  target_include_directories(protean_fto_filter PRIVATE ${PROJECT_SOURCE_DIR})
+  protean_target_defaults(protean_fto_filter)
+  set_target_properties(protean_fto_filter PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROTEAN_ROS_PACKAGE_DIR})
+  configure_file(ros/package.xml.in ${PROTEAN_ROS_PACKAGE_DIR}/package.xml @ONLY)
+  configure_file(ros/launch/fto_filter.launch ${PROTEAN_ROS_PACKAGE_DIR}/launch/fto_filter.launch COPYONLY)
+  set(PROTEAN_ROS_PACKAGE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/protean/ros/protean)
+  install(TARGETS protean_fto_filter RUNTIME DESTINATION ${PROTEAN_ROS_PACKAGE_INSTALL_DIR})
+  install(FILES ${PROTEAN_ROS_PACKAGE_DIR}/package.xml DESTINATION ${PROTEAN_ROS_PACKAGE_INSTALL_DIR})
+  install(FILES ros/launch/fto_filter.launch DESTINATION ${PROTEAN_ROS_PACKAGE_INSTALL_DIR}/launch)
 endif()
 
 if(PROTEAN_PYTHON)

@@ -3,7 +3,8 @@
 # a temporary prefix P, then, in a mount namespace where the source and build trees are
 # empty folders (unshare; where no namespace can be made, the same checks run with the
 # clone in view, and the worlds must still come from P),
-#   P/bin/protean --version, run paper_empty --laps 1, table1 --engine kinematic --cases 1 --laps 2;
+#   P/bin/protean --version, run paper_empty --laps 1 (and export it as a bag, with the ROS
+#   module), table1 --engine kinematic --cases 1 --laps 2;
 #   examples/plugin built against P with only CMAKE_PREFIX_PATH=P, and with pkg-config;
 #   a run whose avoider is the plugin's (its lap completes), one under the plugin's FTO
 #   source, and the plugin's names in `protean schema`;
@@ -48,6 +49,14 @@ grep -q '"laps_completed": 1' "$work/run/summary.json" || fail "paper_empty did 
 grep -q "\"protean\": \"$(sed -n 's/^protean \([^ ]*\).*/\1/p' version.txt)\"" "$work/run/summary.json" ||
   fail "summary.json does not record the version"
 [ -s "$work/run/trajectory.png" ] || fail "no trajectory image"
+# The ROS module, when this build has one: export loads it from the prefix.
+if ls "$prefix"/lib*/protean/libprotean_ros_commands.so >/dev/null 2>&1 || ls "$prefix"/lib/*/protean/libprotean_ros_commands.so >/dev/null 2>&1; then
+  "$prefix/bin/protean" export "$work/run" --bag "$work/run.bag" >export.txt
+  grep -q "matches trajectory.csv" export.txt || fail "protean export did not check the run made again"
+  [ -s "$work/run.bag" ] || fail "protean export wrote no bag"
+  [ -x "$(ls "$prefix"/lib*/protean/ros/protean/protean_fto_filter "$prefix"/lib/*/protean/ros/protean/protean_fto_filter 2>/dev/null | head -1)" ] ||
+    fail "the FTO filter node is not installed in its package folder"
+fi
 "$prefix/bin/protean" table1 --engine kinematic --cases 1 --laps 2 --out "$work/table1" >table1.txt
 grep -q "case" table1.txt || fail "table1 printed no table"
 

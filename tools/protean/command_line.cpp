@@ -42,7 +42,7 @@ int run_command_line(const std::vector<std::string>& arguments) {
       add_schema_command(app),  add_bench_command(app),       add_sweep_command(app),     add_merge_command(app),
       add_compare_command(app), add_sensitivity_command(app), add_threat_command(app),    add_strategies_command(app),
       add_worker_command(app),  add_agmon_command(app),       add_perimeter_command(app), add_team_command(app),
-      add_export_command(app)};
+      add_export_command(app),  add_ros_command(app)};
   try {
     // CLI11 takes the arguments last first.
     std::vector<std::string> reversed(arguments.rbegin(), arguments.rend());

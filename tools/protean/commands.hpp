@@ -36,6 +36,7 @@ Command add_threat_command(CLI::App& app);
 Command add_strategies_command(CLI::App& app);
 Command add_team_command(CLI::App& app);
 Command add_export_command(CLI::App& app);
+Command add_ros_command(CLI::App& app);
 Command add_worker_command(CLI::App& app);
 Command add_agmon_command(CLI::App& app);
 Command add_perimeter_command(CLI::App& app);

@@ -11,10 +11,7 @@
 
 #include "tools/protean/commands.hpp"
 #include "tools/protean/output_lock.hpp"
-#ifdef PROTEAN_HAVE_ROS
-#include "tools/ros/bag_export.hpp"
-#include "tools/ros/run_capture.hpp"
-#endif
+#include "tools/protean/ros_commands_api.hpp"
 
 namespace protean::tools {
 
@@ -47,70 +44,16 @@ bool bag_path_usable(const ExportOptions& options) {
   return true;
 }
 
-#ifdef PROTEAN_HAVE_ROS
-/// A folder of its own for the re-run's files, removed when done.
-struct ScratchFolder {
-  fs::path path;
-  ScratchFolder() {
-    std::string name = (fs::temp_directory_path() / "protean-export-XXXXXX").string();
-    if (mkdtemp(name.data()) == nullptr) throw std::runtime_error("cannot make a scratch folder in " + name);
-    path = name;
-  }
-  ~ScratchFolder() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-  ScratchFolder(const ScratchFolder&) = delete;
-  ScratchFolder& operator=(const ScratchFolder&) = delete;
-};
-
 int export_command(const ExportOptions& options) {
-  const fs::path dir(options.run_dir);
-  if (!not_being_written(dir) || !bag_path_usable(options)) return kExitBadInput;
-  try {
-    ScratchFolder scratch;
-    std::printf(
-        "protean: making the run of %s again (its scans, the avoider's view and its commands are not kept "
-        "in a run folder)\n",
-        dir.string().c_str());
-    std::fflush(stdout);
-    const ros_bridge::CapturedRun run = ros_bridge::capture_run(dir, scratch.path);
-    const ros_bridge::TrajectoryCheck& check = run.check;
-    if (check.compared && !check.identical) {
-      std::fprintf(stderr,
-                   "protean: export: the run made again differs from %s/trajectory.csv from data row %lld on: the "
-                   "folder was written by another build of protean, or edited. Nothing written; run the scenario "
-                   "again with this build (protean run %s/scenario.yaml) and export that\n",
-                   dir.string().c_str(), static_cast<long long>(check.first_difference_row.value_or(0)),
-                   dir.string().c_str());
-      return kExitRunFailed;
-    }
-    if (check.compared) {
-      std::printf("protean: the run made again matches trajectory.csv (%lld rows, byte for byte)\n",
-                  static_cast<long long>(check.rows));
-    } else {
-      std::printf("protean: %s holds no trajectory.csv (run with --no-trajectory): the run made again is not checked\n",
-                  dir.string().c_str());
-    }
-    const ros_bridge::TopicCounts counts = ros_bridge::write_bag(run, fs::absolute(options.bag));
-    std::printf("wrote %s:", options.bag.c_str());
-    for (const auto& [topic, n] : counts) std::printf(" %s %lld", topic.c_str(), static_cast<long long>(n));
-    std::printf("\n");
-    return kExitOk;
-  } catch (const ros_bridge::CaptureError& e) {
-    std::fprintf(stderr, "protean: export: %s\n", e.what());
+  if (!not_being_written(fs::path(options.run_dir)) || !bag_path_usable(options)) return kExitBadInput;
+  std::string why;
+  const RosCommands* ros = load_ros_commands(why);
+  if (ros == nullptr) {
+    std::fprintf(stderr, "protean: export --bag: %s\n", why.c_str());
     return kExitBadInput;
   }
+  return ros->export_bag({options.run_dir, fs::absolute(options.bag).string(), options.overwrite});
 }
-#else
-int export_command(const ExportOptions& options) {
-  if (!bag_path_usable(options)) return kExitBadInput;
-  std::fprintf(stderr,
-               "protean: export --bag: this protean was built without ROS 1. Install Debian's ROS packages and "
-               "build again (bash tools/setup.sh does both; docs/ros.md)\n");
-  return kExitBadInput;
-}
-#endif
 }  // namespace
 
 Command add_export_command(CLI::App& app) {

@@ -1,4 +1,6 @@
 // protean run SCENARIO: simulate headless and write a run folder.
+#include "tools/protean/run_command.hpp"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -27,27 +29,6 @@
 namespace protean::tools {
 
 namespace {
-
-struct RunCommandOptions {
-  std::string file;
-  std::string out_dir;
-  std::vector<std::string> overrides;
-  std::vector<std::string> plugins;
-  std::vector<std::int64_t> laps_shown;
-  bool frames = false;
-  bool video = false;
-  std::int64_t fps = 0;
-  std::vector<int> frame_size_px;
-  std::string camera;
-  double duration_s = -1.0;
-  std::int64_t laps = -1;
-  bool quiet = false;
-  bool no_render = false;
-  bool no_trajectory = false;
-  bool as_team = false;  ///< a team's folders even for one robot (--team)
-  bool overwrite = false;
-  std::string progress_file;
-};
 
 /// The simulation a SIGINT/SIGTERM should stop (one run per process at a time).
 std::atomic<sim::Simulation*> g_running{nullptr};
@@ -232,7 +213,9 @@ int run_team(const RunCommandOptions& options, const sim::Scenario& scenario) {
   return sim::is_success(result.status) ? kExitOk : kExitRunFailed;
 }
 
-int run(const RunCommandOptions& options) {
+}  // namespace
+
+int run_scenario_command(const RunCommandOptions& options, const std::function<void(sim::RunOptions&)>& adjust) {
   // The options that set a scenario key, as overrides like any --set (so they are
   // validated the same way), each the option's name and "key=value" when given.
   std::vector<std::pair<const char*, std::string>> set_by_option;
@@ -303,6 +286,7 @@ int run(const RunCommandOptions& options) {
     }
     run_options.on_frame = [&frames](const sim::Simulation& s, double) { frames->capture(s); };
   }
+  if (adjust) adjust(run_options);
   g_running.store(simulation.get());
   std::signal(SIGINT, stop_running_simulation);
   std::signal(SIGTERM, stop_running_simulation);
@@ -358,8 +342,6 @@ int run(const RunCommandOptions& options) {
   return sim::is_success(result.status) ? kExitOk : kExitRunFailed;
 }
 
-}  // namespace
-
 Command add_run_command(CLI::App& app) {
   auto options = std::make_shared<RunCommandOptions>();
   CLI::App* sub = app.add_subcommand("run", "Simulate a scenario headless and write a run folder");
@@ -393,7 +375,7 @@ Command add_run_command(CLI::App& app) {
       ->delimiter(',');
   sub->add_option("--progress-file", options->progress_file, "write the fraction done to this file now and then")
       ->group("");  // for parents such as table1 and sweep
-  return {sub, [options]() { return run(*options); }};
+  return {sub, [options]() { return run_scenario_command(*options); }};
 }
 
 }  // namespace protean::tools

@@ -6,10 +6,12 @@
 // type names, md5sums and bytes on the wire are the same: only the C++ containers differ.
 
 #include <geometry_msgs/Point.h>
+#include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/Quaternion.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
+#include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/ColorRGBA.h>
@@ -42,6 +44,8 @@ bool operator==(const RosAllocator<T>&, const RosAllocator<U>&) {
 namespace msg {
 using Alloc = RosAllocator<void>;
 using Point = geometry_msgs::Point_<Alloc>;
+using PointStamped = geometry_msgs::PointStamped_<Alloc>;
+using Clock = rosgraph_msgs::Clock_<Alloc>;
 using Quaternion = geometry_msgs::Quaternion_<Alloc>;
 using TransformStamped = geometry_msgs::TransformStamped_<Alloc>;
 using Twist = geometry_msgs::Twist_<Alloc>;
