@@ -20,12 +20,14 @@ packages=(
   ffmpeg
 )
 # ROS 1 as Debian 12 ships it: rosbag, roscpp and the message packages (C++ for protean
-# export --bag and the FTO filter node; Python, the master and roslaunch for the tests).
+# export --bag and the FTO filter node; Python, the master and roslaunch for the tests;
+# RViz under Xvfb for the docs' pictures of a bag).
 ros_packages=(
   librosbag-dev libroscpp-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
   libtf2-msgs-dev libstd-msgs-dev
   python3-rosbag python3-sensor-msgs python3-nav-msgs python3-geometry-msgs python3-visualization-msgs
   python3-tf2-msgs python3-std-msgs python3-rospy python3-rosmaster python3-roslaunch
+  rviz xvfb
 )
 if [ "${1:-}" != --program-only ]; then packages+=("${ros_packages[@]}"); fi
 

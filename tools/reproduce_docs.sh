@@ -15,7 +15,8 @@
 #              --quick, emptied first); a full run's sweeps and strategies studies
 #              found there resume;
 #   --only     some pages: table1, engines, adversaries, strategies, team, mission, slip,
-#              large_worlds, bench (table1's runs are made first when engines or
+#              large_worlds, ros (it needs the ROS module and RViz), bench (table1's
+#              runs are made first when engines or
 #              adversaries need them);
 #   --write-only  the pages again from the work folder's outputs, nothing run (after an
 #              edit of a page's text; the commit, date and wall time stay the measured ones).
@@ -55,7 +56,7 @@ results=$out/docs/results images=$out/docs/images
 py=$([ -x /usr/bin/python3 ] && echo /usr/bin/python3 || command -v python3)
 tables="$py $repo/tools/docs/results_tables.py"
 
-all_pages="table1 engines adversaries strategies team mission slip large_worlds bench"
+all_pages="table1 engines adversaries strategies team mission slip large_worlds ros bench"
 pages=${only//,/ }; pages=${pages:-$all_pages}
 for p in $pages; do
   case " $all_pages " in *" $p "*) ;; *) echo "reproduce_docs.sh: no page '$p' (pages: $all_pages)" >&2; exit 2 ;; esac
@@ -539,6 +540,94 @@ EOF
     sed 's/^/    /' "$work/scaling-world.txt"
     footer
   } >"$results/large_worlds.md"
+}
+
+page_ros() {
+  local ros=$work/ros
+  if [ $measuring = 1 ]; then
+    [ -f "$(dirname "$protean")/../lib/libprotean_ros_commands.so" ] ||
+      { echo "reproduce_docs.sh: page ros needs protean's ROS module (bash tools/setup.sh builds it; or leave the page out with --only)" >&2; exit 1; }
+    rm -rf "$ros"; mkdir -p "$ros"
+  fi
+  {
+    header ros "ROS: a run as a bag, in RViz, and driven by a ROS node"
+    cat <<'EOF'
+What [../ros.md](../ros.md) describes, made: a run of `paper_empty` (1 lap, Bullet)
+exported as a bag, the bag as `rosbag info` reads it, RViz 1.14 showing it under Xvfb
+(`tools/ros/rviz_screenshots.sh`), and the same lap driven by a ROS node instead of
+TangentBug (`protean ros` with `tools/ros/examples/lap_controller.py`, a rosmaster of the
+page's own on a free port).
+
+EOF
+    show "run worlds/paper_empty.yaml --laps 1 --out RUN"
+    protean run worlds/paper_empty.yaml --laps 1 --quiet --set metrics.compare_with_fto_free=false --out "$ros/run"
+    show "export RUN --bag run.bag"
+    protean export "$ros/run" --bag "$ros/run.bag"
+    printf '    rosbag info run.bag\n\n'
+    capture "$work/ros_info.txt" rosbag info "$ros/run.bag"
+    sed -e "s#$ros/##" -e 's/^/    /' "$work/ros_info.txt"
+    cat <<'EOF'
+
+How to read it: one message per scan on `/scan`, per control tick on `/scan_fto` and
+`/cmd_vel`, per trajectory row on `/odom`, `/joint_states` and `/tf` (and the start on
+`/tf`), one on each latched topic, and two on `/protean/ftos` for each FTO (its
+appearance and its end) after an empty first one.
+
+The lap from above once the bag has played (the odometry trail in blue, the
+cross-section in magenta), and close by as the first FTO appears: the avoider's scan in
+purple lies on the FTO (orange), which the real scan (grey) does not see.
+
+| the lap | the first FTO |
+|---|---|
+| ![the lap in RViz](../images/rviz_lap.png) | ![the first FTO in RViz](../images/rviz_fto.png) |
+
+EOF
+    if [ $measuring = 1 ]; then
+      say "tools/ros/rviz_screenshots.sh"
+      bash "$repo/tools/ros/rviz_screenshots.sh" "$ros/run" "$ros/run.bag" "$ros" >>"$work/commands.log" 2>&1 ||
+        { echo "reproduce_docs.sh: failed: tools/ros/rviz_screenshots.sh (log: $work/commands.log)" >&2; exit 1; }
+    fi
+    image "$ros/rviz_lap.png" rviz_lap.png
+    image "$ros/rviz_fto.png" rviz_fto.png
+    printf '## The lap driven over ROS\n\n'
+    printf '    roscore &\n    /usr/bin/python3 tools/ros/examples/lap_controller.py &\n'
+    show "ros worlds/paper_empty.yaml --laps 1 --out ROSRUN"
+    if [ $measuring = 1 ]; then
+      say "protean ros worlds/paper_empty.yaml, driven by lap_controller.py"
+      local port; port=$($py -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+      (
+        export ROS_MASTER_URI=http://127.0.0.1:$port ROS_HOME=$ros ROS_LOG_DIR=$ros ROS_IP=127.0.0.1
+        rosmaster --core -p "$port" >"$ros/master.log" 2>&1 &
+        master=$!
+        for _ in $(seq 100); do rosparam list >/dev/null 2>&1 && break; sleep 0.1; done
+        /usr/bin/python3 "$repo/tools/ros/examples/lap_controller.py" >"$ros/controller.log" 2>&1 &
+        controller=$!
+        status=0
+        "$protean" ros worlds/paper_empty.yaml --laps 1 --quiet --no-render --out "$ros/rosrun" >>"$work/commands.log" 2>&1 || status=$?
+        kill $controller $master; wait 2>/dev/null || true  # (a background job ignores SIGINT)
+        exit $status
+      ) || { echo "reproduce_docs.sh: failed: protean ros (logs in $ros)" >&2; exit 1; }
+      $py - "$ros/run/summary.json" "$ros/rosrun/summary.json" >"$work/ros_laps.md" <<'PY'
+import json, sys
+rows = [("TangentBug, in protean", sys.argv[1]), ("lap_controller.py, over ROS", sys.argv[2])]
+print("| avoider | status | lap (s) | FTOs | collisions | RMSD at P (m) | firing fraction (CV sniper) |")
+print("|---|---|---|---|---|---|---|")
+for name, path in rows:
+    s = json.load(open(path)); m = s["metrics"]
+    print(f"| {name} | {s['status']} | {m['mean_lap_s']:.1f} | {s['ftos']} | {s['collisions']} | "
+          f"{m['rmsd_m']:.3f} | {m['firing_fraction_cv']:.3f} |")
+PY
+    fi
+    cat "$work/ros_laps.md"
+    cat <<'EOF'
+
+How to read it: the same lap and the same FTO times (the cat map's), two avoiders. The
+ROS node dodges by a rule of its own (it creeps and turns toward the freer side), so its
+path and the adversaries' figures are its own; status `completed` with 0 collisions is
+the mission kept.
+EOF
+    footer
+  } >"$results/ros.md"
 }
 
 page_bench() {

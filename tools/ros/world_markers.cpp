@@ -98,7 +98,7 @@ msg::MarkerArray world_markers(const sim::Scenario& scenario, const std::string&
 
   // The cross-section: the line through P across the workspace (x = P.x or y = P.y).
   Marker section = base_marker("cross_section", id++, Marker::LINE_LIST, frame_id, 0.0);
-  section.color = colour(0.9f, 0.5f, 0.1f, 0.8f);
+  section.color = colour(0.8f, 0.1f, 0.7f, 0.8f);  // magenta, as trajectory.png draws it
   const Eigen::Vector2d P = scenario.metrics.cross_section_point_m;
   if (scenario.metrics.cross_section_axis == sim::CrossSectionAxis::x) {
     section.points.push_back(point({P.x(), lo.y()}, 0.0));
@@ -119,8 +119,8 @@ msg::MarkerArray fto_markers(const std::vector<const controllers::FtoRecord*>& a
   array.markers.push_back(std::move(clear));
   for (const controllers::FtoRecord* fto : active) {
     Marker m = base_marker("ftos", static_cast<int>(fto->index), Marker::LINE_STRIP, frame_id, t_s);
-    m.color = colour(0.85f, 0.1f, 0.1f, 1.0f);
-    m.scale.x = 0.02;
+    m.color = colour(1.0f, 0.55f, 0.0f, 1.0f);  // orange: RViz draws a robot without materials red
+    m.scale.x = 0.01;
     add_closed(m, fto->polygon_m, height_m);
     array.markers.push_back(std::move(m));
   }
