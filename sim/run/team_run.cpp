@@ -15,6 +15,7 @@
 #include "sim/run/team_adversaries.hpp"
 #include "sim/run/team_layout.hpp"
 #include "sim/run/team_metrics.hpp"
+#include "sim/scenario/scenario_loader.hpp"
 #include "sim/text/number_format.hpp"
 #include "sim/text/scenario_error.hpp"
 
@@ -48,15 +49,18 @@ void TeamRun::request_stop() {
   for (auto& robot : robots_) robot->request_stop();
 }
 
-TeamResult TeamRun::run(const RunOptions& options) {
+TeamResult TeamRun::run(const RunOptions& options,
+                        const std::function<void(std::size_t k, RunOptions& robot_options)>& each_robot) {
   const auto wall_start = std::chrono::steady_clock::now();
   const std::size_t n = robots_.size();
+  write_file_atomic(options.out_dir / kScenarioFile, scenario::scenario_to_yaml(scenario_));
   std::vector<RunOptions> each(n);
   for (std::size_t k = 0; k < n; ++k) {
     each[k].out_dir = options.out_dir / robot_folder(k);
     each[k].recording_thread = options.recording_thread;
     each[k].write_trajectory = options.write_trajectory;
     if (k == 0) each[k].on_progress = options.on_progress;
+    if (each_robot) each_robot(k, each[k]);
     prepare_run_folder(each[k].out_dir);
     write_resolved_scenario(each[k].out_dir, scenarios_[k]);
     robots_[k]->start(each[k]);

@@ -18,6 +18,7 @@
 // kinematic engine for now).
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -54,8 +55,14 @@ class TeamRun {
   static std::string robot_folder(std::size_t k) { return "robot" + std::to_string(k); }
 
   /// Runs every robot to its end into options.out_dir/robotK (made here) and writes
-  /// team.json there; options.on_progress follows robot 0.
-  TeamResult run(const RunOptions& options);
+  /// team.json and the team's resolved scenario (kScenarioFile) there; options.on_progress
+  /// follows robot 0. `each_robot`, when given, sets more of robot k's options (hooks such
+  /// as on_scan) before it starts.
+  TeamResult run(const RunOptions& options,
+                 const std::function<void(std::size_t k, RunOptions& robot_options)>& each_robot = {});
+  /// The team's own resolved scenario in its folder: what the team is made again from
+  /// (each robot's scenario.yaml is that robot's alone).
+  static constexpr const char* kScenarioFile = "team_scenario.yaml";
 
   /// Asks every robot to stop at its next tick (thread- and signal-safe).
   void request_stop();

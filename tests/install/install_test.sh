@@ -52,7 +52,7 @@ grep -q "\"protean\": \"$(sed -n 's/^protean \([^ ]*\).*/\1/p' version.txt)\"" "
 # The ROS module, when this build has one: export loads it from the prefix.
 if ls "$prefix"/lib*/protean/libprotean_ros_commands.so >/dev/null 2>&1 || ls "$prefix"/lib/*/protean/libprotean_ros_commands.so >/dev/null 2>&1; then
   "$prefix/bin/protean" export "$work/run" --bag "$work/run.bag" >export.txt
-  grep -q "matches trajectory.csv" export.txt || fail "protean export did not check the run made again"
+  grep -q "trajectory.csv (.*byte for byte" export.txt || fail "protean export did not check the run made again"
   [ -s "$work/run.bag" ] || fail "protean export wrote no bag"
   [ -x "$(ls "$prefix"/lib*/protean/ros/protean/protean_fto_filter "$prefix"/lib/*/protean/ros/protean/protean_fto_filter 2>/dev/null | head -1)" ] ||
     fail "the FTO filter node is not installed in its package folder"

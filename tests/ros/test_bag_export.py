@@ -36,7 +36,7 @@ def exported(tmp_path_factory):
     bag = root / "run.bag"
     done = protean("export", str(run), "--bag", str(bag))
     assert done.returncode == 0, done.stderr
-    assert "matches trajectory.csv" in done.stdout
+    assert "trajectory.csv (" in done.stdout and "byte for byte" in done.stdout
     with rosbag.Bag(str(bag)) as b:
         messages = {}
         for topic, msg, t in b.read_messages():
@@ -181,13 +181,50 @@ def test_bad_input_is_refused_with_nothing_written(exported, tmp_path):
     assert not out.exists() and not (tmp_path / "x.bag.partial").exists()
 
 
-def test_a_team_folder_is_refused_by_name(tmp_path):
+def run_team(tmp_path):
+    """A team of 2 on the kinematic engine, 1 lap: its folder."""
     team = tmp_path / "team"
     done = protean("run", os.path.join(REPO, "worlds", "paper_empty.yaml"), "--out", str(team), "--set",
                    "team.size=2", "physics.engine=kinematic", "output.render=false",
                    "metrics.compare_with_fto_free=false")
     assert done.returncode == 0, done.stderr
+    return team
+
+
+def test_a_team_exports_each_robot_under_its_namespace(tmp_path):
+    team = run_team(tmp_path)
+    bag = tmp_path / "team.bag"
+    done = protean("export", str(team), "--bag", str(bag))
+    assert done.returncode == 0, done.stderr
+    for k in (0, 1):
+        assert f"robot{k}/trajectory.csv (" in done.stdout
+    with rosbag.Bag(str(bag)) as b:
+        topics = set(b.get_type_and_topic_info().topics)
+        odom = {k: [m for _, m, _ in b.read_messages(topics=[f"/robot{k}/odom"])] for k in (0, 1)}
+        tf = [m for _, m, _ in b.read_messages(topics=["/tf"])]
+        statics = [m for _, m, _ in b.read_messages(topics=["/tf_static"])]
+    for k in (0, 1):
+        for name in ("scan", "scan_fto", "odom", "joint_states", "cmd_vel", "protean/ftos", "robot_description"):
+            assert f"/robot{k}/{name}" in topics, (k, name)
+    assert {"/tf", "/tf_static", "/protean/world"} <= topics
+    assert "/scan" not in topics and "/odom" not in topics
+    # Each robot's /odom is its own trajectory.csv.
+    for k in (0, 1):
+        rows = read_csv(team / f"robot{k}" / "trajectory.csv")
+        assert len(odom[k]) == len(rows)
+        for msg, row in zip(odom[k], rows):
+            assert (msg.pose.pose.position.x, msg.pose.pose.position.y) == (float(row["x_m"]), float(row["y_m"]))
+        assert odom[k][0].header.frame_id == f"robot{k}/odom"
+        assert odom[k][0].child_frame_id == f"robot{k}/base_link"
+    frames = {(t.header.frame_id, t.child_frame_id) for m in tf[:4] for t in m.transforms}
+    assert ("map", "robot0/odom") in frames and ("map", "robot1/odom") in frames
+    assert {t.child_frame_id for t in statics[0].transforms} >= {"robot0/laser", "robot1/laser"}
+
+
+def test_a_team_folder_without_its_scenario_is_refused(tmp_path):
+    team = run_team(tmp_path)
+    (team / "team_scenario.yaml").unlink()  # as a team's folder written before teams kept it
     out = tmp_path / "team.bag"
     done = protean("export", str(team), "--bag", str(out))
-    assert done.returncode == 2 and "team" in done.stderr and "not built yet" in done.stderr
+    assert done.returncode == 2 and "team_scenario.yaml" in done.stderr and "run the team again" in done.stderr
     assert not out.exists()

@@ -12,7 +12,7 @@ namespace protean::tools {
 
 namespace {
 
-std::optional<double> metric(const nlohmann::ordered_json& summary, const char* key) {
+std::optional<double> summary_metric(const nlohmann::ordered_json& summary, const char* key) {
   const auto metrics = summary.find("metrics");
   if (metrics == summary.end() || !metrics->is_object()) return std::nullopt;
   const auto it = metrics->find(key);
@@ -53,17 +53,17 @@ std::string adversary_label(Adversary adversary) {
 std::optional<double> run_success(const nlohmann::ordered_json& summary, Adversary adversary) {
   switch (adversary) {
     case Adversary::ambusher:
-      return metric(summary, "ambush_hit_weakest_out_of_sample");
+      return summary_metric(summary, "ambush_hit_weakest_out_of_sample");
     case Adversary::imm_sniper:
-      return metric(summary, "firing_fraction_imm");
+      return summary_metric(summary, "firing_fraction_imm");
     case Adversary::method_aware: {
-      const auto error = metric(summary, "aware_next_error_median_s_k5");
-      const auto blind = metric(summary, "blind_next_error_median_s");
+      const auto error = summary_metric(summary, "aware_next_error_median_s_k5");
+      const auto blind = summary_metric(summary, "blind_next_error_median_s");
       if (!error || !blind || *blind <= 0.0) return std::nullopt;
       return std::max(0.0, 1.0 - *error / *blind);
     }
     case Adversary::idleness:
-      return metric(summary, "idleness_worst_s");
+      return summary_metric(summary, "idleness_worst_s");
   }
   return std::nullopt;
 }
@@ -93,7 +93,7 @@ std::vector<StudyPoint> study_points(const std::vector<StudyRun>& runs, std::int
                            run.summary.value("laps_completed", std::int64_t{0}) >= laps_wanted;
     if (!completed) continue;  // a run that failed its mission is counted, not scored
     ++it->completed;
-    if (const auto lap = metric(run.summary, "mean_lap_s")) laps[i].push_back(*lap);
+    if (const auto lap = summary_metric(run.summary, "mean_lap_s")) laps[i].push_back(*lap);
     for (const Adversary a : kAdversaries) {
       if (const auto v = run_success(run.summary, a)) values[i][a].push_back(*v);
     }

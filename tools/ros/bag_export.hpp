@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "tools/ros/run_capture.hpp"
 
@@ -34,5 +35,10 @@ using TopicCounts = std::map<std::string, std::int64_t>;
 /// place once closed, so that a failure leaves no bag. Throws std::runtime_error (the
 /// file named) when it cannot.
 TopicCounts write_bag(const CapturedRun& run, const std::filesystem::path& bag_file);
+
+/// A team's runs in one bag: robot k's topics under /robotK (/robotK/scan, ...) and its
+/// frames under robotK/ (map -> robotK/odom -> robotK/base_link); /tf, /tf_static and
+/// /protean/world shared.
+TopicCounts write_bag(const std::vector<const CapturedRun*>& robots, const std::filesystem::path& bag_file);
 
 }  // namespace protean::ros_bridge

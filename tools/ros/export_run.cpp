@@ -4,7 +4,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
+#include "sim/run/team_run.hpp"
 #include "tools/protean/commands.hpp"
 #include "tools/protean/ros_commands_api.hpp"
 #include "tools/ros/bag_export.hpp"
@@ -41,25 +43,37 @@ int export_run(const tools::ExportRequest& request) {
         "run folder)\n",
         dir.string().c_str());
     std::fflush(stdout);
-    const CapturedRun run = capture_run(dir, scratch.path);
-    const TrajectoryCheck& check = run.check;
-    if (check.compared && !check.identical) {
-      std::fprintf(stderr,
-                   "protean: export: the run made again differs from %s/trajectory.csv from data row %lld on: the "
-                   "folder was written by another build of protean, or edited. Nothing written; run the scenario "
-                   "again with this build (protean run %s/scenario.yaml) and export that\n",
-                   dir.string().c_str(), static_cast<long long>(check.first_difference_row.value_or(0)),
-                   dir.string().c_str());
-      return tools::kExitRunFailed;
-    }
-    if (check.compared) {
-      std::printf("protean: the run made again matches trajectory.csv (%lld rows, byte for byte)\n",
-                  static_cast<long long>(check.rows));
+    // One run, or a team's runs (each robot checked against its own folder).
+    std::vector<CapturedRun> runs;
+    const bool team = fs::exists(dir / "team.json");
+    if (team) {
+      runs = capture_team(dir, scratch.path);
     } else {
-      std::printf("protean: %s holds no trajectory.csv (run with --no-trajectory): the run made again is not checked\n",
-                  dir.string().c_str());
+      runs.push_back(capture_run(dir, scratch.path));
     }
-    const TopicCounts counts = write_bag(run, request.bag);
+    std::vector<const CapturedRun*> robots;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const TrajectoryCheck& check = runs[k].check;
+      const std::string file =
+          dir.string() + (team ? "/" + sim::TeamRun::robot_folder(k) : std::string()) + "/trajectory.csv";
+      if (check.compared && !check.identical) {
+        std::fprintf(stderr,
+                     "protean: export: the run made again differs from %s from data row %lld on: the folder was "
+                     "written by another build of protean, or edited. Nothing written; run the scenario again with "
+                     "this build and export that\n",
+                     file.c_str(), static_cast<long long>(check.first_difference_row.value_or(0)));
+        return tools::kExitRunFailed;
+      }
+      if (check.compared) {
+        std::printf("protean: the run made again matches %s (%lld rows, byte for byte)\n", file.c_str(),
+                    static_cast<long long>(check.rows));
+      } else {
+        std::printf("protean: %s is not there (a run with --no-trajectory): the run made again is not checked\n",
+                    file.c_str());
+      }
+      robots.push_back(&runs[k]);
+    }
+    const TopicCounts counts = write_bag(robots, request.bag);
     std::printf("wrote %s:", request.bag.c_str());
     for (const auto& [topic, n] : counts) std::printf(" %s %lld", topic.c_str(), static_cast<long long>(n));
     std::printf("\n");

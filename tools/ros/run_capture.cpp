@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include "sim/run/simulation.hpp"
+#include "sim/run/team_run.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 
 namespace protean::ros_bridge {
@@ -47,30 +48,19 @@ TrajectoryCheck compare_trajectories(const std::string& original, const std::str
 }
 }  // namespace
 
-CapturedRun capture_run(const fs::path& run_dir, const fs::path& scratch_dir) {
-  if (fs::exists(run_dir / "team.json"))
-    throw CaptureError(run_dir.string() +
-                       " is a team's folder (team.json): exporting a team is not built yet; export one robot's "
-                       "run made alone instead");
-  const fs::path scenario_file = run_dir / "scenario.yaml";
-  if (!fs::is_regular_file(scenario_file))
-    throw CaptureError(run_dir.string() + " holds no scenario.yaml: it is not a run folder of protean run");
-  CapturedRun captured;
-  captured.scenario = sim::scenario::load_scenario_file(scenario_file);
-  sim::Scenario& scenario = captured.scenario;
-  // The run alone: what the bag shows. The baseline and the images change nothing of it.
-  sim::Scenario rerun = scenario;
-  rerun.metrics.compare_with_fto_free = false;
-  rerun.output.render = false;
-  rerun.output.frames = false;
-  rerun.output.video = false;
-  captured.urdf_xml = read_file(scenario.robot.urdf_file);
+namespace {
+/// The run's copy for the capture: what the bag shows. The baseline and the images change
+/// nothing of it.
+sim::Scenario alone(sim::Scenario scenario) {
+  scenario.metrics.compare_with_fto_free = false;
+  scenario.output.render = false;
+  scenario.output.frames = false;
+  scenario.output.video = false;
+  return scenario;
+}
 
-  sim::Simulation simulation(rerun);
-  captured.robot = simulation.engine().description();
-  captured.stand_height_m = -sim::lowest_point_z(captured.robot);
-  sim::RunOptions options;
-  options.out_dir = scratch_dir;
+/// Sets `options`' hooks to fill `captured` as the run goes.
+void capture_into(CapturedRun& captured, sim::RunOptions& options) {
   options.trajectory_table = &captured.rows;
   options.on_scan = [&captured](const sim::Simulation& sim, double t_s) {
     captured.scans.push_back({t_s, sim.engine().pose(), sim.real_scan()});
@@ -80,15 +70,74 @@ CapturedRun capture_run(const fs::path& run_dir, const fs::path& scratch_dir) {
     for (const controllers::FtoRecord* fto : sim.injector().active()) decision.active_ftos.push_back(fto->index);
     captured.decisions.push_back(std::move(decision));
   };
-  captured.result = simulation.run(options);
-  captured.ftos = simulation.injector().records();
+}
 
+/// The robot's URDF and frames, from its scenario.
+void describe_robot(CapturedRun& captured) {
+  captured.urdf_xml = read_file(captured.scenario.robot.urdf_file);
+  captured.robot = sim::load_robot_description(captured.scenario.robot);
+  captured.stand_height_m = -sim::lowest_point_z(captured.robot);
+}
+
+/// The re-run's trajectory.csv (in `rerun_dir`) against the folder's (in `run_dir`).
+void check_against(CapturedRun& captured, const fs::path& run_dir, const fs::path& rerun_dir) {
   const fs::path original = run_dir / "trajectory.csv";
   if (fs::is_regular_file(original)) {
-    captured.check = compare_trajectories(read_file(original), read_file(scratch_dir / "trajectory.csv"));
+    captured.check = compare_trajectories(read_file(original), read_file(rerun_dir / "trajectory.csv"));
   } else {
     captured.check.rows =
         static_cast<std::int64_t>(captured.rows.numbers.empty() ? 0 : captured.rows.numbers[0].size());
+  }
+}
+}  // namespace
+
+CapturedRun capture_run(const fs::path& run_dir, const fs::path& scratch_dir) {
+  if (fs::exists(run_dir / "team.json"))
+    throw CaptureError(run_dir.string() + " is a team's folder (team.json): capture_team makes it again");
+  const fs::path scenario_file = run_dir / "scenario.yaml";
+  if (!fs::is_regular_file(scenario_file))
+    throw CaptureError(run_dir.string() + " holds no scenario.yaml: it is not a run folder of protean run");
+  CapturedRun captured;
+  captured.scenario = sim::scenario::load_scenario_file(scenario_file);
+  describe_robot(captured);
+  sim::Simulation simulation(alone(captured.scenario));
+  sim::RunOptions options;
+  options.out_dir = scratch_dir;
+  capture_into(captured, options);
+  captured.result = simulation.run(options);
+  captured.ftos = simulation.injector().records();
+  check_against(captured, run_dir, scratch_dir);
+  return captured;
+}
+
+std::vector<CapturedRun> capture_team(const fs::path& team_dir, const fs::path& scratch_dir) {
+  const fs::path scenario_file = team_dir / sim::TeamRun::kScenarioFile;
+  if (!fs::is_regular_file(scenario_file))
+    throw CaptureError(team_dir.string() + " holds no " + sim::TeamRun::kScenarioFile +
+                       ": a team's folder written before teams kept their scenario; run the team again to export it");
+  sim::TeamRun team(alone(sim::scenario::load_scenario_file(scenario_file)));
+  std::vector<CapturedRun> captured(team.size());
+  std::vector<const sim::Simulation*> robots(team.size(), nullptr);
+  for (std::size_t k = 0; k < team.size(); ++k) {
+    captured[k].scenario = team.robot_scenario(k);
+    describe_robot(captured[k]);
+  }
+  sim::RunOptions options;
+  options.out_dir = scratch_dir;
+  const sim::TeamResult result = team.run(options, [&captured, &robots](std::size_t k, sim::RunOptions& each) {
+    capture_into(captured[k], each);
+    // Which simulation is robot k's, for its FTOs once the team is done.
+    const auto on_scan = each.on_scan;
+    each.on_scan = [on_scan, &robots, k](const sim::Simulation& sim, double t_s) {
+      robots[k] = &sim;
+      on_scan(sim, t_s);
+    };
+  });
+  for (std::size_t k = 0; k < team.size(); ++k) {
+    captured[k].result = result.robots.at(k);
+    if (robots[k] != nullptr) captured[k].ftos = robots[k]->injector().records();
+    const std::string folder = sim::TeamRun::robot_folder(k);
+    check_against(captured[k], team_dir / folder, scratch_dir / folder);
   }
   return captured;
 }

@@ -56,8 +56,8 @@ struct CapturedRun {
   TrajectoryCheck check;
 };
 
-/// Why a folder cannot be exported (no scenario.yaml, a team's folder, a scenario that
-/// no longer loads): the message names the folder and what to do.
+/// Why a folder cannot be exported (no scenario.yaml, a team's folder without its
+/// scenario): the message names the folder and what to do.
 class CaptureError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -66,5 +66,9 @@ class CaptureError : public std::runtime_error {
 /// Runs `run_dir`'s scenario.yaml again (without its FTO-free baseline or images) into
 /// `scratch_dir` (which must exist and be empty) and captures it.
 CapturedRun capture_run(const std::filesystem::path& run_dir, const std::filesystem::path& scratch_dir);
+
+/// The same for a team's folder (team.json): its team_scenario.yaml run again as a team
+/// (sim/run/team_run.hpp), each robot captured and checked against its robotK/.
+std::vector<CapturedRun> capture_team(const std::filesystem::path& team_dir, const std::filesystem::path& scratch_dir);
 
 }  // namespace protean::ros_bridge
