@@ -52,6 +52,9 @@ function(protean_target_defaults target)
   endif()
 endfunction()
 
+# What cmake --install and the Debian packages hold: the ROS parts are a component of
+# their own (protean-ros), everything else is protean's.
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME protean)
 add_subdirectory(controllers)
 add_subdirectory(sim)
 add_subdirectory(render)

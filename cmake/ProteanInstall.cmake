@@ -42,7 +42,7 @@ install(DIRECTORY controllers sim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/protea
 install(FILES ${PROJECT_BINARY_DIR}/generated/protean/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/protean/protean)
 install(DIRECTORY worlds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/protean/worlds)
 # The RViz configuration and the Foxglove layout for exported bags (docs/ros.md).
-install(DIRECTORY tools/ros/config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/protean/ros)
+install(DIRECTORY tools/ros/config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/protean/ros COMPONENT ros)
 
 configure_package_config_file(cmake/proteanConfig.cmake.in ${PROJECT_BINARY_DIR}/proteanConfig.cmake
   INSTALL_DESTINATION ${PROTEAN_CMAKE_DIR})
@@ -75,4 +75,17 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # numpy imported by the Python module.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6, fonts-dejavu-core")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-numpy, ffmpeg")
+# Two packages when the ROS parts are built: protean, and protean-ros (the module behind
+# protean export and protean ros, the FTO filter node, the RViz and Foxglove files), so
+# that installing protean never brings ROS.
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_DEBIAN_PROTEAN_PACKAGE_NAME protean)
+set(CPACK_DEBIAN_ROS_PACKAGE_NAME protean-ros)
+set(CPACK_DEBIAN_ROS_PACKAGE_DEPENDS "protean (= ${PROJECT_VERSION})")
+set(CPACK_COMPONENT_ROS_DESCRIPTION "protean's ROS 1 parts: runs as bags, the FTO filter node, protean ros")
+if(PROTEAN_HAVE_ROS)
+  set(CPACK_COMPONENTS_ALL protean ros)
+else()
+  set(CPACK_COMPONENTS_ALL protean)
+endif()
 include(CPack)

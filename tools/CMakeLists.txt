@@ -67,7 +67,7 @@ if(PROTEAN_HAVE_ROS)
     PkgConfig::URDFDOM)
   target_include_directories(protean_ros_commands PRIVATE ${PROJECT_SOURCE_DIR})
   protean_target_defaults(protean_ros_commands)
-  install(TARGETS protean_ros_commands LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/protean)
+  install(TARGETS protean_ros_commands LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/protean COMPONENT ros)
 
   # The paper's FTOs as a ROS node between a laser driver and a planner (docs/ros.md), a
   # program of its own. It lives in a ROS package folder (package.xml, launch/), which
@@ -81,9 +81,9 @@ if(PROTEAN_HAVE_ROS)
   configure_file(ros/package.xml.in ${PROTEAN_ROS_PACKAGE_DIR}/package.xml @ONLY)
   configure_file(ros/launch/fto_filter.launch ${PROTEAN_ROS_PACKAGE_DIR}/launch/fto_filter.launch COPYONLY)
   set(PROTEAN_ROS_PACKAGE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/protean/ros/protean)
-  install(TARGETS protean_fto_filter RUNTIME DESTINATION ${PROTEAN_ROS_PACKAGE_INSTALL_DIR})
-  install(FILES ${PROTEAN_ROS_PACKAGE_DIR}/package.xml DESTINATION ${PROTEAN_ROS_PACKAGE_INSTALL_DIR})
-  install(FILES ros/launch/fto_filter.launch DESTINATION ${PROTEAN_ROS_PACKAGE_INSTALL_DIR}/launch)
+  install(TARGETS protean_fto_filter RUNTIME DESTINATION ${PROTEAN_ROS_PACKAGE_INSTALL_DIR} COMPONENT ros)
+  install(FILES ${PROTEAN_ROS_PACKAGE_DIR}/package.xml DESTINATION ${PROTEAN_ROS_PACKAGE_INSTALL_DIR} COMPONENT ros)
+  install(FILES ros/launch/fto_filter.launch DESTINATION ${PROTEAN_ROS_PACKAGE_INSTALL_DIR}/launch COMPONENT ros)
 endif()
 
 if(PROTEAN_PYTHON)
