@@ -107,6 +107,24 @@ class Feeder:
         return self.replies[stamp_ns]
 
 
+LEAD_NS = 500_000_000  # the odometry runs 0.5 s (10 ticks) ahead of the scans
+
+
+def send_scan(publish, scan, replies, timeout_s=20.0):
+    """Publishes `scan` and waits for the node's reply. Each topic keeps its own order, not
+    the order between topics: under load a scan can overtake the odometry sent before it,
+    and the node refuses it (no pose yet) without taking it in, so it is sent again."""
+    stamp = scan.header.stamp.to_nsec()
+    deadline = time.time() + timeout_s
+    while True:
+        publish(scan)
+        resend = time.time() + 0.5
+        while stamp not in replies and time.time() < min(resend, deadline):
+            time.sleep(0.0005)
+        if stamp in replies or time.time() >= deadline:
+            return replies.get(stamp)
+
+
 def start_odom(tf_msg):
     """The start pose (the bag's /tf at t = 0) as an Odometry: a robot's odometry runs before its laser."""
     from nav_msgs.msg import Odometry
@@ -125,8 +143,8 @@ def test_the_node_injects_the_ftos_protean_injected(recorded, ros_graph):
     rospy, node, log = ros_graph
     feeder = Feeder(rospy)
     expected = {m.header.stamp.to_nsec(): m for m in topics["/scan_fto"]}
-    # The odometry runs two ticks ahead of the scans (each topic keeps its own order, not
-    # the order between them): the pose at a scan's stamp is there when the scan comes.
+    # The odometry runs ahead of the scans: the pose at a scan's stamp is there when the
+    # scan comes (send_scan sends it again if it was not).
     odoms = [start_odom(topics["/tf"][0])] + topics["/odom"]
     sent = 0
     compared = fto_rays = 0
@@ -134,11 +152,10 @@ def test_the_node_injects_the_ftos_protean_injected(recorded, ros_graph):
         stamp = scan.header.stamp.to_nsec()
         if stamp > FED_S * 1e9 or stamp not in expected:
             continue
-        while sent < len(odoms) and odoms[sent].header.stamp.to_nsec() <= stamp + 100_000_000:
+        while sent < len(odoms) and odoms[sent].header.stamp.to_nsec() <= stamp + LEAD_NS:
             feeder.odom.publish(odoms[sent])
             sent += 1
-        feeder.scan.publish(scan)
-        got = feeder.wait_for(stamp)
+        got = send_scan(feeder.scan.publish, scan, feeder.replies)
         assert got is not None, f"no filtered scan for t = {stamp / 1e9} s; node log:\n" + open(log.name).read()
         want = expected[stamp]
         assert len(got.ranges) == len(want.ranges)
@@ -171,9 +188,9 @@ def test_malformed_scans_are_refused_with_a_log_line(recorded, ros_graph):
             setattr(m, k, v)
         return m
 
-    # The odometry up to the base scan's stamp (the first test fed it to 90.1 s).
+    # The odometry up to the base scan's stamp, if the first test did not feed it so far.
     for odom in topics["/odom"]:
-        if FED_S * 1e9 + 100_000_000 < odom.header.stamp.to_nsec() <= base.header.stamp.to_nsec():
+        if FED_S * 1e9 + LEAD_NS < odom.header.stamp.to_nsec() <= base.header.stamp.to_nsec():
             feeder.odom.publish(odom)
     time.sleep(0.5)
     bad = [
@@ -235,15 +252,13 @@ def test_fto_parameters_override_the_scenario(recorded, ros_graph, tmp_path):
             assert time.time() < deadline, "the second node did not connect:\n" + open(log.name).read()
             time.sleep(0.05)
         odoms = [start_odom(topics["/tf"][0])] + topics["/odom"]
-        for k, scan in enumerate(topics["/scan"][:60]):  # the first 3 s, the odometry two ticks ahead
-            for odom in odoms[:3] if k == 0 else odoms[k + 2:k + 3]:
-                odom_pub.publish(odom)
-            scan_pub.publish(scan)
+        sent = 0
+        for scan in topics["/scan"][:60]:  # the first 3 s
             stamp = scan.header.stamp.to_nsec()
-            deadline = time.time() + 5
-            while stamp not in replies:
-                assert time.time() < deadline, "no reply:\n" + open(log.name).read()
-                time.sleep(0.0005)
+            while sent < len(odoms) and odoms[sent].header.stamp.to_nsec() <= stamp + LEAD_NS:
+                odom_pub.publish(odoms[sent])
+                sent += 1
+            assert send_scan(scan_pub.publish, scan, replies) is not None, "no reply:\n" + open(log.name).read()
         with_fto = sorted(s / 1e9 for s, m in replies.items() if any(math.isfinite(r) for r in m.ranges))
         assert with_fto, open(log.name).read()
         # Active 0.5 s after a 1 s wait, twice in 3 s: from 1 s to 1.5 s and from 2.5 s on.

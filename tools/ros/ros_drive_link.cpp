@@ -8,13 +8,16 @@ namespace protean::ros_bridge {
 
 DriveLink::DriveLink(const DriveLinkOptions& options) : options_(options) {
   nh_.setCallbackQueue(&queue_);
-  clock_ = nh_.advertise<msg::Clock>("/clock", 10);
-  scan_ = nh_.advertise<msg::LaserScan>("scan", 10);
-  scan_fto_ = nh_.advertise<msg::LaserScan>("scan_fto", 10);
-  odom_ = nh_.advertise<msg::Odometry>("odom", 10);
-  tf_ = nh_.advertise<msg::TFMessage>("/tf", 10);
+  // The run goes as fast as its controller answers, far faster than real time: deep
+  // queues, so that a slower listener (a recorder, a viewer) loses no tick.
+  constexpr std::uint32_t kQueue = 1000;
+  clock_ = nh_.advertise<msg::Clock>("/clock", kQueue);
+  scan_ = nh_.advertise<msg::LaserScan>("scan", kQueue);
+  scan_fto_ = nh_.advertise<msg::LaserScan>("scan_fto", kQueue);
+  odom_ = nh_.advertise<msg::Odometry>("odom", kQueue);
+  tf_ = nh_.advertise<msg::TFMessage>("/tf", kQueue);
   tf_static_ = nh_.advertise<msg::TFMessage>("/tf_static", 1, true);
-  goal_ = nh_.advertise<msg::PointStamped>("protean/goal", 10);
+  goal_ = nh_.advertise<msg::PointStamped>("protean/goal", kQueue);
   cmd_vel_ = nh_.subscribe<msg::Twist>("cmd_vel", 10, &DriveLink::on_cmd_vel, this);
 }
 
