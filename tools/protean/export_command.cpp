@@ -4,7 +4,6 @@
 // the folder's own resolved scenario, and the re-run's trajectory is checked against
 // the folder's trajectory.csv before anything is written.
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -46,13 +45,9 @@ bool bag_path_usable(const ExportOptions& options) {
 
 int export_command(const ExportOptions& options) {
   if (!not_being_written(fs::path(options.run_dir)) || !bag_path_usable(options)) return kExitBadInput;
-  std::string why;
-  const RosCommands* ros = load_ros_commands(why);
-  if (ros == nullptr) {
-    std::fprintf(stderr, "protean: export --bag: %s\n", why.c_str());
-    return kExitBadInput;
-  }
-  return ros->export_bag({options.run_dir, fs::absolute(options.bag).string(), options.overwrite});
+  const RosCommands* ros = ros_commands_or_say("export --bag");
+  if (ros == nullptr) return kExitBadInput;
+  return ros->export_bag({options.run_dir, fs::absolute(options.bag).string()});
 }
 }  // namespace
 

@@ -1,6 +1,5 @@
 // protean ros SCENARIO: protean's robot driven over ROS 1 (docs/ros.md): the command line;
 // the work is in the ROS module (tools/ros/drive_run.cpp).
-#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -11,12 +10,8 @@ namespace protean::tools {
 
 namespace {
 int ros_command(const DriveRequest& request) {
-  std::string why;
-  const RosCommands* ros = load_ros_commands(why);
-  if (ros == nullptr) {
-    std::fprintf(stderr, "protean: ros: %s\n", why.c_str());
-    return kExitBadInput;
-  }
+  const RosCommands* ros = ros_commands_or_say("ros");
+  if (ros == nullptr) return kExitBadInput;
   return ros->drive(request);
 }
 }  // namespace

@@ -13,8 +13,7 @@ namespace protean::tools {
 
 struct ExportRequest {
   std::string run_dir;
-  std::string bag;  ///< checked writable by the program first
-  bool overwrite = false;
+  std::string bag;  ///< absolute; checked writable (and --overwrite) by the program first
 };
 
 struct DriveRequest {
@@ -38,5 +37,7 @@ using RosCommandsEntry = const RosCommands* (*)();
 /// lib/protean/), loaded once; null when there is none or it does not load, with `why`
 /// saying so for people.
 const RosCommands* load_ros_commands(std::string& why);
+/// The same, saying why there is none on stderr as "protean: COMMAND: why".
+const RosCommands* ros_commands_or_say(const char* command);
 
 }  // namespace protean::tools

@@ -1,5 +1,6 @@
 #include <dlfcn.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <system_error>
 
@@ -47,6 +48,13 @@ const RosCommands* load_ros_commands(std::string& why) {
             "builds it (docs/ros.md)";
   why = failure;
   return nullptr;
+}
+
+const RosCommands* ros_commands_or_say(const char* command) {
+  std::string why;
+  const RosCommands* commands = load_ros_commands(why);
+  if (commands == nullptr) std::fprintf(stderr, "protean: %s: %s\n", command, why.c_str());
+  return commands;
 }
 
 }  // namespace protean::tools
