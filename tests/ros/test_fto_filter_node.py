@@ -66,7 +66,11 @@ def ros_graph(tmp_path_factory):
         env.setdefault("ROS_PACKAGE_PATH", os.path.join(REPO, "build", "ros"))
         node = subprocess.Popen(["roslaunch", "protean", "fto_filter.launch",
                                  "scenario:=" + os.path.join(REPO, "worlds", "paper_empty.yaml"),
-                                 "scan:=" + RAW, "scan_fto:=" + FILTERED], env=env, stdout=log,
+                                 "scan:=" + RAW, "scan_fto:=" + FILTERED,
+                                 # No scan newer than the newest pose: one that overtook its
+                                 # odometry is refused, and sent again (send_scan), never
+                                 # taken at an older pose.
+                                 "max_pose_gap_s:=0.0"], env=env, stdout=log,
                                 stderr=subprocess.STDOUT)
         import rospy
         rospy.init_node("protean_test_feeder", anonymous=True, disable_signals=True)
@@ -112,8 +116,9 @@ LEAD_NS = 500_000_000  # the odometry runs 0.5 s (10 ticks) ahead of the scans
 
 def send_scan(publish, scan, replies, timeout_s=20.0):
     """Publishes `scan` and waits for the node's reply. Each topic keeps its own order, not
-    the order between topics: under load a scan can overtake the odometry sent before it,
-    and the node refuses it (no pose yet) without taking it in, so it is sent again."""
+    the order between topics: under load a scan can overtake the odometry sent before it.
+    The node runs with max_pose_gap_s 0, so it refuses such a scan (no pose yet) without
+    taking it in, and it is sent again."""
     stamp = scan.header.stamp.to_nsec()
     deadline = time.time() + timeout_s
     while True:
@@ -238,7 +243,8 @@ def test_fto_parameters_override_the_scenario(recorded, ros_graph, tmp_path):
     second = subprocess.Popen([node_binary(), "__name:=second_filter", "scan:=/second/scan",
                                "scan_fto:=/second/scan_fto", "odom:=/second/odom",
                                "_scenario:=" + os.path.join(REPO, "worlds", "paper_empty.yaml"),
-                               "_fto/t_s_range_s:=[1.0, 1.0]", "_fto/t_a_range_s:=[0.5, 0.5]"],
+                               "_fto/t_s_range_s:=[1.0, 1.0]", "_fto/t_a_range_s:=[0.5, 0.5]",
+                               "_max_pose_gap_s:=0.0"],
                               stdout=log, stderr=subprocess.STDOUT)
     try:
         replies = {}
