@@ -70,6 +70,7 @@ protean_add_test_binary(protean_sim_tests
   sim/rigid_body_robot_test.cpp
   sim/slip_test.cpp
   sim/tracking_filter_test.cpp
+  sim/gain_schedule_test.cpp
   sim/ambusher_test.cpp
   sim/agmon_watch_test.cpp
   sim/perimeter_watch_test.cpp

@@ -30,19 +30,29 @@ Eigen::Matrix2d two_point_covariance(double r, double t) {
   return block;
 }
 
-/// A Kalman update with the position measured (P - K S K', kept symmetric). Returns the
-/// innovation's log-likelihood.
+/// A measurement's innovation and its covariance.
+struct Innovation {
+  Eigen::Vector2d nu;
+  Eigen::Matrix2d S, S_inv;
+  /// The innovation's log-likelihood.
+  double log_likelihood() const {
+    return -0.5 * nu.dot(S_inv * nu) - std::log(2.0 * std::numbers::pi) - 0.5 * std::log(S.determinant());
+  }
+};
+
+/// A Kalman update with the position measured (P - K S K', kept symmetric).
 template <int N>
-double update_position(Eigen::Matrix<double, N, 1>& x, Eigen::Matrix<double, N, N>& P, const Eigen::Vector2d& z,
-                       double r) {
-  const Eigen::Vector2d nu = z - x.template head<2>();
-  const Eigen::Matrix2d S = P.template topLeftCorner<2, 2>() + r * Eigen::Matrix2d::Identity();
-  const Eigen::Matrix2d S_inv = S.inverse();
-  const Eigen::Matrix<double, N, 2> K = P.template leftCols<2>() * S_inv;
-  x += K * nu;
-  P -= K * S * K.transpose();
+Innovation update_position(Eigen::Matrix<double, N, 1>& x, Eigen::Matrix<double, N, N>& P, const Eigen::Vector2d& z,
+                           double r) {
+  Innovation in;
+  in.nu = z - x.template head<2>();
+  in.S = P.template topLeftCorner<2, 2>() + r * Eigen::Matrix2d::Identity();
+  in.S_inv = in.S.inverse();
+  const Eigen::Matrix<double, N, 2> K = P.template leftCols<2>() * in.S_inv;
+  x += K * in.nu;
+  P -= K * in.S * K.transpose();
   P = 0.5 * (P + P.transpose()).eval();
-  return -0.5 * nu.dot(S_inv * nu) - std::log(2.0 * std::numbers::pi) - 0.5 * std::log(S.determinant());
+  return in;
 }
 
 using State5 = Eigen::Matrix<double, 5, 1>;  // [x, y, vx, vy, omega]
@@ -248,19 +258,66 @@ Eigen::Vector2d Forecast::at(double t_s) const {
   return p;
 }
 
-KalmanCv::KalmanCv(const FilterNoise& noise) : noise_(noise) {
-  const double t = noise.dt_s;
-  F_.setIdentity();
-  F_.topRightCorner<2, 2>() = t * Eigen::Matrix2d::Identity();
-  const Eigen::Matrix2d q = cv_q_block(noise.cv_q, t);
-  Q_.setZero();
+namespace {
+
+/// The constant-velocity model's transition over `t` on [x, y, vx, vy].
+Eigen::Matrix4d cv_transition(double t) {
+  Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
+  F.topRightCorner<2, 2>() = t * Eigen::Matrix2d::Identity();
+  return F;
+}
+
+/// Its process noise over `t`, PSD q on each axis.
+Eigen::Matrix4d cv_process_noise(double q_psd, double t) {
+  const Eigen::Matrix2d q = cv_q_block(q_psd, t);
+  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
   for (int axis = 0; axis < 2; ++axis) {
-    Q_(axis, axis) = q(0, 0);
-    Q_(axis, axis + 2) = Q_(axis + 2, axis) = q(0, 1);
-    Q_(axis + 2, axis + 2) = q(1, 1);
+    Q(axis, axis) = q(0, 0);
+    Q(axis, axis + 2) = Q(axis + 2, axis) = q(0, 1);
+    Q(axis + 2, axis + 2) = q(1, 1);
   }
+  return Q;
+}
+
+/// The constant-acceleration model's transition over `t` on [x, y, vx, vy, ax, ay].
+Eigen::Matrix<double, 6, 6> ca_transition(double t) {
+  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+  Eigen::Matrix<double, 6, 6> F = Eigen::Matrix<double, 6, 6>::Identity();
+  F.block<2, 2>(0, 2) = t * I;
+  F.block<2, 2>(0, 4) = 0.5 * t * t * I;
+  F.block<2, 2>(2, 4) = t * I;
+  return F;
+}
+
+/// Its process noise over `t`: the continuous Wiener-process acceleration model (BLK
+/// 6.2.3), PSD q on each axis.
+Eigen::Matrix<double, 6, 6> ca_process_noise(double q_psd, double t) {
+  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+  Eigen::Matrix3d q;
+  q << std::pow(t, 5) / 20.0, std::pow(t, 4) / 8.0, std::pow(t, 3) / 6.0,  //
+      std::pow(t, 4) / 8.0, std::pow(t, 3) / 3.0, t * t / 2.0,             //
+      std::pow(t, 3) / 6.0, t * t / 2.0, t;
+  Eigen::Matrix<double, 6, 6> Q = Eigen::Matrix<double, 6, 6>::Zero();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) Q.block<2, 2>(2 * i, 2 * j) = q_psd * q(i, j) * I;
+  }
+  return Q;
+}
+
+/// The state's part of a Kalman update that measures the position with gain K.
+template <int N>
+void update_state(Eigen::Matrix<double, N, 1>& x, const Eigen::Matrix<double, N, 2>& K, const Eigen::Vector2d& z) {
+  const Eigen::Vector2d nu = z - x.template head<2>();
+  x += K * nu;
+}
+
+}  // namespace
+
+KalmanCv::KalmanCv(const FilterNoise& noise)
+    : noise_(noise),
+      F_(cv_transition(noise.dt_s)),
+      gains_(F_, cv_process_noise(noise.cv_q, noise.dt_s), variance_of(noise)) {
   x_.setZero();
-  P_.setZero();
 }
 
 void KalmanCv::update(const Eigen::Vector2d& z_m) {
@@ -272,19 +329,19 @@ void KalmanCv::update(const Eigen::Vector2d& z_m) {
     } else {
       x_ << z_m, (z_m - first_) / t;
       const Eigen::Matrix2d c = two_point_covariance(r, t);
-      P_.setZero();
+      Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
       for (int axis = 0; axis < 2; ++axis) {
-        P_(axis, axis) = c(0, 0);
-        P_(axis, axis + 2) = P_(axis + 2, axis) = c(0, 1);
-        P_(axis + 2, axis + 2) = c(1, 1);
+        P(axis, axis) = c(0, 0);
+        P(axis, axis + 2) = P(axis + 2, axis) = c(0, 1);
+        P(axis + 2, axis + 2) = c(1, 1);
       }
+      gains_.start(P);
     }
     ++seen_;
     return;
   }
   x_ = F_ * x_;
-  P_ = F_ * P_ * F_.transpose() + Q_;
-  update_position(x_, P_, z_m, r);
+  update_state(x_, gains_.next(), z_m);
 }
 
 Forecast KalmanCv::forecast() const {
@@ -294,24 +351,11 @@ Forecast KalmanCv::forecast() const {
   return f;
 }
 
-KalmanCa::KalmanCa(const FilterNoise& noise) : noise_(noise) {
-  const double t = noise.dt_s;
-  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
-  F_.setIdentity();
-  F_.block<2, 2>(0, 2) = t * I;
-  F_.block<2, 2>(0, 4) = 0.5 * t * t * I;
-  F_.block<2, 2>(2, 4) = t * I;
-  // The continuous Wiener-process acceleration model (BLK 6.2.3).
-  Eigen::Matrix3d q;
-  q << std::pow(t, 5) / 20.0, std::pow(t, 4) / 8.0, std::pow(t, 3) / 6.0,  //
-      std::pow(t, 4) / 8.0, std::pow(t, 3) / 3.0, t * t / 2.0,             //
-      std::pow(t, 3) / 6.0, t * t / 2.0, t;
-  Q_.setZero();
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) Q_.block<2, 2>(2 * i, 2 * j) = noise.ca_q * q(i, j) * I;
-  }
+KalmanCa::KalmanCa(const FilterNoise& noise)
+    : noise_(noise),
+      F_(ca_transition(noise.dt_s)),
+      gains_(F_, ca_process_noise(noise.ca_q, noise.dt_s), variance_of(noise)) {
   x_.setZero();
-  P_.setZero();
 }
 
 void KalmanCa::update(const Eigen::Vector2d& z_m) {
@@ -329,17 +373,17 @@ void KalmanCa::update(const Eigen::Vector2d& z_m) {
       const Eigen::Vector3d cp(0.0, 0.0, 1.0), cv(1.0 / (2 * t), -4.0 / (2 * t), 3.0 / (2 * t)),
           ca(1.0 / (t * t), -2.0 / (t * t), 1.0 / (t * t));
       const Eigen::Vector3d c[3] = {cp, cv, ca};
-      P_.setZero();
+      Eigen::Matrix<double, 6, 6> P = Eigen::Matrix<double, 6, 6>::Zero();
       for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) P_.block<2, 2>(2 * i, 2 * j) = r * c[i].dot(c[j]) * Eigen::Matrix2d::Identity();
+        for (int j = 0; j < 3; ++j) P.block<2, 2>(2 * i, 2 * j) = r * c[i].dot(c[j]) * Eigen::Matrix2d::Identity();
       }
+      gains_.start(P);
     }
     ++seen_;
     return;
   }
   x_ = F_ * x_;
-  P_ = F_ * P_ * F_.transpose() + Q_;
-  update_position(x_, P_, z_m, r);
+  update_state(x_, gains_.next(), z_m);
 }
 
 Forecast KalmanCa::forecast() const {
@@ -431,7 +475,7 @@ void ImmCvCt::update(const Eigen::Vector2d& z_m) {
       x = turn_step(x0[j], t, &F);
     }
     Covariance P = F * P0[j] * F.transpose() + Q;
-    log_likelihood[j] = update_position(x, P, z_m, r);
+    log_likelihood[j] = update_position(x, P, z_m, r).log_likelihood();
     x_[j] = x;
     P_[j] = P;
   }

@@ -24,6 +24,8 @@
 
 #include <Eigen/Core>
 
+#include "sim/metrics/gain_schedule.hpp"
+
 namespace protean::sim::metrics {
 
 enum class FilterModel {
@@ -95,8 +97,8 @@ class KalmanCv {
   int seen_ = 0;
   Eigen::Vector2d first_{0.0, 0.0};
   Eigen::Matrix<double, 4, 1> x_;  ///< [x, y, vx, vy]
-  Eigen::Matrix<double, 4, 4> P_;
-  Eigen::Matrix<double, 4, 4> F_, Q_;
+  Eigen::Matrix<double, 4, 4> F_;
+  GainSchedule<4> gains_;  ///< the covariance recursion, which the measurements do not enter
 };
 
 class KalmanCa {
@@ -111,8 +113,8 @@ class KalmanCa {
   int seen_ = 0;
   std::array<Eigen::Vector2d, 2> earlier_;
   Eigen::Matrix<double, 6, 1> x_;  ///< [x, y, vx, vy, ax, ay]
-  Eigen::Matrix<double, 6, 6> P_;
-  Eigen::Matrix<double, 6, 6> F_, Q_;
+  Eigen::Matrix<double, 6, 6> F_;
+  GainSchedule<6> gains_;  ///< the covariance recursion, which the measurements do not enter
 };
 
 class EkfCt {
