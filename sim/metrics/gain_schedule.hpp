@@ -8,15 +8,12 @@
 // for the constant-acceleration ones). Once P repeats, the gains are the cycle's and are
 // replayed, not computed: the same bits, without the covariance's matrix products.
 //
-// While it looks for the cycle it keeps each update's gain and an 8-byte hash of P
-// (about 100 bytes an update for N = 6), for at most kMaxLooked updates; a hash that
-// matches is confirmed by recomputing that P from the start, so a collision is never
-// taken for a cycle. With no cycle by then it computes every gain, keeping nothing.
+// It looks for the cycle as Brent's algorithm does, comparing each P with one kept P, so
+// looking costs a comparison an update and no memory. A cycle found, its gains are made
+// once, by taking it once more. With no cycle by kMaxLooked updates it stops looking.
 
 #include <cstddef>
-#include <cstdint>
 #include <cstring>
-#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -29,48 +26,45 @@ class GainSchedule {
  public:
   using Covariance = Eigen::Matrix<double, N, N>;
   using Gain = Eigen::Matrix<double, N, 2>;
-  static constexpr std::size_t kMaxLooked = 8192;
+  static constexpr std::size_t kMaxLooked = 1 << 15;
 
   GainSchedule(const Covariance& F, const Covariance& Q, double r) : F_(F), Q_(Q), r_(r) {}
 
   /// Starts the recursion from the covariance after the filter's initialisation.
   void start(const Covariance& P0) {
-    P0_ = P0;
     P_ = P0;
-    gains_.clear();
-    hashes_.clear();
-    cycle_from_ = cycle_length_ = 0;
-    looking_ = true;
+    kept_ = P0;
+    cycle_.clear();
+    power_ = lambda_ = 1;
     n_ = 0;
   }
 
   /// The gain of the next update (its prediction and measurement update of P are taken).
   Gain next() {
     const std::size_t n = n_++;
-    if (cycle_length_ > 0) return gains_[cycle_from_ + (n - cycle_from_) % cycle_length_];
+    if (!cycle_.empty()) return cycle_[(n - cycle_from_) % cycle_.size()];
     const Gain K = step(P_);
-    if (!looking_) return K;
-    gains_.push_back(K);
-    const std::uint64_t h = hash(P_);
-    if (const auto it = hashes_.find(h); it != hashes_.end() && same_as_after(it->second, P_)) {
-      // P after update n equals P after update m: update n + 1 is update m + 1's again.
-      cycle_from_ = it->second + 1;
-      cycle_length_ = n - it->second;
-      hashes_ = {};
+    if (n >= kMaxLooked) return K;
+    if (std::memcmp(P_.data(), kept_.data(), sizeof(double) * N * N) == 0) {
+      // P after this update is P of lambda_ updates ago: from here the recursion repeats
+      // with that period. Its gains, from the next update on, are made once.
+      Covariance P = P_;
+      cycle_.reserve(lambda_);
+      for (std::size_t i = 0; i < lambda_; ++i) cycle_.push_back(step(P));
+      cycle_from_ = n + 1;
       return K;
     }
-    hashes_.emplace(h, n);
-    if (gains_.size() >= kMaxLooked) {
-      looking_ = false;
-      gains_ = {};
-      hashes_ = {};
+    if (power_ == lambda_) {
+      kept_ = P_;
+      power_ *= 2;
+      lambda_ = 0;
     }
+    ++lambda_;
     return K;
   }
 
-  /// Updates taken so far; the cycle's start and length once found (0 before).
-  std::size_t updates() const { return n_; }
-  std::size_t cycle_length() const { return cycle_length_; }
+  /// The cycle's length once found (0 before).
+  std::size_t cycle_length() const { return cycle_.size(); }
 
  private:
   /// One update of P; its gain.
@@ -84,30 +78,13 @@ class GainSchedule {
     return K;
   }
 
-  static std::uint64_t hash(const Covariance& P) {
-    // FNV-1a over the matrix's bytes.
-    unsigned char bytes[sizeof(double) * N * N];
-    std::memcpy(bytes, P.data(), sizeof(bytes));
-    std::uint64_t h = 0xcbf29ce484222325ULL;
-    for (const unsigned char b : bytes) h = (h ^ b) * 0x100000001b3ULL;
-    return h;
-  }
-
-  /// Whether P after update m (recomputed from the start) is P, bit for bit.
-  bool same_as_after(std::size_t m, const Covariance& P) const {
-    Covariance Pm = P0_;
-    for (std::size_t i = 0; i <= m; ++i) step(Pm);
-    return std::memcmp(Pm.data(), P.data(), sizeof(double) * N * N) == 0;
-  }
-
   Covariance F_, Q_;
   double r_;
-  Covariance P0_ = Covariance::Zero();
   Covariance P_ = Covariance::Zero();
-  std::vector<Gain> gains_;                                ///< update i's gain, while looking and once cycling
-  std::unordered_map<std::uint64_t, std::size_t> hashes_;  ///< hash of P after update i -> i
-  std::size_t cycle_from_ = 0, cycle_length_ = 0;
-  bool looking_ = true;
+  Covariance kept_ = Covariance::Zero();  ///< Brent's tortoise: P at the last power of two
+  std::size_t power_ = 1, lambda_ = 1;
+  std::vector<Gain> cycle_;  ///< the cycle's gains, from update cycle_from_ on
+  std::size_t cycle_from_ = 0;
   std::size_t n_ = 0;
 };
 
