@@ -31,6 +31,7 @@ add_library(protean_sim
   metrics/adversary.cpp
   metrics/adversary_observer.cpp
   metrics/ambusher.cpp
+  metrics/team_ambusher.cpp
   metrics/command_tracker.cpp
   metrics/cross_section.cpp
   metrics/dodge_detector.cpp

@@ -72,6 +72,7 @@ protean_add_test_binary(protean_sim_tests
   sim/tracking_filter_test.cpp
   sim/gain_schedule_test.cpp
   sim/ambusher_test.cpp
+  sim/team_ambusher_test.cpp
   sim/agmon_watch_test.cpp
   sim/perimeter_watch_test.cpp
   sim/team_adversaries_test.cpp

@@ -58,4 +58,17 @@ nlohmann::ordered_json team_adversaries(std::span<const nlohmann::ordered_json> 
   return out;
 }
 
+nlohmann::ordered_json team_ambush_json(const metrics::TeamAmbushReport& report) {
+  auto score = [](const std::optional<metrics::TeamAmbushReport::Score>& s) {
+    if (!s) return nlohmann::ordered_json(nullptr);
+    return nlohmann::ordered_json{{"weakest_round_hit", s->weakest_round_hit},
+                                  {"weakest_passage_hit", s->weakest_passage_hit},
+                                  {"median_round_hit", s->median_round_hit},
+                                  {"weakest_m", {s->weakest_m.x(), s->weakest_m.y()}}};
+  };
+  return {{"sections", report.sections},
+          {"in_sample", score(report.in_sample)},
+          {"out_of_sample", score(report.out_of_sample)}};
+}
+
 }  // namespace protean::sim

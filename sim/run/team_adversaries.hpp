@@ -11,9 +11,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/metrics/team_ambusher.hpp"
+
 namespace protean::sim {
 
 /// One entry per adversary figure: {"figure", "value", "robot"} (the robot's index).
 nlohmann::ordered_json team_adversaries(std::span<const nlohmann::ordered_json> robot_metrics);
+
+/// team.json's "ambush_pooled": the ambusher who watches every robot (team_ambusher.hpp).
+nlohmann::ordered_json team_ambush_json(const metrics::TeamAmbushReport& report);
 
 }  // namespace protean::sim

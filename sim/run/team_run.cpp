@@ -220,6 +220,14 @@ TeamResult TeamRun::run(const RunOptions& options,
   static const std::vector<controllers::team::AgmonDecision> kNoDecisions;
   summary["metrics"] = team_metrics(scenario_, tracks, laps, agmon_, clock ? clock->decisions() : kNoDecisions);
   summary["adversaries"] = team_adversaries(robot_metrics);
+  std::vector<const metrics::Ambusher*> ambushers;
+  std::vector<std::int64_t> robot_laps;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!robots_[k]->record().ambusher) continue;
+    ambushers.push_back(&*robots_[k]->record().ambusher);
+    robot_laps.push_back(team.robots[k].laps_completed);
+  }
+  summary["ambush_pooled"] = team_ambush_json(metrics::team_ambush_report(ambushers, robot_laps));
   write_file_atomic(options.out_dir / "team.json", summary.dump(2) + "\n");
   return team;
 }

@@ -63,6 +63,29 @@ TEST_CASE("a team of three on the paper's square: a third of the loop apart, eac
   for (const auto& r : robots) CHECK(r.team.size == 1);
 }
 
+TEST_CASE("a team's ambusher pools the robots' crossings at the sections they share", "[team]") {
+  // A cyclic team of 3 on paper_empty: every robot drives the same loop from another
+  // corner, so the team's ambusher has robot 0's sections, not three sets. Each section's
+  // round hit (any robot within the spot) is at least its passage hit (one robot-lap).
+  test::TempDir dir;
+  auto scenario = test::scenario_from("physics: {engine: kinematic}\nteam: {size: 3}\nmission: {laps: 4}\n");
+  const auto result = run_team(scenario, dir);
+  REQUIRE(result.status == sim::RunStatus::completed);
+  const auto json = nlohmann::json::parse(std::ifstream(fs::path(dir.path()) / "team.json"));
+  const auto robot0 = nlohmann::json::parse(std::ifstream(fs::path(dir.path()) / "robot0" / "summary.json"));
+  const auto& pooled = json["ambush_pooled"];
+  CHECK(pooled["sections"] == robot0["metrics"]["ambush_sections"]);
+  for (const char* part : {"in_sample", "out_of_sample"}) {
+    INFO(part);
+    REQUIRE(pooled[part].is_object());
+    const double round = pooled[part]["weakest_round_hit"].get<double>();
+    const double passage = pooled[part]["weakest_passage_hit"].get<double>();
+    CHECK(round >= passage);
+    CHECK((passage > 0.0 && round <= 1.0));
+    CHECK(pooled[part]["median_round_hit"].get<double>() <= round);
+  }
+}
+
 TEST_CASE("a partition team of two: each robot its own half of the loop, there and back, 0.6 m between", "[team]") {
   // The gap is patrol_bot's length (0.3 m) plus 0.3 m. Robot 0's stretch runs from 0.3 m
   // to 19.7 m along the 40 m loop: up the left side from (1, 1.3), past the corner (1, 11),
