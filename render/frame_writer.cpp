@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "render/trajectory_plot.hpp"
+
 namespace protean::render {
 
 bool ffmpeg_available() {
@@ -44,8 +46,25 @@ FrameWriter::~FrameWriter() {
 }
 
 void FrameWriter::capture(const sim::Simulation& simulation) {
-  trail_.push_back(simulation.engine().pose().position_m());
-  const Image image = renderer_.draw(simulation, trail_);
+  trails_.resize(1);
+  trails_[0].push_back(simulation.engine().pose().position_m());
+  write(renderer_.draw(simulation, trails_[0]));
+}
+
+void FrameWriter::capture(std::span<const sim::Simulation* const> robots) {
+  trails_.resize(robots.size());
+  std::vector<SceneRobot> shown;
+  for (std::size_t k = 0; k < robots.size(); ++k) {
+    // A robot whose run has ended is off duty and out of the world; its trail stays.
+    if (!robots[k]->finished()) trails_[k].push_back(robots[k]->engine().pose().position_m());
+    const Rgba colour = palette::lap(static_cast<int>(k) + 1);
+    if (!robots[k]->finished()) shown.push_back({robots[k], &trails_[k], colour, colour, colour});
+  }
+  if (shown.empty()) return;
+  write(renderer_.draw(shown));
+}
+
+void FrameWriter::write(const Image& image) {
   if (pngs_) {
     char name[32];
     std::snprintf(name, sizeof name, "%06lld.png", static_cast<long long>(count_));

@@ -176,23 +176,30 @@ Camera SceneRenderer::camera_for(const sim::Simulation& simulation) const {
 }
 
 Image SceneRenderer::draw(const sim::Simulation& simulation, const std::vector<Eigen::Vector2d>& trail_m) {
-  set_up_view(camera_for(simulation));
+  const SceneRobot robot{&simulation, &trail_m, kChassis};
+  return draw(std::span<const SceneRobot>(&robot, 1));
+}
+
+Image SceneRenderer::draw(std::span<const SceneRobot> robots) {
+  set_up_view(camera_for(*robots.front().simulation));
   // The floor one metre beyond the workspace on every side.
   const Eigen::Vector2d lo = scenario_.workspace.min_m - Eigen::Vector2d(1, 1);
   const Eigen::Vector2d hi = scenario_.workspace.max_m + Eigen::Vector2d(1, 1);
   draw_ground(lo, hi);
   draw_grid(lo, hi);
-  draw_shadows(simulation);
+  draw_shadows(robots);
   gl::api().Enable(GL_LIGHTING);
   draw_obstacles();
-  draw_robot(simulation.engine());
+  for (const SceneRobot& r : robots) draw_robot(r.simulation->engine(), r.chassis);
   gl::api().Disable(GL_LIGHTING);
-  draw_rays(simulation);
-  draw_trail(trail_m);
-  draw_active_ftos(simulation);
+  for (const SceneRobot& r : robots) draw_rays(*r.simulation);
+  for (const SceneRobot& r : robots) {
+    if (r.trail_m != nullptr) draw_trail(*r.trail_m, r.trail);
+  }
+  for (const SceneRobot& r : robots) draw_active_ftos(*r.simulation, r.fto);
   gl::api().Finish();
   Image image = downsample_gl_buffer(context_.pixels(), width_ * kSupersample, height_ * kSupersample, kSupersample);
-  draw_overlay(image, simulation);
+  draw_overlay(image, robots);
   return image;
 }
 
@@ -255,15 +262,17 @@ void SceneRenderer::draw_grid(const Eigen::Vector2d& lo, const Eigen::Vector2d& 
 
 /// Soft contact shadows under the obstacles and the robot: the footprint grown in steps,
 /// each a faint dark layer, darkest where they all overlap.
-void SceneRenderer::draw_shadows(const sim::Simulation& simulation) const {
-  const auto& robot_engine = simulation.engine();
-  const auto fp = robot_engine.description().footprint();
-  const controllers::Pose2 pose_now = robot_engine.pose();
-  const Eigen::Vector2d h(std::cos(pose_now.yaw_rad), std::sin(pose_now.yaw_rad)), n(-h.y(), h.x());
-  const Eigen::Vector2d c = pose_now.position_m();
-  std::vector<std::vector<Eigen::Vector2d>> shadows{
-      {c + fp.front_m * h - fp.half_width_m * n, c + fp.front_m * h + fp.half_width_m * n,
-       c - fp.back_m * h + fp.half_width_m * n, c - fp.back_m * h - fp.half_width_m * n}};
+void SceneRenderer::draw_shadows(std::span<const SceneRobot> robots) const {
+  std::vector<std::vector<Eigen::Vector2d>> shadows;
+  for (const SceneRobot& r : robots) {
+    const auto& robot_engine = r.simulation->engine();
+    const auto fp = robot_engine.description().footprint();
+    const controllers::Pose2 pose_now = robot_engine.pose();
+    const Eigen::Vector2d h(std::cos(pose_now.yaw_rad), std::sin(pose_now.yaw_rad)), n(-h.y(), h.x());
+    const Eigen::Vector2d c = pose_now.position_m();
+    shadows.push_back({c + fp.front_m * h - fp.half_width_m * n, c + fp.front_m * h + fp.half_width_m * n,
+                       c - fp.back_m * h + fp.half_width_m * n, c - fp.back_m * h - fp.half_width_m * n});
+  }
   for (std::size_t i = 0; i < solids_.size(); ++i) shadows.push_back(footprints_[i]);
   gl::api().Enable(GL_BLEND);
   gl::api().BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -307,7 +316,7 @@ void SceneRenderer::draw_obstacles() const {
 }
 
 /// The robot's links at their simulated poses.
-void SceneRenderer::draw_robot(const sim::Engine& robot) const {
+void SceneRenderer::draw_robot(const sim::Engine& robot, Rgba chassis) const {
   const auto& links = robot.description().links;
   for (std::size_t i = 0; i < links.size(); ++i) {
     const Eigen::Isometry3d X_WL = robot.link_transform(static_cast<int>(i));
@@ -315,7 +324,7 @@ void SceneRenderer::draw_robot(const sim::Engine& robot) const {
       const Eigen::Isometry3d X = X_WL * shape.X_LS;
       switch (shape.kind) {
         case sim::ShapeDescription::Kind::box:
-          set_colour(kChassis);
+          set_colour(chassis);
           box(X, shape.box_size_m);
           break;
         case sim::ShapeDescription::Kind::cylinder:
@@ -326,7 +335,7 @@ void SceneRenderer::draw_robot(const sim::Engine& robot) const {
           box(X, Eigen::Vector3d::Constant(1.6 * shape.radius_m));
           break;
         case sim::ShapeDescription::Kind::mesh:
-          set_colour(kChassis);
+          set_colour(chassis);
           gl::api().Begin(GL_TRIANGLES);
           for (const auto& t : shape.triangles) {
             triangle(X * shape.vertices_m[t[0]], X * shape.vertices_m[t[1]], X * shape.vertices_m[t[2]]);
@@ -359,8 +368,8 @@ void SceneRenderer::draw_rays(const sim::Simulation& simulation) const {
   }
 }
 
-void SceneRenderer::draw_trail(const std::vector<Eigen::Vector2d>& trail_m) const {
-  set_colour({31, 119, 180, 255});
+void SceneRenderer::draw_trail(const std::vector<Eigen::Vector2d>& trail_m, Rgba colour) const {
+  set_colour(colour);
   gl::api().LineWidth(2.0f * kSupersample);
   gl::api().Begin(GL_LINE_STRIP);
   for (const auto& p : trail_m) gl::api().Vertex3d(p.x(), p.y(), 0.005);
@@ -368,23 +377,38 @@ void SceneRenderer::draw_trail(const std::vector<Eigen::Vector2d>& trail_m) cons
 }
 
 /// The active FTO as a translucent ghost wall.
-void SceneRenderer::draw_active_ftos(const sim::Simulation& simulation) const {
+void SceneRenderer::draw_active_ftos(const sim::Simulation& simulation, Rgba colour) const {
   gl::api().Enable(GL_BLEND);
   gl::api().BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   gl::api().DepthMask(GL_FALSE);
-  set_colour({230, 40, 40, 255}, 0.35f);
+  set_colour(colour, 0.35f);
   for (const auto* fto : simulation.injector().active()) extruded(fto->polygon_m, 0.0, 0.35);
   gl::api().DepthMask(GL_TRUE);
   gl::api().Disable(GL_BLEND);
 }
 
-void SceneRenderer::draw_overlay(Image& image, const sim::Simulation& simulation) const {
-  // What a person watching needs to read: the simulated time, the lap, the FTO state.
+void SceneRenderer::draw_overlay(Image& image, std::span<const SceneRobot> robots) const {
+  // What a person watching needs to read: the simulated time, the lap, the FTO state (for
+  // a team: each robot's laps done and how many FTOs are up).
+  const sim::Simulation& simulation = *robots.front().simulation;
   const auto active = simulation.injector().active_index();
   char line[160];
-  std::snprintf(line, sizeof line, "t = %.1f s    lap %lld    %s", simulation.engine().time_s(),
-                static_cast<long long>(simulation.laps_completed() + 1),
-                active ? ("FTO " + std::to_string(*active) + " active").c_str() : "no FTO");
+  bool any_active = active.has_value();
+  if (robots.size() == 1) {
+    std::snprintf(line, sizeof line, "t = %.1f s    lap %lld    %s", simulation.engine().time_s(),
+                  static_cast<long long>(simulation.laps_completed() + 1),
+                  active ? ("FTO " + std::to_string(*active) + " active").c_str() : "no FTO");
+  } else {
+    std::string laps;
+    std::size_t ftos = 0;
+    for (const SceneRobot& r : robots) {
+      laps += (laps.empty() ? "" : " ") + std::to_string(r.simulation->laps_completed());
+      ftos += r.simulation->injector().active().size();
+    }
+    any_active = ftos > 0;
+    std::snprintf(line, sizeof line, "t = %.1f s    %zu robots, laps done %s    %zu FTO%s active",
+                  simulation.engine().time_s(), robots.size(), laps.c_str(), ftos, ftos == 1 ? "" : "s");
+  }
   const Font& font = Font::sans();
   const double em = std::max(11.0, 0.032 * height_);
   const double pad = 0.5 * em;
@@ -400,7 +424,7 @@ void SceneRenderer::draw_overlay(Image& image, const sim::Simulation& simulation
     }
   }
   font.draw(image, 4 + pad, 4 + pad + font.cap_height_px(em), line,
-            active ? Rgba{200, 30, 30, 255} : Rgba{30, 30, 30, 255}, em);
+            any_active ? Rgba{200, 30, 30, 255} : Rgba{30, 30, 30, 255}, em);
 }
 
 }  // namespace protean::render

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -49,8 +51,17 @@ void TeamRun::request_stop() {
   for (auto& robot : robots_) robot->request_stop();
 }
 
+bool TeamRun::frame_rate_fits(const Scenario& scenario) {
+  return scenario.output.frame_rate_hz > 0 && scenario.controller.rate_hz % scenario.output.frame_rate_hz == 0;
+}
+
 TeamResult TeamRun::run(const RunOptions& options,
-                        const std::function<void(std::size_t k, RunOptions& robot_options)>& each_robot) {
+                        const std::function<void(std::size_t k, RunOptions& robot_options)>& each_robot,
+                        const FrameHook& on_frame) {
+  if (on_frame && !frame_rate_fits(scenario_))
+    throw std::invalid_argument("a team's frames are drawn at its ticks: output.frame_rate_hz " +
+                                std::to_string(scenario_.output.frame_rate_hz) +
+                                " does not divide controller.rate_hz " + std::to_string(scenario_.controller.rate_hz));
   const auto wall_start = std::chrono::steady_clock::now();
   const std::size_t n = robots_.size();
   write_file_atomic(options.out_dir / kScenarioFile, scenario::scenario_to_yaml(scenario_));
@@ -98,6 +109,9 @@ TeamResult TeamRun::run(const RunOptions& options,
   // The robots' centres for team.json's figures, at 10 Hz (every tick at a slower rate).
   std::vector<metrics::RobotTrack> tracks(n);
   const auto sample_every = std::max<std::int64_t>(1, tick_hz / kTrackRateHz);
+  const std::int64_t frame_every = std::max<std::int64_t>(1, tick_hz / scenario_.output.frame_rate_hz);
+  std::vector<const Simulation*> frame_robots;
+  for (const auto& robot : robots_) frame_robots.push_back(robot.get());
   for (std::int64_t tick = 0;; ++tick) {
     bool any = false;
     for (std::size_t k = 0; k < n; ++k) {
@@ -157,6 +171,7 @@ TeamResult TeamRun::run(const RunOptions& options,
       any = robots_[k]->advance(until_s) || any;
       if ((tick + 1) % sample_every == 0) tracks[k].push_back({until_s, robots_[k]->engine().pose().position_m()});
     }
+    if (on_frame && (tick + 1) % frame_every == 0) on_frame(frame_robots, until_s);
     if (!any) break;
   }
   TeamResult team;

@@ -21,6 +21,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "sim/run/agmon_plan.hpp"
@@ -58,8 +59,16 @@ class TeamRun {
   /// team.json and the team's resolved scenario (kScenarioFile) there; options.on_progress
   /// follows robot 0. `each_robot`, when given, sets more of robot k's options (hooks such
   /// as on_scan) before it starts.
+  /// `on_frame`, when given, is called after every robot has taken a team tick, at the
+  /// scenario's output.frame_rate_hz (which must divide the robots' control rate; else
+  /// std::invalid_argument): robot k is robots[k], a robot off duty included.
+  using FrameHook = std::function<void(std::span<const Simulation* const> robots, double t_s)>;
   TeamResult run(const RunOptions& options,
-                 const std::function<void(std::size_t k, RunOptions& robot_options)>& each_robot = {});
+                 const std::function<void(std::size_t k, RunOptions& robot_options)>& each_robot = {},
+                 const FrameHook& on_frame = {});
+  /// Whether a team can draw frames at `scenario`'s output.frame_rate_hz: the rate divides
+  /// the robots' control rate, the team's tick.
+  static bool frame_rate_fits(const Scenario& scenario);
   /// The team's own resolved scenario in its folder: what the team is made again from
   /// (each robot's scenario.yaml is that robot's alone).
   static constexpr const char* kScenarioFile = "team_scenario.yaml";

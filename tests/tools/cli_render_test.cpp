@@ -121,3 +121,46 @@ TEST_CASE("video through ffmpeg: video.mp4, or a clear message when ffmpeg is mi
     CHECK_THAT(result.output, Catch::Contains("ffmpeg is not installed"));
   }
 }
+
+TEST_CASE("a team's frames draw every robot in its own colour, and the team's run is unchanged by them",
+          "[cli][render][3d][team]") {
+  // A team of three on paper_empty (kinematic), 10 s at 2 frames a second from above: 20
+  // frames, each robot's trail in trajectory.png's colour for it. A frame rate that does
+  // not divide the team's tick (20 Hz) is refused before anything is written.
+  TempDir dir;
+  std::string trajectories[2];
+  for (int i = 0; i < 2; ++i) {
+    const fs::path out = fs::path(dir.path()) / ("team" + std::to_string(i));
+    const auto result = run_protean(
+        "run '" + kWorlds + "/paper_empty.yaml' --quiet --no-render --duration 10 --set physics.engine=kinematic " +
+        "--set team.size=3 --out '" + out.string() + "'" +
+        (i == 1 ? " --frames --fps 2 --size 480x360 --camera overview" : ""));
+    INFO(result.output);
+    REQUIRE(result.exit_status == 0);
+    trajectories[i] = read_file(out / "robot1" / "trajectory.csv");
+    if (i == 1) {
+      CHECK(fs::exists(out / "frames" / "000019.png"));
+      CHECK_FALSE(fs::exists(out / "frames" / "000020.png"));
+      const auto image = protean::render::read_png(out / "frames" / "000019.png");
+      for (int k = 1; k <= 3; ++k) {
+        const auto colour = protean::render::palette::lap(k);
+        int n = 0;
+        for (int y = 0; y < image.height; ++y) {
+          for (int x = 0; x < image.width; ++x) {
+            const auto c = image.at(x, y);
+            n += std::abs(c.r - colour.r) + std::abs(c.g - colour.g) + std::abs(c.b - colour.b) < 16;
+          }
+        }
+        INFO("robot " << k - 1 << "'s colour: " << n << " pixels");
+        CHECK(n > 20);  // measured 44 to 79; 0 in the single-robot colours
+      }
+    }
+  }
+  CHECK(trajectories[0] == trajectories[1]);
+  const fs::path refused = fs::path(dir.path()) / "refused";
+  const auto bad = run_protean("run '" + kWorlds + "/paper_empty.yaml' --quiet --duration 6 --set team.size=2 " +
+                               "--set physics.engine=kinematic --frames --fps 3 --out '" + refused.string() + "'");
+  CHECK(bad.exit_status == 2);
+  CHECK_THAT(bad.output, Catch::Contains("frame_rate_hz 3 must divide controller.rate_hz 20"));
+  CHECK_FALSE(fs::exists(refused));
+}

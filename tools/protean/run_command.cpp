@@ -7,7 +7,9 @@
 #include <csignal>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -156,16 +158,49 @@ bool put_in_place(OutputFolder& folder, sim::RunStatus status) {
   return true;
 }
 
+/// The run's frame writer into `out_dir`, when its scenario asks for frames or a video
+/// (else `frames` stays empty); false, said, when it cannot draw them.
+bool open_frames(const sim::Scenario& scenario, const std::filesystem::path& out_dir,
+                 std::unique_ptr<render::FrameWriter>& frames) {
+  if (!scenario.output.frames && !scenario.output.video) return true;
+  try {
+    frames = std::make_unique<render::FrameWriter>(
+        scenario, out_dir,
+        scenario.output.frame_camera == "overview" ? render::CameraMode::overview : render::CameraMode::chase,
+        scenario.output.frames, scenario.output.video);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "protean: cannot draw frames: %s (run without --frames)\n", e.what());
+    return false;
+  }
+  return true;
+}
+
+/// Closes the frames' video, saying what went wrong if anything did.
+void close_frames(std::unique_ptr<render::FrameWriter>& frames) {
+  if (!frames) return;
+  const std::string note = frames->finish();
+  if (!note.empty()) std::fprintf(stderr, "protean: %s\n", note.c_str());
+  frames.reset();
+}
+
 /// A team's run (team.size > 1): a folder per robot and team.json (sim/run/team_run.hpp).
 int run_team(const RunCommandOptions& options, const sim::Scenario& scenario) {
-  if (scenario.output.frames || scenario.output.video) {
-    std::fprintf(stderr, "protean: a team's run draws no frames or video yet; run without --frames/--video\n");
+  if ((scenario.output.frames || scenario.output.video) && !sim::TeamRun::frame_rate_fits(scenario)) {
+    std::fprintf(stderr,
+                 "protean: a team's frames are drawn at its ticks: output.frame_rate_hz %lld must divide "
+                 "controller.rate_hz %lld (--fps)\n",
+                 static_cast<long long>(scenario.output.frame_rate_hz),
+                 static_cast<long long>(scenario.controller.rate_hz));
     return kExitBadInput;
   }
   auto team = std::make_unique<sim::TeamRun>(scenario);
   sim::RunOptions run_options;
   auto folder = open_run_folder(options, scenario, team->size(), run_options);
   if (!folder) return kExitBadInput;
+  std::unique_ptr<render::FrameWriter> frames;
+  if (!open_frames(scenario, run_options.out_dir, frames)) return kExitBadInput;
+  sim::TeamRun::FrameHook on_frame;
+  if (frames) on_frame = [&frames](std::span<const sim::Simulation* const> robots, double) { frames->capture(robots); };
   ProgressBar bar("team " + scenario.name, !options.quiet);
   run_options.on_progress = [&bar](const sim::RunProgress& p) {
     bar.update(p.fraction, "t=" + std::to_string(static_cast<long>(p.sim_time_s)) + " s, robot 0's laps " +
@@ -176,7 +211,7 @@ int run_team(const RunCommandOptions& options, const sim::Scenario& scenario) {
   std::signal(SIGTERM, stop_running_simulation);
   sim::TeamResult result;
   try {
-    result = team->run(run_options);
+    result = team->run(run_options, {}, on_frame);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "protean: the team's results could not be written: %s; nothing in %s is complete\n", e.what(),
                  run_options.out_dir.string().c_str());
@@ -186,6 +221,7 @@ int run_team(const RunCommandOptions& options, const sim::Scenario& scenario) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   bar.finish();
+  close_frames(frames);
   std::vector<sim::Scenario> robots;
   for (std::size_t k = 0; k < team->size(); ++k) robots.push_back(team->robot_scenario(k));
   team.reset();
@@ -274,18 +310,8 @@ int run_scenario_command(const RunCommandOptions& options, const std::function<v
     }
   };
   std::unique_ptr<render::FrameWriter> frames;
-  if (scenario.output.frames || scenario.output.video) {
-    try {
-      frames = std::make_unique<render::FrameWriter>(
-          scenario, run_options.out_dir,
-          scenario.output.frame_camera == "overview" ? render::CameraMode::overview : render::CameraMode::chase,
-          scenario.output.frames, scenario.output.video);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "protean: cannot draw frames: %s (run without --frames)\n", e.what());
-      return kExitBadInput;
-    }
-    run_options.on_frame = [&frames](const sim::Simulation& s, double) { frames->capture(s); };
-  }
+  if (!open_frames(scenario, run_options.out_dir, frames)) return kExitBadInput;
+  if (frames) run_options.on_frame = [&frames](const sim::Simulation& s, double) { frames->capture(s); };
   if (adjust) adjust(run_options);
   g_running.store(simulation.get());
   std::signal(SIGINT, stop_running_simulation);
@@ -308,11 +334,7 @@ int run_scenario_command(const RunCommandOptions& options, const std::function<v
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   bar.finish();
-  if (frames) {
-    const std::string note = frames->finish();
-    if (!note.empty()) std::fprintf(stderr, "protean: %s\n", note.c_str());
-    frames.reset();
-  }
+  close_frames(frames);
   // Everything the images need is in the files: the world and its record go first.
   simulation.reset();
 
