@@ -1,6 +1,8 @@
 #pragma once
-// A team of identical robots on one patrol: how many, and how they share the perimeter
-// (docs/controllers.md, "Teams"). One robot, the default, is the single-robot run.
+// A team of robots on one patrol: how many, and how they share the perimeter
+// (docs/controllers.md, "Teams"). One robot, the default, is the single-robot run. The
+// short form makes N identical robots; the long form (robots) says what differs for
+// robot k.
 
 #include <array>
 #include <cstdint>
@@ -9,11 +11,25 @@
 #include <string_view>
 #include <vector>
 
+#include <Eigen/Core>
+
 namespace protean::controllers {
 
 /// The team strategies TeamConfig::strategy may name (the scenario schema and protean team
 /// both check against this list).
 inline constexpr std::array<std::string_view, 4> kTeamStrategies{"cyclic", "spacing", "agmon", "partition"};
+
+/// Robot k of a team as the long form gives it (team.robots[k]): what differs from the
+/// short form's robot k. An empty field keeps the short form's.
+struct TeamRobotConfig {
+  std::string urdf_file;                          ///< its robot description (empty: the scenario's)
+  std::vector<Eigen::Vector2d> start_position_m;  ///< none, or where it starts (then not spaced along the loop)
+  std::optional<double> start_yaw_deg;            ///< where it faces at the start (none: toward its first waypoint)
+  std::vector<Eigen::Vector2d> waypoints_m;       ///< none, or its patrol, in its own order
+  std::string avoider;                            ///< its avoider (empty: the scenario's)
+  std::string fto = "same";                       ///< same, on or off: its FTOs
+  std::vector<Eigen::Vector2d> fto_seed_xy;       ///< none, or its cat-map seed
+};
 
 struct TeamConfig {
   /// Robots in the team, spaced evenly along the mission's loop from robot.start.
@@ -38,6 +54,8 @@ struct TeamConfig {
   double agmon_intruder_s = 60.0;  ///< agmon: the intruder's time T the optimum is for (s)
   /// The intruders' times T of the penetration figures team.json reports (s).
   std::vector<double> intruder_s{30.0, 60.0, 120.0};
+  /// The long form: robot k's differences for k < robots.size() (at most size).
+  std::vector<TeamRobotConfig> robots;
 };
 
 }  // namespace protean::controllers

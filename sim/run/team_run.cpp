@@ -12,6 +12,7 @@
 #include "controllers/team/following_guard.hpp"
 #include "controllers/team/grid_pace.hpp"
 #include "controllers/team/headway.hpp"
+#include "sim/engine/footprint_world.hpp"
 #include "sim/run/atomic_file.hpp"
 #include "sim/run/run_scenario.hpp"
 #include "sim/run/team_adversaries.hpp"
@@ -43,6 +44,24 @@ TeamRun::TeamRun(const Scenario& scenario) : scenario_(scenario) {
   if (scenario.team.strategy == "partition") lead = std::make_unique<Simulation>(scenarios_.front());
   robots_.push_back(std::move(lead));
   for (std::size_t k = 1; k < scenarios_.size(); ++k) robots_.push_back(std::make_unique<Simulation>(scenarios_[k]));
+  // Every robot's body, as built (the long form may give a robot a URDF of its own), clear
+  // of the others at the start.
+  std::vector<FootprintWorld::Mover> placed;
+  for (std::size_t k = 0; k < robots_.size(); ++k) {
+    const Engine& engine = robots_[k]->engine();
+    const auto corners = controllers::footprint_corners_W(engine.description().footprint(), engine.pose());
+    const std::vector<Eigen::Vector2d> body(corners.begin(), corners.end());
+    FootprintWorld others(std::vector<ObstacleConfig>{});
+    others.set_movers(placed);
+    if (others.overlaps(body)) {
+      throw ScenarioError(
+          {"scenario", 0, 0}, k < scenario.team.robots.size() ? "team.robots[" + std::to_string(k) + "]" : "team.size",
+          "robots whose bodies are clear of each other at the start",
+          "robot " + std::to_string(k) + " (" + engine.description().name + ") at " + format_number(engine.pose().x_m) +
+              ", " + format_number(engine.pose().y_m) + " overlaps a robot before it");
+    }
+    placed.push_back({body, -1.0, 1.0});
+  }
 }
 
 TeamRun::~TeamRun() = default;

@@ -315,10 +315,32 @@ void describe_fto(FieldVisitor& v, FtoConfig& f) {
   }
 }
 
+void describe_team_robot(FieldVisitor& v, controllers::TeamRobotConfig& r) {
+  v.file("urdf", r.urdf_file, "its robot description (URDF); empty: robot.urdf");
+  v.points("start_position_m", r.start_position_m, 0, 1,
+           "[] or [[x, y]]: where it starts (m); given, it is not spaced along the loop, and waypoints_m not given "
+           "are the loop's from the next one ahead of it");
+  v.optional_number("start_yaw_deg", r.start_yaw_deg, between(-3600.0, 3600.0),
+                    "where it faces at the start (deg); null: toward its first waypoint");
+  v.points("waypoints_m", r.waypoints_m, 0, 100000,
+           "its patrol, in its own order (m); []: the team's loop from the next waypoint ahead of it");
+  v.text("avoider", r.avoider, "its avoider; empty: controller.avoider");
+  static constexpr std::array<std::string_view, 3> kFto{"same", "on", "off"};
+  v.choice("fto", r.fto, kFto, "same: as fto.enabled; on or off: its FTOs whatever fto.enabled says");
+  v.points("fto_seed_xy", r.fto_seed_xy, 0, 1,
+           "[] or [[x, y]]: its cat-map seed in [0, 1)^2; []: fto.seed_xy moved by its index (the short form's)");
+  if (r.waypoints_m.size() == 1) v.fail("waypoints_m", "none, or two or more waypoints", "one waypoint");
+  for (const auto& seed : r.fto_seed_xy) {
+    if (!(seed.x() >= 0.0 && seed.x() < 1.0 && seed.y() >= 0.0 && seed.y() < 1.0))
+      v.fail("fto_seed_xy", "a seed in [0, 1)^2", pair_text(seed));
+  }
+}
+
 void describe_team(FieldVisitor& v, TeamConfig& t) {
   v.integer("size", t.size, 1, 32,
             "robots in the team, identical, spaced evenly along the mission's loop from robot.start and facing along "
-            "it (1: the single-robot run; more: a team, on either engine)");
+            "it (1: the single-robot run; more: a team, on either engine); robots gives the first ones their own "
+            "start, patrol, URDF, avoider and FTOs");
   v.choice("strategy", t.strategy, controllers::kTeamStrategies,
            "cyclic: every robot patrols the whole loop one way, no coordination beyond the start (Chevaleyre 2004); "
            "spacing: cyclic, each robot slowing when it has closed on the robot ahead more than the one behind has "
@@ -346,6 +368,14 @@ void describe_team(FieldVisitor& v, TeamConfig& t) {
   v.numbers("intruder_s", t.intruder_s, 1, 16, positive(),
             "the intruders' times T (s) of the penetration detection and idleness team.json reports (as protean "
             "perimeter's, from the robots' centres sampled at 10 Hz)");
+  v.list_of("robots",
+            "the long form: robot k's differences from the short form's robot k, for the first robots (docs/"
+            "controllers.md, Teams)",
+            t.robots, describe_team_robot, 0, 32);
+  if (t.robots.size() > static_cast<std::size_t>(t.size)) {
+    v.fail("robots", "at most team.size (" + std::to_string(t.size) + ") entries",
+           std::to_string(t.robots.size()) + " entries");
+  }
 }
 
 void describe_strategy(FieldVisitor& v, StrategyConfig& t) {

@@ -267,6 +267,8 @@ void YamlReader::choice(std::string_view key, std::string& value, std::span<cons
 
 void YamlReader::file(std::string_view key, std::string& path, std::string_view) {
   const YAML::Node node = lookup(key);
+  // "" where the default is no file (an optional file the resolved scenario writes so).
+  if (node.IsDefined() && node.IsScalar() && node.Scalar().empty() && path.empty()) return;
   if (node.IsDefined()) {
     if (!node.IsScalar() || node.Scalar().empty()) {
       error(node, path_of(key), "a file path", describe_node(node));

@@ -3,6 +3,7 @@
 #include "sim/run/team_run.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -38,6 +39,15 @@ sim::TeamResult run_team(const sim::Scenario& scenario, const test::TempDir& dir
   sim::RunOptions options;
   options.out_dir = dir.path();
   return team.run(options);
+}
+
+/// The team completed, each of its `robots` robots did its `laps` laps, and nothing touched.
+void check_laps_done(const sim::TeamResult& result, std::size_t robots, std::int64_t laps) {
+  INFO(result.message);
+  CHECK(result.status == sim::RunStatus::completed);
+  CHECK(result.collisions == 0);
+  REQUIRE(result.robots.size() == robots);
+  for (const auto& robot : result.robots) CHECK(robot.laps_completed == laps);
 }
 
 }  // namespace
@@ -142,6 +152,72 @@ TEST_CASE("a team's robot is moved on along the loop off an obstacle, or the tea
                     Catch::Contains("team.size: expected 1 for one robot's run"));
 }
 
+TEST_CASE("the team's long form gives a robot its own start, patrol, avoider and FTOs, or is refused by key",
+          "[team]") {
+  // Robot 1 of three from (11, 1), facing its first waypoint, the loop the other way
+  // round; robot 2 from the short form's place with its own avoider, FTOs off and a seed.
+  const auto robots = sim::team_robot_scenarios(
+      test::scenario_from("team:\n  size: 3\n  robots:\n    - {}\n"
+                          "    - {start_position_m: [[11, 1]], waypoints_m: [[1, 1], [1, 11], [11, 11], [11, 1]]}\n"
+                          "    - {avoider: bug2, fto: off, fto_seed_xy: [[0.25, 0.5]]}\n"),
+      kBody);
+  REQUIRE(robots.size() == 3);
+  CHECK(robots[0].robot.start_position_m == Eigen::Vector2d(1, 1));
+  CHECK(robots[1].robot.start_position_m == Eigen::Vector2d(11, 1));
+  CHECK_THAT(robots[1].robot.start_yaw_deg, WithinAbs(180.0, 1e-9));  // toward (1, 1)
+  CHECK(robots[1].mission.waypoints_m.front() == Eigen::Vector2d(1, 1));
+  CHECK(robots[1].mission.waypoints_m[1] == Eigen::Vector2d(1, 11));
+  CHECK_THAT(robots[2].robot.start_position_m.x(), WithinAbs(11.0, 1e-9));  // 26.67 m along, as the short form
+  CHECK_THAT(robots[2].robot.start_position_m.y(), WithinAbs(11.0 - 20.0 / 3.0, 1e-9));
+  CHECK(robots[2].controller.avoider == "bug2");
+  CHECK_FALSE(robots[2].fto.enabled);
+  CHECK(robots[2].fto.seed_xy == Eigen::Vector2d(0.25, 0.5));
+  CHECK(robots[0].controller.avoider == "tangent_bug");
+  for (const auto& r : robots) CHECK(r.team.robots.empty());
+  // A start on another robot, more entries than robots, a one-point patrol: refused, by key.
+  CHECK_THROWS_WITH(
+      sim::team_robot_scenarios(
+          test::scenario_from("team: {size: 2, robots: [{}, {start_position_m: [[1.1, 1.05]]}]}\n"), kBody),
+      Catch::Contains("team.robots[1].start_position_m") && Catch::Contains("overlaps another robot"));
+  CHECK_THROWS_WITH(test::scenario_from("team: {size: 1, robots: [{}, {}]}\n"),
+                    Catch::Contains("team.robots") && Catch::Contains("at most team.size (1) entries"));
+  CHECK_THROWS_WITH(test::scenario_from("team: {size: 2, robots: [{}, {waypoints_m: [[1, 1]]}]}\n"),
+                    Catch::Contains("team.robots[1].waypoints_m") && Catch::Contains("one waypoint"));
+}
+
+TEST_CASE("two robots meeting head-on in the 1.2 m ring corridor get past each other on both engines", "[team]") {
+  // worlds/team_corridor_headon.yaml: robot 1 goes the other way round the ring, so the two
+  // meet face to face twice a lap. Every lap is done, nothing is touched, and they did meet:
+  // their centres came within 1 m of each other while facing apart by more than 150 degrees
+  // (the following guard stops a robot 0.2 m short of another's body).
+  for (const auto engine : {sim::EngineKind::kinematic, sim::EngineKind::bullet}) {
+    INFO((engine == sim::EngineKind::bullet ? "bullet" : "kinematic"));
+    test::TempDir dir;
+    auto scenario = sim::scenario::load_scenario_file(sim::scenario::worlds_dir() / "team_corridor_headon.yaml");
+    scenario.physics.engine = engine;
+    scenario.mission.laps = 2;
+    check_laps_done(run_team(scenario, dir), 2, 2);
+    std::vector<std::vector<std::vector<double>>> tracks;
+    for (int k = 0; k < 2; ++k)
+      tracks.push_back(sim::read_csv_columns(fs::path(dir.path()) / ("robot" + std::to_string(k)) / "trajectory.csv",
+                                             {"x_m", "y_m", "yaw_rad"}));
+    int meetings = 0;
+    bool apart = true;
+    const std::size_t rows = std::min(tracks[0][0].size(), tracks[1][0].size());
+    for (std::size_t i = 0; i < rows; ++i) {
+      const double d = std::hypot(tracks[0][0][i] - tracks[1][0][i], tracks[0][1][i] - tracks[1][1][i]);
+      const double facing = std::abs(std::remainder(tracks[0][2][i] - tracks[1][2][i], 2.0 * M_PI));
+      const bool met = d < 1.0 && facing > 150.0 * M_PI / 180.0;
+      if (met && apart) {
+        ++meetings;
+        apart = false;
+      }
+      if (d > 1.5) apart = true;
+    }
+    CHECK(meetings >= 2);
+  }
+}
+
 TEST_CASE("the kinematic engine's rays hit another robot, and its body touches one", "[team]") {
   sim::KinematicEngine engine(test::scenario_from("physics: {engine: kinematic}\nfto: {enabled: false}\n"));
   // The robot at (1, 1) facing +y; a robot's body 0.3 m ahead of its sensor.
@@ -218,12 +294,7 @@ TEST_CASE("Bullet teams: three robots with FTOs on the paper's square, and agmon
       scenario.team.strategy = "agmon";
       scenario.team.agmon_intruder_s = 30.0;
     }
-    const auto result = run_team(scenario, dir);
-    INFO(result.message);
-    CHECK(result.status == sim::RunStatus::completed);
-    CHECK(result.collisions == 0);
-    REQUIRE(result.robots.size() == 3);
-    for (const auto& robot : result.robots) CHECK(robot.laps_completed == 2);
+    check_laps_done(run_team(scenario, dir), 3, 2);
     const auto json = nlohmann::json::parse(std::ifstream(fs::path(dir.path()) / "team.json"));
     CHECK(json["engine"] == "bullet");
     if (world == "team_corridor_ring.yaml") CHECK(json["agmon"]["turns"].get<int>() > 0);
