@@ -253,6 +253,14 @@ TeamResult TeamRun::run(const RunOptions& options,
   }
   static const std::vector<controllers::team::AgmonDecision> kNoDecisions;
   summary["metrics"] = team_metrics(scenario_, tracks, laps, agmon_, clock ? clock->decisions() : kNoDecisions);
+  // The length of a lap, the robots' mean (a partition robot's is the round trip of its
+  // stretch, the others' the loop): what the team study's lap-time cost is per metre of.
+  double lap_length_sum_m = 0.0;
+  for (const auto& robot : scenarios_) {
+    if (robot.mission.waypoints_m.size() >= 2)
+      lap_length_sum_m += controllers::geometry::ClosedLoop(robot.mission.waypoints_m).length_m();
+  }
+  summary["metrics"]["lap_length_m"] = lap_length_sum_m / static_cast<double>(scenarios_.size());
   summary["adversaries"] = team_adversaries(robot_metrics);
   std::vector<const metrics::Ambusher*> ambushers;
   std::vector<std::int64_t> robot_laps;

@@ -73,6 +73,21 @@ TEST_CASE("the team study's means, costs and budgets, worked by hand", "[cli][te
         std::string::npos);
 }
 
+TEST_CASE("the team study's lap-time cost is per metre of lap where the runs give a lap's length", "[cli][team]") {
+  // Teams of 2 on a 40 m loop: cyclic FTO-free laps of 100 s over 40 m (2.5 s/m). A
+  // partition team's laps are round trips of a 19.4 m stretch (2 x 9.7 m) in 52 s: 2.68 s/m,
+  // a cost of 52 / 19.4 / 2.5 - 1 = +7.2 %, not the -48 % of its laps' times alone.
+  std::vector<TeamStudyRun> runs{made_run(2, "cyclic", false, 100.0, 0.4, 0.0),
+                                 made_run(2, "partition", false, 52.0, 0.3, 0.2)};
+  runs[0].team["metrics"]["lap_length_m"] = 40.0;
+  runs[1].team["metrics"]["lap_length_m"] = 19.4;
+  const auto points = team_points(runs);
+  REQUIRE(points.size() == 2);
+  CHECK(points[1].label() == "partition");
+  CHECK_THAT(*points[1].lap_length_m, WithinAbs(19.4, 1e-12));
+  CHECK_THAT(*points[1].cost_pct, WithinAbs(100.0 * (52.0 / 19.4 / 2.5 - 1.0), 1e-9));
+}
+
 TEST_CASE("a small team study runs end to end, resumes, and reports every point", "[cli][team]") {
   TempDir dir;
   const std::string out = (fs::path(dir.path()) / "study").string();

@@ -34,7 +34,7 @@ namespace fs = std::filesystem;
 struct TeamOptions {
   std::string world;
   std::vector<std::int64_t> sizes{1, 2, 3, 4, 6};
-  std::vector<std::string> strategies{"cyclic", "spacing", "agmon"};
+  std::vector<std::string> strategies{"cyclic", "spacing", "agmon", "partition"};
   std::vector<double> intruder_s{30.0, 60.0, 120.0};
   std::int64_t repeat = 20;
   std::int64_t laps = 10;
@@ -246,7 +246,8 @@ Command add_team_command(CLI::App& app) {
       "team", "Team sizes x team strategies, with and without FTOs, on one world: detection against lap-time cost");
   sub->add_option("world", options->world, "scenario file (a world with a closed-loop mission)");
   sub->add_option("--sizes", options->sizes, "team sizes, e.g. 1,2,3,4,6")->delimiter(',');
-  sub->add_option("--strategies", options->strategies, "team strategies: cyclic, spacing, agmon")->delimiter(',');
+  sub->add_option("--strategies", options->strategies, "team strategies: cyclic, spacing, agmon, partition")
+      ->delimiter(',');
   sub->add_option("--intruder-s", options->intruder_s, "the intruders' times T (s); agmon's p* is for the first")
       ->delimiter(',')
       ->check(CLI::PositiveNumber);

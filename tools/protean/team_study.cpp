@@ -53,7 +53,7 @@ std::vector<TeamPoint> team_points(const std::vector<TeamStudyRun>& runs) {
         p.size = size;
         p.strategy = strategy;
         p.fto = fto;
-        Mean lap, worst, mean_idle, agmon_measured, agmon_model, agmon_p;
+        Mean lap, lap_length, worst, mean_idle, agmon_measured, agmon_model, agmon_p;
         std::vector<Mean> random, full;
         for (const auto& r : runs) {
           if (r.size != size || r.strategy != strategy || r.fto != fto) continue;
@@ -64,6 +64,7 @@ std::vector<TeamPoint> team_points(const std::vector<TeamStudyRun>& runs) {
           if (!r.team.contains("metrics")) continue;
           const auto& m = r.team.at("metrics");
           lap.add(number_at(m, "lap_mean_s"));
+          lap_length.add(number_at(m, "lap_length_m"));
           worst.add(number_at(m, "idleness_worst_s"));
           mean_idle.add(number_at(m, "idleness_mean_s"));
           if (m.contains("intruders")) {
@@ -85,6 +86,7 @@ std::vector<TeamPoint> team_points(const std::vector<TeamStudyRun>& runs) {
         }
         if (p.runs == 0) continue;
         p.lap_mean_s = lap.value();
+        p.lap_length_m = lap_length.value();
         p.idleness_worst_s = worst.value();
         p.idleness_mean_s = mean_idle.value();
         for (std::size_t k = 0; k < random.size(); ++k) {
@@ -102,8 +104,13 @@ std::vector<TeamPoint> team_points(const std::vector<TeamStudyRun>& runs) {
     const auto reference = std::find_if(points.begin(), points.end(), [&](const TeamPoint& q) {
       return q.size == p.size && q.strategy == "cyclic" && !q.fto;
     });
-    if (reference != points.end() && reference->lap_mean_s && p.lap_mean_s && *reference->lap_mean_s > 0.0)
-      p.cost_pct = 100.0 * (*p.lap_mean_s / *reference->lap_mean_s - 1.0);
+    if (reference == points.end() || !reference->lap_mean_s || !p.lap_mean_s || !(*reference->lap_mean_s > 0.0))
+      continue;
+    // Per metre of lap where both runs say how long a lap is (runs before lap_length_m was
+    // written: per lap).
+    const double per_lap = *p.lap_mean_s / *reference->lap_mean_s;
+    const bool lengths = p.lap_length_m && reference->lap_length_m && *p.lap_length_m > 0.0;
+    p.cost_pct = 100.0 * ((lengths ? per_lap * *reference->lap_length_m / *p.lap_length_m : per_lap) - 1.0);
   }
   return points;
 }
@@ -157,11 +164,12 @@ std::string team_markdown(const std::vector<TeamPoint>& points, const std::strin
   for (const auto& p : points) sizes.insert(p.size);
   // The finding: for each size and intruder, the FTO method's best against Agmon's team.
   md << "## Does the FTO method reach the detection of Agmon's optimum?\n\n"
-     << "For each team size N and intruder time T: the best FTO team (`cyclic` or `spacing` with the paper's "
-        "FTOs on every robot) against the `agmon` team at p* without FTOs (p* for the first T; p = 1 where the "
+     << "For each team size N and intruder time T: the best FTO team (`cyclic`, `spacing` or `partition` with the "
+        "paper's FTOs on every robot) against the `agmon` team at p* without FTOs (p* for the first T; p = 1 where the "
         "model's optimum is degenerate, no p detecting at every segment), by the mean PPD over the runs, and each "
-        "one's lap-time cost against the cyclic team of N without FTOs. An agmon team's laps are long: a lap ends "
-        "on the first waypoint with every other visited since, and turning back delays that.\n\n"
+        "one's lap-time cost against the cyclic team of N without FTOs (per metre of lap: a partition robot's lap is "
+        "its stretch there and back). An agmon team's laps are long: a lap ends on the first waypoint with every "
+        "other visited since, and turning back delays that.\n\n"
      << "| N | T (s) | intruder | best FTO team | its PPD | its cost (%) | agmon | its PPD | its cost (%) | "
         "reached? |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const int size : sizes) {

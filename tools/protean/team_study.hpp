@@ -27,10 +27,13 @@ struct TeamPoint {
   std::string strategy;
   bool fto = false;
   int runs = 0;
-  int completed = 0;                 ///< status completed
-  std::int64_t collisions = 0;       ///< over its runs
-  std::optional<double> lap_mean_s;  ///< mean of the runs' mean laps
-  std::optional<double> cost_pct;    ///< lap_mean_s against the cyclic FTO-free team's of the size
+  int completed = 0;                   ///< status completed
+  std::int64_t collisions = 0;         ///< over its runs
+  std::optional<double> lap_mean_s;    ///< mean of the runs' mean laps
+  std::optional<double> lap_length_m;  ///< mean of the runs' lap lengths (a partition lap: a stretch there and back)
+  /// The lap time per metre of lap against the cyclic FTO-free team's of the size (for a
+  /// lap of the loop's length, as cyclic's: lap_mean_s against its lap time).
+  std::optional<double> cost_pct;
   std::optional<double> idleness_worst_s;
   std::optional<double> idleness_mean_s;
   std::vector<double> intruder_s;                 ///< the intruders' times, as the runs report them
