@@ -40,8 +40,9 @@ TeamRun::TeamRun(const Scenario& scenario) : scenario_(scenario) {
   auto lead = std::make_unique<Simulation>(first);
   if (scenario.team.strategy == "agmon") agmon_ = agmon_plan(scenario);
   scenarios_ = team_robot_scenarios(scenario, lead->engine().description().footprint());
-  // partition moves robot 0 too, onto its own stretch.
-  if (scenario.team.strategy == "partition") lead = std::make_unique<Simulation>(scenarios_.front());
+  // partition moves robot 0 too, onto its own stretch, and the long form may change it.
+  if (scenario.team.strategy == "partition" || !scenario.team.robots.empty())
+    lead = std::make_unique<Simulation>(scenarios_.front());
   robots_.push_back(std::move(lead));
   for (std::size_t k = 1; k < scenarios_.size(); ++k) robots_.push_back(std::make_unique<Simulation>(scenarios_[k]));
   // Every robot's body, as built (the long form may give a robot a URDF of its own), clear

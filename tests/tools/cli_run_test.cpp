@@ -305,6 +305,24 @@ TEST_CASE("an unreachable goal ends the run with status 3 and a message naming t
   CHECK(summary["path_length_m"].get<double>() > 8.0);
 }
 
+TEST_CASE("a lone robot's long form is honoured: it runs as a team of one", "[cli][team]") {
+  // team.size 1 with team.robots: robot 0 with bug2 and its FTOs off is a team's run of
+  // one (a team's folder), not the scenario as written with the long form dropped.
+  TempDir dir;
+  const fs::path out = fs::path(dir.path()) / "one";
+  const auto result = run_protean("run '" + kWorlds +
+                                  "/paper_empty.yaml' --set physics.engine=kinematic --laps 1 --no-render --quiet "
+                                  "--set 'team.robots=[{avoider: bug2, fto: off}]' --out '" +
+                                  out.string() + "'");
+  INFO(result.output);
+  REQUIRE(result.exit_status == 0);
+  REQUIRE(fs::exists(out / "team.json"));
+  const std::string scenario = read_file(out / "robot0" / "scenario.yaml");
+  CHECK_THAT(scenario, Catch::Contains("avoider: \"bug2\""));
+  const auto summary = nlohmann::json::parse(read_file(out / "robot0" / "summary.json"));
+  CHECK(summary["ftos"] == 0);
+}
+
 TEST_CASE("a team's run: a folder per robot and team.json, on both engines; its perimeter is the team's",
           "[cli][team]") {
   TempDir dir;
