@@ -35,8 +35,9 @@ void DocWriter::number(std::string_view key, double& value, const NumberRange& r
 }
 
 void DocWriter::optional_number(std::string_view key, std::optional<double>& value, const NumberRange& range,
-                                std::string_view doc) {
-  row(key, "number or null", value ? format_number(*value) : "null", range.describe() + ", or null", doc);
+                                std::string_view doc, std::string_view null_word) {
+  const std::string none = null_word.empty() ? "null" : "null (or " + std::string(null_word) + ")";
+  row(key, "number or null", value ? format_number(*value) : "null", range.describe() + ", or " + none, doc);
 }
 
 void DocWriter::integer(std::string_view key, std::int64_t& value, std::int64_t min, std::int64_t max,

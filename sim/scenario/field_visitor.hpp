@@ -76,8 +76,10 @@ class FieldVisitor {
   virtual void fail(std::string_view relative_key, std::string expected, std::string found);
 
   virtual void number(std::string_view key, double& value, const NumberRange& range, std::string_view doc) = 0;
+  /// A number, or null for none; `null_word`, when given, is read as null too (agmon_p:
+  /// optimal). The resolved scenario writes null.
   virtual void optional_number(std::string_view key, std::optional<double>& value, const NumberRange& range,
-                               std::string_view doc) = 0;
+                               std::string_view doc, std::string_view null_word = {}) = 0;
   virtual void integer(std::string_view key, std::int64_t& value, std::int64_t min, std::int64_t max,
                        std::string_view doc) = 0;
   virtual void boolean(std::string_view key, bool& value, std::string_view doc) = 0;

@@ -361,8 +361,9 @@ void describe_team(FieldVisitor& v, TeamConfig& t) {
             "agmon: tau, how many steps a turn-back holds every robot (turning on the spot, then waiting)");
   v.optional_number("agmon_p", t.agmon_p, NumberRange{0.0, 1.0, true, false},
                     "agmon: the probability of going on at each step (above 0: a team that never goes on never ends "
-                    "its laps); null: the abstract model's optimum p* for d, tau and t = agmon_intruder_s in steps, "
-                    "or 1 where no p detects at every segment (t too short for d)");
+                    "its laps); null or optimal: the abstract model's optimum p* for d, tau and t = agmon_intruder_s "
+                    "in steps, or 1 where no p detects at every segment (t too short for d)",
+                    "optimal");
   v.number("agmon_intruder_s", t.agmon_intruder_s, positive(),
            "agmon: the intruder's time T that p* is computed for, when agmon_p is null (s)");
   v.numbers("intruder_s", t.intruder_s, 1, 16, positive(),

@@ -212,10 +212,10 @@ void YamlReader::number(std::string_view key, double& value, const NumberRange& 
 }
 
 void YamlReader::optional_number(std::string_view key, std::optional<double>& value, const NumberRange& range,
-                                 std::string_view) {
+                                 std::string_view, std::string_view null_word) {
   const YAML::Node node = lookup(key);
   if (!node.IsDefined()) return;
-  if (node.IsNull()) {
+  if (node.IsNull() || (!null_word.empty() && is_plain_scalar(node) && node.Scalar() == null_word)) {
     value.reset();
   } else {
     value = read_number(node, path_of(key), range);

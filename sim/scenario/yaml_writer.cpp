@@ -17,7 +17,7 @@ void YamlWriter::number(std::string_view name, double& value, const NumberRange&
 }
 
 void YamlWriter::optional_number(std::string_view name, std::optional<double>& value, const NumberRange&,
-                                 std::string_view doc) {
+                                 std::string_view doc, std::string_view) {
   key(name);
   if (value) {
     out_ << format_number(*value);

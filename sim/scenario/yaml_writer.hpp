@@ -15,7 +15,7 @@ class YamlWriter final : public FieldVisitor {
 
   void number(std::string_view key, double& value, const NumberRange& range, std::string_view doc) override;
   void optional_number(std::string_view key, std::optional<double>& value, const NumberRange& range,
-                       std::string_view doc) override;
+                       std::string_view doc, std::string_view null_word) override;
   void integer(std::string_view key, std::int64_t& value, std::int64_t min, std::int64_t max,
                std::string_view doc) override;
   void boolean(std::string_view key, bool& value, std::string_view doc) override;

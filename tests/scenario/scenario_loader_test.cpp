@@ -124,6 +124,11 @@ TEST_CASE("strict reading: every value is type and range checked", "[scenario]")
   CHECK_THAT(error_of("mission:\n  waypoints_m: [[1, 1], [2]]\n"), Catch::Contains("mission.waypoints_m[1]"));
   CHECK_THAT(error_of("fto:\n  source: scripted\n"), Catch::Contains("at least one scripted FTO"));
   CHECK(error_of("robot:\n  chassis_mass_kg: ~\n") == "no error");
+  // agmon_p takes the word optimal for null (the abstract model's p*), and no other word.
+  CHECK(error_of("team:\n  agmon_p: optimal\n") == "no error");
+  CHECK_FALSE(load_scenario_text("version: 1\nteam: {agmon_p: optimal}\n", "t", worlds_dir()).team.agmon_p);
+  CHECK_THAT(error_of("team:\n  agmon_p: optimum\n"), Catch::Contains("team.agmon_p"));
+  CHECK_THAT(error_of("robot:\n  chassis_mass_kg: optimal\n"), Catch::Contains("robot.chassis_mass_kg"));
 }
 
 TEST_CASE("docs/scenario-reference.md is the schema's own reference", "[scenario]") {
