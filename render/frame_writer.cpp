@@ -55,10 +55,11 @@ void FrameWriter::capture(std::span<const sim::Simulation* const> robots) {
   trails_.resize(robots.size());
   std::vector<SceneRobot> shown;
   for (std::size_t k = 0; k < robots.size(); ++k) {
-    // A robot whose run has ended is off duty and out of the world; its trail stays.
-    if (!robots[k]->finished()) trails_[k].push_back(robots[k]->engine().pose().position_m());
+    // A robot whose run has ended is off duty and out of the world; its trail is not drawn.
+    if (robots[k]->finished()) continue;
+    trails_[k].push_back(robots[k]->engine().pose().position_m());
     const Rgba colour = palette::lap(static_cast<int>(k) + 1);
-    if (!robots[k]->finished()) shown.push_back({robots[k], &trails_[k], colour, colour, colour});
+    shown.push_back({robots[k], &trails_[k], colour, colour, colour});
   }
   if (shown.empty()) return;
   write(renderer_.draw(shown));

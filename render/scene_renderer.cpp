@@ -7,6 +7,7 @@
 #include <string>
 
 #include "controllers/core/angles.hpp"
+#include "controllers/core/body_footprint.hpp"
 #include "controllers/geometry/polygon.hpp"
 #include "render/font.hpp"
 #include "render/gl_api.hpp"
@@ -266,12 +267,8 @@ void SceneRenderer::draw_shadows(std::span<const SceneRobot> robots) const {
   std::vector<std::vector<Eigen::Vector2d>> shadows;
   for (const SceneRobot& r : robots) {
     const auto& robot_engine = r.simulation->engine();
-    const auto fp = robot_engine.description().footprint();
-    const controllers::Pose2 pose_now = robot_engine.pose();
-    const Eigen::Vector2d h(std::cos(pose_now.yaw_rad), std::sin(pose_now.yaw_rad)), n(-h.y(), h.x());
-    const Eigen::Vector2d c = pose_now.position_m();
-    shadows.push_back({c + fp.front_m * h - fp.half_width_m * n, c + fp.front_m * h + fp.half_width_m * n,
-                       c - fp.back_m * h + fp.half_width_m * n, c - fp.back_m * h - fp.half_width_m * n});
+    const auto corners = controllers::footprint_corners_W(robot_engine.description().footprint(), robot_engine.pose());
+    shadows.emplace_back(corners.begin(), corners.end());
   }
   for (std::size_t i = 0; i < solids_.size(); ++i) shadows.push_back(footprints_[i]);
   gl::api().Enable(GL_BLEND);

@@ -66,6 +66,12 @@ void FootprintWorld::set_movers(std::span<const Mover> movers) {
   }
 }
 
+bool FootprintWorld::overlaps_any(std::span<const Mover> movers, std::span<const Eigen::Vector2d> body_W) {
+  FootprintWorld bodies(std::vector<ObstacleConfig>{});
+  bodies.set_movers(movers);
+  return bodies.overlaps(body_W);
+}
+
 double FootprintWorld::cast(const Eigen::Vector2d& origin_W, const Eigen::Vector2d& direction_W, double height_m,
                             double max_range_m) const {
   double best = max_range_m;

@@ -42,6 +42,8 @@ class FootprintWorld {
     double top_m = 0.0;
   };
   void set_movers(std::span<const Mover> movers);
+  /// Whether the convex polygon `body_W` overlaps any of `movers` (bodies alone, no world).
+  static bool overlaps_any(std::span<const Mover> movers, std::span<const Eigen::Vector2d> body_W);
 
  private:
   struct Outline {

@@ -17,7 +17,8 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/LU>
+
+#include "sim/metrics/position_update.hpp"
 
 namespace protean::sim::metrics {
 
@@ -70,12 +71,8 @@ class GainSchedule {
   /// One update of P; its gain.
   Gain step(Covariance& P) const {
     P = F_ * P * F_.transpose() + Q_;
-    const Eigen::Matrix2d S = P.template topLeftCorner<2, 2>() + r_ * Eigen::Matrix2d::Identity();
-    const Eigen::Matrix2d S_inv = S.inverse();
-    const Gain K = P.template leftCols<2>() * S_inv;
-    P -= K * S * K.transpose();
-    P = 0.5 * (P + P.transpose()).eval();
-    return K;
+    Eigen::Matrix2d S, S_inv;
+    return update_position_covariance(P, r_, S, S_inv);
   }
 
   Covariance F_, Q_;

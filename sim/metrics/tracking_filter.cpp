@@ -6,6 +6,8 @@
 
 #include <Eigen/Dense>
 
+#include "sim/metrics/position_update.hpp"
+
 namespace protean::sim::metrics {
 
 namespace {
@@ -40,18 +42,13 @@ struct Innovation {
   }
 };
 
-/// A Kalman update with the position measured (P - K S K', kept symmetric).
+/// A Kalman update with the position measured (position_update.hpp), the state too.
 template <int N>
 Innovation update_position(Eigen::Matrix<double, N, 1>& x, Eigen::Matrix<double, N, N>& P, const Eigen::Vector2d& z,
                            double r) {
   Innovation in;
   in.nu = z - x.template head<2>();
-  in.S = P.template topLeftCorner<2, 2>() + r * Eigen::Matrix2d::Identity();
-  in.S_inv = in.S.inverse();
-  const Eigen::Matrix<double, N, 2> K = P.template leftCols<2>() * in.S_inv;
-  x += K * in.nu;
-  P -= K * in.S * K.transpose();
-  P = 0.5 * (P + P.transpose()).eval();
+  x += update_position_covariance(P, r, in.S, in.S_inv) * in.nu;
   return in;
 }
 

@@ -139,9 +139,7 @@ std::vector<Scenario> team_robot_scenarios(const Scenario& scenario, const contr
       // The long form's place: where it says, clear of the robots before it.
       apply_long_form(own[k], loop, waypoints, robot);
       const auto body = place_of(robot);
-      FootprintWorld others(std::vector<ObstacleConfig>{});
-      others.set_movers(placed);
-      if (others.overlaps(body.polygon_m)) {
+      if (FootprintWorld::overlaps_any(placed, body.polygon_m)) {
         throw ScenarioError({"scenario", 0, 0}, "team.robots[" + std::to_string(k) + "].start_position_m",
                             "a start clear of the robots before it",
                             "robot " + std::to_string(k) + "'s body at " +
@@ -163,9 +161,7 @@ std::vector<Scenario> team_robot_scenarios(const Scenario& scenario, const contr
       robot.robot.start_yaw_deg = controllers::rad_to_deg(std::atan2(dir.y(), dir.x()));
       const auto body = place_of(robot);
       const controllers::Pose2 pose{p.x(), p.y(), std::atan2(dir.y(), dir.x())};
-      FootprintWorld others(std::vector<ObstacleConfig>{});
-      others.set_movers(placed);
-      clear = !obstacles.overlaps(body.polygon_m) && !others.overlaps(body.polygon_m) &&
+      clear = !obstacles.overlaps(body.polygon_m) && !FootprintWorld::overlaps_any(placed, body.polygon_m) &&
               controllers::footprint_inside_distance_m(workspace, footprint, pose) >= 0.0;
       if (!clear) continue;
       if (partition) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "controllers/geometry/closed_loop.hpp"
 #include "sim/metrics/agmon_watch.hpp"
 #include "sim/text/number_format.hpp"
 
@@ -14,12 +15,11 @@ nlohmann::ordered_json optional_number(const std::optional<double>& value) {
   return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
 }
 
-}  // namespace
-
-nlohmann::ordered_json team_metrics(const Scenario& scenario, std::span<const metrics::RobotTrack> tracks,
-                                    std::span<const std::vector<controllers::LapRecord>> laps,
-                                    const std::optional<AgmonPlan>& agmon,
-                                    std::span<const controllers::team::AgmonDecision> decisions) {
+/// Everything but the lap length.
+nlohmann::ordered_json patrol_metrics(const Scenario& scenario, std::span<const metrics::RobotTrack> tracks,
+                                      std::span<const std::vector<controllers::LapRecord>> laps,
+                                      const std::optional<AgmonPlan>& agmon,
+                                      std::span<const controllers::team::AgmonDecision> decisions) {
   nlohmann::ordered_json out;
   std::int64_t lap_count = 0;
   double lap_sum_s = 0.0;
@@ -81,6 +81,23 @@ nlohmann::ordered_json team_metrics(const Scenario& scenario, std::span<const me
       out["agmon"] = nullptr;  // no decision moment in the span (a run shorter than t steps)
     }
   }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::ordered_json team_metrics(const Scenario& scenario, std::span<const Scenario> robots,
+                                    std::span<const metrics::RobotTrack> tracks,
+                                    std::span<const std::vector<controllers::LapRecord>> laps,
+                                    const std::optional<AgmonPlan>& agmon,
+                                    std::span<const controllers::team::AgmonDecision> decisions) {
+  nlohmann::ordered_json out = patrol_metrics(scenario, tracks, laps, agmon, decisions);
+  double lap_length_sum_m = 0.0;
+  for (const auto& robot : robots) {
+    if (robot.mission.waypoints_m.size() >= 2)
+      lap_length_sum_m += controllers::geometry::ClosedLoop(robot.mission.waypoints_m).length_m();
+  }
+  out["lap_length_m"] = lap_length_sum_m / static_cast<double>(robots.size());
   return out;
 }
 

@@ -25,8 +25,11 @@ inline constexpr double kTeamSectionM = 0.5;
 
 /// The metrics block: laps (count, mean lap), idleness (mean, worst), and per intruder
 /// time T the random-start and full-knowledge PPD with the weakest section's place; under
-/// agmon, "agmon": the measured PPD_i and weakest against the model's.
-nlohmann::ordered_json team_metrics(const Scenario& scenario, std::span<const metrics::RobotTrack> tracks,
+/// agmon, "agmon": the measured PPD_i and weakest against the model's; last, the robots'
+/// mean lap length from `robots`, their scenarios (a partition robot's lap is the round
+/// trip of its stretch, the others' the loop): what the team study's cost is per metre of.
+nlohmann::ordered_json team_metrics(const Scenario& scenario, std::span<const Scenario> robots,
+                                    std::span<const metrics::RobotTrack> tracks,
                                     std::span<const std::vector<controllers::LapRecord>> laps,
                                     const std::optional<AgmonPlan>& agmon,
                                     std::span<const controllers::team::AgmonDecision> decisions);

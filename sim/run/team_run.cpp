@@ -52,9 +52,7 @@ TeamRun::TeamRun(const Scenario& scenario) : scenario_(scenario) {
     const Engine& engine = robots_[k]->engine();
     const auto corners = controllers::footprint_corners_W(engine.description().footprint(), engine.pose());
     const std::vector<Eigen::Vector2d> body(corners.begin(), corners.end());
-    FootprintWorld others(std::vector<ObstacleConfig>{});
-    others.set_movers(placed);
-    if (others.overlaps(body)) {
+    if (FootprintWorld::overlaps_any(placed, body)) {
       throw ScenarioError(
           {"scenario", 0, 0}, k < scenario.team.robots.size() ? "team.robots[" + std::to_string(k) + "]" : "team.size",
           "robots whose bodies are clear of each other at the start",
@@ -253,15 +251,8 @@ TeamResult TeamRun::run(const RunOptions& options,
                         {"turns", turns}};
   }
   static const std::vector<controllers::team::AgmonDecision> kNoDecisions;
-  summary["metrics"] = team_metrics(scenario_, tracks, laps, agmon_, clock ? clock->decisions() : kNoDecisions);
-  // The length of a lap, the robots' mean (a partition robot's is the round trip of its
-  // stretch, the others' the loop): what the team study's lap-time cost is per metre of.
-  double lap_length_sum_m = 0.0;
-  for (const auto& robot : scenarios_) {
-    if (robot.mission.waypoints_m.size() >= 2)
-      lap_length_sum_m += controllers::geometry::ClosedLoop(robot.mission.waypoints_m).length_m();
-  }
-  summary["metrics"]["lap_length_m"] = lap_length_sum_m / static_cast<double>(scenarios_.size());
+  summary["metrics"] =
+      team_metrics(scenario_, scenarios_, tracks, laps, agmon_, clock ? clock->decisions() : kNoDecisions);
   summary["adversaries"] = team_adversaries(robot_metrics);
   std::vector<const metrics::Ambusher*> ambushers;
   std::vector<std::int64_t> robot_laps;

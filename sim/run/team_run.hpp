@@ -48,6 +48,13 @@ class TeamRun {
   explicit TeamRun(const Scenario& scenario);
   ~TeamRun();
 
+  /// Whether `scenario` runs as a team: more than one robot, or one whose patrol its team
+  /// makes (agmon turns it back, partition gives it a stretch, the long form changes it).
+  static bool needed(const Scenario& scenario) {
+    return scenario.team.size > 1 || scenario.team.strategy == "agmon" || scenario.team.strategy == "partition" ||
+           !scenario.team.robots.empty();
+  }
+
   std::size_t size() const { return robots_.size(); }
   const Scenario& robot_scenario(std::size_t k) const { return scenarios_[k]; }
   /// The agmon strategy's sizes (none for another strategy).

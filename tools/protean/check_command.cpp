@@ -77,7 +77,7 @@ Command add_check_command(CLI::App& app) {
             const sim::Simulation simulation(lead);
             // A team: every robot's place along the loop, and an engine that holds them.
             std::optional<sim::TeamRun> team;
-            if (scenario.team.size > 1) team.emplace(scenario);
+            if (sim::TeamRun::needed(scenario)) team.emplace(scenario);
             if (options->print) {
               std::fputs(sim::scenario::scenario_to_yaml(scenario).c_str(), stdout);
             } else {

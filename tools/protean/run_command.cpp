@@ -286,11 +286,7 @@ int run_scenario_command(const RunCommandOptions& options, const std::function<v
 
   if (!load_plugins(options.plugins)) return kExitBadInput;
   const sim::Scenario scenario = sim::scenario::load_scenario_file(options.file, overrides);
-  // A team, or a robot whose patrol its team strategy makes (agmon turns it back, partition
-  // gives it a stretch) or the long form changes, or asked for as a team.
-  if (scenario.team.size > 1 || scenario.team.strategy == "agmon" || scenario.team.strategy == "partition" ||
-      !scenario.team.robots.empty() || options.as_team)
-    return run_team(options, scenario);
+  if (sim::TeamRun::needed(scenario) || options.as_team) return run_team(options, scenario);
 
   // Build the world first: a bad URDF or mesh is bad input, and leaves no run folder.
   auto simulation = std::make_unique<sim::Simulation>(scenario);

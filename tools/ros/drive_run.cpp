@@ -9,6 +9,7 @@
 #include <string>
 
 #include "controllers/plugins/plugin_registry.hpp"
+#include "sim/run/team_run.hpp"
 #include "sim/scenario/data_paths.hpp"
 #include "sim/scenario/scenario_loader.hpp"
 #include "tools/protean/commands.hpp"
@@ -27,9 +28,12 @@ int drive_run(const tools::DriveRequest& options) {
   }
   const sim::Scenario scenario =
       sim::scenario::load_scenario_file(sim::scenario::resolve_scenario_path(options.run.file), options.run.overrides);
-  if (scenario.team.size > 1) {
-    std::fprintf(stderr, "protean: ros: %s is a team of %lld: protean ros drives one robot (not built for teams yet)\n",
-                 options.run.file.c_str(), static_cast<long long>(scenario.team.size));
+  if (sim::TeamRun::needed(scenario)) {
+    std::fprintf(stderr,
+                 "protean: ros: %s is a team's run (team.size %lld, team.strategy %s%s): protean ros drives one "
+                 "robot (not built for teams yet)\n",
+                 options.run.file.c_str(), static_cast<long long>(scenario.team.size), scenario.team.strategy.c_str(),
+                 scenario.team.robots.empty() ? "" : ", team.robots");
     return tools::kExitBadInput;
   }
   int argc = 1;
