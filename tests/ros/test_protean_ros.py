@@ -46,9 +46,11 @@ def test_the_example_controller_drives_a_lap_of_paper_empty(master, tmp_path):
     controller = subprocess.Popen(["/usr/bin/python3", CONTROLLER], env=master, stdout=log, stderr=subprocess.STDOUT)
     topics = ["/clock", "/scan", "/scan_fto", "/odom", "/tf", "/tf_static", "/protean/goal", "/cmd_vel"]
     counter = subprocess.Popen(["/usr/bin/python3", os.path.join(os.path.dirname(__file__), "topic_counter.py"),
-                                str(tmp_path / "counts.json"), *topics], env=master, stdout=subprocess.PIPE, text=True)
+                                str(tmp_path / "counts.json"), "--connected", "/cmd_vel", *topics], env=master,
+                               stdout=subprocess.PIPE, text=True)
+    # It waits for the controller's /cmd_vel to connect; protean's topics connect as protean
+    # advertises them, while protean waits for the controller.
     assert counter.stdout.readline().strip() == "counting"
-    time.sleep(1.0)  # its subscriptions connect once the publishers appear
     try:
         out = tmp_path / "run"
         done = subprocess.run([PROTEAN, "ros", os.path.join(REPO, "worlds", "paper_empty.yaml"), "--out", str(out),
