@@ -6,7 +6,7 @@
 It prints "counting" once every --connected topic has a publisher connected: a topic whose
 publisher is already up (the example controller's /cmd_vel) would otherwise lose its first
 messages to the connection still being made when they are sent. It exits 2 if one does not
-connect within 30 s."""
+connect within 30 s. After SIGINT it goes on counting until the topics fall quiet."""
 import json
 import signal
 import sys
@@ -47,5 +47,14 @@ for topic in connected:
 signal.signal(signal.SIGINT, lambda *_: done.set())
 print("counting", flush=True)
 done.wait()
+# What is still on its way is counted: it writes once no message has come for 0.5 s (at most 5 s).
+total = -1
+for _ in range(10):
+    with lock:
+        now = sum(counts.values())
+    if now == total:
+        break
+    total = now
+    time.sleep(0.5)
 with lock, open(out, "w") as f:
     json.dump(counts, f)
