@@ -19,7 +19,7 @@ std::vector<double> headway_factors(std::span<const double> s_m, double loop_m, 
       ahead = std::min(ahead, forward);
       behind = std::min(behind, loop_m - forward);
     }
-    factors[i] = std::clamp(1.0 - settings.gain * (behind - ahead) / spacing_m, settings.min_factor, 1.0);
+    factors[i] = std::clamp(settings.pace - settings.gain * (behind - ahead) / spacing_m, settings.min_factor, 1.0);
   }
   return factors;
 }

@@ -42,6 +42,9 @@ struct TeamConfig {
   std::string strategy = "cyclic";
   double spacing_gain = 0.5;        ///< spacing: slowing per gap imbalance of one spacing
   double spacing_min_factor = 0.2;  ///< spacing: the slowest a robot is asked to go, of its cruise
+  /// spacing: the team's pace, a share of the cruise speed; below 1 a delayed robot can
+  /// make time up (controllers/team/headway.hpp).
+  double spacing_pace = 1.0;
   /// agmon: the model's d, segments between neighbouring robots; a segment is then
   /// L / (size d) of the loop, and the model's step the time it takes at agmon_pace times
   /// the cruise speed.

@@ -106,7 +106,8 @@ TeamResult TeamRun::run(const RunOptions& options,
   // The speed factors' inputs: the spacing strategy's loop and headway, the following guard.
   const bool spacing = scenario_.team.strategy == "spacing";
   const controllers::geometry::ClosedLoop loop(scenario_.mission.waypoints_m);
-  const controllers::team::HeadwaySettings headway{scenario_.team.spacing_gain, scenario_.team.spacing_min_factor};
+  const controllers::team::HeadwaySettings headway{scenario_.team.spacing_gain, scenario_.team.spacing_min_factor,
+                                                   scenario_.team.spacing_pace};
   const controllers::team::FollowingSettings following;
   std::vector<controllers::BodyFootprint> footprints;  // each robot's, worked out once from its shapes
   for (const auto& robot : robots_) footprints.push_back(robot->engine().description().footprint());

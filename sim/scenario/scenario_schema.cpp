@@ -351,6 +351,9 @@ void describe_team(FieldVisitor& v, TeamConfig& t) {
            "spacing: the slowing per gap imbalance of one spacing (loop length / size)");
   v.number("spacing_min_factor", t.spacing_min_factor, between(0.05, 1.0),
            "spacing: the slowest a robot is asked to go, as a share of the command its avoider gives");
+  v.number("spacing_pace", t.spacing_pace, between(0.1, 1.0),
+           "spacing: the speed of a robot whose gaps are even, a share of the command its avoider gives; below 1 "
+           "the slack lets a robot delayed by a dodge make its time up (docs/controllers.md, Teams)");
   v.integer("agmon_segments", t.agmon_segments, 1, 1000,
             "agmon: d, the model's segments between neighbouring robots; a segment is loop length / (size d), the "
             "model's step the time it takes at agmon_pace times controller.cruise_speed_mps");

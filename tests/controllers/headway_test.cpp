@@ -30,3 +30,21 @@ TEST_CASE("headway: evenly spaced robots all cruise; one that closed on the robo
   CHECK(headway_factors(std::vector<double>{0, 0.1}, 40.0, s)[0] == 0.2);
   CHECK(headway_factors(std::vector<double>{7}, 40.0, s)[0] == 1.0);
 }
+
+TEST_CASE("headway with slack: even robots go at the pace, a delayed one speeds up to cruise at most",
+          "[controllers][team]") {
+  const HeadwaySettings s{0.5, 0.2, 0.75};
+  for (const double f : headway_factors(std::vector<double>{0, 10, 20, 30}, 40.0, s)) CHECK(f == 0.75);
+  // Worked by hand, spacing 10 m: robot 1 at 11 m is 9 m behind robot 2 and 11 m ahead of
+  // robot 0, imbalance 11 - 9 = 2 m: f = 0.75 - 0.5 x 0.2 = 0.65. Robot 0 (ahead 11, behind
+  // 10) and robot 2 (ahead 10, behind 9) are behind their places: 0.75 + 0.5 x 0.1 = 0.80.
+  // Robot 3 (10 and 10) goes at the pace.
+  const auto f = headway_factors(std::vector<double>{0, 11, 20, 30}, 40.0, s);
+  CHECK_THAT(f[0], WithinAbs(0.80, 1e-12));
+  CHECK_THAT(f[1], WithinAbs(0.65, 1e-12));
+  CHECK_THAT(f[2], WithinAbs(0.80, 1e-12));
+  CHECK_THAT(f[3], WithinAbs(0.75, 1e-12));
+  // A robot far behind its place (16 m to the robot ahead, 10 m behind): 0.75 + 0.3, held
+  // at the cruise speed.
+  CHECK(headway_factors(std::vector<double>{0, 16, 20, 30}, 40.0, s)[0] == 1.0);
+}
