@@ -40,11 +40,11 @@ struct TeamConfig {
   /// (controllers/team/agmon_clock.hpp); partition: each robot patrols its own stretch of
   /// the loop there and back (Chevaleyre 2004; sim/run/team_layout.hpp).
   std::string strategy = "cyclic";
-  double spacing_gain = 1.0;        ///< spacing: slowing per gap imbalance of one spacing
+  double spacing_gain = 0.5;        ///< spacing: slowing per gap imbalance of one spacing
   double spacing_min_factor = 0.2;  ///< spacing: the slowest a robot is asked to go, of its cruise
-  /// spacing: the team's pace, a share of the cruise speed: the slack a delayed robot
-  /// makes its time up with (controllers/team/headway.hpp).
-  double spacing_pace = 0.75;
+  /// spacing: the team's pace, a share of the cruise speed; below 1 a delayed robot can
+  /// make time up (controllers/team/headway.hpp).
+  double spacing_pace = 1.0;
   /// agmon: the model's d, segments between neighbouring robots; a segment is then
   /// L / (size d) of the loop, and the model's step the time it takes at agmon_pace times
   /// the cruise speed.

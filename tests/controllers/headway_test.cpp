@@ -8,7 +8,7 @@ using namespace protean::controllers::team;
 using Catch::Matchers::WithinAbs;
 
 TEST_CASE("headway: evenly spaced robots all cruise; one that closed on the robot ahead slows", "[controllers][team]") {
-  const HeadwaySettings s{0.5, 0.2, 1.0};
+  const HeadwaySettings s{0.5, 0.2};
   // Four robots on a 40 m loop, 10 m apart: every gap ahead equals the gap behind.
   for (const double f : headway_factors(std::vector<double>{0, 10, 20, 30}, 40.0, s)) CHECK(f == 1.0);
   // Robot 1 at 16 m: 4 m behind robot 2, 16 m ahead of robot 0. Its imbalance is 16 - 4 =

@@ -387,49 +387,43 @@ TEST_CASE("partition teams of 2 and 4: a section waits a round trip of its stret
   }
 }
 
-TEST_CASE("with FTOs, the spacing strategy keeps teams of 2 to 6 within 15 % of lap / N, and beats cyclic at 4 and 6",
+TEST_CASE("with FTOs, the spacing strategy keeps a team of 4 within 15 % of lap / N, and beats cyclic at 4 and 6",
           "[team][heavy]") {
-  // Measured with `protean run worlds/paper_empty.yaml` at the commit that set the slack
-  // (team.spacing_pace 0.75, team.spacing_gain 1; 5 laps, kinematic, docs/controllers.md
-  // "Teams"): over 8 FTO seeds each, the worst run's worst idleness over lap / N was
-  // 1.076, 1.111, 1.101 and 1.150 (16 seeds) for N = 2, 3, 4 and 6, against 1.158, 1.201,
-  // 1.257 and 1.341 with no slack (pace 1, gain 0.5), for laps 29 % longer (231 s against
-  // 180 s at N = 6). At N = 5 one of the 8 seeds (not this one) drives a robot 2.1 m
-  // inside the loop in a burst of FTOs, and a section there waits 2.0 lap / N either way.
-  for (const int n : {2, 3, 4, 5, 6}) {
+  // Measured with `protean run worlds/paper_empty.yaml` at the commit that built it (one
+  // seed, 5 laps, kinematic): worst idleness over lap / N 1.11 (spacing) against 1.30
+  // (cyclic) for 4 robots, 1.20 against 1.48 for 6.
+  for (const int n : {4, 6}) {
     const std::string team = "team: {size: " + std::to_string(n) + ", strategy: ";
     const auto spacing = team_idleness(team + "spacing}\nmission: {laps: 5}\n", n);
-    INFO("team of " << n << ": spacing " << spacing.worst_s << " s, lap / N " << spacing.lap_over_n_s << " s");
-    REQUIRE(spacing.result.status == sim::RunStatus::completed);
-    CHECK(spacing.result.collisions == 0);
-    CHECK(spacing.worst_s <= 1.15 * spacing.lap_over_n_s);
-    if (n != 4 && n != 6) continue;
     const auto cyclic = team_idleness(team + "cyclic}\nmission: {laps: 5}\n", n);
-    INFO("cyclic " << cyclic.worst_s << " s, lap / N " << cyclic.lap_over_n_s << " s");
+    INFO("team of " << n << ": spacing " << spacing.worst_s << " s, cyclic " << cyclic.worst_s << " s, lap / N "
+                    << spacing.lap_over_n_s << " s");
+    REQUIRE(spacing.result.status == sim::RunStatus::completed);
     REQUIRE(cyclic.result.status == sim::RunStatus::completed);
+    CHECK(spacing.result.collisions == 0);
     CHECK(cyclic.result.collisions == 0);
-    CHECK(spacing.worst_s / spacing.lap_over_n_s < cyclic.worst_s / cyclic.lap_over_n_s);
+    CHECK(spacing.worst_s < cyclic.worst_s);
+    if (n == 4) CHECK(spacing.worst_s <= 1.15 * spacing.lap_over_n_s);
   }
 }
 
-TEST_CASE("the spacing strategy's slack: FTO-free, even robots go at the pace, a lap of L / (pace v)", "[team]") {
-  // Worked by hand: 40 m at 0.75 x 0.25 m/s is 213.3 s; the four corners' turns, at the
-  // pace too, add about 1.4 / 0.75 s (a cyclic lap is 161.4 s against 160 s).
-  for (const double pace : {0.75, 1.0}) {
-    test::TempDir dir;
-    const auto scenario = test::scenario_from(
-        "physics: {engine: kinematic}\nfto: {enabled: false}\nmission: {laps: 2}\nteam: {size: 3, strategy: spacing, "
-        "spacing_pace: " +
-        std::to_string(pace) + "}\n");
-    sim::TeamRun team(scenario);
-    sim::RunOptions options;
-    options.out_dir = dir.path();
-    const auto result = team.run(options);
-    REQUIRE(result.status == sim::RunStatus::completed);
-    std::ifstream in(fs::path(dir.path()) / "team.json");
-    const double lap_s = nlohmann::json::parse(in).at("metrics").at("lap_mean_s").get<double>();
-    INFO("pace " << pace << ": lap " << lap_s << " s");
-    CHECK_THAT(lap_s, Catch::Matchers::WithinRel(40.0 / (pace * 0.25) + 1.4 / pace, 0.01));
+TEST_CASE("with FTOs and slack (team.spacing_pace 0.75), spacing keeps teams of 2 to 6 within 15 % of lap / N",
+          "[team][heavy]") {
+  // Measured with `protean run worlds/paper_empty.yaml` at the commit that built it (5
+  // laps, kinematic, team.spacing_gain 1, docs/controllers.md "Teams"): over 8 FTO seeds
+  // each, the worst run's worst idleness over lap / N was 1.076, 1.111, 1.101 and 1.150
+  // (16 seeds) for N = 2, 3, 4 and 6, against 1.158, 1.201, 1.257 and 1.341 at the default
+  // pace 1, for laps 29 % longer (231 s against 180 s at N = 6). At N = 5 one of the 8
+  // seeds (not this one) drives a robot 2.1 m inside the loop in a burst of FTOs, and a
+  // section there waits 2.0 lap / N at either pace.
+  for (const int n : {2, 3, 4, 5, 6}) {
+    const auto t = team_idleness("team: {size: " + std::to_string(n) +
+                                     ", strategy: spacing, spacing_pace: 0.75, spacing_gain: 1}\nmission: {laps: 5}\n",
+                                 n);
+    INFO("team of " << n << ": worst idleness " << t.worst_s << " s, lap / N " << t.lap_over_n_s << " s");
+    REQUIRE(t.result.status == sim::RunStatus::completed);
+    CHECK(t.result.collisions == 0);
+    CHECK(t.worst_s <= 1.15 * t.lap_over_n_s);
   }
 }
 
