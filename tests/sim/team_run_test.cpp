@@ -427,6 +427,27 @@ TEST_CASE("with FTOs and slack (team.spacing_pace 0.75), spacing keeps teams of 
   }
 }
 
+TEST_CASE("the spacing strategy's slack: FTO-free, even robots go at the pace, a lap of L / (pace v)", "[team]") {
+  // Worked by hand: 40 m at 0.75 x 0.25 m/s is 213.3 s; the four corners' turns, at the
+  // pace too, add about 1.4 / 0.75 s (a cyclic lap is 161.4 s against 160 s).
+  for (const double pace : {0.75, 1.0}) {
+    test::TempDir dir;
+    const auto scenario = test::scenario_from(
+        "physics: {engine: kinematic}\nfto: {enabled: false}\nmission: {laps: 2}\nteam: {size: 3, strategy: spacing, "
+        "spacing_pace: " +
+        std::to_string(pace) + "}\n");
+    sim::TeamRun team(scenario);
+    sim::RunOptions options;
+    options.out_dir = dir.path();
+    const auto result = team.run(options);
+    REQUIRE(result.status == sim::RunStatus::completed);
+    std::ifstream in(fs::path(dir.path()) / "team.json");
+    const double lap_s = nlohmann::json::parse(in).at("metrics").at("lap_mean_s").get<double>();
+    INFO("pace " << pace << ": lap " << lap_s << " s");
+    CHECK_THAT(lap_s, Catch::Matchers::WithinRel(40.0 / (pace * 0.25) + 1.4 / pace, 0.01));
+  }
+}
+
 TEST_CASE("the shipped team worlds: every robot completes its laps with no collision", "[team][heavy]") {
   for (const char* name : {"team_paper.yaml", "team_corridor_ring.yaml", "team_yard.yaml"}) {
     test::TempDir dir;
