@@ -2,6 +2,7 @@ add_executable(protean
   protean/agmon_command.cpp
   protean/bench_command.cpp
   protean/bench_scaling_world.cpp
+  protean/bench_team.cpp
   protean/check_command.cpp
   protean/child_process.cpp
   protean/claimed_keys.cpp

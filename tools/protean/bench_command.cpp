@@ -24,6 +24,7 @@
 #include "sim/sensor/range_sensor.hpp"
 #include "tools/protean/bench_options.hpp"
 #include "tools/protean/bench_scaling_world.hpp"
+#include "tools/protean/bench_team.hpp"
 #include "tools/protean/child_process.hpp"
 #include "tools/protean/claimed_keys.hpp"
 #include "tools/protean/commands.hpp"
@@ -420,6 +421,7 @@ int bench_command(const BenchOptions& options) {
     for (const auto& world : options.worlds) bench_sensor(options, world, out_dir);
   }
   if (options.wants("scaling-world")) bench_scaling_world(options, options.worlds.front(), out_dir);
+  if (options.wants("team")) bench_team(options, options.worlds.front(), out_dir);
   bench_processes(options, out_dir);
   if (options.out_dir.empty()) fs::remove_all(out_dir);
   return kExitOk;
@@ -431,11 +433,12 @@ Command add_bench_command(CLI::App& app) {
   auto options = std::make_shared<BenchOptions>();
   CLI::App* sub = app.add_subcommand("bench", "Measure the pipeline against bare Bullet, and where its time goes");
   sub->add_option("--what", options->what,
-                  "figures to measure: pipeline, sensor, memory, render, table1, study, scaling, scaling-world "
-                  "(table1 and scaling-world take minutes, study (table1 --repeat 5 and the strategies study) "
-                  "about ten)")
+                  "figures to measure: pipeline, sensor, memory, render, table1, study, scaling, scaling-world, "
+                  "team (table1, scaling-world and team take minutes, study (table1 --repeat 5 and the strategies "
+                  "study) about ten)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"pipeline", "sensor", "memory", "render", "table1", "study", "scaling", "scaling-world"}));
+      ->check(CLI::IsMember(
+          {"pipeline", "sensor", "memory", "render", "table1", "study", "scaling", "scaling-world", "team"}));
   sub->add_option("--world", options->worlds, "scenarios to measure (default paper_empty and paper_obstacles)");
   sub->add_option("--duration", options->duration_s, "simulated seconds per measurement")
       ->check(CLI::Range(1.0, 36000.0));
