@@ -72,20 +72,53 @@ bool FootprintWorld::overlaps_any(std::span<const Mover> movers, std::span<const
   return bodies.overlaps(body_W);
 }
 
-double FootprintWorld::cast(const Eigen::Vector2d& origin_W, const Eigen::Vector2d& direction_W, double height_m,
-                            double max_range_m) const {
-  double best = max_range_m;
+namespace {
+
+/// The squared distance from `p` to the box [lo, hi] (0 inside).
+double squared_distance_to_box(const Eigen::Vector2d& p, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  const double dx = std::max({lo.x() - p.x(), 0.0, p.x() - hi.x()});
+  const double dy = std::max({lo.y() - p.y(), 0.0, p.y() - hi.y()});
+  return dx * dx + dy * dy;
+}
+
+}  // namespace
+
+void FootprintWorld::reachable(const Eigen::Vector2d& origin_W, double height_m, double max_range_m,
+                               std::vector<const Outline*>& out) const {
+  // An outline out of reach of the whole scan is out of reach of each ray: every ray's
+  // nearest hit so far is at most max_range_m (nearest's own test, at its loosest).
+  out.clear();
   for (const auto* list : {&outlines_, &movers_}) {
     for (const Outline& o : *list) {
       if (height_m < o.bottom_m || height_m > o.top_m) continue;
-      // Outlines whose box lies beyond the nearest hit so far cannot be nearer.
-      const double dx = std::max({o.min_m.x() - origin_W.x(), 0.0, origin_W.x() - o.max_m.x()});
-      const double dy = std::max({o.min_m.y() - origin_W.y(), 0.0, origin_W.y() - o.max_m.y()});
-      if (dx * dx + dy * dy > best * best) continue;
-      best = std::min(best, controllers::geometry::ray_polygon_distance(origin_W, direction_W, o.polygon_m, best));
+      if (squared_distance_to_box(origin_W, o.min_m, o.max_m) > max_range_m * max_range_m) continue;
+      out.push_back(&o);
     }
   }
+}
+
+double FootprintWorld::nearest(std::span<const Outline* const> candidates, const Eigen::Vector2d& origin_W,
+                               const Eigen::Vector2d& direction_W, double max_range_m) {
+  double best = max_range_m;
+  for (const Outline* o : candidates) {
+    // Outlines whose box lies beyond the nearest hit so far cannot be nearer.
+    if (squared_distance_to_box(origin_W, o->min_m, o->max_m) > best * best) continue;
+    best = std::min(best, controllers::geometry::ray_polygon_distance(origin_W, direction_W, o->polygon_m, best));
+  }
   return best;
+}
+
+double FootprintWorld::cast(const Eigen::Vector2d& origin_W, const Eigen::Vector2d& direction_W, double height_m,
+                            double max_range_m) const {
+  reachable(origin_W, height_m, max_range_m, candidates_);
+  return nearest(candidates_, origin_W, direction_W, max_range_m);
+}
+
+void FootprintWorld::cast_scan(const Eigen::Vector2d& origin_W, std::span<const Eigen::Vector2d> directions_W,
+                               double height_m, double max_range_m, std::span<double> range_m) const {
+  reachable(origin_W, height_m, max_range_m, candidates_);
+  for (std::size_t i = 0; i < directions_W.size(); ++i)
+    range_m[i] = candidates_.empty() ? max_range_m : nearest(candidates_, origin_W, directions_W[i], max_range_m);
 }
 
 void FootprintWorld::Outline::bound() {

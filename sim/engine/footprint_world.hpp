@@ -24,6 +24,11 @@ class FootprintWorld {
   /// first obstacle edge, or `max_range_m`. An origin inside an outline reads 0.
   double cast(const Eigen::Vector2d& origin_W, const Eigen::Vector2d& direction_W, double height_m,
               double max_range_m) const;
+  /// A scan: `range_m[i]` is cast(origin_W, directions_W[i], height_m, max_range_m) for
+  /// every i, bit for bit. The outlines out of reach of the origin are set aside once for
+  /// the whole scan rather than once a ray.
+  void cast_scan(const Eigen::Vector2d& origin_W, std::span<const Eigen::Vector2d> directions_W, double height_m,
+                 double max_range_m, std::span<double> range_m) const;
 
   /// Whether the convex polygon `body_W` overlaps an obstacle outline.
   bool overlaps(std::span<const Eigen::Vector2d> body_W) const;
@@ -54,8 +59,16 @@ class FootprintWorld {
     double bottom_m = 0.0, top_m = 0.0;
   };
   static Outline outline_of(std::vector<Eigen::Vector2d> polygon_m, double bottom_m, double top_m);
+  /// The nearest edge of `candidates` along a ray (cast's loop, over the outlines given).
+  static double nearest(std::span<const Outline* const> candidates, const Eigen::Vector2d& origin_W,
+                        const Eigen::Vector2d& direction_W, double max_range_m);
+  /// The outlines that can be met within `max_range_m` of `origin_W` at `height_m`, in
+  /// cast's order (the static ones, then the movers), into `out`.
+  void reachable(const Eigen::Vector2d& origin_W, double height_m, double max_range_m,
+                 std::vector<const Outline*>& out) const;
   std::vector<Outline> outlines_;
   std::vector<Outline> movers_;
+  mutable std::vector<const Outline*> candidates_;  ///< scratch of cast and cast_scan
 };
 
 }  // namespace protean::sim

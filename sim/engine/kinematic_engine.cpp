@@ -117,14 +117,19 @@ void KinematicEngine::sense(controllers::RangeScan& scan) {
       p.position_m() + Eigen::Vector2d(c * mount.x() - s * mount.y(), s * mount.x() + c * mount.y());
   const double height_m = chassis_height_m_ + mount.z();
   begin_scan(sensor_, time_s(), ray_angles_rad_.size(), scan);
-  const bool anything = world_.size() > 0;  // an open workspace: every ray reads max range
-  for (std::size_t i = 0; i < ray_angles_rad_.size(); ++i) {
-    double range = sensor_.max_range_m;
-    if (anything) {
+  const std::size_t n = ray_angles_rad_.size();
+  ray_dirs_W_.resize(n);
+  ray_ranges_m_.assign(n, sensor_.max_range_m);  // an open workspace: every ray reads max range
+  if (world_.size() > 0) {
+    for (std::size_t i = 0; i < n; ++i) {
       const Eigen::Vector2d& d = ray_dirs_R_[i];
-      range = world_.cast(origin_W, {c * d.x() - s * d.y(), s * d.x() + c * d.y()}, height_m, sensor_.max_range_m);
-      if (range < sensor_.max_range_m) range = std::max(range, sensor_.min_range_m);
+      ray_dirs_W_[i] = {c * d.x() - s * d.y(), s * d.x() + c * d.y()};
     }
+    world_.cast_scan(origin_W, ray_dirs_W_, height_m, sensor_.max_range_m, ray_ranges_m_);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    double range = ray_ranges_m_[i];
+    if (range < sensor_.max_range_m) range = std::max(range, sensor_.min_range_m);
     scan.angle_rad[i] = ray_angles_rad_[i];
     scan.range_m[i] = noise_.apply(range);
   }

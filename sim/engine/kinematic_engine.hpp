@@ -74,6 +74,8 @@ class KinematicEngine final : public Engine {
   RangeSensorConfig sensor_;
   std::vector<double> ray_angles_rad_;       ///< in the robot frame (the mount's yaw included)
   std::vector<Eigen::Vector2d> ray_dirs_R_;  ///< their unit directions
+  std::vector<Eigen::Vector2d> ray_dirs_W_;  ///< scratch of sense: the directions in the world frame
+  std::vector<double> ray_ranges_m_;         ///< scratch of sense: the ranges cast
   FootprintWorld world_;
   std::int64_t step_hz_;
   double chassis_height_m_;  ///< the chassis frame's height when every wheel touches the ground

@@ -271,6 +271,36 @@ TEST_CASE("kinematic rays read what Bullet's rays read against boxes, prisms, me
   CHECK(grazing < 0.15 * near_edges);
 }
 
+TEST_CASE("a scan cast at once reads what each of its rays cast alone reads, bit for bit", "[kinematic]") {
+  const sim::Scenario scenario = test::world_file("paper_obstacles.yaml", {});
+  sim::FootprintWorld world(sim::solid_obstacles(scenario.workspace, scenario.obstacles));
+  // Two other robots as movers, one across the crate at (1, 6).
+  const std::vector<sim::FootprintWorld::Mover> movers{{{{0.8, 5.2}, {1.2, 5.2}, {1.2, 5.5}, {0.8, 5.5}}, -1.0, 1.0},
+                                                       {{{3.0, 3.0}, {3.3, 3.1}, {3.2, 3.4}, {2.9, 3.3}}, -1.0, 1.0}};
+  world.set_movers(movers);
+  std::vector<Eigen::Vector2d> directions;
+  for (int i = 0; i < 72; ++i) directions.emplace_back(std::cos(i * M_PI / 36.0), std::sin(i * M_PI / 36.0));
+  std::vector<double> ranges(directions.size());
+  int hits = 0, misses = 0;
+  for (const double max_range_m : {0.5, 3.0}) {
+    for (double x = 0.05; x < 12.0; x += 0.37) {
+      for (double y = 0.05; y < 12.0; y += 0.41) {
+        const Eigen::Vector2d origin(x, y);
+        world.cast_scan(origin, directions, 0.1, max_range_m, ranges);
+        for (std::size_t i = 0; i < directions.size(); ++i) {
+          const double alone = world.cast(origin, directions[i], 0.1, max_range_m);
+          if (ranges[i] != alone)
+            FAIL("at (" << x << ", " << y << ") ray " << i << ": " << ranges[i] << " against " << alone);
+          (alone < max_range_m ? hits : misses) += 1;
+        }
+      }
+    }
+  }
+  // Both kinds were met (the walls, the obstacles and the movers hit; open floor missed).
+  CHECK(hits > 5000);
+  CHECK(misses > 10000);
+}
+
 TEST_CASE("on a straight line and on arcs at the default limits the kinematic and Bullet robots agree", "[kinematic]") {
   const sim::Scenario scenario = test::scenario_from("robot: {start: {position_m: [0, 0], yaw_deg: 0}}\n");
   struct Case {
