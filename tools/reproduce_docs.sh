@@ -144,7 +144,7 @@ else
   patrol_n=200 patrol_seed=15000
   slip_frictions="" slip_seeds="" slip_laps=""
   scaling_args=(--duration 200 --repeat 3)
-  bench_args=(--repeat 7); bench_what=pipeline,sensor,memory,render,scaling,table1,study
+  bench_args=(--repeat 7); bench_what=pipeline,sensor,memory,render,scaling,table1,study,team
   team_args=()
   team_spot_args=(--engine bullet --sizes 3,4 --repeat 4 --laps 5 --intruder-s 30)
   # N:d:tau:T:seed of the agmon teams measured against the abstract model.
@@ -638,8 +638,9 @@ What `protean bench` measures, as it printed it: the whole pipeline against bare
 stepping the same world with the run's own wheel torques (it retraces the run's path
 exactly), the robot model against the same robot built from plain Bullet rigid bodies,
 where each physics step's time goes, the range sensor's rays per second, peak memory,
-images and 3D frames, table1's wall time and the throughput of parallel runs. The
-machine is shared: compare figures measured together (the bench interleaves the runs it
+images and 3D frames, table1's wall time, the throughput of parallel runs, and what a
+team of 6 costs against one robot (the same laps; a team that slows its robots simulates
+more robot-seconds, printed beside it). The machine is shared: compare figures measured together (the bench interleaves the runs it
 compares and prints medians).
 
 EOF
