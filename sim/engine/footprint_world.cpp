@@ -110,8 +110,9 @@ double FootprintWorld::nearest(std::span<const Outline* const> candidates, const
 
 double FootprintWorld::cast(const Eigen::Vector2d& origin_W, const Eigen::Vector2d& direction_W, double height_m,
                             double max_range_m) const {
-  reachable(origin_W, height_m, max_range_m, candidates_);
-  return nearest(candidates_, origin_W, direction_W, max_range_m);
+  std::vector<const Outline*> candidates;
+  reachable(origin_W, height_m, max_range_m, candidates);
+  return nearest(candidates, origin_W, direction_W, max_range_m);
 }
 
 void FootprintWorld::cast_scan(const Eigen::Vector2d& origin_W, std::span<const Eigen::Vector2d> directions_W,

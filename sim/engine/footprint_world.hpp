@@ -26,7 +26,8 @@ class FootprintWorld {
               double max_range_m) const;
   /// A scan: `range_m[i]` is cast(origin_W, directions_W[i], height_m, max_range_m) for
   /// every i, bit for bit. The outlines out of reach of the origin are set aside once for
-  /// the whole scan rather than once a ray.
+  /// the whole scan rather than once a ray, into a list the world keeps: one thread at a
+  /// time (each engine has its own world).
   void cast_scan(const Eigen::Vector2d& origin_W, std::span<const Eigen::Vector2d> directions_W, double height_m,
                  double max_range_m, std::span<double> range_m) const;
 
@@ -68,7 +69,7 @@ class FootprintWorld {
                  std::vector<const Outline*>& out) const;
   std::vector<Outline> outlines_;
   std::vector<Outline> movers_;
-  mutable std::vector<const Outline*> candidates_;  ///< scratch of cast and cast_scan
+  mutable std::vector<const Outline*> candidates_;  ///< scratch of cast_scan
 };
 
 }  // namespace protean::sim
