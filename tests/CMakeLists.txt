@@ -30,7 +30,9 @@ protean_add_test_binary(protean_scenario_tests
   scenario/sweep_spec_test.cpp
 )
 target_link_libraries(protean_scenario_tests PRIVATE protean_scenario)
-catch_discover_tests(protean_scenario_tests TEST_PREFIX "scenario: " PROPERTIES LABELS "unit")
+# --warn NoTests: a ctest entry whose name no longer finds its case (CMake splits a name at
+# ';', so such a case would run nothing) fails rather than passes.
+catch_discover_tests(protean_scenario_tests TEST_PREFIX "scenario: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS "unit")
 
 protean_add_test_binary(protean_controllers_tests
   controllers/agmon_clock_test.cpp
@@ -56,7 +58,7 @@ protean_add_test_binary(protean_controllers_tests
   controllers/workspace_test.cpp
 )
 target_link_libraries(protean_controllers_tests PRIVATE protean_controllers protean_team)
-catch_discover_tests(protean_controllers_tests TEST_PREFIX "controllers: " PROPERTIES LABELS "unit")
+catch_discover_tests(protean_controllers_tests TEST_PREFIX "controllers: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS "unit")
 
 protean_add_test_binary(protean_sim_tests
   sim/diff_drive_robot_test.cpp
@@ -89,7 +91,7 @@ protean_add_test_binary(protean_sim_tests
 )
 target_link_libraries(protean_sim_tests PRIVATE protean_sim protean_bench)
 target_compile_definitions(protean_sim_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:protean>")
-catch_discover_tests(protean_sim_tests TEST_PREFIX "sim: " PROPERTIES LABELS "physics")
+catch_discover_tests(protean_sim_tests TEST_PREFIX "sim: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS "physics")
 # Hidden ([.slow]) Catch2 cases are not discovered: register them as one labelled test.
 add_test(NAME "sim: slow physics" COMMAND protean_sim_tests "[slow]")
 set_tests_properties("sim: slow physics" PROPERTIES LABELS "slow")
@@ -105,7 +107,7 @@ protean_add_test_binary(protean_scenario_run_tests
 )
 target_link_libraries(protean_scenario_run_tests PRIVATE protean_sim)
 target_compile_definitions(protean_scenario_run_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:protean>")
-catch_discover_tests(protean_scenario_run_tests TEST_PREFIX "scenarios: " PROPERTIES LABELS "scenario")
+catch_discover_tests(protean_scenario_run_tests TEST_PREFIX "scenarios: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS "scenario")
 
 add_test(NAME "scenarios: random trap worlds reached or found unreachable"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/random_traps_test.sh $<TARGET_FILE:protean> ${PROJECT_SOURCE_DIR}
@@ -168,7 +170,7 @@ protean_add_test_binary(protean_render_tests
   render/trajectory_plot_test.cpp
 )
 target_link_libraries(protean_render_tests PRIVATE protean_render)
-catch_discover_tests(protean_render_tests TEST_PREFIX "render: " PROPERTIES LABELS "render")
+catch_discover_tests(protean_render_tests TEST_PREFIX "render: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS "render")
 
 protean_add_test_binary(protean_cli_tests
   tools/agmon_cli_test.cpp
@@ -193,7 +195,7 @@ protean_add_test_binary(protean_cli_tests
 target_link_libraries(protean_cli_tests PRIVATE protean_render nlohmann_json::nlohmann_json)
 target_compile_definitions(protean_cli_tests PRIVATE PROTEAN_EXE="$<TARGET_FILE:protean>" ${PROTEAN_TEST_PLUGIN_PATHS})
 add_dependencies(protean_cli_tests protean ${PROTEAN_TEST_PLUGINS})
-catch_discover_tests(protean_cli_tests TEST_PREFIX "cli: " PROPERTIES LABELS "cli")
+catch_discover_tests(protean_cli_tests TEST_PREFIX "cli: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS "cli")
 add_test(NAME "cli: soak, 200 laps twice" COMMAND protean_cli_tests "[soak]")
 set_tests_properties("cli: soak, 200 laps twice" PROPERTIES LABELS "soak" TIMEOUT 1200)
 

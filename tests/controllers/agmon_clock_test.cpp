@@ -19,7 +19,7 @@ void tick_through(AgmonClock& clock, double rate_hz, double until_s) {
 
 }  // namespace
 
-TEST_CASE("agmon clock: p = 1 goes on at every step and never holds; the team moves a segment a step",
+TEST_CASE("agmon clock: p = 1 goes on at every step and never holds, the team moves a segment a step",
           "[controllers][team]") {
   AgmonClock clock({1.0, 2.0, 3, 7});
   for (int k = 0; k <= 200; ++k) {

@@ -245,7 +245,7 @@ TEST_CASE("cramped on both sides, the dodge is shortened on the side with more r
   CHECK_THAT((fto.b_m - fto.a_m).norm(), WithinAbs(2 * 0.45, 1e-9));
 }
 
-TEST_CASE("an FTO that fits nowhere does not appear; the schedule goes on", "[controllers][fto][workspace]") {
+TEST_CASE("an FTO that fits nowhere does not appear, the schedule goes on", "[controllers][fto][workspace]") {
   // A strip 1.2 m wide: from y = 0.6 neither aim point keeps 0.4 m from the border.
   auto injector = border_injector(FtoDodgeFit::other_side, {{0, 0}, {12, 1.2}});
   for (int k = 0; k < 20 * 30; ++k) {

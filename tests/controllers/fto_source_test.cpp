@@ -43,7 +43,7 @@ TEST_CASE("the lattice cat map is exact: the inverse map retraces every step", "
   CHECK_THAT(lattice.next().t_s, WithinAbs(11.54, 1e-9));
 }
 
-TEST_CASE("seeds on short periodic orbits are found; the paper's seed is not on one", "[controllers][fto]") {
+TEST_CASE("seeds on short periodic orbits are found, the paper's seed is not on one", "[controllers][fto]") {
   CHECK(cat_map_cycle_length({0.5, 0.5}, false) == 3u);
   CHECK(cat_map_cycle_length({0.5, 0.5}, true) == 3u);
   CHECK(cat_map_cycle_length({0.25, 0.5}, false).has_value());

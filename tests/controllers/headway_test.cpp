@@ -7,7 +7,7 @@
 using namespace protean::controllers::team;
 using Catch::Matchers::WithinAbs;
 
-TEST_CASE("headway: evenly spaced robots all cruise; one that closed on the robot ahead slows", "[controllers][team]") {
+TEST_CASE("headway: evenly spaced robots all cruise, one that closed on the robot ahead slows", "[controllers][team]") {
   const HeadwaySettings s{0.5, 0.2};
   // Four robots on a 40 m loop, 10 m apart: every gap ahead equals the gap behind.
   for (const double f : headway_factors(std::vector<double>{0, 10, 20, 30}, 40.0, s)) CHECK(f == 1.0);

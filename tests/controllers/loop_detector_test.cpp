@@ -59,7 +59,7 @@ TEST_CASE("no loop: a straight path, a path that comes back the other way, a sma
   CHECK_FALSE(walk_circle(small, 0.25, 3.0));
 }
 
-TEST_CASE("stopping forgets the path; starting again watches afresh", "[controllers][loop]") {
+TEST_CASE("stopping forgets the path, starting again watches afresh", "[controllers][loop]") {
   LoopDetector detector;
   CHECK_FALSE(detector.running());
   CHECK_FALSE(detector.update({0, 0}, 0, 0));

@@ -39,7 +39,7 @@ TEST_CASE("progress toward the waypoint is tracked for stuck detection", "[contr
   CHECK(mission.time_without_progress_s(20.0) == 15.0);
 }
 
-TEST_CASE("a way round away from the goal covers new ground and is not stalled; circling is",
+TEST_CASE("a way round away from the goal covers new ground and is not stalled, circling is",
           "[controllers][mission]") {
   MissionConfig config;
   config.waypoints_m = {{0, 0}, {0, -1}};
@@ -72,7 +72,7 @@ TEST_CASE("a way round away from the goal covers new ground and is not stalled; 
   CHECK(mission.time_stalled_s(t + 1.0) == 0.0);
 }
 
-TEST_CASE("a way round turned back retraces its ground the other way and is not stalled; shuttling is",
+TEST_CASE("a way round turned back retraces its ground the other way and is not stalled, shuttling is",
           "[controllers][mission]") {
   MissionConfig config;
   config.waypoints_m = {{0, 0}, {0, -1}};
@@ -131,7 +131,7 @@ TEST_CASE("a single-waypoint route is one lap from the start to the arrival", "[
   CHECK(mission.laps()[0].end_s == 70.15);
 }
 
-TEST_CASE("a turn-back heads for the waypoint behind and follows the loop backwards; laps close as before",
+TEST_CASE("a turn-back heads for the waypoint behind and follows the loop backwards, laps close as before",
           "[controllers][mission][team]") {
   // The square 0 (0,0), 1 (4,0), 2 (4,4), 3 (0,4); the robot starts on waypoint 0.
   MissionConfig config;

@@ -82,7 +82,7 @@ TEST_CASE("a gap narrower than the robot's clearance does not open a ring", "[co
   CHECK(outcome.unreachable);
 }
 
-TEST_CASE("an obstacle that vanishes while followed ends the following; the goal is reached",
+TEST_CASE("an obstacle that vanishes while followed ends the following, the goal is reached",
           "[controllers][avoider]") {
   // A long wall across the way that exists for 20 s only (a long-lived FTO).
   auto avoider = tangent_bug();

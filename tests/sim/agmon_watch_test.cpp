@@ -96,7 +96,7 @@ TEST_CASE("agmon watch: segments are counted along the moment's direction of tra
         std::vector<double>{1, 1, 0, 0});
 }
 
-TEST_CASE("agmon watch: the span bounds the moments; nothing to measure is refused", "[metrics][team]") {
+TEST_CASE("agmon watch: the span bounds the moments, nothing to measure is refused", "[metrics][team]") {
   const std::vector<RobotTrack> tracks{track_on_square([](double t) { return t; }),
                                        track_on_square([](double t) { return 4 + t; })};
   // Moments 10..18 fit [10, 20] with their 2 s.

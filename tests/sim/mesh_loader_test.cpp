@@ -55,7 +55,7 @@ std::string mesh_error(const std::string& path) {
 }
 }  // namespace
 
-TEST_CASE("STL meshes load, binary and ASCII; other formats are refused by name", "[sim][mesh]") {
+TEST_CASE("STL meshes load, binary and ASCII, other formats are refused by name", "[sim][mesh]") {
   test::TempDir dir;
   // One triangle, binary: an 80-byte header that itself starts with "solid", the count, one facet.
   std::string binary(80, ' ');

@@ -83,7 +83,7 @@ std::vector<controllers::FtoRecord> records_from(controllers::FtoSource& source,
 }
 }  // namespace
 
-TEST_CASE("an adversary who sees the cat map's FTOs exactly predicts the next exactly; against mt19937 it is blind",
+TEST_CASE("an adversary who sees the cat map's FTOs exactly predicts the next exactly, against mt19937 it is blind",
           "[metrics][adversary][aware]") {
   MethodAwareSettings settings;  // case 1 ranges, lags 0.8 and 1.65 s
   controllers::CatMapSource cat({0.18, 0.35}, settings.t_s_range_s, settings.t_a_range_s);

@@ -158,7 +158,7 @@ TEST_CASE("the firing fraction on a circle worked by hand: all or nothing, eithe
   CHECK(*firing_solution_fraction(circle, 40, 19.5e-6, Predictor::constant_turn_rate) == 0.0);
 }
 
-TEST_CASE("straight runs: a run counts once it ends; leg-long runs on a zig-zag", "[metrics][adversary]") {
+TEST_CASE("straight runs: a run counts once it ends, leg-long runs on a zig-zag", "[metrics][adversary]") {
   const double threshold = protean::controllers::deg_to_rad(10.0);
   // A line that never turns: its run has no end within the track, so none is counted.
   const Track straight = make_track([](double t) { return Eigen::Vector2d(0.25 * t, 1.0); }, 30.0);

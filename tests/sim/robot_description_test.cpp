@@ -195,7 +195,7 @@ TEST_CASE("patrol_bot's footprint is the controllers' default one", "[sim][urdf]
   CHECK(footprint.turn_centre_x_m == defaults.turn_centre_x_m);
 }
 
-TEST_CASE("wheels are found by joint and axle, or named; what cannot drive is refused", "[sim][urdf]") {
+TEST_CASE("wheels are found by joint and axle, or named, what cannot drive is refused", "[sim][urdf]") {
   // A wheel that cannot roll.
   CHECK_THAT(
       error_with(ros_robot(R"(<box size="0.14 0.14 0.143"/>)", R"(<box size="0.06 0.06 0.018"/>)"), with_limits()),

@@ -40,7 +40,7 @@ TEST_CASE("workspace walls are four boxes just outside the rectangle, none when 
   CHECK(sim::solid_obstacles(workspace, {sim::ObstacleConfig{}}).size() == 5);
 }
 
-TEST_CASE("workspace walls are seen by the sensor and stop the robot; an open border does neither", "[sim][world]") {
+TEST_CASE("workspace walls are seen by the sensor and stop the robot, an open border does neither", "[sim][world]") {
   for (const bool walls : {true, false}) {
     INFO("walls " << walls);
     sim::RobotWorld world(

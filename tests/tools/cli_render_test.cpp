@@ -14,6 +14,7 @@
 using protean::test::run_protean;
 using protean::test::TempDir;
 using protean::test::cli::kWorlds;
+using protean::test::cli::pixels_near;
 using protean::test::cli::read_file;
 namespace fs = std::filesystem;
 
@@ -43,16 +44,7 @@ TEST_CASE("run draws trajectory.png and render redraws it from the files", "[cli
   // path drawn in the slip colours (mostly low slip on dry ground), not the lap colours.
   const auto image = protean::render::read_png(out / "slip.png");
   REQUIRE(image.width == 640);
-  auto count = [&](protean::render::Rgba colour, int x0, int x1) {
-    int n = 0;
-    for (int y = 0; y < image.height; ++y) {
-      for (int x = x0; x < x1; ++x) {
-        const auto c = image.at(x, y);
-        n += std::abs(c.r - colour.r) + std::abs(c.g - colour.g) + std::abs(c.b - colour.b) < 30;
-      }
-    }
-    return n;
-  };
+  auto count = [&](protean::render::Rgba colour, int x0, int x1) { return pixels_near(image, colour, 30, x0, x1); };
   const int legend_x = static_cast<int>(640 - 0.07 * 480 - 0.12 * 640);  // trajectory_plot's legend column
   using protean::render::palette::slip;
   CHECK(count(slip(0.0), legend_x, 640) > 20);                       // the bar's bottom
@@ -143,14 +135,7 @@ TEST_CASE("a team's frames draw every robot in its own colour, and the team's ru
       CHECK_FALSE(fs::exists(out / "frames" / "000020.png"));
       const auto image = protean::render::read_png(out / "frames" / "000019.png");
       for (int k = 1; k <= 3; ++k) {
-        const auto colour = protean::render::palette::lap(k);
-        int n = 0;
-        for (int y = 0; y < image.height; ++y) {
-          for (int x = 0; x < image.width; ++x) {
-            const auto c = image.at(x, y);
-            n += std::abs(c.r - colour.r) + std::abs(c.g - colour.g) + std::abs(c.b - colour.b) < 16;
-          }
-        }
+        const int n = pixels_near(image, protean::render::palette::lap(k), 16);
         INFO("robot " << k - 1 << "'s colour: " << n << " pixels");
         CHECK(n > 20);  // measured 44 to 79; 0 in the single-robot colours
       }

@@ -21,6 +21,7 @@
 using protean::test::run_protean;
 using protean::test::TempDir;
 using protean::test::cli::kWorlds;
+using protean::test::cli::pixels_near;
 using protean::test::cli::read_file;
 namespace fs = std::filesystem;
 
@@ -323,7 +324,7 @@ TEST_CASE("a lone robot's long form is honoured: it runs as a team of one", "[cl
   CHECK(summary["ftos"] == 0);
 }
 
-TEST_CASE("a team's run: a folder per robot and team.json, on both engines; its perimeter is the team's",
+TEST_CASE("a team's run: a folder per robot and team.json, on both engines, its perimeter is the team's",
           "[cli][team]") {
   TempDir dir;
   const fs::path out = fs::path(dir.path()) / "team";
@@ -362,15 +363,7 @@ TEST_CASE("a team's run: a folder per robot and team.json, on both engines; its 
   REQUIRE(drawn.exit_status == 0);
   const auto image = protean::render::read_png(png);
   for (const int k : {1, 2}) {
-    const auto colour = protean::render::palette::lap(k);
-    int n = 0;
-    for (int y = 0; y < image.height; ++y) {
-      for (int x = 0; x < image.width; ++x) {
-        const auto c = image.at(x, y);
-        n += std::abs(c.r - colour.r) + std::abs(c.g - colour.g) + std::abs(c.b - colour.b) < 30;
-      }
-    }
-    CHECK(n > 100);
+    CHECK(pixels_near(image, protean::render::palette::lap(k), 30) > 100);
   }
   // One robot of the team: its own folder drawn as a run's, as `render TEAM/robot1` draws it.
   const fs::path one = fs::path(dir.path()) / "robot1.png", direct = fs::path(dir.path()) / "direct.png";
@@ -395,7 +388,7 @@ TEST_CASE("a team's run: a folder per robot and team.json, on both engines; its 
       Catch::Contains("a team of 2 (cyclic): robot 0 at (1, 1) facing 90 deg; robot 1 at (11, 11) facing -90 deg;"));
 }
 
-TEST_CASE("a scenario's plugins key loads its libraries; a bad one is refused, naming file and reason",
+TEST_CASE("a scenario's plugins key loads its libraries, a bad one is refused, naming file and reason",
           "[cli][plugin]") {
   TempDir dir;
   const fs::path scenario = fs::path(dir.path()) / "circle.yaml";
